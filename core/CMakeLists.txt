@@ -1,0 +1,27 @@
+# radbias_core: the method, pure computation (Eigen, GeographicLib), no I/O.
+add_library(radbias_core
+  src/geodesy.cpp
+  src/measurement.cpp
+  src/observation.cpp
+  src/normal_equations.cpp
+  src/observability.cpp
+  src/solver.cpp
+  src/pruning.cpp
+  src/track.cpp
+  src/synchroniser.cpp
+  src/estimator.cpp
+  src/simulator.cpp
+)
+target_include_directories(radbias_core PUBLIC include ${GEOGRAPHICLIB_INCLUDE_DIR})
+target_link_libraries(radbias_core PUBLIC Eigen3::Eigen ${GEOGRAPHICLIB_LIBRARY})
+
+# radbias_io: readers and writers of the project's files; the math never includes it.
+add_library(radbias_io
+  io/src/plots_csv.cpp
+  io/src/sites_yaml.cpp
+  io/src/scenario_yaml.cpp
+  io/src/json_output.cpp
+  io/src/estimate_json.cpp
+)
+target_include_directories(radbias_io PUBLIC io/include)
+target_link_libraries(radbias_io PUBLIC radbias_core yaml-cpp nlohmann_json::nlohmann_json)

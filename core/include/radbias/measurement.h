@@ -1,0 +1,102 @@
+// The measurement model of one radar (method.md sections 1-2): polar
+// measurement <-> ENU <-> ECEF, and the bias model r' = r + drb + drg r,
+// a' = a + da, e' = e + de.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+
+#include "radbias/geodesy.h"
+
+namespace radbias {
+
+// One radar measurement m = (r, e, a).
+struct Polar {
+  double range_m = 0.0;        // slant range r, metres
+  double elevation_rad = 0.0;  // e, from the local horizontal, up positive
+  double azimuth_rad = 0.0;    // a, clockwise from true north, in [0, 2 pi)
+};
+
+// The systematic errors of one radar, SI units (method.md section 2).
+struct RadarBias {
+  double range_offset_m = 0.0;        // drb, metres
+  double range_gain = 0.0;            // drg, unitless (0.005 = 0.5 %)
+  double azimuth_offset_rad = 0.0;    // da, radians
+  double elevation_offset_rad = 0.0;  // de, radians (optional 4th component)
+};
+
+// Standard deviations of a radar's white measurement noise.
+struct RadarNoise {
+  double sigma_range_m = 0.0;
+  double sigma_elevation_rad = 0.0;
+  double sigma_azimuth_rad = 0.0;
+};
+
+// A radar as the estimator knows it: identity, site, noise and scan period.
+struct Radar {
+  std::uint16_t id = 0;  // SAC << 8 | SIC
+  std::string name;
+  GeodeticPoint site;
+  RadarNoise noise;
+  double scan_period_s = 0.0;
+};
+
+// One plot: a measurement of a target by a radar at a time.
+struct Plot {
+  double time_s = 0.0;  // measurement time, seconds (any epoch)
+  std::uint16_t radar_id = 0;
+  std::uint32_t target_id = 0;  // Mode S address or simulator id; 0 = unknown
+  Polar measurement;
+};
+
+// Wraps an angle to [0, 2 pi).
+double wrap_azimuth(double azimuth_rad);
+
+// rho(m) = r [cos e sin a, cos e cos a, sin e] (ENU, metres). If d_rho_d_rea
+// is given it receives d rho / d(r, e, a) (3x3, columns r, e, a).
+Eigen::Vector3d polar_to_enu(const Polar& m, Eigen::Matrix3d* d_rho_d_rea = nullptr);
+
+// Inverse of polar_to_enu; azimuth in [0, 2 pi).
+Polar enu_to_polar(const Eigen::Vector3d& enu_m);
+
+// The measured value of a true measurement under a bias (no noise).
+Polar apply_bias(const Polar& truth, const RadarBias& bias);
+
+// Correcting a plot (interfaces.md): r = (r' - drb) / (1 + drg), a = a' - da,
+// e = e' - de. Exact inverse of apply_bias.
+Polar remove_bias(const Polar& measured, const RadarBias& bias);
+
+// G = d(r, e, a) / d(drb, drg, da, de) at range r (3x4). The first three
+// columns are the paper's G_i; the fourth is the elevation offset.
+Eigen::Matrix<double, 3, 4> bias_jacobian(const Polar& m);
+
+// A radar's measurement model placed on the earth: p(m) = s + R rho(m).
+class RadarModel {
+ public:
+  RadarModel() = default;
+  explicit RadarModel(const Radar& radar);
+
+  const Radar& radar() const { return radar_; }
+  const SiteFrame& frame() const { return frame_; }
+  // Sigma_i = diag(sigma_r^2, sigma_e^2, sigma_a^2) in (r, e, a) order.
+  const Eigen::Matrix3d& noise_covariance() const { return noise_covariance_; }
+
+  // p_i(m) in ECEF, metres. If jacobian is given it receives
+  // J_i = R_i d rho / d(r, e, a) (3x3, ECEF metres per (m, rad, rad)).
+  Eigen::Vector3d position_ecef(const Polar& m, Eigen::Matrix3d* jacobian = nullptr) const;
+
+  // The measurement this radar would make (without bias or noise) of an ECEF
+  // position.
+  Polar measure(const Eigen::Vector3d& ecef_m) const;
+
+  // J Sigma J^T at m: the ECEF covariance (m^2) of p_i(m) from white noise.
+  Eigen::Matrix3d position_covariance(const Polar& m) const;
+
+ private:
+  Radar radar_;
+  SiteFrame frame_;
+  Eigen::Matrix3d noise_covariance_ = Eigen::Matrix3d::Zero();
+};
+
+}  // namespace radbias

@@ -1,0 +1,50 @@
+// The observation of a synchronised pair (method.md section 3):
+//   Z_k = p_i(m_i) - p_j(m_j) = H_k X + M_k V_k,
+// with H_k = [0 .. J_i G_i .. -J_j G_j .. 0] and weight Q_k = cov(M_k V_k)^-1.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+
+#include "radbias/measurement.h"
+
+namespace radbias {
+
+// How the bias state X is laid out: radar index i (position in the radar
+// list, not its id) owns entries [i*q, i*q + q) = (drb, drg, da[, de]).
+struct BiasLayout {
+  int radar_count = 0;
+  bool estimate_elevation = false;
+
+  int per_radar() const { return estimate_elevation ? 4 : 3; }
+  int size() const { return radar_count * per_radar(); }  // p
+  int offset(int radar_index) const { return radar_index * per_radar(); }
+};
+
+// One observation k. Only the two non-zero 3xq blocks of H_k are stored.
+struct Observation {
+  int radar_a = 0;  // index i of the measured plot
+  int radar_b = 0;  // index j of the predicted (synchronised) measurement
+  std::uint32_t target_id = 0;
+  double time_s = 0.0;              // t_k, the time of radar a's plot
+  Eigen::Vector3d z_m;              // Z_k, ECEF metres
+  Eigen::Matrix<double, 3, 4> h_a;  // J_i G_i (3x4; columns drb, drg, da, de)
+  Eigen::Matrix<double, 3, 4> h_b;  // J_j G_j; enters H_k with a minus sign
+  Eigen::Matrix3d weight;           // Q_k (1/m^2)
+
+  // H_k X for a full state vector x (size p of layout).
+  Eigen::Vector3d predict(const Eigen::VectorXd& x, const BiasLayout& layout) const;
+  // H_k as a dense 3 x p matrix (for tests and small problems).
+  Eigen::MatrixXd dense_h(const BiasLayout& layout) const;
+};
+
+// Forms observation k from radar a's measurement m_a and radar b's
+// synchronised measurement m_b. `b_covariance_m2` is the ECEF position
+// covariance of m_b: J_j Sigma_j J_j^T for a measured plot, or the track
+// prediction's covariance when m_b was predicted (method.md section 3).
+Observation make_observation(const RadarModel& radar_a, int index_a, const Polar& m_a,
+                             const RadarModel& radar_b, int index_b, const Polar& m_b,
+                             const Eigen::Matrix3d& b_covariance_m2, std::uint32_t target_id,
+                             double time_s);
+
+}  // namespace radbias

@@ -1,0 +1,68 @@
+// A simulator of asynchronous rotating radars observing targets on waypoint
+// paths. It exists to test the method: its truth is known exactly.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "radbias/geodesy.h"
+#include "radbias/measurement.h"
+
+namespace radbias {
+
+// A radar of a scenario: what the estimator knows (radar) plus what only the
+// simulator knows (its true bias, antenna phase and coverage).
+struct SimulatedRadar {
+  Radar radar;
+  RadarBias bias;                  // true systematic error applied to every plot
+  double scan_phase_s = 0.0;       // time at which the beam points north, seconds
+  double max_range_m = 0.0;        // no plot beyond this true slant range
+  double min_elevation_rad = 0.0;  // no plot below this true elevation
+};
+
+// A point of a flight path on the WGS-84 ellipsoid.
+struct Waypoint {
+  double latitude_rad = 0.0;
+  double longitude_rad = 0.0;
+};
+
+// A target flying geodesic legs between waypoints at constant speed and
+// altitude, from start_time_s until it reaches its last waypoint.
+struct SimulatedTarget {
+  std::uint32_t id = 0;
+  double speed_mps = 0.0;
+  double altitude_m = 0.0;  // height above the ellipsoid
+  double start_time_s = 0.0;
+  std::vector<Waypoint> waypoints;  // at least two
+};
+
+struct Scenario {
+  std::string name;
+  double duration_s = 0.0;  // plots in [0, duration_s)
+  std::uint64_t seed = 1;   // default seed; a command-line seed overrides it
+  std::vector<SimulatedRadar> radars;
+  std::vector<SimulatedTarget> targets;
+};
+
+// A simulated plot with the true (unbiased, noise-free) measurement beside it.
+struct SimulatedPlot {
+  Plot plot;    // what the radar reports: biased and noisy
+  Polar truth;  // the true (r, e, a) at plot.time_s
+};
+
+// The position of a target (ECEF, metres) at time t, or false if it is not
+// flying at t.
+bool target_position_ecef(const SimulatedTarget& target, double time_s, Eigen::Vector3d* ecef_m);
+
+// All plots of a scenario, sorted by time (ties by radar id, then target id).
+// A radar plots a target when its beam, rotating clockwise with the scan
+// period from north at scan_phase_s, passes the target's azimuth, provided the
+// target is within coverage. The result depends only on the scenario and seed.
+std::vector<SimulatedPlot> simulate(const Scenario& scenario, std::uint64_t seed);
+
+// The radars of a scenario as the estimator sees them.
+std::vector<Radar> scenario_radars(const Scenario& scenario);
+
+}  // namespace radbias

@@ -1,0 +1,56 @@
+// Track synchronisation (method.md section 5): per (radar, target) a
+// constant-velocity track; each plot of radar i is paired with the prediction
+// of every other radar's track of the same target to the plot's time.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <utility>
+#include <vector>
+
+#include "radbias/measurement.h"
+#include "radbias/observation.h"
+#include "radbias/track.h"
+
+namespace radbias {
+
+struct SyncOptions {
+  double acceleration_psd_m2ps3 = 0.5;  // process noise of the tracks
+  double initial_speed_sigma_mps = 400.0;
+  int min_track_plots = 3;  // a younger track makes no observation
+  // A prediction may reach at most this many scan periods of the predicted
+  // radar beyond its last plot.
+  double max_prediction_scans = 1.0;
+};
+
+// Why a plot formed no observation, counted (nothing is dropped silently).
+struct SyncCounters {
+  int plots = 0;           // plots fed
+  int plots_paired = 0;    // plots that formed at least one observation
+  int unknown_target = 0;  // target id 0: cannot be associated
+  int out_of_order = 0;    // earlier than its track's last plot: not used
+  int observations = 0;    // observations formed
+};
+
+class Synchroniser {
+ public:
+  Synchroniser(std::vector<RadarModel> radars, const BiasLayout& layout,
+               const SyncOptions& options = {});
+
+  // Feeds one plot of radar `radar_index`, in time order. Appends the
+  // observations it forms (one per other radar with a fresh track of the
+  // same target) to `out`, then updates this radar's track with the plot.
+  void add_plot(int radar_index, const Plot& plot, std::vector<Observation>* out);
+
+  const SyncCounters& counters() const { return counters_; }
+  const std::vector<RadarModel>& radars() const { return radars_; }
+
+ private:
+  std::vector<RadarModel> radars_;
+  BiasLayout layout_;
+  SyncOptions options_;
+  std::map<std::pair<int, std::uint32_t>, ConstantVelocityTrack> tracks_;  // (radar index, target)
+  SyncCounters counters_;
+};
+
+}  // namespace radbias

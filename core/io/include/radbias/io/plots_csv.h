@@ -1,0 +1,23 @@
+// Recorded plots, CSV (interfaces.md section 2):
+//   time_s,radar_id,target_id,range_m,elevation_rad,azimuth_rad[,more...]
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "radbias/measurement.h"
+#include "radbias/result.h"
+
+namespace radbias::io {
+
+// Reads a plots CSV. Every row is checked: number of fields, numbers that
+// parse completely, finite values, radar ids among known_radar_ids (if not
+// empty), range >= 0, azimuth in [0, 2 pi), |elevation| <= pi/2, time not
+// decreasing. The first bad row fails the whole read with "FILE:LINE: reason".
+Result<std::vector<Plot>> read_plots_csv(const std::string& path,
+                                         const std::vector<Radar>& known_radars);
+
+// Writes plots with the exact header, numbers in shortest round-trip form.
+Result<bool> write_plots_csv(const std::string& path, const std::vector<Plot>& plots);
+
+}  // namespace radbias::io

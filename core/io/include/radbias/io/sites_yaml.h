@@ -1,0 +1,26 @@
+// Radar sites, YAML (interfaces.md section 2).
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+#include "radbias/measurement.h"
+#include "radbias/result.h"
+
+namespace radbias::io {
+
+// Reads a sites file. Checks: a non-empty `radars` list; each radar has id
+// (1..65535, unique), lat_deg in [-90, 90], lon_deg in [-180, 360), finite
+// height_m, positive finite sigmas and scan period. Errors name file and line.
+Result<std::vector<Radar>> read_sites_yaml(const std::string& path);
+
+// Parses one radar mapping (shared with the scenario reader). `where` prefixes
+// messages, e.g. "sites.yaml".
+Result<Radar> parse_radar(const YAML::Node& node, const std::string& where);
+
+// Writes a sites file that read_sites_yaml reads back to the same radars.
+Result<bool> write_sites_yaml(const std::string& path, const std::vector<Radar>& radars);
+
+}  // namespace radbias::io

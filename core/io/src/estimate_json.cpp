@@ -1,0 +1,53 @@
+#include "radbias/io/estimate_json.h"
+
+namespace radbias::io {
+
+nlohmann::json estimate_json(const Estimate& estimate) {
+  using nlohmann::json;
+  const WlsSolution& solution = estimate.solution;
+  json radars = json::array();
+  for (const RadarEstimate& radar : estimate.radars) {
+    json entry = {{"id", radar.id},
+                  {"range_offset_m", radar.bias.range_offset_m},
+                  {"range_gain", radar.bias.range_gain},
+                  {"azimuth_offset_rad", radar.bias.azimuth_offset_rad},
+                  {"std_range_offset_m", radar.std.range_offset_m},
+                  {"std_range_gain", radar.std.range_gain},
+                  {"std_azimuth_offset_rad", radar.std.azimuth_offset_rad}};
+    if (estimate.estimate_elevation) {
+      entry["elevation_offset_rad"] = radar.bias.elevation_offset_rad;
+      entry["std_elevation_offset_rad"] = radar.std.elevation_offset_rad;
+    }
+    radars.push_back(std::move(entry));
+  }
+  json covariance = json::array();
+  for (int row = 0; row < solution.covariance.rows(); ++row) {
+    json values = json::array();
+    for (int col = 0; col < solution.covariance.cols(); ++col) {
+      values.push_back(solution.covariance(row, col));
+    }
+    covariance.push_back(std::move(values));
+  }
+  return {
+      {"method", to_string(estimate.method)},
+      {"deg_kind", to_string(estimate.deg_kind)},
+      {"pruned", estimate.pruned},
+      {"observations_total", estimate.observations_total},
+      {"observations_used", estimate.observations_used},
+      {"deg", estimate.deg},
+      {"deg_all_observations", estimate.deg_all},
+      {"chi_square_normalised", solution.chi_square_normalised},
+      {"covariance_kind", to_string(solution.covariance_kind)},
+      {"clusters", solution.clusters},
+      {"plots",
+       {{"total", estimate.sync.plots},
+        {"paired", estimate.sync.plots_paired},
+        {"unpaired", estimate.sync.plots - estimate.sync.plots_paired},
+        {"unknown_target", estimate.sync.unknown_target},
+        {"out_of_order", estimate.sync.out_of_order}}},
+      {"radars", std::move(radars)},
+      {"covariance", std::move(covariance)},
+  };
+}
+
+}  // namespace radbias::io

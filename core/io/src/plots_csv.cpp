@@ -1,0 +1,229 @@
+#include "radbias/io/plots_csv.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <string_view>
+#include <system_error>
+#include <unordered_set>
+
+#include "number_text.h"
+#include "radbias/geodesy.h"
+#include "radbias/io/json_output.h"
+
+namespace radbias::io {
+namespace {
+
+constexpr std::string_view kHeader = "time_s,radar_id,target_id,range_m,elevation_rad,azimuth_rad";
+constexpr std::size_t kRequiredFields = 6;
+// Offending text is quoted in messages; a binary file must not flood them.
+constexpr std::size_t kMaxQuotedChars = 40;
+
+std::string quoted(std::string_view text) {
+  if (text.size() <= kMaxQuotedChars) return std::string(text);
+  return std::string(text.substr(0, kMaxQuotedChars)) + "...";
+}
+
+std::string_view trim(std::string_view text) {
+  const auto is_space = [](char c) { return c == ' ' || c == '\t'; };
+  while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
+  while (!text.empty() && is_space(text.back())) text.remove_suffix(1);
+  return text;
+}
+
+// A field that failed to parse or validate; the caller adds "PATH:LINE: ".
+struct FieldError {
+  std::string reason;
+};
+
+// Parses the whole of `text` as a finite double. std::from_chars is used
+// because it is locale-independent and reads back exactly what to_chars wrote.
+bool parse_finite(std::string_view column, std::string_view text, double* value,
+                  FieldError* error) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, *value);
+  if (ec == std::errc::result_out_of_range && ptr == end) {
+    error->reason = std::string(column) + " is out of range (" + quoted(text) + ")";
+    return false;
+  }
+  if (ec != std::errc() || ptr != end) {
+    error->reason = std::string(column) + " is not a number (" + quoted(text) + ")";
+    return false;
+  }
+  if (!std::isfinite(*value)) {
+    error->reason = std::string(column) + " is not a finite number (" + quoted(text) + ")";
+    return false;
+  }
+  return true;
+}
+
+// Parses the whole of `text` as an integer in [min_value, max_value].
+bool parse_integer(std::string_view column, std::string_view text, std::int64_t min_value,
+                   std::int64_t max_value, std::int64_t* value, FieldError* error) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, *value);
+  const bool out_of_range = (ec == std::errc::result_out_of_range && ptr == end) ||
+                            (ec == std::errc() && (*value < min_value || *value > max_value));
+  if (out_of_range) {
+    error->reason = std::string(column) + " must be an integer in " + std::to_string(min_value) +
+                    ".." + std::to_string(max_value) + " (" + quoted(text) + ")";
+    return false;
+  }
+  if (ec != std::errc() || ptr != end) {
+    error->reason = std::string(column) + " is not an integer (" + quoted(text) + ")";
+    return false;
+  }
+  return true;
+}
+
+// Splits a row at commas; quoting is not part of the format.
+std::vector<std::string_view> split_fields(std::string_view line) {
+  std::vector<std::string_view> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    if (comma == std::string_view::npos) {
+      fields.push_back(trim(line.substr(start)));
+      return fields;
+    }
+    fields.push_back(trim(line.substr(start, comma - start)));
+    start = comma + 1;
+  }
+}
+
+bool parse_row(std::string_view line, const std::unordered_set<std::uint16_t>& known_ids,
+               Plot* plot, std::string_view* time_text, FieldError* error) {
+  const std::vector<std::string_view> fields = split_fields(line);
+  if (fields.size() < kRequiredFields) {
+    error->reason = "expected at least " + std::to_string(kRequiredFields) + " fields, got " +
+                    std::to_string(fields.size()) + " (" + quoted(line) + ")";
+    return false;
+  }
+  std::int64_t radar_id = 0;
+  std::int64_t target_id = 0;
+  Polar& m = plot->measurement;
+  if (!parse_finite("time_s", fields[0], &plot->time_s, error) ||
+      !parse_integer("radar_id", fields[1], 1, 65535, &radar_id, error) ||
+      !parse_integer("target_id", fields[2], 0, 4294967295LL, &target_id, error) ||
+      !parse_finite("range_m", fields[3], &m.range_m, error) ||
+      !parse_finite("elevation_rad", fields[4], &m.elevation_rad, error) ||
+      !parse_finite("azimuth_rad", fields[5], &m.azimuth_rad, error)) {
+    return false;
+  }
+  plot->radar_id = static_cast<std::uint16_t>(radar_id);
+  plot->target_id = static_cast<std::uint32_t>(target_id);
+  *time_text = fields[0];
+
+  if (m.range_m < 0.0) {
+    error->reason = "range_m is negative (" + quoted(fields[3]) + ")";
+    return false;
+  }
+  if (std::abs(m.elevation_rad) > kPi / 2.0) {
+    error->reason = "elevation_rad is outside [-pi/2, pi/2] (" + quoted(fields[4]) + ")";
+    return false;
+  }
+  // 2 * kPi is the double nearest 2 pi, so "6.283185307179586" is rejected:
+  // the same direction must have one representation (0).
+  if (m.azimuth_rad < 0.0 || m.azimuth_rad >= 2.0 * kPi) {
+    error->reason = "azimuth_rad is outside [0, 2 pi) (" + quoted(fields[5]) + ")";
+    return false;
+  }
+  if (!known_ids.empty() && known_ids.count(plot->radar_id) == 0) {
+    error->reason = "radar_id is not a known radar (" + quoted(fields[1]) + ")";
+    return false;
+  }
+  return true;
+}
+
+bool is_header(std::string_view line) {
+  if (line.substr(0, kHeader.size()) != kHeader) return false;
+  return line.size() == kHeader.size() || line[kHeader.size()] == ',';
+}
+
+}  // namespace
+
+Result<std::vector<Plot>> read_plots_csv(const std::string& path,
+                                         const std::vector<Radar>& known_radars) {
+  using R = Result<std::vector<Plot>>;
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return R::failure(path + ": cannot open file");
+  std::ostringstream contents_stream;
+  contents_stream << file.rdbuf();
+  if (file.bad()) return R::failure(path + ": cannot read file");
+  const std::string contents = std::move(contents_stream).str();
+
+  std::unordered_set<std::uint16_t> known_ids;
+  for (const Radar& radar : known_radars) known_ids.insert(radar.id);
+
+  std::vector<Plot> plots;
+  std::string_view rest = contents;
+  std::size_t line_number = 0;
+  bool have_header = false;
+  double previous_time_s = 0.0;
+  std::string_view previous_time_text;
+  while (!rest.empty()) {
+    const std::size_t newline = rest.find('\n');
+    std::string_view line = rest.substr(0, newline);
+    rest.remove_prefix(newline == std::string_view::npos ? rest.size() : newline + 1);
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    const std::string where = path + ":" + std::to_string(line_number) + ": ";
+
+    if (!have_header) {
+      // Spreadsheet exports often start with a UTF-8 byte order mark.
+      if (line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
+      if (!is_header(line)) {
+        return R::failure(where + "expected the header '" + std::string(kHeader) + "' (got '" +
+                          quoted(line) + "')");
+      }
+      have_header = true;
+      continue;
+    }
+    if (line.empty()) continue;
+
+    Plot plot;
+    std::string_view time_text;
+    FieldError error;
+    if (!parse_row(line, known_ids, &plot, &time_text, &error)) {
+      return R::failure(where + error.reason);
+    }
+    if (!plots.empty() && plot.time_s < previous_time_s) {
+      return R::failure(where + "time_s decreases (" + quoted(time_text) + " after " +
+                        quoted(previous_time_text) + ")");
+    }
+    previous_time_s = plot.time_s;
+    previous_time_text = time_text;
+    plots.push_back(plot);
+  }
+  if (!have_header) {
+    return R::failure(path + ": empty file, expected the header '" + std::string(kHeader) + "'");
+  }
+  return plots;
+}
+
+Result<bool> write_plots_csv(const std::string& path, const std::vector<Plot>& plots) {
+  std::string text;
+  // About 80 characters per row keeps reallocation rare for large recordings.
+  text.reserve(kHeader.size() + 1 + plots.size() * 80);
+  text += kHeader;
+  text += '\n';
+  for (const Plot& plot : plots) {
+    text += shortest_text(plot.time_s);
+    text += ',';
+    text += std::to_string(plot.radar_id);
+    text += ',';
+    text += std::to_string(plot.target_id);
+    text += ',';
+    text += shortest_text(plot.measurement.range_m);
+    text += ',';
+    text += shortest_text(plot.measurement.elevation_rad);
+    text += ',';
+    text += shortest_text(plot.measurement.azimuth_rad);
+    text += '\n';
+  }
+  return write_text_file(path, text);
+}
+
+}  // namespace radbias::io

@@ -1,0 +1,258 @@
+// Scenario files (scenario_yaml.h); the schema is documented in
+// scenarios/README.md.
+#include "radbias/io/scenario_yaml.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <exception>
+#include <limits>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "radbias/geodesy.h"
+#include "radbias/io/sites_yaml.h"
+
+namespace radbias::io {
+namespace {
+
+// The first problem found in a scenario, already formatted "PATH:LINE: reason".
+// It unwinds the nested parse to read_scenario_yaml, the single place that
+// turns it into a Result; it never leaves this file.
+struct InvalidScenario {
+  std::string message;
+};
+
+// Every helper takes `context`, the object a message is about ("target 101: ",
+// "radar 1: bias: ", or "" at the top level).
+class ScenarioParser {
+ public:
+  explicit ScenarioParser(std::string path) : path_(std::move(path)) {}
+
+  Scenario parse(const YAML::Node& root) const {
+    if (!root.IsMap()) fail(root, "expected a mapping with name, duration_s, radars, targets");
+    reject_unknown_keys(root, {"name", "duration_s", "seed", "radars", "targets"}, "");
+    Scenario scenario;
+    scenario.name = text(root, "name", "");
+    scenario.duration_s = number(root, "duration_s", "");
+    if (!(scenario.duration_s > 0.0)) fail(root["duration_s"], "duration_s must be > 0");
+    if (root["seed"]) scenario.seed = unsigned_integer(root, "seed", "");
+
+    std::set<std::uint16_t> radar_ids;
+    for (const YAML::Node& node : sequence(root, "radars", "")) {
+      scenario.radars.push_back(radar(node));
+      const std::uint16_t id = scenario.radars.back().radar.id;
+      if (!radar_ids.insert(id).second)
+        fail(node, "radar " + std::to_string(id) + ": duplicate id");
+    }
+    std::set<std::uint32_t> target_ids;
+    for (const YAML::Node& node : sequence(root, "targets", "")) {
+      scenario.targets.push_back(target(node));
+      const std::uint32_t id = scenario.targets.back().id;
+      if (!target_ids.insert(id).second) {
+        fail(node, "target " + std::to_string(id) + ": duplicate id");
+      }
+    }
+    return scenario;
+  }
+
+ private:
+  // "PATH:LINE" of a node (lines from 1), or "PATH" for a node without a mark.
+  std::string at(const YAML::Node& node) const {
+    if (!node.IsDefined()) return path_;
+    const YAML::Mark mark = node.Mark();
+    if (mark.is_null()) return path_;
+    return path_ + ":" + std::to_string(mark.line + 1);
+  }
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& reason) const {
+    throw InvalidScenario{at(node) + ": " + reason};
+  }
+
+  // The value of a required key; a missing key is reported at the line of the
+  // mapping that lacks it.
+  YAML::Node required(const YAML::Node& map, const std::string& key,
+                      const std::string& context) const {
+    const YAML::Node value = map[key];
+    if (!value.IsDefined() || value.IsNull()) fail(map, context + "missing key '" + key + "'");
+    return value;
+  }
+
+  // A typo in an optional key (start_tme_s) would otherwise silently take the
+  // default.
+  void reject_unknown_keys(const YAML::Node& map, const std::set<std::string>& known,
+                           const std::string& context) const {
+    for (const auto& entry : map) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
+      if (!known.contains(key)) fail(entry.first, context + "unknown key '" + key + "'");
+    }
+  }
+
+  // A finite number; `what` names it in messages ("target 101: speed_mps").
+  double scalar_number(const YAML::Node& value, const std::string& what) const {
+    double number = 0.0;
+    if (!value.IsScalar() || !YAML::convert<double>::decode(value, number)) {
+      fail(value, what + " must be a number");
+    }
+    if (!std::isfinite(number)) fail(value, what + " must be finite (got " + value.Scalar() + ")");
+    return number;
+  }
+
+  double number(const YAML::Node& map, const std::string& key, const std::string& context) const {
+    return scalar_number(required(map, key, context), context + key);
+  }
+
+  // An unsigned integer written in decimal: "1.5", "-1" and "0x10" are errors,
+  // not silently converted.
+  std::uint64_t unsigned_integer(const YAML::Node& map, const std::string& key,
+                                 const std::string& context) const {
+    const YAML::Node value = required(map, key, context);
+    const std::string digits = value.IsScalar() ? value.Scalar() : std::string();
+    std::uint64_t number = 0;
+    const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), number);
+    if (digits.empty() || error != std::errc() || end != digits.data() + digits.size()) {
+      fail(value, context + key + " must be an integer in 0..2^64-1 (got '" + digits + "')");
+    }
+    return number;
+  }
+
+  std::string text(const YAML::Node& map, const std::string& key,
+                   const std::string& context) const {
+    const YAML::Node value = required(map, key, context);
+    if (!value.IsScalar() || value.Scalar().empty()) {
+      fail(value, context + key + " must be a non-empty string");
+    }
+    return value.Scalar();
+  }
+
+  YAML::Node sequence(const YAML::Node& map, const std::string& key,
+                      const std::string& context) const {
+    const YAML::Node value = required(map, key, context);
+    if (!value.IsSequence() || value.size() == 0) {
+      fail(value, context + key + " must be a non-empty list");
+    }
+    return value;
+  }
+
+  SimulatedRadar radar(const YAML::Node& node) const {
+    // Identity, site, noise and scan period: the same keys and checks as a
+    // sites file. parse_radar ignores keys it does not know, so the
+    // simulator's own keys below are all required: a typo cannot default one.
+    Result<Radar> parsed = parse_radar(node, path_);
+    if (!parsed) throw InvalidScenario{parsed.error()};
+    SimulatedRadar radar;
+    radar.radar = std::move(parsed).value();
+    const std::string context = "radar " + std::to_string(radar.radar.id) + ": ";
+
+    radar.scan_phase_s = number(node, "scan_phase_s", context);
+    radar.max_range_m = number(node, "max_range_m", context);
+    if (!(radar.max_range_m > 0.0)) fail(node["max_range_m"], context + "max_range_m must be > 0");
+    const double min_elevation_deg = number(node, "min_elevation_deg", context);
+    if (std::abs(min_elevation_deg) > 90.0) {
+      fail(node["min_elevation_deg"], context + "min_elevation_deg must be in [-90, 90]");
+    }
+    radar.min_elevation_rad = deg_to_rad(min_elevation_deg);
+
+    const YAML::Node bias = required(node, "bias", context);
+    const std::string bias_context = context + "bias: ";
+    if (!bias.IsMap()) fail(bias, bias_context + "expected a mapping");
+    reject_unknown_keys(
+        bias, {"range_offset_m", "range_gain", "azimuth_offset_rad", "elevation_offset_rad"},
+        bias_context);
+    radar.bias.range_offset_m = number(bias, "range_offset_m", bias_context);
+    radar.bias.range_gain = number(bias, "range_gain", bias_context);
+    // 1 + drg scales every measured range; it must stay positive.
+    if (!(radar.bias.range_gain > -1.0)) {
+      fail(bias["range_gain"], bias_context + "range_gain must be > -1");
+    }
+    radar.bias.azimuth_offset_rad = number(bias, "azimuth_offset_rad", bias_context);
+    if (std::abs(radar.bias.azimuth_offset_rad) >= kPi) {
+      fail(bias["azimuth_offset_rad"], bias_context + "azimuth_offset_rad must be in (-pi, pi)");
+    }
+    if (bias["elevation_offset_rad"]) {
+      radar.bias.elevation_offset_rad = number(bias, "elevation_offset_rad", bias_context);
+      if (std::abs(radar.bias.elevation_offset_rad) >= kPi / 2.0) {
+        fail(bias["elevation_offset_rad"],
+             bias_context + "elevation_offset_rad must be in (-pi/2, pi/2)");
+      }
+    }
+    return radar;
+  }
+
+  SimulatedTarget target(const YAML::Node& node) const {
+    if (!node.IsMap()) fail(node, "target: expected a mapping");
+    reject_unknown_keys(node, {"id", "speed_mps", "altitude_m", "start_time_s", "waypoints"},
+                        "target: ");
+    SimulatedTarget target;
+    const std::uint64_t id = unsigned_integer(node, "id", "target: ");
+    if (id < 1 || id > std::numeric_limits<std::uint32_t>::max()) {
+      fail(node["id"], "target: id must be in 1..4294967295 (0 means unknown)");
+    }
+    target.id = static_cast<std::uint32_t>(id);
+    const std::string context = "target " + std::to_string(target.id) + ": ";
+
+    target.speed_mps = number(node, "speed_mps", context);
+    if (!(target.speed_mps > 0.0)) fail(node["speed_mps"], context + "speed_mps must be > 0");
+    target.altitude_m = number(node, "altitude_m", context);
+    // Bounds that catch a height in feet or kilometres, not a rule of physics.
+    if (target.altitude_m < -500.0 || target.altitude_m > 100000.0) {
+      fail(node["altitude_m"], context + "altitude_m must be in [-500, 100000] m");
+    }
+    if (node["start_time_s"]) target.start_time_s = number(node, "start_time_s", context);
+
+    const YAML::Node waypoints = required(node, "waypoints", context);
+    if (!waypoints.IsSequence() || waypoints.size() < 2) {
+      fail(waypoints, context + "waypoints must be a list of at least two [lat_deg, lon_deg]");
+    }
+    for (const YAML::Node& point : waypoints) {
+      if (!point.IsSequence() || point.size() != 2) {
+        fail(point, context + "a waypoint must be [lat_deg, lon_deg]");
+      }
+      const double latitude_deg = scalar_number(point[0], context + "waypoint lat_deg");
+      const double longitude_deg = scalar_number(point[1], context + "waypoint lon_deg");
+      if (std::abs(latitude_deg) > 90.0) {
+        fail(point, context + "waypoint lat_deg must be in [-90, 90]");
+      }
+      if (longitude_deg < -180.0 || longitude_deg >= 360.0) {
+        fail(point, context + "waypoint lon_deg must be in [-180, 360)");
+      }
+      const Waypoint waypoint{deg_to_rad(latitude_deg), deg_to_rad(longitude_deg)};
+      // A leg of length zero has no direction.
+      if (!target.waypoints.empty() &&
+          target.waypoints.back().latitude_rad == waypoint.latitude_rad &&
+          target.waypoints.back().longitude_rad == waypoint.longitude_rad) {
+        fail(point, context + "a waypoint repeats the one before it");
+      }
+      target.waypoints.push_back(waypoint);
+    }
+    return target;
+  }
+
+  std::string path_;
+};
+
+}  // namespace
+
+Result<Scenario> read_scenario_yaml(const std::string& path) {
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    return ScenarioParser(path).parse(root);
+  } catch (const InvalidScenario& error) {
+    return Result<Scenario>::failure(error.message);
+  } catch (const YAML::BadFile&) {
+    return Result<Scenario>::failure(path + ": cannot open file");
+  } catch (const YAML::Exception& error) {
+    // Parser errors carry the position of the bad text.
+    if (error.mark.is_null()) return Result<Scenario>::failure(path + ": " + error.msg);
+    return Result<Scenario>::failure(path + ":" + std::to_string(error.mark.line + 1) +
+                                     ": invalid YAML: " + error.msg);
+  } catch (const std::exception& error) {
+    return Result<Scenario>::failure(path + ": " + error.what());
+  }
+}
+
+}  // namespace radbias::io

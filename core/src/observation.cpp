@@ -1,0 +1,43 @@
+#include "radbias/observation.h"
+
+#include <Eigen/LU>
+
+namespace radbias {
+
+Eigen::Vector3d Observation::predict(const Eigen::VectorXd& x, const BiasLayout& layout) const {
+  const int q = layout.per_radar();
+  return h_a.leftCols(q) * x.segment(layout.offset(radar_a), q) -
+         h_b.leftCols(q) * x.segment(layout.offset(radar_b), q);
+}
+
+Eigen::MatrixXd Observation::dense_h(const BiasLayout& layout) const {
+  const int q = layout.per_radar();
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(3, layout.size());
+  h.block(0, layout.offset(radar_a), 3, q) += h_a.leftCols(q);
+  h.block(0, layout.offset(radar_b), 3, q) -= h_b.leftCols(q);
+  return h;
+}
+
+Observation make_observation(const RadarModel& radar_a, int index_a, const Polar& m_a,
+                             const RadarModel& radar_b, int index_b, const Polar& m_b,
+                             const Eigen::Matrix3d& b_covariance_m2, std::uint32_t target_id,
+                             double time_s) {
+  Observation obs;
+  obs.radar_a = index_a;
+  obs.radar_b = index_b;
+  obs.target_id = target_id;
+  obs.time_s = time_s;
+  Eigen::Matrix3d j_a;
+  Eigen::Matrix3d j_b;
+  obs.z_m = radar_a.position_ecef(m_a, &j_a) - radar_b.position_ecef(m_b, &j_b);
+  obs.h_a = j_a * bias_jacobian(m_a);
+  obs.h_b = j_b * bias_jacobian(m_b);
+  // Q_k = (J_a Sigma_a J_a^T + cov_b)^-1: a 3x3 SPD weight, not the estimate.
+  const Eigen::Matrix3d covariance =
+      j_a * radar_a.noise_covariance() * j_a.transpose() + b_covariance_m2;
+  obs.weight = covariance.inverse();
+  obs.weight = 0.5 * (obs.weight + obs.weight.transpose());
+  return obs;
+}
+
+}  // namespace radbias

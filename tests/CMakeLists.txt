@@ -1,0 +1,24 @@
+include(GoogleTest)
+
+# One executable per test file; tests run from the source root so that they
+# find scenarios/ and samples/ by relative path.
+function(radbias_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE radbias_io GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    RADBIAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RADBIAS_CLI="$<TARGET_FILE:radbias>")
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(GLOB core_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
+file(GLOB io_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*_test.cpp)
+file(GLOB tools_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*_test.cpp)
+foreach(src IN LISTS core_tests io_tests tools_tests)
+  get_filename_component(name ${src} NAME_WE)
+  radbias_test(${name} ${src})
+endforeach()
+foreach(src IN LISTS tools_tests)
+  get_filename_component(name ${src} NAME_WE)
+  add_dependencies(${name} radbias)
+endforeach()

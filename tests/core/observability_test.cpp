@@ -1,0 +1,177 @@
+#include "radbias/observability.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/SVD>
+#include <random>
+
+#include "radbias/normal_equations.h"
+#include "radbias/pruning.h"
+#include "test_geometry.h"
+
+namespace radbias {
+namespace {
+
+double singular_value_ratio(const Eigen::MatrixXd& m) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(m);
+  const Eigen::VectorXd s = svd.singularValues();  // descending
+  return s(s.size() - 1) / s(0);
+}
+
+Eigen::MatrixXd random_spd(int p, std::mt19937_64& rng, double spread) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXd x(p, p);
+  for (int i = 0; i < p; ++i)
+    for (int j = 0; j < p; ++j) x(i, j) = u(rng);
+  Eigen::VectorXd scale(p);
+  for (int i = 0; i < p; ++i) scale(i) = std::pow(spread, static_cast<double>(i) / (p - 1));
+  const Eigen::MatrixXd a = x * x.transpose() + 0.1 * Eigen::MatrixXd::Identity(p, p);
+  return scale.asDiagonal() * a * scale.asDiagonal();
+}
+
+TEST(Observability, DegIsTheEigenvalueRatio) {
+  std::mt19937_64 rng(3);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::MatrixXd a = random_spd(6 + trial % 7, rng, 1e3);
+    EXPECT_NEAR(observability(a, DegKind::kRaw), singular_value_ratio(a),
+                1e-9 * singular_value_ratio(a));
+    const Eigen::VectorXd s = a.diagonal().array().rsqrt();
+    const Eigen::MatrixXd scaled = s.asDiagonal() * a * s.asDiagonal();
+    EXPECT_NEAR(observability(a, DegKind::kScaled), singular_value_ratio(scaled),
+                1e-9 * singular_value_ratio(scaled));
+  }
+  EXPECT_DOUBLE_EQ(observability(Eigen::Matrix3d::Identity() * 4.0, DegKind::kRaw), 1.0);
+}
+
+TEST(Observability, SingularOrIndefiniteHasDegZero) {
+  Eigen::Matrix3d singular = Eigen::Matrix3d::Zero();
+  singular.diagonal() << 2.0, 1.0, 0.0;
+  EXPECT_EQ(observability(singular, DegKind::kRaw), 0.0);
+  EXPECT_EQ(observability(singular, DegKind::kScaled), 0.0);
+  Eigen::Matrix3d indefinite = Eigen::Matrix3d::Zero();
+  indefinite.diagonal() << 2.0, 1.0, -0.5;
+  EXPECT_EQ(observability(indefinite, DegKind::kRaw), 0.0);
+  Eigen::Matrix3d nan = Eigen::Matrix3d::Identity();
+  nan(1, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(observability(nan, DegKind::kRaw), 0.0);
+}
+
+TEST(Observability, ScaledDegDoesNotDependOnUnits) {
+  std::mt19937_64 rng(5);
+  const Eigen::MatrixXd a = random_spd(6, rng, 10.0);
+  Eigen::VectorXd units(6);
+  units << 1.0, 1e5, 1e3, 1.0, 1e5, 1e3;  // e.g. m, %, mrad
+  const Eigen::MatrixXd in_other_units = units.asDiagonal() * a * units.asDiagonal();
+  EXPECT_NEAR(observability(in_other_units, DegKind::kScaled), observability(a, DegKind::kScaled),
+              1e-9);
+  EXPECT_GT(
+      std::abs(observability(in_other_units, DegKind::kRaw) - observability(a, DegKind::kRaw)),
+      1e-6);
+}
+
+// An observation that informs exactly one parameter c of a two-radar layout
+// with weight w: C = w e_c e_c^T.
+Observation unit_observation(int c, double w) {
+  Observation obs;
+  obs.radar_a = c / 3;
+  obs.radar_b = 1 - c / 3;
+  obs.z_m = Eigen::Vector3d::Zero();
+  obs.h_a.setZero();
+  obs.h_b.setZero();
+  obs.h_a(0, c % 3) = 1.0;
+  obs.weight = Eigen::Matrix3d::Identity() * w;
+  return obs;
+}
+
+TEST(Pruning, HandBuiltSetDropsExactlyWhatStepsAtoDSay) {
+  const BiasLayout layout{2, false};
+  // Six unit observations make A = I; a seventh of weight 10 on parameter 0
+  // makes A = diag(11, 1, 1, 1, 1, 1), Deg = 1/11.
+  std::vector<Observation> observations;
+  for (int c = 0; c < 6; ++c) observations.push_back(unit_observation(c, 1.0));
+  observations.push_back(unit_observation(0, 10.0));
+  // m = 1: A - C_1 = diag(10, 1, ...) has Deg 1/10 > 1/11: dropped.
+  // m = 2..6: removing the only information on a parameter makes A singular.
+  // m = 7: A - C_7 = diag(0, 1, ...) is singular: kept.
+  PruneResult result = prune_observations(observations, layout, DegKind::kRaw);
+  EXPECT_EQ(result.kept, std::vector<bool>({false, true, true, true, true, true, true}));
+  EXPECT_EQ(result.dropped, 1);
+  EXPECT_NEAR(result.deg_before, 1.0 / 11.0, 1e-12);
+  EXPECT_NEAR(result.deg_after, 1.0 / 10.0, 1e-12);
+
+  // The pass is greedy in arrival order: with the heavy observation first,
+  // it is the one dropped (Deg 1/11 -> 1).
+  std::rotate(observations.rbegin(), observations.rbegin() + 1, observations.rend());
+  result = prune_observations(observations, layout, DegKind::kRaw);
+  EXPECT_EQ(result.kept, std::vector<bool>({false, true, true, true, true, true, true}));
+  EXPECT_NEAR(result.deg_after, 1.0, 1e-12);
+
+  // Equal Deg is not "greater": a duplicate of a balanced set stays.
+  std::vector<Observation> balanced;
+  for (int c = 0; c < 6; ++c) balanced.push_back(unit_observation(c, 1.0));
+  for (int c = 0; c < 6; ++c) balanced.push_back(unit_observation(c, 1.0));
+  result = prune_observations(balanced, layout, DegKind::kRaw);
+  // m = 1: diag(1,2,2,2,2,2) Deg 1/2 < 1: kept; every later removal lowers Deg too.
+  EXPECT_EQ(result.dropped, 0);
+}
+
+// The plain reference: steps a-d with a dense H_k, an SVD for cond2.
+std::vector<bool> reference_prune(const std::vector<Observation>& observations,
+                                  const BiasLayout& layout, DegKind kind) {
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(layout.size(), layout.size());
+  for (const Observation& obs : observations) {
+    const Eigen::MatrixXd h = obs.dense_h(layout);
+    a += h.transpose() * obs.weight * h;
+  }
+  auto deg = [&](const Eigen::MatrixXd& m) {
+    Eigen::MatrixXd x = m;
+    if (kind == DegKind::kScaled) {
+      const Eigen::VectorXd s = m.diagonal().array().rsqrt();
+      x = s.asDiagonal() * m * s.asDiagonal();
+    }
+    return singular_value_ratio(x);
+  };
+  std::vector<bool> kept(observations.size(), true);
+  for (std::size_t m = 0; m < observations.size(); ++m) {
+    const Eigen::MatrixXd h = observations[m].dense_h(layout);
+    const Eigen::MatrixXd without = a - h.transpose() * observations[m].weight * h;
+    if (deg(without) > deg(a)) {
+      kept[m] = false;
+      a = without;
+    }
+  }
+  return kept;
+}
+
+TEST(Pruning, MatchesPlainStepsOnRadarDataAndNeverLowersDeg) {
+  const RadarModel radars[3] = {RadarModel(testing::make_radar(1, 45.0, 16.0, 100.0)),
+                                RadarModel(testing::make_radar(2, 45.3, 17.4, 300.0)),
+                                RadarModel(testing::make_radar(3, 44.4, 16.9, 50.0))};
+  const BiasLayout layout{3, false};
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> pick(0, 2);
+  std::vector<Observation> observations;
+  for (const Eigen::Vector3d& target : testing::grid_targets(45.0, 16.7, 6)) {
+    const int i = pick(rng);
+    const int j = (i + 1 + pick(rng) % 2) % 3;
+    const Polar mi = radars[i].measure(target);
+    const Polar mj = radars[j].measure(target);
+    observations.push_back(make_observation(radars[i], i, mi, radars[j], j, mj,
+                                            radars[j].position_covariance(mj), 1, 0.0));
+  }
+  for (DegKind kind : {DegKind::kRaw, DegKind::kScaled}) {
+    const PruneResult result = prune_observations(observations, layout, kind);
+    EXPECT_EQ(result.kept, reference_prune(observations, layout, kind));
+    EXPECT_GE(result.deg_after, result.deg_before);
+    EXPECT_GT(result.dropped, 0) << "the test set should exercise dropping";
+    // Deg of the kept subset, recomputed from scratch, is what the pass says.
+    NormalEquations kept(layout);
+    for (std::size_t k = 0; k < observations.size(); ++k) {
+      if (result.kept[k]) kept.add(observations[k]);
+    }
+    EXPECT_NEAR(observability(kept.a(), kind), result.deg_after, 1e-6 * result.deg_after);
+  }
+}
+
+}  // namespace
+}  // namespace radbias

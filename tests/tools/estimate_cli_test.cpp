@@ -1,0 +1,173 @@
+// `radbias estimate` and `radbias simulate` as a user runs them: a process,
+// real files, JSON on stdout, messages on stderr and the exit status.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int status = -1;
+  std::string out;  // stdout and stderr together
+};
+
+CommandResult run(const std::string& arguments, bool merge_stderr = true) {
+  const std::string command =
+      std::string(RADBIAS_CLI) + " " + arguments + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  CommandResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.out += buffer.data();
+  const int status = pclose(pipe);
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+const std::string kSample = std::string(RADBIAS_SOURCE_DIR) + "/samples/paper-two-radar";
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+TEST(EstimateCli, ShippedSampleRecoversEveryBiasWithinThreeReportedSigma) {
+  const CommandResult r =
+      run("estimate --sites " + kSample + "/sites.yaml --plots " + kSample + "/plots.csv", false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto estimate = nlohmann::json::parse(r.out);
+  const auto truth = read_json(kSample + "/truth.json");
+  EXPECT_EQ(estimate["method"], "wls");
+  EXPECT_EQ(estimate["deg_kind"], "raw");
+  EXPECT_EQ(estimate["covariance_kind"], "cluster-jackknife");
+  EXPECT_GT(estimate["observations_used"].get<int>(), 1000);
+  EXPECT_GT(estimate["deg"].get<double>(), 0.0);
+  ASSERT_EQ(estimate["radars"].size(), truth["radars"].size());
+  for (std::size_t i = 0; i < truth["radars"].size(); ++i) {
+    const auto& t = truth["radars"][i];
+    const auto& e = estimate["radars"][i];
+    ASSERT_EQ(e["id"], t["id"]);
+    for (const std::string key : {"range_offset_m", "range_gain", "azimuth_offset_rad"}) {
+      const double sd = e["std_" + key].get<double>();
+      EXPECT_GT(sd, 0.0) << key;
+      EXPECT_LT(std::abs(e[key].get<double>() - t[key].get<double>()), 3.0 * sd)
+          << "radar " << t["id"] << " " << key << ": estimate " << e[key] << " truth " << t[key]
+          << " std " << sd;
+    }
+  }
+}
+
+TEST(EstimateCli, PruneAndScaledDegAreReported) {
+  const CommandResult all = run(
+      "estimate --deg scaled --sites " + kSample + "/sites.yaml --plots " + kSample + "/plots.csv",
+      false);
+  const CommandResult pruned = run("estimate --prune --deg scaled --sites " + kSample +
+                                       "/sites.yaml --plots " + kSample + "/plots.csv",
+                                   false);
+  ASSERT_EQ(all.status, 0) << all.out;
+  ASSERT_EQ(pruned.status, 0) << pruned.out;
+  const auto a = nlohmann::json::parse(all.out);
+  const auto p = nlohmann::json::parse(pruned.out);
+  EXPECT_EQ(p["deg_kind"], "scaled");
+  EXPECT_TRUE(p["pruned"].get<bool>());
+  EXPECT_EQ(p["observations_total"], a["observations_total"]);
+  EXPECT_LT(p["observations_used"].get<int>(), a["observations_used"].get<int>());
+  EXPECT_GE(p["deg"].get<double>(), a["deg"].get<double>());
+  EXPECT_DOUBLE_EQ(p["deg_all_observations"].get<double>(), a["deg"].get<double>());
+}
+
+class BadInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("radbias_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::create_directories(dir_);
+    fs::copy_file(kSample + "/sites.yaml", dir_ / "sites.yaml",
+                  fs::copy_options::overwrite_existing);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Writes a plots file of the given rows and runs estimate on it.
+  CommandResult estimate_rows(const std::string& rows) {
+    std::ofstream(dir_ / "plots.csv")
+        << "time_s,radar_id,target_id,range_m,elevation_rad,azimuth_rad\n"
+        << rows;
+    return run("estimate --sites " + (dir_ / "sites.yaml").string() + " --plots " +
+               (dir_ / "plots.csv").string());
+  }
+  fs::path dir_;
+};
+
+TEST_F(BadInput, MissingFileNamesTheFile) {
+  const CommandResult r =
+      run("estimate --sites " + (dir_ / "sites.yaml").string() + " --plots /nonexistent/plots.csv");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("/nonexistent/plots.csv"), std::string::npos) << r.out;
+  const CommandResult s = run("estimate --sites /nonexistent/sites.yaml --plots x.csv");
+  EXPECT_NE(s.status, 0);
+  EXPECT_NE(s.out.find("/nonexistent/sites.yaml"), std::string::npos) << s.out;
+}
+
+TEST_F(BadInput, EachBadRowGetsFileLineAndReason) {
+  const std::string good = "0.0,1,7,50000,0.1,1.0\n";
+  const struct {
+    std::string row;
+    std::string reason;
+  } cases[] = {
+      {"0.5,1,7,50000,0.1\n", "fields"},        {"0.5,1,7,5e4x,0.1,1.0\n", "range_m"},
+      {"0.5,99,7,50000,0.1,1.0\n", "99"},       {"0.5,1,7,nan,0.1,1.0\n", "finite"},
+      {"0.5,1,7,-5,0.1,1.0\n", "negative"},     {"0.5,1,7,50000,0.1,6.3\n", "azimuth"},
+      {"0.5,1,7,50000,1.7,1.0\n", "elevation"},
+  };
+  for (const auto& c : cases) {
+    const CommandResult r = estimate_rows(good + c.row);
+    EXPECT_NE(r.status, 0) << c.row;
+    EXPECT_NE(r.out.find("plots.csv:3:"), std::string::npos) << c.row << " -> " << r.out;
+    EXPECT_NE(r.out.find(c.reason), std::string::npos) << c.row << " -> " << r.out;
+  }
+}
+
+TEST_F(BadInput, NoCommonTargetIsAnErrorNotAZero) {
+  const CommandResult r = estimate_rows("0.0,1,7,50000,0.1,1.0\n2.0,1,7,50100,0.1,1.0\n");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("no observations"), std::string::npos) << r.out;
+}
+
+TEST_F(BadInput, UnknownOptionsAndMethodsAreRejected) {
+  EXPECT_NE(run("estimate --sites a --plots b --method ml").status, 0);
+  EXPECT_NE(run("estimate --sites a --plots b --deg kelvin").status, 0);
+  EXPECT_NE(run("estimate --plots b").status, 0);
+  EXPECT_NE(run("frobnicate").status, 0);
+}
+
+TEST(SimulateCli, WritesTheThreeFilesThatEstimateReads) {
+  const fs::path out = fs::temp_directory_path() / "radbias_simulate_cli";
+  fs::remove_all(out);
+  const CommandResult sim = run("simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
+                                "/scenarios/three-radar.yaml --seed 4 --out " + out.string());
+  ASSERT_EQ(sim.status, 0) << sim.out;
+  for (const char* name : {"plots.csv", "sites.yaml", "truth.json"}) {
+    EXPECT_TRUE(fs::exists(out / name)) << name;
+  }
+  const CommandResult est = run("estimate --sites " + (out / "sites.yaml").string() + " --plots " +
+                                    (out / "plots.csv").string(),
+                                false);
+  ASSERT_EQ(est.status, 0) << est.out;
+  EXPECT_EQ(nlohmann::json::parse(est.out)["radars"].size(), 3u);
+  const CommandResult bad = run("simulate --scenario /nonexistent.yaml --out " + out.string());
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.out.find("/nonexistent.yaml"), std::string::npos) << bad.out;
+  fs::remove_all(out);
+}
+
+}  // namespace

@@ -1,0 +1,93 @@
+// radbias estimate: CSV + YAML readers -> the core chain -> JSON on stdout.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "commands.h"
+#include "radbias/estimator.h"
+#include "radbias/io/estimate_json.h"
+#include "radbias/io/plots_csv.h"
+#include "radbias/io/sites_yaml.h"
+
+namespace radbias::tools {
+namespace {
+
+struct EstimateArgs {
+  std::string sites_path;
+  std::string plots_path;
+  std::string method = "wls";
+  std::string deg = "raw";
+  bool prune = false;
+  bool elevation = false;
+  bool table = false;
+  double cluster_s = 120.0;
+};
+
+void print_table(const Estimate& estimate) {
+  std::printf("method %s%s, %d of %d observations, Deg(%s) %.3g, covariance %s over %d clusters\n",
+              to_string(estimate.method).c_str(), estimate.pruned ? " pruned" : "",
+              estimate.observations_used, estimate.observations_total,
+              to_string(estimate.deg_kind).c_str(), estimate.deg,
+              to_string(estimate.solution.covariance_kind).c_str(), estimate.solution.clusters);
+  std::printf("%-6s %12s %10s %12s %10s %12s %10s\n", "radar", "drb m", "+-", "drg %", "+-",
+              "da mrad", "+-");
+  for (const RadarEstimate& r : estimate.radars) {
+    std::printf("%-6u %12.2f %10.2f %12.5f %10.5f %12.4f %10.4f\n", static_cast<unsigned>(r.id),
+                r.bias.range_offset_m, r.std.range_offset_m, 100.0 * r.bias.range_gain,
+                100.0 * r.std.range_gain, 1e3 * r.bias.azimuth_offset_rad,
+                1e3 * r.std.azimuth_offset_rad);
+  }
+}
+
+int run_estimate(const EstimateArgs& args) {
+  auto fail = [](const std::string& message) {
+    std::cerr << "radbias estimate: " << message << "\n";
+    return 1;
+  };
+  const auto radars = io::read_sites_yaml(args.sites_path);
+  if (!radars) return fail(radars.error());
+  const auto plots = io::read_plots_csv(args.plots_path, *radars);
+  if (!plots) return fail(plots.error());
+
+  EstimatorOptions options;
+  options.prune = args.prune;
+  options.estimate_elevation = args.elevation;
+  options.deg_kind = *deg_kind_from_string(args.deg);  // CLI11 checked the name
+  options.wls.cluster_bucket_s = args.cluster_s;
+  const auto estimate = estimate_biases(*radars, *plots, options);
+  if (!estimate) return fail(args.plots_path + ": " + estimate.error());
+  if (args.table) {
+    print_table(*estimate);
+  } else {
+    std::cout << io::estimate_json(*estimate).dump(2) << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command add_estimate_command(CLI::App& app) {
+  auto args = std::make_shared<EstimateArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "estimate", "estimate radar biases from recorded plots; prints JSON (SI units)");
+  sub->add_option("--sites", args->sites_path, "radar sites YAML")->required();
+  sub->add_option("--plots", args->plots_path, "plots CSV")->required();
+  sub->add_flag("--prune", args->prune, "run the paper's greedy pruning pass before solving");
+  sub->add_option("--method", args->method,
+                  "estimator; this version has single-pass weighted least squares")
+      ->check(CLI::IsMember({"wls"}))
+      ->capture_default_str();
+  sub->add_option("--deg", args->deg, "observability measure: raw (SI units) or scaled")
+      ->check(CLI::IsMember({"raw", "scaled"}))
+      ->capture_default_str();
+  sub->add_flag("--elevation", args->elevation, "also estimate each radar's elevation offset");
+  sub->add_option("--cluster-s", args->cluster_s,
+                  "time bucket of the cluster jackknife covariance, seconds")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_flag("--table", args->table, "print a table for people (drg in %, da in mrad)");
+  return [args] { return run_estimate(*args); };
+}
+
+}  // namespace radbias::tools

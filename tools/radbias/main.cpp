@@ -1,0 +1,23 @@
+// radbias: offline commands over the estimation core (interfaces.md section 3).
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <map>
+
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"radbias: radar bias estimation from multi-radar plots"};
+  app.require_subcommand(1);
+  std::map<std::string, radbias::tools::Command> commands;
+  commands["simulate"] = radbias::tools::add_simulate_command(app);
+  commands["estimate"] = radbias::tools::add_estimate_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  for (const auto* sub : app.get_subcommands()) {
+    return commands.at(sub->get_name())();
+  }
+  return 2;
+}
