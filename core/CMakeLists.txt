@@ -11,6 +11,9 @@ add_library(radbias_core
   src/synchroniser.cpp
   src/estimator.cpp
   src/simulator.cpp
+  src/trajectory.cpp
+  src/ml_estimator.cpp
+  src/bound.cpp
 )
 target_include_directories(radbias_core PUBLIC include ${GEOGRAPHICLIB_INCLUDE_DIR})
 target_link_libraries(radbias_core PUBLIC Eigen3::Eigen ${GEOGRAPHICLIB_LIBRARY})

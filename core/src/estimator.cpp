@@ -3,24 +3,62 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "radbias/ml_estimator.h"
 #include "radbias/normal_equations.h"
 #include "radbias/pruning.h"
 
 namespace radbias {
+namespace {
+
+std::vector<RadarBias> biases_of(const Eigen::VectorXd& x, const BiasLayout& layout) {
+  std::vector<RadarBias> biases;
+  for (int i = 0; i < layout.radar_count; ++i) {
+    const int o = layout.offset(i);
+    biases.push_back({x(o), x(o + 1), x(o + 2), layout.estimate_elevation ? x(o + 3) : 0.0});
+  }
+  return biases;
+}
+
+double deg_of(const std::vector<Observation>& observations, const std::vector<bool>& used,
+              const BiasLayout& layout, DegKind kind) {
+  NormalEquations normal(layout);
+  for (std::size_t k = 0; k < observations.size(); ++k) {
+    if (used.empty() || used[k]) normal.add(observations[k]);
+  }
+  return observability(normal.a(), kind);
+}
+
+bool step_is_negligible(const Eigen::VectorXd& step, const Eigen::MatrixXd& covariance,
+                        double tolerance_sigma) {
+  const Eigen::VectorXd sd = covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+  return (step.cwiseAbs().array() <= tolerance_sigma * sd.array()).all();
+}
+
+}  // namespace
 
 std::string to_string(EstimationMethod method) {
   switch (method) {
     case EstimationMethod::kWls:
       return "wls";
+    case EstimationMethod::kIterated:
+      return "iterated";
+    case EstimationMethod::kMl:
+      return "ml";
   }
   return "unknown";
 }
 
-Result<std::vector<Observation>> form_observations(const std::vector<Radar>& radars,
-                                                   const std::vector<Plot>& plots,
-                                                   const BiasLayout& layout,
-                                                   const SyncOptions& options,
-                                                   SyncCounters* counters) {
+std::optional<EstimationMethod> estimation_method_from_string(const std::string& name) {
+  for (EstimationMethod m :
+       {EstimationMethod::kWls, EstimationMethod::kIterated, EstimationMethod::kMl}) {
+    if (to_string(m) == name) return m;
+  }
+  return std::nullopt;
+}
+
+Result<std::vector<Observation>> form_observations(
+    const std::vector<Radar>& radars, const std::vector<Plot>& plots, const BiasLayout& layout,
+    const SyncOptions& options, SyncCounters* counters, const std::vector<RadarBias>& correction) {
   std::unordered_map<std::uint16_t, int> index_of;
   std::vector<RadarModel> models;
   for (const Radar& radar : radars) {
@@ -28,14 +66,20 @@ Result<std::vector<Observation>> form_observations(const std::vector<Radar>& rad
     models.emplace_back(radar);
   }
   Synchroniser synchroniser(std::move(models), layout, options);
+  if (!correction.empty()) synchroniser.set_correction(correction);
   std::vector<Observation> observations;
-  for (const Plot& plot : plots) {
+  for (std::size_t k = 0; k < plots.size(); ++k) {
+    const Plot& plot = plots[k];
     const auto it = index_of.find(plot.radar_id);
     if (it == index_of.end()) {
       return Result<std::vector<Observation>>::failure("plot of unknown radar " +
                                                        std::to_string(plot.radar_id));
     }
+    const std::size_t before = observations.size();
     synchroniser.add_plot(it->second, plot, &observations);
+    for (std::size_t o = before; o < observations.size(); ++o) {
+      observations[o].plot_index = static_cast<int>(k);
+    }
   }
   if (counters != nullptr) *counters = synchroniser.counters();
   return observations;
@@ -58,6 +102,9 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
         "no observations: no two radars saw the same target within a scan period");
   }
 
+  // Pruning decides once, on the first linearisation; the pairing of plots
+  // depends only on their times, so the same observation indices hold at
+  // every later linearisation of the iterated methods.
   std::vector<bool> used;
   if (options.prune) {
     const PruneResult pruned = prune_observations(*observations, layout, options.deg_kind);
@@ -65,26 +112,70 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
     estimate.deg_all = pruned.deg_before;
     estimate.deg = pruned.deg_after;
   } else {
-    NormalEquations normal(layout);
-    for (const Observation& obs : *observations) normal.add(obs);
-    estimate.deg_all = observability(normal.a(), options.deg_kind);
+    estimate.deg_all = deg_of(*observations, used, layout, options.deg_kind);
     estimate.deg = estimate.deg_all;
   }
 
   auto solution = solve_wls(*observations, used, layout, options.wls);
   if (!solution) return Result<Estimate>::failure(solution.error());
   estimate.solution = std::move(solution.value());
+
+  if (options.method == EstimationMethod::kIterated) {
+    // Gauss-Newton: correct the plots with the estimate, re-synchronise,
+    // linearise there and solve for the step.
+    Eigen::VectorXd x = estimate.solution.x;
+    estimate.converged = false;
+    while (estimate.iterations < options.iteration.max_iterations && !estimate.converged) {
+      ++estimate.iterations;
+      auto relinearised =
+          form_observations(radars, plots, layout, options.sync, nullptr, biases_of(x, layout));
+      if (!relinearised) return Result<Estimate>::failure(relinearised.error());
+      auto step = solve_wls(*relinearised, used, layout, options.wls);
+      if (!step) return Result<Estimate>::failure(step.error());
+      x += step->x;
+      estimate.converged =
+          step_is_negligible(step->x, step->covariance, options.iteration.step_tolerance_sigma);
+      estimate.solution = std::move(step.value());
+      estimate.deg = deg_of(*relinearised, used, layout, options.deg_kind);
+    }
+    estimate.solution.x = x;
+  } else if (options.method == EstimationMethod::kMl) {
+    std::vector<RadarModel> models(radars.begin(), radars.end());
+    std::unordered_map<std::uint16_t, int> index_of;
+    for (int i = 0; i < layout.radar_count; ++i) index_of.emplace(radars[i].id, i);
+    // With pruning, the likelihood takes the plots of the kept observations.
+    std::vector<bool> plot_used(plots.size(), !options.prune);
+    for (std::size_t k = 0; k < observations->size() && options.prune; ++k) {
+      if (used[k]) plot_used[(*observations)[k].plot_index] = true;
+    }
+    std::vector<IndexedPlot> indexed;
+    for (std::size_t k = 0; k < plots.size(); ++k) {
+      if (plot_used[k]) indexed.push_back({index_of.at(plots[k].radar_id), plots[k]});
+    }
+    MlOptions ml;
+    ml.knot_spacing_s = options.trajectory.knot_spacing_s;
+    ml.max_iterations = options.iteration.max_iterations;
+    ml.step_tolerance_sigma = options.iteration.step_tolerance_sigma;
+    const auto result = solve_ml(models, indexed, layout, estimate.solution.x, ml);
+    if (!result) return Result<Estimate>::failure(result.error());
+    estimate.iterations = result->iterations;
+    estimate.converged = result->converged;
+    estimate.plots_used = result->plots_used;
+    WlsSolution& s = estimate.solution;
+    s.x = result->x;
+    s.covariance = result->covariance;
+    s.covariance_kind = CovarianceKind::kInverseFisher;
+    s.chi_square = result->chi_square;
+    s.chi_square_normalised = result->chi_square_normalised;
+  }
   estimate.observations_used = estimate.solution.observations;
 
   const Eigen::VectorXd& x = estimate.solution.x;
   const Eigen::VectorXd sd = estimate.solution.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+  const std::vector<RadarBias> biases = biases_of(x, layout);
+  const std::vector<RadarBias> stds = biases_of(sd, layout);
   for (int i = 0; i < layout.radar_count; ++i) {
-    const int o = layout.offset(i);
-    RadarEstimate radar;
-    radar.id = radars[i].id;
-    radar.bias = {x(o), x(o + 1), x(o + 2), options.estimate_elevation ? x(o + 3) : 0.0};
-    radar.std = {sd(o), sd(o + 1), sd(o + 2), options.estimate_elevation ? sd(o + 3) : 0.0};
-    estimate.radars.push_back(radar);
+    estimate.radars.push_back({radars[i].id, biases[i], stds[i]});
   }
   return estimate;
 }

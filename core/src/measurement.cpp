@@ -48,11 +48,12 @@ Polar remove_bias(const Polar& measured, const RadarBias& bias) {
           wrap_azimuth(measured.azimuth_rad - bias.azimuth_offset_rad)};
 }
 
-Eigen::Matrix<double, 3, 4> bias_jacobian(const Polar& m) {
+Eigen::Matrix<double, 3, 4> bias_jacobian(const Polar& m, double corrected_range_gain) {
   Eigen::Matrix<double, 3, 4> g;
+  const double range_scale = 1.0 / (1.0 + corrected_range_gain);
   // rows (r, e, a); columns (drb, drg, da, de)
-  g << 1.0, m.range_m, 0.0, 0.0,  //
-      0.0, 0.0, 0.0, 1.0,         //
+  g << range_scale, range_scale * m.range_m, 0.0, 0.0,  //
+      0.0, 0.0, 0.0, 1.0,                               //
       0.0, 0.0, 1.0, 0.0;
   return g;
 }

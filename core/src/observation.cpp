@@ -21,7 +21,7 @@ Eigen::MatrixXd Observation::dense_h(const BiasLayout& layout) const {
 Observation make_observation(const RadarModel& radar_a, int index_a, const Polar& m_a,
                              const RadarModel& radar_b, int index_b, const Polar& m_b,
                              const Eigen::Matrix3d& b_covariance_m2, std::uint32_t target_id,
-                             double time_s) {
+                             double time_s, double gain_a, double gain_b) {
   Observation obs;
   obs.radar_a = index_a;
   obs.radar_b = index_b;
@@ -30,8 +30,8 @@ Observation make_observation(const RadarModel& radar_a, int index_a, const Polar
   Eigen::Matrix3d j_a;
   Eigen::Matrix3d j_b;
   obs.z_m = radar_a.position_ecef(m_a, &j_a) - radar_b.position_ecef(m_b, &j_b);
-  obs.h_a = j_a * bias_jacobian(m_a);
-  obs.h_b = j_b * bias_jacobian(m_b);
+  obs.h_a = j_a * bias_jacobian(m_a, gain_a);
+  obs.h_b = j_b * bias_jacobian(m_b, gain_b);
   // Q_k = (J_a Sigma_a J_a^T + cov_b)^-1: a 3x3 SPD weight, not the estimate.
   const Eigen::Matrix3d covariance =
       j_a * radar_a.noise_covariance() * j_a.transpose() + b_covariance_m2;

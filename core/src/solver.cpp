@@ -43,17 +43,26 @@ class EquilibratedLdlt {
 }  // namespace
 
 std::string to_string(CovarianceKind kind) {
-  return kind == CovarianceKind::kClusterJackknife ? "cluster-jackknife" : "inverse-normal";
+  switch (kind) {
+    case CovarianceKind::kClusterJackknife:
+      return "cluster-jackknife";
+    case CovarianceKind::kInverseNormal:
+      return "inverse-normal";
+    case CovarianceKind::kInverseFisher:
+      return "inverse-fisher";
+  }
+  return "unknown";
 }
 
-Result<Eigen::VectorXd> solve_normal_equations(const Eigen::MatrixXd& a, const Eigen::VectorXd& b) {
+Result<Eigen::MatrixXd> solve_normal_equations(const Eigen::MatrixXd& a,
+                                               const Eigen::MatrixXd& rhs) {
   const EquilibratedLdlt ldlt(a);
   if (!ldlt.ok()) {
-    return Result<Eigen::VectorXd>::failure(
+    return Result<Eigen::MatrixXd>::failure(
         "the normal matrix is not positive definite: the biases are not observable from these "
         "observations");
   }
-  return Eigen::VectorXd(ldlt.solve(b));
+  return ldlt.solve(rhs);
 }
 
 Result<WlsSolution> solve_wls(const std::vector<Observation>& observations,

@@ -8,7 +8,17 @@ Synchroniser::Synchroniser(std::vector<RadarModel> radars, const BiasLayout& lay
                            const SyncOptions& options)
     : radars_(std::move(radars)), layout_(layout), options_(options) {}
 
-void Synchroniser::add_plot(int radar_index, const Plot& plot, std::vector<Observation>* out) {
+void Synchroniser::set_correction(std::vector<RadarBias> correction) {
+  correction_ = std::move(correction);
+}
+
+void Synchroniser::add_plot(int radar_index, const Plot& measured, std::vector<Observation>* out) {
+  Plot plot = measured;
+  double gain = 0.0;
+  if (!correction_.empty()) {
+    plot.measurement = remove_bias(measured.measurement, correction_[radar_index]);
+    gain = correction_[radar_index].range_gain;
+  }
   ++counters_.plots;
   if (plot.target_id == 0) {
     ++counters_.unknown_target;  // association is by identity only, never guessed
@@ -29,8 +39,10 @@ void Synchroniser::add_plot(int radar_index, const Plot& plot, std::vector<Obser
     }
     const TrackPrediction prediction = track.predict(t);
     const Polar predicted = radars_[other].measure(prediction.position_ecef_m);
+    const double other_gain = correction_.empty() ? 0.0 : correction_[other].range_gain;
     out->push_back(make_observation(radar, radar_index, plot.measurement, radars_[other], other,
-                                    predicted, prediction.covariance_m2, plot.target_id, t));
+                                    predicted, prediction.covariance_m2, plot.target_id, t, gain,
+                                    other_gain));
     ++counters_.observations;
     paired = true;
   }

@@ -1,10 +1,12 @@
 // Honest standard deviations: over many simulated runs the spread of each
-// estimate and the mean reported standard deviation agree.
+// estimate and the mean reported standard deviation agree, for every method;
+// no method beats the Cramer-Rao bound and ml attains it.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
+#include "radbias/bound.h"
 #include "radbias/estimator.h"
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/simulator.h"
@@ -18,52 +20,75 @@ struct ParameterStats {
   double sum_reported_std = 0.0;
 };
 
-TEST(Calibration, SpreadOfEstimatesMatchesReportedStdOverFiftyRuns) {
+double component(const RadarBias& b, int c) {
+  const double values[3] = {b.range_offset_m, b.range_gain, b.azimuth_offset_rad};
+  return values[c];
+}
+
+class Calibration : public ::testing::TestWithParam<EstimationMethod> {};
+
+TEST_P(Calibration, SpreadOfEstimatesMatchesReportedStdOverFiftyRuns) {
   const auto scenario = io::read_scenario_yaml("scenarios/paper-two-radar.yaml");
   ASSERT_TRUE(scenario.ok()) << scenario.error();
   const std::vector<Radar> radars = scenario_radars(*scenario);
   constexpr int kRuns = 50;
   constexpr int kParameters = 6;
   ParameterStats stats[kParameters];
+  EstimatorOptions options;
+  options.method = GetParam();
   for (int run = 0; run < kRuns; ++run) {
     std::vector<Plot> plots;
     for (const SimulatedPlot& p : simulate(*scenario, 1000 + run)) plots.push_back(p.plot);
-    const auto estimate = estimate_biases(radars, plots, {});
+    const auto estimate = estimate_biases(radars, plots, options);
     ASSERT_TRUE(estimate.ok()) << estimate.error();
-    ASSERT_EQ(estimate->solution.covariance_kind, CovarianceKind::kClusterJackknife);
-    for (int i = 0; i < 2; ++i) {
-      const RadarEstimate& r = estimate->radars[i];
-      const double values[3] = {r.bias.range_offset_m, r.bias.range_gain,
-                                r.bias.azimuth_offset_rad};
-      const double stds[3] = {r.std.range_offset_m, r.std.range_gain, r.std.azimuth_offset_rad};
-      for (int c = 0; c < 3; ++c) {
-        stats[3 * i + c].sum += values[c];
-        stats[3 * i + c].sum_squares += values[c] * values[c];
-        stats[3 * i + c].sum_reported_std += stds[c];
-      }
+    ASSERT_NE(estimate->solution.covariance_kind, CovarianceKind::kInverseNormal);
+    ASSERT_TRUE(estimate->converged);
+    for (int k = 0; k < kParameters; ++k) {
+      const RadarEstimate& r = estimate->radars[k / 3];
+      const double value = component(r.bias, k % 3);
+      stats[k].sum += value;
+      stats[k].sum_squares += value * value;
+      stats[k].sum_reported_std += component(r.std, k % 3);
     }
   }
+  // The Cramer-Rao bound of the plot model for this geometry (the plot times
+  // of seed 1000; they differ little between seeds).
+  const auto bound = cramer_rao_bound(*scenario, simulate(*scenario, 1000), options);
+  ASSERT_TRUE(bound.ok()) << bound.error();
   const char* names[3] = {"range_offset_m", "range_gain", "azimuth_offset_rad"};
   for (int k = 0; k < kParameters; ++k) {
     const double mean = stats[k].sum / kRuns;
     const double spread = std::sqrt((stats[k].sum_squares - kRuns * mean * mean) / (kRuns - 1));
     const double reported = stats[k].sum_reported_std / kRuns;
-    const SimulatedRadar& radar = scenario->radars[k / 3];
-    const double truth[3] = {radar.bias.range_offset_m, radar.bias.range_gain,
-                             radar.bias.azimuth_offset_rad};
+    const double truth = component(scenario->radars[k / 3].bias, k % 3);
+    const double crlb = component(bound->radars[k / 3].std, k % 3);
+    const std::string what =
+        std::string(names[k % 3]) + " of radar " + std::to_string(scenario->radars[k / 3].radar.id);
     std::printf(
-        "radar %u %-20s truth %12.6g mean %12.6g spread %10.4g reported %10.4g ratio %.3f\n",
-        static_cast<unsigned>(radar.radar.id), names[k % 3], truth[k % 3], mean, spread, reported,
-        reported / spread);
-    EXPECT_GT(reported / spread, 0.75) << names[k % 3] << " of radar " << radar.radar.id;
-    EXPECT_LT(reported / spread, 1.25) << names[k % 3] << " of radar " << radar.radar.id;
-    // Unbiased up to single-pass WLS's linearisation error (3 % of the bias,
-    // see wls_test.cpp) and three standard errors of the mean.
-    EXPECT_LT(std::abs(mean - truth[k % 3]),
-              0.03 * std::abs(truth[k % 3]) + 3.0 * spread / std::sqrt(kRuns))
-        << names[k % 3];
+        "%-30s truth %10.4g mean %10.4g spread %9.3g reported %9.3g reported/spread %.3f "
+        "crlb %9.3g spread/crlb %.3f\n",
+        what.c_str(), truth, mean, spread, reported, reported / spread, crlb, spread / crlb);
+    EXPECT_GT(reported / spread, 0.75) << what;
+    EXPECT_LT(reported / spread, 1.25) << what;
+    // Unbiased within three standard errors of the mean, up to single-pass
+    // WLS's linearisation error (3 % of the bias, see wls_test.cpp).
+    const double linearisation = GetParam() == EstimationMethod::kWls ? 0.03 : 0.0;
+    EXPECT_LT(std::abs(mean - truth),
+              linearisation * std::abs(truth) + 3.0 * spread / std::sqrt(kRuns))
+        << what;
+    // No unbiased method beats the bound; 50 runs estimate a spread to about
+    // 10 %, hence 0.8.
+    EXPECT_GT(spread / crlb, 0.8) << what;
+    if (GetParam() == EstimationMethod::kMl) {
+      EXPECT_LT(spread / crlb, 1.25) << what << ": ml should attain the bound of its model";
+    }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(EveryMethod, Calibration,
+                         ::testing::Values(EstimationMethod::kWls, EstimationMethod::kIterated,
+                                           EstimationMethod::kMl),
+                         [](const auto& info) { return to_string(info.param); });
 
 }  // namespace
 }  // namespace radbias

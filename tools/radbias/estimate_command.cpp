@@ -22,6 +22,7 @@ struct EstimateArgs {
   bool elevation = false;
   bool table = false;
   double cluster_s = 120.0;
+  double knot_spacing_s = 10.0;
 };
 
 void print_table(const Estimate& estimate) {
@@ -55,6 +56,8 @@ int run_estimate(const EstimateArgs& args) {
   options.estimate_elevation = args.elevation;
   options.deg_kind = *deg_kind_from_string(args.deg);  // CLI11 checked the name
   options.wls.cluster_bucket_s = args.cluster_s;
+  options.method = *estimation_method_from_string(args.method);  // CLI11 checked the name
+  options.trajectory.knot_spacing_s = args.knot_spacing_s;
   const auto estimate = estimate_biases(*radars, *plots, options);
   if (!estimate) return fail(args.plots_path + ": " + estimate.error());
   if (args.table) {
@@ -75,8 +78,13 @@ Command add_estimate_command(CLI::App& app) {
   sub->add_option("--plots", args->plots_path, "plots CSV")->required();
   sub->add_flag("--prune", args->prune, "run the paper's greedy pruning pass before solving");
   sub->add_option("--method", args->method,
-                  "estimator; this version has single-pass weighted least squares")
-      ->check(CLI::IsMember({"wls"}))
+                  "wls: single-pass weighted least squares; iterated: Gauss-Newton with "
+                  "re-synchronisation; ml: maximum likelihood on the raw plots")
+      ->check(CLI::IsMember({"wls", "iterated", "ml"}))
+      ->capture_default_str();
+  sub->add_option("--knot-s", args->knot_spacing_s,
+                  "ml: knot spacing of each target's trajectory spline, seconds")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   sub->add_option("--deg", args->deg, "observability measure: raw (SI units) or scaled")
       ->check(CLI::IsMember({"raw", "scaled"}))

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,8 +15,29 @@
 
 namespace radbias {
 
-enum class EstimationMethod { kWls };
+// wls: single-pass WLS on synchronised pairs (method.md sections 3-4).
+// iterated: Gauss-Newton; re-linearise at the estimate and re-synchronise the
+//   bias-corrected plots until the step is negligible (method.md section 7).
+// ml: maximum likelihood on the raw plots, each target's trajectory a cubic
+//   B-spline nuisance eliminated per target by a Schur complement (section 7).
+enum class EstimationMethod { kWls, kIterated, kMl };
 std::string to_string(EstimationMethod method);
+std::optional<EstimationMethod> estimation_method_from_string(const std::string& name);
+
+// Options of the iterated methods (iterated and ml).
+struct IterationOptions {
+  int max_iterations = 30;
+  // Converged when every component of the step is below this fraction of its
+  // reported standard deviation.
+  double step_tolerance_sigma = 1e-4;
+};
+
+// The trajectory nuisance of the ml method: per target a cubic B-spline in
+// ECEF with uniform knots; shorter spacing follows turns more closely at the
+// price of more nuisance parameters.
+struct TrajectoryOptions {
+  double knot_spacing_s = 10.0;
+};
 
 struct EstimatorOptions {
   EstimationMethod method = EstimationMethod::kWls;
@@ -24,6 +46,8 @@ struct EstimatorOptions {
   DegKind deg_kind = DegKind::kRaw;
   SyncOptions sync;
   WlsOptions wls;
+  IterationOptions iteration;
+  TrajectoryOptions trajectory;
 };
 
 struct RadarEstimate {
@@ -40,19 +64,24 @@ struct Estimate {
   SyncCounters sync;
   int observations_total = 0;
   int observations_used = 0;
-  double deg = 0.0;      // Deg of the used set, of deg_kind
-  double deg_all = 0.0;  // Deg of all observations, of deg_kind
+  double deg = 0.0;       // Deg of the used set, of deg_kind
+  double deg_all = 0.0;   // Deg of all observations, of deg_kind
+  int plots_used = 0;     // ml: plots in the likelihood
+  int iterations = 1;     // Gauss-Newton iterations (1 for wls)
+  bool converged = true;  // the iterated methods met the step tolerance
   WlsSolution solution;
   std::vector<RadarEstimate> radars;  // in the order of the radar list
 };
 
 // Forms every observation of the plots (sorted by time; radar ids must be in
-// `radars`).
+// `radars`), each plot first corrected with `correction` (one bias per radar,
+// in the order of `radars`) if it is not empty.
 Result<std::vector<Observation>> form_observations(const std::vector<Radar>& radars,
                                                    const std::vector<Plot>& plots,
                                                    const BiasLayout& layout,
                                                    const SyncOptions& options,
-                                                   SyncCounters* counters);
+                                                   SyncCounters* counters,
+                                                   const std::vector<RadarBias>& correction = {});
 
 Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
                                  const EstimatorOptions& options);

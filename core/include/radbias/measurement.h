@@ -69,7 +69,11 @@ Polar remove_bias(const Polar& measured, const RadarBias& bias);
 
 // G = d(r, e, a) / d(drb, drg, da, de) at range r (3x4). The first three
 // columns are the paper's G_i; the fourth is the elevation offset.
-Eigen::Matrix<double, 3, 4> bias_jacobian(const Polar& m);
+// For a plot already corrected with a current estimate whose range gain is
+// `corrected_range_gain`, m is the corrected measurement and G is the
+// derivative of remove_bias(apply_bias(truth, X), current) at X = current:
+// its range row is divided by (1 + corrected_range_gain).
+Eigen::Matrix<double, 3, 4> bias_jacobian(const Polar& m, double corrected_range_gain = 0.0);
 
 // A radar's measurement model placed on the earth: p(m) = s + R rho(m).
 class RadarModel {

@@ -26,6 +26,7 @@ struct Observation {
   int radar_a = 0;  // index i of the measured plot
   int radar_b = 0;  // index j of the predicted (synchronised) measurement
   std::uint32_t target_id = 0;
+  int plot_index = -1;              // radar a's plot in the input sequence, if known
   double time_s = 0.0;              // t_k, the time of radar a's plot
   Eigen::Vector3d z_m;              // Z_k, ECEF metres
   Eigen::Matrix<double, 3, 4> h_a;  // J_i G_i (3x4; columns drb, drg, da, de)
@@ -42,9 +43,12 @@ struct Observation {
 // synchronised measurement m_b. `b_covariance_m2` is the ECEF position
 // covariance of m_b: J_j Sigma_j J_j^T for a measured plot, or the track
 // prediction's covariance when m_b was predicted (method.md section 3).
+// When the measurements were corrected with a current estimate (iterated
+// methods), gain_a and gain_b are its range gains and H_k is the derivative at
+// that estimate (bias_jacobian).
 Observation make_observation(const RadarModel& radar_a, int index_a, const Polar& m_a,
                              const RadarModel& radar_b, int index_b, const Polar& m_b,
                              const Eigen::Matrix3d& b_covariance_m2, std::uint32_t target_id,
-                             double time_s);
+                             double time_s, double gain_a = 0.0, double gain_b = 0.0);
 
 }  // namespace radbias

@@ -12,14 +12,16 @@
 
 namespace radbias {
 
-// X = A^-1 b by an LDLT factorisation (never an explicit inverse). Fails if A
-// is not positive definite.
-Result<Eigen::VectorXd> solve_normal_equations(const Eigen::MatrixXd& a, const Eigen::VectorXd& b);
+// A^-1 rhs by an LDLT factorisation of the equilibrated A (never an explicit
+// inverse). Fails if A is not positive definite.
+Result<Eigen::MatrixXd> solve_normal_equations(const Eigen::MatrixXd& a,
+                                               const Eigen::MatrixXd& rhs);
 
 // How the reported covariance was obtained.
 enum class CovarianceKind {
   kClusterJackknife,  // (G-1)/G sum_c u_c u_c^T over clusters (target x time bucket)
   kInverseNormal,     // A^-1 scaled by the normalised chi-square: too few clusters
+  kInverseFisher,     // ml: S^-1 of the plot model, scaled by max(1, chi-square)
 };
 std::string to_string(CovarianceKind kind);
 

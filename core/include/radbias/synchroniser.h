@@ -42,6 +42,11 @@ class Synchroniser {
   // same target) to `out`, then updates this radar's track with the plot.
   void add_plot(int radar_index, const Plot& plot, std::vector<Observation>* out);
 
+  // Corrects every plot fed from now on with these biases (one per radar
+  // index) before tracking, and linearises the observations there: the
+  // re-synchronisation of the iterated methods.
+  void set_correction(std::vector<RadarBias> correction);
+
   const SyncCounters& counters() const { return counters_; }
   const std::vector<RadarModel>& radars() const { return radars_; }
 
@@ -49,6 +54,7 @@ class Synchroniser {
   std::vector<RadarModel> radars_;
   BiasLayout layout_;
   SyncOptions options_;
+  std::vector<RadarBias> correction_;  // empty: plots are used as measured
   std::map<std::pair<int, std::uint32_t>, ConstantVelocityTrack> tracks_;  // (radar index, target)
   SyncCounters counters_;
 };

@@ -38,6 +38,9 @@ nlohmann::json estimate_json(const Estimate& estimate) {
       {"deg_all_observations", estimate.deg_all},
       {"chi_square_normalised", solution.chi_square_normalised},
       {"covariance_kind", to_string(solution.covariance_kind)},
+      {"iterations", estimate.iterations},
+      {"converged", estimate.converged},
+
       {"clusters", solution.clusters},
       {"plots",
        {{"total", estimate.sync.plots},

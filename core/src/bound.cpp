@@ -1,0 +1,54 @@
+#include "radbias/bound.h"
+
+#include <unordered_map>
+
+#include "radbias/ml_estimator.h"
+
+namespace radbias {
+
+Result<BiasBound> cramer_rao_bound(const Scenario& scenario,
+                                   const std::vector<SimulatedPlot>& plots,
+                                   const EstimatorOptions& options) {
+  const std::vector<Radar> radars = scenario_radars(scenario);
+  const BiasLayout layout{static_cast<int>(radars.size()), options.estimate_elevation};
+  std::vector<RadarModel> models(radars.begin(), radars.end());
+  std::unordered_map<std::uint16_t, int> index_of;
+  for (int i = 0; i < layout.radar_count; ++i) index_of.emplace(radars[i].id, i);
+
+  // Noise-free plots: the true measurement under the true bias, at the
+  // simulated times; the information is evaluated at the true biases.
+  Eigen::VectorXd truth = Eigen::VectorXd::Zero(layout.size());
+  for (int i = 0; i < layout.radar_count; ++i) {
+    const RadarBias& b = scenario.radars[i].bias;
+    const int o = layout.offset(i);
+    truth.segment(o, 3) << b.range_offset_m, b.range_gain, b.azimuth_offset_rad;
+    if (layout.estimate_elevation) truth(o + 3) = b.elevation_offset_rad;
+  }
+  std::vector<IndexedPlot> noise_free;
+  for (const SimulatedPlot& p : plots) {
+    const int i = index_of.at(p.plot.radar_id);
+    IndexedPlot exact{i, p.plot};
+    exact.plot.measurement = apply_bias(p.truth, scenario.radars[i].bias);
+    noise_free.push_back(exact);
+  }
+  MlOptions ml;
+  ml.knot_spacing_s = options.trajectory.knot_spacing_s;
+  const auto information = ml_information(models, noise_free, layout, truth, ml);
+  if (!information) return Result<BiasBound>::failure(information.error());
+
+  BiasBound bound;
+  // S^-1 itself: the chi-square of noise-free plots says nothing about noise.
+  bound.covariance = information->covariance / std::max(1.0, information->chi_square_normalised);
+  const Eigen::VectorXd sd = bound.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+  for (int i = 0; i < layout.radar_count; ++i) {
+    const int o = layout.offset(i);
+    RadarEstimate r;
+    r.id = radars[i].id;
+    r.bias = scenario.radars[i].bias;
+    r.std = {sd(o), sd(o + 1), sd(o + 2), layout.estimate_elevation ? sd(o + 3) : 0.0};
+    bound.radars.push_back(r);
+  }
+  return bound;
+}
+
+}  // namespace radbias

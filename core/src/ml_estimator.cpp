@@ -1,0 +1,263 @@
+#include "radbias/ml_estimator.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "radbias/solver.h"
+#include "radbias/trajectory.h"
+
+namespace radbias {
+namespace {
+
+// Fewer plots per spline coefficient than this and a segment's spline gets
+// fewer intervals than the knot spacing asks for.
+constexpr int kMinPlotsPerBasis = 2;
+
+struct Segment {
+  std::vector<const IndexedPlot*> plots;  // time order
+  CubicBSpline spline{0.0, 1.0, 1.0, 1};
+  Eigen::VectorXd coefficients;  // 3K
+  // Back-substitution terms of the last accumulation: dc = y - Y dx.
+  Eigen::MatrixXd y_matrix;  // 3K x p
+  Eigen::VectorXd y_vector;  // 3K
+};
+
+RadarBias bias_of(const Eigen::VectorXd& x, const BiasLayout& layout, int radar_index) {
+  const int o = layout.offset(radar_index);
+  return {x(o), x(o + 1), x(o + 2), layout.estimate_elevation ? x(o + 3) : 0.0};
+}
+
+double wrap_difference(double angle_rad) { return wrap_azimuth(angle_rad + kPi) - kPi; }
+
+std::vector<Segment> make_segments(const std::vector<IndexedPlot>& plots,
+                                   const MlOptions& options) {
+  std::map<std::uint32_t, std::vector<const IndexedPlot*>> by_target;
+  for (const IndexedPlot& p : plots) {
+    if (p.plot.target_id != 0) by_target[p.plot.target_id].push_back(&p);
+  }
+  std::vector<Segment> segments;
+  const double max_gap_s = options.max_gap_knots * options.knot_spacing_s;
+  auto close_segment = [&](std::vector<const IndexedPlot*>&& run) {
+    int first_radar = run.empty() ? -1 : run.front()->radar_index;
+    const bool two_radars = std::any_of(run.begin(), run.end(), [&](const IndexedPlot* p) {
+      return p->radar_index != first_radar;
+    });
+    const int max_intervals = static_cast<int>(run.size()) / kMinPlotsPerBasis - 3;
+    if (!two_radars || max_intervals < 1) return;  // no bias information
+    Segment segment;
+    segment.spline = CubicBSpline(run.front()->plot.time_s, run.back()->plot.time_s,
+                                  options.knot_spacing_s, max_intervals);
+    segment.plots = std::move(run);
+    segments.push_back(std::move(segment));
+  };
+  for (auto& [target, target_plots] : by_target) {
+    std::stable_sort(
+        target_plots.begin(), target_plots.end(),
+        [](const IndexedPlot* a, const IndexedPlot* b) { return a->plot.time_s < b->plot.time_s; });
+    std::vector<const IndexedPlot*> run;
+    for (const IndexedPlot* p : target_plots) {
+      if (!run.empty() && p->plot.time_s - run.back()->plot.time_s > max_gap_s) {
+        close_segment(std::move(run));
+        run.clear();
+      }
+      run.push_back(p);
+    }
+    close_segment(std::move(run));
+  }
+  return segments;
+}
+
+// Weighted least-squares fit of a segment's spline to its plots corrected
+// with the biases x.
+bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& layout,
+                    const Eigen::VectorXd& x, Segment* segment) {
+  const int n = 3 * segment->spline.basis_count();
+  Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+  for (const IndexedPlot* p : segment->plots) {
+    const RadarModel& radar = radars[p->radar_index];
+    const Polar corrected = remove_bias(p->plot.measurement, bias_of(x, layout, p->radar_index));
+    const Eigen::Vector3d position = radar.position_ecef(corrected);
+    const Eigen::Matrix3d weight = radar.position_covariance(corrected).inverse();
+    std::array<double, 4> w{};
+    const int first = segment->spline.evaluate(p->plot.time_s, &w);
+    for (int a = 0; a < 4; ++a) {
+      rhs.segment<3>(3 * (first + a)) += w[a] * weight * position;
+      for (int b = 0; b < 4; ++b) {
+        normal.block<3, 3>(3 * (first + a), 3 * (first + b)) += w[a] * w[b] * weight;
+      }
+    }
+  }
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(normal);
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().array() > 0.0).all()) return false;
+  segment->coefficients = ldlt.solve(rhs);
+  return true;
+}
+
+struct BiasSystem {
+  Eigen::MatrixXd information;  // S
+  Eigen::VectorXd score;        // r
+  double chi_square = 0.0;
+  int plots = 0;
+  int nuisance = 0;
+};
+
+// One Gauss-Newton linearisation over all segments at (x, coefficients),
+// each segment's trajectory eliminated by its Schur complement.
+Result<BiasSystem> accumulate(const std::vector<RadarModel>& radars, const BiasLayout& layout,
+                              const Eigen::VectorXd& x, std::vector<Segment>* segments) {
+  const int p = layout.size();
+  const int q = layout.per_radar();
+  BiasSystem system;
+  system.information = Eigen::MatrixXd::Zero(p, p);
+  system.score = Eigen::VectorXd::Zero(p);
+  for (Segment& segment : *segments) {
+    const int n = 3 * segment.spline.basis_count();
+    Eigen::MatrixXd ncc = Eigen::MatrixXd::Zero(n, n);
+    Eigen::MatrixXd ncx = Eigen::MatrixXd::Zero(n, p);
+    Eigen::VectorXd bc = Eigen::VectorXd::Zero(n);
+    for (const IndexedPlot* plot : segment.plots) {
+      const int i = plot->radar_index;
+      const int oi = layout.offset(i);
+      const RadarModel& radar = radars[i];
+      const RadarBias bias = bias_of(x, layout, i);
+      std::array<double, 4> w{};
+      const int first = segment.spline.evaluate(plot->plot.time_s, &w);
+      Eigen::Vector3d s = Eigen::Vector3d::Zero();
+      for (int k = 0; k < 4; ++k) s += w[k] * segment.coefficients.segment<3>(3 * (first + k));
+      const Polar truth = radar.measure(s);
+      const Polar predicted = apply_bias(truth, bias);
+      const Polar& m = plot->plot.measurement;
+      const Eigen::Vector3d v(m.range_m - predicted.range_m,
+                              m.elevation_rad - predicted.elevation_rad,
+                              wrap_difference(m.azimuth_rad - predicted.azimuth_rad));
+      Eigen::Matrix3d j;
+      radar.position_ecef(truth, &j);
+      // d(predicted)/d(position): the inverse measurement Jacobian, the range
+      // row scaled by the range gain.
+      Eigen::Matrix3d d = j.inverse();
+      d.row(0) *= 1.0 + bias.range_gain;
+      const Eigen::Matrix<double, 3, Eigen::Dynamic> g = bias_jacobian(truth).leftCols(q);
+      const Eigen::Vector3d weight = radar.noise_covariance().diagonal().cwiseInverse();
+      const Eigen::Matrix3d dtw = d.transpose() * weight.asDiagonal();
+      const Eigen::Matrix3d dtwd = dtw * d;
+      const Eigen::MatrixXd dtwg = dtw * g;
+      const Eigen::Vector3d dtwv = dtw * v;
+      for (int a = 0; a < 4; ++a) {
+        const int ra = 3 * (first + a);
+        for (int b = 0; b < 4; ++b) ncc.block<3, 3>(ra, 3 * (first + b)) += w[a] * w[b] * dtwd;
+        ncx.block(ra, oi, 3, q) += w[a] * dtwg;
+        bc.segment<3>(ra) += w[a] * dtwv;
+      }
+      const Eigen::MatrixXd gtw = g.transpose() * weight.asDiagonal();
+      system.information.block(oi, oi, q, q) += gtw * g;
+      system.score.segment(oi, q) += gtw * v;
+      system.chi_square += v.dot(weight.asDiagonal() * v);
+      ++system.plots;
+    }
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(ncc);
+    if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().array() > 0.0).all()) {
+      return Result<BiasSystem>::failure("a target's trajectory is not determined by its plots");
+    }
+    segment.y_matrix = ldlt.solve(ncx);
+    segment.y_vector = ldlt.solve(bc);
+    system.information -= ncx.transpose() * segment.y_matrix;
+    system.score -= ncx.transpose() * segment.y_vector;
+    system.nuisance += n;
+  }
+  system.information = 0.5 * (system.information + system.information.transpose()).eval();
+  return system;
+}
+
+MlSolution make_solution(const BiasSystem& system, const Eigen::VectorXd& x,
+                         const Eigen::MatrixXd& inverse, int segments, const BiasLayout& layout) {
+  MlSolution solution;
+  solution.x = x;
+  solution.information = system.information;
+  solution.plots_used = system.plots;
+  solution.segments = segments;
+  solution.nuisance_parameters = system.nuisance;
+  solution.chi_square = system.chi_square;
+  const int dof = 3 * system.plots - layout.size() - system.nuisance;
+  solution.chi_square_normalised = dof > 0 ? system.chi_square / dof : 0.0;
+  solution.covariance = inverse * std::max(1.0, solution.chi_square_normalised);
+  return solution;
+}
+
+Result<std::vector<Segment>> prepared_segments(const std::vector<RadarModel>& radars,
+                                               const std::vector<IndexedPlot>& plots,
+                                               const BiasLayout& layout, const Eigen::VectorXd& x,
+                                               const MlOptions& options) {
+  std::vector<Segment> segments = make_segments(plots, options);
+  if (segments.empty()) {
+    return Result<std::vector<Segment>>::failure(
+        "no target is seen by two radars long enough to fit its trajectory");
+  }
+  for (Segment& segment : segments) {
+    if (!fit_trajectory(radars, layout, x, &segment)) {
+      return Result<std::vector<Segment>>::failure(
+          "a target's trajectory is not determined by its plots");
+    }
+  }
+  return segments;
+}
+
+}  // namespace
+
+Result<MlSolution> ml_information(const std::vector<RadarModel>& radars,
+                                  const std::vector<IndexedPlot>& plots, const BiasLayout& layout,
+                                  const Eigen::VectorXd& x, const MlOptions& options) {
+  auto segments = prepared_segments(radars, plots, layout, x, options);
+  if (!segments) return Result<MlSolution>::failure(segments.error());
+  const auto system = accumulate(radars, layout, x, &*segments);
+  if (!system) return Result<MlSolution>::failure(system.error());
+  const int p = layout.size();
+  const auto inverse = solve_normal_equations(system->information, Eigen::MatrixXd::Identity(p, p));
+  if (!inverse) return Result<MlSolution>::failure(inverse.error());
+  MlSolution solution =
+      make_solution(*system, x, *inverse, static_cast<int>(segments->size()), layout);
+  solution.converged = true;
+  return solution;
+}
+
+Result<MlSolution> solve_ml(const std::vector<RadarModel>& radars,
+                            const std::vector<IndexedPlot>& plots, const BiasLayout& layout,
+                            const Eigen::VectorXd& x0, const MlOptions& options) {
+  auto segments = prepared_segments(radars, plots, layout, x0, options);
+  if (!segments) return Result<MlSolution>::failure(segments.error());
+  const int p = layout.size();
+  Eigen::VectorXd x = x0;
+  bool converged = false;
+  int iteration = 0;
+  while (iteration < options.max_iterations && !converged) {
+    ++iteration;
+    const auto system = accumulate(radars, layout, x, &*segments);
+    if (!system) return Result<MlSolution>::failure(system.error());
+    Eigen::MatrixXd rhs(p, p + 1);
+    rhs << system->score, Eigen::MatrixXd::Identity(p, p);
+    const auto solved = solve_normal_equations(system->information, rhs);
+    if (!solved) return Result<MlSolution>::failure(solved.error());
+    const Eigen::VectorXd step = solved->col(0);
+    const Eigen::VectorXd sd = solved->rightCols(p).diagonal().cwiseMax(0.0).cwiseSqrt();
+    for (Segment& segment : *segments) {
+      segment.coefficients += segment.y_vector - segment.y_matrix * step;
+    }
+    x += step;
+    converged = (step.cwiseAbs().array() <= options.step_tolerance_sigma * sd.array()).all();
+  }
+  // The information and chi-square at the final estimate.
+  const auto system = accumulate(radars, layout, x, &*segments);
+  if (!system) return Result<MlSolution>::failure(system.error());
+  const auto inverse = solve_normal_equations(system->information, Eigen::MatrixXd::Identity(p, p));
+  if (!inverse) return Result<MlSolution>::failure(inverse.error());
+  MlSolution solution =
+      make_solution(*system, x, *inverse, static_cast<int>(segments->size()), layout);
+  solution.iterations = iteration;
+  solution.converged = converged;
+  return solution;
+}
+
+}  // namespace radbias

@@ -1,0 +1,119 @@
+// The estimation chain on simulated plots: every method, with and without
+// pruning, on noise-free data.
+#include "radbias/estimator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "radbias/io/scenario_yaml.h"
+#include "radbias/simulator.h"
+#include "radbias/trajectory.h"
+
+namespace radbias {
+namespace {
+
+// The plots of a scenario with the noise left out: each measurement is its
+// true value under the true bias (the estimator still weights with the sigmas).
+std::vector<Plot> noise_free_plots(const Scenario& scenario) {
+  std::vector<Plot> plots;
+  for (const SimulatedPlot& p : simulate(scenario, 7)) {
+    Plot plot = p.plot;
+    for (const SimulatedRadar& r : scenario.radars) {
+      if (r.radar.id == plot.radar_id) plot.measurement = apply_bias(p.truth, r.bias);
+    }
+    plots.push_back(plot);
+  }
+  return plots;
+}
+
+double relative_error(const RadarBias& estimate, const RadarBias& truth, int c) {
+  const double e[3] = {estimate.range_offset_m, estimate.range_gain, estimate.azimuth_offset_rad};
+  const double t[3] = {truth.range_offset_m, truth.range_gain, truth.azimuth_offset_rad};
+  return std::abs(e[c] - t[c]) / std::abs(t[c]);
+}
+
+class NoiseFree : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(NoiseFree, IteratedAndMlRecoverExactlyWhereWlsKeepsItsLinearisationError) {
+  const auto scenario = io::read_scenario_yaml(GetParam());
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  const std::vector<Radar> radars = scenario_radars(*scenario);
+  const std::vector<Plot> plots = noise_free_plots(*scenario);
+  double worst[3] = {0.0, 0.0, 0.0};  // wls, iterated, ml
+  const EstimationMethod methods[3] = {EstimationMethod::kWls, EstimationMethod::kIterated,
+                                       EstimationMethod::kMl};
+  for (int m = 0; m < 3; ++m) {
+    EstimatorOptions options;
+    options.method = methods[m];
+    const auto estimate = estimate_biases(radars, plots, options);
+    ASSERT_TRUE(estimate.ok()) << estimate.error();
+    EXPECT_TRUE(estimate->converged) << to_string(methods[m]);
+    for (std::size_t i = 0; i < radars.size(); ++i) {
+      for (int c = 0; c < 3; ++c) {
+        worst[m] = std::max(worst[m],
+                            relative_error(estimate->radars[i].bias, scenario->radars[i].bias, c));
+      }
+    }
+  }
+  std::printf("worst relative error: wls %.2e iterated %.2e ml %.2e\n", worst[0], worst[1],
+              worst[2]);
+  // Single-pass WLS keeps a second-order error of about 1-3 % (wls_test.cpp).
+  EXPECT_GT(worst[0], 5e-3);
+  // Iterated keeps only the track filter's approximation of the curved
+  // flight (measured 1.5e-3 on paper-two-radar), ten times less; ml's spline
+  // follows the flight to a few metres (measured below 1e-5).
+  EXPECT_LT(worst[1], 3e-3);
+  EXPECT_LT(worst[2], 1e-4);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, NoiseFree, ::testing::Values("scenarios/paper-two-radar.yaml"));
+
+TEST(Estimator, PruningWorksWithEveryMethod) {
+  const auto scenario = io::read_scenario_yaml("scenarios/paper-two-radar.yaml");
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  std::vector<Plot> plots;
+  for (const SimulatedPlot& p : simulate(*scenario, 3)) plots.push_back(p.plot);
+  for (EstimationMethod method :
+       {EstimationMethod::kWls, EstimationMethod::kIterated, EstimationMethod::kMl}) {
+    EstimatorOptions options;
+    options.method = method;
+    const auto all = estimate_biases(scenario_radars(*scenario), plots, options);
+    options.prune = true;
+    const auto pruned = estimate_biases(scenario_radars(*scenario), plots, options);
+    ASSERT_TRUE(all.ok()) << all.error();
+    ASSERT_TRUE(pruned.ok()) << pruned.error();
+    EXPECT_LT(pruned->observations_used, all->observations_used) << to_string(method);
+    EXPECT_GE(pruned->deg_all, all->deg_all * (1 - 1e-12)) << to_string(method);
+    if (method == EstimationMethod::kMl) {
+      EXPECT_LT(pruned->plots_used, all->plots_used);
+    }
+    // A smaller subset of the same data: a wider, not a narrower, spread.
+    EXPECT_GT(pruned->radars[0].std.range_offset_m, all->radars[0].std.range_offset_m)
+        << to_string(method);
+  }
+}
+
+TEST(Trajectory, CubicBSplineIsAPartitionOfUnityAndReproducesCubics) {
+  const CubicBSpline spline(10.0, 70.0, 10.0, 100);
+  EXPECT_EQ(spline.basis_count(), 9);
+  // Coefficients of a straight line: B-splines reproduce polynomials up to
+  // degree 3, so a line is exact with control points on it.
+  Eigen::VectorXd coefficients(3 * spline.basis_count());
+  for (int k = 0; k < spline.basis_count(); ++k) {
+    const double t_k = 10.0 + 10.0 * (k - 1);  // Greville abscissae of uniform cubics
+    coefficients.segment<3>(3 * k) = Eigen::Vector3d(1.0 + 2.0 * t_k, -3.0 * t_k, 5.0);
+  }
+  for (double t = 10.0; t <= 70.0; t += 3.7) {
+    std::array<double, 4> w{};
+    spline.evaluate(t, &w);
+    EXPECT_NEAR(w[0] + w[1] + w[2] + w[3], 1.0, 1e-14);
+    const Eigen::Vector3d p = spline.position(t, coefficients);
+    EXPECT_NEAR(p.x(), 1.0 + 2.0 * t, 1e-9);
+    EXPECT_NEAR(p.y(), -3.0 * t, 1e-9);
+    EXPECT_NEAR(p.z(), 5.0, 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace radbias
