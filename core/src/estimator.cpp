@@ -1,7 +1,9 @@
 #include "radbias/estimator.h"
 
 #include <cmath>
+#include <set>
 #include <unordered_map>
+#include <utility>
 
 #include "radbias/ml_estimator.h"
 #include "radbias/normal_equations.h"
@@ -75,12 +77,9 @@ Result<std::vector<Observation>> form_observations(
       return Result<std::vector<Observation>>::failure("plot of unknown radar " +
                                                        std::to_string(plot.radar_id));
     }
-    const std::size_t before = observations.size();
-    synchroniser.add_plot(it->second, plot, &observations);
-    for (std::size_t o = before; o < observations.size(); ++o) {
-      observations[o].plot_index = static_cast<int>(k);
-    }
+    synchroniser.add_plot(it->second, plot, &observations, static_cast<int>(k));
   }
+  synchroniser.flush(&observations);
   if (counters != nullptr) *counters = synchroniser.counters();
   return observations;
 }
@@ -123,20 +122,32 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
   if (options.method == EstimationMethod::kIterated) {
     // Gauss-Newton: correct the plots with the estimate, re-synchronise,
     // linearise there and solve for the step.
+    // The manoeuvre gate sees corrected plots, so the set of observations may
+    // change a little between linearisations: pruning's choice is carried by
+    // identity (the plot and the predicted radar), not by position.
+    std::set<std::pair<int, int>> kept;
+    for (std::size_t k = 0; k < used.size(); ++k) {
+      if (used[k]) kept.insert({(*observations)[k].plot_index, (*observations)[k].radar_b});
+    }
     Eigen::VectorXd x = estimate.solution.x;
     estimate.converged = false;
     while (estimate.iterations < options.iteration.max_iterations && !estimate.converged) {
       ++estimate.iterations;
-      auto relinearised =
-          form_observations(radars, plots, layout, options.sync, nullptr, biases_of(x, layout));
+      auto relinearised = form_observations(radars, plots, layout, options.sync, &estimate.sync,
+                                            biases_of(x, layout));
       if (!relinearised) return Result<Estimate>::failure(relinearised.error());
-      auto step = solve_wls(*relinearised, used, layout, options.wls);
+      estimate.observations_total = static_cast<int>(relinearised->size());
+      std::vector<bool> used_now;
+      for (const Observation& obs : *relinearised) {
+        if (options.prune) used_now.push_back(kept.count({obs.plot_index, obs.radar_b}) > 0);
+      }
+      auto step = solve_wls(*relinearised, used_now, layout, options.wls);
       if (!step) return Result<Estimate>::failure(step.error());
       x += step->x;
       estimate.converged =
           step_is_negligible(step->x, step->covariance, options.iteration.step_tolerance_sigma);
       estimate.solution = std::move(step.value());
-      estimate.deg = deg_of(*relinearised, used, layout, options.deg_kind);
+      estimate.deg = deg_of(*relinearised, used_now, layout, options.deg_kind);
     }
     estimate.solution.x = x;
   } else if (options.method == EstimationMethod::kMl) {

@@ -12,17 +12,28 @@ void Synchroniser::set_correction(std::vector<RadarBias> correction) {
   correction_ = std::move(correction);
 }
 
-void Synchroniser::add_plot(int radar_index, const Plot& measured, std::vector<Observation>* out) {
+void Synchroniser::settle(TrackState* track, bool manoeuvre, std::vector<Observation>* out) {
+  if (manoeuvre) {
+    counters_.observations_discarded += static_cast<int>(track->pending.size());
+  } else {
+    counters_.observations += static_cast<int>(track->pending.size());
+    out->insert(out->end(), track->pending.begin(), track->pending.end());
+  }
+  track->pending.clear();
+}
+
+void Synchroniser::add_plot(int radar_index, const Plot& measured, std::vector<Observation>* out,
+                            int plot_index) {
+  ++counters_.plots;
+  if (measured.target_id == 0) {
+    ++counters_.unknown_target;  // association is by identity only, never guessed
+    return;
+  }
   Plot plot = measured;
   double gain = 0.0;
   if (!correction_.empty()) {
     plot.measurement = remove_bias(measured.measurement, correction_[radar_index]);
     gain = correction_[radar_index].range_gain;
-  }
-  ++counters_.plots;
-  if (plot.target_id == 0) {
-    ++counters_.unknown_target;  // association is by identity only, never guessed
-    return;
   }
   const RadarModel& radar = radars_[radar_index];
   const double t = plot.time_s;
@@ -31,33 +42,61 @@ void Synchroniser::add_plot(int radar_index, const Plot& measured, std::vector<O
     if (other == radar_index) continue;
     const auto it = tracks_.find({other, plot.target_id});
     if (it == tracks_.end()) continue;
-    const ConstantVelocityTrack& track = it->second;
+    TrackState& track = it->second;
     const double horizon_s = options_.max_prediction_scans * radars_[other].radar().scan_period_s;
-    const double age_s = t - track.last_time_s();
-    if (track.plot_count() < options_.min_track_plots || age_s < 0.0 || age_s > horizon_s) {
+    const double age_s = t - track.filter.last_time_s();
+    if (track.filter.plot_count() < options_.min_track_plots || age_s < 0.0 || age_s > horizon_s) {
       continue;
     }
-    const TrackPrediction prediction = track.predict(t);
+    const TrackPrediction prediction = track.filter.predict(t);
     const Polar predicted = radars_[other].measure(prediction.position_ecef_m);
     const double other_gain = correction_.empty() ? 0.0 : correction_[other].range_gain;
-    out->push_back(make_observation(radar, radar_index, plot.measurement, radars_[other], other,
-                                    predicted, prediction.covariance_m2, plot.target_id, t, gain,
-                                    other_gain));
-    ++counters_.observations;
+    track.pending.push_back(make_observation(radar, radar_index, plot.measurement, radars_[other],
+                                             other, predicted, prediction.covariance_m2,
+                                             plot.target_id, t, gain, other_gain));
+    track.pending.back().plot_index = plot_index;
     paired = true;
   }
   if (paired) ++counters_.plots_paired;
 
   auto [it, inserted] = tracks_.try_emplace(
       {radar_index, plot.target_id},
-      ConstantVelocityTrack(options_.acceleration_psd_m2ps3, options_.initial_speed_sigma_mps));
-  ConstantVelocityTrack& track = it->second;
-  if (!inserted && t < track.last_time_s()) {
+      TrackState{
+          ConstantVelocityTrack(options_.acceleration_psd_m2ps3, options_.initial_speed_sigma_mps),
+          {},
+          {}});
+  TrackState& track = it->second;
+  if (!inserted && t < track.filter.last_time_s()) {
     ++counters_.out_of_order;
     return;
   }
-  track.update(t, radar.position_ecef(plot.measurement),
-               radar.position_covariance(plot.measurement));
+  const Eigen::Vector3d position = radar.position_ecef(plot.measurement);
+  const Eigen::Matrix3d covariance = radar.position_covariance(plot.measurement);
+  bool manoeuvre = false;
+  // From the third plot on the filter predicts from an estimated velocity.
+  if (track.filter.plot_count() >= 2) {
+    track.recent_innovations.push_back(track.filter.whitened_innovation(t, position, covariance));
+    if (static_cast<int>(track.recent_innovations.size()) > options_.gate_window) {
+      track.recent_innovations.erase(track.recent_innovations.begin());
+    }
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& w : track.recent_innovations) sum += w;
+    const double window = static_cast<double>(track.recent_innovations.size());
+    manoeuvre = track.recent_innovations.back().squaredNorm() > options_.gate_chi_square ||
+                sum.squaredNorm() / window > options_.gate_chi_square;
+  }
+  settle(&track, manoeuvre, out);
+  if (manoeuvre) {
+    ++counters_.manoeuvre_restarts;
+    track.filter =
+        ConstantVelocityTrack(options_.acceleration_psd_m2ps3, options_.initial_speed_sigma_mps);
+    track.recent_innovations.clear();
+  }
+  track.filter.update(t, position, covariance);
+}
+
+void Synchroniser::flush(std::vector<Observation>* out) {
+  for (auto& [key, track] : tracks_) settle(&track, false, out);
 }
 
 }  // namespace radbias

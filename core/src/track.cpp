@@ -69,6 +69,14 @@ void ConstantVelocityTrack::update(double time_s, const Eigen::Vector3d& positio
   ++plot_count_;
 }
 
+Eigen::Vector3d ConstantVelocityTrack::whitened_innovation(
+    double time_s, const Eigen::Vector3d& position_ecef_m,
+    const Eigen::Matrix3d& covariance_m2) const {
+  const TrackPrediction prediction = predict(time_s);
+  const Eigen::LLT<Eigen::Matrix3d> llt(prediction.covariance_m2 + covariance_m2);
+  return llt.matrixL().solve(position_ecef_m - prediction.position_ecef_m);
+}
+
 TrackPrediction ConstantVelocityTrack::predict(double time_s) const {
   Vector6d state = state_;
   Matrix6d covariance = covariance_;

@@ -83,26 +83,81 @@ TEST(Synchroniser, PairsByIdentityWithinOneScanAfterThreePlots) {
   EXPECT_TRUE(out.empty()) << "tracks with fewer than three plots make no observation";
   sync.add_plot(0, plot_of(0, 4.0, 9), &out);
   EXPECT_TRUE(out.empty());
-  sync.add_plot(1, plot_of(1, 5.0, 9), &out);  // radar 0's track has 3 plots, last 1 s ago
+  // Radar 0's track has 3 plots, last 1 s ago: an observation is formed but
+  // held until radar 0's next plot shows the prediction was sound.
+  sync.add_plot(1, plot_of(1, 5.0, 9), &out);
+  EXPECT_TRUE(out.empty());
+  sync.add_plot(0, plot_of(0, 6.0, 9), &out);  // releases it; forms one against radar 1
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].radar_a, 1);
   EXPECT_EQ(out[0].radar_b, 0);
   EXPECT_DOUBLE_EQ(out[0].time_s, 5.0);
   // Noise-free straight line, no bias: Z is only the filter's error (tiny).
   EXPECT_LT(out[0].z_m.norm(), 1.0);
-  sync.add_plot(0, plot_of(0, 6.0, 9), &out);  // radar 1's track: 3 plots, last 1 s ago
-  ASSERT_EQ(out.size(), 2u);
-  EXPECT_EQ(out[1].radar_a, 0);
   // Another target id is never associated with these tracks.
   sync.add_plot(1, plot_of(1, 7.0, 10), &out);
-  EXPECT_EQ(out.size(), 2u);
+  EXPECT_EQ(out.size(), 1u);
   // A prediction beyond one scan period of radar 1 (last plot 5 s, now 9 s).
   sync.add_plot(0, plot_of(0, 9.0, 9), &out);
-  EXPECT_EQ(out.size(), 2u);
+  EXPECT_EQ(out.size(), 1u);
   sync.add_plot(1, plot_of(1, 9.5, 0), &out);  // unknown target: counted
+  // At the end, what still waits for its track's next plot is released.
+  sync.flush(&out);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[1].radar_a, 0);
+  EXPECT_EQ(out[1].radar_b, 1);
   EXPECT_EQ(sync.counters().unknown_target, 1);
   EXPECT_EQ(sync.counters().plots, 10);
   EXPECT_EQ(sync.counters().observations, 2);
+  EXPECT_EQ(sync.counters().manoeuvre_restarts, 0);
+}
+
+TEST(Synchroniser, ManoeuvreGateDiscardsPredictionsThatTheNextPlotContradicts) {
+  const std::vector<Radar> radars = {testing::make_radar(1, 45.0, 16.0, 100.0),
+                                     testing::make_radar(2, 45.3, 17.4, 300.0)};
+  std::vector<RadarModel> models(radars.begin(), radars.end());
+  const SiteFrame& frame = models[0].frame();
+  // East at 200 m/s, then from t = 20 s north at 200 m/s (an instant turn).
+  auto position = [&](double t) {
+    const Eigen::Vector3d enu =
+        t < 20.0 ? Eigen::Vector3d(50000.0 + 200.0 * t, 40000.0, 6000.0)
+                 : Eigen::Vector3d(54000.0, 40000.0 + 200.0 * (t - 20.0), 6000.0);
+    return frame.ecef_from_enu(enu);
+  };
+  // sum Z^T Q Z over the released observations: noise-free and unbiased, the
+  // only error is the tracks' in and after the turn.
+  auto turn_chi_square = [&](const SyncOptions& options, SyncCounters* counters) {
+    Synchroniser sync(models, {2, false}, options);
+    std::vector<Observation> out;
+    for (int scan = 0; scan < 20; ++scan) {
+      for (int r = 0; r < 2; ++r) {
+        const double t = 2.0 * scan + r;
+        Plot plot;
+        plot.time_s = t;
+        plot.radar_id = radars[r].id;
+        plot.target_id = 5;
+        plot.measurement = models[r].measure(position(t));
+        sync.add_plot(r, plot, &out);
+      }
+    }
+    sync.flush(&out);
+    *counters = sync.counters();
+    double chi_square = 0.0;
+    for (const Observation& obs : out) chi_square += obs.z_m.dot(obs.weight * obs.z_m);
+    return chi_square;
+  };
+  SyncOptions ungated;
+  ungated.gate_chi_square = 1e12;
+  SyncCounters counters;
+  const double without_gate = turn_chi_square(ungated, &counters);
+  EXPECT_EQ(counters.manoeuvre_restarts, 0);
+  const double with_gate = turn_chi_square({}, &counters);
+  std::printf("chi-square of the turn: without gate %.1f, with gate %.1f\n", without_gate,
+              with_gate);
+  EXPECT_GE(counters.manoeuvre_restarts, 1);
+  EXPECT_GE(counters.observations_discarded, 1);
+  EXPECT_GT(without_gate, 50.0);
+  EXPECT_LT(with_gate, 0.25 * without_gate);
 }
 
 }  // namespace

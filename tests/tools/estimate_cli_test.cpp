@@ -40,17 +40,25 @@ nlohmann::json read_json(const std::string& path) {
   return nlohmann::json::parse(in);
 }
 
-TEST(EstimateCli, ShippedSampleRecoversEveryBiasWithinThreeReportedSigma) {
-  const CommandResult r =
-      run("estimate --sites " + kSample + "/sites.yaml --plots " + kSample + "/plots.csv", false);
+class EstimateCliMethod : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(EstimateCliMethod, ShippedSampleRecoversEveryBiasWithinThreeReportedSigma) {
+  const std::string method = GetParam();
+  const CommandResult r = run("estimate --method " + method + " --sites " + kSample +
+                                  "/sites.yaml --plots " + kSample + "/plots.csv",
+                              false);
   ASSERT_EQ(r.status, 0) << r.out;
   const auto estimate = nlohmann::json::parse(r.out);
   const auto truth = read_json(kSample + "/truth.json");
-  EXPECT_EQ(estimate["method"], "wls");
+  EXPECT_EQ(estimate["method"], method);
   EXPECT_EQ(estimate["deg_kind"], "raw");
-  EXPECT_EQ(estimate["covariance_kind"], "cluster-jackknife");
+  EXPECT_EQ(estimate["covariance_kind"], method == "ml" ? "inverse-fisher" : "cluster-jackknife");
+  EXPECT_TRUE(estimate["converged"].get<bool>());
   EXPECT_GT(estimate["observations_used"].get<int>(), 1000);
   EXPECT_GT(estimate["deg"].get<double>(), 0.0);
+  // Single-pass WLS keeps its linearisation error of up to 3 % of each bias
+  // (tests/core/wls_test.cpp); the iterated methods do not.
+  const double linearisation = method == "wls" ? 0.03 : 0.0;
   ASSERT_EQ(estimate["radars"].size(), truth["radars"].size());
   for (std::size_t i = 0; i < truth["radars"].size(); ++i) {
     const auto& t = truth["radars"][i];
@@ -58,12 +66,24 @@ TEST(EstimateCli, ShippedSampleRecoversEveryBiasWithinThreeReportedSigma) {
     ASSERT_EQ(e["id"], t["id"]);
     for (const std::string key : {"range_offset_m", "range_gain", "azimuth_offset_rad"}) {
       const double sd = e["std_" + key].get<double>();
+      const double true_value = t[key].get<double>();
       EXPECT_GT(sd, 0.0) << key;
-      EXPECT_LT(std::abs(e[key].get<double>() - t[key].get<double>()), 3.0 * sd)
+      EXPECT_LT(std::abs(e[key].get<double>() - true_value),
+                3.0 * sd + linearisation * std::abs(true_value))
           << "radar " << t["id"] << " " << key << ": estimate " << e[key] << " truth " << t[key]
           << " std " << sd;
     }
   }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryMethod, EstimateCliMethod,
+                         ::testing::Values("wls", "iterated", "ml"));
+
+TEST(EstimateCli, DefaultMethodIsMl) {
+  const CommandResult r =
+      run("estimate --sites " + kSample + "/sites.yaml --plots " + kSample + "/plots.csv", false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["method"], "ml");
 }
 
 TEST(EstimateCli, PruneAndScaledDegAreReported) {
@@ -144,7 +164,7 @@ TEST_F(BadInput, NoCommonTargetIsAnErrorNotAZero) {
 }
 
 TEST_F(BadInput, UnknownOptionsAndMethodsAreRejected) {
-  EXPECT_NE(run("estimate --sites a --plots b --method ml").status, 0);
+  EXPECT_NE(run("estimate --sites a --plots b --method kalman").status, 0);
   EXPECT_NE(run("estimate --sites a --plots b --deg kelvin").status, 0);
   EXPECT_NE(run("estimate --plots b").status, 0);
   EXPECT_NE(run("frobnicate").status, 0);

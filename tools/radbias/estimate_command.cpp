@@ -16,7 +16,9 @@ namespace {
 struct EstimateArgs {
   std::string sites_path;
   std::string plots_path;
-  std::string method = "wls";
+  // ml by default: it attains the Cramer-Rao bound, its covariance is
+  // honest, and it does not depend on track synchronisation through turns.
+  std::string method = "ml";
   std::string deg = "raw";
   bool prune = false;
   bool elevation = false;

@@ -21,15 +21,24 @@ struct SyncOptions {
   // A prediction may reach at most this many scan periods of the predicted
   // radar beyond its last plot.
   double max_prediction_scans = 1.0;
+  // Manoeuvre gate: a track whose newest whitened innovation, or the mean of
+  // its last `gate_window` whitened innovations, has a squared norm above
+  // the chi-square(3) quantile of 1 - 1e-3 (times the window) is restarted,
+  // and the observations predicted from it since its previous plot are
+  // discarded (counted): the plot shows those predictions were off.
+  double gate_chi_square = 16.27;
+  int gate_window = 4;
 };
 
 // Why a plot formed no observation, counted (nothing is dropped silently).
 struct SyncCounters {
-  int plots = 0;           // plots fed
-  int plots_paired = 0;    // plots that formed at least one observation
-  int unknown_target = 0;  // target id 0: cannot be associated
-  int out_of_order = 0;    // earlier than its track's last plot: not used
-  int observations = 0;    // observations formed
+  int plots = 0;                   // plots fed
+  int plots_paired = 0;            // plots that formed at least one observation
+  int unknown_target = 0;          // target id 0: cannot be associated
+  int out_of_order = 0;            // earlier than its track's last plot: not used
+  int observations = 0;            // observations released
+  int manoeuvre_restarts = 0;      // tracks restarted by the gate
+  int observations_discarded = 0;  // predicted from a track the gate rejected
 };
 
 class Synchroniser {
@@ -37,10 +46,16 @@ class Synchroniser {
   Synchroniser(std::vector<RadarModel> radars, const BiasLayout& layout,
                const SyncOptions& options = {});
 
-  // Feeds one plot of radar `radar_index`, in time order. Appends the
-  // observations it forms (one per other radar with a fresh track of the
-  // same target) to `out`, then updates this radar's track with the plot.
-  void add_plot(int radar_index, const Plot& plot, std::vector<Observation>* out);
+  // Feeds one plot of radar `radar_index`, in time order. Forms one
+  // observation per other radar with a fresh track of the same target; each
+  // is held until that track's next plot passes the manoeuvre gate, then
+  // appended to `out`. `plot_index` is copied into the observations.
+  void add_plot(int radar_index, const Plot& plot, std::vector<Observation>* out,
+                int plot_index = -1);
+
+  // Appends the observations still waiting for their track's next plot (at
+  // the end of the data nothing contradicts them).
+  void flush(std::vector<Observation>* out);
 
   // Corrects every plot fed from now on with these biases (one per radar
   // index) before tracking, and linearises the observations there: the
@@ -55,7 +70,15 @@ class Synchroniser {
   BiasLayout layout_;
   SyncOptions options_;
   std::vector<RadarBias> correction_;  // empty: plots are used as measured
-  std::map<std::pair<int, std::uint32_t>, ConstantVelocityTrack> tracks_;  // (radar index, target)
+  struct TrackState {
+    ConstantVelocityTrack filter;
+    std::vector<Eigen::Vector3d> recent_innovations;  // whitened, newest last
+    std::vector<Observation> pending;                 // predicted from this track
+  };
+  // Releases or discards a track's pending observations after its new plot.
+  void settle(TrackState* track, bool manoeuvre, std::vector<Observation>* out);
+
+  std::map<std::pair<int, std::uint32_t>, TrackState> tracks_;  // (radar index, target)
   SyncCounters counters_;
 };
 

@@ -27,6 +27,12 @@ class ConstantVelocityTrack {
   // The state propagated to time_s (before or after the last plot).
   TrackPrediction predict(double time_s) const;
 
+  // L^-1 (z - predicted position) with L L^T the innovation covariance, for
+  // a plot about to be fed to update(); chi-square(3) distributed for a
+  // target that flies as the model says.
+  Eigen::Vector3d whitened_innovation(double time_s, const Eigen::Vector3d& position_ecef_m,
+                                      const Eigen::Matrix3d& covariance_m2) const;
+
   int plot_count() const { return plot_count_; }
   double last_time_s() const { return last_time_s_; }
 

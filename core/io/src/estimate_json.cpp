@@ -47,7 +47,9 @@ nlohmann::json estimate_json(const Estimate& estimate) {
         {"paired", estimate.sync.plots_paired},
         {"unpaired", estimate.sync.plots - estimate.sync.plots_paired},
         {"unknown_target", estimate.sync.unknown_target},
-        {"out_of_order", estimate.sync.out_of_order}}},
+        {"out_of_order", estimate.sync.out_of_order},
+        {"manoeuvre_restarts", estimate.sync.manoeuvre_restarts},
+        {"observations_discarded", estimate.sync.observations_discarded}}},
       {"radars", std::move(radars)},
       {"covariance", std::move(covariance)},
   };
