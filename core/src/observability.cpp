@@ -1,8 +1,11 @@
 #include "radbias/observability.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
+
+#include "extreme_eigen.h"
 
 namespace radbias {
 
@@ -14,23 +17,44 @@ std::optional<DegKind> deg_kind_from_string(const std::string& name) {
   return std::nullopt;
 }
 
+Eigen::MatrixXd deg_matrix(const Eigen::MatrixXd& a, DegKind kind) {
+  if (kind == DegKind::kRaw) return a;
+  const Eigen::VectorXd d = a.diagonal();
+  if ((d.array() <= 0.0).any()) return {};
+  const Eigen::VectorXd s = d.array().rsqrt();
+  return s.asDiagonal() * a * s.asDiagonal();
+}
+
+DegSpectrum deg_spectrum(const Eigen::MatrixXd& m) {
+  DegSpectrum spectrum;
+  Eigen::VectorXd scale;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt;
+  if (m.size() == 0 || !detail::factorise_equilibrated(m, &scale, &ldlt)) return spectrum;
+  const int p = static_cast<int>(m.rows());
+  const Eigen::MatrixXd inverse =
+      scale.asDiagonal() * ldlt.solve(Eigen::MatrixXd(scale.asDiagonal()));
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> of_m(m);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> of_inverse(0.5 *
+                                                                  (inverse + inverse.transpose()));
+  if (of_m.info() != Eigen::Success || of_inverse.info() != Eigen::Success) return spectrum;
+  spectrum.lambda_max = of_m.eigenvalues()(p - 1);
+  spectrum.v_max = of_m.eigenvectors().col(p - 1);
+  spectrum.lambda_min = 1.0 / of_inverse.eigenvalues()(p - 1);
+  spectrum.v_min = of_inverse.eigenvectors().col(p - 1);
+  spectrum.positive_definite = spectrum.lambda_max > 0.0 && spectrum.lambda_min > 0.0;
+  return spectrum;
+}
+
+bool refine_deg_spectrum(const Eigen::MatrixXd& m, DegSpectrum* spectrum) {
+  const detail::ExtremeOutcome outcome = detail::extreme_eigenpairs(
+      m, &spectrum->v_min, &spectrum->v_max, &spectrum->lambda_min, &spectrum->lambda_max);
+  spectrum->positive_definite = outcome == detail::ExtremeOutcome::kConverged;
+  return outcome != detail::ExtremeOutcome::kNotConverged;
+}
+
 double observability(const Eigen::MatrixXd& a, DegKind kind) {
   if (a.size() == 0 || !a.allFinite()) return 0.0;
-  Eigen::MatrixXd m = a;
-  if (kind == DegKind::kScaled) {
-    const Eigen::VectorXd d = a.diagonal();
-    if ((d.array() <= 0.0).any()) return 0.0;
-    const Eigen::VectorXd s = d.array().rsqrt();
-    m = s.asDiagonal() * a * s.asDiagonal();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(m, Eigen::EigenvaluesOnly);
-  if (eigen.info() != Eigen::Success) return 0.0;
-  const Eigen::VectorXd& lambda = eigen.eigenvalues();  // ascending
-  const double largest = lambda.cwiseAbs().maxCoeff();
-  const double threshold =
-      static_cast<double>(m.rows()) * std::numeric_limits<double>::epsilon() * largest;
-  if (!(largest > 0.0) || lambda(0) <= threshold) return 0.0;
-  return lambda(0) / largest;
+  return deg_spectrum(deg_matrix(a, kind)).deg();
 }
 
 }  // namespace radbias

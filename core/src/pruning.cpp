@@ -1,23 +1,205 @@
 #include "radbias/pruning.h"
 
+#include <limits>
+
+#include "extreme_eigen.h"
 #include "radbias/normal_equations.h"
 
 namespace radbias {
+namespace {
+
+// Bound decisions keep an observation only when the bound is below Deg by
+// this relative margin, far above the rounding of the quotients.
+constexpr double kBoundMargin = 1e-9;
+// Deg from certified eigenvalues is known within a relative 2e-9
+// (extreme_eigen.h); closer calls than this go to the full decomposition.
+constexpr double kTieWidth = 1e-8;
+
+// Up to 16 radars with 4 unknowns each the pass runs on stack matrices: the
+// per-observation work is a few small products, where heap allocation of
+// temporaries would cost more than the arithmetic.
+constexpr int kMaxStackParameters = 64;
+using StackMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
+                                  kMaxStackParameters, kMaxStackParameters>;
+using StackVector =
+    Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxStackParameters, 1>;
+
+Eigen::MatrixXd information_of(const std::vector<Observation>& observations,
+                               const BiasLayout& layout) {
+  NormalEquations normal(layout);
+  for (const Observation& obs : observations) normal.add(obs);
+  return normal.a();
+}
+
+// v^T C_m v = (H_m v)^T Q_m (H_m v), from the two non-zero blocks of H_m.
+template <typename Vector>
+double information_along(const Observation& obs, const BiasLayout& layout, const Vector& v) {
+  const int q = layout.per_radar();
+  const Eigen::Vector3d hv = obs.h_a.leftCols(q) * v.segment(layout.offset(obs.radar_a), q) -
+                             obs.h_b.leftCols(q) * v.segment(layout.offset(obs.radar_b), q);
+  return hv.dot(obs.weight * hv);
+}
+
+// The Deg matrix of `a` (deg_matrix for any matrix type); false when the
+// scaled kind meets a non-positive diagonal.
+template <typename Matrix>
+bool to_deg_matrix(DegKind kind, Matrix* a) {
+  if (kind == DegKind::kRaw) return true;
+  if ((a->diagonal().array() <= 0.0).any()) return false;
+  const auto s = a->diagonal().array().rsqrt().matrix().eval();
+  *a = s.asDiagonal() * *a * s.asDiagonal();
+  return true;
+}
+
+// An upper bound of Deg(A - C_m): lambda_min(M') <= u^T M' u and
+// lambda_max(M') >= w^T M' w for unit u, w, taken at the current extreme
+// eigenvectors; +infinity when it says nothing.
+template <typename Matrix, typename Vector>
+double deg_upper_bound(const Observation& obs, const BiasLayout& layout, DegKind kind,
+                       const Matrix& a, const Vector& v_min, double lambda_min, const Vector& v_max,
+                       double lambda_max) {
+  const double infinity = std::numeric_limits<double>::infinity();
+  if (kind == DegKind::kRaw) {
+    // For an eigenpair (lambda, v) of A, v^T (A - C) v = lambda - v^T C v,
+    // without the cancellation of forming A - C.
+    const double lower_max = lambda_max - information_along(obs, layout, v_max);
+    if (!(lower_max > 0.0)) return infinity;
+    return (lambda_min - information_along(obs, layout, v_min)) / lower_max;
+  }
+  // Scaled: M' = D'^-1/2 (A - C) D'^-1/2 with D' = diag(A - C); the quotient
+  // of v on M' is that of y = D'^-1/2 v on A - C.
+  const int q = layout.per_radar();
+  Vector d_without = a.diagonal();
+  d_without.segment(layout.offset(obs.radar_a), q) -=
+      (obs.h_a.leftCols(q).transpose() * obs.weight * obs.h_a.leftCols(q)).diagonal();
+  d_without.segment(layout.offset(obs.radar_b), q) -=
+      (obs.h_b.leftCols(q).transpose() * obs.weight * obs.h_b.leftCols(q)).diagonal();
+  if ((d_without.array() <= 0.0).any()) return infinity;
+  const Vector s = d_without.array().rsqrt();
+  auto quotient = [&](const Vector& v) {
+    const Vector y = s.cwiseProduct(v);
+    return (y.dot(a * y) - information_along(obs, layout, y)) / v.squaredNorm();
+  };
+  const double lower_max = quotient(v_max);
+  if (!(lower_max > 0.0)) return infinity;
+  return quotient(v_min) / lower_max;
+}
+
+template <typename Matrix, typename Vector>
+PruneResult fast_pass(const std::vector<Observation>& observations, const BiasLayout& layout,
+                      DegKind kind) {
+  PruneResult result;
+  result.kept.assign(observations.size(), true);
+  Matrix a = Matrix::Zero(layout.size(), layout.size());
+  for (const Observation& obs : observations) add_information(obs, layout, 1.0, &a);
+  const DegSpectrum initial = deg_spectrum(deg_matrix(Eigen::MatrixXd(a), kind));
+  Vector v_min = initial.positive_definite ? Vector(initial.v_min) : Vector();
+  Vector v_max = initial.positive_definite ? Vector(initial.v_max) : Vector();
+  double lambda_min = initial.lambda_min;
+  double lambda_max = initial.lambda_max;
+  bool positive_definite = initial.positive_definite;
+  double deg = initial.deg();
+  result.deg_before = deg;
+  Matrix a_without(a.rows(), a.cols());
+  Matrix m_without(a.rows(), a.cols());
+  for (std::size_t m = 0; m < observations.size(); ++m) {
+    const Observation& obs = observations[m];
+    if (positive_definite && deg_upper_bound(obs, layout, kind, a, v_min, lambda_min, v_max,
+                                             lambda_max) <= deg * (1.0 - kBoundMargin)) {
+      continue;  // provably Deg(A - C_m) < Deg(A): kept, as the plain pass would
+    }
+    ++result.exact_checks;
+    a_without = a;
+    add_information(obs, layout, -1.0, &a_without);
+    m_without = a_without;
+    if (!to_deg_matrix(kind, &m_without)) continue;  // a zero diagonal: singular, Deg 0
+    Vector u = positive_definite ? v_min : Vector(Vector::Ones(a.rows()));
+    Vector w = positive_definite ? v_max : Vector(Vector::Ones(a.rows()));
+    double low = 0.0;
+    double high = 0.0;
+    const detail::ExtremeOutcome outcome =
+        detail::extreme_eigenpairs(m_without, &u, &w, &low, &high);
+    if (outcome == detail::ExtremeOutcome::kNotPositiveDefinite) continue;  // Deg 0: kept
+    if (outcome == detail::ExtremeOutcome::kNotConverged) {
+      const DegSpectrum full = deg_spectrum(Eigen::MatrixXd(m_without));
+      if (!full.positive_definite) continue;
+      u = full.v_min;
+      w = full.v_max;
+      low = full.lambda_min;
+      high = full.lambda_max;
+    }
+    double deg_without = low / high;
+    double deg_now = deg;
+    if (std::abs(deg_without - deg) <= kTieWidth * deg) {
+      // Too close to call within the certificates' width: decide as the
+      // plain pass does, on full decompositions of both matrices.
+      Matrix m_now = a;
+      to_deg_matrix(kind, &m_now);
+      deg_now = deg_spectrum(Eigen::MatrixXd(m_now)).deg();
+      const DegSpectrum full = deg_spectrum(Eigen::MatrixXd(m_without));
+      deg_without = full.deg();
+      u = full.v_min;
+      w = full.v_max;
+      low = full.lambda_min;
+      high = full.lambda_max;
+      ++result.tie_checks;
+    }
+    if (deg_without > deg_now) {
+      result.kept[m] = false;
+      ++result.dropped;
+      a.swap(a_without);
+      v_min = u;
+      v_max = w;
+      lambda_min = low;
+      lambda_max = high;
+      positive_definite = true;
+      deg = deg_without;
+    }
+  }
+  result.deg_after = deg;
+  return result;
+}
+
+}  // namespace
 
 PruneResult prune_observations(const std::vector<Observation>& observations,
                                const BiasLayout& layout, DegKind kind) {
+  // Fixed sizes for the common layouts (2, 3, 4 radars; 2 and 3 with the
+  // elevation offset) let Eigen unroll the small products.
+  switch (layout.size()) {
+    case 6:
+      return fast_pass<Eigen::Matrix<double, 6, 6>, Eigen::Matrix<double, 6, 1>>(observations,
+                                                                                 layout, kind);
+    case 8:
+      return fast_pass<Eigen::Matrix<double, 8, 8>, Eigen::Matrix<double, 8, 1>>(observations,
+                                                                                 layout, kind);
+    case 9:
+      return fast_pass<Eigen::Matrix<double, 9, 9>, Eigen::Matrix<double, 9, 1>>(observations,
+                                                                                 layout, kind);
+    case 12:
+      return fast_pass<Eigen::Matrix<double, 12, 12>, Eigen::Matrix<double, 12, 1>>(observations,
+                                                                                    layout, kind);
+    default:
+      break;
+  }
+  if (layout.size() <= kMaxStackParameters) {
+    return fast_pass<StackMatrix, StackVector>(observations, layout, kind);
+  }
+  return fast_pass<Eigen::MatrixXd, Eigen::VectorXd>(observations, layout, kind);
+}
+
+PruneResult prune_observations_plain(const std::vector<Observation>& observations,
+                                     const BiasLayout& layout, DegKind kind) {
   PruneResult result;
   result.kept.assign(observations.size(), true);
-  NormalEquations normal(layout);
-  for (const Observation& obs : observations) normal.add(obs);
-  Eigen::MatrixXd a = normal.a();
+  Eigen::MatrixXd a = information_of(observations, layout);
   double deg = observability(a, kind);
   result.deg_before = deg;
-  // Steps a-d: one pass in arrival order; A(k) shrinks as observations go.
   Eigen::MatrixXd a_without(a.rows(), a.cols());
   for (std::size_t m = 0; m < observations.size(); ++m) {
     a_without = a;
-    add_contribution(observations[m], layout, -1.0, &a_without, nullptr);
+    add_information(observations[m], layout, -1.0, &a_without);
+    ++result.exact_checks;
     const double deg_without = observability(a_without, kind);
     if (deg_without > deg) {
       result.kept[m] = false;

@@ -3,10 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
+#include <cstdio>
 #include <random>
+#include <tuple>
 
+#include "radbias/estimator.h"
+#include "radbias/io/scenario_yaml.h"
 #include "radbias/normal_equations.h"
 #include "radbias/pruning.h"
+#include "radbias/simulator.h"
 #include "test_geometry.h"
 
 namespace radbias {
@@ -171,6 +176,82 @@ TEST(Pruning, MatchesPlainStepsOnRadarDataAndNeverLowersDeg) {
     }
     EXPECT_NEAR(observability(kept.a(), kind), result.deg_after, 1e-6 * result.deg_after);
   }
+}
+
+}  // namespace
+}  // namespace radbias
+
+namespace radbias {
+namespace {
+
+class FastPruning : public ::testing::TestWithParam<std::tuple<const char*, DegKind>> {};
+
+TEST_P(FastPruning, TakesExactlyThePlainPassDecisions) {
+  const auto [path, kind] = GetParam();
+  const auto scenario = io::read_scenario_yaml(path);
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  std::vector<Plot> plots;
+  for (const SimulatedPlot& p : simulate(*scenario, 21)) plots.push_back(p.plot);
+  const std::vector<Radar> radars = scenario_radars(*scenario);
+  const BiasLayout layout{static_cast<int>(radars.size()), false};
+  const auto observations = form_observations(radars, plots, layout, {}, nullptr);
+  ASSERT_TRUE(observations.ok()) << observations.error();
+  const PruneResult fast = prune_observations(*observations, layout, kind);
+  const PruneResult plain = prune_observations_plain(*observations, layout, kind);
+  std::printf("%s %s: %zu observations, %d dropped, %d exact checks\n", path,
+              to_string(kind).c_str(), observations->size(), fast.dropped, fast.exact_checks);
+  EXPECT_EQ(fast.kept, plain.kept);
+  EXPECT_EQ(fast.dropped, plain.dropped);
+  // The fast pass's Deg is certified to a relative 1e-9 per eigenvalue.
+  EXPECT_NEAR(fast.deg_after, plain.deg_after, 3e-9 * plain.deg_after);
+  EXPECT_GT(fast.dropped, 0);
+  // The bound decides nearly every kept observation without an eigen-solve:
+  // what it leaves open is (almost) only what is dropped.
+  EXPECT_LT(fast.exact_checks - fast.dropped, static_cast<int>(observations->size()) / 10);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, FastPruning,
+                         ::testing::Combine(::testing::Values("scenarios/paper-two-radar.yaml",
+                                                              "scenarios/three-radar.yaml"),
+                                            ::testing::Values(DegKind::kRaw, DegKind::kScaled)));
+
+TEST(FastPruning, HandBuiltAndRandomSetsMatchThePlainPass) {
+  std::mt19937_64 rng(17);
+  std::normal_distribution<double> n01;
+  for (int trial = 0; trial < 20; ++trial) {
+    const BiasLayout layout{2 + trial % 3, trial % 2 == 1};
+    std::vector<Observation> observations;
+    for (int k = 0; k < 300; ++k) {
+      Observation obs;
+      obs.radar_a = k % layout.radar_count;
+      obs.radar_b = (obs.radar_a + 1 + k / layout.radar_count % (layout.radar_count - 1)) %
+                    layout.radar_count;
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 4; ++c) {
+          // Columns of very different size, as in SI units.
+          const double unit = c == 1 ? 1e5 : (c == 0 ? 1.0 : 1e4);
+          obs.h_a(r, c) = unit * n01(rng);
+          obs.h_b(r, c) = unit * n01(rng);
+        }
+      }
+      obs.z_m.setZero();
+      Eigen::Matrix3d l = Eigen::Matrix3d::Random();
+      obs.weight = 1e-4 * (l * l.transpose() + 0.1 * Eigen::Matrix3d::Identity());
+      observations.push_back(obs);
+    }
+    for (DegKind kind : {DegKind::kRaw, DegKind::kScaled}) {
+      const PruneResult fast = prune_observations(observations, layout, kind);
+      const PruneResult plain = prune_observations_plain(observations, layout, kind);
+      EXPECT_EQ(fast.kept, plain.kept) << "trial " << trial << " " << to_string(kind);
+    }
+  }
+  // And the hand-built set of steps a-d.
+  const BiasLayout layout{2, false};
+  std::vector<Observation> observations;
+  for (int c = 0; c < 6; ++c) observations.push_back(unit_observation(c, 1.0));
+  observations.push_back(unit_observation(0, 10.0));
+  EXPECT_EQ(prune_observations(observations, layout, DegKind::kRaw).kept,
+            prune_observations_plain(observations, layout, DegKind::kRaw).kept);
 }
 
 }  // namespace

@@ -40,4 +40,36 @@ class NormalEquations {
 void add_contribution(const Observation& observation, const BiasLayout& layout, double sign,
                       Eigen::MatrixXd* a, Eigen::VectorXd* b);
 
+namespace detail {
+// The four q x q blocks of sign * H^T Q H; Q is the number of unknowns per
+// radar (3, or 4 with the elevation offset).
+template <int Q, typename Matrix>
+void add_information_blocks(const Observation& obs, const BiasLayout& layout, double sign,
+                            Matrix* a) {
+  const int q = layout.per_radar();
+  const int oa = layout.offset(obs.radar_a);
+  const int ob = layout.offset(obs.radar_b);
+  const auto h_a = obs.h_a.template leftCols<Q>(q);
+  const auto h_b = obs.h_b.template leftCols<Q>(q);
+  const Eigen::Matrix<double, Q, 3> qa = h_a.transpose() * obs.weight;
+  const Eigen::Matrix<double, Q, 3> qb = h_b.transpose() * obs.weight;
+  const Eigen::Matrix<double, Q, Q> ab = qa * h_b;
+  a->template block<Q, Q>(oa, oa, q, q) += sign * (qa * h_a);
+  a->template block<Q, Q>(ob, ob, q, q) += sign * (qb * h_b);
+  a->template block<Q, Q>(oa, ob, q, q) -= sign * ab;
+  a->template block<Q, Q>(ob, oa, q, q) -= sign * ab.transpose();
+}
+}  // namespace detail
+
+// Adds sign * C_k into any p x p Eigen matrix (H = [.. h_a .. -h_b ..]:
+// four q x q blocks of H^T Q H).
+template <typename Matrix>
+void add_information(const Observation& obs, const BiasLayout& layout, double sign, Matrix* a) {
+  if (layout.per_radar() == 3) {
+    detail::add_information_blocks<3>(obs, layout, sign, a);
+  } else {
+    detail::add_information_blocks<4>(obs, layout, sign, a);
+  }
+}
+
 }  // namespace radbias

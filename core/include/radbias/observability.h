@@ -14,8 +14,37 @@ std::string to_string(DegKind kind);
 std::optional<DegKind> deg_kind_from_string(const std::string& name);
 
 // Deg of a symmetric matrix, in (0, 1]. A singular, indefinite or non-finite
-// matrix has Deg = 0: its smallest eigenvalue is not above p * eps * the
-// largest.
+// matrix has Deg = 0 (its equilibrated LDLT has a pivot not above p * eps
+// times the largest).
 double observability(const Eigen::MatrixXd& a, DegKind kind);
+
+// The matrix whose extreme eigenvalues define Deg: A, or D^-1/2 A D^-1/2
+// (p x p). Empty when the scaled kind meets a non-positive diagonal.
+Eigen::MatrixXd deg_matrix(const Eigen::MatrixXd& a, DegKind kind);
+
+// The extreme eigenpairs of a Deg matrix M. In SI units cond(A) reaches
+// 1e12, where a symmetric eigen-solver's lambda_min (absolute error about
+// eps * lambda_max) keeps only a few digits; lambda_min is therefore taken
+// as 1 / lambda_max(M^-1), with M^-1 from an equilibrated LDLT, which keeps
+// its relative accuracy.
+struct DegSpectrum {
+  bool positive_definite = false;
+  double lambda_min = 0.0;
+  double lambda_max = 0.0;
+  Eigen::VectorXd v_min;  // unit eigenvectors (p)
+  Eigen::VectorXd v_max;
+  double deg() const { return positive_definite ? lambda_min / lambda_max : 0.0; }
+};
+
+// From a full eigen-decomposition of M and of M^-1.
+DegSpectrum deg_spectrum(const Eigen::MatrixXd& m);
+
+// The same, by power iteration on M (lambda_max) and on M^-1 (lambda_min)
+// started from `spectrum`'s vectors, as after a small change of M; each
+// eigenvalue is certified by inertia to a relative 1e-9. Returns false,
+// leaving `spectrum` unusable, when that is not reached within the iteration
+// budget; the caller then uses deg_spectrum. A matrix that is not positive
+// definite returns true with positive_definite = false.
+bool refine_deg_spectrum(const Eigen::MatrixXd& m, DegSpectrum* spectrum);
 
 }  // namespace radbias

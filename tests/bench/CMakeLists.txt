@@ -1,0 +1,5 @@
+# Google Benchmark of the core; built by the normal build, run by hand:
+#   ./build/tests/bench/core_benchmark   (see docs/performance.md)
+find_package(benchmark REQUIRED)
+add_executable(core_benchmark core_benchmark.cpp)
+target_link_libraries(core_benchmark PRIVATE radbias_core benchmark::benchmark)

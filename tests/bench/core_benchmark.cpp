@@ -1,0 +1,189 @@
+// Benchmarks of each stage of the core for 1e3 to 1e6 observations and 2 to
+// 16 radars, with the complexity fitted (docs/performance.md).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <tuple>
+
+#include "radbias/normal_equations.h"
+#include "radbias/pruning.h"
+#include "radbias/simulator.h"
+#include "radbias/solver.h"
+#include "radbias/synchroniser.h"
+
+namespace radbias {
+namespace {
+
+// One synchronised pair before linearisation.
+struct Pair {
+  int index_a;
+  Polar m_a;
+  int index_b;
+  Polar m_b;
+  Eigen::Matrix3d covariance_b;
+  std::uint32_t target_id;
+  double time_s;
+};
+
+struct Workload {
+  std::vector<RadarModel> radars;
+  BiasLayout layout;
+  std::vector<std::pair<int, Plot>> plots;  // radar index, plot; time order
+  std::vector<Pair> pairs;
+  std::vector<Observation> observations;
+};
+
+// Radars on a circle of 60 km around 45 N 16 E, targets on straight lines
+// across it, enough of them for about `observations` pairs in 1200 s.
+Scenario make_scenario(int radar_count, int observations) {
+  Scenario scenario;
+  scenario.duration_s = 1200.0;
+  for (int i = 0; i < radar_count; ++i) {
+    const double angle = 2.0 * kPi * i / radar_count;
+    SimulatedRadar r;
+    r.radar.id = static_cast<std::uint16_t>(i + 1);
+    r.radar.site = {deg_to_rad(45.0 + 0.54 * std::cos(angle)),
+                    deg_to_rad(16.0 + 0.76 * std::sin(angle)), 100.0};
+    r.radar.noise = {100.0, 0.0087, 0.0087};
+    r.radar.scan_period_s = 2.0;
+    r.scan_phase_s = 2.0 * i / radar_count;
+    r.max_range_m = 400000.0;
+    r.min_elevation_rad = -0.1;
+    r.bias = {1000.0 - 150.0 * i, 0.001 * (i % 5), 0.002 * (i % 7) - 0.006, 0.0};
+    scenario.radars.push_back(r);
+  }
+  const double per_target = (radar_count - 1.0) * radar_count * scenario.duration_s / 2.0;
+  const int targets = std::max(1, static_cast<int>(std::ceil(observations / per_target)));
+  for (int t = 0; t < targets; ++t) {
+    const double heading = 2.0 * kPi * (t * 0.618034 - std::floor(t * 0.618034));
+    const double offset = 0.3 * std::sin(1.7 * t);
+    SimulatedTarget target;
+    target.id = static_cast<std::uint32_t>(t + 1);
+    target.speed_mps = 250.0;
+    target.altitude_m = 3000.0 + 1000.0 * (t % 8);
+    target.waypoints = {{deg_to_rad(45.0 + offset - 1.4 * std::cos(heading)),
+                         deg_to_rad(16.0 - offset - 2.0 * std::sin(heading))},
+                        {deg_to_rad(45.0 + offset + 1.4 * std::cos(heading)),
+                         deg_to_rad(16.0 - offset + 2.0 * std::sin(heading))}};
+    scenario.targets.push_back(target);
+  }
+  return scenario;
+}
+
+const Workload& workload(int radar_count, int observations) {
+  static std::map<std::pair<int, int>, std::unique_ptr<Workload>> cache;
+  auto& slot = cache[{radar_count, observations}];
+  if (slot) return *slot;
+  slot = std::make_unique<Workload>();
+  Workload& w = *slot;
+  const Scenario scenario = make_scenario(radar_count, observations);
+  for (const Radar& r : scenario_radars(scenario)) w.radars.emplace_back(r);
+  w.layout = {radar_count, false};
+  const std::vector<SimulatedPlot> simulated = simulate(scenario, 1);
+  for (const SimulatedPlot& p : simulated) w.plots.push_back({p.plot.radar_id - 1, p.plot});
+  Synchroniser sync(w.radars, w.layout);
+  for (const auto& [index, plot] : w.plots) sync.add_plot(index, plot, &w.observations);
+  sync.flush(&w.observations);
+  w.observations.resize(std::min<std::size_t>(w.observations.size(), observations));
+  // Pairs for the linearisation benchmark: each plot against every other
+  // radar's noise-free view of the target at the same time.
+  for (const SimulatedPlot& p : simulated) {
+    const int a = p.plot.radar_id - 1;
+    Eigen::Vector3d position;
+    if (!target_position_ecef(scenario.targets[p.plot.target_id - 1], p.plot.time_s, &position)) {
+      continue;
+    }
+    for (int b = 0; b < radar_count && static_cast<int>(w.pairs.size()) < observations; ++b) {
+      if (b == a) continue;
+      const Polar m_b = w.radars[b].measure(position);
+      w.pairs.push_back({a, p.plot.measurement, b, m_b, w.radars[b].position_covariance(m_b),
+                         p.plot.target_id, p.plot.time_s});
+    }
+  }
+  return w;
+}
+
+void sizes(benchmark::internal::Benchmark* b, int max_observations) {
+  for (int radars : {2, 4, 8, 16}) {
+    for (int n = 1000; n <= max_observations; n *= 10) b->Args({radars, n});
+  }
+}
+
+void BM_IngestSynchronise(benchmark::State& state) {
+  const Workload& w = workload(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  std::vector<Observation> out;
+  out.reserve(w.observations.size() + 1000);
+  for (auto _ : state) {
+    out.clear();
+    Synchroniser sync(w.radars, w.layout);
+    for (const auto& [index, plot] : w.plots) sync.add_plot(index, plot, &out);
+    sync.flush(&out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(w.plots.size()));
+  state.SetComplexityN(static_cast<std::int64_t>(w.plots.size()));
+  state.counters["plots"] = static_cast<double>(w.plots.size());
+}
+
+void BM_LineariseAccumulate(benchmark::State& state) {
+  const Workload& w = workload(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    NormalEquations normal(w.layout);
+    for (const Pair& p : w.pairs) {
+      normal.add(make_observation(w.radars[p.index_a], p.index_a, p.m_a, w.radars[p.index_b],
+                                  p.index_b, p.m_b, p.covariance_b, p.target_id, p.time_s));
+    }
+    benchmark::DoNotOptimize(normal.a().data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(w.pairs.size()));
+  state.SetComplexityN(static_cast<std::int64_t>(w.pairs.size()));
+}
+
+void BM_SolveWithJackknife(benchmark::State& state) {
+  const Workload& w = workload(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    auto solution = solve_wls(w.observations, {}, w.layout);
+    benchmark::DoNotOptimize(solution.ok());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(w.observations.size()));
+  state.SetComplexityN(static_cast<std::int64_t>(w.observations.size()));
+}
+
+template <PruneResult (*Prune)(const std::vector<Observation>&, const BiasLayout&, DegKind)>
+void BM_Prune(benchmark::State& state) {
+  const Workload& w = workload(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  PruneResult result;
+  for (auto _ : state) {
+    result = Prune(w.observations, w.layout, DegKind::kRaw);
+    benchmark::DoNotOptimize(result.dropped);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(w.observations.size()));
+  state.SetComplexityN(static_cast<std::int64_t>(w.observations.size()));
+  state.counters["dropped"] = result.dropped;
+  state.counters["exact_checks"] = result.exact_checks;
+}
+
+BENCHMARK(BM_IngestSynchronise)->Apply([](auto* b) {
+                                 sizes(b, 1000000);
+                               }) -> Unit(benchmark::kMillisecond) -> Complexity(benchmark::oN);
+BENCHMARK(BM_LineariseAccumulate)->Apply([](auto* b) {
+                                   sizes(b, 1000000);
+                                 }) -> Unit(benchmark::kMillisecond) -> Complexity(benchmark::oN);
+BENCHMARK(BM_SolveWithJackknife)->Apply([](auto* b) {
+                                  sizes(b, 1000000);
+                                }) -> Unit(benchmark::kMillisecond) -> Complexity(benchmark::oN);
+BENCHMARK(BM_Prune<prune_observations>)
+    ->Name("BM_PruneFast")
+    ->Apply([](auto* b) { sizes(b, 1000000); }) -> Unit(benchmark::kMillisecond)
+        -> Complexity(benchmark::oN);
+BENCHMARK(BM_Prune<prune_observations_plain>)
+    ->Name("BM_PrunePlain")
+    ->Apply([](auto* b) { sizes(b, 100000); }) -> Unit(benchmark::kMillisecond)
+        -> Complexity(benchmark::oN);
+
+}  // namespace
+}  // namespace radbias
+
+BENCHMARK_MAIN();
