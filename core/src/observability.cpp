@@ -45,13 +45,6 @@ DegSpectrum deg_spectrum(const Eigen::MatrixXd& m) {
   return spectrum;
 }
 
-bool refine_deg_spectrum(const Eigen::MatrixXd& m, DegSpectrum* spectrum) {
-  const detail::ExtremeOutcome outcome = detail::extreme_eigenpairs(
-      m, &spectrum->v_min, &spectrum->v_max, &spectrum->lambda_min, &spectrum->lambda_max);
-  spectrum->positive_definite = outcome == detail::ExtremeOutcome::kConverged;
-  return outcome != detail::ExtremeOutcome::kNotConverged;
-}
-
 double observability(const Eigen::MatrixXd& a, DegKind kind) {
   if (a.size() == 0 || !a.allFinite()) return 0.0;
   return deg_spectrum(deg_matrix(a, kind)).deg();

@@ -36,15 +36,9 @@ struct DegSpectrum {
   double deg() const { return positive_definite ? lambda_min / lambda_max : 0.0; }
 };
 
-// From a full eigen-decomposition of M and of M^-1.
+// From a full eigen-decomposition of M and of M^-1. (The pruning pass
+// refines these after each small change instead: pruning.h.)
 DegSpectrum deg_spectrum(const Eigen::MatrixXd& m);
 
-// The same, by power iteration on M (lambda_max) and on M^-1 (lambda_min)
-// started from `spectrum`'s vectors, as after a small change of M; each
-// eigenvalue is certified by inertia to a relative 1e-9. Returns false,
-// leaving `spectrum` unusable, when that is not reached within the iteration
-// budget; the caller then uses deg_spectrum. A matrix that is not positive
-// definite returns true with positive_definite = false.
-bool refine_deg_spectrum(const Eigen::MatrixXd& m, DegSpectrum* spectrum);
 
 }  // namespace radbias
