@@ -28,11 +28,14 @@ struct EstimateArgs {
 };
 
 void print_table(const Estimate& estimate) {
-  std::printf("method %s%s, %d of %d observations, Deg(%s) %.3g, covariance %s over %d clusters\n",
+  const bool likelihood = estimate.method == EstimationMethod::kMl;
+  std::printf("method %s%s, %d of %d observations, Deg(%s) %.3g, covariance %s over %d %s\n",
               to_string(estimate.method).c_str(), estimate.pruned ? " pruned" : "",
               estimate.observations_used, estimate.observations_total,
               to_string(estimate.deg_kind).c_str(), estimate.deg,
-              to_string(estimate.solution.covariance_kind).c_str(), estimate.solution.clusters);
+              to_string(estimate.solution.covariance_kind).c_str(),
+              likelihood ? estimate.plots_used : estimate.solution.clusters,
+              likelihood ? "plots" : "clusters");
   std::printf("%-6s %12s %10s %12s %10s %12s %10s\n", "radar", "drb m", "+-", "drg %", "+-",
               "da mrad", "+-");
   for (const RadarEstimate& r : estimate.radars) {
