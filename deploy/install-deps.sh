@@ -5,6 +5,8 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libgeographiclib-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libspdlog-dev libgtest-dev libgmock-dev libbenchmark-dev
+  python3-matplotlib python3-numpy python3-yaml
+  libfastrtps-dev fastddsgen fastdds-tools default-jre-headless
 )
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi

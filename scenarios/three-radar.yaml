@@ -1,8 +1,8 @@
 # Three radars on a near-equilateral triangle (sides 126, 123, 123 km), the
 # paper's noise levels, three different biases (radar 3 with a negative range
 # and azimuth offset and a slower 4 s scan), and five targets on multi-waypoint
-# paths over the common coverage for about 900 s. Heading changes at waypoints
-# are instantaneous (no turn model yet).
+# paths over the common coverage for about 900 s. The waypoints are flown by
+# in coordinated turns at the default bank of 25 degrees.
 name: three-radar
 duration_s: 900
 seed: 1

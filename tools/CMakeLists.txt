@@ -1,7 +1,14 @@
+# montecarlo spreads its runs over std::thread workers.
+find_package(Threads REQUIRED)
 add_executable(radbias
   radbias/main.cpp
   radbias/simulate_command.cpp
   radbias/estimate_command.cpp
+  radbias/montecarlo_command.cpp
+  radbias/trace_command.cpp
 )
 target_include_directories(radbias PRIVATE radbias)
 target_link_libraries(radbias PRIVATE radbias_io CLI11::CLI11)
+target_link_libraries(radbias PRIVATE Threads::Threads)
+add_subdirectory(replay)
+add_subdirectory(echo)

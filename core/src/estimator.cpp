@@ -172,6 +172,7 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
     estimate.iterations = result->iterations;
     estimate.converged = result->converged;
     estimate.plots_used = result->plots_used;
+    estimate.segments_undetermined = result->segments_undetermined;
     WlsSolution& s = estimate.solution;
     s.x = result->x;
     s.covariance = result->covariance;

@@ -190,19 +190,28 @@ MlSolution make_solution(const BiasSystem& system, const Eigen::VectorXd& x,
 Result<std::vector<Segment>> prepared_segments(const std::vector<RadarModel>& radars,
                                                const std::vector<IndexedPlot>& plots,
                                                const BiasLayout& layout, const Eigen::VectorXd& x,
-                                               const MlOptions& options) {
+                                               const MlOptions& options, int* undetermined) {
   std::vector<Segment> segments = make_segments(plots, options);
   if (segments.empty()) {
     return Result<std::vector<Segment>>::failure(
         "no target is seen by two radars long enough to fit its trajectory");
   }
+  // A segment whose plots leave its spline undetermined (too few of them in
+  // some knot interval, as after pruning) carries no usable information: it
+  // is left out and counted, not allowed to fail the estimate.
+  std::vector<Segment> determined;
   for (Segment& segment : segments) {
-    if (!fit_trajectory(radars, layout, x, &segment)) {
-      return Result<std::vector<Segment>>::failure(
-          "a target's trajectory is not determined by its plots");
+    if (fit_trajectory(radars, layout, x, &segment)) {
+      determined.push_back(std::move(segment));
+    } else {
+      ++*undetermined;
     }
   }
-  return segments;
+  if (determined.empty()) {
+    return Result<std::vector<Segment>>::failure(
+        "no target's trajectory is determined by its plots");
+  }
+  return determined;
 }
 
 }  // namespace
@@ -210,7 +219,8 @@ Result<std::vector<Segment>> prepared_segments(const std::vector<RadarModel>& ra
 Result<MlSolution> ml_information(const std::vector<RadarModel>& radars,
                                   const std::vector<IndexedPlot>& plots, const BiasLayout& layout,
                                   const Eigen::VectorXd& x, const MlOptions& options) {
-  auto segments = prepared_segments(radars, plots, layout, x, options);
+  int undetermined = 0;
+  auto segments = prepared_segments(radars, plots, layout, x, options, &undetermined);
   if (!segments) return Result<MlSolution>::failure(segments.error());
   const auto system = accumulate(radars, layout, x, &*segments);
   if (!system) return Result<MlSolution>::failure(system.error());
@@ -220,13 +230,15 @@ Result<MlSolution> ml_information(const std::vector<RadarModel>& radars,
   MlSolution solution =
       make_solution(*system, x, *inverse, static_cast<int>(segments->size()), layout);
   solution.converged = true;
+  solution.segments_undetermined = undetermined;
   return solution;
 }
 
 Result<MlSolution> solve_ml(const std::vector<RadarModel>& radars,
                             const std::vector<IndexedPlot>& plots, const BiasLayout& layout,
                             const Eigen::VectorXd& x0, const MlOptions& options) {
-  auto segments = prepared_segments(radars, plots, layout, x0, options);
+  int undetermined = 0;
+  auto segments = prepared_segments(radars, plots, layout, x0, options, &undetermined);
   if (!segments) return Result<MlSolution>::failure(segments.error());
   const int p = layout.size();
   Eigen::VectorXd x = x0;
@@ -257,6 +269,7 @@ Result<MlSolution> solve_ml(const std::vector<RadarModel>& radars,
       make_solution(*system, x, *inverse, static_cast<int>(segments->size()), layout);
   solution.iterations = iteration;
   solution.converged = converged;
+  solution.segments_undetermined = undetermined;
   return solution;
 }
 

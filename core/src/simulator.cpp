@@ -1,11 +1,13 @@
-// The simulator (simulator.h): targets on geodesic legs, radars whose beams
-// rotate clockwise, plots biased per method.md section 2 and made noisy with a
-// random stream that is the same on every platform.
+// The simulator (simulator.h): targets on geodesic legs joined by coordinated
+// turns, radars whose beams rotate clockwise, plots biased per method.md
+// section 2 and made noisy with a random stream that is the same on every
+// platform.
 //
 // Preconditions (read_scenario_yaml checks them): scan_period_s > 0,
-// speed_mps > 0, at least two waypoints (a radar or target without them makes
-// no plots), and unique radar and target ids (pairs with equal ids would share
-// a random stream).
+// speed_mps > 0, bank_rad in (0, pi/2), at least two waypoints (a radar or
+// target without them makes no plots), unique radar and target ids (pairs
+// with equal ids would share a random stream), and legs long enough for the
+// turns at their ends (otherwise the turns are tightened, see FlightPath).
 #include "radbias/simulator.h"
 
 #include <GeographicLib/Geodesic.hpp>
@@ -14,6 +16,9 @@
 #include <cmath>
 #include <random>
 #include <tuple>
+#include <utility>
+#include <variant>
+#include <vector>
 
 namespace radbias {
 namespace {
@@ -30,34 +35,38 @@ constexpr int kMaxBeamIterations = 100;
 // An angle difference wrapped to [-pi, pi).
 double wrap_difference(double angle_rad) { return wrap_azimuth(angle_rad + kPi) - kPi; }
 
+// Standard gravity (m/s^2): a coordinated turn at bank angle phi and speed v
+// has the rate omega = g tan(phi) / v and the radius v^2 / (g tan(phi)).
+constexpr double kGravity_mps2 = 9.80665;
+// Below this heading change (rad) a waypoint is flown straight through.
+constexpr double kMinTurn_rad = 1e-9;
+
 // A target's path as segments flown one after another at constant speed and
-// altitude. Today every segment is a geodesic leg between two waypoints; a turn
-// at a waypoint will become a further kind of segment (an arc that shortens the
-// legs it joins), looked up by along-path distance like the legs are.
+// altitude: geodesic legs between waypoints, joined at each interior waypoint
+// by a coordinated turn, an arc tangent to both legs that shortens each of
+// them by the turn's tangent distance R tan(|dpsi| / 2) (a fly-by waypoint:
+// the target passes inside the waypoint, it does not overfly it).
+//
+// The arc is built on the tangent plane (ENU) of its centre, where it is a
+// circle of radius R = v^2 / (g tan(bank)) to within R^2 / earth radius^2
+// (1e-5 at R = 14 km). Its ends are placed exactly on the geodesic tangent
+// points: radius and bearing from the centre are interpolated linearly in
+// arc length between the ends' values, so the position is continuous where a
+// leg meets the arc, and the speed is constant to the same 1e-5.
 class FlightPath {
  public:
   explicit FlightPath(const SimulatedTarget& target)
       : altitude_m_(target.altitude_m),
         speed_mps_(target.speed_mps),
         start_time_s_(target.start_time_s) {
-    const bool valid =
-        target.waypoints.size() >= 2 && std::isfinite(target.speed_mps) && target.speed_mps > 0.0;
+    const bool valid = target.waypoints.size() >= 2 && std::isfinite(target.speed_mps) &&
+                       target.speed_mps > 0.0 && target.bank_rad > 0.0 &&
+                       target.bank_rad < kPi / 2.0;
     if (!valid) return;
-    const GeographicLib::Geodesic& wgs84 = GeographicLib::Geodesic::WGS84();
-    double distance_m = 0.0;
-    for (std::size_t i = 0; i + 1 < target.waypoints.size(); ++i) {
-      const Waypoint& from = target.waypoints[i];
-      const Waypoint& to = target.waypoints[i + 1];
-      Leg leg{wgs84.InverseLine(rad_to_deg(from.latitude_rad), rad_to_deg(from.longitude_rad),
-                                rad_to_deg(to.latitude_rad), rad_to_deg(to.longitude_rad)),
-              distance_m};
-      distance_m += leg.line.Distance();
-      legs_.push_back(leg);
-    }
-    arrival_time_s_ = start_time_s_ + distance_m / speed_mps_;
+    build(target);
   }
 
-  bool has_legs() const { return !legs_.empty(); }
+  bool has_legs() const { return !segments_.empty(); }
   double start_time_s() const { return start_time_s_; }
   double arrival_time_s() const { return arrival_time_s_; }
   bool is_flying(double time_s) const {
@@ -69,26 +78,166 @@ class FlightPath {
   // outside the flight before it learns that a crossing falls outside it.
   // Requires has_legs().
   Eigen::Vector3d position_ecef(double time_s) const {
-    // speed_mps is ground speed along the ellipsoid geodesic; at altitude h the
-    // ECEF speed is larger by about h / (earth radius), 0.1 % at 6 km.
+    // speed_mps is ground speed along the ellipsoid; at altitude h the ECEF
+    // speed is larger by about h / (earth radius), 0.1 % at 6 km.
     const double distance_m = (time_s - start_time_s_) * speed_mps_;
-    // The last leg that starts at or before distance_m (the first if none).
-    auto after =
-        std::upper_bound(legs_.begin() + 1, legs_.end(), distance_m,
-                         [](double d, const Leg& leg) { return d < leg.start_distance_m; });
-    const Leg& leg = *(after - 1);
+    // The last segment that starts at or before distance_m (the first if none).
+    auto after = std::upper_bound(
+        segments_.begin() + 1, segments_.end(), distance_m,
+        [](double d, const Segment& segment) { return d < segment.start_distance_m; });
+    const Segment& segment = *(after - 1);
+    const double along_m = distance_m - segment.start_distance_m;
     double latitude_deg = 0.0;
     double longitude_deg = 0.0;
-    leg.line.Position(distance_m - leg.start_distance_m, latitude_deg, longitude_deg);
+    if (const Leg* leg = std::get_if<Leg>(&segment.shape)) {
+      leg->line.Position(leg->line_start_m + along_m, latitude_deg, longitude_deg);
+    } else {
+      const Turn& turn = std::get<Turn>(segment.shape);
+      const double f = along_m / segment.length_m;
+      const double radius_m = turn.radius_start_m + f * (turn.radius_end_m - turn.radius_start_m);
+      const double bearing_rad = turn.bearing_start_rad + f * turn.sweep_rad;
+      const double up_m = turn.up_start_m + f * (turn.up_end_m - turn.up_start_m);
+      const GeodeticPoint point = ecef_to_geodetic(turn.centre.ecef_from_enu(
+          {radius_m * std::sin(bearing_rad), radius_m * std::cos(bearing_rad), up_m}));
+      latitude_deg = rad_to_deg(point.latitude_rad);
+      longitude_deg = rad_to_deg(point.longitude_rad);
+    }
     return geodetic_to_ecef({deg_to_rad(latitude_deg), deg_to_rad(longitude_deg), altitude_m_});
   }
 
  private:
+  // The flown part of a leg: its geodesic from line_start_m on.
   struct Leg {
     GeographicLib::GeodesicLine line;  // from its first waypoint to its second
-    double start_distance_m;           // along-path distance at the leg's start
+    double line_start_m;               // where the previous turn left the line
   };
-  std::vector<Leg> legs_;
+  // A turn in the ENU frame of its centre (height 0): the position at
+  // fraction f of the arc has bearing bearing_start + f sweep from the centre
+  // (clockwise from the frame's north), horizontal distance and up linear in f.
+  struct Turn {
+    SiteFrame centre;
+    double radius_start_m;
+    double radius_end_m;
+    double bearing_start_rad;
+    double sweep_rad;  // > 0 for a right (clockwise) turn
+    double up_start_m;
+    double up_end_m;
+  };
+  struct Segment {
+    std::variant<Leg, Turn> shape;
+    double start_distance_m;  // along-path distance at the segment's start
+    double length_m;
+  };
+
+  // The geodesic of one leg and what the turns at its two ends take of it.
+  struct LegGeometry {
+    GeographicLib::GeodesicLine line;
+    double length_m = 0.0;
+    double start_azimuth_deg = 0.0;  // at its first waypoint
+    double end_azimuth_deg = 0.0;    // at its second waypoint
+  };
+
+  void build(const SimulatedTarget& target) {
+    const GeographicLib::Geodesic& wgs84 = GeographicLib::Geodesic::WGS84();
+    std::vector<LegGeometry> legs;
+    for (std::size_t i = 0; i + 1 < target.waypoints.size(); ++i) {
+      const Waypoint& from = target.waypoints[i];
+      const Waypoint& to = target.waypoints[i + 1];
+      LegGeometry leg{wgs84.InverseLine(rad_to_deg(from.latitude_rad),
+                                        rad_to_deg(from.longitude_rad), rad_to_deg(to.latitude_rad),
+                                        rad_to_deg(to.longitude_rad))};
+      leg.length_m = leg.line.Distance();
+      leg.start_azimuth_deg = leg.line.Azimuth();
+      double latitude_deg = 0.0;
+      double longitude_deg = 0.0;
+      leg.line.Position(leg.length_m, latitude_deg, longitude_deg, leg.end_azimuth_deg);
+      legs.push_back(std::move(leg));
+    }
+
+    // Turn k joins leg k and leg k + 1 at waypoint k + 1: its signed heading
+    // change and tangent distance at the configured bank.
+    const std::size_t turns = legs.size() - 1;
+    const double radius_m = speed_mps_ * speed_mps_ / (kGravity_mps2 * std::tan(target.bank_rad));
+    std::vector<double> change_rad(turns);
+    std::vector<double> tangent_m(turns);
+    for (std::size_t k = 0; k < turns; ++k) {
+      change_rad[k] =
+          wrap_difference(deg_to_rad(legs[k + 1].start_azimuth_deg - legs[k].end_azimuth_deg));
+      tangent_m[k] = std::abs(change_rad[k]) < kMinTurn_rad
+                         ? 0.0
+                         : radius_m * std::tan(std::abs(change_rad[k]) / 2.0);
+    }
+    // read_scenario_yaml rejects waypoints too close for their turns; a
+    // scenario built in code that has them gets tighter turns (a steeper bank)
+    // that fit: each turn shrinks by the worst ratio of its two legs, so that
+    // no leg is consumed beyond its length.
+    std::vector<double> scale(turns, 1.0);
+    for (std::size_t leg = 0; leg < legs.size(); ++leg) {
+      const double taken_m =
+          (leg > 0 ? tangent_m[leg - 1] : 0.0) + (leg < turns ? tangent_m[leg] : 0.0);
+      if (taken_m <= legs[leg].length_m) continue;
+      const double ratio = legs[leg].length_m / taken_m;
+      if (leg > 0) scale[leg - 1] = std::min(scale[leg - 1], ratio);
+      if (leg < turns) scale[leg] = std::min(scale[leg], ratio);
+    }
+    for (std::size_t k = 0; k < turns; ++k) tangent_m[k] *= scale[k];
+
+    double distance_m = 0.0;
+    for (std::size_t i = 0; i < legs.size(); ++i) {
+      const double begin_m = i > 0 ? tangent_m[i - 1] : 0.0;
+      const double end_m = legs[i].length_m - (i < turns ? tangent_m[i] : 0.0);
+      segments_.push_back({Leg{legs[i].line, begin_m}, distance_m, end_m - begin_m});
+      distance_m += end_m - begin_m;
+      if (i < turns && tangent_m[i] > 0.0) {
+        Segment turn = make_turn(legs[i], end_m, legs[i + 1], tangent_m[i], change_rad[i]);
+        turn.start_distance_m = distance_m;
+        distance_m += turn.length_m;
+        segments_.push_back(std::move(turn));
+      }
+    }
+    arrival_time_s_ = start_time_s_ + distance_m / speed_mps_;
+  }
+
+  // The arc from `in` at in_end_m to `out` at tangent_m (its tangent points),
+  // turning by change_rad.
+  static Segment make_turn(const LegGeometry& in, double in_end_m, const LegGeometry& out,
+                           double tangent_m, double change_rad) {
+    double in_latitude_deg = 0.0;
+    double in_longitude_deg = 0.0;
+    double in_azimuth_deg = 0.0;
+    in.line.Position(in_end_m, in_latitude_deg, in_longitude_deg, in_azimuth_deg);
+    double out_latitude_deg = 0.0;
+    double out_longitude_deg = 0.0;
+    out.line.Position(tangent_m, out_latitude_deg, out_longitude_deg);
+    // The centre lies one radius abeam of the entry point, on the side of the
+    // turn: to the right (heading + 90 deg) of a clockwise turn.
+    const double radius_m = tangent_m / std::tan(std::abs(change_rad) / 2.0);
+    double centre_latitude_deg = 0.0;
+    double centre_longitude_deg = 0.0;
+    GeographicLib::Geodesic::WGS84().Direct(in_latitude_deg, in_longitude_deg,
+                                            in_azimuth_deg + (change_rad > 0.0 ? 90.0 : -90.0),
+                                            radius_m, centre_latitude_deg, centre_longitude_deg);
+    const SiteFrame centre(
+        {deg_to_rad(centre_latitude_deg), deg_to_rad(centre_longitude_deg), 0.0});
+    const Eigen::Vector3d entry_m = centre.enu_from_ecef(
+        geodetic_to_ecef({deg_to_rad(in_latitude_deg), deg_to_rad(in_longitude_deg), 0.0}));
+    const Eigen::Vector3d exit_m = centre.enu_from_ecef(
+        geodetic_to_ecef({deg_to_rad(out_latitude_deg), deg_to_rad(out_longitude_deg), 0.0}));
+    Turn turn{centre,
+              entry_m.head<2>().norm(),
+              exit_m.head<2>().norm(),
+              std::atan2(entry_m.x(), entry_m.y()),
+              0.0,
+              entry_m.z(),
+              exit_m.z()};
+    // The bearing from the centre turns by the heading change (both below pi).
+    turn.sweep_rad = wrap_difference(std::atan2(exit_m.x(), exit_m.y()) - turn.bearing_start_rad);
+    const double length_m =
+        0.5 * (turn.radius_start_m + turn.radius_end_m) * std::abs(turn.sweep_rad);
+    return {turn, 0.0, length_m};
+  }
+
+  std::vector<Segment> segments_;
   double altitude_m_;
   double speed_mps_;
   double start_time_s_;

@@ -1,6 +1,7 @@
 #include "radbias/solver.h"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -39,6 +40,28 @@ class EquilibratedLdlt {
   Eigen::LDLT<Eigen::MatrixXd> ldlt_;
   bool ok_ = false;
 };
+
+constexpr double kLongestBucket_s = 120.0;
+constexpr double kShortestBucket_s = 30.0;
+constexpr double kClustersPerParameter = 4.0;
+
+// The bucket that gives kClustersPerParameter clusters per unknown over the
+// summed time span of the targets' observations, within [30, 120] s.
+double automatic_bucket_s(const std::vector<Observation>& observations,
+                          const std::vector<bool>& used, int parameters) {
+  std::map<std::uint32_t, std::pair<double, double>> span_s;
+  for (std::size_t k = 0; k < observations.size(); ++k) {
+    if (!used.empty() && !used[k]) continue;
+    const Observation& obs = observations[k];
+    auto [it, inserted] = span_s.try_emplace(obs.target_id, obs.time_s, obs.time_s);
+    it->second.first = std::min(it->second.first, obs.time_s);
+    it->second.second = std::max(it->second.second, obs.time_s);
+  }
+  double total_s = 0.0;
+  for (const auto& [target, span] : span_s) total_s += span.second - span.first;
+  return std::clamp(total_s / (kClustersPerParameter * parameters), kShortestBucket_s,
+                    kLongestBucket_s);
+}
 
 }  // namespace
 
@@ -86,6 +109,9 @@ Result<WlsSolution> solve_wls(const std::vector<Observation>& observations,
   solution.x = ldlt.solve(normal.b());
   solution.inverse_normal = ldlt.solve(Eigen::MatrixXd::Identity(p, p));
 
+  solution.cluster_bucket_s = options.cluster_bucket_s > 0.0
+                                  ? options.cluster_bucket_s
+                                  : automatic_bucket_s(observations, used, p);
   // Per cluster (one target over one time bucket, all radar pairs): its
   // information C_c and its score G_c = sum H_k^T Q_k r_k at the solution.
   std::map<std::pair<std::uint32_t, long long>, int> cluster_index;
@@ -97,7 +123,7 @@ Result<WlsSolution> solve_wls(const std::vector<Observation>& observations,
     const Eigen::Vector3d residual = obs.z_m - obs.predict(solution.x, layout);
     solution.chi_square += residual.dot(obs.weight * residual);
     const auto key = std::make_pair(
-        obs.target_id, static_cast<long long>(std::floor(obs.time_s / options.cluster_bucket_s)));
+        obs.target_id, static_cast<long long>(std::floor(obs.time_s / solution.cluster_bucket_s)));
     const auto [it, inserted] =
         cluster_index.try_emplace(key, static_cast<int>(information.size()));
     if (inserted) {

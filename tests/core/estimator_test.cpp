@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/simulator.h"
@@ -114,6 +115,63 @@ TEST(Trajectory, CubicBSplineIsAPartitionOfUnityAndReproducesCubics) {
     EXPECT_NEAR(p.z(), 5.0, 1e-12);
   }
 }
+
+}  // namespace
+}  // namespace radbias
+
+namespace radbias {
+namespace {
+
+class TurningTargets : public ::testing::TestWithParam<EstimationMethod> {};
+
+TEST_P(TurningTargets, DoNotBiasTheEstimateBeyondItsReportedSpread) {
+  const auto scenario = io::read_scenario_yaml("scenarios/three-radar-turning.yaml");
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  const std::vector<Radar> radars = scenario_radars(*scenario);
+  constexpr int kRuns = 12;
+  const int parameters = 3 * static_cast<int>(radars.size());
+  std::vector<double> sum(parameters, 0.0);
+  std::vector<double> sum_std(parameters, 0.0);
+  EstimatorOptions options;
+  options.method = GetParam();
+  int restarts = 0;
+  for (int run = 0; run < kRuns; ++run) {
+    std::vector<Plot> plots;
+    for (const SimulatedPlot& p : simulate(*scenario, 500 + run)) plots.push_back(p.plot);
+    const auto estimate = estimate_biases(radars, plots, options);
+    ASSERT_TRUE(estimate.ok()) << estimate.error();
+    restarts += estimate->sync.manoeuvre_restarts;
+    for (int k = 0; k < parameters; ++k) {
+      const RadarEstimate& r = estimate->radars[k / 3];
+      const double values[3] = {r.bias.range_offset_m, r.bias.range_gain,
+                                r.bias.azimuth_offset_rad};
+      const double stds[3] = {r.std.range_offset_m, r.std.range_gain, r.std.azimuth_offset_rad};
+      sum[k] += values[k % 3];
+      sum_std[k] += stds[k % 3];
+    }
+  }
+  EXPECT_GT(restarts, 0) << "the turns should exercise the manoeuvre gate";
+  for (int k = 0; k < parameters; ++k) {
+    const RadarBias& truth = scenario->radars[k / 3].bias;
+    const double t[3] = {truth.range_offset_m, truth.range_gain, truth.azimuth_offset_rad};
+    const double bias = sum[k] / kRuns - t[k % 3];
+    const double reported = sum_std[k] / kRuns;
+    std::printf("%s radar %d parameter %d: mean - truth %10.3g, reported std %10.3g (%.2f)\n",
+                to_string(GetParam()).c_str(), k / 3 + 1, k % 3, bias, reported, bias / reported);
+    // The mean of 12 runs has a standard error of 0.29 reported sigma; a turn
+    // bias beyond one reported sigma would show. Single-pass WLS keeps its
+    // linearisation error besides (3 % of each bias, wls_test.cpp): its
+    // azimuth offsets come out 0.3 mrad low here, as on straight flights.
+    const double linearisation = GetParam() == EstimationMethod::kWls ? 0.03 : 0.0;
+    EXPECT_LT(std::abs(bias), reported + linearisation * std::abs(t[k % 3]))
+        << "radar " << k / 3 + 1 << " parameter " << k % 3;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryMethod, TurningTargets,
+                         ::testing::Values(EstimationMethod::kWls, EstimationMethod::kIterated,
+                                           EstimationMethod::kMl),
+                         [](const auto& info) { return to_string(info.param); });
 
 }  // namespace
 }  // namespace radbias

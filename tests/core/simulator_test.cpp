@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <GeographicLib/Geodesic.hpp>
+#include <GeographicLib/GeodesicLine.hpp>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -17,6 +18,8 @@
 #include <utility>
 #include <vector>
 
+#include "radbias/bound.h"
+#include "radbias/estimator.h"
 #include "radbias/geodesy.h"
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/measurement.h"
@@ -447,23 +450,279 @@ TEST(SimulatorTest, GoldenValuesPinTheRandomStream) {
   EXPECT_NEAR(noise1.range_m, -15.126958457767614, 1e-6);
 }
 
+// The geometry a fly-by turn must have (standard gravity, the turn rate
+// omega = g tan(bank) / v): radius R = v / omega, tangent distance
+// d = R tan(|dpsi| / 2) taken from each leg, arc length R |dpsi|.
+struct TurnGeometry {
+  double leg_in_m = 0.0;    // length of the incoming leg's geodesic
+  double leg_out_m = 0.0;   // length of the outgoing leg's geodesic
+  double change_rad = 0.0;  // signed heading change at the waypoint, > 0 clockwise
+  double radius_m = 0.0;
+  double tangent_m = 0.0;
+  double entry_s = 0.0;  // time at which the turn starts
+  double exit_s = 0.0;   // and ends
+};
+
+constexpr double kGravity_mps2 = 9.80665;
+
+TurnGeometry turn_geometry(const SimulatedTarget& target) {
+  const GeographicLib::Geodesic& wgs84 = GeographicLib::Geodesic::WGS84();
+  const Waypoint& a = target.waypoints[0];
+  const Waypoint& w = target.waypoints[1];
+  const Waypoint& b = target.waypoints[2];
+  TurnGeometry g;
+  double azimuth_a_deg = 0.0;
+  double azimuth_in_deg = 0.0;
+  double azimuth_out_deg = 0.0;
+  double azimuth_b_deg = 0.0;
+  wgs84.Inverse(rad_to_deg(a.latitude_rad), rad_to_deg(a.longitude_rad), rad_to_deg(w.latitude_rad),
+                rad_to_deg(w.longitude_rad), g.leg_in_m, azimuth_a_deg, azimuth_in_deg);
+  wgs84.Inverse(rad_to_deg(w.latitude_rad), rad_to_deg(w.longitude_rad), rad_to_deg(b.latitude_rad),
+                rad_to_deg(b.longitude_rad), g.leg_out_m, azimuth_out_deg, azimuth_b_deg);
+  g.change_rad = wrap_difference(deg_to_rad(azimuth_out_deg - azimuth_in_deg));
+  g.radius_m = target.speed_mps * target.speed_mps / (kGravity_mps2 * std::tan(target.bank_rad));
+  g.tangent_m = g.radius_m * std::tan(std::abs(g.change_rad) / 2.0);
+  g.entry_s = target.start_time_s + (g.leg_in_m - g.tangent_m) / target.speed_mps;
+  g.exit_s = g.entry_s + g.radius_m * std::abs(g.change_rad) / target.speed_mps;
+  return g;
+}
+
+// The last instant at which the target flies, by bisection (to 1e-7 s).
+double arrival_time_s(const SimulatedTarget& target) {
+  double flying_s = target.start_time_s;
+  double landed_s = flying_s + 1.0;
+  while (target_position_ecef(target, landed_s, nullptr)) landed_s += 1000.0;
+  while (landed_s - flying_s > 1e-7) {
+    const double middle_s = 0.5 * (flying_s + landed_s);
+    (target_position_ecef(target, middle_s, nullptr) ? flying_s : landed_s) = middle_s;
+  }
+  return flying_s;
+}
+
+// The start time plus the shortened legs and the arc at the speed.
+double expected_arrival_s(const SimulatedTarget& target, const TurnGeometry& g) {
+  return target.start_time_s +
+         (g.leg_in_m + g.leg_out_m - 2.0 * g.tangent_m + g.radius_m * std::abs(g.change_rad)) /
+             target.speed_mps;
+}
+
+Eigen::Vector3d position_at(const SimulatedTarget& target, double time_s) {
+  Eigen::Vector3d position_m;
+  EXPECT_TRUE(target_position_ecef(target, time_s, &position_m)) << "t " << time_s;
+  return position_m;
+}
+
+// The heading (rad, clockwise from north) of the velocity at time_s in one
+// fixed ENU frame, so that a circle turns it at a constant rate and a
+// geodesic near the frame's origin keeps it constant.
+double heading_in(const SiteFrame& frame, const SimulatedTarget& target, double time_s) {
+  const Eigen::Vector3d velocity =
+      frame.enu_to_ecef().transpose() *
+      (position_at(target, time_s + 0.05) - position_at(target, time_s - 0.05));
+  return std::atan2(velocity.x(), velocity.y());
+}
+
+// Turns right and left, at the default bank and steeper, fast and slow.
+std::vector<SimulatedTarget> turning_targets() {
+  std::vector<SimulatedTarget> targets;
+  targets.push_back(
+      make_target(1, 250.0, 6000.0, {{45.0, 15.0}, {45.0, 16.0}, {44.4, 16.3}}, 10.0));
+  targets.push_back(make_target(2, 230.0, 8000.0, {{45.0, 15.0}, {45.5, 15.8}, {45.6, 16.9}}));
+  SimulatedTarget steep = make_target(3, 150.0, 4000.0, {{45.0, 16.0}, {45.3, 16.0}, {45.2, 15.6}});
+  steep.bank_rad = deg_to_rad(45.0);
+  targets.push_back(steep);
+  SimulatedTarget gentle =
+      make_target(4, 280.0, 9000.0, {{44.0, 15.0}, {44.8, 15.5}, {45.0, 17.5}});
+  gentle.bank_rad = deg_to_rad(10.0);
+  targets.push_back(gentle);
+  return targets;
+}
+
+TEST(SimulatorTurnTest, SpeedAndAltitudeStayConstantThroughTheTurn) {
+  const GeographicLib::Geodesic& wgs84 = GeographicLib::Geodesic::WGS84();
+  for (const SimulatedTarget& target : turning_targets()) {
+    SCOPED_TRACE("target " + std::to_string(target.id));
+    const TurnGeometry g = turn_geometry(target);
+    const double step_s = 0.2;
+    Eigen::Vector3d previous_m = position_at(target, g.entry_s - 30.0);
+    for (double time_s = g.entry_s - 30.0 + step_s; time_s < g.exit_s + 30.0; time_s += step_s) {
+      const Eigen::Vector3d position_m = position_at(target, time_s);
+      const GeodeticPoint point = ecef_to_geodetic(position_m);
+      const GeodeticPoint before = ecef_to_geodetic(previous_m);
+      EXPECT_NEAR(point.height_m, target.altitude_m, 1e-3);
+      double ground_m = 0.0;
+      wgs84.Inverse(rad_to_deg(before.latitude_rad), rad_to_deg(before.longitude_rad),
+                    rad_to_deg(point.latitude_rad), rad_to_deg(point.longitude_rad), ground_m);
+      // The chord of 0.2 s of a turn is shorter than the arc by 1e-6; the
+      // tangent-plane arc is exact to about 1e-5.
+      EXPECT_NEAR(ground_m / step_s, target.speed_mps, 3e-5 * target.speed_mps) << "t " << time_s;
+      previous_m = position_m;
+    }
+  }
+}
+
+TEST(SimulatorTurnTest, TurnRateIsGTanBankOverSpeed) {
+  for (const SimulatedTarget& target : turning_targets()) {
+    SCOPED_TRACE("target " + std::to_string(target.id));
+    const TurnGeometry g = turn_geometry(target);
+    const Waypoint& w = target.waypoints[1];
+    const SiteFrame frame({w.latitude_rad, w.longitude_rad, 0.0});
+    const double rate_radps = kGravity_mps2 * std::tan(target.bank_rad) / target.speed_mps;
+    // A realistic rate: 0.3-6 deg/s over these speeds and banks.
+    EXPECT_GT(rad_to_deg(rate_radps), 0.3);
+    EXPECT_LT(rad_to_deg(rate_radps), 6.0);
+    const double sign = g.change_rad > 0.0 ? 1.0 : -1.0;
+    // Inside the turn (away from its ends by the finite-difference step).
+    for (double time_s = g.entry_s + 1.0; time_s < g.exit_s - 1.0; time_s += 2.0) {
+      const double rate = wrap_difference(heading_in(frame, target, time_s + 0.5) -
+                                          heading_in(frame, target, time_s - 0.5));
+      EXPECT_NEAR(rate, sign * rate_radps, 2e-3 * rate_radps) << "t " << time_s;
+    }
+    // On the legs, before and after it, the heading does not change.
+    for (double time_s : {g.entry_s - 60.0, g.entry_s - 2.0, g.exit_s + 2.0, g.exit_s + 60.0}) {
+      const double rate = wrap_difference(heading_in(frame, target, time_s + 0.5) -
+                                          heading_in(frame, target, time_s - 0.5));
+      EXPECT_LT(std::abs(rate), 1e-3 * rate_radps) << "t " << time_s;
+    }
+  }
+}
+
+TEST(SimulatorTurnTest, HeadingChangeEqualsTheLegHeadingChange) {
+  const GeographicLib::Geodesic& wgs84 = GeographicLib::Geodesic::WGS84();
+  for (const SimulatedTarget& target : turning_targets()) {
+    SCOPED_TRACE("target " + std::to_string(target.id));
+    const TurnGeometry g = turn_geometry(target);
+    const Waypoint& w = target.waypoints[1];
+    const SiteFrame frame({w.latitude_rad, w.longitude_rad, 0.0});
+    // In the frame of the waypoint the legs keep the geodesic azimuths they
+    // have at the waypoint.
+    double distance_m = 0.0;
+    double in_deg = 0.0;
+    double in_end_deg = 0.0;
+    double out_deg = 0.0;
+    double out_end_deg = 0.0;
+    const Waypoint& a = target.waypoints[0];
+    const Waypoint& b = target.waypoints[2];
+    wgs84.Inverse(rad_to_deg(a.latitude_rad), rad_to_deg(a.longitude_rad),
+                  rad_to_deg(w.latitude_rad), rad_to_deg(w.longitude_rad), distance_m, in_deg,
+                  in_end_deg);
+    wgs84.Inverse(rad_to_deg(w.latitude_rad), rad_to_deg(w.longitude_rad),
+                  rad_to_deg(b.latitude_rad), rad_to_deg(b.longitude_rad), distance_m, out_deg,
+                  out_end_deg);
+    const double before_rad = heading_in(frame, target, g.entry_s - 5.0);
+    const double after_rad = heading_in(frame, target, g.exit_s + 5.0);
+    EXPECT_NEAR(wrap_difference(before_rad - deg_to_rad(in_end_deg)), 0.0, 1e-5);
+    EXPECT_NEAR(wrap_difference(after_rad - deg_to_rad(out_deg)), 0.0, 1e-5);
+    EXPECT_NEAR(wrap_difference(after_rad - before_rad), g.change_rad, 2e-5);
+    // A turn worth the name: these paths turn by 30-130 degrees.
+    EXPECT_GT(std::abs(g.change_rad), deg_to_rad(30.0));
+  }
+  // Right turns (clockwise, heading increasing) and left turns are both here.
+  EXPECT_GT(turn_geometry(turning_targets()[0]).change_rad, 0.0);
+  EXPECT_LT(turn_geometry(turning_targets()[2]).change_rad, 0.0);
+}
+
+TEST(SimulatorTurnTest, PositionIsContinuousAndTheArcIsTangentToBothLegs) {
+  const GeographicLib::Geodesic& wgs84 = GeographicLib::Geodesic::WGS84();
+  for (const SimulatedTarget& target : turning_targets()) {
+    SCOPED_TRACE("target " + std::to_string(target.id));
+    const TurnGeometry g = turn_geometry(target);
+    // Every millisecond across each end of the arc the target moves v * 1 ms:
+    // a jump of a millimetre where leg and arc meet would show.
+    for (double end_s : {g.entry_s, g.exit_s}) {
+      const double step_s = 1e-3;
+      Eigen::Vector3d previous_m = position_at(target, end_s - 0.05);
+      for (double time_s = end_s - 0.05 + step_s; time_s < end_s + 0.05; time_s += step_s) {
+        const Eigen::Vector3d position_m = position_at(target, time_s);
+        EXPECT_NEAR((position_m - previous_m).norm(),
+                    target.speed_mps * step_s * (1.0 + target.altitude_m / 6.371e6), 1e-3)
+            << "t " << time_s;
+        previous_m = position_m;
+      }
+    }
+    // The arc starts on the incoming leg d before the waypoint and ends on the
+    // outgoing leg d after it: the legs are shortened, the waypoint is flown by.
+    const Waypoint& a = target.waypoints[0];
+    const Waypoint& w = target.waypoints[1];
+    const Waypoint& b = target.waypoints[2];
+    double latitude_deg = 0.0;
+    double longitude_deg = 0.0;
+    wgs84
+        .InverseLine(rad_to_deg(a.latitude_rad), rad_to_deg(a.longitude_rad),
+                     rad_to_deg(w.latitude_rad), rad_to_deg(w.longitude_rad))
+        .Position(g.leg_in_m - g.tangent_m, latitude_deg, longitude_deg);
+    const Eigen::Vector3d entry_m =
+        geodetic_to_ecef({deg_to_rad(latitude_deg), deg_to_rad(longitude_deg), target.altitude_m});
+    wgs84
+        .InverseLine(rad_to_deg(w.latitude_rad), rad_to_deg(w.longitude_rad),
+                     rad_to_deg(b.latitude_rad), rad_to_deg(b.longitude_rad))
+        .Position(g.tangent_m, latitude_deg, longitude_deg);
+    const Eigen::Vector3d exit_m =
+        geodetic_to_ecef({deg_to_rad(latitude_deg), deg_to_rad(longitude_deg), target.altitude_m});
+    EXPECT_LT((position_at(target, g.entry_s) - entry_m).norm(), 1e-3);
+    // The tangent-plane arc is R |dpsi| to 1e-5: the exit time is that close.
+    EXPECT_LT((position_at(target, g.exit_s) - exit_m).norm(),
+              1e-5 * g.radius_m * std::abs(g.change_rad) + 1e-3);
+    // Closest approach to the waypoint: R (1 / cos(dpsi / 2) - 1) on the
+    // ground, larger by h / (earth radius) at altitude h.
+    const Eigen::Vector3d waypoint_m =
+        geodetic_to_ecef({w.latitude_rad, w.longitude_rad, target.altitude_m});
+    double closest_m = 1e300;
+    for (double time_s = g.entry_s; time_s <= g.exit_s; time_s += 0.05) {
+      closest_m = std::min(closest_m, (position_at(target, time_s) - waypoint_m).norm());
+    }
+    EXPECT_NEAR(closest_m,
+                g.radius_m * (1.0 / std::cos(g.change_rad / 2.0) - 1.0) *
+                    (1.0 + target.altitude_m / 6.371e6),
+                1e-4 * g.radius_m);
+    // The flight takes the shortened legs and the arc (R |dpsi| to 1e-5).
+    EXPECT_NEAR(arrival_time_s(target), expected_arrival_s(target, g),
+                1e-5 * g.radius_m * std::abs(g.change_rad) / target.speed_mps + 1e-6);
+  }
+}
+
+TEST(SimulatorTurnTest, TurnsAreTightenedWhenALegIsTooShortForThem) {
+  // Read from a file such waypoints are an error (ScenarioReaderTest); built
+  // in code, the turns are tightened so that each leg is at most consumed.
+  const SimulatedTarget target =
+      make_target(1, 250.0, 6000.0, {{45.0, 15.0}, {45.0, 15.1}, {44.5, 15.1}, {44.5, 15.5}});
+  const GeographicLib::Geodesic& wgs84 = GeographicLib::Geodesic::WGS84();
+  double total_m = 0.0;
+  for (std::size_t i = 0; i + 1 < target.waypoints.size(); ++i) {
+    double leg_m = 0.0;
+    const Waypoint& a = target.waypoints[i];
+    const Waypoint& b = target.waypoints[i + 1];
+    wgs84.Inverse(rad_to_deg(a.latitude_rad), rad_to_deg(a.longitude_rad),
+                  rad_to_deg(b.latitude_rad), rad_to_deg(b.longitude_rad), leg_m);
+    total_m += leg_m;
+  }
+  Eigen::Vector3d previous_m = position_at(target, 0.0);
+  double flown_s = 0.0;
+  while (target_position_ecef(target, flown_s + 0.1, nullptr)) {
+    flown_s += 0.1;
+    const Eigen::Vector3d position_m = position_at(target, flown_s);
+    EXPECT_NEAR((position_m - previous_m).norm(), 25.0, 0.05) << "t " << flown_s;
+    previous_m = position_m;
+  }
+  // Shorter than the legs (it cut the corners), longer than nothing.
+  EXPECT_LT(flown_s * 250.0, total_m - 1000.0);
+  EXPECT_GT(flown_s * 250.0, 0.5 * total_m);
+}
+
 TEST(SimulatorTest, TargetFliesAtTheConfiguredSpeedAndAltitude) {
   const SimulatedTarget target =
       make_target(1, 230.0, 7500.0, {{45.0, 15.0}, {45.5, 15.8}, {45.1, 16.9}}, 20.0);
-  const GeographicLib::Geodesic& wgs84 = GeographicLib::Geodesic::WGS84();
-  double leg1_m = 0.0;
-  double leg2_m = 0.0;
-  wgs84.Inverse(45.0, 15.0, 45.5, 15.8, leg1_m);
-  wgs84.Inverse(45.5, 15.8, 45.1, 16.9, leg2_m);
-  const double arrival_s = 20.0 + (leg1_m + leg2_m) / 230.0;
+  const TurnGeometry g = turn_geometry(target);
+  const double arrival_s = arrival_time_s(target);
+  EXPECT_NEAR(arrival_s, expected_arrival_s(target, g), 1e-3);
 
   Eigen::Vector3d position_m;
   EXPECT_FALSE(target_position_ecef(target, 19.99, &position_m));
   EXPECT_FALSE(target_position_ecef(target, arrival_s + 0.01, &position_m));
 
-  // At the start, the turn and the end it is at its waypoints.
+  // At the start and the end it is at its first and last waypoints.
   const std::vector<std::tuple<double, double, double>> at_waypoints = {
-      {20.0, 45.0, 15.0}, {20.0 + leg1_m / 230.0, 45.5, 15.8}, {arrival_s - 1e-9, 45.1, 16.9}};
+      {20.0, 45.0, 15.0}, {arrival_s - 1e-9, 45.1, 16.9}};
   for (const auto& [time_s, lat_deg, lon_deg] : at_waypoints) {
     ASSERT_TRUE(target_position_ecef(target, time_s, &position_m));
     const Eigen::Vector3d expected_m =
@@ -471,6 +730,7 @@ TEST(SimulatorTest, TargetFliesAtTheConfiguredSpeedAndAltitude) {
     EXPECT_LT((position_m - expected_m).norm(), 1e-3) << "t " << time_s;
   }
 
+  const GeographicLib::Geodesic& wgs84 = GeographicLib::Geodesic::WGS84();
   const double earth_radius_m = 6.371e6;
   Eigen::Vector3d previous_m;
   ASSERT_TRUE(target_position_ecef(target, 21.0, &previous_m));
@@ -479,19 +739,16 @@ TEST(SimulatorTest, TargetFliesAtTheConfiguredSpeedAndAltitude) {
     const GeodeticPoint point = ecef_to_geodetic(position_m);
     const GeodeticPoint before = ecef_to_geodetic(previous_m);
     EXPECT_NEAR(point.height_m, 7500.0, 1e-3);
-    // Ground speed along the ellipsoid is the configured speed (except in the
-    // one second that holds the waypoint, where the path bends).
+    // Ground speed along the ellipsoid is the configured speed, in the turn
+    // too (where the 1 s chord is shorter than the arc by 1.5e-5).
     double ground_m = 0.0;
     wgs84.Inverse(rad_to_deg(before.latitude_rad), rad_to_deg(before.longitude_rad),
                   rad_to_deg(point.latitude_rad), rad_to_deg(point.longitude_rad), ground_m);
-    const bool spans_waypoint = std::abs(time_s - 0.5 - (20.0 + leg1_m / 230.0)) < 0.5;
-    if (!spans_waypoint) {
-      EXPECT_NEAR(ground_m, 230.0, 1e-6) << "t " << time_s;
-      // In ECEF the speed is larger by the altitude over the earth radius.
-      EXPECT_NEAR((position_m - previous_m).norm(), 230.0 * (1.0 + 7500.0 / earth_radius_m),
-                  230.0 * 5e-4)
-          << "t " << time_s;
-    }
+    EXPECT_NEAR(ground_m, 230.0, 230.0 * 3e-5) << "t " << time_s;
+    // In ECEF the speed is larger by the altitude over the earth radius.
+    EXPECT_NEAR((position_m - previous_m).norm(), 230.0 * (1.0 + 7500.0 / earth_radius_m),
+                230.0 * 5e-4)
+        << "t " << time_s;
     previous_m = position_m;
   }
 }
@@ -599,6 +856,170 @@ TEST(ShippedScenarioTest, ThreeRadarLoadsAndEveryTargetIsSeenByTwo) {
   expect_usable_scenario("scenarios/three-radar.yaml");
 }
 
+Scenario shipped_scenario(const std::string& file) {
+  const Result<Scenario> scenario =
+      io::read_scenario_yaml(std::string(RADBIAS_SOURCE_DIR) + "/scenarios/" + file);
+  EXPECT_TRUE(scenario.ok()) << scenario.error();
+  return scenario.ok() ? *scenario : Scenario{};
+}
+
+// The heading changes (rad, signed) at the interior waypoints of a path.
+std::vector<double> heading_changes_rad(const SimulatedTarget& target) {
+  const GeographicLib::Geodesic& wgs84 = GeographicLib::Geodesic::WGS84();
+  std::vector<double> changes;
+  double previous_end_deg = 0.0;
+  for (std::size_t i = 0; i + 1 < target.waypoints.size(); ++i) {
+    const Waypoint& a = target.waypoints[i];
+    const Waypoint& b = target.waypoints[i + 1];
+    double distance_m = 0.0;
+    double start_deg = 0.0;
+    double end_deg = 0.0;
+    wgs84.Inverse(rad_to_deg(a.latitude_rad), rad_to_deg(a.longitude_rad),
+                  rad_to_deg(b.latitude_rad), rad_to_deg(b.longitude_rad), distance_m, start_deg,
+                  end_deg);
+    if (i > 0) changes.push_back(wrap_difference(deg_to_rad(start_deg - previous_end_deg)));
+    previous_end_deg = end_deg;
+  }
+  return changes;
+}
+
+TEST(ShippedScenarioTest, PaperPathsFlyOneTargetPastThePapersRadars) {
+  const Scenario paper = shipped_scenario("paper-two-radar.yaml");
+  ASSERT_EQ(paper.radars.size(), 2u);
+  for (const std::string file : {"paper-path1.yaml", "paper-path2.yaml"}) {
+    SCOPED_TRACE(file);
+    const Scenario scenario = shipped_scenario(file);
+    ASSERT_EQ(scenario.radars.size(), 2u);
+    for (std::size_t i = 0; i < 2; ++i) {
+      const SimulatedRadar& a = scenario.radars[i];
+      const SimulatedRadar& b = paper.radars[i];
+      EXPECT_EQ(a.radar.id, b.radar.id);
+      EXPECT_EQ(a.radar.site.latitude_rad, b.radar.site.latitude_rad);
+      EXPECT_EQ(a.radar.site.longitude_rad, b.radar.site.longitude_rad);
+      EXPECT_EQ(a.radar.site.height_m, b.radar.site.height_m);
+      EXPECT_EQ(a.radar.noise.sigma_range_m, b.radar.noise.sigma_range_m);
+      EXPECT_EQ(a.radar.noise.sigma_elevation_rad, b.radar.noise.sigma_elevation_rad);
+      EXPECT_EQ(a.radar.noise.sigma_azimuth_rad, b.radar.noise.sigma_azimuth_rad);
+      EXPECT_EQ(a.radar.scan_period_s, b.radar.scan_period_s);
+      EXPECT_EQ(a.scan_phase_s, b.scan_phase_s);
+      EXPECT_EQ(a.max_range_m, b.max_range_m);
+      EXPECT_EQ(a.bias.range_offset_m, b.bias.range_offset_m);
+      EXPECT_EQ(a.bias.range_gain, b.bias.range_gain);
+      EXPECT_EQ(a.bias.azimuth_offset_rad, b.bias.azimuth_offset_rad);
+    }
+    // One path per Monte-Carlo table, at the paper's altitude, seen by both
+    // radars over its whole flight, with plots for 900-1300 s.
+    ASSERT_EQ(scenario.targets.size(), 1u);
+    EXPECT_EQ(scenario.targets[0].altitude_m, 6000.0);
+    const std::vector<SimulatedPlot> plots = simulate(scenario, scenario.seed);
+    std::map<std::uint16_t, int> per_radar;
+    for (const SimulatedPlot& p : plots) ++per_radar[p.plot.radar_id];
+    EXPECT_GT(per_radar[1], 440);
+    EXPECT_GT(per_radar[2], 440);
+    EXPECT_GT(share_seen_by_two(scenario, plots, scenario.targets[0]), 0.95);
+    expect_scan_timing(scenario, plots);
+  }
+}
+
+// Deg (scaled) of the estimate and the Cramer-Rao bound of a shipped scenario.
+struct Observedness {
+  double deg = 0.0;
+  std::vector<RadarEstimate> bound;
+};
+
+Observedness measure_observedness(const Scenario& scenario,
+                                  const std::vector<SimulatedPlot>& plots) {
+  Observedness result;
+  std::vector<Plot> measured;
+  for (const SimulatedPlot& p : plots) measured.push_back(p.plot);
+  EstimatorOptions options;
+  options.deg_kind = DegKind::kScaled;
+  options.method = EstimationMethod::kWls;
+  const Result<Estimate> estimate = estimate_biases(scenario_radars(scenario), measured, options);
+  EXPECT_TRUE(estimate.ok()) << estimate.error();
+  if (estimate.ok()) result.deg = estimate->deg;
+  const Result<BiasBound> bound = cramer_rao_bound(scenario, plots, EstimatorOptions{});
+  EXPECT_TRUE(bound.ok()) << bound.error();
+  if (bound.ok()) result.bound = bound->radars;
+  return result;
+}
+
+TEST(ShippedScenarioTest, PaperPath2IsFarWorseObservedThanPath1) {
+  const Scenario path1 = shipped_scenario("paper-path1.yaml");
+  const Scenario path2 = shipped_scenario("paper-path2.yaml");
+  const std::vector<SimulatedPlot> plots1 = simulate(path1, 1);
+  // Path 1 goes round both radars: its bearings from each span more than a
+  // half circle (360 deg less the widest gap between bearings).
+  std::map<std::uint16_t, std::vector<double>> bearings_deg;
+  for (const SimulatedPlot& p : plots1) {
+    bearings_deg[p.plot.radar_id].push_back(rad_to_deg(p.truth.azimuth_rad));
+  }
+  for (auto& [radar_id, bearings] : bearings_deg) {
+    std::sort(bearings.begin(), bearings.end());
+    double widest_gap_deg = 360.0 - bearings.back() + bearings.front();
+    for (std::size_t i = 0; i + 1 < bearings.size(); ++i) {
+      widest_gap_deg = std::max(widest_gap_deg, bearings[i + 1] - bearings[i]);
+    }
+    EXPECT_GT(360.0 - widest_gap_deg, 180.0) << "radar " << radar_id;
+  }
+  // Measured, not assumed (method.md section 6): scaled Deg and the bound.
+  const Observedness one = measure_observedness(path1, plots1);
+  const Observedness two = measure_observedness(path2, simulate(path2, 1));
+  EXPECT_GT(one.deg, 1e-2);
+  EXPECT_GT(one.deg, 5.0 * two.deg);
+  ASSERT_EQ(one.bound.size(), 2u);
+  ASSERT_EQ(two.bound.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    SCOPED_TRACE("radar " + std::to_string(i + 1));
+    const RadarBias& std1 = one.bound[i].std;
+    const RadarBias& std2 = two.bound[i].std;
+    // Path 1 near the paper's published spread (18 m, 0.015 %, 0.8 mrad).
+    EXPECT_LT(std1.range_offset_m, 30.0);
+    EXPECT_LT(std1.range_gain, 3e-4);
+    EXPECT_LT(std1.azimuth_offset_rad, 0.6e-3);
+    // Path 2 several times worse in range, like the paper's (57 m, 0.14 %).
+    EXPECT_GT(std2.range_offset_m, 4.0 * std1.range_offset_m);
+    EXPECT_GT(std2.range_gain, 4.0 * std1.range_gain);
+    EXPECT_GT(std2.azimuth_offset_rad, 1.3 * std1.azimuth_offset_rad);
+  }
+}
+
+TEST(ShippedScenarioTest, RadialPath2IsSeenAtOneBearingAndAllButUnobservable) {
+  const Scenario path1 = shipped_scenario("paper-path1.yaml");
+  const Scenario radial = shipped_scenario("paper-path2-radial.yaml");
+  const std::vector<SimulatedPlot> plots = simulate(radial, 1);
+  // Both radars see the target within a degree of east all the time.
+  for (const SimulatedPlot& p : plots) {
+    EXPECT_LT(std::abs(wrap_difference(p.truth.azimuth_rad - kPi / 2.0)), deg_to_rad(2.0));
+  }
+  const Observedness one = measure_observedness(path1, simulate(path1, 1));
+  const Observedness two = measure_observedness(radial, plots);
+  EXPECT_GT(one.deg, 1e3 * two.deg);
+  ASSERT_EQ(two.bound.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_GT(two.bound[i].std.range_offset_m, 10.0 * one.bound[i].std.range_offset_m);
+    EXPECT_GT(two.bound[i].std.range_gain, 10.0 * one.bound[i].std.range_gain);
+  }
+}
+
+TEST(ShippedScenarioTest, ThreeRadarTurningHasTurnsOfNinetyDegreesAndMore) {
+  expect_usable_scenario("scenarios/three-radar-turning.yaml");
+  const Scenario scenario = shipped_scenario("three-radar-turning.yaml");
+  EXPECT_EQ(scenario.radars.size(), 3u);
+  EXPECT_GE(scenario.targets.size(), 5u);
+  int wide_turns = 0;
+  int turning_targets = 0;
+  int straight_targets = 0;
+  for (const SimulatedTarget& target : scenario.targets) {
+    const std::vector<double> changes = heading_changes_rad(target);
+    (changes.empty() ? straight_targets : turning_targets) += 1;
+    for (double change : changes) wide_turns += std::abs(change) >= deg_to_rad(90.0) ? 1 : 0;
+  }
+  EXPECT_GE(wide_turns, 4);
+  EXPECT_GE(turning_targets, 5);
+  EXPECT_GE(straight_targets, 1);  // the comparison
+}
+
 // Writes `text` to a fresh file and returns its path.
 std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + name;
@@ -660,6 +1081,7 @@ TEST(ScenarioReaderTest, ReadsEveryField) {
   EXPECT_EQ(target.speed_mps, 250.0);
   EXPECT_EQ(target.altitude_m, 6000.0);
   EXPECT_EQ(target.start_time_s, 5.0);
+  EXPECT_DOUBLE_EQ(target.bank_rad, deg_to_rad(25.0));  // the default
   ASSERT_EQ(target.waypoints.size(), 2u);
   EXPECT_DOUBLE_EQ(target.waypoints[1].latitude_rad, deg_to_rad(44.5));
   EXPECT_DOUBLE_EQ(target.waypoints[1].longitude_rad, deg_to_rad(17.5));
@@ -705,6 +1127,25 @@ TEST(ScenarioReaderTest, BadScenariosFailNamingFileAndLine) {
            "  - {id: 101, speed_mps: 200, altitude_m: 5000, waypoints: [[45, 15], [45, 16]]}\n",
        23, "duplicate"},
       {"bad_yaml", replace(kValidScenario, "altitude_m: 6000", "altitude_m: [6000"), 21, ""},
+      {"zero_bank",
+       replace(kValidScenario, "start_time_s: 5\n", "start_time_s: 5\n    bank_deg: 0\n"), 22,
+       "bank_deg"},
+      {"steep_bank",
+       replace(kValidScenario, "start_time_s: 5\n", "start_time_s: 5\n    bank_deg: 61\n"), 22,
+       "bank_deg"},
+      {"text_bank",
+       replace(kValidScenario, "start_time_s: 5\n", "start_time_s: 5\n    bank_deg: steep\n"), 22,
+       "bank_deg"},
+      // 7.9 km east, then south: the 90 deg turn at 250 m/s and 25 deg bank
+      // has a radius of 13.7 km and takes 13.7 km of each leg.
+      {"turn_too_wide",
+       replace(kValidScenario, "[[45.5, 15.5], [44.5, 17.5]]",
+               "[[45.5, 15.5], [45.5, 15.6], [44.5, 15.6]]"),
+       22, "take 13.7 km"},
+      {"reversal",
+       replace(kValidScenario, "[[45.5, 15.5], [44.5, 17.5]]",
+               "[[45.5, 15.5], [45.5, 16.5], [45.5, 15.0]]"),
+       22, "reverses"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
@@ -715,6 +1156,21 @@ TEST(ScenarioReaderTest, BadScenariosFailNamingFileAndLine) {
     EXPECT_EQ(scenario.error().rfind(prefix, 0), 0u) << scenario.error();
     EXPECT_NE(scenario.error().find(c.says), std::string::npos) << scenario.error();
   }
+}
+
+TEST(ScenarioReaderTest, ReadsTheBankAngleOfTurns) {
+  const std::string text =
+      replace(replace(kValidScenario, "start_time_s: 5\n", "start_time_s: 5\n    bank_deg: 30\n"),
+              "[[45.5, 15.5], [44.5, 17.5]]", "[[45.5, 15.5], [45.5, 16.5], [44.5, 16.5]]");
+  const Result<Scenario> scenario = io::read_scenario_yaml(write_temp("bank.yaml", text));
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  EXPECT_DOUBLE_EQ(scenario->targets[0].bank_rad, deg_to_rad(30.0));
+  // A steeper bank makes a tighter turn: the 7.9 km leg of turn_too_wide
+  // takes a 90 deg turn at 250 m/s from a bank of 45 deg (radius 6.4 km).
+  const std::string tight =
+      replace(replace(kValidScenario, "start_time_s: 5\n", "start_time_s: 5\n    bank_deg: 45\n"),
+              "[[45.5, 15.5], [44.5, 17.5]]", "[[45.5, 15.5], [45.5, 15.6], [44.5, 15.6]]");
+  EXPECT_TRUE(io::read_scenario_yaml(write_temp("tight.yaml", tight)).ok());
 }
 
 TEST(ScenarioReaderTest, MissingFileFailsNamingIt) {

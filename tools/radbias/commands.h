@@ -11,5 +11,7 @@ using Command = std::function<int()>;
 
 Command add_simulate_command(CLI::App& app);
 Command add_estimate_command(CLI::App& app);
+Command add_montecarlo_command(CLI::App& app);
+Command add_trace_command(CLI::App& app);
 
 }  // namespace radbias::tools

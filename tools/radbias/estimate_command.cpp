@@ -23,7 +23,7 @@ struct EstimateArgs {
   bool prune = false;
   bool elevation = false;
   bool table = false;
-  double cluster_s = 120.0;
+  double cluster_s = 0.0;  // automatic
   double knot_spacing_s = 10.0;
 };
 
@@ -96,8 +96,9 @@ Command add_estimate_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--elevation", args->elevation, "also estimate each radar's elevation offset");
   sub->add_option("--cluster-s", args->cluster_s,
-                  "time bucket of the cluster jackknife covariance, seconds")
-      ->check(CLI::PositiveNumber)
+                  "time bucket of the cluster jackknife covariance, seconds (0: 120 s, "
+                  "shortened towards 30 s for short recordings)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   sub->add_flag("--table", args->table, "print a table for people (drg in %, da in mrad)");
   return [args] { return run_estimate(*args); };

@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
   std::map<std::string, radbias::tools::Command> commands;
   commands["simulate"] = radbias::tools::add_simulate_command(app);
   commands["estimate"] = radbias::tools::add_estimate_command(app);
+  commands["montecarlo"] = radbias::tools::add_montecarlo_command(app);
+  commands["trace"] = radbias::tools::add_trace_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

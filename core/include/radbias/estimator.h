@@ -64,11 +64,12 @@ struct Estimate {
   SyncCounters sync;
   int observations_total = 0;
   int observations_used = 0;
-  double deg = 0.0;       // Deg of the used set, of deg_kind
-  double deg_all = 0.0;   // Deg of all observations, of deg_kind
-  int plots_used = 0;     // ml: plots in the likelihood
-  int iterations = 1;     // Gauss-Newton iterations (1 for wls)
-  bool converged = true;  // the iterated methods met the step tolerance
+  double deg = 0.0;               // Deg of the used set, of deg_kind
+  double deg_all = 0.0;           // Deg of all observations, of deg_kind
+  int plots_used = 0;             // ml: plots in the likelihood
+  int segments_undetermined = 0;  // ml: trajectory segments left out (too few plots)
+  int iterations = 1;             // Gauss-Newton iterations (1 for wls)
+  bool converged = true;          // the iterated methods met the step tolerance
   WlsSolution solution;
   std::vector<RadarEstimate> radars;  // in the order of the radar list
 };

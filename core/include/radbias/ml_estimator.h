@@ -36,6 +36,7 @@ struct MlSolution {
   Eigen::MatrixXd covariance;   // S^-1 scaled by max(1, chi_square_normalised)
   int plots_used = 0;           // plots in segments that two radars or more see
   int segments = 0;
+  int segments_undetermined = 0;  // left out: their plots do not fix the spline
   int nuisance_parameters = 0;
   double chi_square = 0.0;
   double chi_square_normalised = 0.0;  // chi_square / (3 plots - p - nuisance)

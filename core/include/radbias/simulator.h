@@ -29,13 +29,16 @@ struct Waypoint {
 };
 
 // A target flying geodesic legs between waypoints at constant speed and
-// altitude, from start_time_s until it reaches its last waypoint.
+// altitude, from start_time_s until it reaches its last waypoint. At each
+// interior waypoint it flies a coordinated turn (fly-by: an arc tangent to
+// both legs) at the rate g tan(bank_rad) / speed_mps.
 struct SimulatedTarget {
   std::uint32_t id = 0;
   double speed_mps = 0.0;
   double altitude_m = 0.0;  // height above the ellipsoid
   double start_time_s = 0.0;
-  std::vector<Waypoint> waypoints;  // at least two
+  double bank_rad = deg_to_rad(25.0);  // bank angle of the turns, in (0, pi/3]
+  std::vector<Waypoint> waypoints;     // at least two
 };
 
 struct Scenario {

@@ -27,8 +27,11 @@ std::string to_string(CovarianceKind kind);
 
 struct WlsOptions {
   // Clusters of the jackknife: one target over one bucket of this length,
-  // across all radar pairs (a track feeds every pair it is in).
-  double cluster_bucket_s = 120.0;
+  // across all radar pairs (a track feeds every pair it is in). 0 chooses it:
+  // 120 s (method.md section 4), shortened to give at least 4 clusters per
+  // unknown when the targets' tracks are short in all (a single target over
+  // 20 minutes), but never below 30 s, where buckets stop being independent.
+  double cluster_bucket_s = 0.0;
   // Below this many clusters per parameter the jackknife is not trusted and
   // A^-1 (scaled by the chi-square) is reported instead.
   double min_clusters_per_parameter = 3.0;
@@ -41,6 +44,7 @@ struct WlsSolution {
   CovarianceKind covariance_kind = CovarianceKind::kClusterJackknife;
   int observations = 0;                // n used
   int clusters = 0;                    // G
+  double cluster_bucket_s = 0.0;       // the bucket used
   double chi_square = 0.0;             // sum_k r_k^T Q_k r_k, r_k = Z_k - H_k x
   double chi_square_normalised = 0.0;  // chi_square / (3 n - p)
 };

@@ -42,9 +42,12 @@ nlohmann::json estimate_json(const Estimate& estimate) {
       {"converged", estimate.converged},
 
       {"clusters", solution.clusters},
+      {"cluster_bucket_s", solution.cluster_bucket_s},
       {"plots",
        {{"total", estimate.sync.plots},
         {"paired", estimate.sync.plots_paired},
+        {"in_likelihood", estimate.plots_used},
+        {"segments_undetermined", estimate.segments_undetermined},
         {"unpaired", estimate.sync.plots - estimate.sync.plots_paired},
         {"unknown_target", estimate.sync.unknown_target},
         {"out_of_order", estimate.sync.out_of_order},

@@ -4,9 +4,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <GeographicLib/Geodesic.hpp>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <exception>
 #include <limits>
 #include <set>
@@ -185,7 +187,8 @@ class ScenarioParser {
 
   SimulatedTarget target(const YAML::Node& node) const {
     if (!node.IsMap()) fail(node, "target: expected a mapping");
-    reject_unknown_keys(node, {"id", "speed_mps", "altitude_m", "start_time_s", "waypoints"},
+    reject_unknown_keys(node,
+                        {"id", "speed_mps", "altitude_m", "start_time_s", "bank_deg", "waypoints"},
                         "target: ");
     SimulatedTarget target;
     const std::uint64_t id = unsigned_integer(node, "id", "target: ");
@@ -203,6 +206,14 @@ class ScenarioParser {
       fail(node["altitude_m"], context + "altitude_m must be in [-500, 100000] m");
     }
     if (node["start_time_s"]) target.start_time_s = number(node, "start_time_s", context);
+    if (node["bank_deg"]) {
+      const double bank_deg = number(node, "bank_deg", context);
+      // Airliners turn at 25-30 deg; beyond 60 deg (2 g) is aerobatics.
+      if (!(bank_deg > 0.0 && bank_deg <= 60.0)) {
+        fail(node["bank_deg"], context + "bank_deg must be in (0, 60]");
+      }
+      target.bank_rad = deg_to_rad(bank_deg);
+    }
 
     const YAML::Node waypoints = required(node, "waypoints", context);
     if (!waypoints.IsSequence() || waypoints.size() < 2) {
@@ -229,7 +240,63 @@ class ScenarioParser {
       }
       target.waypoints.push_back(waypoint);
     }
+    check_turns_fit(target, waypoints, context);
     return target;
+  }
+
+  // Each interior waypoint is flown by as a coordinated turn that takes
+  // R tan(|dpsi| / 2) of both legs it joins (R = v^2 / (g tan bank), dpsi the
+  // heading change; the geometry of FlightPath in core/src/simulator.cpp).
+  // Waypoints too close for their turns would make the simulator bank harder
+  // than configured, so they are an error here.
+  void check_turns_fit(const SimulatedTarget& target, const YAML::Node& waypoints,
+                       const std::string& context) const {
+    constexpr double kGravity_mps2 = 9.80665;
+    const GeographicLib::Geodesic& wgs84 = GeographicLib::Geodesic::WGS84();
+    const double radius_m =
+        target.speed_mps * target.speed_mps / (kGravity_mps2 * std::tan(target.bank_rad));
+    struct Leg {
+      double length_m, start_azimuth_deg, end_azimuth_deg;
+    };
+    std::vector<Leg> legs;
+    for (std::size_t i = 0; i + 1 < target.waypoints.size(); ++i) {
+      const Waypoint& a = target.waypoints[i];
+      const Waypoint& b = target.waypoints[i + 1];
+      Leg leg{};
+      wgs84.Inverse(rad_to_deg(a.latitude_rad), rad_to_deg(a.longitude_rad),
+                    rad_to_deg(b.latitude_rad), rad_to_deg(b.longitude_rad), leg.length_m,
+                    leg.start_azimuth_deg, leg.end_azimuth_deg);
+      legs.push_back(leg);
+    }
+    // tangent_m[i]: what the turn at waypoint i takes of each adjacent leg.
+    std::vector<double> tangent_m(target.waypoints.size(), 0.0);
+    std::vector<double> change_deg(target.waypoints.size(), 0.0);
+    for (std::size_t i = 1; i + 1 < target.waypoints.size(); ++i) {
+      change_deg[i] =
+          std::remainder(legs[i].start_azimuth_deg - legs[i - 1].end_azimuth_deg, 360.0);
+      if (std::abs(change_deg[i]) >= 170.0) {
+        fail(waypoints[i], context + "the path reverses at waypoint " + std::to_string(i + 1) +
+                               " (heading change " + fixed(change_deg[i], 1) +
+                               " deg); a fly-by turn needs less than 170 deg");
+      }
+      tangent_m[i] = radius_m * std::tan(deg_to_rad(std::abs(change_deg[i])) / 2.0);
+    }
+    for (std::size_t i = 0; i < legs.size(); ++i) {
+      const double taken_m = tangent_m[i] + tangent_m[i + 1];
+      if (taken_m <= legs[i].length_m) continue;
+      fail(waypoints[i + 1],
+           context + "waypoints " + std::to_string(i + 1) + " and " + std::to_string(i + 2) +
+               " are " + fixed(legs[i].length_m / 1000.0, 1) + " km apart, but the turns at " +
+               "their ends (radius " + fixed(radius_m / 1000.0, 1) + " km at bank " +
+               fixed(rad_to_deg(target.bank_rad), 1) + " deg) take " + fixed(taken_m / 1000.0, 1) +
+               " km of that leg");
+    }
+  }
+
+  static std::string fixed(double value, int decimals) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", decimals, value);
+    return text;
   }
 
   std::string path_;

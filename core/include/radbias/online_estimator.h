@@ -1,0 +1,237 @@
+// The streaming estimator behind radbias-service (architecture.md): plots in,
+// one estimate per radar with its status out. It holds the synchroniser, the
+// observations of a measurement-time window, and re-solves them by WLS (and
+// the pruning pass, if configured) on a period of measurement time and every
+// N new observations. It is pure: no DDS, no logging, no clock of its own —
+// time is the plots' measurement time, so the same plots give the same
+// estimates however fast they arrive.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <queue>
+#include <string>
+#include <vector>
+
+#include "radbias/estimator.h"
+#include "radbias/measurement.h"
+#include "radbias/observability.h"
+#include "radbias/observation.h"
+#include "radbias/result.h"
+#include "radbias/solver.h"
+#include "radbias/synchroniser.h"
+
+namespace radbias {
+
+// The status of one radar's estimate; the order is the wire's
+// (radbias::EstimateStatus of idl/radbias_types.idl).
+enum class BiasStatus {
+  kConverging,    // fewer than min_observations, or no honest covariance yet
+  kValid,         // enough observations, Deg >= min_deg, cluster-jackknife covariance
+  kUnobservable,  // enough observations, but Deg < min_deg or the normal matrix singular
+  kStale,         // silent for stale_after_s of measurement time, or the feed is silent
+};
+std::string to_string(BiasStatus status);
+
+// Why a plot was not used. Every plot handed to add_plot is either accepted
+// or counted under exactly one of these.
+enum class PlotRejection {
+  kUnknownRadar,         // no site known for its radar id
+  kNotFinite,            // time, range, azimuth or elevation infinite, or NaN but elevation
+  kNoElevation,          // elevation NaN: a 2D radar (altitude-derived elevation is not done yet)
+  kNegativeRange,        // range_m < 0
+  kAzimuthOutOfRange,    // azimuth outside [0, 2 pi)
+  kElevationOutOfRange,  // |elevation| > pi / 2
+  kLate,                 // older than a plot already released from the reorder window
+};
+inline constexpr int kPlotRejectionCount = 7;
+// Short lowercase names ("unknown radar", "late", ...) for counters and logs.
+std::string to_string(PlotRejection rejection);
+
+struct OnlineEstimatorOptions {
+  // method must be wls (the iterated methods need every plot again);
+  // estimate_elevation, prune, deg_kind, sync and wls are used as offline.
+  EstimatorOptions estimator;
+  // A radar's estimate is CONVERGING until this many observations of it
+  // (with radars that also have this many) are held.
+  int min_observations = 300;
+  // Below this Deg (of estimator.deg_kind) an estimate with enough
+  // observations is UNOBSERVABLE.
+  double min_deg = 0.0;
+  // VALID also needs the cluster-jackknife covariance (enough clusters,
+  // WlsOptions::min_clusters_per_parameter): A^-1 understates the spread
+  // several times over (method.md section 4), and a VALID estimate's standard
+  // deviations must be honest.
+  bool require_cluster_covariance = true;
+  // Re-solve when the measurement clock crosses a multiple of this period
+  // (seconds from the caller's epoch; 0 = never on time) ...
+  double solve_period_s = 10.0;
+  // ... and after this many new observations (0 = never on count).
+  int solve_every_observations = 0;
+  // A radar whose newest plot is this much older than the newest plot of any
+  // radar is STALE (measurement time).
+  double stale_after_s = 30.0;
+  // Plots are put in time order over this much measurement time before they
+  // reach the synchroniser, so that the interleaving of several radars' feeds
+  // on the way does not change the estimate. A plot older than one already
+  // released to the synchroniser (whose tracks have moved past it) is
+  // rejected as late.
+  double reorder_window_s = 2.0;
+  // Observations older than this (measurement time, relative to the newest)
+  // leave the estimate; 0 keeps everything.
+  double window_s = 0.0;
+  // At most this many observations are held, the oldest leave first; 0 = no cap.
+  int max_observations = 0;
+};
+
+// Whether two descriptions of a radar are the same measurement model (site,
+// noise, scan period; the name is a label). Sites travel in degrees on the
+// wire and in radians here, so a republished site can differ from the
+// original by an ulp: differences below 1e-10 rad, 0.1 mm of height and a
+// relative 1e-9 of a sigma or period are not a new site.
+bool same_radar_model(const Radar& a, const Radar& b);
+
+// Fails, naming the option, if an option is out of its domain.
+Result<bool> check_options(const OnlineEstimatorOptions& options);
+
+// One radar's estimate.
+struct RadarEstimateState {
+  std::uint16_t radar_id = 0;
+  BiasStatus status = BiasStatus::kConverging;
+  // bias and std hold a solution (provisional while CONVERGING). Without one,
+  // bias is zero and std is +inf.
+  bool has_solution = false;
+  RadarBias bias;
+  RadarBias std;                // elevation 0 when not estimated
+  int observations_used = 0;    // of this radar, in the solution
+  int observations_pruned = 0;  // of this radar, dropped by the pruning pass
+  int observations_held = 0;    // of this radar, in the window
+  // Newest observation of this radar in the solution; NaN without one.
+  double newest_observation_time_s = 0.0;
+  // Newest accepted plot of this radar, or the measurement time at which the
+  // radar became known if it has sent none; NaN while the clock has not started.
+  double last_heard_time_s = 0.0;
+};
+
+// The estimate of every known radar, as of one update.
+struct OnlineEstimate {
+  int sequence = 0;      // +1 whenever a solution or a status changes
+  int solves = 0;        // solutions attempted so far
+  double clock_s = 0.0;  // the measurement clock (newest accepted plot) at this update
+  DegKind deg_kind = DegKind::kRaw;
+  double deg = 0.0;  // Deg of the solution's used observations; 0 without one
+  CovarianceKind covariance_kind = CovarianceKind::kInverseNormal;
+  int clusters = 0;
+  int observations_used = 0;
+  int observations_pruned = 0;
+  bool feed_silent = false;                // flush_silent() marked every radar STALE
+  std::string message;                     // why there is no solution (empty when there is one)
+  std::vector<RadarEstimateState> radars;  // in the order of radars()
+};
+
+struct OnlineCounters {
+  std::int64_t plots_received = 0;  // every add_plot call
+  std::int64_t plots_accepted = 0;
+  std::array<std::int64_t, kPlotRejectionCount> rejected{};  // indexed by PlotRejection
+  // Of the accepted plots, as the synchroniser saw them (method.md section 5).
+  std::int64_t plots_paired = 0;
+  std::int64_t unknown_target = 0;
+  std::int64_t out_of_order = 0;
+  std::int64_t observations_formed = 0;
+  std::int64_t observations_evicted = 0;  // left the window or the cap
+  std::int64_t resets = 0;                // a known radar's site changed
+
+  std::int64_t plots_rejected() const;
+};
+
+class OnlineEstimator {
+ public:
+  // Options must pass check_options.
+  explicit OnlineEstimator(const OnlineEstimatorOptions& options);
+
+  enum class RadarChange { kUnchanged, kAdded, kReplaced };
+
+  // Adds a radar, or replaces the site of a known one. A new radar is
+  // appended; its plots are accepted from now on. A known radar whose site,
+  // noise or scan period changed invalidates the observations formed with
+  // the old values: those of that radar are dropped (counted in resets). A
+  // new name alone changes nothing. Fails for an id of 0, a non-finite site,
+  // or a non-positive sigma or scan period.
+  Result<RadarChange> set_radar(const Radar& radar);
+
+  // Validates one plot (time_s on the caller's epoch) and puts it in the
+  // reorder buffer; plots older than the window are released to the
+  // synchroniser, and a solve runs when one is due. Returns why the plot was
+  // rejected, if it was.
+  std::optional<PlotRejection> add_plot(const Plot& plot);
+
+  // The caller's wall clock says that no plot has arrived for a while: a
+  // stopped feed stops the measurement clock too, so only the caller can
+  // tell. Releases every buffered plot and the observations the
+  // synchroniser holds for their track's next plot, solves on everything
+  // held, and marks every radar STALE until the next plot arrives.
+  void flush_silent();
+
+  const OnlineEstimate& estimate() const { return estimate_; }
+  const OnlineCounters& counters() const;
+  const std::vector<Radar>& radars() const { return radars_; }
+  int observations_held() const { return static_cast<int>(observations_.size()); }
+  const OnlineEstimatorOptions& options() const { return options_; }
+
+ private:
+  struct BufferedPlot {
+    Plot plot;
+    int radar_index = 0;
+    std::int64_t arrival = 0;  // breaks ties: equal keys keep arrival order
+  };
+  struct LaterFirst {
+    bool operator()(const BufferedPlot& a, const BufferedPlot& b) const;
+  };
+
+  // Moves plots not newer than `until_s` from the reorder buffer to the
+  // synchroniser, in time order.
+  void release(double until_s);
+  void feed(const BufferedPlot& buffered);
+  // A new synchroniser over radars_; re-feeds the recent plots so that the
+  // tracks survive (their observations exist already and are discarded).
+  void rebuild_synchroniser();
+  void evict();
+  // Solves when the observations changed since the last solution, then
+  // recomputes every status. `scheduled` updates (a period or a count came
+  // due) also evict: when eviction happens depends on the plots alone.
+  void update(bool scheduled);
+  void solve();
+  void refresh_statuses();
+  int radar_index(std::uint16_t radar_id) const;
+
+  OnlineEstimatorOptions options_;
+  std::vector<Radar> radars_;
+  BiasLayout layout_;
+  std::optional<Synchroniser> synchroniser_;
+  SyncCounters sync_base_;    // counted by the synchronisers before the current one
+  SyncCounters sync_refeed_;  // counted by the current one while it was re-fed
+  std::priority_queue<BufferedPlot, std::vector<BufferedPlot>, LaterFirst> reorder_;
+  std::deque<BufferedPlot> recent_;  // released plots of the last few scans
+  // In release order: time order to within a scan (the synchroniser holds an
+  // observation until its track's next plot).
+  std::vector<Observation> observations_;
+  std::int64_t arrivals_ = 0;
+  bool clock_started_ = false;
+  double clock_s_ = 0.0;     // newest accepted plot
+  double released_s_ = 0.0;  // newest plot released to the synchroniser
+  bool released_any_ = false;
+  double next_solve_s_ = 0.0;
+  int observations_since_solve_ = 0;
+  bool observations_changed_ = false;
+  bool silent_ = false;
+  std::vector<double> last_heard_s_;  // per radar index
+  // Per radar index: in the last solution with at least min_observations.
+  std::vector<bool> full_set_;
+  double max_scan_period_s_ = 0.0;
+  OnlineEstimate estimate_;
+  mutable OnlineCounters counters_;  // the synchroniser's part is summed on reading
+};
+
+}  // namespace radbias

@@ -1,0 +1,525 @@
+#include "radbias/online_estimator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <tuple>
+#include <utility>
+
+#include "radbias/normal_equations.h"
+#include "radbias/pruning.h"
+
+namespace radbias {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A re-fed synchroniser gets the plots of this many scans of the slowest
+// radar: enough for every live track to pass min_track_plots again.
+constexpr double kHistoryScans = 8.0;
+
+RadarBias no_information() { return {kInfinity, kInfinity, kInfinity, kInfinity}; }
+
+Result<bool> check_radar(const Radar& radar) {
+  const std::string who = "radar " + std::to_string(radar.id) + ": ";
+  auto fail = [&](const std::string& why) { return Result<bool>::failure(who + why); };
+  if (radar.id == 0) return fail("id 0 is not a radar id");
+  const GeodeticPoint& s = radar.site;
+  if (!std::isfinite(s.latitude_rad) || std::abs(s.latitude_rad) > kPi / 2) {
+    return fail("latitude must be finite and within +-90 degrees");
+  }
+  if (!std::isfinite(s.longitude_rad) || !std::isfinite(s.height_m)) {
+    return fail("longitude and height must be finite");
+  }
+  const RadarNoise& n = radar.noise;
+  for (const double sigma : {n.sigma_range_m, n.sigma_elevation_rad, n.sigma_azimuth_rad}) {
+    if (!std::isfinite(sigma) || sigma <= 0.0) return fail("sigmas must be positive and finite");
+  }
+  if (!std::isfinite(radar.scan_period_s) || radar.scan_period_s <= 0.0) {
+    return fail("scan period must be positive and finite");
+  }
+  return true;
+}
+
+std::optional<PlotRejection> check_plot(const Plot& plot) {
+  const Polar& m = plot.measurement;
+  // NaN elevation is how a 2D radar says "none"; it is its own reason.
+  if (std::isnan(m.elevation_rad)) return PlotRejection::kNoElevation;
+  if (!std::isfinite(plot.time_s) || !std::isfinite(m.range_m) || !std::isfinite(m.azimuth_rad) ||
+      !std::isfinite(m.elevation_rad)) {
+    return PlotRejection::kNotFinite;
+  }
+  if (m.range_m < 0.0) return PlotRejection::kNegativeRange;
+  if (m.azimuth_rad < 0.0 || m.azimuth_rad >= 2.0 * kPi) return PlotRejection::kAzimuthOutOfRange;
+  if (std::abs(m.elevation_rad) > kPi / 2) return PlotRejection::kElevationOutOfRange;
+  return std::nullopt;
+}
+
+// The radars whose observations with each other number at least `threshold`
+// each: radars are removed until every remaining one has enough observations
+// with the remaining others. pair_count is n x n, symmetric.
+std::vector<bool> radars_with_enough(const std::vector<std::vector<int>>& pair_count,
+                                     int threshold) {
+  const int n = static_cast<int>(pair_count.size());
+  std::vector<bool> in(n, true);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int i = 0; i < n; ++i) {
+      if (!in[i]) continue;
+      int count = 0;
+      for (int j = 0; j < n; ++j) {
+        if (in[j]) count += pair_count[i][j];
+      }
+      if (count < threshold) {
+        in[i] = false;
+        changed = true;
+      }
+    }
+  }
+  return in;
+}
+
+void add_sync_counters(const SyncCounters& c, int sign, SyncCounters* total) {
+  total->plots += sign * c.plots;
+  total->plots_paired += sign * c.plots_paired;
+  total->unknown_target += sign * c.unknown_target;
+  total->out_of_order += sign * c.out_of_order;
+  total->observations += sign * c.observations;
+}
+
+}  // namespace
+
+std::string to_string(BiasStatus status) {
+  switch (status) {
+    case BiasStatus::kConverging:
+      return "CONVERGING";
+    case BiasStatus::kValid:
+      return "VALID";
+    case BiasStatus::kUnobservable:
+      return "UNOBSERVABLE";
+    case BiasStatus::kStale:
+      return "STALE";
+  }
+  return "unknown";
+}
+
+std::string to_string(PlotRejection rejection) {
+  switch (rejection) {
+    case PlotRejection::kUnknownRadar:
+      return "unknown radar";
+    case PlotRejection::kNotFinite:
+      return "not finite";
+    case PlotRejection::kNoElevation:
+      return "no elevation";
+    case PlotRejection::kNegativeRange:
+      return "negative range";
+    case PlotRejection::kAzimuthOutOfRange:
+      return "azimuth out of range";
+    case PlotRejection::kElevationOutOfRange:
+      return "elevation out of range";
+    case PlotRejection::kLate:
+      return "late";
+  }
+  return "unknown";
+}
+
+std::int64_t OnlineCounters::plots_rejected() const {
+  std::int64_t total = 0;
+  for (const std::int64_t count : rejected) total += count;
+  return total;
+}
+
+bool same_radar_model(const Radar& a, const Radar& b) {
+  constexpr double kAngleToleranceRad = 1e-10;  // 0.6 mm on the earth's surface
+  constexpr double kHeightToleranceM = 1e-4;
+  constexpr double kRelativeTolerance = 1e-9;
+  auto close = [](double x, double y) {
+    return std::abs(x - y) <= kRelativeTolerance * std::max(std::abs(x), std::abs(y));
+  };
+  return std::abs(a.site.latitude_rad - b.site.latitude_rad) <= kAngleToleranceRad &&
+         std::abs(a.site.longitude_rad - b.site.longitude_rad) <= kAngleToleranceRad &&
+         std::abs(a.site.height_m - b.site.height_m) <= kHeightToleranceM &&
+         close(a.noise.sigma_range_m, b.noise.sigma_range_m) &&
+         close(a.noise.sigma_elevation_rad, b.noise.sigma_elevation_rad) &&
+         close(a.noise.sigma_azimuth_rad, b.noise.sigma_azimuth_rad) &&
+         close(a.scan_period_s, b.scan_period_s);
+}
+
+Result<bool> check_options(const OnlineEstimatorOptions& options) {
+  auto fail = [](const std::string& why) { return Result<bool>::failure(why); };
+  if (options.estimator.method != EstimationMethod::kWls) {
+    return fail(
+        "method: the online estimator runs single-pass wls (the iterated methods need "
+        "every plot again)");
+  }
+  if (!(options.estimator.wls.cluster_bucket_s >= 0.0)) {
+    return fail("cluster_bucket_s must be >= 0 (0: automatic)");
+  }
+  if (options.min_observations < 1) return fail("min_observations must be >= 1");
+  if (!(options.min_deg >= 0.0 && options.min_deg <= 1.0)) return fail("min_deg must be in [0, 1]");
+  if (!(options.solve_period_s >= 0.0) || !std::isfinite(options.solve_period_s)) {
+    return fail("solve_period_s must be finite and >= 0");
+  }
+  if (options.solve_every_observations < 0) return fail("solve_every_observations must be >= 0");
+  if (options.solve_period_s == 0.0 && options.solve_every_observations == 0) {
+    return fail("solve_period_s and solve_every_observations are both 0: nothing would be solved");
+  }
+  if (!(options.stale_after_s > 0.0)) return fail("stale_after_s must be > 0");
+  if (!(options.reorder_window_s >= 0.0) || !std::isfinite(options.reorder_window_s)) {
+    return fail("reorder_window_s must be finite and >= 0");
+  }
+  if (!(options.window_s >= 0.0)) return fail("window_s must be >= 0");
+  if (options.max_observations < 0) return fail("max_observations must be >= 0");
+  return true;
+}
+
+bool OnlineEstimator::LaterFirst::operator()(const BufferedPlot& a, const BufferedPlot& b) const {
+  // priority_queue keeps the greatest on top; the greatest here is the earliest.
+  return std::tie(a.plot.time_s, a.plot.radar_id, a.plot.target_id, a.arrival) >
+         std::tie(b.plot.time_s, b.plot.radar_id, b.plot.target_id, b.arrival);
+}
+
+OnlineEstimator::OnlineEstimator(const OnlineEstimatorOptions& options) : options_(options) {
+  estimate_.deg_kind = options_.estimator.deg_kind;
+  rebuild_synchroniser();
+}
+
+const OnlineCounters& OnlineEstimator::counters() const {
+  SyncCounters sync = sync_base_;
+  add_sync_counters(synchroniser_->counters(), 1, &sync);
+  add_sync_counters(sync_refeed_, -1, &sync);
+  counters_.plots_paired = sync.plots_paired;
+  counters_.unknown_target = sync.unknown_target;
+  counters_.out_of_order = sync.out_of_order;
+  return counters_;
+}
+
+int OnlineEstimator::radar_index(std::uint16_t radar_id) const {
+  for (int i = 0; i < static_cast<int>(radars_.size()); ++i) {
+    if (radars_[i].id == radar_id) return i;
+  }
+  return -1;
+}
+
+Result<OnlineEstimator::RadarChange> OnlineEstimator::set_radar(const Radar& radar) {
+  if (auto checked = check_radar(radar); !checked) {
+    return Result<RadarChange>::failure(checked.error());
+  }
+  const int index = radar_index(radar.id);
+  RadarChange change = RadarChange::kAdded;
+  if (index >= 0) {
+    const bool same = same_radar_model(radars_[index], radar);
+    radars_[index].name = radar.name;  // a name is a label, not part of the model
+    if (same) return RadarChange::kUnchanged;
+    // Observations of this radar were formed with the old site or noise; the
+    // others stay valid. Its buffered and recent plots are measurements, which
+    // the new site places anew when they are (re-)fed.
+    radars_[index] = radar;
+    std::erase_if(observations_, [index](const Observation& o) {
+      return o.radar_a == index || o.radar_b == index;
+    });
+    ++counters_.resets;
+    change = RadarChange::kReplaced;
+  } else {
+    radars_.push_back(radar);
+    last_heard_s_.push_back(clock_started_ ? clock_s_ : kNaN);
+    full_set_.push_back(false);
+    RadarEstimateState state;
+    state.radar_id = radar.id;
+    state.bias = {};
+    state.std = no_information();
+    state.newest_observation_time_s = kNaN;
+    estimate_.radars.push_back(state);
+  }
+  rebuild_synchroniser();
+  observations_changed_ = true;
+  update(/*scheduled=*/false);
+  return change;
+}
+
+void OnlineEstimator::rebuild_synchroniser() {
+  if (synchroniser_) {
+    add_sync_counters(synchroniser_->counters(), 1, &sync_base_);
+    add_sync_counters(sync_refeed_, -1, &sync_base_);
+  }
+  std::vector<RadarModel> models;
+  models.reserve(radars_.size());
+  max_scan_period_s_ = 0.0;
+  for (const Radar& radar : radars_) {
+    models.emplace_back(radar);
+    max_scan_period_s_ = std::max(max_scan_period_s_, radar.scan_period_s);
+  }
+  layout_ = BiasLayout{static_cast<int>(radars_.size()), options_.estimator.estimate_elevation};
+  synchroniser_.emplace(std::move(models), layout_, options_.estimator.sync);
+  // The observations of the re-feed exist already (a new radar has no plots
+  // yet); only the tracks are wanted.
+  std::vector<Observation> discarded;
+  for (const BufferedPlot& buffered : recent_) {
+    synchroniser_->add_plot(buffered.radar_index, buffered.plot, &discarded);
+  }
+  sync_refeed_ = synchroniser_->counters();
+}
+
+std::optional<PlotRejection> OnlineEstimator::add_plot(const Plot& plot) {
+  ++counters_.plots_received;
+  auto reject = [this](PlotRejection why) {
+    ++counters_.rejected[static_cast<int>(why)];
+    return std::optional<PlotRejection>(why);
+  };
+  const int index = radar_index(plot.radar_id);
+  if (index < 0) return reject(PlotRejection::kUnknownRadar);
+  if (const auto bad = check_plot(plot)) return reject(*bad);
+  if (released_any_ && plot.time_s < released_s_) return reject(PlotRejection::kLate);
+  ++counters_.plots_accepted;
+
+  if (!clock_started_) {
+    clock_started_ = true;
+    clock_s_ = plot.time_s;
+    for (double& heard : last_heard_s_) heard = plot.time_s;  // known radars start listening now
+  }
+  clock_s_ = std::max(clock_s_, plot.time_s);
+  last_heard_s_[index] = std::max(last_heard_s_[index], plot.time_s);
+  reorder_.push(BufferedPlot{plot, index, arrivals_++});
+
+  const bool resumed = silent_;
+  silent_ = false;
+  const int formed_before = observations_since_solve_;
+  const bool had_released = released_any_;
+  release(clock_s_ - options_.reorder_window_s);
+
+  bool due = false;
+  if (released_any_ && options_.solve_period_s > 0.0) {
+    if (!had_released) {
+      next_solve_s_ =
+          (std::floor(released_s_ / options_.solve_period_s) + 1.0) * options_.solve_period_s;
+    } else if (released_s_ >= next_solve_s_) {
+      due = true;
+      next_solve_s_ =
+          (std::floor(released_s_ / options_.solve_period_s) + 1.0) * options_.solve_period_s;
+    }
+  }
+  if (options_.solve_every_observations > 0 && observations_since_solve_ > formed_before &&
+      observations_since_solve_ >= options_.solve_every_observations) {
+    due = true;
+  }
+  if (due) {
+    observations_since_solve_ = 0;
+    update(/*scheduled=*/true);
+  } else if (resumed) {
+    update(/*scheduled=*/false);  // the statuses the silence overrode come back
+  }
+  return std::nullopt;
+}
+
+void OnlineEstimator::release(double until_s) {
+  while (!reorder_.empty() && reorder_.top().plot.time_s <= until_s) {
+    const BufferedPlot buffered = reorder_.top();
+    reorder_.pop();
+    feed(buffered);
+  }
+}
+
+void OnlineEstimator::feed(const BufferedPlot& buffered) {
+  const std::size_t before = observations_.size();
+  synchroniser_->add_plot(buffered.radar_index, buffered.plot, &observations_);
+  const int formed = static_cast<int>(observations_.size() - before);
+  counters_.observations_formed += formed;
+  observations_since_solve_ += formed;
+  if (formed > 0) observations_changed_ = true;
+  released_s_ = buffered.plot.time_s;
+  released_any_ = true;
+  recent_.push_back(buffered);
+  const double history_s = kHistoryScans * max_scan_period_s_;
+  while (!recent_.empty() && recent_.front().plot.time_s < released_s_ - history_s) {
+    recent_.pop_front();
+  }
+}
+
+void OnlineEstimator::flush_silent() {
+  release(kInfinity);
+  // Observations held for their track's next plot (the manoeuvre gate):
+  // nothing will contradict them now.
+  const std::size_t before = observations_.size();
+  synchroniser_->flush(&observations_);
+  counters_.observations_formed += static_cast<std::int64_t>(observations_.size() - before);
+  if (observations_.size() > before) observations_changed_ = true;
+  silent_ = true;
+  update(/*scheduled=*/false);
+}
+
+void OnlineEstimator::evict() {
+  std::size_t drop = 0;
+  if (options_.window_s > 0.0 && released_any_) {
+    const double oldest_s = released_s_ - options_.window_s;
+    while (drop < observations_.size() && observations_[drop].time_s < oldest_s) ++drop;
+  }
+  if (options_.max_observations > 0) {
+    const std::size_t cap = static_cast<std::size_t>(options_.max_observations);
+    if (observations_.size() - drop > cap) drop = observations_.size() - cap;
+  }
+  if (drop == 0) return;
+  observations_.erase(observations_.begin(), observations_.begin() + static_cast<long>(drop));
+  counters_.observations_evicted += static_cast<std::int64_t>(drop);
+  observations_changed_ = true;
+}
+
+void OnlineEstimator::update(bool scheduled) {
+  // Evictions follow the schedule only, so that when they happen depends on
+  // the plots alone, not on when the caller's wall clock flushed.
+  if (scheduled) evict();
+  const std::vector<RadarEstimateState> before = estimate_.radars;
+  const bool silent_before = estimate_.feed_silent;
+  bool solved = false;
+  if (observations_changed_) {
+    solve();
+    observations_changed_ = false;
+    solved = true;
+  }
+  refresh_statuses();
+  estimate_.clock_s = clock_s_;
+  bool changed =
+      solved || estimate_.feed_silent != silent_before || before.size() != estimate_.radars.size();
+  for (std::size_t i = 0; !changed && i < before.size(); ++i) {
+    changed = before[i].status != estimate_.radars[i].status;
+  }
+  if (changed) ++estimate_.sequence;
+}
+
+void OnlineEstimator::solve() {
+  const int n = static_cast<int>(radars_.size());
+  ++estimate_.solves;
+  std::vector<std::vector<int>> pair_count(n, std::vector<int>(n, 0));
+  for (const Observation& o : observations_) {
+    ++pair_count[o.radar_a][o.radar_b];
+    ++pair_count[o.radar_b][o.radar_a];
+  }
+  std::vector<bool> in = radars_with_enough(pair_count, options_.min_observations);
+  full_set_ = in;
+  if (std::count(in.begin(), in.end(), true) < 2) {
+    // Nobody has enough yet: a provisional solution over whoever has any.
+    std::fill(full_set_.begin(), full_set_.end(), false);
+    in = radars_with_enough(pair_count, 1);
+  }
+
+  for (int i = 0; i < n; ++i) {
+    RadarEstimateState& state = estimate_.radars[i];
+    state.observations_held = 0;
+    for (int j = 0; j < n; ++j) state.observations_held += pair_count[i][j];
+    state.has_solution = false;
+    state.bias = {};
+    state.std = no_information();
+    state.observations_used = 0;
+    state.observations_pruned = 0;
+    state.newest_observation_time_s = kNaN;
+  }
+  estimate_.deg = 0.0;
+  estimate_.clusters = 0;
+  estimate_.covariance_kind = CovarianceKind::kInverseNormal;
+  estimate_.observations_used = 0;
+  estimate_.observations_pruned = 0;
+  estimate_.message.clear();
+
+  // Compact the solved radars into their own layout: a radar without common
+  // observations would make every other radar's system singular.
+  std::vector<int> compact(n, -1);
+  std::vector<int> original;
+  for (int i = 0; i < n; ++i) {
+    if (in[i]) {
+      compact[i] = static_cast<int>(original.size());
+      original.push_back(i);
+    }
+  }
+  if (original.size() < 2) {
+    estimate_.message = "no two radars have common observations yet";
+    return;
+  }
+  const BiasLayout layout{static_cast<int>(original.size()), options_.estimator.estimate_elevation};
+  std::vector<Observation> compacted;
+  const bool all_in = static_cast<int>(original.size()) == n;
+  if (!all_in) {
+    for (const Observation& o : observations_) {
+      if (!in[o.radar_a] || !in[o.radar_b]) continue;
+      Observation c = o;
+      c.radar_a = compact[o.radar_a];
+      c.radar_b = compact[o.radar_b];
+      compacted.push_back(std::move(c));
+    }
+  }
+  const std::vector<Observation>& solved = all_in ? observations_ : compacted;
+
+  std::vector<bool> used;
+  const DegKind kind = options_.estimator.deg_kind;
+  if (options_.estimator.prune) {
+    const PruneResult pruned = prune_observations(solved, layout, kind);
+    used = pruned.kept;
+    estimate_.deg = pruned.deg_after;
+    estimate_.observations_pruned = pruned.dropped;
+  } else {
+    NormalEquations normal(layout);
+    for (const Observation& o : solved) normal.add(o);
+    estimate_.deg = observability(normal.a(), kind);
+  }
+  const Result<WlsSolution> solution = solve_wls(solved, used, layout, options_.estimator.wls);
+  if (!solution) {
+    estimate_.message = solution.error();
+    return;
+  }
+  estimate_.covariance_kind = solution->covariance_kind;
+  estimate_.clusters = solution->clusters;
+  estimate_.observations_used = solution->observations;
+
+  for (std::size_t k = 0; k < solved.size(); ++k) {
+    const Observation& o = solved[k];
+    const bool kept = used.empty() || used[k];
+    for (const int c : {o.radar_a, o.radar_b}) {
+      RadarEstimateState& state = estimate_.radars[original[c]];
+      if (kept) {
+        ++state.observations_used;
+        const double newest = state.newest_observation_time_s;
+        state.newest_observation_time_s =
+            std::isnan(newest) ? o.time_s : std::max(newest, o.time_s);
+      } else {
+        ++state.observations_pruned;
+      }
+    }
+  }
+  const Eigen::VectorXd& x = solution->x;
+  const Eigen::VectorXd sd = solution->covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+  const bool elevation = options_.estimator.estimate_elevation;
+  for (int c = 0; c < layout.radar_count; ++c) {
+    RadarEstimateState& state = estimate_.radars[original[c]];
+    const int o = layout.offset(c);
+    state.has_solution = true;
+    state.bias = {x(o), x(o + 1), x(o + 2), elevation ? x(o + 3) : 0.0};
+    state.std = {sd(o), sd(o + 1), sd(o + 2), elevation ? sd(o + 3) : 0.0};
+  }
+}
+
+void OnlineEstimator::refresh_statuses() {
+  estimate_.feed_silent = silent_;
+  const bool honest = estimate_.covariance_kind == CovarianceKind::kClusterJackknife;
+  for (std::size_t i = 0; i < radars_.size(); ++i) {
+    RadarEstimateState& state = estimate_.radars[i];
+    state.last_heard_time_s = last_heard_s_[i];
+    const bool stale = silent_ || (clock_started_ && !std::isnan(last_heard_s_[i]) &&
+                                   clock_s_ - last_heard_s_[i] > options_.stale_after_s);
+    if (stale) {
+      state.status = BiasStatus::kStale;
+    } else if (!full_set_[i]) {
+      state.status = BiasStatus::kConverging;
+    } else if (!state.has_solution) {
+      state.status = BiasStatus::kUnobservable;  // enough observations, singular normal matrix
+    } else if (options_.require_cluster_covariance && !honest) {
+      // Too few clusters to judge the spread yet: still converging, whatever
+      // Deg says, so that a status does not flap UNOBSERVABLE -> CONVERGING.
+      state.status = BiasStatus::kConverging;
+    } else if (estimate_.deg < options_.min_deg) {
+      state.status = BiasStatus::kUnobservable;
+    } else {
+      state.status = BiasStatus::kValid;
+    }
+  }
+}
+
+}  // namespace radbias

@@ -1,0 +1,31 @@
+# An example configuration of radbias-service (schema: service/README.md).
+# Relative paths are relative to this file's directory.
+estimator_id: radbias-1        # key of its radbias/status samples
+domain_id: 0
+qos_file: radbias-qos.xml
+participant_profile: radbias_participant   # or radbias_participant_loopback: one machine only
+log_level: info
+
+sites:
+  learn_from_dds: true         # radars not configured below come from radbias/sites
+  # file: /etc/radbias/sites.yaml   # a sites file (interfaces.md section 2)
+  # radars: []                      # or radars inline, in the sites-file format
+
+estimator:
+  deg_kind: scaled             # Deg on D^-1/2 A D^-1/2 (method.md section 4)
+  min_deg: 1.0e-3              # below it, enough observations are UNOBSERVABLE
+  min_observations: 300        # per radar, before an estimate can be VALID
+  require_cluster_covariance: true   # VALID only with the honest (jackknife) covariance
+  solve_period_s: 10           # re-estimate every 10 s of measurement time ...
+  solve_every_observations: 2000     # ... and every 2000 new observations
+  stale_after_s: 30            # a radar silent this long (measurement time) is STALE
+  reorder_window_s: 2          # feeds may be this much out of time order
+  window_s: 3600               # estimate on the last hour of observations
+  max_observations: 200000
+  prune: false                 # the paper's greedy pruning pass before each solve
+  estimate_elevation: false
+  cluster_bucket_s: 120        # clusters of the jackknife: one target over 120 s
+
+feed_silence_s: 30             # wall clock: no plot at all this long -> every radar STALE
+status_period_s: 1             # wall clock, between radbias/status samples
+max_queued_samples: 1000000

@@ -1,0 +1,40 @@
+# The DDS types of radbias, generated from radbias_types.idl by fastddsgen at
+# build time (nothing generated is committed), and the conversion between them
+# and the core types.
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_program(FASTDDSGEN_EXECUTABLE fastddsgen REQUIRED)
+
+set(radbias_idl_file ${CMAKE_CURRENT_SOURCE_DIR}/radbias_types.idl)
+set(radbias_idl_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/radbias/idl)
+# fastddsgen 2.3 writes only into an existing directory.
+file(MAKE_DIRECTORY ${radbias_idl_gen_dir})
+set(radbias_idl_gen_sources
+  ${radbias_idl_gen_dir}/radbias_types.cxx
+  ${radbias_idl_gen_dir}/radbias_typesPubSubTypes.cxx)
+set(radbias_idl_gen_headers
+  ${radbias_idl_gen_dir}/radbias_types.h
+  ${radbias_idl_gen_dir}/radbias_typesPubSubTypes.h)
+add_custom_command(
+  OUTPUT ${radbias_idl_gen_sources} ${radbias_idl_gen_headers}
+  COMMAND ${FASTDDSGEN_EXECUTABLE} -replace -d ${radbias_idl_gen_dir} ${radbias_idl_file}
+  DEPENDS ${radbias_idl_file}
+  COMMENT "fastddsgen: generating the DDS types of radbias_types.idl"
+  VERBATIM)
+
+# The generated code is not ours to fix: its warnings are silenced for this
+# target only, and its headers are SYSTEM headers for everyone who includes them.
+add_library(radbias_idl_types STATIC ${radbias_idl_gen_sources} ${radbias_idl_gen_headers})
+target_include_directories(radbias_idl_types SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(radbias_idl_types PUBLIC fastrtps fastcdr)
+target_compile_options(radbias_idl_types PRIVATE -w)
+
+# Conversions between the wire and the core, the measurement epoch, the plot
+# correction for subscribers, and the DDS entities every program shares.
+add_library(radbias_idl
+  src/wire.cpp
+  src/bus.cpp)
+target_include_directories(radbias_idl PUBLIC include)
+target_link_libraries(radbias_idl PUBLIC radbias_core radbias_idl_types)
+target_compile_definitions(radbias_idl PUBLIC
+  RADBIAS_DEFAULT_QOS_FILE="${PROJECT_SOURCE_DIR}/deploy/radbias-qos.xml")

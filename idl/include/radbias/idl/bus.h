@@ -1,0 +1,127 @@
+// The DDS entities every radbias program shares: a DomainParticipant joined
+// with the QoS profiles of deploy/radbias-qos.xml and the four topics of
+// interfaces.md section 1. Readers and writers are created from the
+// profiles, so the QoS lives in one place, the XML file.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "radbias/result.h"
+
+namespace radbias::bus {
+
+enum class Topic { kSites, kPlots, kBiases, kStatus };
+
+// "radbias/sites", "radbias/plots", "radbias/biases", "radbias/status".
+const char* topic_name(Topic topic);
+// The profile names of deploy/radbias-qos.xml: radbias_<topic>_writer and
+// radbias_<topic>_reader.
+std::string writer_profile(Topic topic);
+std::string reader_profile(Topic topic);
+
+struct BusOptions {
+  int domain_id = 0;  // 0..232 (Fast DDS's port mapping)
+  // The profiles file. Empty: $RADBIAS_QOS_FILE if set, else the
+  // deploy/radbias-qos.xml of the source tree this program was built from.
+  std::string qos_file;
+  // radbias_participant: the default transports (shared memory on one host,
+  // UDPv4 between hosts). radbias_participant_loopback: UDPv4 on 127.0.0.1
+  // only, for tests and a single machine.
+  std::string participant_profile = "radbias_participant";
+  std::string participant_name;  // shown by DDS tools; empty keeps the profile's
+};
+
+// The profiles file BusOptions would load.
+std::string qos_file_of(const BusOptions& options);
+
+class Bus {
+ public:
+  // Loads the profiles (once per process and file) and joins the domain.
+  // Fails with a message naming the file or the profile.
+  static Result<std::unique_ptr<Bus>> join(const BusOptions& options);
+  ~Bus();
+  Bus(const Bus&) = delete;
+  Bus& operator=(const Bus&) = delete;
+
+  // A writer (reader) of the topic with its profile. The listener, if any,
+  // gets only the statuses of `mask`; it must outlive the entity.
+  Result<eprosima::fastdds::dds::DataWriter*> create_writer(
+      Topic topic, eprosima::fastdds::dds::DataWriterListener* listener = nullptr,
+      const eprosima::fastdds::dds::StatusMask& mask = eprosima::fastdds::dds::StatusMask::none());
+  Result<eprosima::fastdds::dds::DataReader*> create_reader(
+      Topic topic, eprosima::fastdds::dds::DataReaderListener* listener = nullptr,
+      const eprosima::fastdds::dds::StatusMask& mask =
+          eprosima::fastdds::dds::StatusMask::data_available());
+
+  eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
+  int domain_id() const { return domain_id_; }
+
+ private:
+  Bus() = default;
+  eprosima::fastdds::dds::Topic* topic(Topic topic) const;
+
+  int domain_id_ = 0;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  eprosima::fastdds::dds::Topic* topics_[4] = {nullptr, nullptr, nullptr, nullptr};
+};
+
+// Takes every available sample of `reader` and hands each valid one to
+// sink(T&&) in the order its writer wrote it. Fast DDS takes a keyed topic
+// instance by instance (all of radar 1's queued plots, then radar 2's), which
+// would scramble the time order of one writer's interleaved radars; this puts
+// each writer's samples back in its sequence order and interleaves writers by
+// their source timestamps. Returns the number handed over.
+template <typename T, typename Sink>
+int take_in_writer_order(eprosima::fastdds::dds::DataReader* reader, Sink&& sink) {
+  struct Taken {
+    T sample;
+    eprosima::fastrtps::rtps::GUID_t writer;
+    eprosima::fastrtps::rtps::SequenceNumber_t sequence;
+    std::int64_t order_ns = 0;  // see below
+  };
+  std::vector<Taken> taken;
+  T sample;
+  eprosima::fastdds::dds::SampleInfo info;
+  while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;  // a disposed instance carries no sample
+    taken.push_back({std::move(sample), info.sample_identity.writer_guid(),
+                     info.sample_identity.sequence_number(), info.source_timestamp.to_ns()});
+  }
+  std::sort(taken.begin(), taken.end(), [](const Taken& a, const Taken& b) {
+    return a.writer != b.writer ? a.writer < b.writer : a.sequence < b.sequence;
+  });
+  // A running maximum of the source timestamp along each writer's sequence:
+  // a key that never decreases within a writer, even if its clock steps back.
+  for (std::size_t i = 1; i < taken.size(); ++i) {
+    if (taken[i].writer == taken[i - 1].writer) {
+      taken[i].order_ns = std::max(taken[i].order_ns, taken[i - 1].order_ns);
+    }
+  }
+  std::stable_sort(taken.begin(), taken.end(),
+                   [](const Taken& a, const Taken& b) { return a.order_ns < b.order_ns; });
+  for (Taken& t : taken) sink(std::move(t.sample));
+  return static_cast<int>(taken.size());
+}
+
+// Current matched count of a writer's subscriptions (a reader's publications).
+int matched_readers(eprosima::fastdds::dds::DataWriter* writer);
+int matched_writers(eprosima::fastdds::dds::DataReader* reader);
+
+}  // namespace radbias::bus

@@ -1,0 +1,172 @@
+#include "radbias/idl/bus.h"
+
+#include <cstdlib>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <filesystem>
+#include <mutex>
+#include <set>
+
+#include "radbias/idl/radbias_typesPubSubTypes.h"
+
+namespace radbias::bus {
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+
+constexpr int kMaxDomainId = 232;
+
+// Fast DDS keeps loaded profiles per process and refuses a second load of
+// the same names; several Bus objects in one process (tests) share one load.
+Result<bool> load_profiles_once(const std::string& path) {
+  static std::mutex mutex;
+  static std::set<std::string> loaded;
+  const std::lock_guard<std::mutex> lock(mutex);
+  std::error_code error;
+  const std::string canonical = std::filesystem::weakly_canonical(path, error).string();
+  if (loaded.count(canonical) != 0) return true;
+  if (!std::filesystem::is_regular_file(canonical, error)) {
+    return Result<bool>::failure(path + ": no such QoS profiles file");
+  }
+  if (dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(canonical) !=
+      ReturnCode_t::RETCODE_OK) {
+    return Result<bool>::failure(path + ": not a valid Fast DDS profiles file");
+  }
+  loaded.insert(canonical);
+  return true;
+}
+
+const char* kTopicStems[] = {"sites", "plots", "biases", "status"};
+
+}  // namespace
+
+const char* topic_name(Topic topic) {
+  switch (topic) {
+    case Topic::kSites:
+      return "radbias/sites";
+    case Topic::kPlots:
+      return "radbias/plots";
+    case Topic::kBiases:
+      return "radbias/biases";
+    case Topic::kStatus:
+      return "radbias/status";
+  }
+  return "";
+}
+
+std::string writer_profile(Topic topic) {
+  return std::string("radbias_") + kTopicStems[static_cast<int>(topic)] + "_writer";
+}
+
+std::string reader_profile(Topic topic) {
+  return std::string("radbias_") + kTopicStems[static_cast<int>(topic)] + "_reader";
+}
+
+std::string qos_file_of(const BusOptions& options) {
+  if (!options.qos_file.empty()) return options.qos_file;
+  if (const char* env = std::getenv("RADBIAS_QOS_FILE"); env != nullptr && *env != '\0') {
+    return env;
+  }
+  return RADBIAS_DEFAULT_QOS_FILE;
+}
+
+Result<std::unique_ptr<Bus>> Bus::join(const BusOptions& options) {
+  using Failure = Result<std::unique_ptr<Bus>>;
+  if (options.domain_id < 0 || options.domain_id > kMaxDomainId) {
+    return Failure::failure("domain id " + std::to_string(options.domain_id) + " is outside 0.." +
+                            std::to_string(kMaxDomainId));
+  }
+  const std::string qos_file = qos_file_of(options);
+  if (auto loaded = load_profiles_once(qos_file); !loaded) return Failure::failure(loaded.error());
+
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  dds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(options.participant_profile, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    return Failure::failure(qos_file + ": no participant profile '" + options.participant_profile +
+                            "'");
+  }
+  if (!options.participant_name.empty()) qos.name(options.participant_name);
+
+  std::unique_ptr<Bus> bus(new Bus());
+  bus->domain_id_ = options.domain_id;
+  bus->participant_ = factory->create_participant(options.domain_id, qos);
+  if (bus->participant_ == nullptr) {
+    return Failure::failure("cannot join DDS domain " + std::to_string(options.domain_id) +
+                            " with profile '" + options.participant_profile + "'");
+  }
+  bus->publisher_ = bus->participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  bus->subscriber_ = bus->participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (bus->publisher_ == nullptr || bus->subscriber_ == nullptr) {
+    return Failure::failure("cannot create a publisher and a subscriber");
+  }
+
+  dds::TypeSupport types[] = {
+      dds::TypeSupport(new RadarSitePubSubType()),
+      dds::TypeSupport(new RadarPlotPubSubType()),
+      dds::TypeSupport(new BiasEstimatePubSubType()),
+      dds::TypeSupport(new EstimatorStatusPubSubType()),
+  };
+  for (int i = 0; i < 4; ++i) {
+    const Topic which = static_cast<Topic>(i);
+    if (types[i].register_type(bus->participant_) != ReturnCode_t::RETCODE_OK) {
+      return Failure::failure("cannot register type " + types[i].get_type_name());
+    }
+    bus->topics_[i] = bus->participant_->create_topic(topic_name(which), types[i].get_type_name(),
+                                                      dds::TOPIC_QOS_DEFAULT);
+    if (bus->topics_[i] == nullptr) {
+      return Failure::failure(std::string("cannot create topic ") + topic_name(which));
+    }
+  }
+  return bus;
+}
+
+Bus::~Bus() {
+  if (participant_ == nullptr) return;
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+dds::Topic* Bus::topic(Topic which) const { return topics_[static_cast<int>(which)]; }
+
+Result<dds::DataWriter*> Bus::create_writer(Topic which, dds::DataWriterListener* listener,
+                                            const dds::StatusMask& mask) {
+  const std::string profile = writer_profile(which);
+  dds::DataWriter* writer =
+      publisher_->create_datawriter_with_profile(topic(which), profile, listener, mask);
+  if (writer == nullptr) {
+    return Result<dds::DataWriter*>::failure("cannot create a writer of " +
+                                             std::string(topic_name(which)) + " with profile '" +
+                                             profile + "' (is it in the QoS file?)");
+  }
+  return writer;
+}
+
+Result<dds::DataReader*> Bus::create_reader(Topic which, dds::DataReaderListener* listener,
+                                            const dds::StatusMask& mask) {
+  const std::string profile = reader_profile(which);
+  dds::DataReader* reader =
+      subscriber_->create_datareader_with_profile(topic(which), profile, listener, mask);
+  if (reader == nullptr) {
+    return Result<dds::DataReader*>::failure("cannot create a reader of " +
+                                             std::string(topic_name(which)) + " with profile '" +
+                                             profile + "' (is it in the QoS file?)");
+  }
+  return reader;
+}
+
+int matched_readers(dds::DataWriter* writer) {
+  dds::PublicationMatchedStatus status;
+  writer->get_publication_matched_status(status);
+  return status.current_count;
+}
+
+int matched_writers(dds::DataReader* reader) {
+  dds::SubscriptionMatchedStatus status;
+  reader->get_subscription_matched_status(status);
+  return status.current_count;
+}
+
+}  // namespace radbias::bus

@@ -1,0 +1,187 @@
+#include "radbias/idl/wire.h"
+
+#include <cmath>
+#include <limits>
+
+#include "radbias/geodesy.h"
+
+namespace radbias::wire {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Floor division: midnight at or before a negative time too.
+std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+  const std::int64_t q = a / b;
+  return (a % b != 0 && (a < 0) != (b < 0)) ? q - 1 : q;
+}
+
+// Nanoseconds of seconds, or nothing when they do not fit an int64.
+bool seconds_to_ns(double seconds, std::int64_t* ns) {
+  const double value = std::round(seconds * 1e9);
+  // 2^63 is exactly representable; anything at or beyond it overflows.
+  if (!std::isfinite(value) || value >= 9.2233720368547758e18 || value < -9.2233720368547758e18) {
+    return false;
+  }
+  *ns = static_cast<std::int64_t>(value);
+  return true;
+}
+
+}  // namespace
+
+MeasurementEpoch MeasurementEpoch::day_of(std::int64_t time_ns) {
+  return MeasurementEpoch(floor_div(time_ns, kDayNs) * kDayNs);
+}
+
+double MeasurementEpoch::seconds_since(std::int64_t time_ns) const {
+  // The difference is exact in int64 (both are valid times); a double holds
+  // it exactly up to 2^53 ns (104 days) and to a few ns for years beyond.
+  return static_cast<double>(time_ns - epoch_ns_) * 1e-9;
+}
+
+std::int64_t MeasurementEpoch::time_ns(double seconds) const {
+  std::int64_t offset_ns = 0;
+  if (!seconds_to_ns(seconds, &offset_ns)) return 0;
+  return epoch_ns_ + offset_ns;
+}
+
+Result<std::int64_t> file_seconds_to_ns(double time_s) {
+  std::int64_t ns = 0;
+  if (!seconds_to_ns(time_s, &ns)) {
+    return Result<std::int64_t>::failure("time " + std::to_string(time_s) +
+                                         " s does not fit int64 nanoseconds");
+  }
+  return ns;
+}
+
+Radar radar_from_site(const RadarSite& site) {
+  Radar radar;
+  radar.id = site.radar_id();
+  radar.name = site.name().to_string();
+  radar.site = {deg_to_rad(site.latitude_deg()), deg_to_rad(site.longitude_deg()), site.height_m()};
+  radar.noise = {site.sigma_range_m(), site.sigma_elevation_rad(), site.sigma_azimuth_rad()};
+  radar.scan_period_s = site.scan_period_s();
+  return radar;
+}
+
+RadarSite site_from_radar(const Radar& radar) {
+  RadarSite site;
+  site.radar_id(radar.id);
+  site.name(radar.name);  // bounded: the wire keeps the first 64 characters
+  site.latitude_deg(rad_to_deg(radar.site.latitude_rad));
+  site.longitude_deg(rad_to_deg(radar.site.longitude_rad));
+  site.height_m(radar.site.height_m);
+  site.sigma_range_m(radar.noise.sigma_range_m);
+  site.sigma_elevation_rad(radar.noise.sigma_elevation_rad);
+  site.sigma_azimuth_rad(radar.noise.sigma_azimuth_rad);
+  site.scan_period_s(radar.scan_period_s);
+  return site;
+}
+
+Plot plot_from_wire(const RadarPlot& plot, const MeasurementEpoch& epoch) {
+  Plot core;
+  core.time_s = epoch.seconds_since(plot.time_ns());
+  core.radar_id = plot.radar_id();
+  core.target_id = plot.target_address();
+  core.measurement = {plot.range_m(), plot.elevation_rad(), plot.azimuth_rad()};
+  return core;
+}
+
+RadarPlot plot_to_wire(const Plot& plot, std::uint64_t sequence_number, std::int64_t time_ns) {
+  RadarPlot wire;
+  wire.radar_id(plot.radar_id);
+  wire.sequence_number(sequence_number);
+  wire.time_ns(time_ns);
+  wire.target_address(plot.target_id);
+  wire.range_m(plot.measurement.range_m);
+  wire.elevation_rad(plot.measurement.elevation_rad);
+  wire.azimuth_rad(plot.measurement.azimuth_rad);
+  wire.altitude_m(kNaN);
+  return wire;
+}
+
+EstimateStatus status_to_wire(BiasStatus status) {
+  switch (status) {
+    case BiasStatus::kConverging:
+      return CONVERGING;
+    case BiasStatus::kValid:
+      return VALID;
+    case BiasStatus::kUnobservable:
+      return UNOBSERVABLE;
+    case BiasStatus::kStale:
+      return STALE;
+  }
+  return CONVERGING;
+}
+
+std::string status_name(EstimateStatus status) {
+  switch (status) {
+    case CONVERGING:
+      return "CONVERGING";
+    case VALID:
+      return "VALID";
+    case UNOBSERVABLE:
+      return "UNOBSERVABLE";
+    case STALE:
+      return "STALE";
+  }
+  return "status " + std::to_string(static_cast<int>(status));
+}
+
+BiasEstimate estimate_to_wire(const RadarEstimateState& radar, const OnlineEstimate& estimate,
+                              const MeasurementEpoch& epoch) {
+  BiasEstimate wire;
+  wire.radar_id(radar.radar_id);
+  wire.time_ns(std::isnan(radar.newest_observation_time_s)
+                   ? 0
+                   : epoch.time_ns(radar.newest_observation_time_s));
+  wire.range_offset_m(radar.bias.range_offset_m);
+  wire.range_gain(radar.bias.range_gain);
+  wire.azimuth_offset_rad(radar.bias.azimuth_offset_rad);
+  wire.elevation_offset_rad(radar.bias.elevation_offset_rad);
+  wire.std_range_offset_m(radar.std.range_offset_m);
+  wire.std_range_gain(radar.std.range_gain);
+  wire.std_azimuth_offset_rad(radar.std.azimuth_offset_rad);
+  wire.std_elevation_offset_rad(radar.std.elevation_offset_rad);
+  wire.observability(radar.has_solution ? estimate.deg : 0.0);
+  wire.observations_used(static_cast<std::uint32_t>(radar.observations_used));
+  wire.observations_pruned(static_cast<std::uint32_t>(radar.observations_pruned));
+  wire.status(status_to_wire(radar.status));
+  return wire;
+}
+
+RadarBias bias_of(const BiasEstimate& estimate) {
+  return {estimate.range_offset_m(), estimate.range_gain(), estimate.azimuth_offset_rad(),
+          estimate.elevation_offset_rad()};
+}
+
+Result<RadarPlot> correct_plot(const RadarPlot& plot, const BiasEstimate& estimate,
+                               bool accept_stale) {
+  auto fail = [](const std::string& why) { return Result<RadarPlot>::failure(why); };
+  if (plot.radar_id() != estimate.radar_id()) {
+    return fail("the estimate is of radar " + std::to_string(estimate.radar_id()) +
+                ", the plot of radar " + std::to_string(plot.radar_id()));
+  }
+  const bool usable = estimate.status() == VALID || (accept_stale && estimate.status() == STALE);
+  if (!usable) {
+    return fail("the estimate of radar " + std::to_string(estimate.radar_id()) + " is " +
+                status_name(estimate.status()) + ", not a correction to apply");
+  }
+  const RadarBias bias = bias_of(estimate);
+  if (!std::isfinite(bias.range_offset_m) || !std::isfinite(bias.range_gain) ||
+      !std::isfinite(bias.azimuth_offset_rad) || !std::isfinite(bias.elevation_offset_rad) ||
+      bias.range_gain <= -1.0) {
+    return fail("the estimate of radar " + std::to_string(estimate.radar_id()) +
+                " has non-finite biases");
+  }
+  // One correction formula in the project: the core's remove_bias.
+  const Polar corrected =
+      remove_bias({plot.range_m(), plot.elevation_rad(), plot.azimuth_rad()}, bias);
+  RadarPlot out = plot;
+  out.range_m(corrected.range_m);
+  out.elevation_rad(corrected.elevation_rad);  // NaN - de stays NaN
+  out.azimuth_rad(corrected.azimuth_rad);
+  return out;
+}
+
+}  // namespace radbias::wire

@@ -1,0 +1,269 @@
+#include "service_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <limits>
+#include <set>
+#include <string_view>
+
+#include "radbias/io/sites_yaml.h"
+
+namespace radbias::service {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The first problem found, already formatted "PATH:LINE: reason". It unwinds
+// the nested parse to read_service_config, the one place that turns it into
+// a Result; it never leaves this file.
+struct InvalidConfig {
+  std::string message;
+};
+
+constexpr std::size_t kMaxEstimatorIdChars = 64;  // string<64> on the wire
+
+class ConfigParser {
+ public:
+  explicit ConfigParser(std::string path) : path_(std::move(path)) {}
+
+  ServiceConfig parse(const YAML::Node& root) const {
+    if (!root.IsMap()) fail(root, "expected a mapping (service/README.md)");
+    reject_unknown_keys(
+        root,
+        {"estimator_id", "domain_id", "qos_file", "participant_profile", "log_level", "sites",
+         "estimator", "feed_silence_s", "status_period_s", "max_queued_samples"},
+        "");
+    ServiceConfig config;
+    if (root["estimator_id"]) {
+      config.estimator_id = text(root["estimator_id"], "estimator_id");
+      if (config.estimator_id.empty() || config.estimator_id.size() > kMaxEstimatorIdChars) {
+        fail(root["estimator_id"], "estimator_id must have 1 to 64 characters");
+      }
+    }
+    if (root["domain_id"]) {
+      config.domain_id = static_cast<int>(integer(root["domain_id"], "domain_id", 0, 232));
+    }
+    if (root["qos_file"]) config.qos_file = relative_path(text(root["qos_file"], "qos_file"));
+    if (root["participant_profile"]) {
+      config.participant_profile = text(root["participant_profile"], "participant_profile");
+    }
+    if (root["log_level"]) {
+      config.log_level = text(root["log_level"], "log_level");
+      if (!is_log_level(config.log_level)) {
+        fail(root["log_level"],
+             "log_level must be one of trace, debug, info, warn, error, "
+             "critical, off (got " +
+                 config.log_level + ")");
+      }
+    }
+    if (root["sites"]) sites(root["sites"], &config);
+    if (root["estimator"]) estimator(root["estimator"], &config.estimator);
+    if (root["feed_silence_s"]) {
+      config.feed_silence_s = positive(root["feed_silence_s"], "feed_silence_s");
+    }
+    if (root["status_period_s"]) {
+      config.status_period_s = positive(root["status_period_s"], "status_period_s");
+    }
+    if (root["max_queued_samples"]) {
+      config.max_queued_samples = static_cast<std::size_t>(
+          integer(root["max_queued_samples"], "max_queued_samples", 1, 1'000'000'000));
+    }
+    if (const Result<bool> checked = check_options(config.estimator); !checked) {
+      fail(root["estimator"], "estimator: " + checked.error());
+    }
+    return config;
+  }
+
+ private:
+  std::string at(const YAML::Node& node) const {
+    if (!node.IsDefined() || node.Mark().is_null()) return path_;
+    return path_ + ":" + std::to_string(node.Mark().line + 1);
+  }
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& reason) const {
+    throw InvalidConfig{at(node) + ": " + reason};
+  }
+
+  void reject_unknown_keys(const YAML::Node& map, const std::set<std::string>& known,
+                           const std::string& context) const {
+    for (const auto& entry : map) {
+      const std::string key = entry.first.Scalar();
+      if (known.count(key) == 0) fail(entry.first, context + "unknown key '" + key + "'");
+    }
+  }
+
+  std::string text(const YAML::Node& node, const std::string& name) const {
+    if (!node.IsScalar()) fail(node, name + " must be a string");
+    return node.Scalar();
+  }
+
+  double number(const YAML::Node& node, const std::string& name) const {
+    if (!node.IsScalar()) fail(node, name + " must be a number");
+    std::string_view scalar = node.Scalar();
+    if (scalar.size() > 1 && scalar.front() == '+') scalar.remove_prefix(1);
+    double value = 0.0;
+    const char* end = scalar.data() + scalar.size();
+    const auto [ptr, ec] = std::from_chars(scalar.data(), end, value);
+    if (ec != std::errc() || ptr != end || !std::isfinite(value)) {
+      fail(node, name + " must be a finite number (got " + node.Scalar() + ")");
+    }
+    return value;
+  }
+
+  double positive(const YAML::Node& node, const std::string& name) const {
+    const double value = number(node, name);
+    if (!(value > 0.0)) fail(node, name + " must be > 0 (got " + node.Scalar() + ")");
+    return value;
+  }
+
+  double non_negative(const YAML::Node& node, const std::string& name) const {
+    const double value = number(node, name);
+    if (!(value >= 0.0)) fail(node, name + " must be >= 0 (got " + node.Scalar() + ")");
+    return value;
+  }
+
+  long long integer(const YAML::Node& node, const std::string& name, long long min,
+                    long long max) const {
+    if (!node.IsScalar()) fail(node, name + " must be an integer");
+    const std::string& scalar = node.Scalar();
+    long long value = 0;
+    const auto [ptr, ec] = std::from_chars(scalar.data(), scalar.data() + scalar.size(), value);
+    if (ec != std::errc() || ptr != scalar.data() + scalar.size() || value < min || value > max) {
+      fail(node, name + " must be an integer in " + std::to_string(min) + ".." +
+                     std::to_string(max) + " (got " + scalar + ")");
+    }
+    return value;
+  }
+
+  bool boolean(const YAML::Node& node, const std::string& name) const {
+    if (!node.IsScalar()) fail(node, name + " must be true or false");
+    const std::string& scalar = node.Scalar();
+    if (scalar == "true") return true;
+    if (scalar == "false") return false;
+    fail(node, name + " must be true or false (got " + scalar + ")");
+  }
+
+  std::string relative_path(const std::string& path) const {
+    const fs::path p(path);
+    if (p.is_absolute()) return path;
+    return (fs::path(path_).parent_path() / p).lexically_normal().string();
+  }
+
+  void add_radar(const Radar& radar, const YAML::Node& node, ServiceConfig* config) const {
+    for (const Radar& known : config->radars) {
+      if (known.id == radar.id) {
+        fail(node, "radar " + std::to_string(radar.id) + " is configured twice");
+      }
+    }
+    config->radars.push_back(radar);
+  }
+
+  void sites(const YAML::Node& node, ServiceConfig* config) const {
+    if (!node.IsMap()) fail(node, "sites must be a mapping (learn_from_dds, file, radars)");
+    reject_unknown_keys(node, {"learn_from_dds", "file", "radars"}, "sites: ");
+    if (node["learn_from_dds"]) {
+      config->learn_sites = boolean(node["learn_from_dds"], "sites.learn_from_dds");
+    }
+    if (node["file"]) {
+      const std::string file = relative_path(text(node["file"], "sites.file"));
+      const Result<std::vector<Radar>> radars = io::read_sites_yaml(file);
+      if (!radars) fail(node["file"], "sites.file: " + radars.error());
+      for (const Radar& radar : *radars) add_radar(radar, node["file"], config);
+    }
+    if (node["radars"]) {
+      if (!node["radars"].IsSequence()) fail(node["radars"], "sites.radars must be a list");
+      for (const YAML::Node& entry : node["radars"]) {
+        const Result<Radar> radar = io::parse_radar(entry, path_);
+        if (!radar) throw InvalidConfig{radar.error()};
+        add_radar(*radar, entry, config);
+      }
+    }
+  }
+
+  void estimator(const YAML::Node& node, OnlineEstimatorOptions* options) const {
+    if (!node.IsMap()) fail(node, "estimator must be a mapping");
+    reject_unknown_keys(
+        node,
+        {"deg_kind", "min_deg", "min_observations", "require_cluster_covariance", "solve_period_s",
+         "solve_every_observations", "stale_after_s", "reorder_window_s", "window_s",
+         "max_observations", "prune", "estimate_elevation", "cluster_bucket_s"},
+        "estimator: ");
+    EstimatorOptions& offline = options->estimator;
+    if (node["deg_kind"]) {
+      const std::string kind = text(node["deg_kind"], "estimator.deg_kind");
+      const std::optional<DegKind> parsed = deg_kind_from_string(kind);
+      if (!parsed) fail(node["deg_kind"], "estimator.deg_kind must be raw or scaled");
+      offline.deg_kind = *parsed;
+    }
+    if (node["min_deg"]) options->min_deg = non_negative(node["min_deg"], "estimator.min_deg");
+    if (node["min_observations"]) {
+      options->min_observations = static_cast<int>(
+          integer(node["min_observations"], "estimator.min_observations", 1, 1'000'000'000));
+    }
+    if (node["require_cluster_covariance"]) {
+      options->require_cluster_covariance =
+          boolean(node["require_cluster_covariance"], "estimator.require_cluster_covariance");
+    }
+    if (node["solve_period_s"]) {
+      options->solve_period_s = non_negative(node["solve_period_s"], "estimator.solve_period_s");
+    }
+    if (node["solve_every_observations"]) {
+      options->solve_every_observations =
+          static_cast<int>(integer(node["solve_every_observations"],
+                                   "estimator.solve_every_observations", 0, 1'000'000'000));
+    }
+    if (node["stale_after_s"]) {
+      options->stale_after_s = positive(node["stale_after_s"], "estimator.stale_after_s");
+    }
+    if (node["reorder_window_s"]) {
+      options->reorder_window_s =
+          non_negative(node["reorder_window_s"], "estimator.reorder_window_s");
+    }
+    if (node["window_s"]) options->window_s = non_negative(node["window_s"], "estimator.window_s");
+    if (node["max_observations"]) {
+      options->max_observations = static_cast<int>(
+          integer(node["max_observations"], "estimator.max_observations", 0, 1'000'000'000));
+    }
+    if (node["prune"]) offline.prune = boolean(node["prune"], "estimator.prune");
+    if (node["estimate_elevation"]) {
+      offline.estimate_elevation =
+          boolean(node["estimate_elevation"], "estimator.estimate_elevation");
+    }
+    if (node["cluster_bucket_s"]) {
+      offline.wls.cluster_bucket_s =
+          positive(node["cluster_bucket_s"], "estimator.cluster_bucket_s");
+    }
+  }
+
+  std::string path_;
+};
+
+}  // namespace
+
+bool is_log_level(const std::string& level) {
+  static const std::set<std::string> kLevels = {"trace", "debug",    "info", "warn",
+                                                "error", "critical", "off"};
+  return kLevels.count(level) != 0;
+}
+
+Result<ServiceConfig> read_service_config(const std::string& path) {
+  std::error_code error;
+  if (!fs::is_regular_file(path, error)) {
+    return Result<ServiceConfig>::failure(path + ": no such file");
+  }
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    return ConfigParser(path).parse(root);
+  } catch (const InvalidConfig& invalid) {
+    return Result<ServiceConfig>::failure(invalid.message);
+  } catch (const YAML::Exception& e) {
+    return Result<ServiceConfig>::failure(path + ":" + std::to_string(e.mark.line + 1) + ": " +
+                                          e.msg);
+  }
+}
+
+}  // namespace radbias::service

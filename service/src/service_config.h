@@ -1,0 +1,43 @@
+// The configuration of radbias-service, YAML; the schema is documented in
+// service/README.md and deploy/radbias-service.yaml is an example.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "radbias/measurement.h"
+#include "radbias/online_estimator.h"
+#include "radbias/result.h"
+
+namespace radbias::service {
+
+struct ServiceConfig {
+  std::string estimator_id = "radbias";  // key of radbias/status, at most 64 characters
+  int domain_id = 0;
+  std::string qos_file;  // empty: the default of bus::BusOptions
+  std::string participant_profile = "radbias_participant";
+  std::string log_level = "info";  // trace, debug, info, warn, error, critical, off
+  // Radars of the configuration (sites.file and sites.radars). They win over
+  // a different site on radbias/sites, which is then logged.
+  std::vector<Radar> radars;
+  bool learn_sites = true;  // take radars that are not configured from radbias/sites
+  OnlineEstimatorOptions estimator;
+  // Wall-clock seconds without any plot after which every radar is STALE
+  // (a stopped feed stops the measurement clock too).
+  double feed_silence_s = 30.0;
+  double status_period_s = 1.0;  // wall clock, between EstimatorStatus samples
+  // Samples handed over by DDS and not yet processed; beyond it plots are
+  // dropped and counted ("queue full").
+  std::size_t max_queued_samples = 1'000'000;
+};
+
+// Reads and checks a configuration. Relative paths in it (qos_file,
+// sites.file) are relative to the file's directory. Unknown keys are errors;
+// every error reads "FILE:LINE: reason".
+Result<ServiceConfig> read_service_config(const std::string& path);
+
+// Whether `level` is a log level name above.
+bool is_log_level(const std::string& level);
+
+}  // namespace radbias::service

@@ -1,0 +1,21 @@
+# Tests of idl/, service/ and the DDS tools, end-to-end tests over real DDS
+# on loopback included. They run from the source root, like the others.
+function(radbias_service_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE radbias_service_lib GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    RADBIAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RADBIAS_SERVICE="$<TARGET_FILE:radbias-service>"
+    RADBIAS_REPLAY="$<TARGET_FILE:radbias-replay>"
+    RADBIAS_ECHO="$<TARGET_FILE:radbias-echo>")
+  add_dependencies(${name} radbias-service radbias-replay radbias-echo)
+  # Every wait inside is bounded; the timeout is the last line of defence.
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 120)
+endfunction()
+
+file(GLOB service_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(src IN LISTS service_tests)
+  get_filename_component(name ${src} NAME_WE)
+  radbias_service_test(${name} ${src})
+endforeach()

@@ -1,0 +1,152 @@
+// radbias-service's configuration: the shipped example reads, and bad files
+// get "FILE:LINE: reason".
+#include "service_config.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace radbias::service {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ServiceConfigTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("radbias_config_test_" +
+            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path path = dir_ / name;
+    std::ofstream(path) << text;
+    return path.string();
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(ServiceConfigTest, TheShippedExampleReads) {
+  const auto config = read_service_config("deploy/radbias-service.yaml");
+  ASSERT_TRUE(config.ok()) << config.error();
+  EXPECT_EQ(config->estimator_id, "radbias-1");
+  EXPECT_TRUE(config->learn_sites);
+  EXPECT_EQ(config->estimator.estimator.deg_kind, DegKind::kScaled);
+  EXPECT_GT(config->estimator.min_deg, 0.0);
+  EXPECT_TRUE(fs::is_regular_file(config->qos_file)) << config->qos_file;
+  EXPECT_TRUE(check_options(config->estimator).ok());
+}
+
+TEST_F(ServiceConfigTest, EveryKeyIsRead) {
+  const std::string sites = write("sites.yaml", R"(radars:
+  - {id: 1, lat_deg: 45.0, lon_deg: 16.0, height_m: 100.0, sigma_range_m: 100.0,
+     sigma_elevation_rad: 0.0087, sigma_azimuth_rad: 0.0087, scan_period_s: 2.0}
+)");
+  const std::string path = write("c.yaml", R"(estimator_id: centre-7
+domain_id: 17
+qos_file: qos/profiles.xml
+participant_profile: radbias_participant_loopback
+log_level: debug
+sites:
+  learn_from_dds: false
+  file: sites.yaml
+  radars:
+    - {id: 0x0203, name: east, lat_deg: 45.0, lon_deg: 17.6, height_m: 150.0,
+       sigma_range_m: 90.0, sigma_elevation_rad: 0.008, sigma_azimuth_rad: 0.009,
+       scan_period_s: 4.0}
+estimator:
+  deg_kind: raw
+  min_deg: 1.0e-12
+  min_observations: 50
+  require_cluster_covariance: false
+  solve_period_s: 5
+  solve_every_observations: 100
+  stale_after_s: 12
+  reorder_window_s: 0.5
+  window_s: 600
+  max_observations: 10000
+  prune: true
+  estimate_elevation: true
+  cluster_bucket_s: 60
+feed_silence_s: 7.5
+status_period_s: 2
+max_queued_samples: 5000
+)");
+  const auto config = read_service_config(path);
+  ASSERT_TRUE(config.ok()) << config.error();
+  EXPECT_EQ(config->estimator_id, "centre-7");
+  EXPECT_EQ(config->domain_id, 17);
+  EXPECT_EQ(config->qos_file, (dir_ / "qos/profiles.xml").lexically_normal().string());
+  EXPECT_EQ(config->participant_profile, "radbias_participant_loopback");
+  EXPECT_EQ(config->log_level, "debug");
+  EXPECT_FALSE(config->learn_sites);
+  ASSERT_EQ(config->radars.size(), 2u);
+  EXPECT_EQ(config->radars[0].id, 1);
+  EXPECT_EQ(config->radars[1].id, 0x0203);
+  EXPECT_EQ(config->radars[1].scan_period_s, 4.0);
+  const OnlineEstimatorOptions& e = config->estimator;
+  EXPECT_EQ(e.estimator.deg_kind, DegKind::kRaw);
+  EXPECT_EQ(e.min_deg, 1e-12);
+  EXPECT_EQ(e.min_observations, 50);
+  EXPECT_FALSE(e.require_cluster_covariance);
+  EXPECT_EQ(e.solve_period_s, 5.0);
+  EXPECT_EQ(e.solve_every_observations, 100);
+  EXPECT_EQ(e.stale_after_s, 12.0);
+  EXPECT_EQ(e.reorder_window_s, 0.5);
+  EXPECT_EQ(e.window_s, 600.0);
+  EXPECT_EQ(e.max_observations, 10000);
+  EXPECT_TRUE(e.estimator.prune);
+  EXPECT_TRUE(e.estimator.estimate_elevation);
+  EXPECT_EQ(e.estimator.wls.cluster_bucket_s, 60.0);
+  EXPECT_EQ(config->feed_silence_s, 7.5);
+  EXPECT_EQ(config->status_period_s, 2.0);
+  EXPECT_EQ(config->max_queued_samples, 5000u);
+}
+
+TEST_F(ServiceConfigTest, AnEmptyMappingIsAllDefaults) {
+  const auto config = read_service_config(write("c.yaml", "{}\n"));
+  ASSERT_TRUE(config.ok()) << config.error();
+  EXPECT_EQ(config->domain_id, 0);
+  EXPECT_TRUE(config->radars.empty());
+  EXPECT_TRUE(config->learn_sites);
+}
+
+void expect_error(const Result<ServiceConfig>& config, const std::string& where,
+                  const std::string& what) {
+  ASSERT_FALSE(config.ok());
+  EXPECT_NE(config.error().find(where), std::string::npos) << config.error();
+  EXPECT_NE(config.error().find(what), std::string::npos) << config.error();
+}
+
+TEST_F(ServiceConfigTest, BadFilesNameTheFileTheLineAndTheReason) {
+  expect_error(read_service_config((dir_ / "missing.yaml").string()), "missing.yaml",
+               "no such file");
+  expect_error(read_service_config(write("a.yaml", "domain_id: 0\nestimater: {}\n")), "a.yaml:2",
+               "unknown key 'estimater'");
+  expect_error(read_service_config(write("b.yaml", "domain_id: 300\n")), "b.yaml:1",
+               "domain_id must be an integer in 0..232");
+  expect_error(read_service_config(write("c.yaml", "estimator:\n  min_deg: nan\n")), "c.yaml:2",
+               "min_deg must be a finite number");
+  expect_error(read_service_config(write("d.yaml", "log_level: loud\n")), "d.yaml:1",
+               "log_level must be one of");
+  expect_error(read_service_config(write("e.yaml", "estimator:\n  solve_period_s: 0\n")),
+               "e.yaml:2", "nothing would be solved");
+  expect_error(
+      read_service_config(write("f.yaml", "sites:\n  radars:\n    - {id: 1, lat_deg: 95}\n")),
+      "f.yaml:3", "lat_deg");
+  expect_error(read_service_config(write("g.yaml", "sites:\n  file: nowhere.yaml\n")), "g.yaml:2",
+               "nowhere.yaml");
+  expect_error(read_service_config(write("h.yaml", "estimator: [1, 2\n")), "h.yaml", "");
+  expect_error(read_service_config(write("i.yaml", "estimator:\n  prune: yes please\n")),
+               "i.yaml:2", "prune must be true or false");
+}
+
+}  // namespace
+}  // namespace radbias::service

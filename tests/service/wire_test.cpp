@@ -1,0 +1,190 @@
+// The conversions between the wire and the core (idl/wire.h): epoch
+// arithmetic, sites and plots both ways, and the correction subscribers apply.
+#include "radbias/idl/wire.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "radbias/geodesy.h"
+
+namespace radbias::wire {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// 2024-05-01T12:34:56.123456789Z
+constexpr std::int64_t kMay2024Ns = 1'714'566'896'123'456'789;
+
+TEST(MeasurementEpoch, IsMidnightUtcOfTheFirstPlotAndKeepsNanoseconds) {
+  const MeasurementEpoch epoch = MeasurementEpoch::day_of(kMay2024Ns);
+  EXPECT_EQ(epoch.epoch_ns(), 1'714'521'600'000'000'000);  // 2024-05-01T00:00:00Z
+  EXPECT_EQ(epoch.epoch_ns() % MeasurementEpoch::kDayNs, 0);
+  const double seconds = epoch.seconds_since(kMay2024Ns);
+  EXPECT_NEAR(seconds, 45'296.123456789, 1e-9);
+  // Round trip within a nanosecond, where a plain double of the epoch time
+  // would be off by up to 128 ns.
+  EXPECT_LE(std::llabs(epoch.time_ns(seconds) - kMay2024Ns), 1);
+  EXPECT_GT(std::llabs(static_cast<std::int64_t>(static_cast<double>(kMay2024Ns)) - kMay2024Ns), 1);
+  // A week later the precision is still far below a microsecond.
+  const std::int64_t later_ns = kMay2024Ns + 7 * MeasurementEpoch::kDayNs + 1;
+  EXPECT_LE(std::llabs(epoch.time_ns(epoch.seconds_since(later_ns)) - later_ns), 1);
+}
+
+TEST(MeasurementEpoch, NegativeTimesFloorToTheDayBefore) {
+  EXPECT_EQ(MeasurementEpoch::day_of(-1).epoch_ns(), -MeasurementEpoch::kDayNs);
+  EXPECT_EQ(MeasurementEpoch::day_of(0).epoch_ns(), 0);
+  EXPECT_EQ(MeasurementEpoch::day_of(36'791'794).epoch_ns(), 0);  // a simulation's times
+  EXPECT_EQ(MeasurementEpoch().time_ns(kNaN), 0);
+}
+
+TEST(FileSeconds, BecomeNanosecondsOrARefusal) {
+  EXPECT_EQ(*file_seconds_to_ns(0.036791794), 36'791'794);
+  EXPECT_EQ(*file_seconds_to_ns(-2.5), -2'500'000'000);
+  EXPECT_FALSE(file_seconds_to_ns(kNaN).ok());
+  EXPECT_FALSE(file_seconds_to_ns(1e10).ok());  // year 2286
+}
+
+Radar paper_radar() {
+  Radar radar;
+  radar.id = 0x0102;
+  radar.name = "west";
+  radar.site = {deg_to_rad(45.4), deg_to_rad(16.3), 123.5};
+  radar.noise = {100.0, 0.0087, 0.0087};
+  radar.scan_period_s = 4.0;
+  return radar;
+}
+
+TEST(Sites, RoundTripThroughTheWire) {
+  const Radar radar = paper_radar();
+  const RadarSite site = site_from_radar(radar);
+  EXPECT_EQ(site.radar_id(), 0x0102);
+  EXPECT_NEAR(site.latitude_deg(), 45.4, 1e-12);
+  EXPECT_EQ(site.scan_period_s(), 4.0);
+  const Radar back = radar_from_site(site);
+  EXPECT_EQ(back.name, "west");
+  EXPECT_TRUE(same_radar_model(radar, back));
+  EXPECT_NEAR(back.site.latitude_rad, radar.site.latitude_rad, 1e-15);
+}
+
+TEST(Plots, RoundTripThroughTheWireOnTheEpoch) {
+  const MeasurementEpoch epoch = MeasurementEpoch::day_of(kMay2024Ns);
+  Plot plot;
+  plot.radar_id = 7;
+  plot.target_id = 0x4840D6;
+  plot.time_s = epoch.seconds_since(kMay2024Ns);
+  plot.measurement = {123'456.5, 0.05, 6.0};
+  const RadarPlot wire = plot_to_wire(plot, 42, kMay2024Ns);
+  EXPECT_EQ(wire.sequence_number(), 42u);
+  EXPECT_EQ(wire.time_ns(), kMay2024Ns);
+  EXPECT_TRUE(std::isnan(wire.altitude_m()));
+  const Plot back = plot_from_wire(wire, epoch);
+  EXPECT_EQ(back.radar_id, 7);
+  EXPECT_EQ(back.target_id, 0x4840D6u);
+  EXPECT_EQ(back.time_s, plot.time_s);
+  EXPECT_EQ(back.measurement.range_m, 123'456.5);
+  EXPECT_EQ(back.measurement.azimuth_rad, 6.0);
+}
+
+BiasEstimate valid_estimate(std::uint16_t radar_id) {
+  BiasEstimate e;
+  e.radar_id(radar_id);
+  e.range_offset_m(1000.0);
+  e.range_gain(0.005);
+  e.azimuth_offset_rad(0.0087);
+  e.elevation_offset_rad(0.001);
+  e.status(VALID);
+  return e;
+}
+
+TEST(CorrectPlot, InvertsTheBiasModelOfInterfacesMd) {
+  RadarPlot plot;
+  plot.radar_id(1);
+  plot.sequence_number(9);
+  plot.range_m(100'500.0);
+  plot.azimuth_rad(0.005);  // wraps below zero after the correction
+  plot.elevation_rad(0.051);
+  plot.altitude_m(6000.0);
+  const auto corrected = correct_plot(plot, valid_estimate(1));
+  ASSERT_TRUE(corrected.ok()) << corrected.error();
+  EXPECT_NEAR(corrected->range_m(), (100'500.0 - 1000.0) / 1.005, 1e-9);
+  EXPECT_NEAR(corrected->azimuth_rad(), 0.005 - 0.0087 + 2.0 * kPi, 1e-12);
+  EXPECT_NEAR(corrected->elevation_rad(), 0.050, 1e-12);
+  EXPECT_EQ(corrected->sequence_number(), 9u);
+  EXPECT_EQ(corrected->altitude_m(), 6000.0);
+
+  // Applying the model to a true measurement and correcting gives it back.
+  const Polar truth{80'000.0, 0.07, 1.2};
+  const Polar measured = apply_bias(truth, bias_of(valid_estimate(1)));
+  plot.range_m(measured.range_m);
+  plot.elevation_rad(measured.elevation_rad);
+  plot.azimuth_rad(measured.azimuth_rad);
+  const auto recovered = correct_plot(plot, valid_estimate(1));
+  EXPECT_NEAR(recovered->range_m(), truth.range_m, 1e-8);
+  EXPECT_NEAR(recovered->elevation_rad(), truth.elevation_rad, 1e-14);
+  EXPECT_NEAR(recovered->azimuth_rad(), truth.azimuth_rad, 1e-14);
+}
+
+TEST(CorrectPlot, KeepsAMissingElevationMissing) {
+  RadarPlot plot;
+  plot.radar_id(1);
+  plot.range_m(50'000.0);
+  plot.azimuth_rad(1.0);
+  plot.elevation_rad(kNaN);
+  const auto corrected = correct_plot(plot, valid_estimate(1));
+  ASSERT_TRUE(corrected.ok());
+  EXPECT_TRUE(std::isnan(corrected->elevation_rad()));
+}
+
+TEST(CorrectPlot, RefusesAnotherRadarAndEstimatesNotToApply) {
+  RadarPlot plot;
+  plot.radar_id(2);
+  EXPECT_NE(correct_plot(plot, valid_estimate(1)).error().find("radar 1"), std::string::npos);
+  plot.radar_id(1);
+  BiasEstimate e = valid_estimate(1);
+  e.status(CONVERGING);
+  EXPECT_NE(correct_plot(plot, e).error().find("CONVERGING"), std::string::npos);
+  e.status(UNOBSERVABLE);
+  EXPECT_FALSE(correct_plot(plot, e).ok());
+  e.status(STALE);
+  EXPECT_FALSE(correct_plot(plot, e).ok());
+  EXPECT_TRUE(correct_plot(plot, e, /*accept_stale=*/true).ok());
+  e.status(VALID);
+  e.range_offset_m(std::numeric_limits<double>::infinity());
+  EXPECT_FALSE(correct_plot(plot, e).ok());
+}
+
+TEST(Estimates, CarryTheStatusInTheWireOrder) {
+  EXPECT_EQ(status_to_wire(BiasStatus::kConverging), CONVERGING);
+  EXPECT_EQ(status_to_wire(BiasStatus::kValid), VALID);
+  EXPECT_EQ(status_to_wire(BiasStatus::kUnobservable), UNOBSERVABLE);
+  EXPECT_EQ(status_to_wire(BiasStatus::kStale), STALE);
+  EXPECT_EQ(static_cast<int>(STALE), 3);  // interfaces.md: in this order
+
+  OnlineEstimate estimate;
+  estimate.deg = 0.004;
+  RadarEstimateState radar;
+  radar.radar_id = 5;
+  radar.status = BiasStatus::kValid;
+  radar.has_solution = true;
+  radar.bias = {990.0, 0.0049, 0.0088, 0.0};
+  radar.std = {30.0, 0.0003, 0.0002, 0.0};
+  radar.observations_used = 1200;
+  radar.newest_observation_time_s = 45'296.123456789;
+  const BiasEstimate wire = estimate_to_wire(radar, estimate, MeasurementEpoch::day_of(kMay2024Ns));
+  EXPECT_EQ(wire.radar_id(), 5);
+  EXPECT_EQ(wire.status(), VALID);
+  EXPECT_LE(std::llabs(wire.time_ns() - kMay2024Ns), 1);
+  EXPECT_EQ(wire.observability(), 0.004);
+  EXPECT_EQ(wire.observations_used(), 1200u);
+  EXPECT_EQ(wire.std_range_offset_m(), 30.0);
+
+  radar.newest_observation_time_s = kNaN;  // no solution yet
+  radar.has_solution = false;
+  const BiasEstimate none = estimate_to_wire(radar, estimate, MeasurementEpoch());
+  EXPECT_EQ(none.time_ns(), 0);
+  EXPECT_EQ(none.observability(), 0.0);
+}
+
+}  // namespace
+}  // namespace radbias::wire

@@ -1,0 +1,200 @@
+// `radbias montecarlo` as a user runs it: a small Monte-Carlo run of a
+// shipped scenario through the command, its table and JSON, and its errors.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int status = -1;
+  std::string out;  // stdout, and stderr too when merged
+};
+
+CommandResult run(const std::string& arguments, bool merge_stderr = true) {
+  const std::string command =
+      std::string(RADBIAS_CLI) + " " + arguments + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  CommandResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.out += buffer.data();
+  const int status = pclose(pipe);
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+const std::string kScenarios = std::string(RADBIAS_SOURCE_DIR) + "/scenarios";
+
+class MonteCarloCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("radbias_mc_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  nlohmann::json read_json(const std::string& name) const {
+    std::ifstream in(dir_ / name);
+    return nlohmann::json::parse(in);
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+TEST_F(MonteCarloCli, SmallRunOfPaperPath1GivesTheTableAndTheJson) {
+  const CommandResult r =
+      run("montecarlo --scenario " + kScenarios +
+              "/paper-path1.yaml --runs 8 --seed0 100 --methods wls --json " + path("mc.json"),
+          false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  // The paper's Table 1 layout: per parameter "mean / std" in m, %, mrad,
+  // one row per method and set, the truth and the bound beside them.
+  for (const char* text :
+       {"mean / standard deviation", "drb1 m", "drg1 %", "da1 mrad", "drb2 m", "truth", "wls all",
+        "wls pruned", "CRLB std", "RMSE", "reported/spread", "spread/CRLB", "Deg mean"}) {
+    EXPECT_NE(r.out.find(text), std::string::npos) << text << " in\n" << r.out;
+  }
+  EXPECT_NE(r.out.find("1000.0"), std::string::npos);  // drb truth in m
+  EXPECT_NE(r.out.find("0.5000"), std::string::npos);  // drg1 truth in %
+  EXPECT_NE(r.out.find("8.700"), std::string::npos);   // da1 truth in mrad
+
+  const nlohmann::json mc = read_json("mc.json");
+  EXPECT_EQ(mc["scenario"], "paper-path1");
+  EXPECT_EQ(mc["runs"], 8);
+  EXPECT_EQ(mc["seed0"], 100);
+  EXPECT_EQ(mc["deg_kind"], "raw");
+  ASSERT_TRUE(mc["crlb"]["ok"].get<bool>()) << mc["crlb"]["error"];
+  ASSERT_EQ(mc["results"].size(), 2u);
+  EXPECT_EQ(mc["results"][0]["set"], "all");
+  EXPECT_EQ(mc["results"][1]["set"], "pruned");
+  for (const auto& result : mc["results"]) {
+    SCOPED_TRACE(result["method"].get<std::string>() + " " + result["set"].get<std::string>());
+    EXPECT_EQ(result["method"], "wls");
+    EXPECT_EQ(result["runs_ok"], 8);
+    EXPECT_EQ(result["failures"], 0);
+    EXPECT_GT(result["deg"]["mean"].get<double>(), 0.0);
+    EXPECT_GT(result["observations_used_mean"].get<double>(), 500.0);
+    ASSERT_EQ(result["parameters"].size(), 6u);
+    for (const auto& p : result["parameters"]) {
+      SCOPED_TRACE(p["name"].get<std::string>() + " of radar " + p["radar_id"].dump());
+      const double mean = p["mean"].get<double>();
+      const double spread = p["std"].get<double>();
+      const double truth = p["truth"].get<double>();
+      ASSERT_TRUE(std::isfinite(mean) && std::isfinite(spread));
+      EXPECT_GT(spread, 0.0);
+      // SI units: an estimate in % or mrad would be 100 or 1000 times off.
+      EXPECT_LT(std::abs(mean - truth), 4.0 * spread);
+      EXPECT_GT(p["crlb_std"].get<double>(), 0.0);
+      EXPECT_NEAR(p["spread_over_crlb"].get<double>(), spread / p["crlb_std"].get<double>(), 1e-9);
+      EXPECT_GE(p["rmse"].get<double>(), std::abs(mean - truth));
+    }
+    // Per-run values for the histograms, one per run.
+    const auto& per_run = result["per_run"];
+    ASSERT_EQ(per_run["seed"].size(), 8u);
+    EXPECT_EQ(per_run["seed"][0], 100);
+    EXPECT_EQ(per_run["seed"][7], 107);
+    ASSERT_EQ(per_run["radars"].size(), 2u);
+    EXPECT_EQ(per_run["radars"][0]["range_offset_m"].size(), 8u);
+    EXPECT_TRUE(per_run["radars"][1]["std_azimuth_offset_rad"][3].is_number());
+  }
+  // Pruning raises Deg (method.md section 4).
+  EXPECT_GT(mc["results"][1]["deg"]["mean"].get<double>(),
+            mc["results"][0]["deg"]["mean"].get<double>());
+}
+
+TEST_F(MonteCarloCli, ResultsDoNotDependOnTheNumberOfThreads) {
+  const std::string common = "montecarlo --scenario " + kScenarios +
+                             "/paper-path2.yaml --runs 5 --methods wls,iterated --json ";
+  ASSERT_EQ(run(common + path("one.json") + " --threads 1").status, 0);
+  ASSERT_EQ(run(common + path("two.json") + " --threads 2").status, 0);
+  nlohmann::json one = read_json("one.json");
+  nlohmann::json two = read_json("two.json");
+  // Only the timings may differ.
+  for (nlohmann::json* mc : {&one, &two}) {
+    for (auto& result : (*mc)["results"]) {
+      result.erase("estimate_seconds_total");
+      result["per_run"].erase("estimate_s");
+    }
+  }
+  EXPECT_EQ(one["results"], two["results"]);
+  EXPECT_EQ(one["crlb"], two["crlb"]);
+  EXPECT_EQ(one["threads"], 1);
+  EXPECT_EQ(two["threads"], 2);
+}
+
+TEST_F(MonteCarloCli, FailedRunsAreCountedAndReported) {
+  // Two radars 330 km apart and a target that only the first one sees: every
+  // estimate fails with "no observations".
+  std::ofstream(dir_ / "blind.yaml")
+      << "name: blind\nduration_s: 60\nradars:\n"
+         "  - {id: 1, lat_deg: 45.0, lon_deg: 16.0, height_m: 0, sigma_range_m: 100,\n"
+         "     sigma_elevation_rad: 0.0087, sigma_azimuth_rad: 0.0087, scan_period_s: 2,\n"
+         "     scan_phase_s: 0, max_range_m: 250000, min_elevation_deg: 0,\n"
+         "     bias: {range_offset_m: 0, range_gain: 0, azimuth_offset_rad: 0}}\n"
+         "  - {id: 2, lat_deg: 48.0, lon_deg: 16.0, height_m: 0, sigma_range_m: 100,\n"
+         "     sigma_elevation_rad: 0.0087, sigma_azimuth_rad: 0.0087, scan_period_s: 2,\n"
+         "     scan_phase_s: 0, max_range_m: 250000, min_elevation_deg: 0,\n"
+         "     bias: {range_offset_m: 0, range_gain: 0, azimuth_offset_rad: 0}}\n"
+         "targets:\n"
+         "  - {id: 1, speed_mps: 200, altitude_m: 3000, waypoints: [[44.8, 15.8], [44.8, 16.2]]}\n";
+  const CommandResult r = run("montecarlo --scenario " + path("blind.yaml") +
+                              " --runs 3 --methods wls --no-prune --json " + path("mc.json"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("3 runs failed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no observations"), std::string::npos) << r.out;
+  const nlohmann::json mc = read_json("mc.json");
+  ASSERT_EQ(mc["results"].size(), 1u);
+  const auto& result = mc["results"][0];
+  EXPECT_EQ(result["runs_ok"], 0);
+  EXPECT_EQ(result["failures"], 3);
+  ASSERT_EQ(result["errors"].size(), 1u);
+  EXPECT_EQ(result["errors"][0]["count"], 3);
+  EXPECT_TRUE(result["per_run"]["radars"][0]["range_offset_m"][0].is_null());
+  EXPECT_FALSE(result["per_run"]["ok"][0].get<bool>());
+}
+
+TEST_F(MonteCarloCli, BadInputFailsWithAMessage) {
+  const std::string scenario = " --scenario " + kScenarios + "/paper-path1.yaml";
+  struct Case {
+    std::string arguments;
+    std::string says;  // in the message; empty: any message
+  };
+  const Case cases[] = {
+      {"montecarlo --scenario /nonexistent/s.yaml --runs 2", "/nonexistent/s.yaml"},
+      {"montecarlo" + scenario + " --runs 0", "runs"},
+      {"montecarlo" + scenario + " --runs many", "runs"},
+      {"montecarlo" + scenario, "runs"},
+      {"montecarlo --runs 2", "scenario"},
+      {"montecarlo" + scenario + " --runs 2 --methods wls,magic", "unknown method 'magic'"},
+      {"montecarlo" + scenario + " --runs 2 --methods wls,wls", "twice"},
+      {"montecarlo" + scenario + " --runs 2 --methods wls,", "comma-separated"},
+      {"montecarlo" + scenario + " --runs 2 --seed0 -1", "--seed0"},
+      {"montecarlo" + scenario + " --runs 2 --deg kelvin", "deg"},
+      {"montecarlo" + scenario + " --runs 2 --threads 0", "threads"},
+      {"montecarlo" + scenario + " --runs 2 --json /nonexistent/dir/mc.json",
+       "/nonexistent/dir/mc.json"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.arguments);
+    const CommandResult r = run(c.arguments);
+    EXPECT_NE(r.status, 0) << r.out;
+    EXPECT_FALSE(r.out.empty());
+    EXPECT_NE(r.out.find(c.says), std::string::npos) << r.out;
+  }
+}
+
+}  // namespace

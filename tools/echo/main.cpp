@@ -1,0 +1,275 @@
+// radbias-echo: subscribes to radbias/biases and radbias/status and prints
+// them as they change — what a user starts to see what the service says.
+#include <signal.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdint>
+#include <cstdio>
+#include <ctime>
+#include <deque>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <variant>
+
+#include "radbias/idl/bus.h"
+#include "radbias/idl/wire.h"
+
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+using Sample = std::variant<radbias::BiasEstimate, radbias::EstimatorStatus>;
+
+std::atomic<bool> g_interrupted{false};
+void on_signal(int) { g_interrupted = true; }
+
+struct EchoArgs {
+  int domain_id = 0;
+  std::string qos_file;
+  std::string participant_profile = "radbias_participant";
+  bool json = false;
+  bool biases_only = false;
+  double exit_after_s = 0.0;
+};
+
+// DDS listener threads only queue; the main thread prints.
+class Inbox {
+ public:
+  void push(Sample sample) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      samples_.push_back(std::move(sample));
+    }
+    ready_.notify_one();
+  }
+  std::deque<Sample> pop_all(std::chrono::milliseconds wait) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    ready_.wait_for(lock, wait, [this] { return !samples_.empty(); });
+    std::deque<Sample> out;
+    out.swap(samples_);
+    return out;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<Sample> samples_;
+};
+
+template <typename T>
+class HandOver : public dds::DataReaderListener {
+ public:
+  explicit HandOver(Inbox* inbox) : inbox_(inbox) {}
+  void on_data_available(dds::DataReader* reader) override {
+    T sample;
+    dds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) inbox_->push(sample);
+    }
+  }
+
+ private:
+  Inbox* inbox_;
+};
+
+// UTC, ISO 8601 with milliseconds; "-" for 0 (no time).
+std::string utc_text(std::int64_t time_ns) {
+  if (time_ns == 0) return "-";
+  const std::int64_t seconds =
+      time_ns >= 0 ? time_ns / 1'000'000'000 : -((-time_ns + 999'999'999) / 1'000'000'000);
+  const int millis = static_cast<int>((time_ns - seconds * 1'000'000'000) / 1'000'000);
+  const std::time_t t = static_cast<std::time_t>(seconds);
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  char text[64];
+  std::snprintf(text, sizeof(text), "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", utc.tm_year + 1900,
+                utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec, millis);
+  return text;
+}
+
+// JSON has no infinity: null stands for "no information".
+nlohmann::json number_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+void print_bias(const radbias::BiasEstimate& e, bool json) {
+  if (json) {
+    nlohmann::json line = {
+        {"topic", "radbias/biases"},
+        {"radar_id", e.radar_id()},
+        {"status", radbias::wire::status_name(e.status())},
+        {"time_ns", e.time_ns()},
+        {"range_offset_m", number_or_null(e.range_offset_m())},
+        {"range_gain", number_or_null(e.range_gain())},
+        {"azimuth_offset_rad", number_or_null(e.azimuth_offset_rad())},
+        {"elevation_offset_rad", number_or_null(e.elevation_offset_rad())},
+        {"std_range_offset_m", number_or_null(e.std_range_offset_m())},
+        {"std_range_gain", number_or_null(e.std_range_gain())},
+        {"std_azimuth_offset_rad", number_or_null(e.std_azimuth_offset_rad())},
+        {"std_elevation_offset_rad", number_or_null(e.std_elevation_offset_rad())},
+        {"observability", number_or_null(e.observability())},
+        {"observations_used", e.observations_used()},
+        {"observations_pruned", e.observations_pruned()},
+    };
+    std::printf("%s\n", line.dump().c_str());
+  } else {
+    std::printf(
+        "radar %-5u %-12s drb %8.1f +- %6.1f m  drg %7.4f +- %6.4f %%  da %7.3f +- %6.3f mrad  "
+        "Deg %.2e  obs %u  newest %s\n",
+        static_cast<unsigned>(e.radar_id()), radbias::wire::status_name(e.status()).c_str(),
+        e.range_offset_m(), e.std_range_offset_m(), 100.0 * e.range_gain(),
+        100.0 * e.std_range_gain(), 1e3 * e.azimuth_offset_rad(), 1e3 * e.std_azimuth_offset_rad(),
+        e.observability(), e.observations_used(), utc_text(e.time_ns()).c_str());
+  }
+  std::fflush(stdout);
+}
+
+void print_status(const radbias::EstimatorStatus& s, bool json) {
+  if (json) {
+    nlohmann::json rejections = nlohmann::json::object();
+    for (const radbias::RejectionCount& r : s.rejections())
+      rejections[r.reason().to_string()] = r.count();
+    nlohmann::json radars = nlohmann::json::array();
+    for (const radbias::RadarFeed& f : s.radars()) {
+      radars.push_back({{"radar_id", f.radar_id()},
+                        {"plots_received", f.plots_received()},
+                        {"sequence_gaps", f.sequence_gaps()},
+                        {"plots_missing", f.plots_missing()},
+                        {"sequence_repeats", f.sequence_repeats()},
+                        {"last_plot_time_ns", f.last_plot_time_ns()}});
+    }
+    nlohmann::json line = {{"topic", "radbias/status"},
+                           {"estimator_id", s.estimator_id().to_string()},
+                           {"time_ns", s.time_ns()},
+                           {"epoch_ns", s.epoch_ns()},
+                           {"plots_received", s.plots_received()},
+                           {"plots_rejected", s.plots_rejected()},
+                           {"rejections", rejections},
+                           {"radars", radars},
+                           {"observations_formed", s.observations_formed()},
+                           {"observations_held", s.observations_held()},
+                           {"estimates_computed", s.estimates_computed()},
+                           {"last_estimate_time_ns", s.last_estimate_time_ns()},
+                           {"last_estimate_wall_ns", s.last_estimate_wall_ns()},
+                           {"observability", s.observability()},
+                           {"deg_kind", s.deg_kind().to_string()},
+                           {"feed_silent", s.feed_silent()},
+                           {"message", s.message().to_string()}};
+    std::printf("%s\n", line.dump().c_str());
+  } else {
+    std::string rejected;
+    for (const radbias::RejectionCount& r : s.rejections()) {
+      if (r.count() == 0) continue;
+      rejected += (rejected.empty() ? " (" : ", ") + r.reason().to_string() + " " +
+                  std::to_string(r.count());
+    }
+    if (!rejected.empty()) rejected += ")";
+    std::uint64_t missing = 0;
+    for (const radbias::RadarFeed& f : s.radars()) missing += f.plots_missing();
+    std::printf(
+        "status %s: plots %llu, rejected %llu%s, missing %llu; observations %llu (held %u); "
+        "estimates %u; Deg(%s) %.2e%s%s%s\n",
+        s.estimator_id().c_str(), static_cast<unsigned long long>(s.plots_received()),
+        static_cast<unsigned long long>(s.plots_rejected()), rejected.c_str(),
+        static_cast<unsigned long long>(missing),
+        static_cast<unsigned long long>(s.observations_formed()), s.observations_held(),
+        s.estimates_computed(), s.deg_kind().c_str(), s.observability(),
+        s.feed_silent() ? "; feed silent" : "", s.message().size() > 0 ? "; " : "",
+        s.message().c_str());
+  }
+  std::fflush(stdout);
+}
+
+// Two statuses that differ only in when they were sent say the same thing.
+bool same_status(radbias::EstimatorStatus a, const radbias::EstimatorStatus& b) {
+  a.time_ns(b.time_ns());
+  return a == b;
+}
+
+int run(const EchoArgs& args) {
+  radbias::bus::BusOptions options;
+  options.domain_id = args.domain_id;
+  options.qos_file = args.qos_file;
+  options.participant_profile = args.participant_profile;
+  options.participant_name = "radbias-echo";
+  Inbox inbox;
+  HandOver<radbias::BiasEstimate> bias_listener(&inbox);
+  HandOver<radbias::EstimatorStatus> status_listener(&inbox);
+  {
+    auto bus = radbias::bus::Bus::join(options);
+    if (!bus) {
+      std::cerr << "radbias-echo: " << bus.error() << "\n";
+      return 1;
+    }
+    auto biases = (*bus)->create_reader(radbias::bus::Topic::kBiases, &bias_listener);
+    if (!biases) {
+      std::cerr << "radbias-echo: " << biases.error() << "\n";
+      return 1;
+    }
+    if (!args.biases_only) {
+      auto status = (*bus)->create_reader(radbias::bus::Topic::kStatus, &status_listener);
+      if (!status) {
+        std::cerr << "radbias-echo: " << status.error() << "\n";
+        return 1;
+      }
+    }
+    std::cerr << "radbias-echo: listening on DDS domain " << args.domain_id << " (radbias/biases"
+              << (args.biases_only ? "" : ", radbias/status") << ")\n";
+
+    std::map<std::uint16_t, radbias::BiasEstimate> last_bias;
+    std::map<std::string, radbias::EstimatorStatus> last_status;
+    const Clock::time_point start = Clock::now();
+    while (!g_interrupted) {
+      if (args.exit_after_s > 0.0 &&
+          std::chrono::duration<double>(Clock::now() - start).count() >= args.exit_after_s) {
+        break;
+      }
+      for (const Sample& sample : inbox.pop_all(std::chrono::milliseconds(100))) {
+        if (const auto* bias = std::get_if<radbias::BiasEstimate>(&sample)) {
+          auto [it, inserted] = last_bias.try_emplace(bias->radar_id(), *bias);
+          if (inserted || !(it->second == *bias)) print_bias(*bias, args.json);
+          it->second = *bias;
+        } else {
+          const auto& status = std::get<radbias::EstimatorStatus>(sample);
+          auto [it, inserted] = last_status.try_emplace(status.estimator_id().to_string(), status);
+          if (inserted || !same_status(it->second, status)) print_status(status, args.json);
+          it->second = status;
+        }
+      }
+    }
+  }  // leaves the domain before the listeners go
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"radbias-echo: prints the biases and the status radbias-service publishes"};
+  EchoArgs args;
+  app.add_option("--domain", args.domain_id, "DDS domain id")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  app.add_option("--qos", args.qos_file,
+                 "Fast DDS profiles (default: $RADBIAS_QOS_FILE, else deploy/radbias-qos.xml)");
+  app.add_option("--participant-profile", args.participant_profile,
+                 "radbias_participant or radbias_participant_loopback")
+      ->capture_default_str();
+  app.add_flag("--json", args.json, "one JSON object per line (SI units; null = no information)");
+  app.add_flag("--biases-only", args.biases_only, "do not subscribe to radbias/status");
+  app.add_option("--exit-after-s", args.exit_after_s, "exit after this many seconds (0: never)")
+      ->check(CLI::NonNegativeNumber);
+  CLI11_PARSE(app, argc, argv);
+  struct sigaction action = {};
+  action.sa_handler = on_signal;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  return run(args);
+}

@@ -1,0 +1,297 @@
+// radbias-replay: publishes the sites and the plots of a recorded CSV, or of a
+// scenario simulated on the fly, on radbias/sites and radbias/plots — in real
+// time, N times faster, or as fast as the bus takes them — and can record what
+// it sends (interfaces.md sections 1-3).
+#include <signal.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+#include "radbias/idl/bus.h"
+#include "radbias/idl/wire.h"
+#include "radbias/io/json_output.h"
+#include "radbias/io/plots_csv.h"
+#include "radbias/io/scenario_yaml.h"
+#include "radbias/io/sites_yaml.h"
+#include "radbias/simulator.h"
+
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+using radbias::Plot;
+using radbias::Radar;
+
+std::atomic<bool> g_interrupted{false};
+void on_signal(int) { g_interrupted = true; }
+
+// After this many writes the replay waits for every reader's acknowledgement:
+// the plots profile keeps the last 1000 plots per radar, and a writer that ran
+// further ahead would overwrite plots not yet delivered. This is what "as fast
+// as the bus takes them" means.
+constexpr int kPlotsPerAcknowledgement = 900;
+
+struct ReplayArgs {
+  std::string scenario_path;
+  std::string seed_text;
+  std::string plots_path;
+  std::string sites_path;
+  std::string rate_text = "1";
+  int domain_id = 0;
+  std::string qos_file;
+  std::string participant_profile = "radbias_participant";
+  std::string record_dir;
+  int wait_readers = 1;
+  double wait_timeout_s = 10.0;
+  std::string time_origin = "file";
+  double linger_s = 1.0;
+};
+
+struct Traffic {
+  std::vector<Radar> radars;
+  std::vector<Plot> plots;  // time order
+  std::optional<radbias::Scenario> scenario;
+};
+
+int fail(const std::string& message) {
+  std::cerr << "radbias-replay: " << message << "\n";
+  return 1;
+}
+
+// 0 for "max" (as fast as the bus takes them), else the speed-up factor.
+std::optional<double> parse_rate(const std::string& text) {
+  if (text == "max") return 0.0;
+  double rate = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), rate);
+  if (error != std::errc() || end != text.data() + text.size() || !(rate > 0.0) ||
+      !std::isfinite(rate)) {
+    return std::nullopt;
+  }
+  return rate;
+}
+
+radbias::Result<Traffic> load(const ReplayArgs& args) {
+  using R = radbias::Result<Traffic>;
+  Traffic traffic;
+  if (!args.scenario_path.empty()) {
+    auto scenario = radbias::io::read_scenario_yaml(args.scenario_path);
+    if (!scenario) return R::failure(scenario.error());
+    std::uint64_t seed = scenario->seed;
+    if (!args.seed_text.empty()) {
+      const std::string& text = args.seed_text;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
+      if (error != std::errc() || end != text.data() + text.size()) {
+        return R::failure("--seed must be an integer in 0..2^64-1 (got '" + text + "')");
+      }
+    }
+    for (const radbias::SimulatedPlot& simulated : radbias::simulate(*scenario, seed)) {
+      traffic.plots.push_back(simulated.plot);
+    }
+    traffic.radars = radbias::scenario_radars(*scenario);
+    traffic.scenario = std::move(scenario.value());
+  } else {
+    auto radars = radbias::io::read_sites_yaml(args.sites_path);
+    if (!radars) return R::failure(radars.error());
+    auto plots = radbias::io::read_plots_csv(args.plots_path, *radars);
+    if (!plots) return R::failure(plots.error());
+    traffic.radars = std::move(radars.value());
+    traffic.plots = std::move(plots.value());
+  }
+  if (traffic.plots.empty()) return R::failure("nothing to replay: no plots");
+  return traffic;
+}
+
+radbias::Result<bool> record(const std::string& dir, const Traffic& traffic,
+                             const std::vector<Plot>& sent) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) return radbias::Result<bool>::failure(dir + ": cannot create directory");
+  const std::filesystem::path out(dir);
+  if (auto w = radbias::io::write_plots_csv((out / "plots.csv").string(), sent); !w) return w;
+  if (auto w = radbias::io::write_sites_yaml((out / "sites.yaml").string(), traffic.radars); !w) {
+    return w;
+  }
+  if (traffic.scenario) {
+    return radbias::io::write_text_file((out / "truth.json").string(),
+                                        radbias::io::truth_json(*traffic.scenario).dump(2) + "\n");
+  }
+  return true;
+}
+
+bool wait_for_readers(dds::DataWriter* writer, int readers, double timeout_s) {
+  const Clock::time_point deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                        std::chrono::duration<double>(timeout_s));
+  while (radbias::bus::matched_readers(writer) < readers) {
+    if (g_interrupted || Clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
+int run(const ReplayArgs& args) {
+  const std::optional<double> rate = parse_rate(args.rate_text);
+  if (!rate)
+    return fail("--rate must be a positive factor or 'max' (got '" + args.rate_text + "')");
+  auto traffic = load(args);
+  if (!traffic) return fail(traffic.error());
+
+  // Wire times: the file's seconds as nanoseconds, or shifted so that the
+  // first plot is now (UTC) for consumers that want live-looking times.
+  std::int64_t shift_ns = 0;
+  const auto first_ns = radbias::wire::file_seconds_to_ns(traffic->plots.front().time_s);
+  if (!first_ns) return fail(first_ns.error());
+  if (args.time_origin == "now") {
+    shift_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                   std::chrono::system_clock::now().time_since_epoch())
+                   .count() -
+               *first_ns;
+  }
+
+  radbias::bus::BusOptions options;
+  options.domain_id = args.domain_id;
+  options.qos_file = args.qos_file;
+  options.participant_profile = args.participant_profile;
+  options.participant_name = "radbias-replay";
+  auto bus = radbias::bus::Bus::join(options);
+  if (!bus) return fail(bus.error());
+  auto site_writer = (*bus)->create_writer(radbias::bus::Topic::kSites);
+  if (!site_writer) return fail(site_writer.error());
+  auto plot_writer = (*bus)->create_writer(radbias::bus::Topic::kPlots);
+  if (!plot_writer) return fail(plot_writer.error());
+
+  for (const Radar& radar : traffic->radars) {
+    radbias::RadarSite site = radbias::wire::site_from_radar(radar);
+    if (!(*site_writer)->write(&site))
+      return fail("cannot write the site of radar " + std::to_string(radar.id));
+  }
+  if (args.wait_readers > 0) {
+    if (!wait_for_readers(*plot_writer, args.wait_readers, args.wait_timeout_s) ||
+        !wait_for_readers(*site_writer, args.wait_readers, args.wait_timeout_s)) {
+      if (g_interrupted) return fail("interrupted");
+      return fail("no reader of radbias/plots and radbias/sites matched within " +
+                  std::to_string(args.wait_timeout_s) + " s on DDS domain " +
+                  std::to_string(args.domain_id) +
+                  " (is radbias-service running there?); --wait-readers 0 sends regardless");
+    }
+    // The sites first: a plot of a radar whose site has not arrived is rejected.
+    (*site_writer)->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+  }
+
+  std::cerr << "radbias-replay: " << traffic->plots.size() << " plots of " << traffic->radars.size()
+            << " radars on DDS domain " << args.domain_id << ", rate "
+            << (*rate == 0.0 ? std::string("max") : args.rate_text) << "\n";
+  std::map<std::uint16_t, std::uint64_t> sequence;
+  std::vector<Plot> sent;
+  sent.reserve(traffic->plots.size());
+  const double first_s = traffic->plots.front().time_s;
+  const Clock::time_point start = Clock::now();
+  int since_acknowledgement = 0;
+  for (const Plot& plot : traffic->plots) {
+    if (g_interrupted) break;
+    if (*rate > 0.0) {
+      const auto due = start + std::chrono::duration_cast<Clock::duration>(
+                                   std::chrono::duration<double>((plot.time_s - first_s) / *rate));
+      std::this_thread::sleep_until(due);
+    }
+    if (++since_acknowledgement >= kPlotsPerAcknowledgement) {
+      (*plot_writer)->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
+      since_acknowledgement = 0;
+    }
+    const auto file_ns = radbias::wire::file_seconds_to_ns(plot.time_s);
+    if (!file_ns) return fail(file_ns.error());
+    const std::int64_t time_ns = *file_ns + shift_ns;
+    radbias::RadarPlot wire = radbias::wire::plot_to_wire(plot, sequence[plot.radar_id]++, time_ns);
+    if (!(*plot_writer)->write(&wire)) {
+      return fail("cannot write a plot of radar " + std::to_string(plot.radar_id));
+    }
+    Plot as_sent = plot;
+    as_sent.time_s = static_cast<double>(time_ns) * 1e-9;
+    sent.push_back(as_sent);
+  }
+  (*plot_writer)->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
+  const double elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+  std::cerr << "radbias-replay: sent " << sent.size() << " plots in " << elapsed_s << " s"
+            << (g_interrupted ? " (interrupted)" : "") << "\n";
+  if (!args.record_dir.empty()) {
+    if (auto recorded = record(args.record_dir, *traffic, sent); !recorded) {
+      return fail(recorded.error());
+    }
+    std::cerr << "radbias-replay: recorded what was sent in " << args.record_dir << "\n";
+  }
+  // Late joiners of radbias/sites, and retransmissions, need the writers a
+  // little longer.
+  const Clock::time_point linger_end =
+      Clock::now() +
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(args.linger_s));
+  while (!g_interrupted && Clock::now() < linger_end) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return g_interrupted ? 130 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "radbias-replay: publishes radar sites and plots (recorded or simulated) on DDS "
+      "(radbias/sites, radbias/plots)"};
+  ReplayArgs args;
+  auto* scenario = app.add_option("--scenario", args.scenario_path,
+                                  "simulate this scenario on the fly (scenarios/README.md)");
+  app.add_option("--seed", args.seed_text, "seed of the simulation (default: the scenario's)")
+      ->needs(scenario);
+  auto* plots = app.add_option("--plots", args.plots_path, "replay this plots CSV instead")
+                    ->excludes(scenario);
+  auto* sites =
+      app.add_option("--sites", args.sites_path, "the sites YAML of --plots")->excludes(scenario);
+  plots->needs(sites);
+  sites->needs(plots);
+  app.add_option("--rate", args.rate_text,
+                 "1 = real time, N = N times faster, max = as fast as the bus takes them")
+      ->capture_default_str();
+  app.add_option("--domain", args.domain_id, "DDS domain id")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  app.add_option("--qos", args.qos_file,
+                 "Fast DDS profiles (default: $RADBIAS_QOS_FILE, else deploy/radbias-qos.xml)");
+  app.add_option("--participant-profile", args.participant_profile,
+                 "radbias_participant or radbias_participant_loopback")
+      ->capture_default_str();
+  app.add_option("--record", args.record_dir,
+                 "write what was sent to DIR/plots.csv, DIR/sites.yaml (and DIR/truth.json)");
+  app.add_option("--wait-readers", args.wait_readers,
+                 "wait for this many readers of radbias/plots before sending (0: do not wait)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--wait-timeout-s", args.wait_timeout_s, "give up waiting after this long")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--time-origin", args.time_origin,
+                 "file: wire times are the file's seconds; now: shifted so the first plot is now")
+      ->check(CLI::IsMember({"file", "now"}))
+      ->capture_default_str();
+  app.add_option("--linger-s", args.linger_s, "stay on the bus this long after the last plot")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  if (args.scenario_path.empty() && args.plots_path.empty()) {
+    return fail("give --scenario S.yaml, or --plots P.csv with --sites F.yaml");
+  }
+  struct sigaction action = {};
+  action.sa_handler = on_signal;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  return run(args);
+}
