@@ -111,17 +111,21 @@ PruneResult fast_pass(const std::vector<Observation>& observations, const BiasLa
     ++result.exact_checks;
     a_without = a;
     add_information(obs, layout, -1.0, &a_without);
-    m_without = a_without;
-    if (!to_deg_matrix(kind, &m_without)) continue;  // a zero diagonal: singular, Deg 0
+    // In SI units the Deg matrix is A itself: no copy.
+    if (kind == DegKind::kScaled) {
+      m_without = a_without;
+      if (!to_deg_matrix(kind, &m_without)) continue;  // a zero diagonal: singular, Deg 0
+    }
+    const Matrix& deg_without_matrix = kind == DegKind::kRaw ? a_without : m_without;
     Vector u = positive_definite ? v_min : Vector(Vector::Ones(a.rows()));
     Vector w = positive_definite ? v_max : Vector(Vector::Ones(a.rows()));
     double low = 0.0;
     double high = 0.0;
     const detail::ExtremeOutcome outcome =
-        detail::extreme_eigenpairs(m_without, &u, &w, &low, &high);
+        detail::extreme_eigenpairs(deg_without_matrix, &u, &w, &low, &high);
     if (outcome == detail::ExtremeOutcome::kNotPositiveDefinite) continue;  // Deg 0: kept
     if (outcome == detail::ExtremeOutcome::kNotConverged) {
-      const DegSpectrum full = deg_spectrum(Eigen::MatrixXd(m_without));
+      const DegSpectrum full = deg_spectrum(Eigen::MatrixXd(deg_without_matrix));
       if (!full.positive_definite) continue;
       u = full.v_min;
       w = full.v_max;
@@ -136,7 +140,7 @@ PruneResult fast_pass(const std::vector<Observation>& observations, const BiasLa
       Matrix m_now = a;
       to_deg_matrix(kind, &m_now);
       deg_now = deg_spectrum(Eigen::MatrixXd(m_now)).deg();
-      const DegSpectrum full = deg_spectrum(Eigen::MatrixXd(m_without));
+      const DegSpectrum full = deg_spectrum(Eigen::MatrixXd(deg_without_matrix));
       deg_without = full.deg();
       u = full.v_min;
       w = full.v_max;
