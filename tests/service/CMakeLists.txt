@@ -19,3 +19,10 @@ foreach(src IN LISTS service_tests)
   get_filename_component(name ${src} NAME_WE)
   radbias_service_test(${name} ${src})
 endforeach()
+
+# throughput_cli_test runs radbias-throughput (tools/throughput/).
+if(TARGET throughput_cli_test)
+  target_compile_definitions(throughput_cli_test PRIVATE
+    RADBIAS_THROUGHPUT="$<TARGET_FILE:radbias-throughput>")
+  add_dependencies(throughput_cli_test radbias-throughput)
+endif()

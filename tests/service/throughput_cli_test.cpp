@@ -1,0 +1,66 @@
+// radbias-throughput at one low rate for about 2 s on its own DDS domain: it
+// starts the service, drives it, exits 0 and reports no loss. Its bad input
+// fails with a clear message before anything starts.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int status = -1;
+  std::string out;  // stdout and stderr
+};
+
+CommandResult run(const std::string& command) {
+  CommandResult result;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.out += buffer.data();
+  const int status = pclose(pipe);
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+const std::string kThroughput = RADBIAS_THROUGHPUT;
+
+TEST(ThroughputCli, OneLowRateWithoutLoss) {
+  const fs::path json = fs::temp_directory_path() / "radbias_throughput_cli_test.json";
+  const CommandResult r = run(kThroughput + " --service " + RADBIAS_SERVICE +
+                              " --domain 61 --radars 2 --targets 50 --rates 2000 --step-s 2 "
+                              "--fail-on-loss --json " +
+                              json.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("sustained:"), std::string::npos) << r.out;
+  std::ifstream in(json);
+  const nlohmann::json result = nlohmann::json::parse(in);
+  ASSERT_EQ(result["steps"].size(), 1u) << result.dump(2);
+  const nlohmann::json& step = result["steps"][0];
+  EXPECT_TRUE(step["lossless"].get<bool>()) << step.dump(2);
+  EXPECT_GT(step["plots_sent"].get<std::uint64_t>(), 0u);
+  EXPECT_EQ(step["plots_received"], step["plots_sent"]) << step.dump(2);
+  EXPECT_EQ(step["sequence_gaps"].get<std::uint64_t>(), 0u);
+  EXPECT_GT(step["service_rss_mib"].get<double>(), 0.0);
+  fs::remove(json);
+}
+
+TEST(ThroughputCli, RefusesBadInputWithAClearMessage) {
+  CommandResult r = run(kThroughput + " --rates 10k");
+  EXPECT_NE(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("--rates must be a comma-separated list"), std::string::npos) << r.out;
+  r = run(kThroughput + " --service /nonexistent/radbias-service");
+  EXPECT_NE(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("/nonexistent/radbias-service: no such service binary"), std::string::npos)
+      << r.out;
+}
+
+}  // namespace
