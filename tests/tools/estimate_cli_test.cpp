@@ -11,26 +11,18 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../command_runner.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int status = -1;
-  std::string out;  // stdout and stderr together
-};
+using radbias::testing::CommandResult;
 
 CommandResult run(const std::string& arguments, bool merge_stderr = true) {
-  const std::string command =
-      std::string(RADBIAS_CLI) + " " + arguments + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.out += buffer.data();
-  const int status = pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return radbias::testing::run_command(
+      std::string(RADBIAS_CLI) + " " + arguments,
+      merge_stderr ? radbias::testing::Stderr::kMerged : radbias::testing::Stderr::kDiscarded);
 }
 
 const std::string kSample = std::string(RADBIAS_SOURCE_DIR) + "/samples/paper-two-radar";
