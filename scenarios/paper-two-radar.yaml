@@ -7,7 +7,7 @@
 # elevation right above a radar are single clusters of very high leverage,
 # and with them the cluster jackknife over-states the spread of the range
 # offset and gain (measured: 1.7 times over 50 runs with target 101 along the
-# baseline, against 0.98-1.12 with this geometry).
+# baseline, against 0.91-1.15 with this geometry).
 name: paper-two-radar
 duration_s: 900
 seed: 1
