@@ -19,6 +19,7 @@
 #include <thread>
 #include <variant>
 
+#include "../common/bus_options.h"
 #include "radbias/idl/bus.h"
 #include "radbias/idl/wire.h"
 
@@ -32,9 +33,7 @@ std::atomic<bool> g_interrupted{false};
 void on_signal(int) { g_interrupted = true; }
 
 struct EchoArgs {
-  int domain_id = 0;
-  std::string qos_file;
-  std::string participant_profile = "radbias_participant";
+  radbias::bus::BusOptions bus;  // domain, QoS file, participant profile
   bool json = false;
   bool biases_only = false;
   double exit_after_s = 0.0;
@@ -195,10 +194,7 @@ bool same_status(radbias::EstimatorStatus a, const radbias::EstimatorStatus& b) 
 }
 
 int run(const EchoArgs& args) {
-  radbias::bus::BusOptions options;
-  options.domain_id = args.domain_id;
-  options.qos_file = args.qos_file;
-  options.participant_profile = args.participant_profile;
+  radbias::bus::BusOptions options = args.bus;
   options.participant_name = "radbias-echo";
   Inbox inbox;
   HandOver<radbias::BiasEstimate> bias_listener(&inbox);
@@ -221,8 +217,8 @@ int run(const EchoArgs& args) {
         return 1;
       }
     }
-    std::cerr << "radbias-echo: listening on DDS domain " << args.domain_id << " (radbias/biases"
-              << (args.biases_only ? "" : ", radbias/status") << ")\n";
+    std::cerr << "radbias-echo: listening on DDS domain " << args.bus.domain_id
+              << " (radbias/biases" << (args.biases_only ? "" : ", radbias/status") << ")\n";
 
     std::map<std::uint16_t, radbias::BiasEstimate> last_bias;
     std::map<std::string, radbias::EstimatorStatus> last_status;
@@ -254,14 +250,7 @@ int run(const EchoArgs& args) {
 int main(int argc, char** argv) {
   CLI::App app{"radbias-echo: prints the biases and the status radbias-service publishes"};
   EchoArgs args;
-  app.add_option("--domain", args.domain_id, "DDS domain id")
-      ->check(CLI::Range(0, 232))
-      ->capture_default_str();
-  app.add_option("--qos", args.qos_file,
-                 "Fast DDS profiles (default: $RADBIAS_QOS_FILE, else deploy/radbias-qos.xml)");
-  app.add_option("--participant-profile", args.participant_profile,
-                 "radbias_participant or radbias_participant_loopback")
-      ->capture_default_str();
+  radbias::tools::add_bus_options(app, &args.bus);
   app.add_flag("--json", args.json, "one JSON object per line (SI units; null = no information)");
   app.add_flag("--biases-only", args.biases_only, "do not subscribe to radbias/status");
   app.add_option("--exit-after-s", args.exit_after_s, "exit after this many seconds (0: never)")

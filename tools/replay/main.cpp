@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "../common/bus_options.h"
 #include "radbias/idl/bus.h"
 #include "radbias/idl/wire.h"
 #include "radbias/io/json_output.h"
@@ -49,9 +50,7 @@ struct ReplayArgs {
   std::string plots_path;
   std::string sites_path;
   std::string rate_text = "1";
-  int domain_id = 0;
-  std::string qos_file;
-  std::string participant_profile = "radbias_participant";
+  radbias::bus::BusOptions bus;  // domain, QoS file, participant profile
   std::string record_dir;
   int wait_readers = 1;
   double wait_timeout_s = 10.0;
@@ -159,10 +158,7 @@ int run(const ReplayArgs& args) {
                *first_ns;
   }
 
-  radbias::bus::BusOptions options;
-  options.domain_id = args.domain_id;
-  options.qos_file = args.qos_file;
-  options.participant_profile = args.participant_profile;
+  radbias::bus::BusOptions options = args.bus;
   options.participant_name = "radbias-replay";
   auto bus = radbias::bus::Bus::join(options);
   if (!bus) return fail(bus.error());
@@ -182,7 +178,7 @@ int run(const ReplayArgs& args) {
       if (g_interrupted) return fail("interrupted");
       return fail("no reader of radbias/plots and radbias/sites matched within " +
                   std::to_string(args.wait_timeout_s) + " s on DDS domain " +
-                  std::to_string(args.domain_id) +
+                  std::to_string(args.bus.domain_id) +
                   " (is radbias-service running there?); --wait-readers 0 sends regardless");
     }
     // The sites first: a plot of a radar whose site has not arrived is rejected.
@@ -190,7 +186,7 @@ int run(const ReplayArgs& args) {
   }
 
   std::cerr << "radbias-replay: " << traffic->plots.size() << " plots of " << traffic->radars.size()
-            << " radars on DDS domain " << args.domain_id << ", rate "
+            << " radars on DDS domain " << args.bus.domain_id << ", rate "
             << (*rate == 0.0 ? std::string("max") : args.rate_text) << "\n";
   std::map<std::uint16_t, std::uint64_t> sequence;
   std::vector<Plot> sent;
@@ -261,14 +257,7 @@ int main(int argc, char** argv) {
   app.add_option("--rate", args.rate_text,
                  "1 = real time, N = N times faster, max = as fast as the bus takes them")
       ->capture_default_str();
-  app.add_option("--domain", args.domain_id, "DDS domain id")
-      ->check(CLI::Range(0, 232))
-      ->capture_default_str();
-  app.add_option("--qos", args.qos_file,
-                 "Fast DDS profiles (default: $RADBIAS_QOS_FILE, else deploy/radbias-qos.xml)");
-  app.add_option("--participant-profile", args.participant_profile,
-                 "radbias_participant or radbias_participant_loopback")
-      ->capture_default_str();
+  radbias::tools::add_bus_options(app, &args.bus);
   app.add_option("--record", args.record_dir,
                  "write what was sent to DIR/plots.csv, DIR/sites.yaml (and DIR/truth.json)");
   app.add_option("--wait-readers", args.wait_readers,
