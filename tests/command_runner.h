@@ -29,4 +29,14 @@ inline CommandResult run_command(const std::string& command, Stderr stderr_mode 
   return result;
 }
 
+#ifdef RADBIAS_CLI
+// The `radbias` tool under test (RADBIAS_CLI, set by tests/CMakeLists.txt)
+// with these arguments; stderr merged into the output unless merge_stderr
+// is false (when stdout must parse as JSON).
+inline CommandResult run_radbias(const std::string& arguments, bool merge_stderr = true) {
+  return run_command(std::string(RADBIAS_CLI) + " " + arguments,
+                     merge_stderr ? Stderr::kMerged : Stderr::kDiscarded);
+}
+#endif
+
 }  // namespace radbias::testing

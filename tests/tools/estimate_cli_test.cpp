@@ -1,9 +1,7 @@
 // `radbias estimate` and `radbias simulate` as a user runs them: a process,
 // real files, JSON on stdout, messages on stderr and the exit status.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -18,12 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 
 using radbias::testing::CommandResult;
-
-CommandResult run(const std::string& arguments, bool merge_stderr = true) {
-  return radbias::testing::run_command(
-      std::string(RADBIAS_CLI) + " " + arguments,
-      merge_stderr ? radbias::testing::Stderr::kMerged : radbias::testing::Stderr::kDiscarded);
-}
+using radbias::testing::run_radbias;
 
 const std::string kSample = std::string(RADBIAS_SOURCE_DIR) + "/samples/paper-two-radar";
 
@@ -36,9 +29,9 @@ class EstimateCliMethod : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(EstimateCliMethod, ShippedSampleRecoversEveryBiasWithinThreeReportedSigma) {
   const std::string method = GetParam();
-  const CommandResult r = run("estimate --method " + method + " --sites " + kSample +
-                                  "/sites.yaml --plots " + kSample + "/plots.csv",
-                              false);
+  const CommandResult r = run_radbias("estimate --method " + method + " --sites " + kSample +
+                                          "/sites.yaml --plots " + kSample + "/plots.csv",
+                                      false);
   ASSERT_EQ(r.status, 0) << r.out;
   const auto estimate = nlohmann::json::parse(r.out);
   const auto truth = read_json(kSample + "/truth.json");
@@ -72,19 +65,19 @@ INSTANTIATE_TEST_SUITE_P(EveryMethod, EstimateCliMethod,
                          ::testing::Values("wls", "iterated", "ml"));
 
 TEST(EstimateCli, DefaultMethodIsMl) {
-  const CommandResult r =
-      run("estimate --sites " + kSample + "/sites.yaml --plots " + kSample + "/plots.csv", false);
+  const CommandResult r = run_radbias(
+      "estimate --sites " + kSample + "/sites.yaml --plots " + kSample + "/plots.csv", false);
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(nlohmann::json::parse(r.out)["method"], "ml");
 }
 
 TEST(EstimateCli, PruneAndScaledDegAreReported) {
-  const CommandResult all = run(
+  const CommandResult all = run_radbias(
       "estimate --deg scaled --sites " + kSample + "/sites.yaml --plots " + kSample + "/plots.csv",
       false);
-  const CommandResult pruned = run("estimate --prune --deg scaled --sites " + kSample +
-                                       "/sites.yaml --plots " + kSample + "/plots.csv",
-                                   false);
+  const CommandResult pruned = run_radbias("estimate --prune --deg scaled --sites " + kSample +
+                                               "/sites.yaml --plots " + kSample + "/plots.csv",
+                                           false);
   ASSERT_EQ(all.status, 0) << all.out;
   ASSERT_EQ(pruned.status, 0) << pruned.out;
   const auto a = nlohmann::json::parse(all.out);
@@ -114,18 +107,18 @@ class BadInput : public ::testing::Test {
     std::ofstream(dir_ / "plots.csv")
         << "time_s,radar_id,target_id,range_m,elevation_rad,azimuth_rad\n"
         << rows;
-    return run("estimate --sites " + (dir_ / "sites.yaml").string() + " --plots " +
-               (dir_ / "plots.csv").string());
+    return run_radbias("estimate --sites " + (dir_ / "sites.yaml").string() + " --plots " +
+                       (dir_ / "plots.csv").string());
   }
   fs::path dir_;
 };
 
 TEST_F(BadInput, MissingFileNamesTheFile) {
-  const CommandResult r =
-      run("estimate --sites " + (dir_ / "sites.yaml").string() + " --plots /nonexistent/plots.csv");
+  const CommandResult r = run_radbias("estimate --sites " + (dir_ / "sites.yaml").string() +
+                                      " --plots /nonexistent/plots.csv");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("/nonexistent/plots.csv"), std::string::npos) << r.out;
-  const CommandResult s = run("estimate --sites /nonexistent/sites.yaml --plots x.csv");
+  const CommandResult s = run_radbias("estimate --sites /nonexistent/sites.yaml --plots x.csv");
   EXPECT_NE(s.status, 0);
   EXPECT_NE(s.out.find("/nonexistent/sites.yaml"), std::string::npos) << s.out;
 }
@@ -156,27 +149,29 @@ TEST_F(BadInput, NoCommonTargetIsAnErrorNotAZero) {
 }
 
 TEST_F(BadInput, UnknownOptionsAndMethodsAreRejected) {
-  EXPECT_NE(run("estimate --sites a --plots b --method kalman").status, 0);
-  EXPECT_NE(run("estimate --sites a --plots b --deg kelvin").status, 0);
-  EXPECT_NE(run("estimate --plots b").status, 0);
-  EXPECT_NE(run("frobnicate").status, 0);
+  EXPECT_NE(run_radbias("estimate --sites a --plots b --method kalman").status, 0);
+  EXPECT_NE(run_radbias("estimate --sites a --plots b --deg kelvin").status, 0);
+  EXPECT_NE(run_radbias("estimate --plots b").status, 0);
+  EXPECT_NE(run_radbias("frobnicate").status, 0);
 }
 
 TEST(SimulateCli, WritesTheThreeFilesThatEstimateReads) {
   const fs::path out = fs::temp_directory_path() / "radbias_simulate_cli";
   fs::remove_all(out);
-  const CommandResult sim = run("simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
-                                "/scenarios/three-radar.yaml --seed 4 --out " + out.string());
+  const CommandResult sim =
+      run_radbias("simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
+                  "/scenarios/three-radar.yaml --seed 4 --out " + out.string());
   ASSERT_EQ(sim.status, 0) << sim.out;
   for (const char* name : {"plots.csv", "sites.yaml", "truth.json"}) {
     EXPECT_TRUE(fs::exists(out / name)) << name;
   }
-  const CommandResult est = run("estimate --sites " + (out / "sites.yaml").string() + " --plots " +
-                                    (out / "plots.csv").string(),
-                                false);
+  const CommandResult est = run_radbias("estimate --sites " + (out / "sites.yaml").string() +
+                                            " --plots " + (out / "plots.csv").string(),
+                                        false);
   ASSERT_EQ(est.status, 0) << est.out;
   EXPECT_EQ(nlohmann::json::parse(est.out)["radars"].size(), 3u);
-  const CommandResult bad = run("simulate --scenario /nonexistent.yaml --out " + out.string());
+  const CommandResult bad =
+      run_radbias("simulate --scenario /nonexistent.yaml --out " + out.string());
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.out.find("/nonexistent.yaml"), std::string::npos) << bad.out;
   fs::remove_all(out);

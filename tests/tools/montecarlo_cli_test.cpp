@@ -1,9 +1,7 @@
 // `radbias montecarlo` as a user runs it: a small Monte-Carlo run of a
 // shipped scenario through the command, its table and JSON, and its errors.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -18,12 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 
 using radbias::testing::CommandResult;
-
-CommandResult run(const std::string& arguments, bool merge_stderr = true) {
-  return radbias::testing::run_command(
-      std::string(RADBIAS_CLI) + " " + arguments,
-      merge_stderr ? radbias::testing::Stderr::kMerged : radbias::testing::Stderr::kDiscarded);
-}
+using radbias::testing::run_radbias;
 
 const std::string kScenarios = std::string(RADBIAS_SOURCE_DIR) + "/scenarios";
 
@@ -48,10 +41,10 @@ class MonteCarloCli : public ::testing::Test {
 };
 
 TEST_F(MonteCarloCli, SmallRunOfPaperPath1GivesTheTableAndTheJson) {
-  const CommandResult r =
-      run("montecarlo --scenario " + kScenarios +
-              "/paper-path1.yaml --runs 8 --seed0 100 --methods wls --json " + path("mc.json"),
-          false);
+  const CommandResult r = run_radbias(
+      "montecarlo --scenario " + kScenarios +
+          "/paper-path1.yaml --runs 8 --seed0 100 --methods wls --json " + path("mc.json"),
+      false);
   ASSERT_EQ(r.status, 0) << r.out;
   // The paper's Table 1 layout: per parameter "mean / std" in m, %, mrad,
   // one row per method and set, the truth and the bound beside them.
@@ -111,8 +104,8 @@ TEST_F(MonteCarloCli, SmallRunOfPaperPath1GivesTheTableAndTheJson) {
 TEST_F(MonteCarloCli, ResultsDoNotDependOnTheNumberOfThreads) {
   const std::string common = "montecarlo --scenario " + kScenarios +
                              "/paper-path2.yaml --runs 5 --methods wls,iterated --json ";
-  ASSERT_EQ(run(common + path("one.json") + " --threads 1").status, 0);
-  ASSERT_EQ(run(common + path("two.json") + " --threads 2").status, 0);
+  ASSERT_EQ(run_radbias(common + path("one.json") + " --threads 1").status, 0);
+  ASSERT_EQ(run_radbias(common + path("two.json") + " --threads 2").status, 0);
   nlohmann::json one = read_json("one.json");
   nlohmann::json two = read_json("two.json");
   // Only the timings may differ.
@@ -143,8 +136,9 @@ TEST_F(MonteCarloCli, FailedRunsAreCountedAndReported) {
          "     bias: {range_offset_m: 0, range_gain: 0, azimuth_offset_rad: 0}}\n"
          "targets:\n"
          "  - {id: 1, speed_mps: 200, altitude_m: 3000, waypoints: [[44.8, 15.8], [44.8, 16.2]]}\n";
-  const CommandResult r = run("montecarlo --scenario " + path("blind.yaml") +
-                              " --runs 3 --methods wls --no-prune --json " + path("mc.json"));
+  const CommandResult r =
+      run_radbias("montecarlo --scenario " + path("blind.yaml") +
+                  " --runs 3 --methods wls --no-prune --json " + path("mc.json"));
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("3 runs failed"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("no observations"), std::string::npos) << r.out;
@@ -182,7 +176,7 @@ TEST_F(MonteCarloCli, BadInputFailsWithAMessage) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.arguments);
-    const CommandResult r = run(c.arguments);
+    const CommandResult r = run_radbias(c.arguments);
     EXPECT_NE(r.status, 0) << r.out;
     EXPECT_FALSE(r.out.empty());
     EXPECT_NE(r.out.find(c.says), std::string::npos) << r.out;

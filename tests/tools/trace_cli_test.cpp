@@ -1,9 +1,7 @@
 // `radbias trace` as the figure script runs it: the estimate on growing time
 // prefixes of a simulated recording, Deg(n) with and without pruning, JSON.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -18,12 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 
 using radbias::testing::CommandResult;
-
-CommandResult run(const std::string& arguments, bool merge_stderr = true) {
-  return radbias::testing::run_command(
-      std::string(RADBIAS_CLI) + " " + arguments,
-      merge_stderr ? radbias::testing::Stderr::kMerged : radbias::testing::Stderr::kDiscarded);
-}
+using radbias::testing::run_radbias;
 
 class TraceCli : public ::testing::Test {
  protected:
@@ -33,8 +26,9 @@ class TraceCli : public ::testing::Test {
             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    const CommandResult sim = run("simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
-                                  "/scenarios/paper-path1.yaml --seed 3 --out " + dir_.string());
+    const CommandResult sim =
+        run_radbias("simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
+                    "/scenarios/paper-path1.yaml --seed 3 --out " + dir_.string());
     ASSERT_EQ(sim.status, 0) << sim.out;
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -50,7 +44,7 @@ class TraceCli : public ::testing::Test {
 TEST_F(TraceCli, EstimatesGrowingPrefixesAndTracesDeg) {
   const std::string out = (dir_ / "trace.json").string();
   const CommandResult r =
-      run("trace" + files() + " --method wls --deg scaled --points 6 --json " + out);
+      run_radbias("trace" + files() + " --method wls --deg scaled --points 6 --json " + out);
   ASSERT_EQ(r.status, 0) << r.out;
   std::ifstream in(out);
   const nlohmann::json trace = nlohmann::json::parse(in);
@@ -97,7 +91,7 @@ TEST_F(TraceCli, EstimatesGrowingPrefixesAndTracesDeg) {
   EXPECT_EQ(points.back()["all"]["observations_total"], total);
 
   // The last prefix is the whole recording: the estimate of `radbias estimate`.
-  const CommandResult e = run("estimate" + files() + " --method wls --deg scaled", false);
+  const CommandResult e = run_radbias("estimate" + files() + " --method wls --deg scaled", false);
   ASSERT_EQ(e.status, 0) << e.out;
   const nlohmann::json estimate = nlohmann::json::parse(e.out);
   EXPECT_DOUBLE_EQ(points.back()["all"]["radars"][1]["range_offset_m"].get<double>(),
@@ -120,7 +114,7 @@ TEST_F(TraceCli, BadInputFailsWithAMessage) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.arguments);
-    const CommandResult r = run(c.arguments);
+    const CommandResult r = run_radbias(c.arguments);
     EXPECT_NE(r.status, 0) << r.out;
     EXPECT_NE(r.out.find(c.says), std::string::npos) << r.out;
   }
