@@ -10,13 +10,10 @@
 
 namespace radbias::detail {
 
-// Iteration budget: a start vector from a slightly different matrix needs one
-// or two steps; beyond this the gap is small and a full decomposition is
-// cheaper.
-constexpr int kMaxExtremeIterations = 30;
-// The power iteration for lambda_max gives up sooner: past a few steps its
-// eigenvalue gap is small and the eigen-solver is cheaper.
-constexpr int kMaxPowerIterations = 6;
+// Iteration budget of each block iteration: a start block from a slightly
+// different matrix needs one or two steps; past a few the cluster at that end
+// is wider than the block and the eigen-solver of this small size is cheaper.
+constexpr int kMaxBlockIterations = 6;
 // The relative width within which the certificates bound each eigenvalue.
 constexpr double kCertificateMargin = 1e-9;
 
@@ -65,46 +62,108 @@ bool no_eigenvalue_above(const Matrix& s, double bound, Matrix* work) {
   return is_positive_definite(work);
 }
 
-// The largest eigenvalue of the symmetric S by power iteration from v: each
-// Rayleigh quotient is a lower bound, accepted once the certificate shows no
-// eigenvalue above it by more than the margin. False if the budget runs out.
-template <typename Matrix, typename Vector>
-bool certified_largest(const Matrix& s, Vector* v, double* lambda, Matrix* work,
-                       int max_iterations = kMaxExtremeIterations) {
-  Vector y = v->normalized();
-  Vector z;
-  for (int k = 0; k < max_iterations; ++k) {
-    z.noalias() = s * y;
-    const double quotient = y.dot(z);
-    if (quotient > 0.0 && no_eigenvalue_above(s, quotient, work)) {
-      *lambda = quotient;
-      *v = y;
-      return true;
-    }
-    y = z.normalized();
-  }
-  return false;
-}
-
 enum class ExtremeOutcome { kConverged, kNotPositiveDefinite, kNotConverged };
 
-// lambda_max of M by certified power iteration; lambda_min by inverse
-// iteration on the equilibrated Cholesky factor, as 1 / x^T M^-1 x (an upper
-// bound that keeps its relative accuracy when cond(M) is large), certified by
-// the inertia of s M s - (lambda / (1 + margin)) s^2, congruent to M - sigma I
-// but well conditioned. Both start from v_min and v_max, which are updated.
-// When an iteration stalls (near-degenerate extreme eigenvalues) that
-// eigenvalue comes from a symmetric eigen-solver instead, on M for lambda_max
-// and on M^-1 for lambda_min, as deg_spectrum does. On kConverged each
-// eigenvalue is within a relative 1e-9 of the truth: lambda_max in
-// [returned, returned (1 + 1e-9)], lambda_min in [returned / (1 + 1e-9),
-// returned] when certified, and to the solver's accuracy otherwise.
-template <typename Matrix, typename Vector>
-ExtremeOutcome extreme_eigenpairs(const Matrix& m, Vector* v_min, Vector* v_max, double* lambda_min,
+// The iterations below work on blocks of k vectors (subspace iteration with
+// Rayleigh-Ritz): with three radars and more, the two or three extreme
+// eigenvalues of the information matrix are often nearly equal, where a
+// single vector converges at the ratio of two neighbours (close to 1) and a
+// block of three at the ratio to the fourth. With two radars one vector
+// (k = 1) converges in a step or two and costs a third.
+// p x k, column 0 the extreme Ritz vector, for a matrix type.
+template <typename Matrix, int k>
+using BlockOf = Eigen::Matrix<double, Matrix::RowsAtCompileTime, k, Eigen::ColMajor,
+                              Matrix::MaxRowsAtCompileTime, k>;
+
+// Orthonormalises the columns of x in place (modified Gram-Schmidt, twice);
+// a column that vanishes is replaced by the unit vector least represented.
+template <typename Block>
+void orthonormalise(Block* x) {
+  const int p = static_cast<int>(x->rows());
+  for (int j = 0; j < static_cast<int>(x->cols()); ++j) {
+    for (int pass = 0; pass < 2; ++pass) {
+      for (int i = 0; i < j; ++i) x->col(j) -= x->col(i).dot(x->col(j)) * x->col(i);
+    }
+    double norm = x->col(j).norm();
+    if (!(norm > 1e-8)) {
+      // Replace by the coordinate axis with the least weight in the others.
+      int axis = 0;
+      double least = std::numeric_limits<double>::infinity();
+      for (int r = 0; r < p; ++r) {
+        const double weight = x->leftCols(j).row(r).squaredNorm();
+        if (weight < least) {
+          least = weight;
+          axis = r;
+        }
+      }
+      x->col(j).setZero();
+      (*x)(axis, j) = 1.0;
+      for (int pass = 0; pass < 2; ++pass) {
+        for (int i = 0; i < j; ++i) x->col(j) -= x->col(i).dot(x->col(j)) * x->col(i);
+      }
+      norm = x->col(j).norm();
+    }
+    x->col(j) /= norm;
+  }
+}
+
+// Rotates the orthonormal block x to the Ritz vectors of t = x^T S x,
+// largest Ritz value first, and z = S x with it; returns that value.
+template <typename Block>
+double rotate_to_ritz(
+    const Eigen::Matrix<double, Block::ColsAtCompileTime, Block::ColsAtCompileTime>& t, Block* x,
+    Block* z) {
+  constexpr int k = Block::ColsAtCompileTime;
+  if constexpr (k == 1) {
+    return t(0, 0);
+  } else {
+    using Small = Eigen::Matrix<double, k, k>;
+    // The closed form of a 2 x 2 or 3 x 3 problem: its rounding only costs
+    // an iteration, the certificates decide.
+    Eigen::SelfAdjointEigenSolver<Small> ritz;
+    ritz.computeDirect(0.5 * (t + t.transpose()));
+    // Ascending eigenvalues: reverse so that column 0 is the largest.
+    const Small rotation = ritz.eigenvectors().rowwise().reverse();
+    *x = (*x * rotation).eval();
+    *z = (*z * rotation).eval();
+    return ritz.eigenvalues()(k - 1);
+  }
+}
+
+// A block whose column 0 is v and whose other columns come from `previous`
+// (a subspace of the same end), orthonormalised.
+template <typename Block, typename Vector>
+Block block_starting_with(const Vector& v, const Block& previous) {
+  Block x = previous;
+  x.col(0) = v;
+  orthonormalise(&x);
+  return x;
+}
+
+// lambda_max of M by certified block power iteration; lambda_min by block
+// inverse iteration on the equilibrated Cholesky factor, with Rayleigh-Ritz
+// on M^-1 so that 1 / (largest Ritz value) is an upper bound of lambda_min
+// that keeps its relative accuracy when cond(M) is large, certified by the
+// inertia of s M s - (lambda / (1 + margin)) s^2, congruent to M - sigma I but
+// well conditioned. Both start from the blocks x_min and x_max (column 0
+// the extreme vector), which are updated to the Ritz vectors. When an
+// iteration stalls (a cluster wider than the block) that eigenvalue comes
+// from a symmetric eigen-solver instead, on M for lambda_max and on M^-1 for
+// lambda_min, as deg_spectrum does. On kConverged each eigenvalue is within
+// a relative 1e-9 of the truth: lambda_max in [returned, returned (1 +
+// 1e-9)], lambda_min in [returned / (1 + 1e-9), returned] when certified, and
+// to the solver's accuracy otherwise.
+template <typename Matrix, typename Block>
+ExtremeOutcome extreme_eigenpairs(const Matrix& m, Block* x_min, Block* x_max, double* lambda_min,
                                   double* lambda_max) {
+  using Vector = Eigen::Matrix<double, Matrix::RowsAtCompileTime, 1, Eigen::ColMajor,
+                               Matrix::MaxRowsAtCompileTime, 1>;
+  constexpr int k = Block::ColsAtCompileTime;
+  using Small = Eigen::Matrix<double, k, k>;
   if (!m.allFinite() || (m.diagonal().array() <= 0.0).any()) {
     return ExtremeOutcome::kNotPositiveDefinite;
   }
+  const int p = static_cast<int>(m.rows());
   // Cholesky of the equilibrated s M s: it exists iff M is positive
   // definite, and serves the inverse iteration below.
   const Vector scale = m.diagonal().array().rsqrt();
@@ -112,36 +171,55 @@ ExtremeOutcome extreme_eigenpairs(const Matrix& m, Vector* v_min, Vector* v_max,
   const Eigen::LLT<Matrix> llt(equilibrated);
   if (llt.info() != Eigen::Success) return ExtremeOutcome::kNotPositiveDefinite;
   Matrix work(m.rows(), m.cols());
-  if (!certified_largest(m, v_max, lambda_max, &work, kMaxPowerIterations)) {
-    // Near-degenerate largest eigenvalues (symmetric geometries of three
-    // radars and more) stall the power iteration; a symmetric eigen-solver
-    // of this small size gives lambda_max to its own relative accuracy.
+
+  bool have_max = false;
+  Block z(m.rows(), k);
+  for (int k = 0; k < kMaxBlockIterations && !have_max; ++k) {
+    z.noalias() = m * *x_max;
+    const Small t = x_max->transpose() * z;
+    const double quotient = rotate_to_ritz(t, x_max, &z);
+    const bool certified = quotient > 0.0 && no_eigenvalue_above(m, quotient, &work);
+    // The next block spans M times this one (also when certified: the
+    // start block of the next call, one step closer).
+    *x_max = z;
+    orthonormalise(x_max);
+    if (certified) {
+      *lambda_max = quotient;
+      have_max = true;
+    }
+  }
+  if (!have_max) {
     const Eigen::SelfAdjointEigenSolver<Matrix> eigen(m);
     if (eigen.info() != Eigen::Success) return ExtremeOutcome::kNotConverged;
-    const int p = static_cast<int>(m.rows());
     *lambda_max = eigen.eigenvalues()(p - 1);
-    *v_max = eigen.eigenvectors().col(p - 1);
+    *x_max = block_starting_with(Vector(eigen.eigenvectors().col(p - 1)), *x_max);
   }
-  Vector x = v_min->normalized();
-  Vector z;
-  for (int k = 0; k < kMaxPowerIterations; ++k) {
-    z = scale.asDiagonal() * llt.solve(scale.asDiagonal() * x);
-    const double quotient = x.dot(z);  // x^T M^-1 x <= 1 / lambda_min
+
+  for (int k = 0; k < kMaxBlockIterations; ++k) {
+    z = scale.asDiagonal() * llt.solve(scale.asDiagonal() * *x_min);
+    const Small t = x_min->transpose() * z;  // Ritz on M^-1: largest <= 1 / lambda_min
+    const double quotient = rotate_to_ritz(t, x_min, &z);
     if (quotient > 0.0) {
       const double sigma = 1.0 / (quotient * (1.0 + kCertificateMargin));
       work = equilibrated;
       work.diagonal() -= sigma * scale.cwiseAbs2();
       if (is_positive_definite(&work)) {
+        // The block returned is M^-1 times the Ritz block: each step damps
+        // the components along the large eigenvalues by lambda_min /
+        // lambda, which in the raw kind's SI units (cond ~1e12) a Ritz
+        // combination alone would leave large enough to spoil v^T M v.
+        *x_min = z;
+        orthonormalise(x_min);
         *lambda_min = 1.0 / quotient;
-        *v_min = x;
         return ExtremeOutcome::kConverged;
       }
     }
-    x = z.normalized();
+    *x_min = z;  // the next block spans M^-1 times this one
+    orthonormalise(x_min);
   }
-  // Near-degenerate smallest eigenvalues: the eigen-solver on M^-1, whose
-  // largest eigenvalue 1 / lambda_min it gives to its own relative accuracy.
-  const int p = static_cast<int>(m.rows());
+  // A cluster of smallest eigenvalues wider than the block: the eigen-solver
+  // on M^-1, whose largest eigenvalue 1 / lambda_min it gives to its own
+  // relative accuracy.
   Matrix inverse = Matrix::Identity(p, p);
   inverse = scale.asDiagonal() * llt.solve(scale.asDiagonal() * inverse);
   const Eigen::SelfAdjointEigenSolver<Matrix> eigen(0.5 * (inverse + inverse.transpose()));
@@ -149,7 +227,7 @@ ExtremeOutcome extreme_eigenpairs(const Matrix& m, Vector* v_min, Vector* v_max,
     return ExtremeOutcome::kNotConverged;
   }
   *lambda_min = 1.0 / eigen.eigenvalues()(p - 1);
-  *v_min = eigen.eigenvectors().col(p - 1);
+  *x_min = block_starting_with(Vector(eigen.eigenvectors().col(p - 1)), *x_min);
   return ExtremeOutcome::kConverged;
 }
 

@@ -85,7 +85,8 @@ double deg_upper_bound(const Observation& obs, const BiasLayout& layout, DegKind
   return quotient(v_min) / lower_max;
 }
 
-template <typename Matrix, typename Vector>
+// k: the block size of the eigen-iterations (extreme_eigen.h).
+template <typename Matrix, typename Vector, int k>
 PruneResult fast_pass(const std::vector<Observation>& observations, const BiasLayout& layout,
                       DegKind kind) {
   PruneResult result;
@@ -93,8 +94,18 @@ PruneResult fast_pass(const std::vector<Observation>& observations, const BiasLa
   Matrix a = Matrix::Zero(layout.size(), layout.size());
   for (const Observation& obs : observations) add_information(obs, layout, 1.0, &a);
   const DegSpectrum initial = deg_spectrum(deg_matrix(Eigen::MatrixXd(a), kind));
-  Vector v_min = initial.positive_definite ? Vector(initial.v_min) : Vector();
-  Vector v_max = initial.positive_definite ? Vector(initial.v_max) : Vector();
+  // The blocks of the extreme Ritz vectors (extreme_eigen.h), column 0 the
+  // extreme one, and those columns as vectors for the bound.
+  using Block = detail::BlockOf<Matrix, k>;
+  const Block axes = Block::Identity(layout.size(), k);
+  Block x_min = axes;
+  Block x_max = axes;
+  if (initial.positive_definite) {
+    x_min = detail::block_starting_with(Vector(initial.v_min), axes);
+    x_max = detail::block_starting_with(Vector(initial.v_max), axes);
+  }
+  Vector v_min = x_min.col(0);
+  Vector v_max = x_max.col(0);
   double lambda_min = initial.lambda_min;
   double lambda_max = initial.lambda_max;
   bool positive_definite = initial.positive_definite;
@@ -117,8 +128,8 @@ PruneResult fast_pass(const std::vector<Observation>& observations, const BiasLa
       if (!to_deg_matrix(kind, &m_without)) continue;  // a zero diagonal: singular, Deg 0
     }
     const Matrix& deg_without_matrix = kind == DegKind::kRaw ? a_without : m_without;
-    Vector u = positive_definite ? v_min : Vector(Vector::Ones(a.rows()));
-    Vector w = positive_definite ? v_max : Vector(Vector::Ones(a.rows()));
+    Block u = positive_definite ? x_min : axes;
+    Block w = positive_definite ? x_max : axes;
     double low = 0.0;
     double high = 0.0;
     const detail::ExtremeOutcome outcome =
@@ -127,8 +138,8 @@ PruneResult fast_pass(const std::vector<Observation>& observations, const BiasLa
     if (outcome == detail::ExtremeOutcome::kNotConverged) {
       const DegSpectrum full = deg_spectrum(Eigen::MatrixXd(deg_without_matrix));
       if (!full.positive_definite) continue;
-      u = full.v_min;
-      w = full.v_max;
+      u = detail::block_starting_with(Vector(full.v_min), u);
+      w = detail::block_starting_with(Vector(full.v_max), w);
       low = full.lambda_min;
       high = full.lambda_max;
     }
@@ -142,8 +153,8 @@ PruneResult fast_pass(const std::vector<Observation>& observations, const BiasLa
       deg_now = deg_spectrum(Eigen::MatrixXd(m_now)).deg();
       const DegSpectrum full = deg_spectrum(Eigen::MatrixXd(deg_without_matrix));
       deg_without = full.deg();
-      u = full.v_min;
-      w = full.v_max;
+      u = detail::block_starting_with(Vector(full.v_min), u);
+      w = detail::block_starting_with(Vector(full.v_max), w);
       low = full.lambda_min;
       high = full.lambda_max;
       ++result.tie_checks;
@@ -152,8 +163,10 @@ PruneResult fast_pass(const std::vector<Observation>& observations, const BiasLa
       result.kept[m] = false;
       ++result.dropped;
       a.swap(a_without);
-      v_min = u;
-      v_max = w;
+      x_min = u;
+      x_max = w;
+      v_min = u.col(0);
+      v_max = w.col(0);
       lambda_min = low;
       lambda_max = high;
       positive_definite = true;
@@ -172,24 +185,24 @@ PruneResult prune_observations(const std::vector<Observation>& observations,
   // elevation offset) let Eigen unroll the small products.
   switch (layout.size()) {
     case 6:
-      return fast_pass<Eigen::Matrix<double, 6, 6>, Eigen::Matrix<double, 6, 1>>(observations,
-                                                                                 layout, kind);
-    case 8:
-      return fast_pass<Eigen::Matrix<double, 8, 8>, Eigen::Matrix<double, 8, 1>>(observations,
-                                                                                 layout, kind);
-    case 9:
-      return fast_pass<Eigen::Matrix<double, 9, 9>, Eigen::Matrix<double, 9, 1>>(observations,
-                                                                                 layout, kind);
-    case 12:
-      return fast_pass<Eigen::Matrix<double, 12, 12>, Eigen::Matrix<double, 12, 1>>(observations,
+      return fast_pass<Eigen::Matrix<double, 6, 6>, Eigen::Matrix<double, 6, 1>, 1>(observations,
                                                                                     layout, kind);
+    case 8:
+      return fast_pass<Eigen::Matrix<double, 8, 8>, Eigen::Matrix<double, 8, 1>, 1>(observations,
+                                                                                    layout, kind);
+    case 9:
+      return fast_pass<Eigen::Matrix<double, 9, 9>, Eigen::Matrix<double, 9, 1>, 3>(observations,
+                                                                                    layout, kind);
+    case 12:
+      return fast_pass<Eigen::Matrix<double, 12, 12>, Eigen::Matrix<double, 12, 1>, 3>(
+          observations, layout, kind);
     default:
       break;
   }
   if (layout.size() <= kMaxStackParameters) {
-    return fast_pass<StackMatrix, StackVector>(observations, layout, kind);
+    return fast_pass<StackMatrix, StackVector, 3>(observations, layout, kind);
   }
-  return fast_pass<Eigen::MatrixXd, Eigen::VectorXd>(observations, layout, kind);
+  return fast_pass<Eigen::MatrixXd, Eigen::VectorXd, 3>(observations, layout, kind);
 }
 
 PruneResult prune_observations_plain(const std::vector<Observation>& observations,
