@@ -26,6 +26,7 @@ add_library(radbias_io
   io/src/scenario_yaml.cpp
   io/src/json_output.cpp
   io/src/estimate_json.cpp
+  io/src/snapshot.cpp
 )
 target_include_directories(radbias_io PUBLIC io/include)
 target_link_libraries(radbias_io PUBLIC radbias_core yaml-cpp nlohmann_json::nlohmann_json)

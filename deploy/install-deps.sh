@@ -7,6 +7,10 @@ packages=(
   libspdlog-dev libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib python3-numpy python3-yaml
   libfastrtps-dev fastddsgen fastdds-tools default-jre-headless
+  # clang with its sanitizer and libFuzzer runtimes builds tests/fuzz.
+  clang libclang-rt-14-dev
+  # openssl makes the DDS Security material (deploy/security/).
+  openssl
 )
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi

@@ -41,6 +41,17 @@
     <participant profile_name="radbias_participant">
       <rtps>
         <name>radbias</name>
+        <builtin>
+          <discovery_config>
+            <!-- A participant that stops announcing itself (a killed gateway)
+                 is dropped after 3 s, its writers unmatched: Fast DDS's 20 s
+                 default would leave a dead gateway's radars unnoticed that long.
+                 It costs one announcement per second per participant instead
+                 of one per 3 s (service/README.md, "Gateway faults"). -->
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
       </rtps>
     </participant>
 
@@ -49,6 +60,11 @@
       <rtps>
         <name>radbias</name>
         <builtin>
+          <discovery_config>
+            <!-- As above. -->
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
           <initialPeersList>
             <locator>
               <udpv4>

@@ -5,6 +5,12 @@ domain_id: 0
 qos_file: radbias-qos.xml
 participant_profile: radbias_participant   # or radbias_participant_loopback: one machine only
 log_level: info
+# DDS Security (deploy/security/README.md): the output of make-credentials.sh
+# and the identity of this service in it; every participant of the domain
+# must then be secured too.
+# security:
+#   dir: /etc/radbias/security
+#   identity: service
 
 sites:
   learn_from_dds: true         # radars not configured below come from radbias/sites
@@ -22,10 +28,19 @@ estimator:
   reorder_window_s: 2          # feeds may be this much out of time order
   window_s: 3600               # estimate on the last hour of observations
   max_observations: 200000
+  time_backwards_tolerance_s: 2   # a radar's plot this much older than its newest: rejected
+  duplicate_memory: 4096       # per radar, recent plots remembered for the duplicate check
   prune: false                 # the paper's greedy pruning pass before each solve
   estimate_elevation: false
   cluster_bucket_s: 120        # clusters of the jackknife: one target over 120 s
 
 feed_silence_s: 30             # wall clock: no plot at all this long -> every radar STALE
+radar_silence_s: 10            # wall clock: one radar without plots this long, or whose writer left the bus -> STALE
 status_period_s: 1             # wall clock, between radbias/status samples
 max_queued_samples: 1000000
+max_future_s: 10               # a plot stamped this far after the wall clock: rejected ("future")
+log_interval_s: 10             # at most one warning per radar and rejection reason this often
+
+persistence:                   # restart without loss (service/README.md)
+  file: /var/lib/radbias/radbias-1.snapshot   # empty or absent: no snapshots
+  period_s: 10                 # wall clock, between snapshots (and one at shutdown)

@@ -19,6 +19,14 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // radar: enough for every live track to pass min_track_plots again.
 constexpr double kHistoryScans = 8.0;
 
+// A track is forgotten when its radar has not plotted its target for this
+// many of its scans (of released measurement time, which trails the newest
+// plot by the reorder window): its predictions reach max_prediction_scans
+// (1 by default) beyond its last plot, so by then it forms nothing more; the
+// margin keeps a target that is missed for a scan or three (a fade, a blind
+// sector) on its track instead of waiting min_track_plots scans for a new one.
+constexpr double kForgetScans = 5.0;
+
 RadarBias no_information() { return {kInfinity, kInfinity, kInfinity, kInfinity}; }
 
 Result<bool> check_radar(const Radar& radar) {
@@ -120,6 +128,12 @@ std::string to_string(PlotRejection rejection) {
       return "elevation out of range";
     case PlotRejection::kLate:
       return "late";
+    case PlotRejection::kTimeBackwards:
+      return "time backwards";
+    case PlotRejection::kFuture:
+      return "future";
+    case PlotRejection::kDuplicate:
+      return "duplicate";
   }
   return "unknown";
 }
@@ -171,6 +185,10 @@ Result<bool> check_options(const OnlineEstimatorOptions& options) {
   }
   if (!(options.window_s >= 0.0)) return fail("window_s must be >= 0");
   if (options.max_observations < 0) return fail("max_observations must be >= 0");
+  if (!std::isfinite(options.time_backwards_tolerance_s)) {
+    return fail("time_backwards_tolerance_s must be finite (< 0: reorder_window_s)");
+  }
+  if (options.duplicate_memory < 1) return fail("duplicate_memory must be >= 1");
   return true;
 }
 
@@ -225,6 +243,7 @@ Result<OnlineEstimator::RadarChange> OnlineEstimator::set_radar(const Radar& rad
     radars_.push_back(radar);
     last_heard_s_.push_back(clock_started_ ? clock_s_ : kNaN);
     full_set_.push_back(false);
+    radar_silent_.push_back(false);
     RadarEstimateState state;
     state.radar_id = radar.id;
     state.bias = {};
@@ -261,17 +280,53 @@ void OnlineEstimator::rebuild_synchroniser() {
   sync_refeed_ = synchroniser_->counters();
 }
 
-std::optional<PlotRejection> OnlineEstimator::add_plot(const Plot& plot) {
+double OnlineEstimator::backwards_tolerance_s() const {
+  return options_.time_backwards_tolerance_s < 0.0 ? options_.reorder_window_s
+                                                   : options_.time_backwards_tolerance_s;
+}
+
+int OnlineEstimator::duplicate_memory_size() const {
+  std::size_t size = 0;
+  for (const FeedMemory& memory : feed_memory_) size += memory.accepted.size();
+  return static_cast<int>(size);
+}
+
+std::optional<PlotRejection> OnlineEstimator::add_plot(const Plot& plot,
+                                                       double latest_plausible_s) {
   ++counters_.plots_received;
-  auto reject = [this](PlotRejection why) {
+  auto reject = [this, &plot](PlotRejection why) {
     ++counters_.rejected[static_cast<int>(why)];
+    ++counters_.rejected_by_radar[plot.radar_id][static_cast<int>(why)];
     return std::optional<PlotRejection>(why);
   };
   const int index = radar_index(plot.radar_id);
   if (index < 0) return reject(PlotRejection::kUnknownRadar);
   if (const auto bad = check_plot(plot)) return reject(*bad);
+  if (plot.time_s > latest_plausible_s) return reject(PlotRejection::kFuture);
+  // Grown here rather than in set_radar, so that every way of adding radars
+  // (a restored state included) finds its entry.
+  if (feed_memory_.size() < radars_.size()) feed_memory_.resize(radars_.size());
+  FeedMemory& memory = feed_memory_[index];
+  const double tolerance_s = backwards_tolerance_s();
+  if (memory.any && plot.time_s < memory.newest_s - tolerance_s) {
+    return reject(PlotRejection::kTimeBackwards);
+  }
+  const PlotKey key{plot.time_s, plot.target_id, plot.measurement.range_m,
+                    plot.measurement.azimuth_rad, plot.measurement.elevation_rad};
+  if (memory.accepted.count(key) != 0) return reject(PlotRejection::kDuplicate);
   if (released_any_ && plot.time_s < released_s_) return reject(PlotRejection::kLate);
   ++counters_.plots_accepted;
+  memory.newest_s = memory.any ? std::max(memory.newest_s, plot.time_s) : plot.time_s;
+  memory.any = true;
+  memory.accepted.insert(key);
+  // A plot older than newest - tolerance is refused as time backwards before
+  // the duplicate check, so only the last tolerance needs remembering.
+  const double forget_before_s = memory.newest_s - tolerance_s;
+  while (!memory.accepted.empty() &&
+         (memory.accepted.begin()->time_s < forget_before_s ||
+          memory.accepted.size() > static_cast<std::size_t>(options_.duplicate_memory))) {
+    memory.accepted.erase(memory.accepted.begin());
+  }
 
   if (!clock_started_) {
     clock_started_ = true;
@@ -282,11 +337,13 @@ std::optional<PlotRejection> OnlineEstimator::add_plot(const Plot& plot) {
   last_heard_s_[index] = std::max(last_heard_s_[index], plot.time_s);
   reorder_.push(BufferedPlot{plot, index, arrivals_++});
 
-  const bool resumed = silent_;
+  const bool resumed = silent_ || radar_silent_[index];
   silent_ = false;
+  radar_silent_[index] = false;
   const int formed_before = observations_since_solve_;
   const bool had_released = released_any_;
   release(clock_s_ - options_.reorder_window_s);
+  if (released_any_ && released_s_ >= next_forget_s_) forget_tracks();
 
   bool due = false;
   if (released_any_ && options_.solve_period_s > 0.0) {
@@ -334,6 +391,23 @@ void OnlineEstimator::feed(const BufferedPlot& buffered) {
   while (!recent_.empty() && recent_.front().plot.time_s < released_s_ - history_s) {
     recent_.pop_front();
   }
+}
+
+void OnlineEstimator::forget_tracks() {
+  std::vector<double> oldest_s;
+  oldest_s.reserve(radars_.size());
+  for (const Radar& radar : radars_) {
+    const double scans = std::max(kForgetScans, options_.estimator.sync.max_prediction_scans + 1.0);
+    oldest_s.push_back(released_s_ - scans * radar.scan_period_s);
+  }
+  const std::size_t before = observations_.size();
+  counters_.tracks_forgotten += synchroniser_->forget_tracks(oldest_s, &observations_);
+  const std::size_t released = observations_.size() - before;
+  counters_.observations_formed += static_cast<std::int64_t>(released);
+  if (released > 0) observations_changed_ = true;
+  // Once per scan of the slowest radar: a track outlives its horizon by at
+  // most that, and the walk over the tracks stays rare.
+  next_forget_s_ = released_s_ + max_scan_period_s_;
 }
 
 void OnlineEstimator::flush_silent() {
@@ -502,8 +576,9 @@ void OnlineEstimator::refresh_statuses() {
   for (std::size_t i = 0; i < radars_.size(); ++i) {
     RadarEstimateState& state = estimate_.radars[i];
     state.last_heard_time_s = last_heard_s_[i];
-    const bool stale = silent_ || (clock_started_ && !std::isnan(last_heard_s_[i]) &&
-                                   clock_s_ - last_heard_s_[i] > options_.stale_after_s);
+    const bool stale = silent_ || radar_silent_[i] ||
+                       (clock_started_ && !std::isnan(last_heard_s_[i]) &&
+                        clock_s_ - last_heard_s_[i] > options_.stale_after_s);
     if (stale) {
       state.status = BiasStatus::kStale;
     } else if (!full_set_[i]) {
@@ -520,6 +595,129 @@ void OnlineEstimator::refresh_statuses() {
       state.status = BiasStatus::kValid;
     }
   }
+}
+
+// ---- Snapshot and restore; per-radar silence ---------------------------------
+
+OnlineEstimator::State OnlineEstimator::export_state() const {
+  State state;
+  state.radars = radars_;
+  state.observations = observations_;
+  for (const BufferedPlot& buffered : recent_) state.recent_plots.push_back(buffered.plot);
+  for (auto queue = reorder_; !queue.empty(); queue.pop()) {
+    state.buffered_plots.push_back(queue.top().plot);
+  }
+  state.estimate = estimate_;
+  state.counters = counters();
+  state.clock_started = clock_started_;
+  state.clock_s = clock_s_;
+  state.released_any = released_any_;
+  state.released_s = released_s_;
+  state.next_solve_s = next_solve_s_;
+  state.observations_since_solve = observations_since_solve_;
+  state.observations_changed = observations_changed_;
+  state.silent = silent_;
+  state.last_heard_s = last_heard_s_;
+  state.full_set = full_set_;
+  return state;
+}
+
+Result<bool> OnlineEstimator::restore(const State& state) {
+  auto fail = [](const std::string& why) { return Result<bool>::failure("snapshot: " + why); };
+  if (!radars_.empty() || counters_.plots_received != 0) {
+    return fail("restore needs an estimator that has seen no radar and no plot");
+  }
+  const std::size_t n = state.radars.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (auto checked = check_radar(state.radars[i]); !checked) return fail(checked.error());
+    for (std::size_t j = 0; j < i; ++j) {
+      if (state.radars[j].id == state.radars[i].id) {
+        return fail("radar " + std::to_string(state.radars[i].id) + " appears twice");
+      }
+    }
+  }
+  if (state.last_heard_s.size() != n || state.full_set.size() != n ||
+      state.estimate.radars.size() != n) {
+    return fail("per-radar lists do not match the " + std::to_string(n) + " radars");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (state.estimate.radars[i].radar_id != state.radars[i].id) {
+      return fail("estimate of radar " + std::to_string(state.estimate.radars[i].radar_id) +
+                  " where radar " + std::to_string(state.radars[i].id) + " was expected");
+    }
+  }
+  const int count = static_cast<int>(n);
+  for (const Observation& o : state.observations) {
+    if (o.radar_a < 0 || o.radar_a >= count || o.radar_b < 0 || o.radar_b >= count ||
+        o.radar_a == o.radar_b) {
+      return fail("an observation names a radar index outside 0.." + std::to_string(count - 1));
+    }
+    if (!std::isfinite(o.time_s)) return fail("an observation has a non-finite time");
+  }
+  for (const double t : {state.clock_s, state.released_s, state.next_solve_s}) {
+    if (!std::isfinite(t)) return fail("a clock is not finite");
+  }
+  std::vector<BufferedPlot> recent;
+  std::vector<BufferedPlot> buffered;
+  for (const auto* plots : {&state.recent_plots, &state.buffered_plots}) {
+    for (const Plot& plot : *plots) {
+      int index = -1;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (state.radars[i].id == plot.radar_id) index = static_cast<int>(i);
+      }
+      if (index < 0 || check_plot(plot) ||
+          (plots == &state.buffered_plots && state.released_any &&
+           plot.time_s < state.released_s)) {
+        return fail("a held plot of radar " + std::to_string(plot.radar_id) + " is not valid");
+      }
+      (plots == &state.recent_plots ? recent : buffered)
+          .push_back(BufferedPlot{plot, index, static_cast<std::int64_t>(buffered.size())});
+    }
+  }
+
+  radars_ = state.radars;
+  observations_ = state.observations;
+  estimate_ = state.estimate;
+  estimate_.deg_kind = options_.estimator.deg_kind;
+  clock_started_ = state.clock_started;
+  clock_s_ = state.clock_s;
+  released_any_ = state.released_any;
+  released_s_ = state.released_s;
+  next_solve_s_ = state.next_solve_s;
+  observations_since_solve_ = state.observations_since_solve;
+  observations_changed_ = state.observations_changed;
+  silent_ = state.silent;
+  last_heard_s_ = state.last_heard_s;
+  full_set_ = state.full_set;
+  radar_silent_.assign(n, false);
+  // A new synchroniser whose tracks are re-fed from the recent plots; what
+  // the old ones counted becomes the base of the counters.
+  recent_.assign(recent.begin(), recent.end());
+  rebuild_synchroniser();
+  sync_base_ = SyncCounters{};
+  sync_base_.plots_paired = static_cast<int>(state.counters.plots_paired);
+  sync_base_.unknown_target = static_cast<int>(state.counters.unknown_target);
+  sync_base_.out_of_order = static_cast<int>(state.counters.out_of_order);
+  sync_refeed_ = synchroniser_->counters();
+  counters_ = state.counters;
+  reorder_ = {};
+  for (const BufferedPlot& plot : buffered) reorder_.push(plot);
+  arrivals_ = static_cast<std::int64_t>(buffered.size());
+  next_forget_s_ = released_s_ + max_scan_period_s_;
+  return true;
+}
+
+bool OnlineEstimator::mark_radar_silent(std::uint16_t radar_id) {
+  const int index = radar_index(radar_id);
+  if (index < 0) return false;
+  if (radar_silent_[index]) return true;
+  radar_silent_[index] = true;
+  // Only the statuses change: a solve here would happen at a wall-clock
+  // moment and make the estimate depend on when the caller noticed.
+  const BiasStatus before = estimate_.radars[index].status;
+  refresh_statuses();
+  if (estimate_.radars[index].status != before) ++estimate_.sequence;
+  return true;
 }
 
 }  // namespace radbias

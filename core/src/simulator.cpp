@@ -384,7 +384,7 @@ std::vector<SimulatedPlot> simulate(const Scenario& scenario, std::uint64_t seed
         simulated.plot.radar_id = radar.radar.id;
         simulated.plot.target_id = target.id;
         // Draws in the order range, elevation, azimuth, three per plot.
-        Polar measured = apply_bias(truth, radar.bias);
+        Polar measured = apply_bias(truth, bias_at(radar, time_s));
         measured.range_m += noise.sigma_range_m * gaussian.next();
         measured.elevation_rad += noise.sigma_elevation_rad * gaussian.next();
         measured.azimuth_rad =
@@ -399,6 +399,15 @@ std::vector<SimulatedPlot> simulate(const Scenario& scenario, std::uint64_t seed
            std::tie(b.plot.time_s, b.plot.radar_id, b.plot.target_id);
   });
   return plots;
+}
+
+RadarBias bias_at(const SimulatedRadar& radar, double time_s) {
+  const double hours = time_s / 3600.0;
+  const RadarBias& b = radar.bias;
+  const RadarBias& d = radar.drift_per_hour;
+  return {b.range_offset_m + d.range_offset_m * hours, b.range_gain + d.range_gain * hours,
+          b.azimuth_offset_rad + d.azimuth_offset_rad * hours,
+          b.elevation_offset_rad + d.elevation_offset_rad * hours};
 }
 
 std::vector<Radar> scenario_radars(const Scenario& scenario) {

@@ -99,4 +99,23 @@ void Synchroniser::flush(std::vector<Observation>* out) {
   for (auto& [key, track] : tracks_) settle(&track, false, out);
 }
 
+int Synchroniser::forget_tracks(const std::vector<double>& oldest_s,
+                                std::vector<Observation>* out) {
+  int forgotten = 0;
+  for (auto it = tracks_.begin(); it != tracks_.end();) {
+    const int radar_index = it->first.first;
+    const bool old = radar_index < static_cast<int>(oldest_s.size()) &&
+                     it->second.filter.last_time_s() < oldest_s[radar_index];
+    if (!old) {
+      ++it;
+      continue;
+    }
+    settle(&it->second, false, out);
+    it = tracks_.erase(it);
+    ++forgotten;
+  }
+  counters_.tracks_forgotten += forgotten;
+  return forgotten;
+}
+
 }  // namespace radbias

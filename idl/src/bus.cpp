@@ -6,6 +6,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <set>
 
@@ -40,7 +41,76 @@ Result<bool> load_profiles_once(const std::string& path) {
 
 const char* kTopicStems[] = {"sites", "plots", "biases", "status"};
 
+// The participant properties that turn on Fast DDS's builtin security
+// plugins (Fast DDS manual, "Security"). Paths become absolute file://
+// URIs (the only scheme Fast DDS 2.9 takes; it would resolve a relative path
+// against whatever the working directory is).
+void add_security_properties(const SecurityFiles& files, dds::DomainParticipantQos* qos) {
+  auto uri = [](const std::string& path) {
+    std::error_code ignored;
+    return "file://" + std::filesystem::absolute(path, ignored).lexically_normal().string();
+  };
+  const std::string auth = "dds.sec.auth.builtin.PKI-DH.";
+  const std::string access = "dds.sec.access.builtin.Access-Permissions.";
+  const std::pair<std::string, std::string> properties[] = {
+      {"dds.sec.auth.plugin", "builtin.PKI-DH"},
+      {auth + "identity_ca", uri(files.identity_ca)},
+      {auth + "identity_certificate", uri(files.identity_certificate)},
+      {auth + "private_key", uri(files.private_key)},
+      {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+      {access + "permissions_ca", uri(files.permissions_ca)},
+      {access + "governance", uri(files.governance)},
+      {access + "permissions", uri(files.permissions)},
+      {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
+  };
+  for (const auto& [name, value] : properties) {
+    qos->properties().properties().emplace_back(name, value);
+  }
+}
+
 }  // namespace
+
+bool SecurityFiles::enabled() const {
+  return !identity_ca.empty() || !identity_certificate.empty() || !private_key.empty() ||
+         !permissions_ca.empty() || !governance.empty() || !permissions.empty();
+}
+
+SecurityFiles security_files_in(const std::string& dir, const std::string& identity) {
+  const std::filesystem::path root(dir);
+  SecurityFiles files;
+  files.identity_ca = (root / "identity-ca.pem").string();
+  files.identity_certificate = (root / identity / "cert.pem").string();
+  files.private_key = (root / identity / "key.pem").string();
+  files.permissions_ca = (root / "permissions-ca.pem").string();
+  files.governance = (root / "governance.p7s").string();
+  files.permissions = (root / identity / "permissions.p7s").string();
+  return files;
+}
+
+Result<bool> check_security_files(const SecurityFiles& files) {
+  if (!files.enabled()) return true;
+  const std::pair<const char*, const std::string*> named[] = {
+      {"identity_ca", &files.identity_ca}, {"identity_certificate", &files.identity_certificate},
+      {"private_key", &files.private_key}, {"permissions_ca", &files.permissions_ca},
+      {"governance", &files.governance},   {"permissions", &files.permissions},
+  };
+  for (const auto& [name, path] : named) {
+    if (path->empty()) {
+      return Result<bool>::failure(std::string("security: ") + name +
+                                   " is not set (all six files or none)");
+    }
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(*path, error)) {
+      return Result<bool>::failure(std::string("security: ") + name + " " + *path +
+                                   ": no such file");
+    }
+    if (!std::ifstream(*path).good()) {
+      return Result<bool>::failure(std::string("security: ") + name + " " + *path +
+                                   ": cannot be read");
+    }
+  }
+  return true;
+}
 
 const char* topic_name(Topic topic) {
   switch (topic) {
@@ -89,10 +159,31 @@ Result<std::unique_ptr<Bus>> Bus::join(const BusOptions& options) {
                             "'");
   }
   if (!options.participant_name.empty()) qos.name(options.participant_name);
+  const SecurityFiles& security = options.security;
+  if (security.enabled()) {
+    if (auto checked = check_security_files(security); !checked) {
+      return Failure::failure(checked.error());
+    }
+    add_security_properties(security, &qos);
+  }
 
   std::unique_ptr<Bus> bus(new Bus());
   bus->domain_id_ = options.domain_id;
+  bus->security_ = security;
   bus->participant_ = factory->create_participant(options.domain_id, qos);
+  if (bus->participant_ == nullptr && security.enabled()) {
+    // The plugins check everything locally before the participant exists,
+    // and Fast DDS 2.9 reports most of their refusals only as an
+    // "initialization error": say what they check.
+    const std::string domain = std::to_string(options.domain_id);
+    return Failure::failure(
+        "cannot join DDS domain " + domain + " secured: the security plugins refused this " +
+        "participant's material. Is " + security.identity_certificate + " issued by " +
+        security.identity_ca + ", valid now, and " + security.private_key + " its key? Are " +
+        security.governance + " and " + security.permissions + " signed by " +
+        security.permissions_ca + ", with a rule for domain " + domain +
+        " and a grant, valid now, for the certificate's subject?");
+  }
   if (bus->participant_ == nullptr) {
     return Failure::failure("cannot join DDS domain " + std::to_string(options.domain_id) +
                             " with profile '" + options.participant_profile + "'");
@@ -131,11 +222,23 @@ Bus::~Bus() {
 
 dds::Topic* Bus::topic(Topic which) const { return topics_[static_cast<int>(which)]; }
 
+std::string Bus::refused(const char* what, Topic which) const {
+  return std::string("access denied: the permissions ") + security_.permissions +
+         " do not allow this identity to " + what + " " + topic_name(which) + " on domain " +
+         std::to_string(domain_id_);
+}
+
 Result<dds::DataWriter*> Bus::create_writer(Topic which, dds::DataWriterListener* listener,
                                             const dds::StatusMask& mask) {
   const std::string profile = writer_profile(which);
   dds::DataWriter* writer =
       publisher_->create_datawriter_with_profile(topic(which), profile, listener, mask);
+  dds::DataWriterQos profile_qos;
+  if (writer == nullptr && secured() &&
+      publisher_->get_datawriter_qos_from_profile(profile, profile_qos) ==
+          ReturnCode_t::RETCODE_OK) {
+    return Result<dds::DataWriter*>::failure(refused("publish", which));
+  }
   if (writer == nullptr) {
     return Result<dds::DataWriter*>::failure("cannot create a writer of " +
                                              std::string(topic_name(which)) + " with profile '" +
@@ -149,6 +252,12 @@ Result<dds::DataReader*> Bus::create_reader(Topic which, dds::DataReaderListener
   const std::string profile = reader_profile(which);
   dds::DataReader* reader =
       subscriber_->create_datareader_with_profile(topic(which), profile, listener, mask);
+  dds::DataReaderQos profile_qos;
+  if (reader == nullptr && secured() &&
+      subscriber_->get_datareader_qos_from_profile(profile, profile_qos) ==
+          ReturnCode_t::RETCODE_OK) {
+    return Result<dds::DataReader*>::failure(refused("subscribe", which));
+  }
   if (reader == nullptr) {
     return Result<dds::DataReader*>::failure("cannot create a reader of " +
                                              std::string(topic_name(which)) + " with profile '" +

@@ -1,7 +1,9 @@
 #include "estimator_service.h"
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
+#include <sstream>
 #include <utility>
 
 namespace radbias::service {
@@ -20,6 +22,12 @@ std::int64_t wall_now_ns() {
       .count();
 }
 
+// What a rate-limited warning stands for besides itself (log_rate_limiter.h).
+std::string suppressed_note(std::uint64_t suppressed, const char* what) {
+  if (suppressed == 0) return std::string();
+  return fmt::format("; {} more {} since the last such line", suppressed, what);
+}
+
 double seconds_between(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double>(to - from).count();
 }
@@ -34,10 +42,29 @@ void EstimatorService::HandOver<T>::on_data_available(dds::DataReader* reader) {
   });
 }
 
+void EstimatorService::PlotHandOver::on_data_available(dds::DataReader* reader) {
+  bus::take_in_writer_order<RadarPlot>(
+      reader, [this](RadarPlot&& plot, const eprosima::fastrtps::rtps::GUID_t& writer) {
+        ++*taken_;
+        if (!queue_->push(ReceivedPlot{std::move(plot), writer})) ++*dropped_;
+      });
+}
+
+void EstimatorService::PlotHandOver::on_subscription_matched(
+    dds::DataReader*, const dds::SubscriptionMatchedStatus& status) {
+  if (status.current_count_change >= 0) return;
+  WriterLost lost;
+  eprosima::fastrtps::rtps::iHandle2GUID(lost.writer, status.last_publication_handle);
+  queue_->push(lost);  // a full queue loses the event; the radar_silence_s deadline remains
+}
+
 Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
     const ServiceConfig& config, std::shared_ptr<spdlog::logger> log) {
   using Failure = Result<std::unique_ptr<EstimatorService>>;
   std::unique_ptr<EstimatorService> service(new EstimatorService(config, std::move(log)));
+  // The snapshot first: a configured radar whose site changed since then
+  // drops its restored observations, like any change of site.
+  service->restore_snapshot();
   for (const Radar& radar : config.radars) {
     const auto added = service->estimator_.set_radar(radar);
     if (!added) return Failure::failure("configured " + added.error());
@@ -48,6 +75,7 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
   options.qos_file = config.qos_file;
   options.participant_profile = config.participant_profile;
   options.participant_name = "radbias-service " + config.estimator_id;
+  options.security = config.security;
   auto joined = bus::Bus::join(options);
   if (!joined) return Failure::failure(joined.error());
   service->bus_ = std::move(joined.value());
@@ -61,7 +89,9 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
   // Readers last: samples may arrive as soon as they exist.
   auto site_reader = service->bus_->create_reader(bus::Topic::kSites, &service->site_listener_);
   if (!site_reader) return Failure::failure(site_reader.error());
-  auto plot_reader = service->bus_->create_reader(bus::Topic::kPlots, &service->plot_listener_);
+  auto plot_reader = service->bus_->create_reader(bus::Topic::kPlots, &service->plot_listener_,
+                                                  dds::StatusMask::data_available()
+                                                      << dds::StatusMask::subscription_matched());
   if (!plot_reader) return Failure::failure(plot_reader.error());
 
   service->log_->info(
@@ -69,7 +99,15 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
       "from radbias/sites {}",
       config.estimator_id, config.domain_id, config.participant_profile, bus::qos_file_of(options),
       config.radars.size(), config.learn_sites ? "on" : "off");
+  if (config.security.enabled()) {
+    service->log_->info("DDS Security on: certificate {}, permissions {}, governance {}",
+                        config.security.identity_certificate, config.security.permissions,
+                        config.security.governance);
+  }
   service->thread_ = std::thread([raw = service.get()] { raw->run(); });
+  if (!config.snapshot_file.empty()) {
+    service->snapshot_thread_ = std::thread([raw = service.get()] { raw->write_snapshots(); });
+  }
   return service;
 }
 
@@ -79,7 +117,8 @@ EstimatorService::EstimatorService(const ServiceConfig& config, std::shared_ptr<
       estimator_(config.estimator),
       queue_(config.max_queued_samples),
       site_listener_(&queue_, &sites_taken_, &sites_dropped_),
-      plot_listener_(&queue_, &plots_taken_, &plots_dropped_) {}
+      plot_listener_(&queue_, &plots_taken_, &plots_dropped_),
+      rejection_log_(config.log_interval_s) {}
 
 EstimatorService::~EstimatorService() {
   stop();
@@ -89,12 +128,19 @@ EstimatorService::~EstimatorService() {
 void EstimatorService::stop() {
   stopping_ = true;
   queue_.close();
-  if (thread_.joinable()) thread_.join();
+  if (thread_.joinable()) thread_.join();  // its last act is the shutdown snapshot
+  {
+    const std::lock_guard<std::mutex> lock(snapshot_mutex_);
+    snapshots_done_ = true;
+  }
+  snapshot_ready_.notify_all();
+  if (snapshot_thread_.joinable()) snapshot_thread_.join();
 }
 
 void EstimatorService::run() {
   last_plot_wall_ = Clock::now();
   last_status_wall_ = Clock::now() - std::chrono::hours(1);  // a first status at once
+  last_snapshot_wall_ = Clock::now();
   publish_estimate();
   while (!stopping_) {
     const std::vector<Sample> batch = queue_.pop_all(kIdleWait);
@@ -102,13 +148,22 @@ void EstimatorService::run() {
     for (const Sample& sample : batch) {
       if (const auto* site = std::get_if<RadarSite>(&sample)) {
         handle_site(*site);
-      } else {
-        handle_plot(std::get<RadarPlot>(sample));
+      } else if (const auto* received = std::get_if<ReceivedPlot>(&sample)) {
+        note_writer(*received);
+        handle_plot(received->plot);
         plots_arrived = true;
+      } else {
+        handle_writer_lost(std::get<WriterLost>(sample));
       }
     }
     const Clock::time_point now = Clock::now();
     if (plots_arrived) last_plot_wall_ = now;
+    check_radar_silence(now);
+    if (!config_.snapshot_file.empty() &&
+        seconds_between(last_snapshot_wall_, now) >= config_.snapshot_period_s) {
+      take_snapshot();
+      last_snapshot_wall_ = now;
+    }
     // The measurement clock stops with the feed; only a wall clock can tell
     // that the feed itself has gone silent.
     if (!estimator_.estimate().feed_silent &&
@@ -131,6 +186,7 @@ void EstimatorService::run() {
       last_status_wall_ = now;
     }
   }
+  if (!config_.snapshot_file.empty()) take_snapshot();
   log_->info("service thread stopped");
 }
 
@@ -152,7 +208,13 @@ void EstimatorService::handle_site(const RadarSite& wire_site) {
   }
   const auto change = estimator_.set_radar(radar);
   if (!change) {
-    log_->warn("radbias/sites: site refused: {}", change.error());
+    ++sites_rejected_;
+    // The site's own reason slot: kPlotRejectionCount is no plot reason.
+    if (const auto suppressed =
+            rejection_log_.admit({wire_site.radar_id(), kPlotRejectionCount}, Clock::now())) {
+      log_->warn("radbias/sites: site refused: {}{}", change.error(),
+                 suppressed_note(*suppressed, "refused"));
+    }
     return;
   }
   switch (*change) {
@@ -182,17 +244,32 @@ void EstimatorService::handle_plot(const RadarPlot& wire_plot) {
     }
   }
   feed.last_sequence = sequence;
-  feed.last_plot_time_ns = std::max(feed.last_plot_time_ns, wire_plot.time_ns());
 
-  if (!epoch_) {
+  // The latest plausible time: the wall clock plus max_future_s. Past times
+  // are always plausible (recorded traffic replayed), and the epoch is set
+  // only by a plot within the bound, so that one plot stamped in 2262 cannot
+  // move every later plot's seconds out of precision.
+  const std::int64_t latest_ns =
+      wall_now_ns() + static_cast<std::int64_t>(std::llround(config_.max_future_s * 1e9));
+  const bool plausible = wire_plot.time_ns() <= latest_ns;
+  if (!epoch_ && plausible) {
     epoch_ = wire::MeasurementEpoch::day_of(wire_plot.time_ns());
     log_->info("measurement epoch {} ns (midnight UTC before the first plot)", epoch_->epoch_ns());
   }
+  // Before the epoch exists, a plot is judged on the epoch it would have set.
+  const wire::MeasurementEpoch epoch =
+      epoch_ ? *epoch_ : wire::MeasurementEpoch::day_of(wire_plot.time_ns());
   const std::optional<PlotRejection> rejected =
-      estimator_.add_plot(wire::plot_from_wire(wire_plot, *epoch_));
-  if (rejected && estimator_.counters().rejected[static_cast<int>(*rejected)] == 1) {
-    log_->warn("radar {}: plot rejected ({}); further ones are counted in radbias/status",
-               wire_plot.radar_id(), to_string(*rejected));
+      estimator_.add_plot(wire::plot_from_wire(wire_plot, epoch), epoch.seconds_since(latest_ns));
+  if (!rejected) {
+    feed.last_plot_time_ns = std::max(feed.last_plot_time_ns, wire_plot.time_ns());
+    return;
+  }
+  const int reason = static_cast<int>(*rejected);
+  if (const auto suppressed = rejection_log_.admit({wire_plot.radar_id(), reason}, Clock::now())) {
+    log_->warn("radar {}: plot rejected ({}, time {} ns){}; all are counted in radbias/status",
+               wire_plot.radar_id(), to_string(*rejected), wire_plot.time_ns(),
+               suppressed_note(*suppressed, "rejected"));
   }
 }
 
@@ -263,6 +340,19 @@ void EstimatorService::publish_status() {
     entry.plots_missing(feed.missing);
     entry.sequence_repeats(feed.repeats);
     entry.last_plot_time_ns(feed.last_plot_time_ns);
+    entry.writer_changes(feed.writer_changes);
+    // Every radar a plot was seen for has a feed; its rejections are the
+    // estimator's count for its id (unknown radars included), non-zero only.
+    if (const auto it = counters.rejected_by_radar.find(radar_id);
+        it != counters.rejected_by_radar.end()) {
+      for (int i = 0; i < kPlotRejectionCount; ++i) {
+        if (it->second[i] == 0) continue;
+        RejectionCount count;
+        count.reason(to_string(static_cast<PlotRejection>(i)));
+        count.count(static_cast<std::uint64_t>(it->second[i]));
+        entry.rejections().push_back(count);
+      }
+    }
     status.radars().push_back(entry);
   }
   status.observations_formed(static_cast<std::uint64_t>(counters.observations_formed));
@@ -279,7 +369,155 @@ void EstimatorService::publish_status() {
   status.deg_kind(to_string(estimate.deg_kind));
   status.feed_silent(estimate.feed_silent);
   status.message(estimate.message.substr(0, 256));
+  status.sites_rejected(sites_rejected_);
   if (!status_writer_->write(&status)) log_->warn("could not write EstimatorStatus");
+}
+
+// ---- Restart without loss; gateway faults ----------------------------------
+
+void EstimatorService::restore_snapshot() {
+  const std::string& path = config_.snapshot_file;
+  std::error_code error;
+  if (path.empty() || !std::filesystem::exists(path, error)) {
+    if (!path.empty()) log_->info("no snapshot {} yet: starting afresh", path);
+    return;
+  }
+  auto snapshot = io::read_snapshot_file(path);
+  Result<bool> restored =
+      snapshot ? estimator_.restore(snapshot->estimator) : Result<bool>::failure(snapshot.error());
+  if (!restored) {
+    const std::string aside = path + ".corrupt";
+    std::filesystem::rename(path, aside, error);
+    log_->error("{}; moved aside to {}{}; starting afresh", restored.error(), aside,
+                error ? " (failed: " + error.message() + ")" : "");
+    return;
+  }
+  if (snapshot->epoch_ns) epoch_ = wire::MeasurementEpoch::day_of(*snapshot->epoch_ns);
+  for (const io::FeedSnapshot& f : snapshot->feeds) {
+    Feed& feed = feeds_[f.radar_id];
+    feed.plots = f.plots;
+    feed.gaps = f.gaps;
+    feed.missing = f.missing;
+    feed.repeats = f.repeats;
+    feed.last_sequence = f.last_sequence;
+    feed.last_plot_time_ns = f.last_plot_time_ns;
+    feed.writer_changes = f.writer_changes;
+    plots_taken_ += static_cast<std::int64_t>(f.plots);  // EstimatorStatus.plots_received goes on
+  }
+  snapshot_mark_ = std::make_tuple(estimator_.counters().plots_received,
+                                   estimator_.estimate().sequence, estimator_.radars().size());
+  const double age_s = 1e-9 * static_cast<double>(wall_now_ns() - snapshot->written_wall_ns);
+  log_->info(
+      "restored {}: {} observations of {} radar(s), {} plots counted, measurement clock {:.3f} s, "
+      "estimate #{}; written {:.1f} s ago",
+      path, estimator_.observations_held(), estimator_.radars().size(),
+      estimator_.counters().plots_received, estimator_.estimate().clock_s,
+      estimator_.estimate().sequence, age_s);
+}
+
+void EstimatorService::take_snapshot() {
+  const auto mark = std::make_tuple(estimator_.counters().plots_received,
+                                    estimator_.estimate().sequence, estimator_.radars().size());
+  if (snapshot_mark_ == mark) return;  // the file holds this state already
+  snapshot_mark_ = mark;
+  const Clock::time_point start = Clock::now();
+  io::ServiceSnapshot snapshot;
+  snapshot.written_wall_ns = wall_now_ns();
+  if (epoch_) snapshot.epoch_ns = epoch_->epoch_ns();
+  for (const auto& [radar_id, feed] : feeds_) {
+    io::FeedSnapshot f;
+    f.radar_id = radar_id;
+    f.plots = feed.plots;
+    f.gaps = feed.gaps;
+    f.missing = feed.missing;
+    f.repeats = feed.repeats;
+    f.last_sequence = feed.last_sequence;
+    f.last_plot_time_ns = feed.last_plot_time_ns;
+    f.writer_changes = feed.writer_changes;
+    snapshot.feeds.push_back(f);
+  }
+  snapshot.estimator = estimator_.export_state();
+  const double copy_ms = 1e3 * seconds_between(start, Clock::now());
+  log_->debug("snapshot of {} observations taken in {:.1f} ms",
+              snapshot.estimator.observations.size(), copy_ms);
+  {
+    const std::lock_guard<std::mutex> lock(snapshot_mutex_);
+    pending_snapshot_ = std::move(snapshot);
+  }
+  snapshot_ready_.notify_all();
+}
+
+void EstimatorService::write_snapshots() {
+  for (;;) {
+    std::optional<io::ServiceSnapshot> snapshot;
+    {
+      std::unique_lock<std::mutex> lock(snapshot_mutex_);
+      snapshot_ready_.wait(lock, [this] { return pending_snapshot_ || snapshots_done_; });
+      if (!pending_snapshot_) return;  // done, and nothing left to write
+      snapshot = std::move(pending_snapshot_);
+      pending_snapshot_.reset();
+    }
+    const Clock::time_point start = Clock::now();
+    const std::string bytes = io::encode_snapshot(*snapshot);
+    const auto written = io::write_snapshot_file(config_.snapshot_file, bytes);
+    const double ms = 1e3 * seconds_between(start, Clock::now());
+    if (!written) {
+      log_->error("snapshot not written: {}", written.error());
+    } else {
+      log_->debug("snapshot {} written: {} observations, {} bytes, {:.1f} ms",
+                  config_.snapshot_file, snapshot->estimator.observations.size(), bytes.size(), ms);
+    }
+  }
+}
+
+void EstimatorService::note_writer(const ReceivedPlot& received) {
+  const std::uint16_t radar_id = received.plot.radar_id();
+  writer_radars_[received.writer].insert(radar_id);
+  radar_last_wall_[radar_id] = Clock::now();
+  radars_marked_silent_.erase(radar_id);
+  Feed& feed = feeds_[radar_id];
+  if (feed.writer && *feed.writer != received.writer) {
+    // A gateway that came back is a new writer whose sequence numbers start
+    // again: counted once here, not as repeats from now on.
+    ++feed.writer_changes;
+    feed.last_sequence.reset();
+    log_->info(
+        "radar {}: plots from a new writer (gateway restart {}); its sequence numbers "
+        "start a new count",
+        radar_id, feed.writer_changes);
+  }
+  feed.writer = received.writer;
+}
+
+void EstimatorService::handle_writer_lost(const WriterLost& lost) {
+  const auto it = writer_radars_.find(lost.writer);
+  std::ostringstream writer;
+  writer << lost.writer;
+  log_->debug("writer {} of radbias/plots left the bus", writer.str());
+  if (it == writer_radars_.end()) return;  // a writer that sent no plot
+  const std::set<std::uint16_t> radars = std::move(it->second);
+  writer_radars_.erase(it);
+  if (config_.radar_silence_s <= 0.0) return;
+  for (const std::uint16_t radar_id : radars) {
+    // Another live writer of the same radar keeps it going.
+    bool fed_elsewhere = false;
+    for (const auto& [writer, ids] : writer_radars_) fed_elsewhere |= ids.count(radar_id) != 0;
+    if (fed_elsewhere || !estimator_.mark_radar_silent(radar_id)) continue;
+    radars_marked_silent_.insert(radar_id);
+    log_->warn("radar {}: its writer left the bus; STALE until its next plot", radar_id);
+  }
+}
+
+void EstimatorService::check_radar_silence(Clock::time_point now) {
+  if (config_.radar_silence_s <= 0.0) return;
+  for (const auto& [radar_id, last] : radar_last_wall_) {
+    if (radars_marked_silent_.count(radar_id) != 0) continue;
+    if (seconds_between(last, now) <= config_.radar_silence_s) continue;
+    if (!estimator_.mark_radar_silent(radar_id)) continue;
+    radars_marked_silent_.insert(radar_id);
+    log_->warn("radar {}: no plot for {:.1f} s (radar_silence_s); STALE until its next plot",
+               radar_id, config_.radar_silence_s);
+  }
 }
 
 }  // namespace radbias::service

@@ -8,14 +8,20 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <set>
 #include <thread>
+#include <tuple>
 
+#include "log_rate_limiter.h"
 #include "radbias/idl/bus.h"
 #include "radbias/idl/wire.h"
+#include "radbias/io/snapshot.h"
 #include "radbias/online_estimator.h"
 #include "radbias/result.h"
 #include "sample_queue.h"
@@ -60,10 +66,44 @@ class EstimatorService {
     std::uint64_t repeats = 0;
     std::optional<std::uint64_t> last_sequence;
     std::int64_t last_plot_time_ns = 0;
+    // Gateway restarts: its plots came from another writer than the last
+    // ones; the new writer's sequence numbers start their own count.
+    std::uint64_t writer_changes = 0;
+    std::optional<eprosima::fastrtps::rtps::GUID_t> writer;
+  };
+
+  // The plots reader's listener: queues each plot with its writer, and a
+  // writer's departure (unmatched) as an event; the service thread does the rest.
+  class PlotHandOver : public eprosima::fastdds::dds::DataReaderListener {
+   public:
+    PlotHandOver(SampleQueue* queue, std::atomic<std::int64_t>* taken,
+                 std::atomic<std::int64_t>* dropped)
+        : queue_(queue), taken_(taken), dropped_(dropped) {}
+    void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
+    void on_subscription_matched(
+        eprosima::fastdds::dds::DataReader* reader,
+        const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override;
+
+   private:
+    SampleQueue* queue_;
+    std::atomic<std::int64_t>* taken_;
+    std::atomic<std::int64_t>* dropped_;
   };
 
   EstimatorService(const ServiceConfig& config, std::shared_ptr<spdlog::logger> log);
   void run();
+  // ---- Restart without loss; gateway faults (service/README.md) ----
+  // Restores the snapshot file if there is one; a bad one is logged and
+  // renamed aside (FILE.corrupt) and the service starts afresh.
+  void restore_snapshot();
+  // Hands the state to the snapshot writer thread: the copy is all the
+  // service thread pays; encoding and the file are the writer's.
+  void take_snapshot();
+  void write_snapshots();
+  // Notes the writer of a plot (gateway restarts), its wall-clock arrival.
+  void note_writer(const ReceivedPlot& received);
+  void handle_writer_lost(const WriterLost& lost);
+  void check_radar_silence(std::chrono::steady_clock::time_point now);
   void handle_site(const RadarSite& site);
   void handle_plot(const RadarPlot& plot);
   void publish_estimate();
@@ -79,16 +119,19 @@ class EstimatorService {
   std::atomic<std::int64_t> sites_dropped_{0};
   std::atomic<std::int64_t> plots_dropped_{0};  // queue full
   HandOver<RadarSite> site_listener_;
-  HandOver<RadarPlot> plot_listener_;
+  PlotHandOver plot_listener_;
   // Declared after the listeners: the bus (and its readers) goes first.
   std::unique_ptr<bus::Bus> bus_;
   eprosima::fastdds::dds::DataWriter* bias_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
 
-  std::optional<wire::MeasurementEpoch> epoch_;  // set by the first plot
+  std::optional<wire::MeasurementEpoch> epoch_;  // by the first plot within max_future_s
   std::map<std::uint16_t, Feed> feeds_;
   std::map<std::uint16_t, BiasStatus> logged_status_;
   std::map<std::uint16_t, bool> site_conflict_logged_;
+  // Warnings of rejected plots and refused sites, per (radar, reason).
+  LogRateLimiter rejection_log_;
+  std::uint64_t sites_rejected_ = 0;
   int published_sequence_ = -1;
   int published_solves_ = 0;
   std::int64_t last_estimate_wall_ns_ = 0;
@@ -97,6 +140,23 @@ class EstimatorService {
 
   std::atomic<bool> stopping_{false};
   std::thread thread_;
+
+  // Which radars each writer of radbias/plots has sent, and when (wall
+  // clock) each radar's last plot arrived.
+  std::map<eprosima::fastrtps::rtps::GUID_t, std::set<std::uint16_t>> writer_radars_;
+  std::map<std::uint16_t, std::chrono::steady_clock::time_point> radar_last_wall_;
+  std::set<std::uint16_t> radars_marked_silent_;
+  std::chrono::steady_clock::time_point last_snapshot_wall_;
+  // What the last snapshot held (plots counted, estimate sequence, radars):
+  // an unchanged state is not written again. Empty: nothing written yet.
+  std::optional<std::tuple<std::int64_t, int, std::size_t>> snapshot_mark_;
+  // The snapshot writer thread and the one state waiting for it (a newer
+  // state replaces one not yet written).
+  std::mutex snapshot_mutex_;
+  std::condition_variable snapshot_ready_;
+  std::optional<io::ServiceSnapshot> pending_snapshot_;
+  bool snapshots_done_ = false;
+  std::thread snapshot_thread_;
 };
 
 }  // namespace radbias::service

@@ -2,6 +2,8 @@
 // a listener only pushes what it took; all the work happens on the other side.
 #pragma once
 
+#include <fastdds/rtps/common/Guid.h>
+
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
@@ -14,7 +16,18 @@
 
 namespace radbias::service {
 
-using Sample = std::variant<RadarSite, RadarPlot>;
+// A plot and the writer that sent it.
+struct ReceivedPlot {
+  RadarPlot plot;
+  eprosima::fastrtps::rtps::GUID_t writer;
+};
+// A writer of radbias/plots is gone: deleted, or its participant's lease ran
+// out (a gateway that was killed).
+struct WriterLost {
+  eprosima::fastrtps::rtps::GUID_t writer;
+};
+
+using Sample = std::variant<RadarSite, ReceivedPlot, WriterLost>;
 
 class SampleQueue {
  public:

@@ -35,7 +35,8 @@ class ConfigParser {
     reject_unknown_keys(
         root,
         {"estimator_id", "domain_id", "qos_file", "participant_profile", "log_level", "sites",
-         "estimator", "feed_silence_s", "status_period_s", "max_queued_samples"},
+         "estimator", "feed_silence_s", "status_period_s", "max_queued_samples", "security",
+         "radar_silence_s", "persistence", "max_future_s", "log_interval_s"},
         "");
     ServiceConfig config;
     if (root["estimator_id"]) {
@@ -60,6 +61,7 @@ class ConfigParser {
                  config.log_level + ")");
       }
     }
+    if (root["security"]) security(root["security"], &config.security);
     if (root["sites"]) sites(root["sites"], &config);
     if (root["estimator"]) estimator(root["estimator"], &config.estimator);
     if (root["feed_silence_s"]) {
@@ -71,6 +73,19 @@ class ConfigParser {
     if (root["max_queued_samples"]) {
       config.max_queued_samples = static_cast<std::size_t>(
           integer(root["max_queued_samples"], "max_queued_samples", 1, 1'000'000'000));
+    }
+    if (root["radar_silence_s"]) {
+      config.radar_silence_s = non_negative(root["radar_silence_s"], "radar_silence_s");
+    }
+    if (root["persistence"]) persistence(root["persistence"], &config);
+    if (root["max_future_s"]) {
+      config.max_future_s = positive(root["max_future_s"], "max_future_s");
+      // Beyond a year the bound no longer protects the epoch (and its
+      // nanoseconds would near the int64 limit).
+      if (config.max_future_s > 3.2e7) fail(root["max_future_s"], "max_future_s must be <= 3.2e7");
+    }
+    if (root["log_interval_s"]) {
+      config.log_interval_s = non_negative(root["log_interval_s"], "log_interval_s");
     }
     if (const Result<bool> checked = check_options(config.estimator); !checked) {
       fail(root["estimator"], "estimator: " + checked.error());
@@ -184,13 +199,60 @@ class ConfigParser {
     }
   }
 
+  // security: {dir: D, identity: NAME} (the layout of make-credentials.sh),
+  // any of the six files given explicitly instead or on top.
+  void security(const YAML::Node& node, bus::SecurityFiles* files) const {
+    if (!node.IsMap()) fail(node, "security must be a mapping (dir, identity or the six files)");
+    reject_unknown_keys(node,
+                        {"dir", "identity", "identity_ca", "identity_certificate", "private_key",
+                         "permissions_ca", "governance", "permissions"},
+                        "security: ");
+    if (node["identity"] && !node["dir"]) {
+      fail(node["identity"], "security.identity needs security.dir");
+    }
+    if (node["dir"]) {
+      const std::string identity =
+          node["identity"] ? text(node["identity"], "security.identity") : "service";
+      if (identity.empty()) fail(node["identity"], "security.identity must not be empty");
+      *files = bus::security_files_in(relative_path(text(node["dir"], "security.dir")), identity);
+    }
+    const std::pair<const char*, std::string*> explicit_files[] = {
+        {"identity_ca", &files->identity_ca},
+        {"identity_certificate", &files->identity_certificate},
+        {"private_key", &files->private_key},
+        {"permissions_ca", &files->permissions_ca},
+        {"governance", &files->governance},
+        {"permissions", &files->permissions},
+    };
+    for (const auto& [key, path] : explicit_files) {
+      if (node[key]) *path = relative_path(text(node[key], std::string("security.") + key));
+    }
+    if (const Result<bool> checked = bus::check_security_files(*files); !checked) {
+      fail(node, checked.error());
+    }
+  }
+
+  // persistence: {file: PATH, period_s: S}; an empty or absent file is off.
+  void persistence(const YAML::Node& node, ServiceConfig* config) const {
+    if (!node.IsMap()) fail(node, "persistence must be a mapping (file, period_s)");
+    reject_unknown_keys(node, {"file", "period_s"}, "persistence: ");
+    if (node["file"] && !node["file"].IsNull()) {
+      const std::string file = text(node["file"], "persistence.file");
+      config->snapshot_file = file.empty() ? "" : relative_path(file);
+    }
+    if (node["period_s"]) {
+      config->snapshot_period_s = positive(node["period_s"], "persistence.period_s");
+    }
+  }
+
   void estimator(const YAML::Node& node, OnlineEstimatorOptions* options) const {
     if (!node.IsMap()) fail(node, "estimator must be a mapping");
     reject_unknown_keys(
         node,
         {"deg_kind", "min_deg", "min_observations", "require_cluster_covariance", "solve_period_s",
          "solve_every_observations", "stale_after_s", "reorder_window_s", "window_s",
-         "max_observations", "prune", "estimate_elevation", "cluster_bucket_s"},
+         "max_observations", "prune", "estimate_elevation", "cluster_bucket_s",
+         "time_backwards_tolerance_s", "duplicate_memory"},
         "estimator: ");
     EstimatorOptions& offline = options->estimator;
     if (node["deg_kind"]) {
@@ -224,6 +286,14 @@ class ConfigParser {
           non_negative(node["reorder_window_s"], "estimator.reorder_window_s");
     }
     if (node["window_s"]) options->window_s = non_negative(node["window_s"], "estimator.window_s");
+    if (node["time_backwards_tolerance_s"]) {
+      options->time_backwards_tolerance_s =
+          non_negative(node["time_backwards_tolerance_s"], "estimator.time_backwards_tolerance_s");
+    }
+    if (node["duplicate_memory"]) {
+      options->duplicate_memory = static_cast<int>(
+          integer(node["duplicate_memory"], "estimator.duplicate_memory", 1, 10'000'000));
+    }
     if (node["max_observations"]) {
       options->max_observations = static_cast<int>(
           integer(node["max_observations"], "estimator.max_observations", 0, 1'000'000'000));

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "radbias/idl/bus.h"
 #include "radbias/measurement.h"
 #include "radbias/online_estimator.h"
 #include "radbias/result.h"
@@ -17,6 +18,9 @@ struct ServiceConfig {
   int domain_id = 0;
   std::string qos_file;  // empty: the default of bus::BusOptions
   std::string participant_profile = "radbias_participant";
+  // DDS Security (the security block; deploy/security/README.md). None set:
+  // unsecured.
+  bus::SecurityFiles security;
   std::string log_level = "info";  // trace, debug, info, warn, error, critical, off
   // Radars of the configuration (sites.file and sites.radars). They win over
   // a different site on radbias/sites, which is then logged.
@@ -30,10 +34,26 @@ struct ServiceConfig {
   // Samples handed over by DDS and not yet processed; beyond it plots are
   // dropped and counted ("queue full").
   std::size_t max_queued_samples = 1'000'000;
+  // Wall-clock seconds without a plot of one radar after which it alone is
+  // STALE; the radars of a writer that left the bus (its participant's lease
+  // expired) are STALE at once. 0: off, radars go STALE on measurement time
+  // and feed_silence_s only.
+  double radar_silence_s = 0.0;
+  // persistence: the snapshot file (empty: off; service/README.md, "Restart
+  // without loss") and the wall-clock period between snapshots.
+  std::string snapshot_file;
+  double snapshot_period_s = 10.0;
+  // A plot stamped more than this many seconds after the service's wall
+  // clock is rejected ("future"); past times never are (a replay of recorded
+  // traffic). The measurement epoch is taken from the first plot within it.
+  double max_future_s = 10.0;
+  // Wall-clock seconds between two warnings of the same radar and reason; the
+  // line counts those suppressed in between. 0: every one is logged.
+  double log_interval_s = 10.0;
 };
 
 // Reads and checks a configuration. Relative paths in it (qos_file,
-// sites.file) are relative to the file's directory. Unknown keys are errors;
+// sites.file, the security files) are relative to the file's directory. Unknown keys are errors;
 // every error reads "FILE:LINE: reason".
 Result<ServiceConfig> read_service_config(const std::string& path);
 

@@ -2,4 +2,4 @@
 #   ./build/tests/bench/core_benchmark   (see docs/performance.md)
 find_package(benchmark REQUIRED)
 add_executable(core_benchmark core_benchmark.cpp)
-target_link_libraries(core_benchmark PRIVATE radbias_core benchmark::benchmark)
+target_link_libraries(core_benchmark PRIVATE radbias_core radbias_io benchmark::benchmark)

@@ -3,11 +3,14 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <tuple>
 
+#include "radbias/io/snapshot.h"
 #include "radbias/normal_equations.h"
+#include "radbias/online_estimator.h"
 #include "radbias/pruning.h"
 #include "radbias/simulator.h"
 #include "radbias/solver.h"
@@ -165,6 +168,72 @@ void BM_Prune(benchmark::State& state) {
   state.counters["exact_checks"] = result.exact_checks;
 }
 
+// The service's snapshot (core/io/snapshot.h) of an OnlineEstimator holding
+// about `observations` observations of two radars (never solved: only the
+// state's size matters here).
+const io::ServiceSnapshot& snapshot_of(int observations) {
+  static std::map<int, std::unique_ptr<io::ServiceSnapshot>> cache;
+  auto& slot = cache[observations];
+  if (slot) return *slot;
+  const Scenario scenario = make_scenario(2, observations);
+  OnlineEstimatorOptions options;
+  options.solve_period_s = 0.0;
+  options.solve_every_observations = 1 << 30;
+  OnlineEstimator estimator(options);
+  for (const Radar& radar : scenario_radars(scenario)) (void)estimator.set_radar(radar);
+  for (const SimulatedPlot& p : simulate(scenario, 1)) {
+    if (estimator.observations_held() >= observations) break;
+    estimator.add_plot(p.plot);
+  }
+  slot = std::make_unique<io::ServiceSnapshot>();
+  slot->estimator = estimator.export_state();
+  return *slot;
+}
+
+void snapshot_counters(benchmark::State& state, const io::ServiceSnapshot& snapshot,
+                       std::size_t bytes) {
+  state.SetComplexityN(static_cast<std::int64_t>(snapshot.estimator.observations.size()));
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(bytes));
+  state.counters["observations"] = static_cast<double>(snapshot.estimator.observations.size());
+  state.counters["MB"] = static_cast<double>(bytes) / 1e6;
+}
+
+void BM_SnapshotEncode(benchmark::State& state) {
+  const io::ServiceSnapshot& snapshot = snapshot_of(static_cast<int>(state.range(0)));
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const std::string encoded = io::encode_snapshot(snapshot);
+    bytes = encoded.size();
+    benchmark::DoNotOptimize(encoded.data());
+  }
+  snapshot_counters(state, snapshot, bytes);
+}
+
+void BM_SnapshotDecode(benchmark::State& state) {
+  const io::ServiceSnapshot& snapshot = snapshot_of(static_cast<int>(state.range(0)));
+  const std::string encoded = io::encode_snapshot(snapshot);
+  for (auto _ : state) {
+    auto decoded = io::decode_snapshot(encoded);
+    if (!decoded) state.SkipWithError(decoded.error().c_str());
+    benchmark::DoNotOptimize(decoded.ok());
+  }
+  snapshot_counters(state, snapshot, encoded.size());
+}
+
+// Write to a temporary file, fsync, rename, fsync of the directory: what the
+// service's snapshot thread does every persistence.period_s.
+void BM_SnapshotWriteFile(benchmark::State& state) {
+  const io::ServiceSnapshot& snapshot = snapshot_of(static_cast<int>(state.range(0)));
+  const std::string encoded = io::encode_snapshot(snapshot);
+  const std::string path = "/tmp/radbias-benchmark-snapshot.bin";
+  for (auto _ : state) {
+    auto written = io::write_snapshot_file(path, encoded);
+    if (!written) state.SkipWithError(written.error().c_str());
+  }
+  std::remove(path.c_str());
+  snapshot_counters(state, snapshot, encoded.size());
+}
+
 BENCHMARK(BM_IngestSynchronise)->Apply([](auto* b) {
                                  sizes(b, 1000000);
                                }) -> Unit(benchmark::kMillisecond) -> Complexity(benchmark::oN);
@@ -178,6 +247,24 @@ BENCHMARK(BM_Prune<prune_observations>)
     ->Name("BM_PruneFast")
     ->Apply([](auto* b) { sizes(b, 1000000); }) -> Unit(benchmark::kMillisecond)
         -> Complexity(benchmark::oN);
+BENCHMARK(BM_SnapshotEncode)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(200000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oN);
+BENCHMARK(BM_SnapshotDecode)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(200000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oN);
+BENCHMARK(BM_SnapshotWriteFile)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(200000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oN);
 BENCHMARK(BM_Prune<prune_observations_plain>)
     ->Name("BM_PrunePlain")
     ->Apply([](auto* b) { sizes(b, 100000); }) -> Unit(benchmark::kMillisecond)

@@ -10,6 +10,7 @@
 #include "radbias/estimator.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/sites_yaml.h"
+#include "radbias/synchroniser.h"
 
 namespace radbias {
 namespace {
@@ -156,6 +157,7 @@ TEST(OnlineEstimator, APlotOlderThanWhatWasReleasedIsLate) {
   const Sample& sample = paper_sample();
   OnlineEstimatorOptions options = service_like_options();
   options.reorder_window_s = 1.0;
+  options.time_backwards_tolerance_s = 1000.0;  // not time backwards: late
   OnlineEstimator online = make_estimator(options, sample.radars);
   int fed = 0;
   for (const Plot& plot : sample.plots) {
@@ -201,6 +203,205 @@ TEST(OnlineEstimator, EveryBadPlotIsRejectedForItsReasonAndCounted) {
   EXPECT_EQ(counters.rejected[static_cast<int>(PlotRejection::kNotFinite)], 2);
   EXPECT_EQ(counters.rejected[static_cast<int>(PlotRejection::kAzimuthOutOfRange)], 2);
   EXPECT_EQ(to_string(PlotRejection::kNoElevation), "no elevation");
+}
+
+// The plots of the sample up to `until_s`, fed; returns the newest fed plot of radar 1.
+Plot feed_until(OnlineEstimator* online, double until_s) {
+  Plot newest;
+  for (const Plot& plot : paper_sample().plots) {
+    if (plot.time_s > until_s) break;
+    EXPECT_FALSE(online->add_plot(plot).has_value()) << "t " << plot.time_s;
+    if (plot.radar_id == 1) newest = plot;
+  }
+  return newest;
+}
+
+TEST(OnlineEstimator, APlotOlderThanItsRadarsNewestBeyondTheToleranceIsTimeBackwards) {
+  OnlineEstimatorOptions options = service_like_options();
+  options.reorder_window_s = 2.0;  // and the tolerance, by default
+  OnlineEstimator online = make_estimator(options, paper_sample().radars);
+  const Plot newest = feed_until(&online, 100.0);
+  Plot back = newest;
+  back.time_s = newest.time_s - 2.5;
+  back.target_id = 555;  // not a duplicate either
+  EXPECT_EQ(online.add_plot(back), PlotRejection::kTimeBackwards);
+  EXPECT_EQ(online.counters().rejected[static_cast<int>(PlotRejection::kTimeBackwards)], 1);
+  // Within the tolerance (and the reorder window): accepted.
+  back.time_s = newest.time_s - 0.5;
+  EXPECT_FALSE(online.add_plot(back).has_value());
+  // Each radar against its own newest: radar 2's plot of the same time passes.
+  Plot other_radar = back;
+  other_radar.radar_id = 2;
+  other_radar.time_s = newest.time_s - 1.0;
+  EXPECT_FALSE(online.add_plot(other_radar).has_value());
+  EXPECT_EQ(to_string(PlotRejection::kTimeBackwards), "time backwards");
+
+  // A wider tolerance lets the same plot through to the late check.
+  options.time_backwards_tolerance_s = 50.0;
+  OnlineEstimator tolerant = make_estimator(options, paper_sample().radars);
+  feed_until(&tolerant, 100.0);
+  back.time_s = newest.time_s - 2.5;
+  EXPECT_EQ(tolerant.add_plot(back), PlotRejection::kLate);
+  back.time_s = newest.time_s - 60.0;
+  EXPECT_EQ(tolerant.add_plot(back), PlotRejection::kTimeBackwards);
+  options.time_backwards_tolerance_s = std::numeric_limits<double>::infinity();
+  EXPECT_NE(check_options(options).error().find("time_backwards_tolerance_s"), std::string::npos);
+}
+
+TEST(OnlineEstimator, APlotBeyondTheLatestPlausibleTimeIsFutureAndLeavesNoTrace) {
+  OnlineEstimator online = make_estimator(service_like_options(), paper_sample().radars);
+  const Plot newest = feed_until(&online, 100.0);
+  Plot ahead = newest;
+  ahead.time_s = 1e9;  // e.g. a gateway clock decades off
+  ahead.target_id = 555;
+  EXPECT_EQ(online.add_plot(ahead, /*latest_plausible_s=*/newest.time_s + 10.0),
+            PlotRejection::kFuture);
+  EXPECT_EQ(online.counters().rejected[static_cast<int>(PlotRejection::kFuture)], 1);
+  EXPECT_EQ(to_string(PlotRejection::kFuture), "future");
+  // It moved no clock: the plots after it are neither time backwards nor late.
+  EXPECT_LT(online.estimate().clock_s, 200.0);
+  for (const Plot& plot : paper_sample().plots) {
+    if (plot.time_s <= 100.0) continue;
+    if (plot.time_s > 110.0) break;
+    EXPECT_FALSE(online.add_plot(plot, plot.time_s + 10.0).has_value()) << "t " << plot.time_s;
+  }
+  // Without a bound (the default) no time is too late.
+  EXPECT_FALSE(online.add_plot(ahead).has_value());
+}
+
+TEST(OnlineEstimator, ReplayedTrafficWithPastTimesIsAcceptedUnderAWallClockBound) {
+  // Recorded traffic replayed many times faster than real time: every plot
+  // is long past the caller's clock, and the clock of the bound moves with
+  // the wall, not with the plots. Every plot must pass and the estimate be
+  // the one without a bound.
+  const Sample& sample = paper_sample();
+  OnlineEstimator unbounded = make_estimator(service_like_options(), sample.radars);
+  OnlineEstimator bounded = make_estimator(service_like_options(), sample.radars);
+  const double wall_s = 1.8e9;  // "now", seconds on the plots' epoch
+  for (std::size_t k = 0; k < sample.plots.size(); ++k) {
+    unbounded.add_plot(sample.plots[k]);
+    const double wall_now_s = wall_s + 1e-4 * static_cast<double>(k);  // 10000 plots/s
+    EXPECT_FALSE(bounded.add_plot(sample.plots[k], wall_now_s + 10.0).has_value());
+  }
+  EXPECT_EQ(bounded.counters().plots_rejected(), 0);
+  expect_same_estimate(unbounded.estimate(), bounded.estimate());
+}
+
+TEST(OnlineEstimator, APlotIdenticalToAnAcceptedOneIsADuplicate) {
+  OnlineEstimator online = make_estimator(service_like_options(), paper_sample().radars);
+  const Plot newest = feed_until(&online, 100.0);
+  EXPECT_EQ(online.add_plot(newest), PlotRejection::kDuplicate);
+  EXPECT_EQ(to_string(PlotRejection::kDuplicate), "duplicate");
+  // Any difference in what the radar measured makes it another plot.
+  Plot other = newest;
+  other.measurement.range_m += 1.0;
+  EXPECT_FALSE(online.add_plot(other).has_value());
+  other = newest;
+  other.target_id += 1;
+  EXPECT_FALSE(online.add_plot(other).has_value());
+  other = newest;
+  other.radar_id = 2;  // same numbers from another radar: not a duplicate
+  EXPECT_FALSE(online.add_plot(other).has_value());
+  EXPECT_EQ(online.counters().rejected[static_cast<int>(PlotRejection::kDuplicate)], 1);
+  EXPECT_EQ(online.add_plot(other), PlotRejection::kDuplicate);
+}
+
+TEST(OnlineEstimator, TheDuplicateCheckRemembersOnlyTheToleranceAndAtMostItsCap) {
+  OnlineEstimatorOptions options = service_like_options();
+  options.duplicate_memory = 16;
+  OnlineEstimator online = make_estimator(options, paper_sample().radars);
+  // 4 targets, two radars, 2 s scans, a 2 s tolerance: a few plots per radar.
+  feed_until(&online, 600.0);
+  EXPECT_GT(online.duplicate_memory_size(), 0);
+  EXPECT_LE(online.duplicate_memory_size(), 2 * 8);
+  // A burst of 1000 distinct plots at one time: the cap holds, and the
+  // newest of them are still recognised.
+  Plot burst = paper_sample().plots.front();
+  burst.time_s = 601.0;
+  for (std::uint32_t k = 0; k < 1000; ++k) {
+    burst.target_id = 10000 + k;
+    EXPECT_FALSE(online.add_plot(burst).has_value());
+  }
+  EXPECT_LE(online.duplicate_memory_size(), 16 + 8);
+  EXPECT_EQ(online.add_plot(burst), PlotRejection::kDuplicate);
+}
+
+TEST(OnlineEstimator, RejectionsAreCountedPerRadarUnknownRadarsIncluded) {
+  OnlineEstimator online = make_estimator(service_like_options(), paper_sample().radars);
+  const Plot newest = feed_until(&online, 100.0);
+  Plot unknown = newest;
+  unknown.radar_id = 77;
+  online.add_plot(unknown);
+  online.add_plot(unknown);
+  online.add_plot(newest);  // radar 1: duplicate
+  Plot bad = newest;
+  bad.radar_id = 2;
+  bad.measurement.range_m = -5.0;
+  online.add_plot(bad);  // radar 2: negative range
+  const auto& by_radar = online.counters().rejected_by_radar;
+  ASSERT_EQ(by_radar.size(), 3u);
+  EXPECT_EQ(by_radar.at(77)[static_cast<int>(PlotRejection::kUnknownRadar)], 2);
+  EXPECT_EQ(by_radar.at(1)[static_cast<int>(PlotRejection::kDuplicate)], 1);
+  EXPECT_EQ(by_radar.at(2)[static_cast<int>(PlotRejection::kNegativeRange)], 1);
+  std::int64_t sum = 0;
+  for (const auto& [id, counts] : by_radar) {
+    for (const std::int64_t c : counts) sum += c;
+  }
+  EXPECT_EQ(sum, online.counters().plots_rejected());
+  EXPECT_EQ(sum, 4);
+}
+
+TEST(OnlineEstimator, TracksOfTargetsThatStoppedAreForgottenAndTheirObservationsKept) {
+  const Sample& sample = paper_sample();
+  OnlineEstimator flushed = make_estimator(service_like_options(), sample.radars);
+  OnlineEstimator forgetting = make_estimator(service_like_options(), sample.radars);
+  for (const Plot& plot : sample.plots) {
+    flushed.add_plot(plot);
+    forgetting.add_plot(plot);
+  }
+  // The sample's 4 targets: a track per radar each.
+  EXPECT_EQ(forgetting.live_tracks(), 8);
+  flushed.flush_silent();
+  // Radar 1 alone goes on plotting a new target long after: no pairs, so
+  // every observation formed is one that waited in a forgotten track.
+  const double end_s = sample.plots.back().time_s;
+  Plot alone = sample.plots.back();
+  alone.radar_id = 1;
+  alone.target_id = 999;
+  for (int k = 0; k < 100; ++k) {
+    alone.time_s = end_s + 100.0 + 2.0 * k;
+    alone.measurement.azimuth_rad = 1.0 + 1e-4 * k;
+    EXPECT_FALSE(forgetting.add_plot(alone).has_value());
+  }
+  EXPECT_EQ(forgetting.live_tracks(), 1);
+  EXPECT_EQ(forgetting.counters().tracks_forgotten, 8);
+  EXPECT_EQ(forgetting.counters().observations_formed, flushed.counters().observations_formed);
+}
+
+TEST(Synchroniser, ForgetTracksReleasesTheirWaitingObservationsAndCountsThem) {
+  const Sample& sample = paper_sample();
+  std::vector<RadarModel> models;
+  for (const Radar& radar : sample.radars) models.emplace_back(radar);
+  const BiasLayout layout{2, false};
+  Synchroniser forgetting(models, layout);
+  Synchroniser flushed(models, layout);
+  std::vector<Observation> a;
+  std::vector<Observation> b;
+  for (const Plot& plot : sample.plots) {
+    if (plot.time_s > 300.0) break;
+    const int index = plot.radar_id == 1 ? 0 : 1;
+    forgetting.add_plot(index, plot, &a);
+    flushed.add_plot(index, plot, &b);
+  }
+  flushed.flush(&b);
+  // Only radar 2's tracks are old enough for its cut-off.
+  EXPECT_EQ(forgetting.forget_tracks({-1.0, 1e9}, &a), 4);
+  EXPECT_EQ(forgetting.track_count(), 4);
+  EXPECT_EQ(forgetting.counters().tracks_forgotten, 4);
+  EXPECT_EQ(forgetting.forget_tracks({1e9, 1e9}, &a), 4);
+  EXPECT_EQ(forgetting.track_count(), 0);
+  EXPECT_EQ(a.size(), b.size());
+  EXPECT_EQ(forgetting.counters().observations, flushed.counters().observations);
 }
 
 TEST(OnlineEstimator, ARadarSilentInMeasurementTimeIsStaleTheOtherIsNot) {

@@ -273,6 +273,30 @@ TEST(SimulatorTest, BiasesAreApplied) {
   }
 }
 
+TEST(SimulatorTest, ABiasDriftIsAppliedAtEachPlotsTime) {
+  Scenario noiseless = test_scenario();
+  for (SimulatedRadar& radar : noiseless.radars) {
+    radar.radar.noise = {0.0, 0.0, 0.0};
+    radar.drift_per_hour = {36.0, 1e-4, 3.6e-3, -1.8e-3};  // per second: 0.01 m, ...
+  }
+  int plots = 0;
+  for (const SimulatedPlot& p : simulate(noiseless, 1)) {
+    const SimulatedRadar& radar = radar_of(noiseless, p.plot.radar_id);
+    const double hours = p.plot.time_s / 3600.0;
+    const RadarBias at = bias_at(radar, p.plot.time_s);
+    EXPECT_DOUBLE_EQ(at.range_offset_m, radar.bias.range_offset_m + 36.0 * hours);
+    EXPECT_DOUBLE_EQ(at.azimuth_offset_rad, radar.bias.azimuth_offset_rad + 3.6e-3 * hours);
+    EXPECT_NEAR(p.plot.measurement.range_m,
+                p.truth.range_m + at.range_offset_m + at.range_gain * p.truth.range_m, 1e-6);
+    EXPECT_NEAR(wrap_difference(p.plot.measurement.azimuth_rad - p.truth.azimuth_rad),
+                at.azimuth_offset_rad, 1e-12);
+    EXPECT_NEAR(p.plot.measurement.elevation_rad - p.truth.elevation_rad, at.elevation_offset_rad,
+                1e-12);
+    ++plots;
+  }
+  EXPECT_GT(plots, 100);
+}
+
 TEST(SimulatorTest, TruthIsTheRadarsViewOfTheTarget) {
   const Scenario scenario = test_scenario();
   const std::vector<SimulatedPlot> plots = simulate(scenario, 3);
@@ -1171,6 +1195,31 @@ TEST(ScenarioReaderTest, ReadsTheBankAngleOfTurns) {
       replace(replace(kValidScenario, "start_time_s: 5\n", "start_time_s: 5\n    bank_deg: 45\n"),
               "[[45.5, 15.5], [44.5, 17.5]]", "[[45.5, 15.5], [45.5, 15.6], [44.5, 15.6]]");
   EXPECT_TRUE(io::read_scenario_yaml(write_temp("tight.yaml", tight)).ok());
+}
+
+TEST(ScenarioReaderTest, ReadsABiasDriftAndRefusesATypoInIt) {
+  const std::string drift =
+      "    bias: {range_offset_m: 10, range_gain: 0.001, azimuth_offset_rad: 0.002}\n"
+      "    drift_per_hour: {range_offset_m: 2.5, azimuth_offset_rad: 0.0001}\n";
+  const std::string text = replace(
+      kValidScenario,
+      "    bias: {range_offset_m: 10, range_gain: 0.001, azimuth_offset_rad: 0.002}\n", drift);
+  const Result<Scenario> scenario = io::read_scenario_yaml(write_temp("drift.yaml", text));
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  const RadarBias& d = scenario->radars[0].drift_per_hour;
+  EXPECT_EQ(d.range_offset_m, 2.5);
+  EXPECT_EQ(d.range_gain, 0.0);
+  EXPECT_EQ(d.azimuth_offset_rad, 0.0001);
+  // Without the key there is no drift.
+  const Result<Scenario> plain = io::read_scenario_yaml(write_temp("plain.yaml", kValidScenario));
+  ASSERT_TRUE(plain.ok()) << plain.error();
+  EXPECT_EQ(plain->radars[0].drift_per_hour.range_offset_m, 0.0);
+  const Result<Scenario> typo = io::read_scenario_yaml(write_temp(
+      "typo.yaml",
+      replace(text, "drift_per_hour: {range_offset_m", "drift_per_hour: {range_ofset_m")));
+  ASSERT_FALSE(typo.ok());
+  EXPECT_NE(typo.error().find(":17:"), std::string::npos) << typo.error();
+  EXPECT_NE(typo.error().find("range_ofset_m"), std::string::npos) << typo.error();
 }
 
 TEST(ScenarioReaderTest, MissingFileFailsNamingIt) {

@@ -16,6 +16,7 @@
 #include "radbias/geodesy.h"
 #include "radbias/io/json_output.h"
 #include "radbias/io/plots_csv.h"
+#include "radbias/io/scenario_yaml.h"
 #include "radbias/io/sites_yaml.h"
 
 namespace radbias::io {
@@ -625,6 +626,90 @@ TEST_F(WriteTextFileTest, FailureNamesThePath) {
   ASSERT_FALSE(written.ok());
   EXPECT_EQ(written.error().rfind(file_path + ": cannot write file", 0), 0u) << written.error();
   EXPECT_FALSE(fs::exists(file_path));
+}
+
+// ---------------------------------------------------------------------------
+// Scenario size (the rest of the scenario schema: tests/core/simulator_test.cpp)
+// ---------------------------------------------------------------------------
+
+using ScenarioSizeTest = IoFilesTest;
+
+std::string shipped_scenario() {
+  return read_file(std::string(RADBIAS_SOURCE_DIR) + "/scenarios/paper-two-radar.yaml");
+}
+
+TEST_F(ScenarioSizeTest, ShippedScenarioIsWellWithinTheBound) {
+  const Result<Scenario> scenario = read_scenario_yaml(write("s.yaml", shipped_scenario()));
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  // 2 radars x 4 targets flying the whole 900 s with 2 s scans: 2 x 450 + 16
+  // crossings per pair. The simulator makes 3583 (scenarios/README.md).
+  EXPECT_LE(scenario_plot_bound(*scenario), 8 * (2 * 450.0 + 16));
+  EXPECT_GE(scenario_plot_bound(*scenario), 3583);
+}
+
+// A long flight (a near-motionless target over a long duration), or a scan
+// period of microseconds, made `radbias simulate` allocate a plot per beam
+// crossing until the machine killed it. They must fail at the reader, with a
+// message that says what to change.
+TEST_F(ScenarioSizeTest, ScenariosTooLargeForMemoryAreRefused) {
+  struct Case {
+    const char* from;
+    const char* to;
+  };
+  const Case cases[] = {
+      {"speed_mps: 280", "speed_mps: 1e-300"},
+      {"speed_mps: 280", "speed_mps: 0.01"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.to);
+    std::string text = replace_first(shipped_scenario(), "duration_s: 900", "duration_s: 1e9");
+    text = replace_first(text, c.from, c.to);
+    const std::string file_path = write("big.yaml", text);
+    const Result<Scenario> scenario = read_scenario_yaml(file_path);
+    ASSERT_FALSE(scenario.ok());
+    EXPECT_EQ(scenario.error().rfind(file_path + ":", 0), 0u) << scenario.error();
+    EXPECT_NE(scenario.error().find("plots"), std::string::npos) << scenario.error();
+    EXPECT_NE(scenario.error().find("duration_s"), std::string::npos) << scenario.error();
+  }
+}
+
+TEST_F(ScenarioSizeTest, ALongDurationAloneIsNotTooLarge) {
+  // Targets land after their flight, so a long duration costs nothing more.
+  const std::string text = replace_first(shipped_scenario(), "duration_s: 900", "duration_s: 1e9");
+  const Result<Scenario> scenario = read_scenario_yaml(write("long.yaml", text));
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  EXPECT_LT(scenario_plot_bound(*scenario), 1e4);
+}
+
+// UBSan in fuzz_scenario_yaml: scan_phase_s 1e300 made the simulator convert
+// -5e299 scans to long long (undefined behaviour); a start time of 1e20 s in
+// a longer duration did the same. The reader bounds what the counts are made
+// of, naming the key and its line.
+TEST_F(ScenarioSizeTest, ValuesThatWouldOverflowTheScanCountAreRefused) {
+  struct Case {
+    const char* from;
+    const char* to;
+    int line;
+    const char* reason;
+  };
+  const Case cases[] = {
+      {"duration_s: 900", "duration_s: 1.5e9", 12, "duration_s must be at most 1000000000"},
+      {"duration_s: 900", "duration_s: 1e300", 12, "duration_s must be at most 1000000000"},
+      {"scan_period_s: 2.0", "scan_period_s: 1e-5", 23,
+       "radar 1: scan_period_s must be at least 0.001 s"},
+      {"scan_phase_s: 0.7", "scan_phase_s: 1e300", 37,
+       "radar 2: scan_phase_s must be in [0, scan_period_s)"},
+      {"scan_phase_s: 0.7", "scan_phase_s: 2.0", 37,
+       "radar 2: scan_phase_s must be in [0, scan_period_s)"},
+      {"scan_phase_s: 0.0", "scan_phase_s: -0.1", 24,
+       "radar 1: scan_phase_s must be in [0, scan_period_s)"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.to);
+    const std::string file_path =
+        write("overflow.yaml", replace_first(shipped_scenario(), c.from, c.to));
+    EXPECT_TRUE(fails_at(read_scenario_yaml(file_path), file_path, c.line, c.reason));
+  }
 }
 
 }  // namespace

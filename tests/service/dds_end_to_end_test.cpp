@@ -37,18 +37,12 @@
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/io/sites_yaml.h"
+#include "service_test_support.h"
 
 namespace radbias {
 namespace {
 
-namespace dds = eprosima::fastdds::dds;
-namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-using namespace std::chrono_literals;
-
-const std::string kSource = RADBIAS_SOURCE_DIR;
-const std::string kQos = kSource + "/deploy/radbias-qos.xml";
-const std::string kLoopback = "radbias_participant_loopback";
+using namespace service_test;  // ScratchDir, Process, Subscriber, offline_estimate
 const std::string kScenario = kSource + "/scenarios/paper-two-radar.yaml";
 // These tests judge the plumbing, not the estimator's statistics
 // (tests/core/calibration_test.cpp does). Seed 3's single-pass WLS estimate
@@ -59,90 +53,6 @@ const std::string kScenario = kSource + "/scenarios/paper-two-radar.yaml";
 // averages -0.75), which would make a 3-sigma check a coin toss.
 const std::string kSeed = "3";
 const std::string kSample = kSource + "/samples/paper-two-radar";
-
-// A scratch directory per test, removed afterwards.
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::string pattern = (fs::temp_directory_path() / "radbias_e2e_XXXXXX").string();
-    path_ = mkdtemp(pattern.data());
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// A child process with stdout and stderr in a log file. The destructor
-// kills it if it is still running, so that no test leaves one behind.
-class Process {
- public:
-  Process(const std::string& name, std::vector<std::string> args, std::string log_path)
-      : name_(name), log_path_(std::move(log_path)) {
-    std::vector<char*> argv;
-    for (std::string& arg : args) argv.push_back(arg.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                     0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    const int error = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (error != 0) pid_ = -1;
-  }
-  ~Process() {
-    if (running()) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-  Process(const Process&) = delete;
-  Process& operator=(const Process&) = delete;
-
-  bool started() const { return pid_ > 0; }
-  bool running() {
-    if (pid_ <= 0 || status_) return false;
-    int status = 0;
-    if (waitpid(pid_, &status, WNOHANG) == pid_) {
-      status_ = status;
-      return false;
-    }
-    return true;
-  }
-  // The exit code, or nothing if it did not exit (or died by a signal)
-  // within the timeout.
-  std::optional<int> wait_exit(std::chrono::milliseconds timeout) {
-    const Clock::time_point deadline = Clock::now() + timeout;
-    while (running() && Clock::now() < deadline) std::this_thread::sleep_for(20ms);
-    if (running() || !status_ || !WIFEXITED(*status_)) return std::nullopt;
-    return WEXITSTATUS(*status_);
-  }
-  // SIGTERM, and the exit code if it then exits within the timeout.
-  std::optional<int> terminate(std::chrono::milliseconds timeout) {
-    if (running()) kill(pid_, SIGTERM);
-    return wait_exit(timeout);
-  }
-  std::string output() const { return read_text(log_path_); }
-  std::string describe() const { return name_ + " said:\n" + output(); }
-
- private:
-  std::string name_;
-  std::string log_path_;
-  pid_t pid_ = -1;
-  std::optional<int> status_;
-};
 
 // The service's configuration for a test: loopback, its domain, fast solves.
 std::string write_service_config(const ScratchDir& dir, int domain_id, double feed_silence_s) {
@@ -181,116 +91,6 @@ std::unique_ptr<Process> start_replay(const ScratchDir& dir, int domain_id,
   return std::make_unique<Process>("radbias-replay", args, dir.file("replay.log"));
 }
 
-// Every BiasEstimate a subscriber took, per radar, in arrival order.
-using History = std::map<std::uint16_t, std::vector<BiasEstimate>>;
-
-std::optional<BiasEstimate> latest_of(const History& history, std::uint16_t radar_id) {
-  const auto it = history.find(radar_id);
-  if (it == history.end() || it->second.empty()) return std::nullopt;
-  return it->second.back();
-}
-
-std::optional<BiasEstimate> last_with(const History& history, std::uint16_t radar_id,
-                                      EstimateStatus status) {
-  const auto it = history.find(radar_id);
-  if (it == history.end()) return std::nullopt;
-  for (auto e = it->second.rbegin(); e != it->second.rend(); ++e) {
-    if (e->status() == status) return *e;
-  }
-  return std::nullopt;
-}
-
-// What a subscriber in this process has seen on radbias/biases and
-// radbias/status.
-class Subscriber {
- public:
-  explicit Subscriber(int domain_id) : biases_(this), statuses_(this) {
-    bus::BusOptions options;
-    options.domain_id = domain_id;
-    options.qos_file = kQos;
-    options.participant_profile = kLoopback;
-    options.participant_name = "e2e subscriber";
-    auto joined = bus::Bus::join(options);
-    if (!joined) {
-      error_ = joined.error();
-      return;
-    }
-    bus_ = std::move(joined.value());
-    auto bias_reader = bus_->create_reader(bus::Topic::kBiases, &biases_);
-    auto status_reader = bus_->create_reader(bus::Topic::kStatus, &statuses_);
-    if (!bias_reader || !status_reader) error_ = "cannot create the readers";
-  }
-  ~Subscriber() { bus_.reset(); }  // no callback after the listeners go
-
-  const std::string& error() const { return error_; }
-
-  // Waits until `done` holds over what was seen; false on timeout.
-  bool wait_until(const std::function<bool(const Subscriber&)>& done,
-                  std::chrono::milliseconds timeout) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    return changed_.wait_for(lock, timeout, [&] { return done(*this); });
-  }
-
-  // These read without locking: for wait_until's predicates, which run
-  // under its lock. Elsewhere, read a snapshot().
-  const std::optional<EstimatorStatus>& status() const { return status_; }
-  std::optional<BiasEstimate> latest(std::uint16_t radar_id) const {
-    return latest_of(history_, radar_id);
-  }
-  History snapshot() {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    return history_;
-  }
-  std::string summary() {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    std::ostringstream out;
-    for (const auto& [id, list] : history_) {
-      out << "radar " << id << ": " << list.size() << " estimates";
-      if (!list.empty()) out << ", last " << wire::status_name(list.back().status());
-      out << "\n";
-    }
-    if (status_) out << "status: plots " << status_->plots_received() << "\n";
-    return out.str();
-  }
-
- private:
-  template <typename T>
-  class Listener : public dds::DataReaderListener {
-   public:
-    explicit Listener(Subscriber* owner) : owner_(owner) {}
-    void on_data_available(dds::DataReader* reader) override {
-      bus::take_in_writer_order<T>(reader, [this](T&& sample) { owner_->keep(std::move(sample)); });
-    }
-
-   private:
-    Subscriber* owner_;
-  };
-
-  void keep(BiasEstimate&& e) {
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      history_[e.radar_id()].push_back(std::move(e));
-    }
-    changed_.notify_all();
-  }
-  void keep(EstimatorStatus&& s) {
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      status_ = std::move(s);
-    }
-    changed_.notify_all();
-  }
-
-  Listener<BiasEstimate> biases_;
-  Listener<EstimatorStatus> statuses_;
-  std::unique_ptr<bus::Bus> bus_;
-  std::string error_;
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  History history_;
-  std::optional<EstimatorStatus> status_;
-};
-
 // The feed ended: the latest estimate of both radars is STALE and carries
 // the solution of everything held (not the STALE of a service that has
 // heard nothing yet).
@@ -322,21 +122,6 @@ void expect_within_three_sigma(const BiasEstimate& e, const RadarBias& truth) {
   EXPECT_LT(std::abs(e.azimuth_offset_rad() - truth.azimuth_offset_rad),
             3.0 * e.std_azimuth_offset_rad())
       << e.azimuth_offset_rad() << " +- " << e.std_azimuth_offset_rad();
-}
-
-// The offline WLS estimate of a sites file and a plots CSV, with the
-// service's options.
-Estimate offline_estimate(const std::string& sites, const std::string& plots) {
-  const auto radars = io::read_sites_yaml(sites);
-  EXPECT_TRUE(radars.ok()) << radars.error();
-  const auto read = io::read_plots_csv(plots, *radars);
-  EXPECT_TRUE(read.ok()) << read.error();
-  EstimatorOptions options;
-  options.method = EstimationMethod::kWls;
-  options.deg_kind = DegKind::kScaled;
-  auto estimate = estimate_biases(*radars, *read, options);
-  EXPECT_TRUE(estimate.ok()) << estimate.error();
-  return *estimate;
 }
 
 void expect_same_as_offline(const BiasEstimate& e, const Estimate& offline) {

@@ -138,7 +138,12 @@ void print_status(const radbias::EstimatorStatus& s, bool json) {
       rejections[r.reason().to_string()] = r.count();
     nlohmann::json radars = nlohmann::json::array();
     for (const radbias::RadarFeed& f : s.radars()) {
+      nlohmann::json radar_rejections = nlohmann::json::object();
+      for (const radbias::RejectionCount& r : f.rejections()) {
+        radar_rejections[r.reason().to_string()] = r.count();
+      }
       radars.push_back({{"radar_id", f.radar_id()},
+                        {"rejections", radar_rejections},
                         {"plots_received", f.plots_received()},
                         {"sequence_gaps", f.sequence_gaps()},
                         {"plots_missing", f.plots_missing()},
@@ -161,7 +166,8 @@ void print_status(const radbias::EstimatorStatus& s, bool json) {
                            {"observability", s.observability()},
                            {"deg_kind", s.deg_kind().to_string()},
                            {"feed_silent", s.feed_silent()},
-                           {"message", s.message().to_string()}};
+                           {"message", s.message().to_string()},
+                           {"sites_rejected", s.sites_rejected()}};
     std::printf("%s\n", line.dump().c_str());
   } else {
     std::string rejected;

@@ -56,6 +56,11 @@ struct ReplayArgs {
   double wait_timeout_s = 10.0;
   std::string time_origin = "file";
   double linger_s = 1.0;
+  // A gateway that comes back mid-run: skip the first from_s seconds of the
+  // traffic (measurement times stay those of the traffic), and number each
+  // radar's plots from first_sequence.
+  double from_s = 0.0;
+  std::uint64_t first_sequence = 0;
 };
 
 struct Traffic {
@@ -148,6 +153,11 @@ int run(const ReplayArgs& args) {
 
   // Wire times: the file's seconds as nanoseconds, or shifted so that the
   // first plot is now (UTC) for consumers that want live-looking times.
+  const double skip_until_s = traffic->plots.front().time_s + args.from_s;
+  std::erase_if(traffic->plots, [&](const Plot& plot) { return plot.time_s < skip_until_s; });
+  if (traffic->plots.empty()) {
+    return fail("--from-s " + std::to_string(args.from_s) + " is past the last plot");
+  }
   std::int64_t shift_ns = 0;
   const auto first_ns = radbias::wire::file_seconds_to_ns(traffic->plots.front().time_s);
   if (!first_ns) return fail(first_ns.error());
@@ -208,7 +218,8 @@ int run(const ReplayArgs& args) {
     const auto file_ns = radbias::wire::file_seconds_to_ns(plot.time_s);
     if (!file_ns) return fail(file_ns.error());
     const std::int64_t time_ns = *file_ns + shift_ns;
-    radbias::RadarPlot wire = radbias::wire::plot_to_wire(plot, sequence[plot.radar_id]++, time_ns);
+    auto next = sequence.try_emplace(plot.radar_id, args.first_sequence).first;
+    radbias::RadarPlot wire = radbias::wire::plot_to_wire(plot, next->second++, time_ns);
     if (!(*plot_writer)->write(&wire)) {
       return fail("cannot write a plot of radar " + std::to_string(plot.radar_id));
     }
@@ -273,6 +284,13 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--linger-s", args.linger_s, "stay on the bus this long after the last plot")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--from-s", args.from_s,
+                 "start this many seconds into the traffic (a gateway that comes back mid-run)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--first-sequence", args.first_sequence,
+                 "sequence number of each radar's first plot sent")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   if (args.scenario_path.empty() && args.plots_path.empty()) {

@@ -53,6 +53,10 @@ struct Args {
   std::string service_path = RADBIAS_DEFAULT_SERVICE;
   int domain_id = 77;
   std::string qos_file;
+  // DDS Security: make-credentials.sh's output with a --bench identity; the
+  // service runs as `service`, this driver as `bench_identity`.
+  std::string security_dir;
+  std::string bench_identity = "bench";
   std::string rates_text = "10000,20000,50000,100000,200000";
   double step_s = 3.0;
   int radars = 8;
@@ -532,6 +536,11 @@ std::string write_config(const Args& args, const fs::path& dir, const std::strin
                       << "  window_s: " << args.window_s << "\n"
                       << "feed_silence_s: 30\n"
                       << "status_period_s: 0.2\n";
+  if (!args.security_dir.empty()) {
+    std::ofstream(path, std::ios::app)
+        << "security:\n  dir: " << fs::absolute(args.security_dir).string()
+        << "\n  identity: service\n";
+  }
   return path;
 }
 
@@ -556,6 +565,9 @@ int run(const Args& args) {
   options.qos_file = args.qos_file;
   options.participant_profile = "radbias_participant_loopback";
   options.participant_name = "radbias-throughput";
+  if (!args.security_dir.empty()) {
+    options.security = radbias::bus::security_files_in(args.security_dir, args.bench_identity);
+  }
   const std::string qos_file = radbias::bus::qos_file_of(options);
   if (!fs::exists(qos_file)) return fail(qos_file + ": no such QoS profiles file");
 
@@ -790,6 +802,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--qos", args.qos_file,
                  "Fast DDS profiles (default: $RADBIAS_QOS_FILE, else deploy/radbias-qos.xml)");
+  app.add_option("--security-dir", args.security_dir,
+                 "DDS Security: make-credentials.sh's output (with --bench NAME)");
+  app.add_option("--identity", args.bench_identity,
+                 "DDS Security: this driver's identity in --security-dir (a bench role)")
+      ->capture_default_str();
   app.add_option("--rates", args.rates_text, "target rates, plots/s, comma-separated")
       ->capture_default_str();
   app.add_option("--step-s", args.step_s, "seconds of sending per rate")

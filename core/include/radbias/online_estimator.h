@@ -8,10 +8,14 @@
 #pragma once
 
 #include <array>
+#include <compare>
 #include <cstdint>
 #include <deque>
+#include <limits>
+#include <map>
 #include <optional>
 #include <queue>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -45,8 +49,13 @@ enum class PlotRejection {
   kAzimuthOutOfRange,    // azimuth outside [0, 2 pi)
   kElevationOutOfRange,  // |elevation| > pi / 2
   kLate,                 // older than a plot already released from the reorder window
+  // Older than its radar's newest accepted plot by more than
+  // time_backwards_tolerance_s: a radar's own feed runs forward in time.
+  kTimeBackwards,
+  kFuture,     // later than the caller's latest plausible time (add_plot)
+  kDuplicate,  // identical to an accepted plot of its radar (time, target, r, a, e)
 };
-inline constexpr int kPlotRejectionCount = 7;
+inline constexpr int kPlotRejectionCount = 10;
 // Short lowercase names ("unknown radar", "late", ...) for counters and logs.
 std::string to_string(PlotRejection rejection);
 
@@ -80,10 +89,23 @@ struct OnlineEstimatorOptions {
   // rejected as late.
   double reorder_window_s = 2.0;
   // Observations older than this (measurement time, relative to the newest)
-  // leave the estimate; 0 keeps everything.
+  // leave the estimate; 0 keeps everything. Every solve is a fresh WLS over
+  // the observations held, so an evicted one leaves A and b by construction
+  // (nothing is subtracted, no rounding accumulates over a long run), and a
+  // drifting bias is followed with the lag of the window's mean age, about
+  // window_s / 2. Eviction runs on the solve schedule: up to one solve period
+  // more may be held.
   double window_s = 0.0;
   // At most this many observations are held, the oldest leave first; 0 = no cap.
   int max_observations = 0;
+  // A plot older than its radar's newest accepted plot by more than this is
+  // rejected (time backwards); a negative value (the default) means
+  // reorder_window_s: what the reorder buffer could still have put in order.
+  double time_backwards_tolerance_s = -1.0;
+  // Per radar, the accepted plots of the last time_backwards_tolerance_s are
+  // remembered to recognise a duplicate, but at most this many (the oldest
+  // are forgotten first), so that the memory stays bounded at any plot rate.
+  int duplicate_memory = 4096;
 };
 
 // Whether two descriptions of a radar are the same measurement model (site,
@@ -135,6 +157,9 @@ struct OnlineCounters {
   std::int64_t plots_received = 0;  // every add_plot call
   std::int64_t plots_accepted = 0;
   std::array<std::int64_t, kPlotRejectionCount> rejected{};  // indexed by PlotRejection
+  // The same per radar id of the plot, unknown radars included: at most one
+  // entry per 16-bit id, only for ids that had a rejection.
+  std::map<std::uint16_t, std::array<std::int64_t, kPlotRejectionCount>> rejected_by_radar;
   // Of the accepted plots, as the synchroniser saw them (method.md section 5).
   std::int64_t plots_paired = 0;
   std::int64_t unknown_target = 0;
@@ -142,6 +167,9 @@ struct OnlineCounters {
   std::int64_t observations_formed = 0;
   std::int64_t observations_evicted = 0;  // left the window or the cap
   std::int64_t resets = 0;                // a known radar's site changed
+  // Tracks of the synchroniser whose target fell silent, forgotten (their
+  // held observations released first).
+  std::int64_t tracks_forgotten = 0;
 
   std::int64_t plots_rejected() const;
 };
@@ -164,8 +192,11 @@ class OnlineEstimator {
   // Validates one plot (time_s on the caller's epoch) and puts it in the
   // reorder buffer; plots older than the window are released to the
   // synchroniser, and a solve runs when one is due. Returns why the plot was
-  // rejected, if it was.
-  std::optional<PlotRejection> add_plot(const Plot& plot);
+  // rejected, if it was. A plot later than latest_plausible_s (the caller's
+  // clock plus a margin; the estimator has no clock) is rejected as future;
+  // past times are never implausible, so recorded traffic replays.
+  std::optional<PlotRejection> add_plot(
+      const Plot& plot, double latest_plausible_s = std::numeric_limits<double>::infinity());
 
   // The caller's wall clock says that no plot has arrived for a while: a
   // stopped feed stops the measurement clock too, so only the caller can
@@ -178,6 +209,10 @@ class OnlineEstimator {
   const OnlineCounters& counters() const;
   const std::vector<Radar>& radars() const { return radars_; }
   int observations_held() const { return static_cast<int>(observations_.size()); }
+  // Tracks the synchroniser holds now, and plots remembered for the
+  // duplicate check (every radar): both bounded (forget_tracks, duplicate_memory).
+  int live_tracks() const { return synchroniser_->track_count(); }
+  int duplicate_memory_size() const;
   const OnlineEstimatorOptions& options() const { return options_; }
 
  private:
@@ -198,6 +233,11 @@ class OnlineEstimator {
   // tracks survive (their observations exist already and are discarded).
   void rebuild_synchroniser();
   void evict();
+  // Forgets the tracks whose newest plot is older than kForgetScans of their
+  // radar's scans before released_s_; runs once per scan of the slowest radar.
+  void forget_tracks();
+  // The time-backwards tolerance in effect (the option, or the reorder window).
+  double backwards_tolerance_s() const;
   // Solves when the observations changed since the last solution, then
   // recomputes every status. `scheduled` updates (a period or a count came
   // due) also evict: when eviction happens depends on the plots alone.
@@ -230,8 +270,66 @@ class OnlineEstimator {
   // Per radar index: in the last solution with at least min_observations.
   std::vector<bool> full_set_;
   double max_scan_period_s_ = 0.0;
+  double next_forget_s_ = 0.0;  // released_s_ at which forget_tracks runs next
+  // Per radar index (grown on demand): what the checks of a radar's own feed
+  // need — its newest accepted plot, and its accepted plots of the last
+  // tolerance, ordered by time first (the oldest leave first).
+  struct PlotKey {
+    double time_s;
+    std::uint32_t target_id;
+    double range_m;
+    double azimuth_rad;
+    double elevation_rad;
+    auto operator<=>(const PlotKey&) const = default;
+  };
+  struct FeedMemory {
+    bool any = false;
+    double newest_s = 0.0;
+    std::set<PlotKey> accepted;
+  };
+  std::vector<FeedMemory> feed_memory_;
   OnlineEstimate estimate_;
   mutable OnlineCounters counters_;  // the synchroniser's part is summed on reading
+
+  // ---- Snapshot and restore; per-radar silence -------------------------------
+ public:
+  // What a restarted estimator needs to continue where this one stopped
+  // (service/README.md, "Restart without loss"). The tracks of the
+  // synchroniser are not in it as filter states: they are formed again from
+  // the released plots of the last few scans, as after a change of site, and
+  // the plots still in the reorder buffer go back into it.
+  struct State {
+    std::vector<Radar> radars;
+    std::vector<Observation> observations;  // the window, in release order
+    std::vector<Plot> recent_plots;         // released, of the last few scans, in release order
+    std::vector<Plot> buffered_plots;       // in the reorder buffer, in release order
+    OnlineEstimate estimate;
+    OnlineCounters counters;  // as counters() reads them
+    bool clock_started = false;
+    double clock_s = 0.0;
+    bool released_any = false;
+    double released_s = 0.0;
+    double next_solve_s = 0.0;
+    int observations_since_solve = 0;
+    bool observations_changed = false;
+    bool silent = false;
+    std::vector<double> last_heard_s;  // per radar, in the order of radars
+    std::vector<bool> full_set;        // per radar
+  };
+  State export_state() const;
+  // Takes over `state` in an estimator that has seen nothing yet (no radar,
+  // no plot); the options are this estimator's own (a changed window applies
+  // at the next scheduled update). Fails, naming the inconsistency, if the
+  // state does not hold together; the estimator is then unchanged.
+  Result<bool> restore(const State& state);
+
+  // The caller's wall clock says that this radar has gone quiet (its gateway
+  // left the bus, or it sent nothing for a while) although others still send:
+  // it is STALE until its next accepted plot. False for an unknown radar id.
+  bool mark_radar_silent(std::uint16_t radar_id);
+
+ private:
+  std::vector<bool> radar_silent_;  // per radar index, set by mark_radar_silent
 };
 
 }  // namespace radbias

@@ -16,7 +16,10 @@ namespace radbias {
 // simulator knows (its true bias, antenna phase and coverage).
 struct SimulatedRadar {
   Radar radar;
-  RadarBias bias;                  // true systematic error applied to every plot
+  RadarBias bias;  // true systematic error at time 0
+  // Linear drift of the true bias, per hour of scenario time (each component):
+  // the bias at time t is bias + drift_per_hour * t / 3600 (bias_at).
+  RadarBias drift_per_hour;
   double scan_phase_s = 0.0;       // time at which the beam points north, seconds
   double max_range_m = 0.0;        // no plot beyond this true slant range
   double min_elevation_rad = 0.0;  // no plot below this true elevation
@@ -54,6 +57,9 @@ struct SimulatedPlot {
   Plot plot;    // what the radar reports: biased and noisy
   Polar truth;  // the true (r, e, a) at plot.time_s
 };
+
+// The true bias of a simulated radar at time t (seconds of scenario time).
+RadarBias bias_at(const SimulatedRadar& radar, double time_s);
 
 // The position of a target (ECEF, metres) at time t, or false if it is not
 // flying at t.

@@ -39,6 +39,7 @@ struct SyncCounters {
   int observations = 0;            // observations released
   int manoeuvre_restarts = 0;      // tracks restarted by the gate
   int observations_discarded = 0;  // predicted from a track the gate rejected
+  int tracks_forgotten = 0;        // by forget_tracks
 };
 
 class Synchroniser {
@@ -56,6 +57,17 @@ class Synchroniser {
   // Appends the observations still waiting for their track's next plot (at
   // the end of the data nothing contradicts them).
   void flush(std::vector<Observation>* out);
+
+  // Forgets every track of radar index i whose newest plot is older than
+  // oldest_s[i] (one entry per radar), appending its waiting observations to
+  // `out` first, as flush does: a target that stopped plotting contradicts
+  // nothing. Without it, every target ever seen keeps a track. Returns the
+  // number forgotten (also counted). A later plot of that target starts a
+  // new track.
+  int forget_tracks(const std::vector<double>& oldest_s, std::vector<Observation>* out);
+
+  // Tracks held now, of every radar.
+  int track_count() const { return static_cast<int>(tracks_.size()); }
 
   // Corrects every plot fed from now on with these biases (one per radar
   // index) before tracking, and linearises the observations there: the

@@ -152,8 +152,12 @@ Result<std::vector<Plot>> read_plots_csv(const std::string& path,
   std::ostringstream contents_stream;
   contents_stream << file.rdbuf();
   if (file.bad()) return R::failure(path + ": cannot read file");
-  const std::string contents = std::move(contents_stream).str();
+  return parse_plots_csv(contents_stream.view(), path, known_radars);
+}
 
+Result<std::vector<Plot>> parse_plots_csv(std::string_view contents, const std::string& path,
+                                          const std::vector<Radar>& known_radars) {
+  using R = Result<std::vector<Plot>>;
   std::unordered_set<std::uint16_t> known_ids;
   for (const Radar& radar : known_radars) known_ids.insert(radar.id);
 

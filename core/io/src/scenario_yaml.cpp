@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <GeographicLib/Geodesic.hpp>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -42,6 +43,11 @@ class ScenarioParser {
     scenario.name = text(root, "name", "");
     scenario.duration_s = number(root, "duration_s", "");
     if (!(scenario.duration_s > 0.0)) fail(root["duration_s"], "duration_s must be > 0");
+    // Beyond this, the simulator's scan counts (long long) could overflow.
+    if (scenario.duration_s > kMaxScenarioDuration_s) {
+      fail(root["duration_s"],
+           "duration_s must be at most " + fixed(kMaxScenarioDuration_s, 0) + " (about 32 years)");
+    }
     if (root["seed"]) scenario.seed = unsigned_integer(root, "seed", "");
 
     std::set<std::uint16_t> radar_ids;
@@ -58,6 +64,14 @@ class ScenarioParser {
       if (!target_ids.insert(id).second) {
         fail(node, "target " + std::to_string(id) + ": duplicate id");
       }
+    }
+    const double plot_bound = scenario_plot_bound(scenario);
+    if (!(plot_bound <= kMaxScenarioPlots)) {
+      fail(root, "the scenario could make up to " + fixed(plot_bound, 0) +
+                     " plots (twice the scans of each radar over each target's flight), more " +
+                     "than the " + fixed(kMaxScenarioPlots, 0) +
+                     " that fit in memory: shorten duration_s or the flights, or lengthen " +
+                     "scan_period_s");
     }
     return scenario;
   }
@@ -150,7 +164,17 @@ class ScenarioParser {
     radar.radar = std::move(parsed).value();
     const std::string context = "radar " + std::to_string(radar.radar.id) + ": ";
 
+    // A faster antenna is no rotating radar, and the simulator counts scans
+    // in long long: with the duration limit the count stays below 1e12.
+    if (radar.radar.scan_period_s < kMinScenarioScanPeriod_s) {
+      fail(node["scan_period_s"], context + "scan_period_s must be at least " +
+                                      fixed(kMinScenarioScanPeriod_s, 3) + " s in a scenario");
+    }
+    // The phase is only defined modulo the period: one representation.
     radar.scan_phase_s = number(node, "scan_phase_s", context);
+    if (!(radar.scan_phase_s >= 0.0 && radar.scan_phase_s < radar.radar.scan_period_s)) {
+      fail(node["scan_phase_s"], context + "scan_phase_s must be in [0, scan_period_s)");
+    }
     radar.max_range_m = number(node, "max_range_m", context);
     if (!(radar.max_range_m > 0.0)) fail(node["max_range_m"], context + "max_range_m must be > 0");
     const double min_elevation_deg = number(node, "min_elevation_deg", context);
@@ -180,6 +204,28 @@ class ScenarioParser {
       if (std::abs(radar.bias.elevation_offset_rad) >= kPi / 2.0) {
         fail(bias["elevation_offset_rad"],
              bias_context + "elevation_offset_rad must be in (-pi/2, pi/2)");
+      }
+    }
+    // Optional: a linear drift of the true bias per hour (the soak runs).
+    // Checked for finiteness only; a drifted range gain that reaches -1 over
+    // a long scenario is the scenario's own choice.
+    if (node["drift_per_hour"]) {
+      const YAML::Node drift = node["drift_per_hour"];
+      const std::string drift_context = context + "drift_per_hour: ";
+      if (!drift.IsMap()) fail(drift, drift_context + "expected a mapping");
+      reject_unknown_keys(
+          drift, {"range_offset_m", "range_gain", "azimuth_offset_rad", "elevation_offset_rad"},
+          drift_context);
+      RadarBias& d = radar.drift_per_hour;
+      if (drift["range_offset_m"]) {
+        d.range_offset_m = number(drift, "range_offset_m", drift_context);
+      }
+      if (drift["range_gain"]) d.range_gain = number(drift, "range_gain", drift_context);
+      if (drift["azimuth_offset_rad"]) {
+        d.azimuth_offset_rad = number(drift, "azimuth_offset_rad", drift_context);
+      }
+      if (drift["elevation_offset_rad"]) {
+        d.elevation_offset_rad = number(drift, "elevation_offset_rad", drift_context);
       }
     }
     return radar;
@@ -303,6 +349,30 @@ class ScenarioParser {
 };
 
 }  // namespace
+
+double scenario_plot_bound(const Scenario& scenario) {
+  const GeographicLib::Geodesic& wgs84 = GeographicLib::Geodesic::WGS84();
+  double bound = 0.0;
+  for (const SimulatedTarget& target : scenario.targets) {
+    double path_m = 0.0;
+    for (std::size_t i = 0; i + 1 < target.waypoints.size(); ++i) {
+      const Waypoint& a = target.waypoints[i];
+      const Waypoint& b = target.waypoints[i + 1];
+      double leg_m = 0.0;
+      wgs84.Inverse(rad_to_deg(a.latitude_rad), rad_to_deg(a.longitude_rad),
+                    rad_to_deg(b.latitude_rad), rad_to_deg(b.longitude_rad), leg_m);
+      path_m += leg_m;
+    }
+    const double begin_s = std::max(0.0, target.start_time_s);
+    const double end_s =
+        std::min(scenario.duration_s, target.start_time_s + path_m / target.speed_mps);
+    const double flying_s = std::max(0.0, end_s - begin_s);
+    for (const SimulatedRadar& radar : scenario.radars) {
+      bound += 2.0 * flying_s / radar.radar.scan_period_s + 16.0;
+    }
+  }
+  return bound;
+}
 
 Result<Scenario> read_scenario_yaml(const std::string& path) {
   try {

@@ -253,11 +253,15 @@ Result<std::vector<Radar>> read_sites_yaml(const std::string& path) {
   std::ostringstream contents;
   contents << file.rdbuf();
   if (file.bad()) return R::failure(path + ": cannot read file");
+  return parse_sites_yaml(contents.str(), path);
+}
 
+Result<std::vector<Radar>> parse_sites_yaml(const std::string& text, const std::string& path) {
+  using R = Result<std::vector<Radar>>;
   try {
     YAML::Node root;
     try {
-      root = YAML::Load(contents.str());
+      root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
       return R::failure(location(path, e.mark) + "invalid YAML: " + e.msg);
     }

@@ -18,6 +18,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -34,6 +35,30 @@ const char* topic_name(Topic topic);
 std::string writer_profile(Topic topic);
 std::string reader_profile(Topic topic);
 
+// The files of DDS Security (builtin PKI-DH authentication, Access-Permissions
+// access control, AES-GCM-GMAC crypto; deploy/security/README.md). All six or
+// none: with none the participant is unsecured and cannot talk to a secured
+// domain, whose governance refuses unauthenticated participants.
+struct SecurityFiles {
+  std::string identity_ca;           // PEM certificate of the CA of every identity
+  std::string identity_certificate;  // this participant's certificate, issued by it
+  std::string private_key;           // the certificate's PEM private key
+  std::string permissions_ca;        // PEM certificate of the CA that signs the documents
+  std::string governance;            // the domain's governance, S/MIME-signed
+  std::string permissions;           // this identity's permissions, S/MIME-signed
+  bool enabled() const;              // any of them set
+};
+
+// The files of `identity` in a directory written by
+// deploy/security/make-credentials.sh: DIR/identity-ca.pem,
+// DIR/IDENTITY/cert.pem, DIR/IDENTITY/key.pem, DIR/permissions-ca.pem,
+// DIR/governance.p7s, DIR/IDENTITY/permissions.p7s.
+SecurityFiles security_files_in(const std::string& dir, const std::string& identity);
+
+// Unless none is set: every file set, and each a readable regular file. The
+// message names the first one that is not.
+Result<bool> check_security_files(const SecurityFiles& files);
+
 struct BusOptions {
   int domain_id = 0;  // 0..232 (Fast DDS's port mapping)
   // The profiles file. Empty: $RADBIAS_QOS_FILE if set, else the
@@ -44,6 +69,7 @@ struct BusOptions {
   // only, for tests and a single machine.
   std::string participant_profile = "radbias_participant";
   std::string participant_name;  // shown by DDS tools; empty keeps the profile's
+  SecurityFiles security;        // none set: unsecured
 };
 
 // The profiles file BusOptions would load.
@@ -70,12 +96,16 @@ class Bus {
 
   eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
   int domain_id() const { return domain_id_; }
+  bool secured() const { return !security_.permissions.empty(); }
 
  private:
   Bus() = default;
   eprosima::fastdds::dds::Topic* topic(Topic topic) const;
+  // Why an entity of a profile that exists was not created.
+  std::string refused(const char* what, Topic topic) const;
 
   int domain_id_ = 0;
+  SecurityFiles security_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
@@ -116,7 +146,14 @@ int take_in_writer_order(eprosima::fastdds::dds::DataReader* reader, Sink&& sink
   }
   std::stable_sort(taken.begin(), taken.end(),
                    [](const Taken& a, const Taken& b) { return a.order_ns < b.order_ns; });
-  for (Taken& t : taken) sink(std::move(t.sample));
+  for (Taken& t : taken) {
+    // A sink that takes the writer too learns who sent each sample.
+    if constexpr (std::is_invocable_v<Sink, T&&, const eprosima::fastrtps::rtps::GUID_t&>) {
+      sink(std::move(t.sample), t.writer);
+    } else {
+      sink(std::move(t.sample));
+    }
+  }
   return static_cast<int>(taken.size());
 }
 

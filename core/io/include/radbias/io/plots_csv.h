@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "radbias/measurement.h"
@@ -16,6 +17,11 @@ namespace radbias::io {
 // decreasing. The first bad row fails the whole read with "FILE:LINE: reason".
 Result<std::vector<Plot>> read_plots_csv(const std::string& path,
                                          const std::vector<Radar>& known_radars);
+
+// The same checks on CSV text already in memory; `name` stands for the file
+// in messages ("NAME:LINE: reason").
+Result<std::vector<Plot>> parse_plots_csv(std::string_view text, const std::string& name,
+                                          const std::vector<Radar>& known_radars);
 
 // Writes plots with the exact header, numbers in shortest round-trip form.
 Result<bool> write_plots_csv(const std::string& path, const std::vector<Plot>& plots);

@@ -16,6 +16,10 @@ namespace radbias::io {
 // height_m, positive finite sigmas and scan period. Errors name file and line.
 Result<std::vector<Radar>> read_sites_yaml(const std::string& path);
 
+// The same checks on YAML text already in memory; `name` stands for the file
+// in messages.
+Result<std::vector<Radar>> parse_sites_yaml(const std::string& text, const std::string& name);
+
 // Parses one radar mapping (shared with the scenario reader). `where` prefixes
 // messages, e.g. "sites.yaml".
 Result<Radar> parse_radar(const YAML::Node& node, const std::string& where);

@@ -1,0 +1,61 @@
+// radbias-service's snapshot file: what a restarted service needs to go on
+// where it stopped (service/README.md, "Restart without loss").
+//
+// Layout, little-endian throughout:
+//   bytes  0..7   magic "RBSNAP\r\n" (the CR LF catches text-mode mangling)
+//   bytes  8..11  format version (uint32, kSnapshotVersion)
+//   bytes 12..15  zero
+//   bytes 16..23  payload length in bytes (uint64)
+//   bytes 24..31  FNV-1a 64 of the payload (uint64)
+//   bytes 32..    the payload: the service's own part, then the estimator's
+//                 State (snapshot.cpp writes and reads it field by field)
+// A file whose length, magic, version or checksum does not match is refused
+// whole: a snapshot is either exactly what was written or nothing.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "radbias/online_estimator.h"
+#include "radbias/result.h"
+
+namespace radbias::io {
+
+inline constexpr std::uint32_t kSnapshotVersion = 1;
+inline constexpr std::size_t kSnapshotHeaderBytes = 32;
+
+// The service's count of one radar's feed (EstimatorStatus.radars).
+struct FeedSnapshot {
+  std::uint16_t radar_id = 0;
+  std::uint64_t plots = 0;
+  std::uint64_t gaps = 0;
+  std::uint64_t missing = 0;
+  std::uint64_t repeats = 0;
+  std::optional<std::uint64_t> last_sequence;
+  std::int64_t last_plot_time_ns = 0;
+  std::uint64_t writer_changes = 0;  // a gateway that came back as a new writer
+};
+
+struct ServiceSnapshot {
+  std::int64_t written_wall_ns = 0;      // UTC wall clock when the state was taken
+  std::optional<std::int64_t> epoch_ns;  // the measurement epoch, once a plot came
+  std::vector<FeedSnapshot> feeds;
+  OnlineEstimator::State estimator;
+};
+
+// The file's bytes, header included.
+std::string encode_snapshot(const ServiceSnapshot& snapshot);
+// Fails with a message saying what is wrong (short, bad magic, version,
+// length, checksum, a field out of its domain).
+Result<ServiceSnapshot> decode_snapshot(std::string_view bytes);
+
+// Writes atomically: PATH.tmp, fsync, rename over PATH, fsync of the
+// directory. A crash at any point leaves either the old or the new file.
+Result<bool> write_snapshot_file(const std::string& path, const std::string& bytes);
+// Reads and decodes PATH; the message starts with PATH.
+Result<ServiceSnapshot> read_snapshot_file(const std::string& path);
+
+}  // namespace radbias::io

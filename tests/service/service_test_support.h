@@ -1,0 +1,262 @@
+// What the end-to-end tests of tests/service/ share: a scratch directory,
+// child processes (radbias-service, radbias-replay, radbias-echo) with their
+// output in a log file, and a subscriber of radbias/biases and radbias/status
+// in the test's own process.
+#pragma once
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "radbias/estimator.h"
+#include "radbias/idl/bus.h"
+#include "radbias/idl/radbias_typesPubSubTypes.h"
+#include "radbias/idl/wire.h"
+#include "radbias/io/plots_csv.h"
+#include "radbias/io/sites_yaml.h"
+
+namespace radbias::service_test {
+
+namespace dds = eprosima::fastdds::dds;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+inline const std::string kSource = RADBIAS_SOURCE_DIR;
+inline const std::string kQos = kSource + "/deploy/radbias-qos.xml";
+inline const std::string kLoopback = "radbias_participant_loopback";
+
+// A scratch directory per test, removed afterwards.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    std::string pattern = (fs::temp_directory_path() / "radbias_service_test_XXXXXX").string();
+    path_ = mkdtemp(pattern.data());
+  }
+  ~ScratchDir() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  fs::path path_;
+};
+
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A child process with stdout and stderr in a log file. The destructor
+// kills it if it is still running, so that no test leaves one behind.
+class Process {
+ public:
+  Process(const std::string& name, std::vector<std::string> args, std::string log_path)
+      : name_(name), log_path_(std::move(log_path)) {
+    std::vector<char*> argv;
+    for (std::string& arg : args) argv.push_back(arg.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    const int error = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (error != 0) pid_ = -1;
+  }
+  ~Process() {
+    if (running()) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+
+  bool started() const { return pid_ > 0; }
+  bool running() {
+    if (pid_ <= 0 || status_) return false;
+    int status = 0;
+    if (waitpid(pid_, &status, WNOHANG) == pid_) {
+      status_ = status;
+      return false;
+    }
+    return true;
+  }
+  // The exit code, or nothing if it did not exit (or died by a signal)
+  // within the timeout.
+  std::optional<int> wait_exit(std::chrono::milliseconds timeout) {
+    const Clock::time_point deadline = Clock::now() + timeout;
+    while (running() && Clock::now() < deadline) std::this_thread::sleep_for(20ms);
+    if (running() || !status_ || !WIFEXITED(*status_)) return std::nullopt;
+    return WEXITSTATUS(*status_);
+  }
+  // SIGKILL: no clean shutdown, as when the host loses power. True once it is reaped.
+  bool kill_now(std::chrono::milliseconds timeout) {
+    if (running()) kill(pid_, SIGKILL);
+    const Clock::time_point deadline = Clock::now() + timeout;
+    while (running() && Clock::now() < deadline) std::this_thread::sleep_for(5ms);
+    return !running();
+  }
+  // SIGTERM, and the exit code if it then exits within the timeout.
+  std::optional<int> terminate(std::chrono::milliseconds timeout) {
+    if (running()) kill(pid_, SIGTERM);
+    return wait_exit(timeout);
+  }
+  std::string output() const { return read_text(log_path_); }
+  std::string describe() const { return name_ + " said:\n" + output(); }
+
+ private:
+  std::string name_;
+  std::string log_path_;
+  pid_t pid_ = -1;
+  std::optional<int> status_;
+};
+// Every BiasEstimate a subscriber took, per radar, in arrival order.
+using History = std::map<std::uint16_t, std::vector<BiasEstimate>>;
+
+inline std::optional<BiasEstimate> latest_of(const History& history, std::uint16_t radar_id) {
+  const auto it = history.find(radar_id);
+  if (it == history.end() || it->second.empty()) return std::nullopt;
+  return it->second.back();
+}
+
+inline std::optional<BiasEstimate> last_with(const History& history, std::uint16_t radar_id,
+                                             EstimateStatus status) {
+  const auto it = history.find(radar_id);
+  if (it == history.end()) return std::nullopt;
+  for (auto e = it->second.rbegin(); e != it->second.rend(); ++e) {
+    if (e->status() == status) return *e;
+  }
+  return std::nullopt;
+}
+
+// What a subscriber in this process has seen on radbias/biases and
+// radbias/status.
+class Subscriber {
+ public:
+  explicit Subscriber(int domain_id) : biases_(this), statuses_(this) {
+    bus::BusOptions options;
+    options.domain_id = domain_id;
+    options.qos_file = kQos;
+    options.participant_profile = kLoopback;
+    options.participant_name = "e2e subscriber";
+    auto joined = bus::Bus::join(options);
+    if (!joined) {
+      error_ = joined.error();
+      return;
+    }
+    bus_ = std::move(joined.value());
+    auto bias_reader = bus_->create_reader(bus::Topic::kBiases, &biases_);
+    auto status_reader = bus_->create_reader(bus::Topic::kStatus, &statuses_);
+    if (!bias_reader || !status_reader) error_ = "cannot create the readers";
+  }
+  ~Subscriber() { bus_.reset(); }  // no callback after the listeners go
+
+  const std::string& error() const { return error_; }
+
+  // Waits until `done` holds over what was seen; false on timeout.
+  bool wait_until(const std::function<bool(const Subscriber&)>& done,
+                  std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return changed_.wait_for(lock, timeout, [&] { return done(*this); });
+  }
+
+  // These read without locking: for wait_until's predicates, which run
+  // under its lock. Elsewhere, read a snapshot().
+  const std::optional<EstimatorStatus>& status() const { return status_; }
+  std::optional<BiasEstimate> latest(std::uint16_t radar_id) const {
+    return latest_of(history_, radar_id);
+  }
+  const History& history() const { return history_; }
+  History snapshot() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return history_;
+  }
+  std::string summary() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    std::ostringstream out;
+    for (const auto& [id, list] : history_) {
+      out << "radar " << id << ": " << list.size() << " estimates";
+      if (!list.empty()) out << ", last " << wire::status_name(list.back().status());
+      out << "\n";
+    }
+    if (status_) out << "status: plots " << status_->plots_received() << "\n";
+    return out.str();
+  }
+
+ private:
+  template <typename T>
+  class Listener : public dds::DataReaderListener {
+   public:
+    explicit Listener(Subscriber* owner) : owner_(owner) {}
+    void on_data_available(dds::DataReader* reader) override {
+      bus::take_in_writer_order<T>(reader, [this](T&& sample) { owner_->keep(std::move(sample)); });
+    }
+
+   private:
+    Subscriber* owner_;
+  };
+
+  void keep(BiasEstimate&& e) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      history_[e.radar_id()].push_back(std::move(e));
+    }
+    changed_.notify_all();
+  }
+  void keep(EstimatorStatus&& s) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      status_ = std::move(s);
+    }
+    changed_.notify_all();
+  }
+
+  Listener<BiasEstimate> biases_;
+  Listener<EstimatorStatus> statuses_;
+  std::unique_ptr<bus::Bus> bus_;
+  std::string error_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  History history_;
+  std::optional<EstimatorStatus> status_;
+};
+
+// The offline WLS estimate of a sites file and a plots CSV, with the
+// service's options.
+inline Estimate offline_estimate(const std::string& sites, const std::string& plots) {
+  const auto radars = io::read_sites_yaml(sites);
+  EXPECT_TRUE(radars.ok()) << radars.error();
+  const auto read = io::read_plots_csv(plots, *radars);
+  EXPECT_TRUE(read.ok()) << read.error();
+  EstimatorOptions options;
+  options.method = EstimationMethod::kWls;
+  options.deg_kind = DegKind::kScaled;
+  auto estimate = estimate_biases(*radars, *read, options);
+  EXPECT_TRUE(estimate.ok()) << estimate.error();
+  return *estimate;
+}
+
+}  // namespace radbias::service_test
