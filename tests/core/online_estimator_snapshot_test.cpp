@@ -8,6 +8,7 @@
 #include <iostream>
 #include <vector>
 
+#include "paper_sample.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/sites_yaml.h"
 #include "radbias/online_estimator.h"
@@ -15,24 +16,8 @@
 namespace radbias {
 namespace {
 
-struct Sample {
-  std::vector<Radar> radars;
-  std::vector<Plot> plots;
-};
-
-const Sample& paper_sample() {
-  static const Sample sample = [] {
-    Sample s;
-    auto radars = io::read_sites_yaml("samples/paper-two-radar/sites.yaml");
-    EXPECT_TRUE(radars.ok()) << radars.error();
-    auto plots = io::read_plots_csv("samples/paper-two-radar/plots.csv", *radars);
-    EXPECT_TRUE(plots.ok()) << plots.error();
-    s.radars = *radars;
-    s.plots = *plots;
-    return s;
-  }();
-  return sample;
-}
+using test::paper_sample;
+using test::Sample;
 
 // The service's options (deploy/radbias-service.yaml), with a window short
 // enough that evictions happen in the sample's 900 s.

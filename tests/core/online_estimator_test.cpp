@@ -7,6 +7,7 @@
 #include <limits>
 #include <vector>
 
+#include "paper_sample.h"
 #include "radbias/estimator.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/sites_yaml.h"
@@ -17,24 +18,8 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-struct Sample {
-  std::vector<Radar> radars;
-  std::vector<Plot> plots;
-};
-
-const Sample& paper_sample() {
-  static const Sample sample = [] {
-    Sample s;
-    auto radars = io::read_sites_yaml("samples/paper-two-radar/sites.yaml");
-    EXPECT_TRUE(radars.ok()) << radars.error();
-    auto plots = io::read_plots_csv("samples/paper-two-radar/plots.csv", *radars);
-    EXPECT_TRUE(plots.ok()) << plots.error();
-    s.radars = *radars;
-    s.plots = *plots;
-    return s;
-  }();
-  return sample;
-}
+using test::paper_sample;
+using test::Sample;
 
 OnlineEstimatorOptions service_like_options() {
   OnlineEstimatorOptions options;

@@ -56,21 +56,10 @@ const std::string kSample = kSource + "/samples/paper-two-radar";
 
 // The service's configuration for a test: loopback, its domain, fast solves.
 std::string write_service_config(const ScratchDir& dir, int domain_id, double feed_silence_s) {
-  const std::string path = dir.file("service.yaml");
-  std::ofstream(path) << "estimator_id: e2e-" << domain_id << "\n"
-                      << "domain_id: " << domain_id << "\n"
-                      << "qos_file: " << kQos << "\n"
-                      << "participant_profile: " << kLoopback << "\n"
-                      << "log_level: debug\n"
-                      << "estimator:\n"
-                      << "  deg_kind: scaled\n"
-                      << "  min_deg: 1.0e-3\n"
-                      << "  min_observations: 300\n"
-                      << "  solve_period_s: 30\n"
-                      << "  stale_after_s: 30\n"
-                      << "feed_silence_s: " << feed_silence_s << "\n"
-                      << "status_period_s: 0.5\n";
-  return path;
+  return service_test::write_service_config(
+      dir, {.estimator_id = "e2e-" + std::to_string(domain_id),
+            .domain_id = domain_id,
+            .feed_silence_s = feed_silence_s});
 }
 
 std::unique_ptr<Process> start_service(const ScratchDir& dir, int domain_id,

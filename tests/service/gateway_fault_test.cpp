@@ -27,22 +27,13 @@ const std::string kSample = kSource + "/samples/paper-two-radar";
 
 std::string write_config(const ScratchDir& dir, int domain_id, double radar_silence_s,
                          double feed_silence_s, double stale_after_s) {
-  const std::string path = dir.file("service.yaml");
-  std::ofstream(path) << "estimator_id: fault-" << domain_id << "\n"
-                      << "domain_id: " << domain_id << "\n"
-                      << "qos_file: " << kQos << "\n"
-                      << "participant_profile: " << kLoopback << "\n"
-                      << "log_level: debug\n"
-                      << "estimator:\n"
-                      << "  deg_kind: scaled\n"
-                      << "  min_deg: 1.0e-3\n"
-                      << "  min_observations: 300\n"
-                      << "  solve_period_s: 30\n"
-                      << "  stale_after_s: " << stale_after_s << "\n"
-                      << "radar_silence_s: " << radar_silence_s << "\n"
-                      << "feed_silence_s: " << feed_silence_s << "\n"
-                      << "status_period_s: 0.2\n";
-  return path;
+  return write_service_config(
+      dir, {.estimator_id = "fault-" + std::to_string(domain_id),
+            .domain_id = domain_id,
+            .stale_after_s = stale_after_s,
+            .feed_silence_s = feed_silence_s,
+            .status_period_s = 0.2,
+            .extra_yaml = "radar_silence_s: " + std::to_string(radar_silence_s) + "\n"});
 }
 
 std::unique_ptr<Process> start_replay(const ScratchDir& dir, int domain_id, const std::string& log,

@@ -26,24 +26,13 @@ const std::string kScenario = kSource + "/scenarios/paper-two-radar.yaml";
 const std::string kSeed = "3";  // see dds_end_to_end_test.cpp: within 1.3 sigma of the truth
 
 std::string write_config(const ScratchDir& dir, int domain_id, double feed_silence_s) {
-  const std::string path = dir.file("service.yaml");
-  std::ofstream(path) << "estimator_id: restart-" << domain_id << "\n"
-                      << "domain_id: " << domain_id << "\n"
-                      << "qos_file: " << kQos << "\n"
-                      << "participant_profile: " << kLoopback << "\n"
-                      << "log_level: debug\n"
-                      << "estimator:\n"
-                      << "  deg_kind: scaled\n"
-                      << "  min_deg: 1.0e-3\n"
-                      << "  min_observations: 300\n"
-                      << "  solve_period_s: 30\n"
-                      << "  stale_after_s: 30\n"
-                      << "feed_silence_s: " << feed_silence_s << "\n"
-                      << "status_period_s: 0.5\n"
-                      << "persistence:\n"
-                      << "  file: state.snapshot\n"  // relative to the configuration
-                      << "  period_s: 0.5\n";
-  return path;
+  return write_service_config(dir, {.estimator_id = "restart-" + std::to_string(domain_id),
+                                    .domain_id = domain_id,
+                                    .feed_silence_s = feed_silence_s,
+                                    .extra_yaml =
+                                        "persistence:\n"
+                                        "  file: state.snapshot\n"  // relative to the configuration
+                                        "  period_s: 0.5\n"});
 }
 
 std::unique_ptr<Process> start_service(const ScratchDir& dir, const std::string& config,

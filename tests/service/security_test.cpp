@@ -42,6 +42,7 @@ using service_test::kQos;
 using service_test::kSource;
 using service_test::Process;
 using service_test::read_text;
+using service_test::write_service_config;
 using service_test::ScratchDir;
 using testing::run_command;
 
@@ -106,23 +107,13 @@ std::vector<std::string> join(std::vector<std::string> a, const std::vector<std:
 
 // A secured service on the domain: fast solves, 3 s to feed silence.
 std::unique_ptr<Process> start_service(const ScratchDir& dir, int domain) {
-  const std::string config = dir.file("service.yaml");
-  std::ofstream(config) << "estimator_id: secured-" << domain << "\n"
-                        << "domain_id: " << domain << "\n"
-                        << "qos_file: " << kQos << "\n"
-                        << "participant_profile: " << kLoopback << "\n"
-                        << "log_level: debug\n"
-                        << "security:\n"
-                        << "  dir: " << Credentials::get().ours() << "\n"
-                        << "  identity: service\n"
-                        << "estimator:\n"
-                        << "  deg_kind: scaled\n"
-                        << "  min_deg: 1.0e-3\n"
-                        << "  min_observations: 300\n"
-                        << "  solve_period_s: 30\n"
-                        << "  stale_after_s: 30\n"
-                        << "feed_silence_s: 3\n"
-                        << "status_period_s: 0.5\n";
+  const std::string config = write_service_config(
+      dir, {.estimator_id = "secured-" + std::to_string(domain),
+            .domain_id = domain,
+            .feed_silence_s = 3.0,
+            .extra_yaml = "security:\n"
+                          "  dir: " + Credentials::get().ours() + "\n"
+                          "  identity: service\n"});
   return std::make_unique<Process>("radbias-service",
                                    std::vector<std::string>{RADBIAS_SERVICE, "--config", config},
                                    dir.file("service.log"));

@@ -60,6 +60,38 @@ class ScratchDir {
   fs::path path_;
 };
 
+// A service configuration for a test: loopback, its own domain, the
+// deployment's estimator settings (deploy/radbias-service.yaml) with solves
+// every 30 s of measurement time.
+struct TestServiceConfig {
+  std::string estimator_id{};  // key of its radbias/status
+  int domain_id = 0;
+  double stale_after_s = 30.0;
+  double feed_silence_s = 30.0;
+  double status_period_s = 0.5;
+  std::string extra_yaml{};  // more top-level keys (security, persistence, ...), lines ending in \n
+};
+
+// Writes `config` as DIR/service.yaml and returns its path.
+inline std::string write_service_config(const ScratchDir& dir, const TestServiceConfig& config) {
+  const std::string path = dir.file("service.yaml");
+  std::ofstream(path) << "estimator_id: " << config.estimator_id << "\n"
+                      << "domain_id: " << config.domain_id << "\n"
+                      << "qos_file: " << kQos << "\n"
+                      << "participant_profile: " << kLoopback << "\n"
+                      << "log_level: debug\n"
+                      << "estimator:\n"
+                      << "  deg_kind: scaled\n"
+                      << "  min_deg: 1.0e-3\n"
+                      << "  min_observations: 300\n"
+                      << "  solve_period_s: 30\n"
+                      << "  stale_after_s: " << config.stale_after_s << "\n"
+                      << "feed_silence_s: " << config.feed_silence_s << "\n"
+                      << "status_period_s: " << config.status_period_s << "\n"
+                      << config.extra_yaml;
+  return path;
+}
+
 inline std::string read_text(const std::string& path) {
   std::ifstream in(path);
   std::stringstream text;
