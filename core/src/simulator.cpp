@@ -272,11 +272,17 @@ std::vector<double> beam_crossing_times(const RadarModel& model, const Simulated
   // between crossings (one scan) turns its azimuth by far less than pi.
   double unwrapped_rad = azimuth_rad(begin_s);
   // The first m with a crossing at or after begin_s: f is increasing.
-  auto m =
-      static_cast<long long>(std::ceil((begin_s - phase_s) / period_s - unwrapped_rad / kTwoPi));
+  const double first = std::ceil((begin_s - phase_s) / period_s - unwrapped_rad / kTwoPi);
   // A target circling the site changes the count by one per circle; the cap
   // only keeps a pathological path from looping for ever.
-  const auto max_crossings = static_cast<long long>(2.0 * (end_s - begin_s) / period_s) + 16;
+  const double crossings = 2.0 * (end_s - begin_s) / period_s + 16.0;
+  // Scan counts beyond 2^53 are no longer whole numbers in a double (and
+  // beyond 2^63 not a long long): times and phases the scenario reader
+  // refuses (scenarios/README.md); such a radar of a Scenario built in code
+  // sees nothing rather than overflowing.
+  if (!(std::abs(first) < 0x1p53) || !(crossings < 0x1p53)) return times_s;
+  auto m = static_cast<long long>(first);
+  const auto max_crossings = static_cast<long long>(crossings);
   for (long long count = 0; count < max_crossings; ++count, ++m) {
     const double guess_s = phase_s + (static_cast<double>(m) + unwrapped_rad / kTwoPi) * period_s;
     double time_s = guess_s;

@@ -409,6 +409,31 @@ TEST(SimulatorTest, TargetOutOfCoverageGetsNoPlots) {
   EXPECT_EQ(seen, std::set<std::uint32_t>{3});
 }
 
+// The scenario reader refuses such a radar; one built in code sees nothing
+// (scan counts past 2^53) instead of overflowing a conversion, and the other
+// radar's plots are unchanged.
+TEST(SimulatorTest, AnAbsurdScanPhaseGivesThatRadarNoPlots) {
+  Scenario scenario;
+  scenario.duration_s = 600.0;
+  scenario.radars.push_back(make_radar(1, 45.0, 16.0, 0.0, {}));
+  scenario.radars.push_back(make_radar(2, 45.2, 16.2, 0.0, {}));
+  scenario.targets.push_back(make_target(1, 250.0, 6000.0, {{45.2, 15.5}, {45.2, 16.5}}));
+  const std::vector<SimulatedPlot> sane = simulate(scenario, 1);
+  scenario.radars[1].scan_phase_s = 1e300;
+  const std::vector<SimulatedPlot> absurd = simulate(scenario, 1);
+  std::vector<Plot> radar_1;
+  for (const SimulatedPlot& p : sane) {
+    if (p.plot.radar_id == 1) radar_1.push_back(p.plot);
+  }
+  ASSERT_FALSE(radar_1.empty());
+  ASSERT_LT(radar_1.size(), sane.size());  // radar 2 saw the target before
+  ASSERT_EQ(absurd.size(), radar_1.size());
+  for (std::size_t i = 0; i < absurd.size(); ++i) {
+    EXPECT_EQ(absurd[i].plot.radar_id, 1);
+    EXPECT_EQ(absurd[i].plot.time_s, radar_1[i].time_s);
+  }
+}
+
 TEST(SimulatorTest, SameSeedSamePlotsOtherSeedOtherNoise) {
   const Scenario scenario = test_scenario();
   const std::vector<SimulatedPlot> a = simulate(scenario, 42);
