@@ -394,14 +394,7 @@ void EstimatorService::restore_snapshot() {
   }
   if (snapshot->epoch_ns) epoch_ = wire::MeasurementEpoch::day_of(*snapshot->epoch_ns);
   for (const io::FeedSnapshot& f : snapshot->feeds) {
-    Feed& feed = feeds_[f.radar_id];
-    feed.plots = f.plots;
-    feed.gaps = f.gaps;
-    feed.missing = f.missing;
-    feed.repeats = f.repeats;
-    feed.last_sequence = f.last_sequence;
-    feed.last_plot_time_ns = f.last_plot_time_ns;
-    feed.writer_changes = f.writer_changes;
+    static_cast<io::FeedSnapshot&>(feeds_[f.radar_id]) = f;
     plots_taken_ += static_cast<std::int64_t>(f.plots);  // EstimatorStatus.plots_received goes on
   }
   snapshot_mark_ = std::make_tuple(estimator_.counters().plots_received,
@@ -425,15 +418,8 @@ void EstimatorService::take_snapshot() {
   snapshot.written_wall_ns = wall_now_ns();
   if (epoch_) snapshot.epoch_ns = epoch_->epoch_ns();
   for (const auto& [radar_id, feed] : feeds_) {
-    io::FeedSnapshot f;
+    io::FeedSnapshot f = feed;  // the counters, without the writer
     f.radar_id = radar_id;
-    f.plots = feed.plots;
-    f.gaps = feed.gaps;
-    f.missing = feed.missing;
-    f.repeats = feed.repeats;
-    f.last_sequence = feed.last_sequence;
-    f.last_plot_time_ns = feed.last_plot_time_ns;
-    f.writer_changes = feed.writer_changes;
     snapshot.feeds.push_back(f);
   }
   snapshot.estimator = estimator_.export_state();

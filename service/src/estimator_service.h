@@ -59,16 +59,10 @@ class EstimatorService {
   };
 
   // The feed of one radar as received, for EstimatorStatus.
-  struct Feed {
-    std::uint64_t plots = 0;
-    std::uint64_t gaps = 0;
-    std::uint64_t missing = 0;
-    std::uint64_t repeats = 0;
-    std::optional<std::uint64_t> last_sequence;
-    std::int64_t last_plot_time_ns = 0;
-    // Gateway restarts: its plots came from another writer than the last
-    // ones; the new writer's sequence numbers start their own count.
-    std::uint64_t writer_changes = 0;
+  // The counters are what a snapshot keeps (io::FeedSnapshot: plots, gaps,
+  // missing, repeats, last sequence and plot time, writer changes — a new
+  // writer's sequence numbers start their own count); the writer is not.
+  struct Feed : io::FeedSnapshot {
     std::optional<eprosima::fastrtps::rtps::GUID_t> writer;
   };
 
