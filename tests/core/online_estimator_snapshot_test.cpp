@@ -22,12 +22,7 @@ using test::Sample;
 // The service's options (deploy/radbias-service.yaml), with a window short
 // enough that evictions happen in the sample's 900 s.
 OnlineEstimatorOptions service_options() {
-  OnlineEstimatorOptions options;
-  options.estimator.method = EstimationMethod::kWls;
-  options.estimator.deg_kind = DegKind::kScaled;
-  options.min_deg = 1e-3;
-  options.min_observations = 300;
-  options.solve_period_s = 30.0;
+  OnlineEstimatorOptions options = test::service_like_options();
   options.window_s = 600.0;
   return options;
 }

@@ -21,15 +21,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 using test::paper_sample;
 using test::Sample;
 
-OnlineEstimatorOptions service_like_options() {
-  OnlineEstimatorOptions options;
-  options.estimator.method = EstimationMethod::kWls;
-  options.estimator.deg_kind = DegKind::kScaled;
-  options.min_deg = 1e-3;
-  options.min_observations = 300;
-  options.solve_period_s = 30.0;
-  return options;
-}
+using test::service_like_options;
 
 OnlineEstimator make_estimator(const OnlineEstimatorOptions& options,
                                const std::vector<Radar>& radars) {
