@@ -160,6 +160,58 @@
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
+    <!-- radbias/plot_batches: the plots of radbias/plots, up to 512 a sample.
+         Reliable, volatile, KEEP_ALL with at most 64 unacknowledged batches
+         (32,768 plots) per radar: a writer that gets that far ahead of a
+         reader waits in write() (up to max_blocking_time, then write fails
+         with a timeout) instead of overwriting what is not yet delivered, so
+         the flow control is DDS's own and a fast gateway needs no explicit
+         waits. The service's reader passes the back-pressure on: while its
+         hand-over queue is full it takes nothing more, its history fills, and
+         the writer waits. The heartbeat is 20 ms: batches are few (200 a
+         second at 100,000 plots/s), and a writer waiting for room should
+         learn of it quickly. -->
+    <data_writer profile_name="radbias_plot_batches_writer">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>65536</max_samples>
+          <max_instances>1024</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>1</sec></max_blocking_time>
+        </reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod>
+      </times>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="radbias_plot_batches_reader">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>65536</max_samples>
+          <max_instances>1024</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+
     <!-- radbias/biases: reliable, transient-local, keep-last 1 per radar, so that
          a late subscriber gets the current correction at once. -->
     <data_writer profile_name="radbias_biases_writer">

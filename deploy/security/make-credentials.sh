@@ -268,12 +268,12 @@ rules_of() {
   case "$1" in
     service)
       topics_xml publish radbias/biases radbias/status
-      topics_xml subscribe radbias/plots radbias/sites
+      topics_xml subscribe radbias/plots radbias/plot_batches radbias/sites
       ;;
-    gateway) topics_xml publish radbias/plots radbias/sites ;;
+    gateway) topics_xml publish radbias/plots radbias/plot_batches radbias/sites ;;
     subscriber) topics_xml subscribe radbias/biases radbias/status ;;
     bench)
-      topics_xml publish radbias/plots radbias/sites
+      topics_xml publish radbias/plots radbias/plot_batches radbias/sites
       topics_xml subscribe radbias/biases radbias/status
       ;;
     *) die "unknown role '$1'" ;;

@@ -39,7 +39,7 @@ Result<bool> load_profiles_once(const std::string& path) {
   return true;
 }
 
-const char* kTopicStems[] = {"sites", "plots", "biases", "status"};
+const char* kTopicStems[kTopicCount] = {"sites", "plots", "biases", "status", "plot_batches"};
 
 // The participant properties that turn on Fast DDS's builtin security
 // plugins (Fast DDS manual, "Security"). Paths become absolute file://
@@ -122,6 +122,8 @@ const char* topic_name(Topic topic) {
       return "radbias/biases";
     case Topic::kStatus:
       return "radbias/status";
+    case Topic::kPlotBatches:
+      return "radbias/plot_batches";
   }
   return "";
 }
@@ -199,8 +201,9 @@ Result<std::unique_ptr<Bus>> Bus::join(const BusOptions& options) {
       dds::TypeSupport(new RadarPlotPubSubType()),
       dds::TypeSupport(new BiasEstimatePubSubType()),
       dds::TypeSupport(new EstimatorStatusPubSubType()),
+      dds::TypeSupport(new RadarPlotBatchPubSubType()),
   };
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < kTopicCount; ++i) {
     const Topic which = static_cast<Topic>(i);
     if (types[i].register_type(bus->participant_) != ReturnCode_t::RETCODE_OK) {
       return Failure::failure("cannot register type " + types[i].get_type_name());

@@ -42,7 +42,8 @@ void EstimatorService::HandOver<T>::on_data_available(dds::DataReader* reader) {
   });
 }
 
-void EstimatorService::PlotHandOver::on_data_available(dds::DataReader* reader) {
+template <>
+void EstimatorService::PlotHandOver<RadarPlot>::on_data_available(dds::DataReader* reader) {
   bus::take_in_writer_order<RadarPlot>(
       reader, [this](RadarPlot&& plot, const eprosima::fastrtps::rtps::GUID_t& writer) {
         ++*taken_;
@@ -50,7 +51,19 @@ void EstimatorService::PlotHandOver::on_data_available(dds::DataReader* reader) 
       });
 }
 
-void EstimatorService::PlotHandOver::on_subscription_matched(
+template <>
+void EstimatorService::PlotHandOver<RadarPlotBatch>::on_data_available(dds::DataReader* reader) {
+  bus::take_in_writer_order<RadarPlotBatch>(
+      reader, [this](RadarPlotBatch&& batch, const eprosima::fastrtps::rtps::GUID_t& writer) {
+        const auto plots = static_cast<std::int64_t>(batch.plots().size());
+        *taken_ += plots;
+        // Fails only once the service stops: what it held is not processed.
+        if (!queue_->push_waiting(ReceivedBatch{std::move(batch), writer})) *dropped_ += plots;
+      });
+}
+
+template <typename T>
+void EstimatorService::PlotHandOver<T>::on_subscription_matched(
     dds::DataReader*, const dds::SubscriptionMatchedStatus& status) {
   if (status.current_count_change >= 0) return;
   WriterLost lost;
@@ -93,6 +106,16 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
                                                   dds::StatusMask::data_available()
                                                       << dds::StatusMask::subscription_matched());
   if (!plot_reader) return Failure::failure(plot_reader.error());
+  auto batch_reader = service->bus_->create_reader(
+      bus::Topic::kPlotBatches, &service->batch_listener_,
+      dds::StatusMask::data_available() << dds::StatusMask::subscription_matched());
+  if (!batch_reader && config.security.enabled()) {
+    // Credentials issued before radbias/plot_batches existed grant only
+    // radbias/plots: the service goes on without batches.
+    service->log_->warn("{}; plots are taken from radbias/plots only", batch_reader.error());
+  } else if (!batch_reader) {
+    return Failure::failure(batch_reader.error());
+  }
 
   service->log_->info(
       "estimator '{}' joined DDS domain {} (profile {}, QoS {}); {} configured radar(s), sites "
@@ -118,6 +141,7 @@ EstimatorService::EstimatorService(const ServiceConfig& config, std::shared_ptr<
       queue_(config.max_queued_samples),
       site_listener_(&queue_, &sites_taken_, &sites_dropped_),
       plot_listener_(&queue_, &plots_taken_, &plots_dropped_),
+      batch_listener_(&queue_, &plots_taken_, &plots_dropped_),
       rejection_log_(config.log_interval_s) {}
 
 EstimatorService::~EstimatorService() {
@@ -145,13 +169,20 @@ void EstimatorService::run() {
   while (!stopping_) {
     const std::vector<Sample> batch = queue_.pop_all(kIdleWait);
     bool plots_arrived = false;
+    const Clock::time_point arrived = Clock::now();
     for (const Sample& sample : batch) {
       if (const auto* site = std::get_if<RadarSite>(&sample)) {
         handle_site(*site);
       } else if (const auto* received = std::get_if<ReceivedPlot>(&sample)) {
-        note_writer(*received);
+        note_writer(received->plot.radar_id(), received->writer, arrived);
         handle_plot(received->plot);
         plots_arrived = true;
+      } else if (const auto* plots = std::get_if<ReceivedBatch>(&sample)) {
+        for (const RadarPlot& plot : plots->batch.plots()) {
+          note_writer(plot.radar_id(), plots->writer, arrived);
+          handle_plot(plot);
+          plots_arrived = true;
+        }
       } else {
         handle_writer_lost(std::get<WriterLost>(sample));
       }
@@ -456,13 +487,14 @@ void EstimatorService::write_snapshots() {
   }
 }
 
-void EstimatorService::note_writer(const ReceivedPlot& received) {
-  const std::uint16_t radar_id = received.plot.radar_id();
-  writer_radars_[received.writer].insert(radar_id);
-  radar_last_wall_[radar_id] = Clock::now();
+void EstimatorService::note_writer(std::uint16_t radar_id,
+                                   const eprosima::fastrtps::rtps::GUID_t& writer,
+                                   Clock::time_point now) {
+  writer_radars_[writer].insert(radar_id);
+  radar_last_wall_[radar_id] = now;
   radars_marked_silent_.erase(radar_id);
   Feed& feed = feeds_[radar_id];
-  if (feed.writer && *feed.writer != received.writer) {
+  if (feed.writer && *feed.writer != writer) {
     // A gateway that came back is a new writer whose sequence numbers start
     // again: counted once here, not as repeats from now on.
     ++feed.writer_changes;
@@ -472,7 +504,7 @@ void EstimatorService::note_writer(const ReceivedPlot& received) {
         "start a new count",
         radar_id, feed.writer_changes);
   }
-  feed.writer = received.writer;
+  feed.writer = writer;
 }
 
 void EstimatorService::handle_writer_lost(const WriterLost& lost) {

@@ -66,8 +66,13 @@ class EstimatorService {
     std::optional<eprosima::fastrtps::rtps::GUID_t> writer;
   };
 
-  // The plots reader's listener: queues each plot with its writer, and a
-  // writer's departure (unmatched) as an event; the service thread does the rest.
+  // The listener of radbias/plots (T = RadarPlot) and of radbias/plot_batches
+  // (T = RadarPlotBatch): queues each sample with its writer, and a writer's
+  // departure (unmatched) as an event; the service thread does the rest. A
+  // plot that meets a full queue is dropped (counted: queue full); a batch waits
+  // for room, which holds back the reader and, through its KEEP_ALL history,
+  // the writer (deploy/radbias-qos.xml): batches are never dropped.
+  template <typename T>
   class PlotHandOver : public eprosima::fastdds::dds::DataReaderListener {
    public:
     PlotHandOver(SampleQueue* queue, std::atomic<std::int64_t>* taken,
@@ -94,8 +99,10 @@ class EstimatorService {
   // service thread pays; encoding and the file are the writer's.
   void take_snapshot();
   void write_snapshots();
-  // Notes the writer of a plot (gateway restarts), its wall-clock arrival.
-  void note_writer(const ReceivedPlot& received);
+  // Notes the writer of a plot of radar_id (gateway restarts) and the plot's
+  // wall-clock arrival `now`.
+  void note_writer(std::uint16_t radar_id, const eprosima::fastrtps::rtps::GUID_t& writer,
+                   std::chrono::steady_clock::time_point now);
   void handle_writer_lost(const WriterLost& lost);
   void check_radar_silence(std::chrono::steady_clock::time_point now);
   void handle_site(const RadarSite& site);
@@ -113,7 +120,8 @@ class EstimatorService {
   std::atomic<std::int64_t> sites_dropped_{0};
   std::atomic<std::int64_t> plots_dropped_{0};  // queue full
   HandOver<RadarSite> site_listener_;
-  PlotHandOver plot_listener_;
+  PlotHandOver<RadarPlot> plot_listener_;
+  PlotHandOver<RadarPlotBatch> batch_listener_;
   // Declared after the listeners: the bus (and its readers) goes first.
   std::unique_ptr<bus::Bus> bus_;
   eprosima::fastdds::dds::DataWriter* bias_writer_ = nullptr;

@@ -56,10 +56,10 @@ const std::string kSample = kSource + "/samples/paper-two-radar";
 
 // The service's configuration for a test: loopback, its domain, fast solves.
 std::string write_service_config(const ScratchDir& dir, int domain_id, double feed_silence_s) {
-  return service_test::write_service_config(
-      dir, {.estimator_id = "e2e-" + std::to_string(domain_id),
-            .domain_id = domain_id,
-            .feed_silence_s = feed_silence_s});
+  return service_test::write_service_config(dir,
+                                            {.estimator_id = "e2e-" + std::to_string(domain_id),
+                                             .domain_id = domain_id,
+                                             .feed_silence_s = feed_silence_s});
 }
 
 std::unique_ptr<Process> start_service(const ScratchDir& dir, int domain_id,
@@ -197,6 +197,60 @@ TEST(DdsEndToEnd, APaperScenarioReplayedFastConvergesWithinThreeSigmaOfTheTruth)
   // SIGTERM shuts the service down cleanly.
   EXPECT_EQ(service->terminate(10s), 0) << service->describe();
   EXPECT_NE(service->output().find("SIGTERM: shutting down"), std::string::npos);
+}
+
+// Plots in batches (radbias/plot_batches) at full speed, into a service whose
+// hand-over queue holds only two batches: the batches wait for room (the
+// KEEP_ALL writer waits in write()) instead of being dropped, and the service
+// ends on the offline estimate of every plot sent. With the queue's ordinary
+// drop-when-full, a replay at full speed loses plots here (queue full).
+TEST(DdsEndToEnd, BatchesAtFullSpeedIntoASmallQueueWaitAndLoseNothing) {
+  constexpr int kDomain = 47;
+  ScratchDir dir;
+  Subscriber subscriber(kDomain);
+  ASSERT_TRUE(subscriber.error().empty()) << subscriber.error();
+  Process service(
+      "radbias-service",
+      {RADBIAS_SERVICE, "--config",
+       service_test::write_service_config(dir, {.estimator_id = "e2e-" + std::to_string(kDomain),
+                                                .domain_id = kDomain,
+                                                .feed_silence_s = 3.0,
+                                                .extra_yaml = "max_queued_samples: 256\n"})},
+      dir.file("service.log"));
+  ASSERT_TRUE(service.started());
+  auto replay =
+      start_replay(dir, kDomain,
+                   {"--scenario", kScenario, "--seed", kSeed, "--rate", "max", "--batch", "128",
+                    "--record", dir.file("sent"), "--wait-readers", "1", "--linger-s", "0.5"});
+  ASSERT_EQ(replay->wait_exit(40s), 0) << replay->describe() << service.describe();
+  EXPECT_NE(replay->output().find("batches of up to 128 on radbias/plot_batches"),
+            std::string::npos)
+      << replay->output();
+
+  ASSERT_TRUE(subscriber.wait_until(both_final, 20s)) << subscriber.summary() << service.describe();
+  const Estimate offline =
+      offline_estimate(dir.file("sent/sites.yaml"), dir.file("sent/plots.csv"));
+  const std::uint64_t sent = offline.sync.plots;
+  ASSERT_GT(sent, 3000u);
+  ASSERT_TRUE(subscriber.wait_until(
+      [sent](const Subscriber& s) {
+        if (!s.status() || !s.status()->feed_silent()) return false;
+        std::uint64_t missing = 0, processed = 0;
+        for (const RadarFeed& feed : s.status()->radars()) {
+          missing += feed.plots_missing() + feed.sequence_repeats();
+          processed += feed.plots_received();
+        }
+        return s.status()->plots_received() == sent && processed == sent &&
+               s.status()->plots_rejected() == 0 && missing == 0;
+      },
+      5s))
+      << subscriber.summary();
+  for (const std::uint16_t radar : {1, 2}) {
+    const auto final_estimate = subscriber.latest(radar);
+    ASSERT_TRUE(final_estimate.has_value());
+    expect_same_as_offline(*final_estimate, offline);
+  }
+  EXPECT_EQ(service.terminate(10s), 0) << service.describe();
 }
 
 TEST(DdsEndToEnd, ALateSubscriberGetsTheCurrentEstimateAtOnce) {

@@ -42,8 +42,8 @@ using service_test::kQos;
 using service_test::kSource;
 using service_test::Process;
 using service_test::read_text;
-using service_test::write_service_config;
 using service_test::ScratchDir;
+using service_test::write_service_config;
 using testing::run_command;
 
 const std::string kScenario = kSource + "/scenarios/paper-two-radar.yaml";
@@ -107,13 +107,15 @@ std::vector<std::string> join(std::vector<std::string> a, const std::vector<std:
 
 // A secured service on the domain: fast solves, 3 s to feed silence.
 std::unique_ptr<Process> start_service(const ScratchDir& dir, int domain) {
-  const std::string config = write_service_config(
-      dir, {.estimator_id = "secured-" + std::to_string(domain),
-            .domain_id = domain,
-            .feed_silence_s = 3.0,
-            .extra_yaml = "security:\n"
-                          "  dir: " + Credentials::get().ours() + "\n"
-                          "  identity: service\n"});
+  const std::string config =
+      write_service_config(dir, {.estimator_id = "secured-" + std::to_string(domain),
+                                 .domain_id = domain,
+                                 .feed_silence_s = 3.0,
+                                 .extra_yaml = "security:\n"
+                                               "  dir: " +
+                                               Credentials::get().ours() +
+                                               "\n"
+                                               "  identity: service\n"});
   return std::make_unique<Process>("radbias-service",
                                    std::vector<std::string>{RADBIAS_SERVICE, "--config", config},
                                    dir.file("service.log"));
@@ -204,13 +206,16 @@ TEST_F(Security, TheSecuredPipelineConvergesWithinThreeSigmaOfTheTruth) {
   ASSERT_TRUE(eventually([&] { return !lines_of(*echo, "radbias/status").empty(); }, 20s))
       << service->describe() << echo->describe();
 
+  // In batches: a gateway's permissions grant radbias/plot_batches too.
   Process replay("replay",
                  join(join({RADBIAS_REPLAY, "--scenario", kScenario, "--seed", kSeed, "--rate",
-                            "300", "--wait-readers", "1", "--linger-s", "0.5"},
+                            "300", "--batch", "64", "--wait-readers", "1", "--linger-s", "0.5"},
                            bus_args(kDomain)),
                       security_args(ours(), "gateway-1")),
                  dir.file("replay.log"));
   ASSERT_EQ(replay.wait_exit(40s), 0) << replay.describe() << service->describe();
+  EXPECT_NE(replay.output().find("on radbias/plot_batches"), std::string::npos)
+      << replay.describe();
   ASSERT_TRUE(eventually([&] { return both_final(*echo); }, 20s))
       << echo->describe() << service->describe();
 

@@ -43,6 +43,30 @@ TEST(ThroughputCli, OneLowRateWithoutLoss) {
   fs::remove(json);
 }
 
+TEST(ThroughputCli, InBatchesEveryPlotIsProcessed) {
+  const fs::path json = fs::temp_directory_path() / "radbias_throughput_cli_batch_test.json";
+  const CommandResult r = run(kThroughput + " --service " + RADBIAS_SERVICE +
+                              " --domain 62 --radars 2 --targets 50 --rates 20000 --step-s 2 "
+                              "--batch 64 --fail-on-loss --json " +
+                              json.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream in(json);
+  const nlohmann::json result = nlohmann::json::parse(in);
+  EXPECT_EQ(result["batch"].get<int>(), 64);
+  EXPECT_GT(result["batches_written"].get<std::uint64_t>(), 0u) << result.dump(2);
+  ASSERT_EQ(result["steps"].size(), 1u) << result.dump(2);
+  const nlohmann::json& step = result["steps"][0];
+  EXPECT_TRUE(step["lossless"].get<bool>()) << step.dump(2);
+  EXPECT_TRUE(step["drained"].get<bool>()) << step.dump(2);
+  EXPECT_GT(step["plots_sent"].get<std::uint64_t>(), 0u);
+  EXPECT_EQ(step["plots_processed"], step["plots_sent"]) << step.dump(2);
+  // Fewer samples than plots: they went in batches.
+  EXPECT_LT(result["batches_written"].get<std::uint64_t>(),
+            step["plots_sent"].get<std::uint64_t>() / 4)
+      << result.dump(2);
+  fs::remove(json);
+}
+
 TEST(ThroughputCli, RefusesBadInputWithAClearMessage) {
   CommandResult r = run(kThroughput + " --rates 10k");
   EXPECT_NE(r.status, 0) << r.out;
@@ -51,6 +75,9 @@ TEST(ThroughputCli, RefusesBadInputWithAClearMessage) {
   EXPECT_NE(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("/nonexistent/radbias-service: no such service binary"), std::string::npos)
       << r.out;
+  r = run(kThroughput + " --batch 513");
+  EXPECT_NE(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("--batch"), std::string::npos) << r.out;
 }
 
 }  // namespace

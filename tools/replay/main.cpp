@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "../common/bus_options.h"
+#include "../common/plot_batcher.h"
 #include "radbias/idl/bus.h"
 #include "radbias/idl/wire.h"
 #include "radbias/io/json_output.h"
@@ -61,6 +62,10 @@ struct ReplayArgs {
   // radar's plots from first_sequence.
   double from_s = 0.0;
   std::uint64_t first_sequence = 0;
+  // 0: one plot per sample on radbias/plots; N: up to N plots per sample on
+  // radbias/plot_batches, a batch spanning at most batch_span_s.
+  int batch = 0;
+  double batch_span_s = 0.5;
 };
 
 struct Traffic {
@@ -174,8 +179,11 @@ int run(const ReplayArgs& args) {
   if (!bus) return fail(bus.error());
   auto site_writer = (*bus)->create_writer(radbias::bus::Topic::kSites);
   if (!site_writer) return fail(site_writer.error());
-  auto plot_writer = (*bus)->create_writer(radbias::bus::Topic::kPlots);
+  const bool batched = args.batch > 0;
+  auto plot_writer = (*bus)->create_writer(batched ? radbias::bus::Topic::kPlotBatches
+                                                   : radbias::bus::Topic::kPlots);
   if (!plot_writer) return fail(plot_writer.error());
+  radbias::tools::PlotBatcher batcher(*plot_writer, args.batch, args.batch_span_s);
 
   for (const Radar& radar : traffic->radars) {
     radbias::RadarSite site = radbias::wire::site_from_radar(radar);
@@ -186,9 +194,11 @@ int run(const ReplayArgs& args) {
     if (!wait_for_readers(*plot_writer, args.wait_readers, args.wait_timeout_s) ||
         !wait_for_readers(*site_writer, args.wait_readers, args.wait_timeout_s)) {
       if (g_interrupted) return fail("interrupted");
-      return fail("no reader of radbias/plots and radbias/sites matched within " +
-                  std::to_string(args.wait_timeout_s) + " s on DDS domain " +
-                  std::to_string(args.bus.domain_id) +
+      return fail(std::string("no reader of ") +
+                  radbias::bus::topic_name(batched ? radbias::bus::Topic::kPlotBatches
+                                                   : radbias::bus::Topic::kPlots) +
+                  " and radbias/sites matched within " + std::to_string(args.wait_timeout_s) +
+                  " s on DDS domain " + std::to_string(args.bus.domain_id) +
                   " (is radbias-service running there?); --wait-readers 0 sends regardless");
     }
     // The sites first: a plot of a radar whose site has not arrived is rejected.
@@ -197,7 +207,11 @@ int run(const ReplayArgs& args) {
 
   std::cerr << "radbias-replay: " << traffic->plots.size() << " plots of " << traffic->radars.size()
             << " radars on DDS domain " << args.bus.domain_id << ", rate "
-            << (*rate == 0.0 ? std::string("max") : args.rate_text) << "\n";
+            << (*rate == 0.0 ? std::string("max") : args.rate_text)
+            << (batched ? ", batches of up to " + std::to_string(args.batch) + " on " +
+                              radbias::bus::topic_name(radbias::bus::Topic::kPlotBatches)
+                        : std::string())
+            << "\n";
   std::map<std::uint16_t, std::uint64_t> sequence;
   std::vector<Plot> sent;
   sent.reserve(traffic->plots.size());
@@ -209,9 +223,17 @@ int run(const ReplayArgs& args) {
     if (*rate > 0.0) {
       const auto due = start + std::chrono::duration_cast<Clock::duration>(
                                    std::chrono::duration<double>((plot.time_s - first_s) / *rate));
-      std::this_thread::sleep_until(due);
+      // Batches gather what falls due within 2 ms (what a gateway gathers
+      // between two writes); what is due goes out before the pause.
+      if (!batched) {
+        std::this_thread::sleep_until(due);
+      } else if (due > Clock::now() + std::chrono::milliseconds(2)) {
+        if (auto flushed = batcher.flush(); !flushed) return fail(flushed.error());
+        std::this_thread::sleep_until(due);
+      }
     }
-    if (++since_acknowledgement >= kPlotsPerAcknowledgement) {
+    // Batches need no explicit wait: their writer is KEEP_ALL and waits in write().
+    if (!batched && ++since_acknowledgement >= kPlotsPerAcknowledgement) {
       (*plot_writer)->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
       since_acknowledgement = 0;
     }
@@ -220,16 +242,23 @@ int run(const ReplayArgs& args) {
     const std::int64_t time_ns = *file_ns + shift_ns;
     auto next = sequence.try_emplace(plot.radar_id, args.first_sequence).first;
     radbias::RadarPlot wire = radbias::wire::plot_to_wire(plot, next->second++, time_ns);
-    if (!(*plot_writer)->write(&wire)) {
+    if (batched) {
+      if (auto added = batcher.add(wire, plot.time_s); !added) return fail(added.error());
+    } else if (!(*plot_writer)->write(&wire)) {
       return fail("cannot write a plot of radar " + std::to_string(plot.radar_id));
     }
     Plot as_sent = plot;
     as_sent.time_s = static_cast<double>(time_ns) * 1e-9;
     sent.push_back(as_sent);
   }
+  if (batched) {
+    if (auto flushed = batcher.flush(); !flushed) return fail(flushed.error());
+  }
   (*plot_writer)->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
   const double elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
   std::cerr << "radbias-replay: sent " << sent.size() << " plots in " << elapsed_s << " s"
+            << (batched ? " in " + std::to_string(batcher.batches_written()) + " batches"
+                        : std::string())
             << (g_interrupted ? " (interrupted)" : "") << "\n";
   if (!args.record_dir.empty()) {
     if (auto recorded = record(args.record_dir, *traffic, sent); !recorded) {
@@ -288,6 +317,16 @@ int main(int argc, char** argv) {
   app.add_option("--from-s", args.from_s,
                  "start this many seconds into the traffic (a gateway that comes back mid-run)")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--batch", args.batch,
+                 "0: one plot per sample on radbias/plots; N (1-512): up to N plots of a radar "
+                 "per sample on radbias/plot_batches")
+      ->check(CLI::Range(0, radbias::tools::kMaxBatchPlots))
+      ->capture_default_str();
+  app.add_option("--batch-span-s", args.batch_span_s,
+                 "a batch holds at most this much measurement time (keep it well inside the "
+                 "service's reorder window)")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--first-sequence", args.first_sequence,
                  "sequence number of each radar's first plot sent")

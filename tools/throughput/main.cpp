@@ -35,6 +35,7 @@
 #include <thread>
 #include <vector>
 
+#include "../common/plot_batcher.h"
 #include "radbias/idl/bus.h"
 #include "radbias/idl/wire.h"
 #include "radbias/simulator.h"
@@ -66,7 +67,10 @@ struct Args {
   std::uint64_t seed = 1;
   int sample_every = 20;
   int ack_every = 0;  // 0: 900 per radar (the plots history keeps 1000 per radar)
+  int batch = 0;      // 0: radbias/plots; N: up to N plots a sample on radbias/plot_batches
+  double batch_span_s = 0.5;
   double drain_timeout_s = 10.0;
+  double max_drain_s = 0.5;  // a step is kept up with if the service is done this soon
   double start_timeout_s = 15.0;
   double solve_period_s = 10.0;
   double window_s = 120.0;
@@ -409,7 +413,8 @@ class LatencyMeter : public dds::DataReaderListener {
 
 // The service's cumulative counters, as one status states them.
 struct Counters {
-  std::uint64_t received = 0;
+  std::uint64_t received = 0;   // taken from DDS (EstimatorStatus.plots_received)
+  std::uint64_t processed = 0;  // through the estimator (sum of RadarFeed.plots_received)
   std::uint64_t rejected = 0;
   std::uint64_t queue_full = 0;
   std::uint64_t gaps = 0;
@@ -427,6 +432,7 @@ Counters counters_of(const std::optional<radbias::EstimatorStatus>& status) {
     if (r.reason() == "queue full") c.queue_full = r.count();
   }
   for (const radbias::RadarFeed& feed : status->radars()) {
+    c.processed += feed.plots_received();
     c.gaps += feed.sequence_gaps();
     c.missing += feed.plots_missing();
   }
@@ -450,6 +456,8 @@ struct StepResult {
   std::uint64_t ack_timeouts = 0;
   Counters delta;  // the service's counters over the step
   bool drained = false;
+  double drain_s = 0.0;  // from the last plot sent until the service had processed every plot
+  bool kept_up = false;  // drained within max_drain_s
   bool lossless = false;
   std::size_t latency_samples = 0;
   std::size_t latency_unmatched = 0;
@@ -477,11 +485,14 @@ nlohmann::json to_json(const StepResult& r) {
           {"achieved_rate_plots_per_s", r.achieved_rate_per_s},
           {"ack_timeouts", r.ack_timeouts},
           {"plots_received", r.delta.received},
+          {"plots_processed", r.delta.processed},
           {"plots_rejected", r.delta.rejected},
           {"plots_queue_full", r.delta.queue_full},
           {"sequence_gaps", r.delta.gaps},
           {"plots_missing", r.delta.missing},
           {"drained", r.drained},
+          {"drain_s", number_or_null(r.drain_s)},
+          {"kept_up", r.kept_up},
           {"lossless", r.lossless},
           {"estimates_computed", r.delta.estimates},
           {"observations_held", r.delta.observations_held},
@@ -503,21 +514,21 @@ nlohmann::json to_json(const StepResult& r) {
 }
 
 void print_table(const std::vector<StepResult>& results) {
-  std::printf("%9s %9s %8s %8s %6s %5s %7s %5s %8s %8s %8s %6s %6s %6s %7s %6s\n", "target/s",
-              "sent/s", "sent", "received", "reject", "gaps", "missing", "loss", "p50 ms", "p90 ms",
-              "p99 ms", "solves", "cpu %", "thr %", "rss MiB", "tool %");
+  std::printf("%9s %9s %8s %8s %6s %5s %7s %5s %7s %8s %8s %8s %6s %6s %6s %7s %6s\n", "target/s",
+              "sent/s", "sent", "received", "reject", "gaps", "missing", "loss", "drain s",
+              "p50 ms", "p90 ms", "p99 ms", "solves", "cpu %", "thr %", "rss MiB", "tool %");
   for (const StepResult& r : results) {
+    const char* loss = !r.lossless ? "YES" : !r.kept_up ? "lag" : r.rate_reached ? "no" : "no*";
     std::printf(
-        "%9.0f %9.0f %8llu %8llu %6llu %5llu %7llu %5s %8.1f %8.1f %8.1f %6llu %6.0f %6.0f %7.1f "
-        "%6.0f\n",
+        "%9.0f %9.0f %8llu %8llu %6llu %5llu %7llu %5s %7.2f %8.1f %8.1f %8.1f %6llu %6.0f %6.0f "
+        "%7.1f %6.0f\n",
         r.target_rate_per_s, r.achieved_rate_per_s, static_cast<unsigned long long>(r.sent),
         static_cast<unsigned long long>(r.delta.received),
         static_cast<unsigned long long>(r.delta.rejected),
         static_cast<unsigned long long>(r.delta.gaps),
-        static_cast<unsigned long long>(r.delta.missing),
-        r.lossless ? (r.rate_reached ? "no" : "no*") : "YES", r.latency_p50_ms, r.latency_p90_ms,
-        r.latency_p99_ms, static_cast<unsigned long long>(r.delta.estimates), r.service_cpu_percent,
-        r.busiest_thread_cpu_percent, r.service_rss_mib, r.tool_cpu_percent);
+        static_cast<unsigned long long>(r.delta.missing), loss, r.drain_s, r.latency_p50_ms,
+        r.latency_p90_ms, r.latency_p99_ms, static_cast<unsigned long long>(r.delta.estimates),
+        r.service_cpu_percent, r.busiest_thread_cpu_percent, r.service_rss_mib, r.tool_cpu_percent);
   }
 }
 
@@ -621,8 +632,11 @@ int run(const Args& args) {
   if (!bias_reader) return fail(bias_reader.error());
   auto site_writer = (*bus)->create_writer(radbias::bus::Topic::kSites);
   if (!site_writer) return fail(site_writer.error());
-  auto plot_writer = (*bus)->create_writer(radbias::bus::Topic::kPlots);
+  const bool batched = args.batch > 0;
+  auto plot_writer = (*bus)->create_writer(batched ? radbias::bus::Topic::kPlotBatches
+                                                   : radbias::bus::Topic::kPlots);
   if (!plot_writer) return fail(plot_writer.error());
+  radbias::tools::PlotBatcher batcher(*plot_writer, args.batch, args.batch_span_s);
 
   const Clock::time_point start_deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(
@@ -669,9 +683,18 @@ int run(const Args& args) {
           step_start + std::chrono::duration_cast<Clock::duration>(
                            std::chrono::duration<double>(static_cast<double>(i) / rate_per_s));
       const Clock::time_point now = Clock::now();
-      if (due > now + 200us) std::this_thread::sleep_until(due);
+      // Batches are paced in steps of 2 ms (what a gateway gathers between
+      // two writes), single plots in steps of 0.2 ms.
+      if (due > now + (batched ? 2000us : 200us)) {
+        // What is due goes before the pause: batching adds no delay of its own.
+        if (batched) {
+          if (auto flushed = batcher.flush(); !flushed) return fail(flushed.error());
+        }
+        std::this_thread::sleep_until(due);
+      }
       if ((i & 255) == 0 && now > send_deadline) break;
-      if (++since_ack >= ack_every) {
+      // Batches need no explicit wait: their writer is KEEP_ALL and waits in write().
+      if (!batched && ++since_ack >= ack_every) {
         if ((*plot_writer)->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0)) !=
             ReturnCode_t::RETCODE_OK) {
           ++r.ack_timeouts;
@@ -682,32 +705,45 @@ int run(const Args& args) {
       if (i % static_cast<std::uint64_t>(args.sample_every) == 0) {
         latency.add(plot.radar_id(), plot.time_ns(), Clock::now());
       }
-      if (!(*plot_writer)->write(&plot)) return fail("cannot write a plot");
+      if (batched) {
+        if (auto added = batcher.add(plot, 1e-9 * static_cast<double>(plot.time_ns())); !added) {
+          return service_failed(added.error());
+        }
+      } else if (!(*plot_writer)->write(&plot)) {
+        return fail("cannot write a plot");
+      }
       ++r.sent;
+    }
+    if (batched) {
+      if (auto flushed = batcher.flush(); !flushed) return service_failed(flushed.error());
     }
     r.send_s = std::chrono::duration<double>(Clock::now() - step_start).count();
     r.achieved_rate_per_s = static_cast<double>(r.sent) / r.send_s;
     r.rate_reached = r.achieved_rate_per_s >= 0.95 * rate_per_s;
     total_sent += r.sent;
+    const Clock::time_point send_end = Clock::now();
     (*plot_writer)->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
-    // Drain: until the service has counted every plot sent, or the timeout.
+    // Drain: until the service has put every plot sent through its estimator
+    // (not only taken it from DDS into its queue), or the timeout.
     const Clock::time_point drain_deadline =
         Clock::now() + std::chrono::duration_cast<Clock::duration>(
                            std::chrono::duration<double>(args.drain_timeout_s));
-    const std::uint64_t expected = before.received + r.sent;
-    const auto status = status_listener.wait(
-        drain_deadline, [&](const auto& s) { return counters_of(s).received >= expected; });
+    const std::uint64_t expected = before.processed + r.sent;
+    status_listener.wait(drain_deadline,
+                         [&](const auto& s) { return counters_of(s).processed >= expected; });
+    r.drain_s = std::chrono::duration<double>(Clock::now() - send_end).count();
     if (!child.running()) return service_failed("the service died during the step");
     std::this_thread::sleep_for(300ms);  // one more status period: its last solve
     const Counters after = counters_of(status_listener.latest());
-    r.drained = after.received >= expected;
-    r.delta = {after.received - before.received,
-               after.rejected - before.rejected,
-               after.queue_full - before.queue_full,
-               after.gaps - before.gaps,
-               after.missing - before.missing,
-               after.estimates - before.estimates,
-               after.observations_held};
+    r.drained = after.processed >= expected;
+    if (!r.drained) r.drain_s = std::nan("");
+    r.kept_up = r.drained && r.drain_s <= args.max_drain_s;
+    r.delta = {after.received - before.received,   after.processed - before.processed,
+               after.rejected - before.rejected,   after.queue_full - before.queue_full,
+               after.gaps - before.gaps,           after.missing - before.missing,
+               after.estimates - before.estimates, after.observations_held};
+    // Plots still queued at the end of the drain are not lost, only late:
+    // that step did not keep up.
     r.lossless = r.delta.received == r.sent && r.delta.rejected == 0 && r.delta.gaps == 0 &&
                  r.delta.missing == 0;
     before = after;
@@ -753,17 +789,20 @@ int run(const Args& args) {
   print_table(results);
   std::optional<double> sustained;
   for (const StepResult& r : results) {
-    if (r.lossless) sustained = std::max(sustained.value_or(0.0), r.achieved_rate_per_s);
+    if (r.lossless && r.kept_up) {
+      sustained = std::max(sustained.value_or(0.0), r.achieved_rate_per_s);
+    }
   }
   const bool any_loss =
       std::any_of(results.begin(), results.end(), [](const StepResult& r) { return !r.lossless; });
   if (sustained) {
     std::printf(
-        "sustained: %.0f plots/s with no loss (%d radars, %d targets; no*: lossless but below "
-        "95 %% of its target rate)\n",
-        *sustained, args.radars, args.targets);
+        "sustained: %.0f plots/s with no loss, kept up with (%d radars, %d targets; no*: "
+        "lossless but below 95 %% of its target rate; lag: lossless, but the service needed "
+        "more than %.1f s after the last plot to process them all)\n",
+        *sustained, args.radars, args.targets, args.max_drain_s);
   } else {
-    std::printf("sustained: none (every step lost plots)\n");
+    std::printf("sustained: none (every step lost plots or fell behind)\n");
   }
   if (!args.json_path.empty()) {
     nlohmann::json out = {
@@ -773,7 +812,11 @@ int run(const Args& args) {
         {"domain_id", args.domain_id},
         {"solve_period_s", args.solve_period_s},
         {"window_s", args.window_s},
-        {"ack_every", ack_every},
+        {"ack_every", batched ? nlohmann::json(nullptr) : nlohmann::json(ack_every)},
+        {"batch", args.batch},
+        {"batch_span_s", args.batch_span_s},
+        {"batches_written", batcher.batches_written()},
+        {"batch_write_waits", batcher.write_waits()},
         {"sample_every", args.sample_every},
         {"sustained_plots_per_s", sustained ? nlohmann::json(*sustained) : nlohmann::json(nullptr)},
         {"steps", nlohmann::json::array()}};
@@ -833,6 +876,20 @@ int main(int argc, char** argv) {
   app.add_option("--ack-every", args.ack_every,
                  "wait for the service's acknowledgement every k plots (0: 900 per radar)")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--batch", args.batch,
+                 "0: one plot per sample on radbias/plots; N (1-512): up to N plots of a radar "
+                 "per sample on radbias/plot_batches (no --ack-every: that writer waits itself)")
+      ->check(CLI::Range(0, radbias::tools::kMaxBatchPlots))
+      ->capture_default_str();
+  app.add_option("--batch-span-s", args.batch_span_s,
+                 "a batch holds at most this much measurement time")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--max-drain-s", args.max_drain_s,
+                 "a step is kept up with if the service has processed every plot this soon "
+                 "after the last one was sent")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--drain-timeout-s", args.drain_timeout_s,
                  "after a step, wait at most this long for the service to count every plot")

@@ -1,7 +1,8 @@
 // The DDS entities every radbias program shares: a DomainParticipant joined
 // with the QoS profiles of deploy/radbias-qos.xml and the four topics of
 // interfaces.md section 1. Readers and writers are created from the
-// profiles, so the QoS lives in one place, the XML file.
+// profiles, so the QoS lives in one place, the XML file. radbias/plot_batches
+// (the plots of radbias/plots, many to a sample) extends the contract's four.
 #pragma once
 
 #include <algorithm>
@@ -26,9 +27,11 @@
 
 namespace radbias::bus {
 
-enum class Topic { kSites, kPlots, kBiases, kStatus };
+enum class Topic { kSites, kPlots, kBiases, kStatus, kPlotBatches };
+inline constexpr int kTopicCount = 5;
 
-// "radbias/sites", "radbias/plots", "radbias/biases", "radbias/status".
+// "radbias/sites", "radbias/plots", "radbias/biases", "radbias/status",
+// "radbias/plot_batches".
 const char* topic_name(Topic topic);
 // The profile names of deploy/radbias-qos.xml: radbias_<topic>_writer and
 // radbias_<topic>_reader.
@@ -109,7 +112,7 @@ class Bus {
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
-  eprosima::fastdds::dds::Topic* topics_[4] = {nullptr, nullptr, nullptr, nullptr};
+  eprosima::fastdds::dds::Topic* topics_[kTopicCount] = {};
 };
 
 // Takes every available sample of `reader` and hands each valid one to
