@@ -1,6 +1,12 @@
 #include "radbias/estimator.h"
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
 #include <unordered_map>
 #include <utility>
@@ -11,6 +17,28 @@
 
 namespace radbias {
 namespace {
+
+// 2^20 observations are about 330 MB of address space.
+constexpr std::size_t kMaxReservedObservations = std::size_t{1} << 20;
+
+// Asks the kernel to back the whole 2 MiB pages inside [data, data + bytes)
+// with huge pages (transparent huge pages in madvise mode): a buffer of many
+// MB filled once then takes a page fault per 2 MiB instead of per 4 KiB. A
+// hint only; nothing depends on it being taken.
+void advise_huge_pages(void* data, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
+  const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t first = (begin + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t last = (begin + bytes) & ~(kHugePage - 1);
+  if (data != nullptr && last > first) {
+    madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+  }
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
 
 std::vector<RadarBias> biases_of(const Eigen::VectorXd& x, const BiasLayout& layout) {
   std::vector<RadarBias> biases;
@@ -70,6 +98,14 @@ Result<std::vector<Observation>> form_observations(
   Synchroniser synchroniser(std::move(models), layout, options);
   if (!correction.empty()) synchroniser.set_correction(correction);
   std::vector<Observation> observations;
+  // A plot pairs with at most one track of each other radar. Reserving that
+  // bound (up to twice the plots, and at most kMaxReservedObservations)
+  // spares the copies and first touches of repeated doubling; only
+  // address space is reserved, pages are touched as they fill.
+  const std::size_t bound =
+      plots.size() * std::min<std::size_t>(2, radars.empty() ? 0 : radars.size() - 1);
+  observations.reserve(std::min(bound, kMaxReservedObservations));
+  advise_huge_pages(observations.data(), observations.capacity() * sizeof(Observation));
   for (std::size_t k = 0; k < plots.size(); ++k) {
     const Plot& plot = plots[k];
     const auto it = index_of.find(plot.radar_id);

@@ -6,7 +6,10 @@ namespace radbias {
 
 double wrap_azimuth(double azimuth_rad) {
   constexpr double kTwoPi = 2.0 * kPi;
-  double wrapped = std::fmod(azimuth_rad, kTwoPi);
+  // Within one turn (every value of atan2, most corrected angles) fmod
+  // returns its argument exactly; skip its cost there.
+  double wrapped =
+      azimuth_rad > -kTwoPi && azimuth_rad < kTwoPi ? azimuth_rad : std::fmod(azimuth_rad, kTwoPi);
   if (wrapped < 0.0) wrapped += kTwoPi;
   // fmod of a tiny negative number can round up to exactly 2 pi.
   if (wrapped >= kTwoPi) wrapped = 0.0;

@@ -3,9 +3,11 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
-#include <map>
+#include <unordered_map>
 #include <utility>
+#include <vector>
 
 #include "radbias/normal_equations.h"
 
@@ -15,15 +17,19 @@ namespace {
 // LDLT of the equilibrated matrix S = D^-1/2 A D^-1/2 (D = diag A): the bias
 // components differ by ten orders of magnitude in SI units, and equilibration
 // keeps the factorisation accurate.
+template <typename Matrix = Eigen::MatrixXd>
 class EquilibratedLdlt {
  public:
-  explicit EquilibratedLdlt(const Eigen::MatrixXd& a) {
-    const Eigen::VectorXd d = a.diagonal();
+  using Vector = Eigen::Matrix<double, Matrix::RowsAtCompileTime, 1, Eigen::ColMajor,
+                               Matrix::MaxRowsAtCompileTime, 1>;
+
+  explicit EquilibratedLdlt(const Matrix& a) {
+    const Vector d = a.diagonal();
     if (!a.allFinite() || (d.array() <= 0.0).any()) return;
     scale_ = d.array().rsqrt();
     ldlt_.compute(scale_.asDiagonal() * a * scale_.asDiagonal());
     if (ldlt_.info() != Eigen::Success) return;
-    const Eigen::VectorXd pivots = ldlt_.vectorD();
+    const Vector pivots = ldlt_.vectorD();
     const double tolerance = static_cast<double>(a.rows()) *
                              std::numeric_limits<double>::epsilon() * pivots.cwiseAbs().maxCoeff();
     ok_ = pivots.minCoeff() > tolerance;
@@ -31,14 +37,23 @@ class EquilibratedLdlt {
 
   bool ok() const { return ok_; }
 
-  Eigen::MatrixXd solve(const Eigen::MatrixXd& rhs) const {
+  template <typename Rhs>
+  Rhs solve(const Rhs& rhs) const {
     return scale_.asDiagonal() * ldlt_.solve(scale_.asDiagonal() * rhs);
   }
 
  private:
-  Eigen::VectorXd scale_;
-  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
+  Vector scale_;
+  Eigen::LDLT<Matrix> ldlt_;
   bool ok_ = false;
+};
+
+struct ClusterKeyHash {
+  std::size_t operator()(const std::pair<std::uint32_t, long long>& key) const {
+    // Unsigned: wraps instead of overflowing.
+    return std::hash<unsigned long long>()(
+        static_cast<unsigned long long>(key.second) * 1000003ULL + key.first);
+  }
 };
 
 constexpr double kLongestBucket_s = 120.0;
@@ -49,7 +64,7 @@ constexpr double kClustersPerParameter = 4.0;
 // summed time span of the targets' observations, within [30, 120] s.
 double automatic_bucket_s(const std::vector<Observation>& observations,
                           const std::vector<bool>& used, int parameters) {
-  std::map<std::uint32_t, std::pair<double, double>> span_s;
+  std::unordered_map<std::uint32_t, std::pair<double, double>> span_s;
   for (std::size_t k = 0; k < observations.size(); ++k) {
     if (!used.empty() && !used[k]) continue;
     const Observation& obs = observations[k];
@@ -57,8 +72,13 @@ double automatic_bucket_s(const std::vector<Observation>& observations,
     it->second.first = std::min(it->second.first, obs.time_s);
     it->second.second = std::max(it->second.second, obs.time_s);
   }
+  // Summed in target order, so that the bucket does not depend on hashing.
+  std::vector<std::pair<std::uint32_t, double>> spans;
+  spans.reserve(span_s.size());
+  for (const auto& [target, span] : span_s) spans.emplace_back(target, span.second - span.first);
+  std::sort(spans.begin(), spans.end());
   double total_s = 0.0;
-  for (const auto& [target, span] : span_s) total_s += span.second - span.first;
+  for (const auto& [target, span] : spans) total_s += span;
   return std::clamp(total_s / (kClustersPerParameter * parameters), kShortestBucket_s,
                     kLongestBucket_s);
 }
@@ -79,7 +99,7 @@ std::string to_string(CovarianceKind kind) {
 
 Result<Eigen::MatrixXd> solve_normal_equations(const Eigen::MatrixXd& a,
                                                const Eigen::MatrixXd& rhs) {
-  const EquilibratedLdlt ldlt(a);
+  const EquilibratedLdlt<> ldlt(a);
   if (!ldlt.ok()) {
     return Result<Eigen::MatrixXd>::failure(
         "the normal matrix is not positive definite: the biases are not observable from these "
@@ -88,51 +108,71 @@ Result<Eigen::MatrixXd> solve_normal_equations(const Eigen::MatrixXd& a,
   return ldlt.solve(rhs);
 }
 
-Result<WlsSolution> solve_wls(const std::vector<Observation>& observations,
-                              const std::vector<bool>& used, const BiasLayout& layout,
-                              const WlsOptions& options) {
-  const int p = layout.size();
-  auto is_used = [&](std::size_t k) { return used.empty() || used[k]; };
+namespace {
 
-  NormalEquations normal(layout);
+// solve_wls on Matrix (p x p) and Vector (p) types: fixed sizes for the
+// common layouts keep the per-observation and per-cluster work off the heap.
+template <typename Matrix, typename Vector>
+Result<WlsSolution> solve_wls_sized(const std::vector<Observation>& observations,
+                                    const std::vector<bool>& used, const BiasLayout& layout,
+                                    const WlsOptions& options) {
+  const int p = layout.size();
+  const int q = layout.per_radar();
+  auto is_used = [&](std::size_t k) { return used.empty() || used[k]; };
+  // sign * H_k^T Q_k r into score (the b part of add_contribution).
+  auto add_score = [&](const Observation& obs, const Eigen::Vector3d& r, Vector* score) {
+    const Eigen::Vector3d qr = obs.weight * r;
+    score->segment(layout.offset(obs.radar_a), q) += obs.h_a.leftCols(q).transpose() * qr;
+    score->segment(layout.offset(obs.radar_b), q) -= obs.h_b.leftCols(q).transpose() * qr;
+  };
+
+  Matrix a = Matrix::Zero(p, p);
+  Vector b = Vector::Zero(p);
+  int count = 0;
   for (std::size_t k = 0; k < observations.size(); ++k) {
-    if (is_used(k)) normal.add(observations[k]);
+    if (!is_used(k)) continue;
+    add_information(observations[k], layout, 1.0, &a);
+    add_score(observations[k], observations[k].z_m, &b);
+    ++count;
   }
   WlsSolution solution;
-  solution.observations = normal.count();
-  const EquilibratedLdlt ldlt(normal.a());
+  solution.observations = count;
+  const EquilibratedLdlt<Matrix> ldlt(a);
   if (!ldlt.ok()) {
     return Result<WlsSolution>::failure(
-        "the normal matrix of " + std::to_string(normal.count()) +
+        "the normal matrix of " + std::to_string(count) +
         " observations is not positive definite: the biases are not observable");
   }
-  solution.x = ldlt.solve(normal.b());
-  solution.inverse_normal = ldlt.solve(Eigen::MatrixXd::Identity(p, p));
+  const Vector x = ldlt.solve(b);
+  solution.x = x;
+  solution.inverse_normal = ldlt.solve(Matrix(Matrix::Identity(p, p)));
 
   solution.cluster_bucket_s = options.cluster_bucket_s > 0.0
                                   ? options.cluster_bucket_s
                                   : automatic_bucket_s(observations, used, p);
   // Per cluster (one target over one time bucket, all radar pairs): its
   // information C_c and its score G_c = sum H_k^T Q_k r_k at the solution.
-  std::map<std::pair<std::uint32_t, long long>, int> cluster_index;
-  std::vector<Eigen::MatrixXd> information;
-  std::vector<Eigen::VectorXd> score;
+  // Clusters are numbered in order of first appearance; the map only finds them.
+  std::unordered_map<std::pair<std::uint32_t, long long>, int, ClusterKeyHash> cluster_index;
+  std::vector<Matrix> information;
+  std::vector<Vector> score;
   for (std::size_t k = 0; k < observations.size(); ++k) {
     if (!is_used(k)) continue;
     const Observation& obs = observations[k];
-    const Eigen::Vector3d residual = obs.z_m - obs.predict(solution.x, layout);
+    const Eigen::Vector3d residual =
+        obs.z_m - (obs.h_a.leftCols(q) * x.segment(layout.offset(obs.radar_a), q) -
+                   obs.h_b.leftCols(q) * x.segment(layout.offset(obs.radar_b), q));
     solution.chi_square += residual.dot(obs.weight * residual);
     const auto key = std::make_pair(
         obs.target_id, static_cast<long long>(std::floor(obs.time_s / solution.cluster_bucket_s)));
     const auto [it, inserted] =
         cluster_index.try_emplace(key, static_cast<int>(information.size()));
     if (inserted) {
-      information.push_back(Eigen::MatrixXd::Zero(p, p));
-      score.push_back(Eigen::VectorXd::Zero(p));
+      information.push_back(Matrix::Zero(p, p));
+      score.push_back(Vector::Zero(p));
     }
-    Observation at_residual = obs;
-    at_residual.z_m = residual;
-    add_contribution(at_residual, layout, 1.0, &information[it->second], &score[it->second]);
+    add_information(obs, layout, 1.0, &information[it->second]);
+    add_score(obs, residual, &score[it->second]);
   }
   const int dof = 3 * solution.observations - p;
   solution.chi_square_normalised = dof > 0 ? solution.chi_square / dof : 0.0;
@@ -142,14 +182,14 @@ Result<WlsSolution> solve_wls(const std::vector<Observation>& observations,
   // of the estimate when cluster c is left out.
   const double min_clusters = options.min_clusters_per_parameter * p;
   bool jackknife_ok = solution.clusters >= min_clusters && solution.clusters > 1;
-  Eigen::MatrixXd jackknife = Eigen::MatrixXd::Zero(p, p);
+  Matrix jackknife = Matrix::Zero(p, p);
   for (int c = 0; jackknife_ok && c < solution.clusters; ++c) {
-    const EquilibratedLdlt without(normal.a() - information[c]);
+    const EquilibratedLdlt<Matrix> without(Matrix(a - information[c]));
     if (!without.ok()) {
       jackknife_ok = false;  // one cluster carries information no other has
       break;
     }
-    const Eigen::VectorXd shift = without.solve(score[c]);
+    const Vector shift = without.solve(score[c]);
     jackknife += shift * shift.transpose();
   }
   if (jackknife_ok) {
@@ -161,6 +201,26 @@ Result<WlsSolution> solve_wls(const std::vector<Observation>& observations,
     solution.covariance_kind = CovarianceKind::kInverseNormal;
   }
   return solution;
+}
+
+}  // namespace
+
+Result<WlsSolution> solve_wls(const std::vector<Observation>& observations,
+                              const std::vector<bool>& used, const BiasLayout& layout,
+                              const WlsOptions& options) {
+  switch (layout.size()) {
+    case 6:
+      return solve_wls_sized<Eigen::Matrix<double, 6, 6>, Eigen::Matrix<double, 6, 1>>(
+          observations, used, layout, options);
+    case 9:
+      return solve_wls_sized<Eigen::Matrix<double, 9, 9>, Eigen::Matrix<double, 9, 1>>(
+          observations, used, layout, options);
+    case 12:
+      return solve_wls_sized<Eigen::Matrix<double, 12, 12>, Eigen::Matrix<double, 12, 1>>(
+          observations, used, layout, options);
+    default:
+      return solve_wls_sized<Eigen::MatrixXd, Eigen::VectorXd>(observations, used, layout, options);
+  }
 }
 
 }  // namespace radbias

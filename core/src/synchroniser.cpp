@@ -59,19 +59,28 @@ void Synchroniser::add_plot(int radar_index, const Plot& measured, std::vector<O
   }
   if (paired) ++counters_.plots_paired;
 
-  auto [it, inserted] = tracks_.try_emplace(
-      {radar_index, plot.target_id},
-      TrackState{
-          ConstantVelocityTrack(options_.acceleration_psd_m2ps3, options_.initial_speed_sigma_mps),
-          {},
-          {}});
+  // Looked up before emplacing: the state of a new track is built only when
+  // there is none yet.
+  auto it = tracks_.find({radar_index, plot.target_id});
+  const bool inserted = it == tracks_.end();
+  if (inserted) {
+    it = tracks_
+             .try_emplace({radar_index, plot.target_id},
+                          TrackState{ConstantVelocityTrack(options_.acceleration_psd_m2ps3,
+                                                           options_.initial_speed_sigma_mps),
+                                     {},
+                                     {}})
+             .first;
+  }
   TrackState& track = it->second;
   if (!inserted && t < track.filter.last_time_s()) {
     ++counters_.out_of_order;
     return;
   }
-  const Eigen::Vector3d position = radar.position_ecef(plot.measurement);
-  const Eigen::Matrix3d covariance = radar.position_covariance(plot.measurement);
+  // position_covariance(m) is J Sigma J^T with this J: one conversion for both.
+  Eigen::Matrix3d jacobian;
+  const Eigen::Vector3d position = radar.position_ecef(plot.measurement, &jacobian);
+  const Eigen::Matrix3d covariance = jacobian * radar.noise_covariance() * jacobian.transpose();
   bool manoeuvre = false;
   // From the third plot on the filter predicts from an estimated velocity.
   if (track.filter.plot_count() >= 2) {

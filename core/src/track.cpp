@@ -19,19 +19,26 @@ ConstantVelocityTrack::ConstantVelocityTrack(double acceleration_psd_m2ps3,
       initial_speed_sigma_mps_(initial_speed_sigma_mps) {}
 
 void ConstantVelocityTrack::propagate(double dt_s, Vector6d* state, Matrix6d* covariance) const {
-  Matrix6d f = Matrix6d::Identity();
-  f.topRightCorner<3, 3>() = dt_s * Eigen::Matrix3d::Identity();
+  // F = [I dt I; 0 I] applied in 3x3 blocks, P = [A B; B^T C]:
+  //   F P F^T = [A + dt (B + B^T) + dt^2 C, B + dt C; ., C] + noise.
+  // A dense 6x6 triple product would spend most of its work on the zero
+  // and identity blocks of F; the blocks are also exactly symmetric.
+  state->head<3>() += dt_s * state->tail<3>();
+  Matrix6d& p = *covariance;
+  const Eigen::Matrix3d b = p.topRightCorner<3, 3>();
+  const Eigen::Matrix3d c = p.bottomRightCorner<3, 3>();
   // Discrete white-noise-acceleration model; |dt| so that a retrodiction
   // also grows the uncertainty.
   const double t = std::abs(dt_s);
   const double q = acceleration_psd_m2ps3_;
-  Matrix6d noise = Matrix6d::Zero();
-  noise.topLeftCorner<3, 3>() = q * t * t * t / 3.0 * Eigen::Matrix3d::Identity();
-  noise.topRightCorner<3, 3>() = q * t * t / 2.0 * Eigen::Matrix3d::Identity();
-  noise.bottomLeftCorner<3, 3>() = q * t * t / 2.0 * Eigen::Matrix3d::Identity();
-  noise.bottomRightCorner<3, 3>() = q * t * Eigen::Matrix3d::Identity();
-  *state = f * *state;
-  *covariance = f * *covariance * f.transpose() + noise;
+  Eigen::Matrix3d a = p.topLeftCorner<3, 3>() + dt_s * (b + b.transpose()) + (dt_s * dt_s) * c;
+  Eigen::Matrix3d b_new = b + dt_s * c;
+  a.diagonal().array() += q * t * t * t / 3.0;
+  b_new.diagonal().array() += q * t * t / 2.0;
+  p.topLeftCorner<3, 3>() = a;
+  p.topRightCorner<3, 3>() = b_new;
+  p.bottomLeftCorner<3, 3>() = b_new.transpose();
+  p.bottomRightCorner<3, 3>().diagonal().array() += q * t;
 }
 
 void ConstantVelocityTrack::update(double time_s, const Eigen::Vector3d& position_ecef_m,
@@ -56,14 +63,32 @@ void ConstantVelocityTrack::update(double time_s, const Eigen::Vector3d& positio
   } else {
     propagate(dt_s, &state_, &covariance_);
     // Position measurement: H = [I 0]; Joseph form keeps P symmetric PSD.
-    const Eigen::Matrix3d innovation_covariance = covariance_.topLeftCorner<3, 3>() + covariance_m2;
-    const Eigen::Matrix<double, 6, 3> gain =
-        covariance_.leftCols<3>() * innovation_covariance.inverse();
-    state_ += gain * (position_ecef_m - state_.head<3>());
-    Matrix6d i_kh = Matrix6d::Identity();
-    i_kh.leftCols<3>() -= gain;
-    covariance_ = i_kh * covariance_ * i_kh.transpose() + gain * covariance_m2 * gain.transpose();
-    covariance_ = 0.5 * (covariance_ + covariance_.transpose()).eval();
+    // With P = [A B; B^T C], gain K = [K1; K2] = [A; B^T] S^-1 and R the
+    // plot covariance, (I - K H) P (I - K H)^T + K R K^T in 3x3 blocks is
+    //   [E A E^T + K1 R K1^T,  E (B - A K2^T) + K1 R K2^T;
+    //    .,  C - K2 B - B^T K2^T + K2 (A + R) K2^T]  with E = I - K1.
+    const Eigen::Matrix3d a = covariance_.topLeftCorner<3, 3>();
+    const Eigen::Matrix3d b = covariance_.topRightCorner<3, 3>();
+    const Eigen::Matrix3d c = covariance_.bottomRightCorner<3, 3>();
+    const Eigen::Matrix3d innovation_covariance = a + covariance_m2;
+    const Eigen::Matrix3d inverse = innovation_covariance.inverse();
+    const Eigen::Matrix3d k1 = a * inverse;
+    const Eigen::Matrix3d k2 = b.transpose() * inverse;
+    const Eigen::Vector3d innovation = position_ecef_m - state_.head<3>();
+    state_.head<3>() += k1 * innovation;
+    state_.tail<3>() += k2 * innovation;
+    const Eigen::Matrix3d e = Eigen::Matrix3d::Identity() - k1;
+    const Eigen::Matrix3d r_k1t = covariance_m2 * k1.transpose();
+    const Eigen::Matrix3d k2b = k2 * b;
+    Eigen::Matrix3d new_a = e * a * e.transpose() + k1 * r_k1t;
+    Eigen::Matrix3d new_c = c - k2b - k2b.transpose() + k2 * innovation_covariance * k2.transpose();
+    const Eigen::Matrix3d new_b = e * (b - a * k2.transpose()) + r_k1t.transpose() * k2.transpose();
+    new_a = 0.5 * (new_a + new_a.transpose()).eval();
+    new_c = 0.5 * (new_c + new_c.transpose()).eval();
+    covariance_.topLeftCorner<3, 3>() = new_a;
+    covariance_.topRightCorner<3, 3>() = new_b;
+    covariance_.bottomLeftCorner<3, 3>() = new_b.transpose();
+    covariance_.bottomRightCorner<3, 3>() = new_c;
   }
   last_time_s_ = time_s;
   ++plot_count_;
@@ -78,10 +103,15 @@ Eigen::Vector3d ConstantVelocityTrack::whitened_innovation(
 }
 
 TrackPrediction ConstantVelocityTrack::predict(double time_s) const {
-  Vector6d state = state_;
-  Matrix6d covariance = covariance_;
-  propagate(time_s - last_time_s_, &state, &covariance);
-  return {state.head<3>(), covariance.topLeftCorner<3, 3>()};
+  // The position block of propagate() alone: A + dt (B + B^T) + dt^2 C + q |dt|^3 / 3 I.
+  const double dt_s = time_s - last_time_s_;
+  const double t = std::abs(dt_s);
+  const Eigen::Matrix3d b = covariance_.topRightCorner<3, 3>();
+  TrackPrediction prediction{state_.head<3>() + dt_s * state_.tail<3>(),
+                             covariance_.topLeftCorner<3, 3>() + dt_s * (b + b.transpose()) +
+                                 (dt_s * dt_s) * covariance_.bottomRightCorner<3, 3>()};
+  prediction.covariance_m2.diagonal().array() += acceleration_psd_m2ps3_ * t * t * t / 3.0;
+  return prediction;
 }
 
 }  // namespace radbias

@@ -3,12 +3,13 @@
 # yardstick (tools/yardstick/estimate_numpy.py) on ~20,000 plots of three
 # radars (tools/yardstick/three-radar-20k.yaml, seed 1), each as a whole
 # process, median of N runs (default 5; `compare.sh N`). Builds nothing: run
-# from the root of the clone after the Release build into build/.
+# from the root of the clone after the Release build into build/ (or set
+# RADBIAS to the radbias of another build).
 # Prints both medians, the ratio (target: >= 30) and both estimates.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 runs=${1:-5}
-radbias=./build/tools/radbias
+radbias=${RADBIAS:-./build/tools/radbias}   # RADBIAS=path/to/radbias for another build
 numpy_py=tools/yardstick/estimate_numpy.py
 python=/usr/bin/python3   # Debian's, with numpy and yaml
 dir=$(mktemp -d)

@@ -1,5 +1,7 @@
 #include "radbias/io/plots_csv.h"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -78,27 +80,31 @@ bool parse_integer(std::string_view column, std::string_view text, std::int64_t 
   return true;
 }
 
-// Splits a row at commas; quoting is not part of the format.
-std::vector<std::string_view> split_fields(std::string_view line) {
-  std::vector<std::string_view> fields;
+// Splits a row at commas (quoting is not part of the format) into the
+// first kRequiredFields fields; returns the number of fields in the row.
+// Fixed storage: this runs once per row of recordings of millions.
+std::size_t split_fields(std::string_view line,
+                         std::array<std::string_view, kRequiredFields>* fields) {
+  std::size_t count = 0;
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    if (comma == std::string_view::npos) {
-      fields.push_back(trim(line.substr(start)));
-      return fields;
-    }
-    fields.push_back(trim(line.substr(start, comma - start)));
+    const std::string_view field =
+        comma == std::string_view::npos ? line.substr(start) : line.substr(start, comma - start);
+    if (count < kRequiredFields) (*fields)[count] = trim(field);
+    ++count;
+    if (comma == std::string_view::npos) return count;
     start = comma + 1;
   }
 }
 
 bool parse_row(std::string_view line, const std::unordered_set<std::uint16_t>& known_ids,
                Plot* plot, std::string_view* time_text, FieldError* error) {
-  const std::vector<std::string_view> fields = split_fields(line);
-  if (fields.size() < kRequiredFields) {
+  std::array<std::string_view, kRequiredFields> fields;
+  const std::size_t field_count = split_fields(line, &fields);
+  if (field_count < kRequiredFields) {
     error->reason = "expected at least " + std::to_string(kRequiredFields) + " fields, got " +
-                    std::to_string(fields.size()) + " (" + quoted(line) + ")";
+                    std::to_string(field_count) + " (" + quoted(line) + ")";
     return false;
   }
   std::int64_t radar_id = 0;
@@ -149,10 +155,25 @@ Result<std::vector<Plot>> read_plots_csv(const std::string& path,
   using R = Result<std::vector<Plot>>;
   std::ifstream file(path, std::ios::binary);
   if (!file) return R::failure(path + ": cannot open file");
-  std::ostringstream contents_stream;
-  contents_stream << file.rdbuf();
+  // Read at the size the file has (no doubling of a string stream); a
+  // stream without a size (a pipe), or what was appended since, is read on.
+  std::string contents;
+  file.seekg(0, std::ios::end);
+  const std::streamoff size = file.tellg();
+  file.seekg(0, std::ios::beg);
+  if (size > 0 && file) {
+    contents.resize(static_cast<std::size_t>(size));
+    file.read(contents.data(), size);
+    contents.resize(static_cast<std::size_t>(file.gcount()));
+  }
+  file.clear(file.rdstate() & std::ios::badbit);
+  if (!file.bad() && file.peek() != std::char_traits<char>::eof()) {
+    std::ostringstream rest;
+    rest << file.rdbuf();
+    contents += rest.view();
+  }
   if (file.bad()) return R::failure(path + ": cannot read file");
-  return parse_plots_csv(contents_stream.view(), path, known_radars);
+  return parse_plots_csv(contents, path, known_radars);
 }
 
 Result<std::vector<Plot>> parse_plots_csv(std::string_view contents, const std::string& path,
@@ -162,6 +183,8 @@ Result<std::vector<Plot>> parse_plots_csv(std::string_view contents, const std::
   for (const Radar& radar : known_radars) known_ids.insert(radar.id);
 
   std::vector<Plot> plots;
+  // One plot per line at most (after the header).
+  plots.reserve(static_cast<std::size_t>(std::count(contents.begin(), contents.end(), '\n')) + 1);
   std::string_view rest = contents;
   std::size_t line_number = 0;
   bool have_header = false;
@@ -173,13 +196,14 @@ Result<std::vector<Plot>> parse_plots_csv(std::string_view contents, const std::
     rest.remove_prefix(newline == std::string_view::npos ? rest.size() : newline + 1);
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    const std::string where = path + ":" + std::to_string(line_number) + ": ";
+    // Built only for a message: a string per row would cost more than its parse.
+    const auto where = [&] { return path + ":" + std::to_string(line_number) + ": "; };
 
     if (!have_header) {
       // Spreadsheet exports often start with a UTF-8 byte order mark.
       if (line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
       if (!is_header(line)) {
-        return R::failure(where + "expected the header '" + std::string(kHeader) + "' (got '" +
+        return R::failure(where() + "expected the header '" + std::string(kHeader) + "' (got '" +
                           quoted(line) + "')");
       }
       have_header = true;
@@ -191,10 +215,10 @@ Result<std::vector<Plot>> parse_plots_csv(std::string_view contents, const std::
     std::string_view time_text;
     FieldError error;
     if (!parse_row(line, known_ids, &plot, &time_text, &error)) {
-      return R::failure(where + error.reason);
+      return R::failure(where() + error.reason);
     }
     if (!plots.empty() && plot.time_s < previous_time_s) {
-      return R::failure(where + "time_s decreases (" + quoted(time_text) + " after " +
+      return R::failure(where() + "time_s decreases (" + quoted(time_text) + " after " +
                         quoted(previous_time_text) + ")");
     }
     previous_time_s = plot.time_s;
