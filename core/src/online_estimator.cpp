@@ -234,6 +234,7 @@ Result<OnlineEstimator::RadarChange> OnlineEstimator::set_radar(const Radar& rad
     // others stay valid. Its buffered and recent plots are measurements, which
     // the new site places anew when they are (re-)fed.
     radars_[index] = radar;
+    erase_evicted();
     std::erase_if(observations_, [index](const Observation& o) {
       return o.radar_a == index || o.radar_b == index;
     });
@@ -422,18 +423,25 @@ void OnlineEstimator::flush_silent() {
   update(/*scheduled=*/false);
 }
 
+void OnlineEstimator::erase_evicted() {
+  observations_.erase(observations_.begin(), observations_.begin() + static_cast<long>(evicted_));
+  evicted_ = 0;
+}
+
 void OnlineEstimator::evict() {
+  const std::span<const Observation> now = held();
   std::size_t drop = 0;
   if (options_.window_s > 0.0 && released_any_) {
     const double oldest_s = released_s_ - options_.window_s;
-    while (drop < observations_.size() && observations_[drop].time_s < oldest_s) ++drop;
+    while (drop < now.size() && now[drop].time_s < oldest_s) ++drop;
   }
   if (options_.max_observations > 0) {
     const std::size_t cap = static_cast<std::size_t>(options_.max_observations);
-    if (observations_.size() - drop > cap) drop = observations_.size() - cap;
+    if (now.size() - drop > cap) drop = now.size() - cap;
   }
   if (drop == 0) return;
-  observations_.erase(observations_.begin(), observations_.begin() + static_cast<long>(drop));
+  evicted_ += drop;
+  if (2 * evicted_ >= observations_.size() - evicted_) erase_evicted();
   counters_.observations_evicted += static_cast<std::int64_t>(drop);
   observations_changed_ = true;
 }
@@ -464,7 +472,8 @@ void OnlineEstimator::solve() {
   const int n = static_cast<int>(radars_.size());
   ++estimate_.solves;
   std::vector<std::vector<int>> pair_count(n, std::vector<int>(n, 0));
-  for (const Observation& o : observations_) {
+  const std::span<const Observation> window = held();
+  for (const Observation& o : window) {
     ++pair_count[o.radar_a][o.radar_b];
     ++pair_count[o.radar_b][o.radar_a];
   }
@@ -512,7 +521,7 @@ void OnlineEstimator::solve() {
   std::vector<Observation> compacted;
   const bool all_in = static_cast<int>(original.size()) == n;
   if (!all_in) {
-    for (const Observation& o : observations_) {
+    for (const Observation& o : window) {
       if (!in[o.radar_a] || !in[o.radar_b]) continue;
       Observation c = o;
       c.radar_a = compact[o.radar_a];
@@ -520,7 +529,8 @@ void OnlineEstimator::solve() {
       compacted.push_back(std::move(c));
     }
   }
-  const std::vector<Observation>& solved = all_in ? observations_ : compacted;
+  const std::span<const Observation> solved =
+      all_in ? window : std::span<const Observation>(compacted);
 
   std::vector<bool> used;
   const DegKind kind = options_.estimator.deg_kind;
@@ -529,12 +539,19 @@ void OnlineEstimator::solve() {
     used = pruned.kept;
     estimate_.deg = pruned.deg_after;
     estimate_.observations_pruned = pruned.dropped;
-  } else {
-    NormalEquations normal(layout);
-    for (const Observation& o : solved) normal.add(o);
-    estimate_.deg = observability(normal.a(), kind);
   }
   const Result<WlsSolution> solution = solve_wls(solved, used, layout, options_.estimator.wls);
+  // Without pruning, Deg is that of the solve's own normal matrix: no second
+  // pass over the window (which costs as much as the solve's).
+  if (!options_.estimator.prune) {
+    if (solution) {
+      estimate_.deg = observability(solution->normal, kind);
+    } else {
+      NormalEquations normal(layout);
+      for (const Observation& o : solved) normal.add(o);
+      estimate_.deg = observability(normal.a(), kind);
+    }
+  }
   if (!solution) {
     estimate_.message = solution.error();
     return;
@@ -602,7 +619,7 @@ void OnlineEstimator::refresh_statuses() {
 OnlineEstimator::State OnlineEstimator::export_state() const {
   State state;
   state.radars = radars_;
-  state.observations = observations_;
+  state.observations.assign(held().begin(), held().end());
   for (const BufferedPlot& buffered : recent_) state.recent_plots.push_back(buffered.plot);
   for (auto queue = reorder_; !queue.empty(); queue.pop()) {
     state.buffered_plots.push_back(queue.top().plot);
@@ -677,6 +694,7 @@ Result<bool> OnlineEstimator::restore(const State& state) {
 
   radars_ = state.radars;
   observations_ = state.observations;
+  evicted_ = 0;
   estimate_ = state.estimate;
   estimate_.deg_kind = options_.estimator.deg_kind;
   clock_started_ = state.clock_started;

@@ -24,7 +24,7 @@ using StackMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen:
 using StackVector =
     Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxStackParameters, 1>;
 
-Eigen::MatrixXd information_of(const std::vector<Observation>& observations,
+Eigen::MatrixXd information_of(std::span<const Observation> observations,
                                const BiasLayout& layout) {
   NormalEquations normal(layout);
   for (const Observation& obs : observations) normal.add(obs);
@@ -87,7 +87,7 @@ double deg_upper_bound(const Observation& obs, const BiasLayout& layout, DegKind
 
 // k: the block size of the eigen-iterations (extreme_eigen.h).
 template <typename Matrix, typename Vector, int k>
-PruneResult fast_pass(const std::vector<Observation>& observations, const BiasLayout& layout,
+PruneResult fast_pass(std::span<const Observation> observations, const BiasLayout& layout,
                       DegKind kind) {
   PruneResult result;
   result.kept.assign(observations.size(), true);
@@ -179,8 +179,8 @@ PruneResult fast_pass(const std::vector<Observation>& observations, const BiasLa
 
 }  // namespace
 
-PruneResult prune_observations(const std::vector<Observation>& observations,
-                               const BiasLayout& layout, DegKind kind) {
+PruneResult prune_observations(std::span<const Observation> observations, const BiasLayout& layout,
+                               DegKind kind) {
   // Fixed sizes for the common layouts (2, 3, 4 radars; 2 and 3 with the
   // elevation offset) let Eigen unroll the small products.
   switch (layout.size()) {
@@ -205,7 +205,7 @@ PruneResult prune_observations(const std::vector<Observation>& observations,
   return fast_pass<Eigen::MatrixXd, Eigen::VectorXd, 3>(observations, layout, kind);
 }
 
-PruneResult prune_observations_plain(const std::vector<Observation>& observations,
+PruneResult prune_observations_plain(std::span<const Observation> observations,
                                      const BiasLayout& layout, DegKind kind) {
   PruneResult result;
   result.kept.assign(observations.size(), true);

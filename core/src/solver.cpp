@@ -62,8 +62,8 @@ constexpr double kClustersPerParameter = 4.0;
 
 // The bucket that gives kClustersPerParameter clusters per unknown over the
 // summed time span of the targets' observations, within [30, 120] s.
-double automatic_bucket_s(const std::vector<Observation>& observations,
-                          const std::vector<bool>& used, int parameters) {
+double automatic_bucket_s(std::span<const Observation> observations, const std::vector<bool>& used,
+                          int parameters) {
   std::unordered_map<std::uint32_t, std::pair<double, double>> span_s;
   for (std::size_t k = 0; k < observations.size(); ++k) {
     if (!used.empty() && !used[k]) continue;
@@ -113,7 +113,7 @@ namespace {
 // solve_wls on Matrix (p x p) and Vector (p) types: fixed sizes for the
 // common layouts keep the per-observation and per-cluster work off the heap.
 template <typename Matrix, typename Vector>
-Result<WlsSolution> solve_wls_sized(const std::vector<Observation>& observations,
+Result<WlsSolution> solve_wls_sized(std::span<const Observation> observations,
                                     const std::vector<bool>& used, const BiasLayout& layout,
                                     const WlsOptions& options) {
   const int p = layout.size();
@@ -137,6 +137,7 @@ Result<WlsSolution> solve_wls_sized(const std::vector<Observation>& observations
   }
   WlsSolution solution;
   solution.observations = count;
+  solution.normal = a;
   const EquilibratedLdlt<Matrix> ldlt(a);
   if (!ldlt.ok()) {
     return Result<WlsSolution>::failure(
@@ -205,7 +206,7 @@ Result<WlsSolution> solve_wls_sized(const std::vector<Observation>& observations
 
 }  // namespace
 
-Result<WlsSolution> solve_wls(const std::vector<Observation>& observations,
+Result<WlsSolution> solve_wls(std::span<const Observation> observations,
                               const std::vector<bool>& used, const BiasLayout& layout,
                               const WlsOptions& options) {
   switch (layout.size()) {

@@ -154,7 +154,7 @@ void BM_SolveWithJackknife(benchmark::State& state) {
   state.SetComplexityN(static_cast<std::int64_t>(w.observations.size()));
 }
 
-template <PruneResult (*Prune)(const std::vector<Observation>&, const BiasLayout&, DegKind)>
+template <PruneResult (*Prune)(std::span<const Observation>, const BiasLayout&, DegKind)>
 void BM_Prune(benchmark::State& state) {
   const Workload& w = workload(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   PruneResult result;

@@ -16,6 +16,7 @@
 #include <optional>
 #include <queue>
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -208,7 +209,7 @@ class OnlineEstimator {
   const OnlineEstimate& estimate() const { return estimate_; }
   const OnlineCounters& counters() const;
   const std::vector<Radar>& radars() const { return radars_; }
-  int observations_held() const { return static_cast<int>(observations_.size()); }
+  int observations_held() const { return static_cast<int>(observations_.size() - evicted_); }
   // Tracks the synchroniser holds now, and plots remembered for the
   // duplicate check (every radar): both bounded (forget_tracks, duplicate_memory).
   int live_tracks() const { return synchroniser_->track_count(); }
@@ -255,8 +256,17 @@ class OnlineEstimator {
   std::priority_queue<BufferedPlot, std::vector<BufferedPlot>, LaterFirst> reorder_;
   std::deque<BufferedPlot> recent_;  // released plots of the last few scans
   // In release order: time order to within a scan (the synchroniser holds an
-  // observation until its track's next plot).
+  // observation until its track's next plot). The first `evicted_` have left
+  // the window; they are erased once they are half as many as those held, so
+  // that moving the window costs about two copies per observation, not a copy
+  // of the whole window per solve, for at most half a window more memory.
   std::vector<Observation> observations_;
+  std::size_t evicted_ = 0;
+  // The observations held: observations_ without the evicted ones.
+  std::span<const Observation> held() const {
+    return std::span<const Observation>(observations_).subspan(evicted_);
+  }
+  void erase_evicted();
   std::int64_t arrivals_ = 0;
   bool clock_started_ = false;
   double clock_s_ = 0.0;     // newest accepted plot

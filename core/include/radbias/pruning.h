@@ -2,6 +2,7 @@
 // drop observation m when removing its contribution raises Deg.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "radbias/observability.h"
@@ -31,12 +32,12 @@ struct PruneResult {
 // eigenvalues of M', obtained by inverse and power iteration from the
 // current vectors and certified by inertia to a relative 1e-9, or on a full
 // decomposition when those do not converge or the call is closer than 1e-8.
-PruneResult prune_observations(const std::vector<Observation>& observations,
-                               const BiasLayout& layout, DegKind kind);
+PruneResult prune_observations(std::span<const Observation> observations, const BiasLayout& layout,
+                               DegKind kind);
 
 // The plain pass: Deg(A - C_m) from a full decomposition for every m. The
 // reference that the fast pass is tested and benchmarked against.
-PruneResult prune_observations_plain(const std::vector<Observation>& observations,
+PruneResult prune_observations_plain(std::span<const Observation> observations,
                                      const BiasLayout& layout, DegKind kind);
 
 }  // namespace radbias

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,7 @@ struct WlsOptions {
 struct WlsSolution {
   Eigen::VectorXd x;               // bias state, SI, layout of BiasLayout
   Eigen::MatrixXd covariance;      // reported covariance of x (p x p)
+  Eigen::MatrixXd normal;          // A = sum H_k^T Q_k H_k over the observations used
   Eigen::MatrixXd inverse_normal;  // A^-1: the covariance if the Z_k were independent
   CovarianceKind covariance_kind = CovarianceKind::kClusterJackknife;
   int observations = 0;                // n used
@@ -51,7 +53,7 @@ struct WlsSolution {
 
 // Solves the WLS problem over the observations with used[k] true (all if used
 // is empty) and computes the covariance. Fails if A is not positive definite.
-Result<WlsSolution> solve_wls(const std::vector<Observation>& observations,
+Result<WlsSolution> solve_wls(std::span<const Observation> observations,
                               const std::vector<bool>& used, const BiasLayout& layout,
                               const WlsOptions& options = {});
 
