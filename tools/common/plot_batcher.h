@@ -2,6 +2,7 @@
 // the tools that publish plots (radbias-replay, radbias-throughput).
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -16,6 +17,21 @@ namespace radbias::tools {
 
 // The most plots in one batch: sequence<RadarPlot, 512> of the IDL.
 inline constexpr int kMaxBatchPlots = 512;
+
+// --batch N (0: one plot per sample on radbias/plots) and --batch-span-s S,
+// into *batch and *span_s; their defaults are their values.
+inline void add_batch_options(CLI::App& app, int* batch, double* span_s) {
+  app.add_option("--batch", *batch,
+                 "0: one plot per sample on radbias/plots; N (1-512): up to N plots of a radar "
+                 "per sample on radbias/plot_batches")
+      ->check(CLI::Range(0, kMaxBatchPlots))
+      ->capture_default_str();
+  app.add_option("--batch-span-s", *span_s,
+                 "a batch holds at most this much measurement time (keep it well inside the "
+                 "service's reorder window)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
 
 // A radar's batch is written when it holds max_plots, or when a plot comes
 // more than span_s of measurement time after the oldest plot waiting in any

@@ -318,16 +318,7 @@ int main(int argc, char** argv) {
                  "start this many seconds into the traffic (a gateway that comes back mid-run)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  app.add_option("--batch", args.batch,
-                 "0: one plot per sample on radbias/plots; N (1-512): up to N plots of a radar "
-                 "per sample on radbias/plot_batches")
-      ->check(CLI::Range(0, radbias::tools::kMaxBatchPlots))
-      ->capture_default_str();
-  app.add_option("--batch-span-s", args.batch_span_s,
-                 "a batch holds at most this much measurement time (keep it well inside the "
-                 "service's reorder window)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  radbias::tools::add_batch_options(app, &args.batch, &args.batch_span_s);
   app.add_option("--first-sequence", args.first_sequence,
                  "sequence number of each radar's first plot sent")
       ->capture_default_str();

@@ -877,15 +877,8 @@ int main(int argc, char** argv) {
                  "wait for the service's acknowledgement every k plots (0: 900 per radar)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  app.add_option("--batch", args.batch,
-                 "0: one plot per sample on radbias/plots; N (1-512): up to N plots of a radar "
-                 "per sample on radbias/plot_batches (no --ack-every: that writer waits itself)")
-      ->check(CLI::Range(0, radbias::tools::kMaxBatchPlots))
-      ->capture_default_str();
-  app.add_option("--batch-span-s", args.batch_span_s,
-                 "a batch holds at most this much measurement time")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  // With --batch, --ack-every does nothing: the batches writer waits itself.
+  radbias::tools::add_batch_options(app, &args.batch, &args.batch_span_s);
   app.add_option("--max-drain-s", args.max_drain_s,
                  "a step is kept up with if the service has processed every plot this soon "
                  "after the last one was sent")
