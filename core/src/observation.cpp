@@ -18,26 +18,40 @@ Eigen::MatrixXd Observation::dense_h(const BiasLayout& layout) const {
   return h;
 }
 
-Observation make_observation(const RadarModel& radar_a, int index_a, const Polar& m_a,
-                             const RadarModel& radar_b, int index_b, const Polar& m_b,
-                             const Eigen::Matrix3d& b_covariance_m2, std::uint32_t target_id,
-                             double time_s, double gain_a, double gain_b) {
+MeasuredSide measured_side(const RadarModel& radar, const Polar& m, double gain) {
+  MeasuredSide side;
+  Eigen::Matrix3d j;
+  side.position_m = radar.position_ecef(m, &j);
+  side.h = j * bias_jacobian(m, gain);
+  side.covariance_m2 = j * radar.noise_covariance() * j.transpose();
+  return side;
+}
+
+Observation make_observation(const MeasuredSide& a, int index_a, const RadarModel& radar_b,
+                             int index_b, const Polar& m_b, const Eigen::Matrix3d& b_covariance_m2,
+                             std::uint32_t target_id, double time_s, double gain_b) {
   Observation obs;
   obs.radar_a = index_a;
   obs.radar_b = index_b;
   obs.target_id = target_id;
   obs.time_s = time_s;
-  Eigen::Matrix3d j_a;
   Eigen::Matrix3d j_b;
-  obs.z_m = radar_a.position_ecef(m_a, &j_a) - radar_b.position_ecef(m_b, &j_b);
-  obs.h_a = j_a * bias_jacobian(m_a, gain_a);
+  obs.z_m = a.position_m - radar_b.position_ecef(m_b, &j_b);
+  obs.h_a = a.h;
   obs.h_b = j_b * bias_jacobian(m_b, gain_b);
   // Q_k = (J_a Sigma_a J_a^T + cov_b)^-1: a 3x3 SPD weight, not the estimate.
-  const Eigen::Matrix3d covariance =
-      j_a * radar_a.noise_covariance() * j_a.transpose() + b_covariance_m2;
+  const Eigen::Matrix3d covariance = a.covariance_m2 + b_covariance_m2;
   obs.weight = covariance.inverse();
   obs.weight = 0.5 * (obs.weight + obs.weight.transpose());
   return obs;
+}
+
+Observation make_observation(const RadarModel& radar_a, int index_a, const Polar& m_a,
+                             const RadarModel& radar_b, int index_b, const Polar& m_b,
+                             const Eigen::Matrix3d& b_covariance_m2, std::uint32_t target_id,
+                             double time_s, double gain_a, double gain_b) {
+  return make_observation(measured_side(radar_a, m_a, gain_a), index_a, radar_b, index_b, m_b,
+                          b_covariance_m2, target_id, time_s, gain_b);
 }
 
 }  // namespace radbias

@@ -37,6 +37,9 @@ void Synchroniser::add_plot(int radar_index, const Plot& measured, std::vector<O
   }
   const RadarModel& radar = radars_[radar_index];
   const double t = plot.time_s;
+  // One conversion of the plot (with its Jacobian) serves every pairing and
+  // the track update below.
+  const MeasuredSide side = measured_side(radar, plot.measurement, gain);
   bool paired = false;
   for (int other = 0; other < static_cast<int>(radars_.size()); ++other) {
     if (other == radar_index) continue;
@@ -51,9 +54,9 @@ void Synchroniser::add_plot(int radar_index, const Plot& measured, std::vector<O
     const TrackPrediction prediction = track.filter.predict(t);
     const Polar predicted = radars_[other].measure(prediction.position_ecef_m);
     const double other_gain = correction_.empty() ? 0.0 : correction_[other].range_gain;
-    track.pending.push_back(make_observation(radar, radar_index, plot.measurement, radars_[other],
-                                             other, predicted, prediction.covariance_m2,
-                                             plot.target_id, t, gain, other_gain));
+    track.pending.push_back(make_observation(side, radar_index, radars_[other], other, predicted,
+                                             prediction.covariance_m2, plot.target_id, t,
+                                             other_gain));
     track.pending.back().plot_index = plot_index;
     paired = true;
   }
@@ -77,10 +80,8 @@ void Synchroniser::add_plot(int radar_index, const Plot& measured, std::vector<O
     ++counters_.out_of_order;
     return;
   }
-  // position_covariance(m) is J Sigma J^T with this J: one conversion for both.
-  Eigen::Matrix3d jacobian;
-  const Eigen::Vector3d position = radar.position_ecef(plot.measurement, &jacobian);
-  const Eigen::Matrix3d covariance = jacobian * radar.noise_covariance() * jacobian.transpose();
+  const Eigen::Vector3d& position = side.position_m;
+  const Eigen::Matrix3d& covariance = side.covariance_m2;  // position_covariance(m)
   bool manoeuvre = false;
   // From the third plot on the filter predicts from an estimated velocity.
   if (track.filter.plot_count() >= 2) {

@@ -39,6 +39,26 @@ struct Observation {
   Eigen::MatrixXd dense_h(const BiasLayout& layout) const;
 };
 
+// Radar a's side of an observation: everything that depends only on its
+// measured plot. A plot is paired with the track of every other radar that
+// sees the target, and its own track is updated with the same position and
+// covariance, so the conversion is done once per plot and shared.
+struct MeasuredSide {
+  Eigen::Vector3d position_m;     // p_i(m_i), ECEF metres
+  Eigen::Matrix<double, 3, 4> h;  // J_i G_i (bias_jacobian at gain)
+  Eigen::Matrix3d covariance_m2;  // J_i Sigma_i J_i^T
+};
+
+// Radar a's side for measurement m (corrected with range gain `gain` when
+// the iterated methods linearise at a current estimate).
+MeasuredSide measured_side(const RadarModel& radar, const Polar& m, double gain = 0.0);
+
+// Forms observation k from radar a's side (measured_side) and radar b's
+// synchronised measurement m_b; the rest as the overload below.
+Observation make_observation(const MeasuredSide& a, int index_a, const RadarModel& radar_b,
+                             int index_b, const Polar& m_b, const Eigen::Matrix3d& b_covariance_m2,
+                             std::uint32_t target_id, double time_s, double gain_b = 0.0);
+
 // Forms observation k from radar a's measurement m_a and radar b's
 // synchronised measurement m_b. `b_covariance_m2` is the ECEF position
 // covariance of m_b: J_j Sigma_j J_j^T for a measured plot, or the track
