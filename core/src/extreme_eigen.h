@@ -140,16 +140,19 @@ using BlockOf = Eigen::Matrix<double, Matrix::RowsAtCompileTime, k, Eigen::ColMa
 // orthogonal already, so the second pass is rarely needed.
 template <typename Block>
 void orthonormalise(Block* x) {
-  constexpr double kReorthogonalise = 0.70710678118654752;
+  // The criterion on squared norms: norm > before / sqrt(2) without the
+  // square roots, which would lengthen the chain of dependent operations.
+  constexpr double kReorthogonalise2 = 0.5;
   const int p = static_cast<int>(x->rows());
   for (int j = 0; j < static_cast<int>(x->cols()); ++j) {
-    const double before = j > 0 ? x->col(j).norm() : 0.0;
+    const double before2 = j > 0 ? x->col(j).squaredNorm() : 0.0;
     for (int i = 0; i < j; ++i) x->col(j) -= x->col(i).dot(x->col(j)) * x->col(i);
-    double norm = x->col(j).norm();
-    if (j > 0 && !(norm > kReorthogonalise * before)) {
+    double norm2 = x->col(j).squaredNorm();
+    if (j > 0 && !(norm2 > kReorthogonalise2 * before2)) {
       for (int i = 0; i < j; ++i) x->col(j) -= x->col(i).dot(x->col(j)) * x->col(i);
-      norm = x->col(j).norm();
+      norm2 = x->col(j).squaredNorm();
     }
+    double norm = std::sqrt(norm2);
     if (!(norm > 1e-8)) {
       // Replace by the coordinate axis with the least weight in the others.
       int axis = 0;

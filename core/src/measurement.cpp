@@ -78,6 +78,33 @@ Polar RadarModel::measure(const Eigen::Vector3d& ecef_m) const {
   return enu_to_polar(frame_.enu_from_ecef(ecef_m));
 }
 
+Eigen::Matrix3d RadarModel::jacobian_at(const Eigen::Vector3d& ecef_m, double* range_m) const {
+  const Eigen::Vector3d enu = frame_.enu_from_ecef(ecef_m);
+  // Ranges of radars: no overflow for hypot to guard against.
+  const double horizontal = std::sqrt(enu.x() * enu.x() + enu.y() * enu.y());
+  const double r = enu.norm();
+  Eigen::Matrix3d jacobian;
+  if (!(horizontal > 0.0)) {
+    // Straight above or below the site (or at it): the azimuth is
+    // arbitrary, take measure()'s.
+    *range_m = r;
+    position_ecef(measure(ecef_m), &jacobian);
+    return jacobian;
+  }
+  // polar_to_enu's derivative with r ce sa = e, r ce ca = n, r se = u and
+  // r ce = the horizontal distance h.
+  const double e = enu.x();
+  const double n = enu.y();
+  const double u = enu.z();
+  const double u_over_h = u / horizontal;
+  Eigen::Matrix3d d_rho;
+  d_rho << e / r, -u_over_h * e, n,  //
+      n / r, -u_over_h * n, -e,      //
+      u / r, horizontal, 0.0;
+  *range_m = r;
+  return frame_.enu_to_ecef() * d_rho;
+}
+
 Eigen::Matrix3d RadarModel::position_covariance(const Polar& m) const {
   Eigen::Matrix3d jacobian;
   position_ecef(m, &jacobian);

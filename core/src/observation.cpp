@@ -27,18 +27,22 @@ MeasuredSide measured_side(const RadarModel& radar, const Polar& m, double gain)
   return side;
 }
 
-Observation make_observation(const MeasuredSide& a, int index_a, const RadarModel& radar_b,
-                             int index_b, const Polar& m_b, const Eigen::Matrix3d& b_covariance_m2,
-                             std::uint32_t target_id, double time_s, double gain_b) {
+namespace {
+
+// The observation from radar a's side and radar b's position p_j(m_b) with
+// its Jacobian J_j and range r_j; the weight as documented in the header.
+Observation combine(const MeasuredSide& a, int index_a, int index_b,
+                    const Eigen::Vector3d& b_ecef_m, const Eigen::Matrix3d& j_b, double range_b_m,
+                    const Eigen::Matrix3d& b_covariance_m2, std::uint32_t target_id, double time_s,
+                    double gain_b) {
   Observation obs;
   obs.radar_a = index_a;
   obs.radar_b = index_b;
   obs.target_id = target_id;
   obs.time_s = time_s;
-  Eigen::Matrix3d j_b;
-  obs.z_m = a.position_m - radar_b.position_ecef(m_b, &j_b);
+  obs.z_m = a.position_m - b_ecef_m;
   obs.h_a = a.h;
-  obs.h_b = j_b * bias_jacobian(m_b, gain_b);
+  obs.h_b = j_b * bias_jacobian(Polar{range_b_m, 0.0, 0.0}, gain_b);
   // Q_k = (J_a Sigma_a J_a^T + cov_b)^-1: a 3x3 SPD weight, not the estimate.
   const Eigen::Matrix3d covariance = a.covariance_m2 + b_covariance_m2;
   obs.weight = covariance.inverse();
@@ -46,12 +50,26 @@ Observation make_observation(const MeasuredSide& a, int index_a, const RadarMode
   return obs;
 }
 
+}  // namespace
+
+Observation make_observation(const MeasuredSide& a, int index_a, const RadarModel& radar_b,
+                             int index_b, const Eigen::Vector3d& b_ecef_m,
+                             const Eigen::Matrix3d& b_covariance_m2, std::uint32_t target_id,
+                             double time_s, double gain_b) {
+  double range_b_m = 0.0;
+  const Eigen::Matrix3d j_b = radar_b.jacobian_at(b_ecef_m, &range_b_m);
+  return combine(a, index_a, index_b, b_ecef_m, j_b, range_b_m, b_covariance_m2, target_id, time_s,
+                 gain_b);
+}
+
 Observation make_observation(const RadarModel& radar_a, int index_a, const Polar& m_a,
                              const RadarModel& radar_b, int index_b, const Polar& m_b,
                              const Eigen::Matrix3d& b_covariance_m2, std::uint32_t target_id,
                              double time_s, double gain_a, double gain_b) {
-  return make_observation(measured_side(radar_a, m_a, gain_a), index_a, radar_b, index_b, m_b,
-                          b_covariance_m2, target_id, time_s, gain_b);
+  Eigen::Matrix3d j_b;
+  const Eigen::Vector3d b_ecef_m = radar_b.position_ecef(m_b, &j_b);
+  return combine(measured_side(radar_a, m_a, gain_a), index_a, index_b, b_ecef_m, j_b, m_b.range_m,
+                 b_covariance_m2, target_id, time_s, gain_b);
 }
 
 }  // namespace radbias

@@ -52,11 +52,10 @@ void Synchroniser::add_plot(int radar_index, const Plot& measured, std::vector<O
       continue;
     }
     const TrackPrediction prediction = track.filter.predict(t);
-    const Polar predicted = radars_[other].measure(prediction.position_ecef_m);
     const double other_gain = correction_.empty() ? 0.0 : correction_[other].range_gain;
-    track.pending.push_back(make_observation(side, radar_index, radars_[other], other, predicted,
-                                             prediction.covariance_m2, plot.target_id, t,
-                                             other_gain));
+    track.pending.push_back(make_observation(side, radar_index, radars_[other], other,
+                                             prediction.position_ecef_m, prediction.covariance_m2,
+                                             plot.target_id, t, other_gain));
     track.pending.back().plot_index = plot_index;
     paired = true;
   }

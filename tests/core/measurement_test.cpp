@@ -65,6 +65,28 @@ TEST(Measurement, EcefJacobianMatchesNumerical) {
   EXPECT_NEAR(back.elevation_rad, m.elevation_rad, 1e-12);
 }
 
+TEST(Measurement, JacobianAtAPositionIsPositionEcefsAtItsMeasurement) {
+  const RadarModel radar(testing::make_radar(1, 45.0, 16.0, 100.0));
+  // Every quadrant of azimuth, above and below the horizon, and straight
+  // above the site (where the azimuth is arbitrary).
+  const Polar measurements[] = {{95000.0, 0.05, 1.2},   {60000.0, 0.3, 2.9},
+                                {120000.0, 0.01, 4.4},  {40000.0, -0.02, 5.9},
+                                {8000.0, kPi / 2, 0.0}, {250000.0, 0.002, 0.0}};
+  for (const Polar& m : measurements) {
+    const Eigen::Vector3d position = radar.position_ecef(m);
+    Eigen::Matrix3d expected;
+    radar.position_ecef(radar.measure(position), &expected);
+    double range_m = 0.0;
+    const Eigen::Matrix3d jacobian = radar.jacobian_at(position, &range_m);
+    EXPECT_NEAR(range_m, m.range_m, 1e-6 * m.range_m);
+    EXPECT_LT((jacobian - expected).cwiseAbs().maxCoeff(), 1e-9 * expected.cwiseAbs().maxCoeff())
+        << "at range " << m.range_m << " elevation " << m.elevation_rad << " azimuth "
+        << m.azimuth_rad << "\n"
+        << jacobian << "\nexpected\n"
+        << expected;
+  }
+}
+
 TEST(Measurement, BiasJacobianMatchesNumerical) {
   const Polar truth{95000.0, 0.05, 1.2};
   const Eigen::Matrix<double, 3, 4> g = bias_jacobian(truth);

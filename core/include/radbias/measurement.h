@@ -94,6 +94,12 @@ class RadarModel {
   // position.
   Polar measure(const Eigen::Vector3d& ecef_m) const;
 
+  // J_i at measure(ecef_m), the Jacobian position_ecef would give there, and
+  // that measurement's range (m) in *range_m; from the ENU components
+  // alone (the sines and cosines of the angles are ratios of them), so a
+  // predicted position needs no angles to become an observation.
+  Eigen::Matrix3d jacobian_at(const Eigen::Vector3d& ecef_m, double* range_m) const;
+
   // J Sigma J^T at m: the ECEF covariance (m^2) of p_i(m) from white noise.
   Eigen::Matrix3d position_covariance(const Polar& m) const;
 

@@ -54,10 +54,13 @@ struct MeasuredSide {
 MeasuredSide measured_side(const RadarModel& radar, const Polar& m, double gain = 0.0);
 
 // Forms observation k from radar a's side (measured_side) and radar b's
-// synchronised measurement m_b; the rest as the overload below.
+// synchronised position b_ecef_m (a track prediction: m_b is
+// radar_b.measure(b_ecef_m), and p_j(m_b) is b_ecef_m itself); the rest as
+// the overload below.
 Observation make_observation(const MeasuredSide& a, int index_a, const RadarModel& radar_b,
-                             int index_b, const Polar& m_b, const Eigen::Matrix3d& b_covariance_m2,
-                             std::uint32_t target_id, double time_s, double gain_b = 0.0);
+                             int index_b, const Eigen::Vector3d& b_ecef_m,
+                             const Eigen::Matrix3d& b_covariance_m2, std::uint32_t target_id,
+                             double time_s, double gain_b = 0.0);
 
 // Forms observation k from radar a's measurement m_a and radar b's
 // synchronised measurement m_b. `b_covariance_m2` is the ECEF position
