@@ -2,9 +2,9 @@
 # Times `radbias estimate --method wls --prune --deg raw` against the NumPy
 # yardstick (tools/yardstick/estimate_numpy.py) on ~20,000 plots of three
 # radars (tools/yardstick/three-radar-20k.yaml, seed 1), each as a whole
-# process, median of N runs (default 5; `compare.sh N`). Builds nothing: run
-# from the root of the clone after the Release build into build/ (or set
-# RADBIAS to the radbias of another build).
+# process, median of N runs (default 5; `compare.sh N`), the two taking
+# turns. Builds nothing: run from the root of the clone after the Release
+# build into build/ (or set RADBIAS to the radbias of another build).
 # Prints both medians, the ratio (target: >= 30) and both estimates.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -18,24 +18,34 @@ trap 'rm -rf "$dir"' EXIT
 "$radbias" simulate --scenario tools/yardstick/three-radar-20k.yaml --seed 1 --out "$dir"
 args=(--sites "$dir/sites.yaml" --plots "$dir/plots.csv")
 
-# median_time OUT CMD...: runs CMD $runs times (stdout to OUT), prints the
-# median wall time in seconds.
-median_time() {
+# wall_time OUT CMD...: runs CMD once (stdout to OUT), prints its wall time
+# in seconds.
+wall_time() {
   local out=$1; shift
-  local times=() i t0 t1
-  for ((i = 0; i < runs; ++i)); do
-    t0=$(date +%s.%N)
-    "$@" > "$out"
-    t1=$(date +%s.%N)
-    times+=("$(echo "$t1 - $t0" | bc -l)")
-  done
-  printf '%s\n' "${times[@]}" | sort -g | awk '{a[NR] = $1} END {
+  local t0 t1
+  t0=$(date +%s.%N)
+  "$@" > "$out"
+  t1=$(date +%s.%N)
+  echo "$t1 - $t0" | bc -l
+}
+# median < numbers, one a line
+median() {
+  sort -g | awk '{a[NR] = $1} END {
     if (NR % 2) m = a[(NR + 1) / 2]; else m = (a[NR / 2] + a[NR / 2 + 1]) / 2
     printf "%.3f\n", m }'
 }
 
-t_cpp=$(median_time "$dir/radbias.json" "$radbias" estimate --method wls --prune --deg raw "${args[@]}")
-t_np=$(median_time "$dir/numpy.json" "$python" "$numpy_py" "${args[@]}")
+# The two programs take turns, run after run: the speed of this kind of
+# machine drifts by tens of per cent over minutes, and both medians should
+# come from the same minutes.
+cpp_times=()
+np_times=()
+for ((i = 0; i < runs; ++i)); do
+  cpp_times+=("$(wall_time "$dir/radbias.json" "$radbias" estimate --method wls --prune --deg raw "${args[@]}")")
+  np_times+=("$(wall_time "$dir/numpy.json" "$python" "$numpy_py" "${args[@]}")")
+done
+t_cpp=$(printf '%s\n' "${cpp_times[@]}" | median)
+t_np=$(printf '%s\n' "${np_times[@]}" | median)
 
 echo "plots: $(($(wc -l < "$dir/plots.csv") - 1)), median of $runs runs each"
 echo "radbias estimate --method wls --prune: ${t_cpp} s"
