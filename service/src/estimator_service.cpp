@@ -178,8 +178,15 @@ void EstimatorService::run() {
         handle_plot(received->plot);
         plots_arrived = true;
       } else if (const auto* plots = std::get_if<ReceivedBatch>(&sample)) {
+        // A batch is one radar's as a rule: its writer is noted once for each
+        // run of plots of one radar (noting the same radar, writer and time
+        // again changes nothing; handle_plot leaves what note_writer keeps).
+        std::optional<std::uint16_t> noted;
         for (const RadarPlot& plot : plots->batch.plots()) {
-          note_writer(plot.radar_id(), plots->writer, arrived);
+          if (noted != plot.radar_id()) {
+            note_writer(plot.radar_id(), plots->writer, arrived);
+            noted = plot.radar_id();
+          }
           handle_plot(plot);
           plots_arrived = true;
         }
