@@ -11,6 +11,9 @@ packages=(
   clang libclang-rt-14-dev
   # openssl makes the DDS Security material (deploy/security/).
   openssl
+  # libpcap reads ASTERIX recordings (pcap, pcapng); tshark's ASTERIX dissector
+  # is the independent oracle of the decoder's tests.
+  libpcap-dev tshark
 )
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi

@@ -42,13 +42,13 @@ Polar enu_to_polar(const Eigen::Vector3d& enu_m) {
 Polar apply_bias(const Polar& truth, const RadarBias& bias) {
   return {truth.range_m * (1.0 + bias.range_gain) + bias.range_offset_m,
           truth.elevation_rad + bias.elevation_offset_rad,
-          wrap_azimuth(truth.azimuth_rad + bias.azimuth_offset_rad)};
+          wrap_azimuth(truth.azimuth_rad + bias.azimuth_offset_rad), truth.altitude_m};
 }
 
 Polar remove_bias(const Polar& measured, const RadarBias& bias) {
   return {(measured.range_m - bias.range_offset_m) / (1.0 + bias.range_gain),
           measured.elevation_rad - bias.elevation_offset_rad,
-          wrap_azimuth(measured.azimuth_rad - bias.azimuth_offset_rad)};
+          wrap_azimuth(measured.azimuth_rad - bias.azimuth_offset_rad), measured.altitude_m};
 }
 
 Eigen::Matrix<double, 3, 4> bias_jacobian(const Polar& m, double corrected_range_gain) {

@@ -4,18 +4,26 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "radbias/geodesy.h"
 
 namespace radbias {
 
-// One radar measurement m = (r, e, a).
+// One radar measurement: m = (r, e, a) of a 3D radar, or m = (r, h, a) of a
+// 2D radar, which measures no elevation (elevation_rad NaN as reported) and
+// places the target at the height `altitude_m` of its Mode C report.
 struct Polar {
   double range_m = 0.0;        // slant range r, metres
   double elevation_rad = 0.0;  // e, from the local horizontal, up positive
   double azimuth_rad = 0.0;    // a, clockwise from true north, in [0, 2 pi)
+  // h: the reported (Mode C pressure) altitude, FL x 30.48 m; NaN where the
+  // plot has none. The model takes it as the height above the WGS-84
+  // ellipsoid up to an offset common to every radar seeing the aircraft.
+  double altitude_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The systematic errors of one radar, SI units (method.md section 2).
@@ -29,8 +37,11 @@ struct RadarBias {
 // Standard deviations of a radar's white measurement noise.
 struct RadarNoise {
   double sigma_range_m = 0.0;
+  // NaN for a 2D radar, which measures no elevation.
   double sigma_elevation_rad = 0.0;
   double sigma_azimuth_rad = 0.0;
+  // Noise of a 2D radar's plot heights (Mode C), metres.
+  double sigma_altitude_m = 25.0;
 };
 
 // A radar as the estimator knows it: identity, site, noise and scan period.
@@ -40,6 +51,10 @@ struct Radar {
   GeodeticPoint site;
   RadarNoise noise;
   double scan_period_s = 0.0;
+
+  // A 2D radar measures slant range and azimuth only; its plots' heights come
+  // from Mode C (Polar::altitude_m).
+  bool is_2d() const { return std::isnan(noise.sigma_elevation_rad); }
 };
 
 // One plot: a measurement of a target by a radar at a time.
