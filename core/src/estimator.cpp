@@ -123,6 +123,13 @@ Result<std::vector<Observation>> form_observations(
 Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
                                  const EstimatorOptions& options) {
   const BiasLayout layout{static_cast<int>(radars.size()), options.estimate_elevation};
+  for (const Radar& radar : radars) {
+    if (options.estimate_elevation && radar.is_2d()) {
+      return Result<Estimate>::failure("radar " + std::to_string(radar.id) +
+                                       " is 2D (no sigma_elevation_rad): it has no elevation "
+                                       "offset to estimate");
+    }
+  }
   Estimate estimate;
   estimate.method = options.method;
   estimate.deg_kind = options.deg_kind;

@@ -24,6 +24,23 @@ GeodeticPoint ecef_to_geodetic(const Eigen::Vector3d& ecef_m) {
   return point;
 }
 
+double ellipsoid_height_m(const Eigen::Vector3d& ecef_m, Eigen::Vector3d* up) {
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+  double height_m = 0.0;
+  if (up == nullptr) {
+    GeographicLib::Geocentric::WGS84().Reverse(ecef_m.x(), ecef_m.y(), ecef_m.z(), lat_deg, lon_deg,
+                                               height_m);
+    return height_m;
+  }
+  // Row-major ENU -> ECEF rotation at the point: its third column is up.
+  std::vector<double> rotation(9);
+  GeographicLib::Geocentric::WGS84().Reverse(ecef_m.x(), ecef_m.y(), ecef_m.z(), lat_deg, lon_deg,
+                                             height_m, rotation);
+  *up << rotation[2], rotation[5], rotation[8];
+  return height_m;
+}
+
 SiteFrame::SiteFrame(const GeodeticPoint& site) : site_(site) {
   // GeographicLib returns the ENU -> ECEF rotation as a row-major 3x3 array.
   std::vector<double> rotation(9);

@@ -1,6 +1,7 @@
 #include "radbias/measurement.h"
 
 #include <cmath>
+#include <limits>
 
 namespace radbias {
 
@@ -62,20 +63,80 @@ Eigen::Matrix<double, 3, 4> bias_jacobian(const Polar& m, double corrected_range
 }
 
 RadarModel::RadarModel(const Radar& radar) : radar_(radar), frame_(radar.site) {
+  const double sigma_middle =
+      radar.is_2d() ? radar.noise.sigma_altitude_m : radar.noise.sigma_elevation_rad;
   noise_covariance_.diagonal() << radar.noise.sigma_range_m * radar.noise.sigma_range_m,
-      radar.noise.sigma_elevation_rad * radar.noise.sigma_elevation_rad,
-      radar.noise.sigma_azimuth_rad * radar.noise.sigma_azimuth_rad;
+      sigma_middle * sigma_middle, radar.noise.sigma_azimuth_rad * radar.noise.sigma_azimuth_rad;
+}
+
+Eigen::Matrix<double, 3, 4> RadarModel::bias_jacobian(const Polar& m,
+                                                      double corrected_range_gain) const {
+  Eigen::Matrix<double, 3, 4> g = radbias::bias_jacobian(m, corrected_range_gain);
+  if (is_2d()) g(1, 3) = 0.0;
+  return g;
+}
+
+Eigen::Matrix3d RadarModel::held_at_height(const Eigen::Matrix3d& j_rea,
+                                           const Eigen::Vector3d& ecef_m) const {
+  Eigen::Vector3d up;
+  ellipsoid_height_m(ecef_m, &up);
+  // Height moves by c = up^T J per unit of (r, e, a); holding it fixes
+  // de = (dh - c_r dr - c_a da) / c_e.
+  const Eigen::RowVector3d c = up.transpose() * j_rea;
+  Eigen::Matrix3d t = Eigen::Matrix3d::Identity();
+  t.row(1) << -c(0) / c(1), 1.0 / c(1), -c(2) / c(1);
+  return j_rea * t;
+}
+
+double RadarModel::elevation_at_height(const Polar& m) const {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const double r = m.range_m;
+  const double h = m.altitude_m;
+  if (!(r > 0.0) || !std::isfinite(h)) return kNaN;
+  // Start on the sphere of the site's Gaussian radius (law of cosines), then
+  // Newton on the ellipsoidal height along the elevation.
+  constexpr double kA = 6378137.0;
+  constexpr double kE2 = 6.69437999014e-3;
+  const double s2 = std::sin(radar_.site.latitude_rad) * std::sin(radar_.site.latitude_rad);
+  const double radius = kA * std::sqrt(1.0 - kE2) / (1.0 - kE2 * s2);
+  const double rs = radius + radar_.site.height_m;
+  const double rt = radius + h;
+  const double sine = (rt * rt - rs * rs - r * r) / (2.0 * r * rs);
+  if (!(std::abs(sine) <= 1.0)) return kNaN;
+  Polar full = m;
+  full.elevation_rad = std::asin(sine);
+  constexpr int kMaxSteps = 8;
+  for (int step = 0; step < kMaxSteps; ++step) {
+    Eigen::Matrix3d d_rho;
+    const Eigen::Vector3d p = frame_.ecef_from_enu(polar_to_enu(full, &d_rho));
+    Eigen::Vector3d up;
+    const double error_m = ellipsoid_height_m(p, &up) - h;
+    if (std::abs(error_m) < 1e-6) return full.elevation_rad;
+    const double slope_m = up.dot(frame_.enu_to_ecef() * d_rho.col(1));
+    if (!(std::abs(slope_m) > 1e-9 * r)) return kNaN;  // straight above: no elevation follows
+    full.elevation_rad -= error_m / slope_m;
+    if (!(std::abs(full.elevation_rad) <= kPi / 2.0)) return kNaN;
+  }
+  return kNaN;
 }
 
 Eigen::Vector3d RadarModel::position_ecef(const Polar& m, Eigen::Matrix3d* jacobian) const {
+  Polar full = m;
+  if (is_2d()) full.elevation_rad = elevation_at_height(m);
   Eigen::Matrix3d d_rho;
-  const Eigen::Vector3d rho = polar_to_enu(m, &d_rho);
-  if (jacobian != nullptr) *jacobian = frame_.enu_to_ecef() * d_rho;
-  return frame_.ecef_from_enu(rho);
+  const Eigen::Vector3d rho = polar_to_enu(full, &d_rho);
+  const Eigen::Vector3d p = frame_.ecef_from_enu(rho);
+  if (jacobian != nullptr) {
+    *jacobian = frame_.enu_to_ecef() * d_rho;
+    if (is_2d()) *jacobian = held_at_height(*jacobian, p);
+  }
+  return p;
 }
 
 Polar RadarModel::measure(const Eigen::Vector3d& ecef_m) const {
-  return enu_to_polar(frame_.enu_from_ecef(ecef_m));
+  Polar m = enu_to_polar(frame_.enu_from_ecef(ecef_m));
+  if (is_2d()) m.altitude_m = ellipsoid_height_m(ecef_m);
+  return m;
 }
 
 Eigen::Matrix3d RadarModel::jacobian_at(const Eigen::Vector3d& ecef_m, double* range_m) const {
@@ -102,7 +163,8 @@ Eigen::Matrix3d RadarModel::jacobian_at(const Eigen::Vector3d& ecef_m, double* r
       n / r, -u_over_h * n, -e,      //
       u / r, horizontal, 0.0;
   *range_m = r;
-  return frame_.enu_to_ecef() * d_rho;
+  const Eigen::Matrix3d j_rea = frame_.enu_to_ecef() * d_rho;
+  return is_2d() ? held_at_height(j_rea, ecef_m) : j_rea;
 }
 
 Eigen::Matrix3d RadarModel::position_covariance(const Polar& m) const {

@@ -19,7 +19,14 @@ constexpr int kMinPlotsPerBasis = 2;
 struct Segment {
   std::vector<const IndexedPlot*> plots;  // time order
   CubicBSpline spline{0.0, 1.0, 1.0, 1};
-  Eigen::VectorXd coefficients;  // 3K
+  // A segment that a 2D radar sees has one more nuisance: the offset (m) of
+  // the target's reported heights from its ellipsoidal height (geoid,
+  // non-standard atmosphere), common to every radar.
+  bool altitude_offset = false;
+  // The nuisance: 3K spline coefficients (ECEF metres), then the altitude
+  // offset if there is one.
+  Eigen::VectorXd coefficients;
+  int nuisance_count() const { return 3 * spline.basis_count() + (altitude_offset ? 1 : 0); }
   // Back-substitution terms of the last accumulation: dc = y - Y dx.
   Eigen::MatrixXd y_matrix;  // 3K x p
   Eigen::VectorXd y_vector;  // 3K
@@ -32,10 +39,15 @@ RadarBias bias_of(const Eigen::VectorXd& x, const BiasLayout& layout, int radar_
 
 double wrap_difference(double angle_rad) { return wrap_azimuth(angle_rad + kPi) - kPi; }
 
-std::vector<Segment> make_segments(const std::vector<IndexedPlot>& plots,
+std::vector<Segment> make_segments(const std::vector<RadarModel>& radars,
+                                   const std::vector<IndexedPlot>& plots,
                                    const MlOptions& options) {
   std::map<std::uint32_t, std::vector<const IndexedPlot*>> by_target;
   for (const IndexedPlot& p : plots) {
+    // A 2D radar's plot is placed by its Mode C height; one without a
+    // height it can reach has nothing to say about the trajectory.
+    const RadarModel& radar = radars[p.radar_index];
+    if (radar.is_2d() && !radar.position_ecef(p.plot.measurement).allFinite()) continue;
     if (p.plot.target_id != 0) by_target[p.plot.target_id].push_back(&p);
   }
   std::vector<Segment> segments;
@@ -50,6 +62,9 @@ std::vector<Segment> make_segments(const std::vector<IndexedPlot>& plots,
     Segment segment;
     segment.spline = CubicBSpline(run.front()->plot.time_s, run.back()->plot.time_s,
                                   options.knot_spacing_s, max_intervals);
+    segment.altitude_offset = std::any_of(run.begin(), run.end(), [&](const IndexedPlot* p) {
+      return radars[p->radar_index].is_2d();
+    });
     segment.plots = std::move(run);
     segments.push_back(std::move(segment));
   };
@@ -93,7 +108,8 @@ bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& lay
   }
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(normal);
   if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().array() > 0.0).all()) return false;
-  segment->coefficients = ldlt.solve(rhs);
+  segment->coefficients = Eigen::VectorXd::Zero(segment->nuisance_count());
+  segment->coefficients.head(n) = ldlt.solve(rhs);  // the altitude offset starts at 0
   return true;
 }
 
@@ -115,7 +131,8 @@ Result<BiasSystem> accumulate(const std::vector<RadarModel>& radars, const BiasL
   system.information = Eigen::MatrixXd::Zero(p, p);
   system.score = Eigen::VectorXd::Zero(p);
   for (Segment& segment : *segments) {
-    const int n = 3 * segment.spline.basis_count();
+    const int n = segment.nuisance_count();
+    const int offset_index = 3 * segment.spline.basis_count();  // if altitude_offset
     Eigen::MatrixXd ncc = Eigen::MatrixXd::Zero(n, n);
     Eigen::MatrixXd ncx = Eigen::MatrixXd::Zero(n, p);
     Eigen::VectorXd bc = Eigen::VectorXd::Zero(n);
@@ -131,8 +148,13 @@ Result<BiasSystem> accumulate(const std::vector<RadarModel>& radars, const BiasL
       const Polar truth = radar.measure(s);
       const Polar predicted = apply_bias(truth, bias);
       const Polar& m = plot->plot.measurement;
-      const Eigen::Vector3d v(m.range_m - predicted.range_m,
-                              m.elevation_rad - predicted.elevation_rad,
+      // A 2D radar's middle component is the height: reported minus
+      // ellipsoidal minus the segment's altitude offset.
+      const bool is_2d = radar.is_2d();
+      const double middle =
+          is_2d ? m.altitude_m - predicted.altitude_m - segment.coefficients(offset_index)
+                : m.elevation_rad - predicted.elevation_rad;
+      const Eigen::Vector3d v(m.range_m - predicted.range_m, middle,
                               wrap_difference(m.azimuth_rad - predicted.azimuth_rad));
       Eigen::Matrix3d j;
       radar.position_ecef(truth, &j);
@@ -140,7 +162,7 @@ Result<BiasSystem> accumulate(const std::vector<RadarModel>& radars, const BiasL
       // row scaled by the range gain.
       Eigen::Matrix3d d = j.inverse();
       d.row(0) *= 1.0 + bias.range_gain;
-      const Eigen::Matrix<double, 3, Eigen::Dynamic> g = bias_jacobian(truth).leftCols(q);
+      const Eigen::Matrix<double, 3, Eigen::Dynamic> g = radar.bias_jacobian(truth).leftCols(q);
       const Eigen::Vector3d weight = radar.noise_covariance().diagonal().cwiseInverse();
       const Eigen::Matrix3d dtw = d.transpose() * weight.asDiagonal();
       const Eigen::Matrix3d dtwd = dtw * d;
@@ -151,6 +173,19 @@ Result<BiasSystem> accumulate(const std::vector<RadarModel>& radars, const BiasL
         for (int b = 0; b < 4; ++b) ncc.block<3, 3>(ra, 3 * (first + b)) += w[a] * w[b] * dtwd;
         ncx.block(ra, oi, 3, q) += w[a] * dtwg;
         bc.segment<3>(ra) += w[a] * dtwv;
+      }
+      if (is_2d) {
+        // The predicted height moves by 1 m per metre of offset: the
+        // offset's column of d(predicted)/d(nuisance) is e_h.
+        const double w_h = weight(1);
+        for (int a = 0; a < 4; ++a) {
+          const Eigen::Vector3d cross = w[a] * dtw.col(1);
+          ncc.block<3, 1>(3 * (first + a), offset_index) += cross;
+          ncc.block<1, 3>(offset_index, 3 * (first + a)) += cross.transpose();
+        }
+        ncc(offset_index, offset_index) += w_h;
+        ncx.block(offset_index, oi, 1, q) += w_h * g.row(1);
+        bc(offset_index) += w_h * v(1);
       }
       const Eigen::MatrixXd gtw = g.transpose() * weight.asDiagonal();
       system.information.block(oi, oi, q, q) += gtw * g;
@@ -191,7 +226,7 @@ Result<std::vector<Segment>> prepared_segments(const std::vector<RadarModel>& ra
                                                const std::vector<IndexedPlot>& plots,
                                                const BiasLayout& layout, const Eigen::VectorXd& x,
                                                const MlOptions& options, int* undetermined) {
-  std::vector<Segment> segments = make_segments(plots, options);
+  std::vector<Segment> segments = make_segments(radars, plots, options);
   if (segments.empty()) {
     return Result<std::vector<Segment>>::failure(
         "no target is seen by two radars long enough to fit its trajectory");

@@ -22,8 +22,9 @@ MeasuredSide measured_side(const RadarModel& radar, const Polar& m, double gain)
   MeasuredSide side;
   Eigen::Matrix3d j;
   side.position_m = radar.position_ecef(m, &j);
-  side.h = j * bias_jacobian(m, gain);
+  side.h = j * radar.bias_jacobian(m, gain);
   side.covariance_m2 = j * radar.noise_covariance() * j.transpose();
+  if (radar.is_2d()) side.altitude_column = j.col(1);
   return side;
 }
 
@@ -31,10 +32,10 @@ namespace {
 
 // The observation from radar a's side and radar b's position p_j(m_b) with
 // its Jacobian J_j and range r_j; the weight as documented in the header.
-Observation combine(const MeasuredSide& a, int index_a, int index_b,
+Observation combine(const MeasuredSide& a, int index_a, const RadarModel& radar_b, int index_b,
                     const Eigen::Vector3d& b_ecef_m, const Eigen::Matrix3d& j_b, double range_b_m,
                     const Eigen::Matrix3d& b_covariance_m2, std::uint32_t target_id, double time_s,
-                    double gain_b) {
+                    double gain_b, const Eigen::Vector3d& b_altitude_column) {
   Observation obs;
   obs.radar_a = index_a;
   obs.radar_b = index_b;
@@ -42,7 +43,8 @@ Observation combine(const MeasuredSide& a, int index_a, int index_b,
   obs.time_s = time_s;
   obs.z_m = a.position_m - b_ecef_m;
   obs.h_a = a.h;
-  obs.h_b = j_b * bias_jacobian(Polar{range_b_m, 0.0, 0.0}, gain_b);
+  obs.h_b = j_b * radar_b.bias_jacobian(Polar{range_b_m, 0.0, 0.0}, gain_b);
+  obs.altitude_column = a.altitude_column - b_altitude_column;
   // Q_k = (J_a Sigma_a J_a^T + cov_b)^-1: a 3x3 SPD weight, not the estimate.
   const Eigen::Matrix3d covariance = a.covariance_m2 + b_covariance_m2;
   obs.weight = covariance.inverse();
@@ -55,11 +57,12 @@ Observation combine(const MeasuredSide& a, int index_a, int index_b,
 Observation make_observation(const MeasuredSide& a, int index_a, const RadarModel& radar_b,
                              int index_b, const Eigen::Vector3d& b_ecef_m,
                              const Eigen::Matrix3d& b_covariance_m2, std::uint32_t target_id,
-                             double time_s, double gain_b) {
+                             double time_s, double gain_b,
+                             const Eigen::Vector3d& b_altitude_column) {
   double range_b_m = 0.0;
   const Eigen::Matrix3d j_b = radar_b.jacobian_at(b_ecef_m, &range_b_m);
-  return combine(a, index_a, index_b, b_ecef_m, j_b, range_b_m, b_covariance_m2, target_id, time_s,
-                 gain_b);
+  return combine(a, index_a, radar_b, index_b, b_ecef_m, j_b, range_b_m, b_covariance_m2, target_id,
+                 time_s, gain_b, b_altitude_column);
 }
 
 Observation make_observation(const RadarModel& radar_a, int index_a, const Polar& m_a,
@@ -68,8 +71,12 @@ Observation make_observation(const RadarModel& radar_a, int index_a, const Polar
                              double time_s, double gain_a, double gain_b) {
   Eigen::Matrix3d j_b;
   const Eigen::Vector3d b_ecef_m = radar_b.position_ecef(m_b, &j_b);
-  return combine(measured_side(radar_a, m_a, gain_a), index_a, index_b, b_ecef_m, j_b, m_b.range_m,
-                 b_covariance_m2, target_id, time_s, gain_b);
+  // A measured plot of a 2D radar moves with the altitude offset by J's
+  // height column.
+  const Eigen::Vector3d b_altitude_column =
+      radar_b.is_2d() ? Eigen::Vector3d(j_b.col(1)) : Eigen::Vector3d::Zero();
+  return combine(measured_side(radar_a, m_a, gain_a), index_a, radar_b, index_b, b_ecef_m, j_b,
+                 m_b.range_m, b_covariance_m2, target_id, time_s, gain_b, b_altitude_column);
 }
 
 }  // namespace radbias

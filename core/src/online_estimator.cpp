@@ -41,7 +41,9 @@ Result<bool> check_radar(const Radar& radar) {
     return fail("longitude and height must be finite");
   }
   const RadarNoise& n = radar.noise;
-  for (const double sigma : {n.sigma_range_m, n.sigma_elevation_rad, n.sigma_azimuth_rad}) {
+  // A 2D radar's sigma_elevation_rad is NaN; its heights have sigma_altitude_m.
+  const double sigma_middle = radar.is_2d() ? n.sigma_altitude_m : n.sigma_elevation_rad;
+  for (const double sigma : {n.sigma_range_m, sigma_middle, n.sigma_azimuth_rad}) {
     if (!std::isfinite(sigma) || sigma <= 0.0) return fail("sigmas must be positive and finite");
   }
   if (!std::isfinite(radar.scan_period_s) || radar.scan_period_s <= 0.0) {
@@ -50,17 +52,23 @@ Result<bool> check_radar(const Radar& radar) {
   return true;
 }
 
-std::optional<PlotRejection> check_plot(const Plot& plot) {
+// A plot of a 3D radar needs its elevation; one of a 2D radar its Mode C
+// altitude (its elevation, NaN as reported, is not read).
+std::optional<PlotRejection> check_plot(const Plot& plot, bool radar_is_2d) {
   const Polar& m = plot.measurement;
-  // NaN elevation is how a 2D radar says "none"; it is its own reason.
-  if (std::isnan(m.elevation_rad)) return PlotRejection::kNoElevation;
+  // NaN is how a plot says "none"; a missing elevation or altitude is its own reason.
+  if (!radar_is_2d && std::isnan(m.elevation_rad)) return PlotRejection::kNoElevation;
+  if (radar_is_2d && std::isnan(m.altitude_m)) return PlotRejection::kNoAltitude;
+  const double middle = radar_is_2d ? m.altitude_m : m.elevation_rad;
   if (!std::isfinite(plot.time_s) || !std::isfinite(m.range_m) || !std::isfinite(m.azimuth_rad) ||
-      !std::isfinite(m.elevation_rad)) {
+      !std::isfinite(middle)) {
     return PlotRejection::kNotFinite;
   }
   if (m.range_m < 0.0) return PlotRejection::kNegativeRange;
   if (m.azimuth_rad < 0.0 || m.azimuth_rad >= 2.0 * kPi) return PlotRejection::kAzimuthOutOfRange;
-  if (std::abs(m.elevation_rad) > kPi / 2) return PlotRejection::kElevationOutOfRange;
+  if (!radar_is_2d && std::abs(m.elevation_rad) > kPi / 2) {
+    return PlotRejection::kElevationOutOfRange;
+  }
   return std::nullopt;
 }
 
@@ -93,6 +101,7 @@ void add_sync_counters(const SyncCounters& c, int sign, SyncCounters* total) {
   total->plots_paired += sign * c.plots_paired;
   total->unknown_target += sign * c.unknown_target;
   total->out_of_order += sign * c.out_of_order;
+  total->no_height += sign * c.no_height;
   total->observations += sign * c.observations;
 }
 
@@ -134,6 +143,8 @@ std::string to_string(PlotRejection rejection) {
       return "future";
     case PlotRejection::kDuplicate:
       return "duplicate";
+    case PlotRejection::kNoAltitude:
+      return "no altitude";
   }
   return "unknown";
 }
@@ -154,8 +165,9 @@ bool same_radar_model(const Radar& a, const Radar& b) {
   return std::abs(a.site.latitude_rad - b.site.latitude_rad) <= kAngleToleranceRad &&
          std::abs(a.site.longitude_rad - b.site.longitude_rad) <= kAngleToleranceRad &&
          std::abs(a.site.height_m - b.site.height_m) <= kHeightToleranceM &&
-         close(a.noise.sigma_range_m, b.noise.sigma_range_m) &&
-         close(a.noise.sigma_elevation_rad, b.noise.sigma_elevation_rad) &&
+         close(a.noise.sigma_range_m, b.noise.sigma_range_m) && a.is_2d() == b.is_2d() &&
+         (a.is_2d() ? close(a.noise.sigma_altitude_m, b.noise.sigma_altitude_m)
+                    : close(a.noise.sigma_elevation_rad, b.noise.sigma_elevation_rad)) &&
          close(a.noise.sigma_azimuth_rad, b.noise.sigma_azimuth_rad) &&
          close(a.scan_period_s, b.scan_period_s);
 }
@@ -210,6 +222,7 @@ const OnlineCounters& OnlineEstimator::counters() const {
   counters_.plots_paired = sync.plots_paired;
   counters_.unknown_target = sync.unknown_target;
   counters_.out_of_order = sync.out_of_order;
+  counters_.no_height = sync.no_height;
   return counters_;
 }
 
@@ -302,7 +315,8 @@ std::optional<PlotRejection> OnlineEstimator::add_plot(const Plot& plot,
   };
   const int index = radar_index(plot.radar_id);
   if (index < 0) return reject(PlotRejection::kUnknownRadar);
-  if (const auto bad = check_plot(plot)) return reject(*bad);
+  const bool radar_is_2d = radars_[index].is_2d();
+  if (const auto bad = check_plot(plot, radar_is_2d)) return reject(*bad);
   if (plot.time_s > latest_plausible_s) return reject(PlotRejection::kFuture);
   // Grown here rather than in set_radar, so that every way of adding radars
   // (a restored state included) finds its entry.
@@ -312,8 +326,10 @@ std::optional<PlotRejection> OnlineEstimator::add_plot(const Plot& plot,
   if (memory.any && plot.time_s < memory.newest_s - tolerance_s) {
     return reject(PlotRejection::kTimeBackwards);
   }
+  // A 2D plot's elevation is NaN, which orders nothing: its height stands in.
   const PlotKey key{plot.time_s, plot.target_id, plot.measurement.range_m,
-                    plot.measurement.azimuth_rad, plot.measurement.elevation_rad};
+                    plot.measurement.azimuth_rad,
+                    radar_is_2d ? plot.measurement.altitude_m : plot.measurement.elevation_rad};
   if (memory.accepted.count(key) != 0) return reject(PlotRejection::kDuplicate);
   if (released_any_ && plot.time_s < released_s_) return reject(PlotRejection::kLate);
   ++counters_.plots_accepted;
@@ -682,7 +698,7 @@ Result<bool> OnlineEstimator::restore(const State& state) {
       for (std::size_t i = 0; i < n; ++i) {
         if (state.radars[i].id == plot.radar_id) index = static_cast<int>(i);
       }
-      if (index < 0 || check_plot(plot) ||
+      if (index < 0 || check_plot(plot, state.radars[index].is_2d()) ||
           (plots == &state.buffered_plots && state.released_any &&
            plot.time_s < state.released_s)) {
         return fail("a held plot of radar " + std::to_string(plot.radar_id) + " is not valid");
@@ -716,6 +732,7 @@ Result<bool> OnlineEstimator::restore(const State& state) {
   sync_base_.plots_paired = static_cast<int>(state.counters.plots_paired);
   sync_base_.unknown_target = static_cast<int>(state.counters.unknown_target);
   sync_base_.out_of_order = static_cast<int>(state.counters.out_of_order);
+  sync_base_.no_height = static_cast<int>(state.counters.no_height);
   sync_refeed_ = synchroniser_->counters();
   counters_ = state.counters;
   reorder_ = {};

@@ -14,6 +14,7 @@
 #include <GeographicLib/GeodesicLine.hpp>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <tuple>
 #include <utility>
@@ -389,10 +390,17 @@ std::vector<SimulatedPlot> simulate(const Scenario& scenario, std::uint64_t seed
         simulated.plot.time_s = time_s;
         simulated.plot.radar_id = radar.radar.id;
         simulated.plot.target_id = target.id;
-        // Draws in the order range, elevation, azimuth, three per plot.
+        // Draws in the order range, elevation (a 2D radar: altitude),
+        // azimuth, three per plot.
         Polar measured = apply_bias(truth, bias_at(radar, time_s));
         measured.range_m += noise.sigma_range_m * gaussian.next();
-        measured.elevation_rad += noise.sigma_elevation_rad * gaussian.next();
+        if (radar.radar.is_2d()) {
+          measured.elevation_rad = std::numeric_limits<double>::quiet_NaN();
+          measured.altitude_m = truth.altitude_m + target.altitude_offset_m +
+                                noise.sigma_altitude_m * gaussian.next();
+        } else {
+          measured.elevation_rad += noise.sigma_elevation_rad * gaussian.next();
+        }
         measured.azimuth_rad =
             wrap_azimuth(measured.azimuth_rad + noise.sigma_azimuth_rad * gaussian.next());
         simulated.plot.measurement = measured;

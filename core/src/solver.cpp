@@ -126,16 +126,74 @@ Result<WlsSolution> solve_wls_sized(std::span<const Observation> observations,
     score->segment(layout.offset(obs.radar_b), q) -= obs.h_b.leftCols(q).transpose() * qr;
   };
 
+  WlsSolution solution;
+  solution.cluster_bucket_s = options.cluster_bucket_s > 0.0
+                                  ? options.cluster_bucket_s
+                                  : automatic_bucket_s(observations, used, p);
+  // Clusters (one target over one time bucket, all radar pairs) are
+  // numbered in order of first appearance; the map only finds them.
+  std::unordered_map<std::pair<std::uint32_t, long long>, int, ClusterKeyHash> cluster_index;
+  auto cluster_of = [&](const Observation& obs) {
+    const auto key = std::make_pair(
+        obs.target_id, static_cast<long long>(std::floor(obs.time_s / solution.cluster_bucket_s)));
+    return cluster_index.try_emplace(key, static_cast<int>(cluster_index.size())).first->second;
+  };
+  // The altitude offset of a target seen by a 2D radar (Observation::
+  // altitude_column w_k) is a nuisance per target, eliminated from the
+  // normal equations: with U_T = sum H^T Q w, S_T = sum w^T Q w and
+  // t_T = sum w^T Q Z over the target's observations, A -= U_T U_T^T / S_T
+  // and b -= U_T t_T / S_T; the target's offset is d_T = (t_T - U_T^T x) / S_T.
+  // The same sums per cluster (u_c, s_c, t_c) give the leave-one-cluster-out
+  // shift exactly, the target's offset re-estimated without the cluster.
+  struct AltitudeSums {
+    Vector u;
+    double s = 0.0;
+    double t = 0.0;
+    double offset(const Vector& x) const { return s > 0.0 ? (t - u.dot(x)) / s : 0.0; }
+  };
+  const AltitudeSums no_sums{Vector(Vector::Zero(p)), 0.0, 0.0};
+  std::unordered_map<std::uint32_t, AltitudeSums> target_sums;
+  std::vector<AltitudeSums> cluster_sums;
+  std::vector<std::uint32_t> cluster_target;
+  auto add_sums = [&](const Observation& obs, AltitudeSums* sums) {
+    const Eigen::Vector3d qw = obs.weight * obs.altitude_column;
+    sums->u.segment(layout.offset(obs.radar_a), q) += obs.h_a.leftCols(q).transpose() * qw;
+    sums->u.segment(layout.offset(obs.radar_b), q) -= obs.h_b.leftCols(q).transpose() * qw;
+    sums->s += obs.altitude_column.dot(qw);
+    sums->t += obs.z_m.dot(qw);
+  };
+
   Matrix a = Matrix::Zero(p, p);
   Vector b = Vector::Zero(p);
   int count = 0;
+  bool any_altitude = false;
   for (std::size_t k = 0; k < observations.size(); ++k) {
     if (!is_used(k)) continue;
     add_information(observations[k], layout, 1.0, &a);
     add_score(observations[k], observations[k].z_m, &b);
+    any_altitude = any_altitude || !observations[k].altitude_column.isZero();
     ++count;
   }
-  WlsSolution solution;
+  int altitude_offsets = 0;
+  if (any_altitude) {
+    for (std::size_t k = 0; k < observations.size(); ++k) {
+      if (!is_used(k)) continue;
+      const Observation& obs = observations[k];
+      const int c = cluster_of(obs);
+      if (c >= static_cast<int>(cluster_sums.size())) {
+        cluster_sums.resize(c + 1, no_sums);
+        cluster_target.resize(c + 1, obs.target_id);
+      }
+      add_sums(obs, &cluster_sums[c]);
+      add_sums(obs, &target_sums.try_emplace(obs.target_id, no_sums).first->second);
+    }
+    for (const auto& [target, sums] : target_sums) {
+      if (!(sums.s > 0.0)) continue;
+      a -= sums.u * sums.u.transpose() / sums.s;
+      b -= sums.u * (sums.t / sums.s);
+      ++altitude_offsets;
+    }
+  }
   solution.observations = count;
   solution.normal = a;
   const EquilibratedLdlt<Matrix> ldlt(a);
@@ -148,34 +206,49 @@ Result<WlsSolution> solve_wls_sized(std::span<const Observation> observations,
   solution.x = x;
   solution.inverse_normal = ldlt.solve(Matrix(Matrix::Identity(p, p)));
 
-  solution.cluster_bucket_s = options.cluster_bucket_s > 0.0
-                                  ? options.cluster_bucket_s
-                                  : automatic_bucket_s(observations, used, p);
-  // Per cluster (one target over one time bucket, all radar pairs): its
-  // information C_c and its score G_c = sum H_k^T Q_k r_k at the solution.
-  // Clusters are numbered in order of first appearance; the map only finds them.
-  std::unordered_map<std::pair<std::uint32_t, long long>, int, ClusterKeyHash> cluster_index;
+  // Per cluster: its information C_c and its score G_c = sum H_k^T Q_k r_k
+  // at the solution, r_k without the altitude offset.
   std::vector<Matrix> information;
   std::vector<Vector> score;
   for (std::size_t k = 0; k < observations.size(); ++k) {
     if (!is_used(k)) continue;
     const Observation& obs = observations[k];
+    const int c = cluster_of(obs);
     const Eigen::Vector3d residual =
         obs.z_m - (obs.h_a.leftCols(q) * x.segment(layout.offset(obs.radar_a), q) -
                    obs.h_b.leftCols(q) * x.segment(layout.offset(obs.radar_b), q));
-    solution.chi_square += residual.dot(obs.weight * residual);
-    const auto key = std::make_pair(
-        obs.target_id, static_cast<long long>(std::floor(obs.time_s / solution.cluster_bucket_s)));
-    const auto [it, inserted] =
-        cluster_index.try_emplace(key, static_cast<int>(information.size()));
-    if (inserted) {
+    if (any_altitude) {
+      const Eigen::Vector3d r =
+          residual - obs.altitude_column * target_sums.at(obs.target_id).offset(x);
+      solution.chi_square += r.dot(obs.weight * r);
+    } else {
+      solution.chi_square += residual.dot(obs.weight * residual);
+    }
+    // First seen in the same order as in the first pass: c is the next index.
+    if (c >= static_cast<int>(information.size())) {
       information.push_back(Matrix::Zero(p, p));
       score.push_back(Vector::Zero(p));
     }
-    add_information(obs, layout, 1.0, &information[it->second]);
-    add_score(obs, residual, &score[it->second]);
+    add_information(obs, layout, 1.0, &information[c]);
+    add_score(obs, residual, &score[c]);
   }
-  const int dof = 3 * solution.observations - p;
+  // With altitude offsets, what leaving cluster c out removes from A is C_c
+  // minus the change of its target's elimination term, and from the score
+  // at x, G_c - U_T d_T + (U_T - u_c) d_T' with d_T' the target's offset
+  // without the cluster (x held).
+  for (std::size_t c = 0; any_altitude && c < information.size(); ++c) {
+    const AltitudeSums& whole = target_sums.at(cluster_target[c]);
+    if (!(whole.s > 0.0)) continue;
+    const AltitudeSums rest{Vector(whole.u - cluster_sums[c].u), whole.s - cluster_sums[c].s,
+                            whole.t - cluster_sums[c].t};
+    information[c] -= whole.u * whole.u.transpose() / whole.s;
+    score[c] -= whole.u * whole.offset(x);
+    if (rest.s > 1e-12 * whole.s) {
+      information[c] += rest.u * rest.u.transpose() / rest.s;
+      score[c] += rest.u * rest.offset(x);
+    }
+  }
+  const int dof = 3 * solution.observations - p - altitude_offsets;
   solution.chi_square_normalised = dof > 0 ? solution.chi_square / dof : 0.0;
   solution.clusters = static_cast<int>(information.size());
 

@@ -40,6 +40,10 @@ void Synchroniser::add_plot(int radar_index, const Plot& measured, std::vector<O
   // One conversion of the plot (with its Jacobian) serves every pairing and
   // the track update below.
   const MeasuredSide side = measured_side(radar, plot.measurement, gain);
+  if (!side.position_m.allFinite()) {
+    ++counters_.no_height;  // a 2D plot is placed by its height alone
+    return;
+  }
   bool paired = false;
   for (int other = 0; other < static_cast<int>(radars_.size()); ++other) {
     if (other == radar_index) continue;
@@ -53,9 +57,9 @@ void Synchroniser::add_plot(int radar_index, const Plot& measured, std::vector<O
     }
     const TrackPrediction prediction = track.filter.predict(t);
     const double other_gain = correction_.empty() ? 0.0 : correction_[other].range_gain;
-    track.pending.push_back(make_observation(side, radar_index, radars_[other], other,
-                                             prediction.position_ecef_m, prediction.covariance_m2,
-                                             plot.target_id, t, other_gain));
+    track.pending.push_back(make_observation(
+        side, radar_index, radars_[other], other, prediction.position_ecef_m,
+        prediction.covariance_m2, plot.target_id, t, other_gain, prediction.altitude_column));
     track.pending.back().plot_index = plot_index;
     paired = true;
   }
@@ -101,7 +105,7 @@ void Synchroniser::add_plot(int radar_index, const Plot& measured, std::vector<O
         ConstantVelocityTrack(options_.acceleration_psd_m2ps3, options_.initial_speed_sigma_mps);
     track.recent_innovations.clear();
   }
-  track.filter.update(t, position, covariance);
+  track.filter.update(t, position, covariance, side.altitude_column);
 }
 
 void Synchroniser::flush(std::vector<Observation>* out) {

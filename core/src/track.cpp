@@ -42,10 +42,13 @@ void ConstantVelocityTrack::propagate(double dt_s, Vector6d* state, Matrix6d* co
 }
 
 void ConstantVelocityTrack::update(double time_s, const Eigen::Vector3d& position_ecef_m,
-                                   const Eigen::Matrix3d& covariance_m2) {
+                                   const Eigen::Matrix3d& covariance_m2,
+                                   const Eigen::Vector3d& altitude_column) {
   const double dt_s = time_s - last_time_s_;
+  altitude_sensitive_ = altitude_sensitive_ || !altitude_column.isZero();
   if (plot_count_ == 0) {
     state_ << position_ecef_m, Eigen::Vector3d::Zero();
+    altitude_state_ << altitude_column, Eigen::Vector3d::Zero();
     covariance_.setZero();
     covariance_.topLeftCorner<3, 3>() = covariance_m2;
     covariance_.bottomRightCorner<3, 3>() =
@@ -56,6 +59,8 @@ void ConstantVelocityTrack::update(double time_s, const Eigen::Vector3d& positio
     const Eigen::Vector3d first_position = state_.head<3>();
     const Eigen::Matrix3d first_covariance = covariance_.topLeftCorner<3, 3>();
     state_ << position_ecef_m, (position_ecef_m - first_position) / dt_s;
+    const Eigen::Vector3d first_column = altitude_state_.head<3>();
+    altitude_state_ << altitude_column, (altitude_column - first_column) / dt_s;
     covariance_.topLeftCorner<3, 3>() = covariance_m2;
     covariance_.topRightCorner<3, 3>() = covariance_m2 / dt_s;
     covariance_.bottomLeftCorner<3, 3>() = covariance_m2 / dt_s;
@@ -77,6 +82,13 @@ void ConstantVelocityTrack::update(double time_s, const Eigen::Vector3d& positio
     const Eigen::Vector3d innovation = position_ecef_m - state_.head<3>();
     state_.head<3>() += k1 * innovation;
     state_.tail<3>() += k2 * innovation;
+    if (altitude_sensitive_) {
+      // The same linear steps on the sensitivity: predict, then the gains.
+      altitude_state_.head<3>() += dt_s * altitude_state_.tail<3>();
+      const Eigen::Vector3d column_innovation = altitude_column - altitude_state_.head<3>();
+      altitude_state_.head<3>() += k1 * column_innovation;
+      altitude_state_.tail<3>() += k2 * column_innovation;
+    }
     const Eigen::Matrix3d e = Eigen::Matrix3d::Identity() - k1;
     const Eigen::Matrix3d r_k1t = covariance_m2 * k1.transpose();
     const Eigen::Matrix3d k2b = k2 * b;
@@ -111,6 +123,9 @@ TrackPrediction ConstantVelocityTrack::predict(double time_s) const {
                              covariance_.topLeftCorner<3, 3>() + dt_s * (b + b.transpose()) +
                                  (dt_s * dt_s) * covariance_.bottomRightCorner<3, 3>()};
   prediction.covariance_m2.diagonal().array() += acceleration_psd_m2ps3_ * t * t * t / 3.0;
+  if (altitude_sensitive_) {
+    prediction.altitude_column = altitude_state_.head<3>() + dt_s * altitude_state_.tail<3>();
+  }
   return prediction;
 }
 

@@ -59,7 +59,11 @@ Radar radar_from_site(const RadarSite& site) {
   radar.id = site.radar_id();
   radar.name = site.name().to_string();
   radar.site = {deg_to_rad(site.latitude_deg()), deg_to_rad(site.longitude_deg()), site.height_m()};
-  radar.noise = {site.sigma_range_m(), site.sigma_elevation_rad(), site.sigma_azimuth_rad()};
+  // A 2D site has sigma_elevation_rad NaN; its plots' height noise is not on
+  // the wire (RadarSite is @final) and takes the default sigma_altitude_m.
+  radar.noise.sigma_range_m = site.sigma_range_m();
+  radar.noise.sigma_elevation_rad = site.sigma_elevation_rad();
+  radar.noise.sigma_azimuth_rad = site.sigma_azimuth_rad();
   radar.scan_period_s = site.scan_period_s();
   return radar;
 }
@@ -83,7 +87,7 @@ Plot plot_from_wire(const RadarPlot& plot, const MeasurementEpoch& epoch) {
   core.time_s = epoch.seconds_since(plot.time_ns());
   core.radar_id = plot.radar_id();
   core.target_id = plot.target_address();
-  core.measurement = {plot.range_m(), plot.elevation_rad(), plot.azimuth_rad()};
+  core.measurement = {plot.range_m(), plot.elevation_rad(), plot.azimuth_rad(), plot.altitude_m()};
   return core;
 }
 
@@ -96,7 +100,7 @@ RadarPlot plot_to_wire(const Plot& plot, std::uint64_t sequence_number, std::int
   wire.range_m(plot.measurement.range_m);
   wire.elevation_rad(plot.measurement.elevation_rad);
   wire.azimuth_rad(plot.measurement.azimuth_rad);
-  wire.altitude_m(kNaN);
+  wire.altitude_m(plot.measurement.altitude_m);
   return wire;
 }
 

@@ -45,10 +45,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   double previous_time_s = -INFINITY;
   for (const radbias::Plot& plot : *result) {
     const radbias::Polar& m = plot.measurement;
+    // Elevation and altitude are finite or NaN (an empty field: none); the
+    // known radars are 3D, so their plots have an elevation.
     check(std::isfinite(plot.time_s) && std::isfinite(m.range_m) &&
-          std::isfinite(m.elevation_rad) && std::isfinite(m.azimuth_rad));
+          (std::isfinite(m.elevation_rad) || std::isnan(m.elevation_rad)) &&
+          (std::isfinite(m.altitude_m) || std::isnan(m.altitude_m)) &&
+          std::isfinite(m.azimuth_rad));
+    if (with_known_radars) check(std::isfinite(m.elevation_rad));
     check(plot.time_s >= previous_time_s);
-    check(m.range_m >= 0.0 && std::abs(m.elevation_rad) <= radbias::kPi / 2.0);
+    check(m.range_m >= 0.0 && !(std::abs(m.elevation_rad) > radbias::kPi / 2.0));
     check(m.azimuth_rad >= 0.0 && m.azimuth_rad < 2.0 * radbias::kPi);
     check(plot.radar_id >= 1);
     if (with_known_radars) check(plot.radar_id == 1 || plot.radar_id == 2);

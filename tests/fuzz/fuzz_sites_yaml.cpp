@@ -37,7 +37,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check(std::abs(radar.site.latitude_rad) <= radbias::kPi / 2.0);
     check(std::isfinite(radar.site.longitude_rad) && std::isfinite(radar.site.height_m));
     check(positive_finite(radar.noise.sigma_range_m));
-    check(positive_finite(radar.noise.sigma_elevation_rad));
+    // A 2D radar has no elevation noise (NaN) and a height noise instead.
+    check(positive_finite(radar.noise.sigma_elevation_rad) ||
+          (radar.is_2d() && positive_finite(radar.noise.sigma_altitude_m)));
     check(positive_finite(radar.noise.sigma_azimuth_rad));
     check(positive_finite(radar.scan_period_s));
     check(radar.name.size() <= 64);
@@ -57,7 +59,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check(a.site.latitude_rad == b.site.latitude_rad);
     check(a.site.longitude_rad == b.site.longitude_rad && a.site.height_m == b.site.height_m);
     check(a.noise.sigma_range_m == b.noise.sigma_range_m);
-    check(a.noise.sigma_elevation_rad == b.noise.sigma_elevation_rad);
+    check(a.is_2d() == b.is_2d());
+    check(a.is_2d() ? a.noise.sigma_altitude_m == b.noise.sigma_altitude_m
+                    : a.noise.sigma_elevation_rad == b.noise.sigma_elevation_rad);
     check(a.noise.sigma_azimuth_rad == b.noise.sigma_azimuth_rad);
     check(a.scan_period_s == b.scan_period_s);
   }

@@ -172,6 +172,54 @@ TEST_F(PlotsCsvTest, ReadsValuesWithCrlfBlankLinesSpacesAndExtraColumns) {
   EXPECT_EQ((*read)[1].measurement.azimuth_rad, 0.0);
 }
 
+// A 2D radar's plot: no elevation (an empty field), its Mode C height in
+// altitude_m, which is empty where the plot has none.
+TEST_F(PlotsCsvTest, TwoDimensionalPlotsRoundTripWithEmptyFieldsForNone) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  std::vector<Plot> plots(3);
+  plots[0].measurement = {150000.25, kNaN, 1.0, 9144.0};
+  plots[1].measurement = {160000.0, kNaN, 1.1, kNaN};
+  plots[2].measurement = {1000.0, 0.01, 2.0, 1.0 / 3.0};
+  for (int i = 0; i < 3; ++i) {
+    plots[i].time_s = 1.7e9 + i;
+    plots[i].radar_id = i == 2 ? 2 : 1;
+    plots[i].target_id = 0x4840d6;
+  }
+  const std::string file_path = path("plots.csv");
+  ASSERT_TRUE(write_plots_csv(file_path, plots).ok());
+  const std::string text = read_file(file_path);
+  EXPECT_EQ(text.rfind(std::string(kHeader) + ",altitude_m\n", 0), 0u) << text;
+  EXPECT_NE(text.find(",150000.25,,1,9144\n"), std::string::npos) << text;
+  EXPECT_NE(text.find(",160000,,1.1,\n"), std::string::npos) << text;
+  Radar two_d = make_radar(1, 45, 16);
+  two_d.noise.sigma_elevation_rad = kNaN;
+  const Result<std::vector<Plot>> read = read_plots_csv(file_path, {two_d, make_radar(2, 45, 17)});
+  ASSERT_TRUE(read.ok()) << read.error();
+  ASSERT_EQ(read->size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    SCOPED_TRACE("plot " + std::to_string(i));
+    const Polar& expected = plots[i].measurement;
+    const Polar& actual = (*read)[i].measurement;
+    EXPECT_TRUE(same_bits(actual.range_m, expected.range_m));
+    EXPECT_EQ(std::isnan(actual.elevation_rad), std::isnan(expected.elevation_rad));
+    if (!std::isnan(expected.elevation_rad))
+      EXPECT_EQ(actual.elevation_rad, expected.elevation_rad);
+    EXPECT_EQ(std::isnan(actual.altitude_m), std::isnan(expected.altitude_m));
+    if (!std::isnan(expected.altitude_m)) {
+      EXPECT_TRUE(same_bits(actual.altitude_m, expected.altitude_m));
+    }
+  }
+  // Radar 2 is 3D: its plots need their elevation.
+  const std::string bad =
+      write("bad.csv", std::string(kHeader) + ",altitude_m\n1,2,7,1000,,0.2,9000\n");
+  EXPECT_TRUE(fails_at(read_plots_csv(bad, {two_d, make_radar(2, 45, 17)}), bad, 2,
+                       "elevation_rad is empty, but radar 2 is 3D"));
+  const std::string nan_altitude =
+      write("nan.csv", std::string(kHeader) + ",altitude_m\n1,1,7,1000,,0.2,nan\n");
+  EXPECT_TRUE(fails_at(read_plots_csv(nan_altitude, {two_d}), nan_altitude, 2,
+                       "altitude_m is not a finite number (nan)"));
+}
+
 TEST_F(PlotsCsvTest, HeaderWithoutRowsIsAnEmptyRecording) {
   const Result<std::vector<Plot>> read =
       read_plots_csv(write("plots.csv", std::string(kHeader) + "\n"), {});
@@ -396,6 +444,39 @@ TEST_F(SitesYamlTest, ReadWriteReadIsBitIdentical) {
   ASSERT_TRUE(second.ok()) << second.error();
   ASSERT_EQ(second->size(), first->size());
   for (std::size_t i = 0; i < first->size(); ++i) expect_same_radar((*second)[i], (*first)[i]);
+}
+
+TEST_F(SitesYamlTest, ARadarWithoutSigmaElevationIs2dAndRoundTrips) {
+  const std::string file_path = write("sites.yaml",
+                                      "radars:\n"
+                                      "  - {id: 258, lat_deg: 45, lon_deg: 16, height_m: 300,\n"
+                                      "     sigma_range_m: 60, sigma_azimuth_rad: 0.0012,\n"
+                                      "     scan_period_s: 4.8}\n"
+                                      "  - {id: 259, lat_deg: 46, lon_deg: 16, height_m: 300,\n"
+                                      "     sigma_range_m: 60, sigma_azimuth_rad: 0.0012,\n"
+                                      "     sigma_altitude_m: 15, scan_period_s: 4.8}\n");
+  const Result<std::vector<Radar>> read = read_sites_yaml(file_path);
+  ASSERT_TRUE(read.ok()) << read.error();
+  ASSERT_EQ(read->size(), 2u);
+  EXPECT_TRUE((*read)[0].is_2d());
+  EXPECT_EQ((*read)[0].noise.sigma_altitude_m, 25.0);  // the default
+  EXPECT_EQ((*read)[1].noise.sigma_altitude_m, 15.0);
+  const std::string copy = path("copy.yaml");
+  ASSERT_TRUE(write_sites_yaml(copy, *read).ok());
+  EXPECT_EQ(read_file(copy).find("sigma_elevation_rad"), std::string::npos);
+  const Result<std::vector<Radar>> again = read_sites_yaml(copy);
+  ASSERT_TRUE(again.ok()) << again.error();
+  EXPECT_TRUE((*again)[1].is_2d());
+  EXPECT_EQ((*again)[1].noise.sigma_altitude_m, 15.0);
+  const std::string bad = write("bad.yaml",
+                                "radars:\n"
+                                "  - {id: 1, lat_deg: 45, lon_deg: 16, height_m: 300,\n"
+                                "     sigma_range_m: 60, sigma_azimuth_rad: 0.0012,\n"
+                                "     sigma_altitude_m: -1, scan_period_s: 4.8}\n");
+  const Result<std::vector<Radar>> refused = read_sites_yaml(bad);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().find("sigma_altitude_m must be positive"), std::string::npos)
+      << refused.error();
 }
 
 TEST_F(SitesYamlTest, HexIdsAndPlusSignsAreAccepted) {

@@ -146,10 +146,11 @@ TEST(Snapshot, EveryFlippedByteIsRefused) {
 TEST(Snapshot, AnotherVersionOrAForeignFileIsRefusedByName) {
   const std::string bytes = encode_snapshot(ServiceSnapshot{});
   std::string future = bytes;
-  future[8] = 2;  // version 2
+  future[8] = static_cast<char>(kSnapshotVersion + 1);  // a later version
   const auto read = decode_snapshot(future);
   ASSERT_FALSE(read.ok());
-  EXPECT_NE(read.error().find("version 2"), std::string::npos) << read.error();
+  EXPECT_NE(read.error().find("version " + std::to_string(kSnapshotVersion + 1)), std::string::npos)
+      << read.error();
   const auto text = decode_snapshot("estimator_id: radbias\ndomain_id: 0\n........");
   ASSERT_FALSE(text.ok());
   EXPECT_NE(text.error().find("RBSNAP"), std::string::npos) << text.error();

@@ -19,6 +19,10 @@ Eigen::Vector3d geodetic_to_ecef(const GeodeticPoint& point);
 // Geodetic coordinates of an ECEF position (metres).
 GeodeticPoint ecef_to_geodetic(const Eigen::Vector3d& ecef_m);
 
+// The height (metres) above the ellipsoid of an ECEF position; if up is
+// given it receives the ellipsoid normal there (the local up unit vector, ECEF).
+double ellipsoid_height_m(const Eigen::Vector3d& ecef_m, Eigen::Vector3d* up = nullptr);
+
 // The local frame of a radar site: its ECEF origin s_i and the rotation R_i
 // that takes ENU vectors to ECEF vectors (method.md section 1).
 class SiteFrame {

@@ -98,16 +98,29 @@ class RadarModel {
 
   const Radar& radar() const { return radar_; }
   const SiteFrame& frame() const { return frame_; }
-  // Sigma_i = diag(sigma_r^2, sigma_e^2, sigma_a^2) in (r, e, a) order.
+  bool is_2d() const { return radar_.is_2d(); }
+  // Sigma_i = diag(sigma_r^2, sigma_e^2, sigma_a^2) in (r, e, a) order; for a
+  // 2D radar diag(sigma_r^2, sigma_h^2, sigma_a^2) in (r, h, a) order.
   const Eigen::Matrix3d& noise_covariance() const { return noise_covariance_; }
 
   // p_i(m) in ECEF, metres. If jacobian is given it receives
   // J_i = R_i d rho / d(r, e, a) (3x3, ECEF metres per (m, rad, rad)).
+  // A 2D radar places the target where its range sphere and azimuth half
+  // plane meet the surface of ellipsoidal height m.altitude_m (m.elevation_rad
+  // is not read), and J_i = dp / d(r, h, a) (ECEF metres per (m, m, rad)),
+  // each column with the other two measured values held. All NaN if the
+  // plot has no altitude or its range cannot reach that height.
   Eigen::Vector3d position_ecef(const Polar& m, Eigen::Matrix3d* jacobian = nullptr) const;
 
   // The measurement this radar would make (without bias or noise) of an ECEF
-  // position.
+  // position; a 2D radar's also has the position's ellipsoidal height as
+  // altitude_m.
   Polar measure(const Eigen::Vector3d& ecef_m) const;
+
+  // G_i of this radar: the free bias_jacobian, with no elevation offset for a
+  // 2D radar (its plots' heights come from the transponder, not from it).
+  Eigen::Matrix<double, 3, 4> bias_jacobian(const Polar& m,
+                                            double corrected_range_gain = 0.0) const;
 
   // J_i at measure(ecef_m), the Jacobian position_ecef would give there, and
   // that measurement's range (m) in *range_m; from the ENU components
@@ -119,6 +132,13 @@ class RadarModel {
   Eigen::Matrix3d position_covariance(const Polar& m) const;
 
  private:
+  // A 2D radar's J = dp/d(r, h, a) from the 3D J = dp/d(r, e, a) at the
+  // position p: the elevation follows r, h and a so that p stays at height h.
+  Eigen::Matrix3d held_at_height(const Eigen::Matrix3d& j_rea, const Eigen::Vector3d& ecef_m) const;
+  // The elevation (rad) at which range r and azimuth a reach height h above
+  // the ellipsoid; NaN if none does.
+  double elevation_at_height(const Polar& m) const;
+
   Radar radar_;
   SiteFrame frame_;
   Eigen::Matrix3d noise_covariance_ = Eigen::Matrix3d::Zero();

@@ -32,6 +32,11 @@ struct Observation {
   Eigen::Matrix<double, 3, 4> h_a;  // J_i G_i (3x4; columns drb, drg, da, de)
   Eigen::Matrix<double, 3, 4> h_b;  // J_j G_j; enters H_k with a minus sign
   Eigen::Matrix3d weight;           // Q_k (1/m^2)
+  // dZ_k / d(altitude offset), metres per metre: how Z_k moves when the
+  // reported heights of the target are all off by the same amount (geoid,
+  // non-standard atmosphere). Zero unless a side is a 2D radar; the WLS
+  // solve eliminates that offset per cluster (solver.h).
+  Eigen::Vector3d altitude_column = Eigen::Vector3d::Zero();
 
   // H_k X for a full state vector x (size p of layout).
   Eigen::Vector3d predict(const Eigen::VectorXd& x, const BiasLayout& layout) const;
@@ -47,6 +52,8 @@ struct MeasuredSide {
   Eigen::Vector3d position_m;     // p_i(m_i), ECEF metres
   Eigen::Matrix<double, 3, 4> h;  // J_i G_i (bias_jacobian at gain)
   Eigen::Matrix3d covariance_m2;  // J_i Sigma_i J_i^T
+  // dp_i / dh at fixed (r, a) for a 2D radar, zero for a 3D one.
+  Eigen::Vector3d altitude_column = Eigen::Vector3d::Zero();
 };
 
 // Radar a's side for measurement m (corrected with range gain `gain` when
@@ -55,12 +62,14 @@ MeasuredSide measured_side(const RadarModel& radar, const Polar& m, double gain 
 
 // Forms observation k from radar a's side (measured_side) and radar b's
 // synchronised position b_ecef_m (a track prediction: m_b is
-// radar_b.measure(b_ecef_m), and p_j(m_b) is b_ecef_m itself); the rest as
-// the overload below.
+// radar_b.measure(b_ecef_m), and p_j(m_b) is b_ecef_m itself) with its
+// d position / d(altitude offset) b_altitude_column (TrackPrediction); the
+// rest as the overload below.
 Observation make_observation(const MeasuredSide& a, int index_a, const RadarModel& radar_b,
                              int index_b, const Eigen::Vector3d& b_ecef_m,
                              const Eigen::Matrix3d& b_covariance_m2, std::uint32_t target_id,
-                             double time_s, double gain_b = 0.0);
+                             double time_s, double gain_b = 0.0,
+                             const Eigen::Vector3d& b_altitude_column = Eigen::Vector3d::Zero());
 
 // Forms observation k from radar a's measurement m_a and radar b's
 // synchronised measurement m_b. `b_covariance_m2` is the ECEF position

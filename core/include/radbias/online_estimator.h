@@ -45,7 +45,7 @@ std::string to_string(BiasStatus status);
 enum class PlotRejection {
   kUnknownRadar,         // no site known for its radar id
   kNotFinite,            // time, range, azimuth or elevation infinite, or NaN but elevation
-  kNoElevation,          // elevation NaN: a 2D radar (altitude-derived elevation is not done yet)
+  kNoElevation,          // elevation NaN from a 3D radar (its site has sigma_elevation_rad)
   kNegativeRange,        // range_m < 0
   kAzimuthOutOfRange,    // azimuth outside [0, 2 pi)
   kElevationOutOfRange,  // |elevation| > pi / 2
@@ -53,10 +53,11 @@ enum class PlotRejection {
   // Older than its radar's newest accepted plot by more than
   // time_backwards_tolerance_s: a radar's own feed runs forward in time.
   kTimeBackwards,
-  kFuture,     // later than the caller's latest plausible time (add_plot)
-  kDuplicate,  // identical to an accepted plot of its radar (time, target, r, a, e)
+  kFuture,      // later than the caller's latest plausible time (add_plot)
+  kDuplicate,   // identical to an accepted plot of its radar (time, target, r, a, e or h)
+  kNoAltitude,  // a 2D radar's plot without a finite Mode C altitude: nothing places it
 };
-inline constexpr int kPlotRejectionCount = 10;
+inline constexpr int kPlotRejectionCount = 11;
 // Short lowercase names ("unknown radar", "late", ...) for counters and logs.
 std::string to_string(PlotRejection rejection);
 
@@ -165,6 +166,7 @@ struct OnlineCounters {
   std::int64_t plots_paired = 0;
   std::int64_t unknown_target = 0;
   std::int64_t out_of_order = 0;
+  std::int64_t no_height = 0;  // 2D plots without a usable Mode C height
   std::int64_t observations_formed = 0;
   std::int64_t observations_evicted = 0;  // left the window or the cap
   std::int64_t resets = 0;                // a known radar's site changed

@@ -39,6 +39,10 @@ struct SimulatedTarget {
   std::uint32_t id = 0;
   double speed_mps = 0.0;
   double altitude_m = 0.0;  // height above the ellipsoid
+  // What its Mode C reports minus its height above the ellipsoid (geoid,
+  // non-standard atmosphere), metres: seen by the 2D radars, which take
+  // their plots' heights from Mode C.
+  double altitude_offset_m = 0.0;
   double start_time_s = 0.0;
   double bank_rad = deg_to_rad(25.0);  // bank angle of the turns, in (0, pi/3]
   std::vector<Waypoint> waypoints;     // at least two
@@ -53,6 +57,8 @@ struct Scenario {
 };
 
 // A simulated plot with the true (unbiased, noise-free) measurement beside it.
+// A 2D radar's plot has no elevation (NaN) and the target's Mode C height,
+// offset by altitude_offset_m, with noise sigma_altitude_m, as altitude_m.
 struct SimulatedPlot {
   Plot plot;    // what the radar reports: biased and noisy
   Polar truth;  // the true (r, e, a) at plot.time_s

@@ -36,6 +36,7 @@ struct SyncCounters {
   int plots_paired = 0;            // plots that formed at least one observation
   int unknown_target = 0;          // target id 0: cannot be associated
   int out_of_order = 0;            // earlier than its track's last plot: not used
+  int no_height = 0;               // a 2D radar's plot without a Mode C height it can reach
   int observations = 0;            // observations released
   int manoeuvre_restarts = 0;      // tracks restarted by the gate
   int observations_discarded = 0;  // predicted from a track the gate rejected

@@ -10,6 +10,10 @@ namespace radbias {
 struct TrackPrediction {
   Eigen::Vector3d position_ecef_m;
   Eigen::Matrix3d covariance_m2;  // position covariance, ECEF, m^2
+  // d position / d(altitude offset) (m per m): how the prediction moves when
+  // the heights of the plots it was built from are all off by the same
+  // amount (a 2D radar's track); zero for a 3D radar.
+  Eigen::Vector3d altitude_column = Eigen::Vector3d::Zero();
 };
 
 class ConstantVelocityTrack {
@@ -21,8 +25,12 @@ class ConstantVelocityTrack {
   ConstantVelocityTrack(double acceleration_psd_m2ps3, double initial_speed_sigma_mps);
 
   // Kalman update with a plot at time_s (not before the last one).
+  // altitude_column is the plot's d position / d(altitude offset) (a 2D
+  // radar's; zero for a 3D one): the filter is linear in its measurements,
+  // so the same gains carry it into the prediction's altitude_column.
   void update(double time_s, const Eigen::Vector3d& position_ecef_m,
-              const Eigen::Matrix3d& covariance_m2);
+              const Eigen::Matrix3d& covariance_m2,
+              const Eigen::Vector3d& altitude_column = Eigen::Vector3d::Zero());
 
   // The state propagated to time_s (before or after the last plot).
   TrackPrediction predict(double time_s) const;
@@ -45,6 +53,9 @@ class ConstantVelocityTrack {
   double initial_speed_sigma_mps_;
   Eigen::Matrix<double, 6, 1> state_ = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::Matrix<double, 6, 6> covariance_ = Eigen::Matrix<double, 6, 6>::Zero();
+  // d state / d(altitude offset); kept only once a plot had a column.
+  Eigen::Matrix<double, 6, 1> altitude_state_ = Eigen::Matrix<double, 6, 1>::Zero();
+  bool altitude_sensitive_ = false;
   int plot_count_ = 0;
   double last_time_s_ = 0.0;
 };

@@ -51,6 +51,7 @@ nlohmann::json estimate_json(const Estimate& estimate) {
         {"unpaired", estimate.sync.plots - estimate.sync.plots_paired},
         {"unknown_target", estimate.sync.unknown_target},
         {"out_of_order", estimate.sync.out_of_order},
+        {"no_height", estimate.sync.no_height},
         {"manoeuvre_restarts", estimate.sync.manoeuvre_restarts},
         {"observations_discarded", estimate.sync.observations_discarded}}},
       {"radars", std::move(radars)},

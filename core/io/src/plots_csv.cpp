@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string_view>
 #include <system_error>
@@ -19,7 +20,10 @@ namespace radbias::io {
 namespace {
 
 constexpr std::string_view kHeader = "time_s,radar_id,target_id,range_m,elevation_rad,azimuth_rad";
+constexpr std::string_view kAltitudeColumn = "altitude_m";
 constexpr std::size_t kRequiredFields = 6;
+// The required fields and the optional altitude_m after them.
+constexpr std::size_t kKnownFields = 7;
 // Offending text is quoted in messages; a binary file must not flood them.
 constexpr std::size_t kMaxQuotedChars = 40;
 
@@ -81,26 +85,43 @@ bool parse_integer(std::string_view column, std::string_view text, std::int64_t 
 }
 
 // Splits a row at commas (quoting is not part of the format) into the
-// first kRequiredFields fields; returns the number of fields in the row.
+// first kKnownFields fields; returns the number of fields in the row.
 // Fixed storage: this runs once per row of recordings of millions.
 std::size_t split_fields(std::string_view line,
-                         std::array<std::string_view, kRequiredFields>* fields) {
+                         std::array<std::string_view, kKnownFields>* fields) {
   std::size_t count = 0;
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
     const std::string_view field =
         comma == std::string_view::npos ? line.substr(start) : line.substr(start, comma - start);
-    if (count < kRequiredFields) (*fields)[count] = trim(field);
+    if (count < kKnownFields) (*fields)[count] = trim(field);
     ++count;
     if (comma == std::string_view::npos) return count;
     start = comma + 1;
   }
 }
 
-bool parse_row(std::string_view line, const std::unordered_set<std::uint16_t>& known_ids,
-               Plot* plot, std::string_view* time_text, FieldError* error) {
-  std::array<std::string_view, kRequiredFields> fields;
+// What the reader knows of a radar id from the sites: 2D radars may leave
+// elevation_rad empty.
+struct KnownRadars {
+  std::unordered_set<std::uint16_t> ids;
+  std::unordered_set<std::uint16_t> ids_2d;
+};
+
+// An empty field is NaN ("none"); anything else must be a finite number.
+bool parse_optional(std::string_view column, std::string_view text, double* value,
+                    FieldError* error) {
+  if (text.empty()) {
+    *value = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
+  return parse_finite(column, text, value, error);
+}
+
+bool parse_row(std::string_view line, const KnownRadars& known, bool has_altitude, Plot* plot,
+               std::string_view* time_text, FieldError* error) {
+  std::array<std::string_view, kKnownFields> fields;
   const std::size_t field_count = split_fields(line, &fields);
   if (field_count < kRequiredFields) {
     error->reason = "expected at least " + std::to_string(kRequiredFields) + " fields, got " +
@@ -114,8 +135,10 @@ bool parse_row(std::string_view line, const std::unordered_set<std::uint16_t>& k
       !parse_integer("radar_id", fields[1], 1, 65535, &radar_id, error) ||
       !parse_integer("target_id", fields[2], 0, 4294967295LL, &target_id, error) ||
       !parse_finite("range_m", fields[3], &m.range_m, error) ||
-      !parse_finite("elevation_rad", fields[4], &m.elevation_rad, error) ||
-      !parse_finite("azimuth_rad", fields[5], &m.azimuth_rad, error)) {
+      !parse_optional("elevation_rad", fields[4], &m.elevation_rad, error) ||
+      !parse_finite("azimuth_rad", fields[5], &m.azimuth_rad, error) ||
+      (has_altitude && field_count > kRequiredFields &&
+       !parse_optional("altitude_m", fields[6], &m.altitude_m, error))) {
     return false;
   }
   plot->radar_id = static_cast<std::uint16_t>(radar_id);
@@ -124,6 +147,13 @@ bool parse_row(std::string_view line, const std::unordered_set<std::uint16_t>& k
 
   if (m.range_m < 0.0) {
     error->reason = "range_m is negative (" + quoted(fields[3]) + ")";
+    return false;
+  }
+  const std::uint16_t id = plot->radar_id;
+  if (std::isnan(m.elevation_rad) && !known.ids.empty() && known.ids_2d.count(id) == 0 &&
+      known.ids.count(id) != 0) {
+    error->reason = "elevation_rad is empty, but radar " + std::to_string(id) +
+                    " is 3D (its site has sigma_elevation_rad)";
     return false;
   }
   if (std::abs(m.elevation_rad) > kPi / 2.0) {
@@ -136,7 +166,7 @@ bool parse_row(std::string_view line, const std::unordered_set<std::uint16_t>& k
     error->reason = "azimuth_rad is outside [0, 2 pi) (" + quoted(fields[5]) + ")";
     return false;
   }
-  if (!known_ids.empty() && known_ids.count(plot->radar_id) == 0) {
+  if (!known.ids.empty() && known.ids.count(plot->radar_id) == 0) {
     error->reason = "radar_id is not a known radar (" + quoted(fields[1]) + ")";
     return false;
   }
@@ -146,6 +176,15 @@ bool parse_row(std::string_view line, const std::unordered_set<std::uint16_t>& k
 bool is_header(std::string_view line) {
   if (line.substr(0, kHeader.size()) != kHeader) return false;
   return line.size() == kHeader.size() || line[kHeader.size()] == ',';
+}
+
+// Whether the column after the required ones is altitude_m (other columns
+// may follow the required ones and are not read).
+bool has_altitude_column(std::string_view header) {
+  if (header.size() <= kHeader.size()) return false;
+  std::string_view rest = header.substr(kHeader.size() + 1);
+  const std::size_t comma = rest.find(',');
+  return trim(rest.substr(0, comma)) == kAltitudeColumn;
 }
 
 }  // namespace
@@ -179,8 +218,12 @@ Result<std::vector<Plot>> read_plots_csv(const std::string& path,
 Result<std::vector<Plot>> parse_plots_csv(std::string_view contents, const std::string& path,
                                           const std::vector<Radar>& known_radars) {
   using R = Result<std::vector<Plot>>;
-  std::unordered_set<std::uint16_t> known_ids;
-  for (const Radar& radar : known_radars) known_ids.insert(radar.id);
+  KnownRadars known;
+  for (const Radar& radar : known_radars) {
+    known.ids.insert(radar.id);
+    if (radar.is_2d()) known.ids_2d.insert(radar.id);
+  }
+  bool has_altitude = false;
 
   std::vector<Plot> plots;
   // One plot per line at most (after the header).
@@ -207,6 +250,7 @@ Result<std::vector<Plot>> parse_plots_csv(std::string_view contents, const std::
                           quoted(line) + "')");
       }
       have_header = true;
+      has_altitude = has_altitude_column(line);
       continue;
     }
     if (line.empty()) continue;
@@ -214,7 +258,7 @@ Result<std::vector<Plot>> parse_plots_csv(std::string_view contents, const std::
     Plot plot;
     std::string_view time_text;
     FieldError error;
-    if (!parse_row(line, known_ids, &plot, &time_text, &error)) {
+    if (!parse_row(line, known, has_altitude, &plot, &time_text, &error)) {
       return R::failure(where() + error.reason);
     }
     if (!plots.empty() && plot.time_s < previous_time_s) {
@@ -236,7 +280,20 @@ Result<bool> write_plots_csv(const std::string& path, const std::vector<Plot>& p
   // About 80 characters per row keeps reallocation rare for large recordings.
   text.reserve(kHeader.size() + 1 + plots.size() * 80);
   text += kHeader;
+  // The altitude column only where some plot has one: recordings of 3D
+  // radars keep the six columns they always had.
+  const bool with_altitude = std::any_of(plots.begin(), plots.end(), [](const Plot& plot) {
+    return !std::isnan(plot.measurement.altitude_m);
+  });
+  if (with_altitude) {
+    text += ',';
+    text += kAltitudeColumn;
+  }
   text += '\n';
+  // NaN ("none") is an empty field.
+  const auto optional_text = [](double value) {
+    return std::isnan(value) ? std::string() : shortest_text(value);
+  };
   for (const Plot& plot : plots) {
     text += shortest_text(plot.time_s);
     text += ',';
@@ -246,9 +303,13 @@ Result<bool> write_plots_csv(const std::string& path, const std::vector<Plot>& p
     text += ',';
     text += shortest_text(plot.measurement.range_m);
     text += ',';
-    text += shortest_text(plot.measurement.elevation_rad);
+    text += optional_text(plot.measurement.elevation_rad);
     text += ',';
     text += shortest_text(plot.measurement.azimuth_rad);
+    if (with_altitude) {
+      text += ',';
+      text += optional_text(plot.measurement.altitude_m);
+    }
     text += '\n';
   }
   return write_text_file(path, text);

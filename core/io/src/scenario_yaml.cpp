@@ -38,7 +38,8 @@ class ScenarioParser {
 
   Scenario parse(const YAML::Node& root) const {
     if (!root.IsMap()) fail(root, "expected a mapping with name, duration_s, radars, targets");
-    reject_unknown_keys(root, {"name", "duration_s", "seed", "radars", "targets"}, "");
+    reject_unknown_keys(
+        root, {"name", "duration_s", "seed", "altitude_offset_m", "radars", "targets"}, "");
     Scenario scenario;
     scenario.name = text(root, "name", "");
     scenario.duration_s = number(root, "duration_s", "");
@@ -49,6 +50,11 @@ class ScenarioParser {
            "duration_s must be at most " + fixed(kMaxScenarioDuration_s, 0) + " (about 32 years)");
     }
     if (root["seed"]) scenario.seed = unsigned_integer(root, "seed", "");
+    // Every target's Mode C offset unless the target gives its own.
+    double altitude_offset_m = 0.0;
+    if (root["altitude_offset_m"]) {
+      altitude_offset_m = altitude_offset(root, "");
+    }
 
     std::set<std::uint16_t> radar_ids;
     for (const YAML::Node& node : sequence(root, "radars", "")) {
@@ -59,7 +65,7 @@ class ScenarioParser {
     }
     std::set<std::uint32_t> target_ids;
     for (const YAML::Node& node : sequence(root, "targets", "")) {
-      scenario.targets.push_back(target(node));
+      scenario.targets.push_back(target(node, altitude_offset_m));
       const std::uint32_t id = scenario.targets.back().id;
       if (!target_ids.insert(id).second) {
         fail(node, "target " + std::to_string(id) + ": duplicate id");
@@ -231,12 +237,24 @@ class ScenarioParser {
     return radar;
   }
 
-  SimulatedTarget target(const YAML::Node& node) const {
+  // A Mode C offset: tens of metres in practice; beyond a kilometre it is a
+  // unit mistake.
+  double altitude_offset(const YAML::Node& node, const std::string& context) const {
+    const double offset_m = number(node, "altitude_offset_m", context);
+    if (!(std::abs(offset_m) <= 1000.0)) {
+      fail(node["altitude_offset_m"], context + "altitude_offset_m must be in [-1000, 1000] m");
+    }
+    return offset_m;
+  }
+
+  SimulatedTarget target(const YAML::Node& node, double default_altitude_offset_m) const {
     if (!node.IsMap()) fail(node, "target: expected a mapping");
     reject_unknown_keys(node,
-                        {"id", "speed_mps", "altitude_m", "start_time_s", "bank_deg", "waypoints"},
+                        {"id", "speed_mps", "altitude_m", "altitude_offset_m", "start_time_s",
+                         "bank_deg", "waypoints"},
                         "target: ");
     SimulatedTarget target;
+    target.altitude_offset_m = default_altitude_offset_m;
     const std::uint64_t id = unsigned_integer(node, "id", "target: ");
     if (id < 1 || id > std::numeric_limits<std::uint32_t>::max()) {
       fail(node["id"], "target: id must be in 1..4294967295 (0 means unknown)");
@@ -251,6 +269,7 @@ class ScenarioParser {
     if (target.altitude_m < -500.0 || target.altitude_m > 100000.0) {
       fail(node["altitude_m"], context + "altitude_m must be in [-500, 100000] m");
     }
+    if (node["altitude_offset_m"]) target.altitude_offset_m = altitude_offset(node, context);
     if (node["start_time_s"]) target.start_time_s = number(node, "start_time_s", context);
     if (node["bank_deg"]) {
       const double bank_deg = number(node, "bank_deg", context);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -159,14 +160,21 @@ Result<Radar> parse_radar_unguarded(const YAML::Node& node, const std::string& w
   struct PositiveKey {
     const char* key;
     double* value;
+    bool required;
   };
+  // A radar without sigma_elevation_rad is 2D: it measures no elevation, and
+  // its plots' heights (Mode C) have the noise sigma_altitude_m.
+  const bool is_2d = !node["sigma_elevation_rad"].IsDefined();
+  if (is_2d) radar.noise.sigma_elevation_rad = std::numeric_limits<double>::quiet_NaN();
   const PositiveKey positive_keys[] = {
-      {"sigma_range_m", &radar.noise.sigma_range_m},
-      {"sigma_elevation_rad", &radar.noise.sigma_elevation_rad},
-      {"sigma_azimuth_rad", &radar.noise.sigma_azimuth_rad},
-      {"scan_period_s", &radar.scan_period_s},
+      {"sigma_range_m", &radar.noise.sigma_range_m, true},
+      {"sigma_elevation_rad", &radar.noise.sigma_elevation_rad, !is_2d},
+      {"sigma_azimuth_rad", &radar.noise.sigma_azimuth_rad, true},
+      {"sigma_altitude_m", &radar.noise.sigma_altitude_m, false},
+      {"scan_period_s", &radar.scan_period_s, true},
   };
   for (const PositiveKey& entry : positive_keys) {
+    if (!entry.required && !node[entry.key].IsDefined()) continue;
     if (!read_number(node, entry.key, where, prefix, entry.value, &error)) {
       return R::failure(error);
     }
@@ -306,7 +314,11 @@ Result<bool> write_sites_yaml(const std::string& path, const std::vector<Radar>&
     text += "    lon_deg: " + degrees_text(radar.site.longitude_rad) + "\n";
     text += "    height_m: " + yaml_number(radar.site.height_m) + "\n";
     text += "    sigma_range_m: " + yaml_number(radar.noise.sigma_range_m) + "\n";
-    text += "    sigma_elevation_rad: " + yaml_number(radar.noise.sigma_elevation_rad) + "\n";
+    if (radar.is_2d()) {
+      text += "    sigma_altitude_m: " + yaml_number(radar.noise.sigma_altitude_m) + "\n";
+    } else {
+      text += "    sigma_elevation_rad: " + yaml_number(radar.noise.sigma_elevation_rad) + "\n";
+    }
     text += "    sigma_azimuth_rad: " + yaml_number(radar.noise.sigma_azimuth_rad) + "\n";
     text += "    scan_period_s: " + yaml_number(radar.scan_period_s) + "\n";
   }

@@ -103,8 +103,8 @@ class Reader {
   std::size_t position_ = 0;
 };
 
-constexpr std::size_t kObservationBytes = 4 + 4 + 4 + 4 + 8 * (1 + 3 + 12 + 12 + 9);
-constexpr std::size_t kPlotBytes = 8 + 2 + 4 + 8 * 3;
+constexpr std::size_t kObservationBytes = 4 + 4 + 4 + 4 + 8 * (1 + 3 + 12 + 12 + 9 + 3);
+constexpr std::size_t kPlotBytes = 8 + 2 + 4 + 8 * 4;
 
 // Rejection counts by name: a reason added (or moved) later does not shift
 // the others; a reason this build no longer has is dropped, one it added
@@ -185,6 +185,7 @@ void write_payload(Writer& w, const ServiceSnapshot& s) {
     w.f64(radar.noise.sigma_range_m);
     w.f64(radar.noise.sigma_elevation_rad);
     w.f64(radar.noise.sigma_azimuth_rad);
+    w.f64(radar.noise.sigma_altitude_m);
     w.f64(radar.scan_period_s);
   }
   for (std::size_t i = 0; i < e.radars.size(); ++i) {
@@ -238,6 +239,7 @@ void write_payload(Writer& w, const ServiceSnapshot& s) {
   w.i64(c.plots_paired);
   w.i64(c.unknown_target);
   w.i64(c.out_of_order);
+  w.i64(c.no_height);
   w.i64(c.observations_formed);
   w.i64(c.observations_evicted);
   w.i64(c.resets);
@@ -263,6 +265,7 @@ void write_payload(Writer& w, const ServiceSnapshot& s) {
     write_matrix(w, o.h_a);
     write_matrix(w, o.h_b);
     write_matrix(w, o.weight);
+    write_matrix(w, o.altitude_column);
   }
   for (const auto* plots : {&e.recent_plots, &e.buffered_plots}) {
     w.u32(static_cast<std::uint32_t>(plots->size()));
@@ -273,6 +276,7 @@ void write_payload(Writer& w, const ServiceSnapshot& s) {
       w.f64(plot.measurement.range_m);
       w.f64(plot.measurement.elevation_rad);
       w.f64(plot.measurement.azimuth_rad);
+      w.f64(plot.measurement.altitude_m);
     }
   }
 }
@@ -298,7 +302,7 @@ ServiceSnapshot read_payload(Reader& r) {
   }
 
   OnlineEstimator::State& e = s.estimator;
-  e.radars.resize(r.count(2 + 4 + 8 * 7));
+  e.radars.resize(r.count(2 + 4 + 8 * 8));
   for (Radar& radar : e.radars) {
     radar.id = r.u16();
     radar.name = r.text();
@@ -308,6 +312,7 @@ ServiceSnapshot read_payload(Reader& r) {
     radar.noise.sigma_range_m = r.f64();
     radar.noise.sigma_elevation_rad = r.f64();
     radar.noise.sigma_azimuth_rad = r.f64();
+    radar.noise.sigma_altitude_m = r.f64();
     radar.scan_period_s = r.f64();
   }
   for (std::size_t i = 0; i < e.radars.size(); ++i) {
@@ -357,6 +362,7 @@ ServiceSnapshot read_payload(Reader& r) {
   c.plots_paired = r.i64();
   c.unknown_target = r.i64();
   c.out_of_order = r.i64();
+  c.no_height = r.i64();
   c.observations_formed = r.i64();
   c.observations_evicted = r.i64();
   c.resets = r.i64();
@@ -378,6 +384,7 @@ ServiceSnapshot read_payload(Reader& r) {
     read_matrix(r, &o.h_a);
     read_matrix(r, &o.h_b);
     read_matrix(r, &o.weight);
+    read_matrix(r, &o.altitude_column);
   }
   for (auto* plots : {&e.recent_plots, &e.buffered_plots}) {
     plots->resize(r.count(kPlotBytes));
@@ -388,6 +395,7 @@ ServiceSnapshot read_payload(Reader& r) {
       plot.measurement.range_m = r.f64();
       plot.measurement.elevation_rad = r.f64();
       plot.measurement.azimuth_rad = r.f64();
+      plot.measurement.altitude_m = r.f64();
     }
   }
   if (!r.at_end()) throw BadSnapshot{"bytes left after the last field"};

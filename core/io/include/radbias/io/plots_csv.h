@@ -1,5 +1,6 @@
-// Recorded plots, CSV (interfaces.md section 2):
-//   time_s,radar_id,target_id,range_m,elevation_rad,azimuth_rad[,more...]
+// Recorded plots, CSV (interfaces.md sections 2 and 4):
+//   time_s,radar_id,target_id,range_m,elevation_rad,azimuth_rad[,altitude_m][,more...]
+// An empty elevation_rad (a 2D radar's plot) or altitude_m (no Mode C) is NaN.
 #pragma once
 
 #include <string>
@@ -12,9 +13,11 @@
 namespace radbias::io {
 
 // Reads a plots CSV. Every row is checked: number of fields, numbers that
-// parse completely, finite values, radar ids among known_radar_ids (if not
-// empty), range >= 0, azimuth in [0, 2 pi), |elevation| <= pi/2, time not
+// parse completely, finite values (or empty elevation and altitude), radar
+// ids among known_radars (if not empty), an elevation for each 3D radar's
+// plot, range >= 0, azimuth in [0, 2 pi), |elevation| <= pi/2, time not
 // decreasing. The first bad row fails the whole read with "FILE:LINE: reason".
+// altitude_m is read when it is the seventh column of the header.
 Result<std::vector<Plot>> read_plots_csv(const std::string& path,
                                          const std::vector<Radar>& known_radars);
 

@@ -24,7 +24,7 @@
 
 namespace radbias::io {
 
-inline constexpr std::uint32_t kSnapshotVersion = 1;
+inline constexpr std::uint32_t kSnapshotVersion = 2;  // 2: 2D radars, Mode C altitude
 inline constexpr std::size_t kSnapshotHeaderBytes = 32;
 
 // The service's count of one radar's feed (EstimatorStatus.radars).
