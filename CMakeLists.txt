@@ -22,6 +22,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(asterix)
 add_subdirectory(idl)
 add_subdirectory(service)
 add_subdirectory(tools)

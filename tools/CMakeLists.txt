@@ -6,9 +6,10 @@ add_executable(radbias
   radbias/estimate_command.cpp
   radbias/montecarlo_command.cpp
   radbias/trace_command.cpp
+  radbias/decode_command.cpp
 )
 target_include_directories(radbias PRIVATE radbias)
-target_link_libraries(radbias PRIVATE radbias_io CLI11::CLI11)
+target_link_libraries(radbias PRIVATE radbias_io radbias_asterix CLI11::CLI11)
 target_link_libraries(radbias PRIVATE Threads::Threads)
 add_subdirectory(replay)
 add_subdirectory(echo)

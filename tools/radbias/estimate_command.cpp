@@ -1,10 +1,12 @@
 // radbias estimate: CSV + YAML readers -> the core chain -> JSON on stdout.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "commands.h"
+#include "radbias/asterix/capture.h"
 #include "radbias/estimator.h"
 #include "radbias/io/estimate_json.h"
 #include "radbias/io/plots_csv.h"
@@ -46,6 +48,31 @@ void print_table(const Estimate& estimate) {
   }
 }
 
+// An ASTERIX recording's plots of the radars in the sites file; a capture
+// often carries more radars than one estimates, so the others are dropped
+// and counted on stderr rather than refused.
+Result<std::vector<Plot>> read_asterix_of_sites(const std::string& path,
+                                                const std::vector<Radar>& radars) {
+  const auto read = asterix::read_asterix_plots(path);
+  if (!read) return Result<std::vector<Plot>>::failure(path + ": " + read.error());
+  std::vector<Plot> plots;
+  std::size_t other_radars = 0;
+  for (const Plot& plot : read->plots) {
+    const bool known = std::any_of(radars.begin(), radars.end(),
+                                   [&](const Radar& r) { return r.id == plot.radar_id; });
+    if (known) {
+      plots.push_back(plot);
+    } else {
+      ++other_radars;
+    }
+  }
+  if (other_radars > 0) {
+    std::cerr << "radbias estimate: " << path << ": " << other_radars
+              << " plots of radars not in the sites file left out\n";
+  }
+  return plots;
+}
+
 int run_estimate(const EstimateArgs& args) {
   auto fail = [](const std::string& message) {
     std::cerr << "radbias estimate: " << message << "\n";
@@ -53,7 +80,9 @@ int run_estimate(const EstimateArgs& args) {
   };
   const auto radars = io::read_sites_yaml(args.sites_path);
   if (!radars) return fail(radars.error());
-  const auto plots = io::read_plots_csv(args.plots_path, *radars);
+  const auto plots = asterix::looks_like_asterix(args.plots_path)
+                         ? read_asterix_of_sites(args.plots_path, *radars)
+                         : io::read_plots_csv(args.plots_path, *radars);
   if (!plots) return fail(plots.error());
 
   EstimatorOptions options;
@@ -80,7 +109,9 @@ Command add_estimate_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "estimate", "estimate radar biases from recorded plots; prints JSON (SI units)");
   sub->add_option("--sites", args->sites_path, "radar sites YAML")->required();
-  sub->add_option("--plots", args->plots_path, "plots CSV")->required();
+  sub->add_option("--plots", args->plots_path,
+                  "plots CSV, or an ASTERIX recording (pcap, pcapng, raw)")
+      ->required();
   sub->add_flag("--prune", args->prune, "run the paper's greedy pruning pass before solving");
   sub->add_option("--method", args->method,
                   "wls: single-pass weighted least squares; iterated: Gauss-Newton with "

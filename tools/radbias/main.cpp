@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   commands["estimate"] = radbias::tools::add_estimate_command(app);
   commands["montecarlo"] = radbias::tools::add_montecarlo_command(app);
   commands["trace"] = radbias::tools::add_trace_command(app);
+  commands["decode"] = radbias::tools::add_decode_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

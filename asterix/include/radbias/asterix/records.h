@@ -1,0 +1,149 @@
+// The decoded content of ASTERIX records: CAT048 monoradar target reports and
+// CAT034 monoradar service messages (EUROCONTROL UAPs, CAT048 edition 1.2x,
+// CAT034 edition 1.2x). Values are in the units of the standard, named in
+// each field; every LSB of the standard is a power of two, so these doubles
+// hold the transmitted values exactly.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+
+namespace radbias::asterix {
+
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// I048/010, I034/010: the radar; radbias names it SAC << 8 | SIC.
+struct DataSource {
+  std::uint8_t sac = 0;  // system area code
+  std::uint8_t sic = 0;  // system identification code
+  std::uint16_t radar_id() const { return static_cast<std::uint16_t>(sac << 8 | sic); }
+};
+
+// I048/020: how the plot was detected. Only the first two octets are kept;
+// later extents are skipped.
+struct TargetReportDescriptor {
+  std::uint8_t typ = 0;      // 0 none, 1 PSR, 2 SSR, 3 SSR+PSR, 4 Mode S all-call, 5 roll-call, ...
+  bool simulated = false;    // SIM
+  bool rdp_chain_2 = false;  // RDP
+  bool spi = false;          // special position identification
+  bool fixed_transponder = false;   // RAB: report from a field monitor
+  bool has_first_extent = false;    // the octet below was present
+  bool test_target = false;         // TST
+  bool extended_range = false;      // ERR
+  bool x_pulse = false;             // XPP
+  bool military_emergency = false;  // ME
+  bool military_id = false;         // MI
+  std::uint8_t foe_fri = 0;         // FOE/FRI, 2 bits
+};
+
+// I048/040: measured slant range and azimuth.
+struct MeasuredPolar {
+  double rho_nm = 0.0;     // slant range, NM, LSB 1/256 NM
+  double theta_deg = 0.0;  // azimuth clockwise from north, degrees in [0, 360), LSB 360/2^16
+};
+
+// I048/070: Mode 3/A code.
+struct Mode3A {
+  std::uint16_t code = 0;      // 12 bits; printed in octal it is the squawk (e.g. 07000)
+  bool not_validated = false;  // V
+  bool garbled = false;        // G
+  bool smoothed = false;       // L: not from the last reply
+};
+
+// I048/090: Mode C flight level.
+struct FlightLevel {
+  double flight_level = 0.0;   // FL (hundreds of feet), LSB 1/4, may be negative
+  bool not_validated = false;  // V
+  bool garbled = false;        // G
+};
+
+// I048/130: radar plot characteristics; each subfield optional.
+struct PlotCharacteristics {
+  std::optional<double> ssr_runlength_deg;       // SRL, LSB 360/2^13
+  std::optional<int> ssr_replies;                // SRR
+  std::optional<int> ssr_amplitude_dbm;          // SAM, signed
+  std::optional<double> psr_runlength_deg;       // PRL, LSB 360/2^13
+  std::optional<int> psr_amplitude_dbm;          // PAM, signed
+  std::optional<double> range_difference_nm;     // RPD, signed, LSB 1/256 NM
+  std::optional<double> azimuth_difference_deg;  // APD, signed, LSB 360/2^14
+};
+
+// I048/170: track status, first two octets.
+struct TrackStatus {
+  bool tentative = false;       // CNF
+  std::uint8_t rad = 0;         // sensor: 0 combined, 1 PSR, 2 SSR/Mode S, 3 invalid
+  bool doubtful = false;        // DOU
+  bool manoeuvre = false;       // MAH
+  std::uint8_t climb_mode = 0;  // CDM: 0 maintaining, 1 climbing, 2 descending, 3 unknown
+  bool has_first_extent = false;
+  bool end_of_track = false;         // TRE
+  bool ghost = false;                // GHO
+  bool neighbour_supported = false;  // SUP
+  bool slant_corrected = false;      // TCC
+};
+
+// I048/200: calculated track velocity.
+struct TrackVelocity {
+  double ground_speed_nm_s = 0.0;  // LSB 2^-14 NM/s
+  double heading_deg = 0.0;        // LSB 360/2^16
+};
+
+// One CAT048 target report. An item the record did not carry is empty.
+struct Cat048Report {
+  std::optional<DataSource> source;                  // I048/010
+  std::optional<double> time_of_day_s;               // I048/140, s since midnight UTC, LSB 1/128 s
+  std::optional<TargetReportDescriptor> descriptor;  // I048/020
+  std::optional<MeasuredPolar> position;             // I048/040
+  std::optional<Mode3A> mode_3a;                     // I048/070
+  std::optional<FlightLevel> flight_level;           // I048/090
+  std::optional<double> height_3d_ft;                // I048/110, LSB 25 ft, signed
+  std::optional<PlotCharacteristics> characteristics;  // I048/130
+  std::optional<std::uint16_t> track_number;           // I048/161, 12 bits
+  std::optional<TrackStatus> track_status;             // I048/170
+  std::optional<TrackVelocity> velocity;               // I048/200
+  std::optional<std::uint32_t> aircraft_address;       // I048/220, 24-bit Mode S address
+  std::optional<std::string> aircraft_id;  // I048/240, 8 characters, trailing spaces kept
+  // time_of_day_s placed on the reference's day (time_of_day.h): UTC seconds
+  // since the Unix epoch; NaN without I048/140.
+  double time_utc_s = kNaN;
+};
+
+// I034/000 message types.
+enum class Cat034MessageType : std::uint8_t {
+  kNorthMarker = 1,
+  kSectorCrossing = 2,
+  kGeographicalFiltering = 3,
+  kJammingStrobe = 4,
+};
+
+// I034/050 system configuration and status (each subfield optional, raw).
+struct SystemConfiguration {
+  std::optional<std::uint8_t> com;
+  std::optional<std::uint8_t> psr;
+  std::optional<std::uint8_t> ssr;
+  std::optional<std::uint16_t> mds;
+};
+
+// I034/060 system processing mode (each subfield optional, raw).
+struct ProcessingMode {
+  std::optional<std::uint8_t> com;
+  std::optional<std::uint8_t> psr;
+  std::optional<std::uint8_t> ssr;
+  std::optional<std::uint8_t> mds;
+};
+
+// One CAT034 service message.
+struct Cat034Message {
+  std::optional<DataSource> source;                  // I034/010
+  std::optional<std::uint8_t> message_type;          // I034/000 (Cat034MessageType)
+  std::optional<double> time_of_day_s;               // I034/030, LSB 1/128 s
+  std::optional<double> sector_azimuth_deg;          // I034/020, LSB 360/2^8
+  std::optional<double> antenna_rotation_period_s;   // I034/041, LSB 1/128 s
+  std::optional<SystemConfiguration> configuration;  // I034/050
+  std::optional<ProcessingMode> processing_mode;     // I034/060
+  double time_utc_s = kNaN;                          // as Cat048Report::time_utc_s
+};
+
+}  // namespace radbias::asterix
