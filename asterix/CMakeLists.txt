@@ -16,6 +16,8 @@ add_library(radbias_asterix
   src/time_of_day.cpp
   src/plots.cpp
   src/capture.cpp
+  src/encoder.cpp
+  src/pcap_writer.cpp
 )
 target_include_directories(radbias_asterix PUBLIC include)
 target_link_libraries(radbias_asterix PUBLIC radbias_core PRIVATE ${RADBIAS_PCAP_LIBRARY})

@@ -1,0 +1,34 @@
+// Writing ASTERIX: CAT048 target reports and CAT034 service messages as
+// records, records as data blocks. Values are rounded to each item's LSB
+// (and clamped to its range); the decoder reads back the same within LSB/2.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "radbias/asterix/records.h"
+
+namespace radbias::asterix {
+
+// One CAT048 record with the items of `report` that are present, of 010,
+// 140, 020 (first two octets), 040, 070, 090, 110, 130, 161, 170 (first two
+// octets), 200, 220, 240 (FSPEC in UAP order).
+std::vector<std::uint8_t> encode_cat048_record(const Cat048Report& report);
+
+// One CAT034 record with the items present of 010, 000, 030, 020, 041, 050
+// and 060.
+std::vector<std::uint8_t> encode_cat034_record(const Cat034Message& message);
+
+// A north marker: I034/010, 000 (type 1), 030, 041.
+Cat034Message north_marker(DataSource source, double time_of_day_s,
+                           double antenna_rotation_period_s);
+
+// A data block of `category` holding `records` (CAT, LEN, records), split
+// into several blocks where one would pass `max_block_octets` (at most
+// 65535); appended to `out`. A record longer than that on its own is left
+// out (no UAP item set here makes one).
+void append_data_blocks(std::uint8_t category, std::span<const std::vector<std::uint8_t>> records,
+                        std::vector<std::uint8_t>& out, std::size_t max_block_octets = 1400);
+
+}  // namespace radbias::asterix

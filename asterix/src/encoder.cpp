@@ -1,0 +1,253 @@
+#include "radbias/asterix/encoder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace radbias::asterix {
+namespace {
+
+// Builds a record: FSPEC bits by FRN, items appended in FRN order.
+class RecordWriter {
+ public:
+  void item(int frn, std::initializer_list<std::uint8_t> octets) {
+    item(frn, std::vector<std::uint8_t>(octets));
+  }
+  void item(int frn, const std::vector<std::uint8_t>& octets) {
+    const std::size_t octet = static_cast<std::size_t>(frn - 1) / 7;
+    if (fspec_.size() <= octet) fspec_.resize(octet + 1, 0);
+    fspec_[octet] |= static_cast<std::uint8_t>(0x80 >> ((frn - 1) % 7));
+    items_.insert(items_.end(), octets.begin(), octets.end());
+  }
+  std::vector<std::uint8_t> finish() {
+    for (std::size_t i = 0; i + 1 < fspec_.size(); ++i) fspec_[i] |= 1;  // FX
+    std::vector<std::uint8_t> record = fspec_;
+    record.insert(record.end(), items_.begin(), items_.end());
+    return record;
+  }
+
+ private:
+  std::vector<std::uint8_t> fspec_;
+  std::vector<std::uint8_t> items_;
+};
+
+// value / lsb rounded and clamped to [lo, hi].
+std::int64_t quantise(double value, double lsb, std::int64_t lo, std::int64_t hi) {
+  if (!std::isfinite(value)) return 0;
+  const double q = std::round(value / lsb);
+  if (q <= static_cast<double>(lo)) return lo;
+  if (q >= static_cast<double>(hi)) return hi;
+  return static_cast<std::int64_t>(q);
+}
+
+std::uint8_t b(std::uint64_t v, int shift) { return static_cast<std::uint8_t>(v >> shift); }
+
+std::vector<std::uint8_t> u16(std::uint64_t v) { return {b(v, 8), b(v, 0)}; }
+std::vector<std::uint8_t> u24(std::uint64_t v) { return {b(v, 16), b(v, 8), b(v, 0)}; }
+
+std::vector<std::uint8_t> time_of_day_item(double tod_s) {
+  // 24 bits of 1/128 s; a time that rounds to 24 h wraps to midnight.
+  std::int64_t q = quantise(tod_s, 1.0 / 128.0, 0, 86400 * 128);
+  if (q == 86400 * 128) q = 0;
+  return u24(static_cast<std::uint64_t>(q));
+}
+
+// An angle in degrees as an unsigned fraction of the full circle (2^bits).
+std::uint64_t circle(double deg, int bits) {
+  const double full = std::ldexp(1.0, bits);
+  double q = std::round(deg / 360.0 * full);
+  if (!std::isfinite(q)) q = 0;
+  q = std::fmod(q, full);
+  if (q < 0) q += full;
+  return static_cast<std::uint64_t>(q) & ((1ull << bits) - 1);
+}
+
+unsigned icao_code(char c) {
+  if (c >= 'A' && c <= 'Z') return static_cast<unsigned>(c - 'A' + 1);
+  if (c >= 'a' && c <= 'z') return static_cast<unsigned>(c - 'a' + 1);
+  if (c >= '0' && c <= '9') return static_cast<unsigned>(c - '0' + 48);
+  return 32;  // space, also for characters outside the alphabet
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encode_cat048_record(const Cat048Report& r) {
+  RecordWriter w;
+  if (r.source) w.item(1, {r.source->sac, r.source->sic});
+  if (r.time_of_day_s) w.item(2, time_of_day_item(*r.time_of_day_s));
+  if (r.descriptor) {
+    const auto& d = *r.descriptor;
+    const std::uint8_t first = static_cast<std::uint8_t>(
+        (d.typ & 7) << 5 | d.simulated << 4 | d.rdp_chain_2 << 3 | d.spi << 2 |
+        d.fixed_transponder << 1 | (d.has_first_extent ? 1 : 0));
+    if (d.has_first_extent) {
+      w.item(3, {first, static_cast<std::uint8_t>(d.test_target << 7 | d.extended_range << 6 |
+                                                  d.x_pulse << 5 | d.military_emergency << 4 |
+                                                  d.military_id << 3 | (d.foe_fri & 3) << 1)});
+    } else {
+      w.item(3, {first});
+    }
+  }
+  if (r.position) {
+    const auto rho = quantise(r.position->rho_nm, 1.0 / 256.0, 0, 0xFFFF);
+    const auto theta = circle(r.position->theta_deg, 16);
+    w.item(4, {b(rho, 8), b(rho, 0), b(theta, 8), b(theta, 0)});
+  }
+  if (r.mode_3a) {
+    const std::uint64_t v = (r.mode_3a->not_validated ? 0x8000u : 0u) |
+                            (r.mode_3a->garbled ? 0x4000u : 0u) |
+                            (r.mode_3a->smoothed ? 0x2000u : 0u) | (r.mode_3a->code & 0x0FFFu);
+    w.item(5, u16(v));
+  }
+  if (r.flight_level) {
+    const auto q = quantise(r.flight_level->flight_level, 0.25, -8192, 8191);
+    const std::uint64_t v = (r.flight_level->not_validated ? 0x8000u : 0u) |
+                            (r.flight_level->garbled ? 0x4000u : 0u) |
+                            (static_cast<std::uint64_t>(q) & 0x3FFFu);
+    w.item(6, u16(v));
+  }
+  if (r.characteristics) {
+    const auto& c = *r.characteristics;
+    std::vector<std::uint8_t> item{0};
+    auto sub = [&](int i, std::int64_t value) {
+      item[0] |= static_cast<std::uint8_t>(0x80 >> i);
+      item.push_back(static_cast<std::uint8_t>(value & 0xFF));
+    };
+    if (c.ssr_runlength_deg) sub(0, quantise(*c.ssr_runlength_deg, 360.0 / 8192.0, 0, 255));
+    if (c.ssr_replies) sub(1, std::clamp(*c.ssr_replies, 0, 255));
+    if (c.ssr_amplitude_dbm) sub(2, std::clamp(*c.ssr_amplitude_dbm, -128, 127));
+    if (c.psr_runlength_deg) sub(3, quantise(*c.psr_runlength_deg, 360.0 / 8192.0, 0, 255));
+    if (c.psr_amplitude_dbm) sub(4, std::clamp(*c.psr_amplitude_dbm, -128, 127));
+    if (c.range_difference_nm) sub(5, quantise(*c.range_difference_nm, 1.0 / 256.0, -128, 127));
+    if (c.azimuth_difference_deg) {
+      sub(6, quantise(*c.azimuth_difference_deg, 360.0 / 16384.0, -128, 127));
+    }
+    if (item[0] != 0) w.item(7, item);
+  }
+  if (r.aircraft_address) w.item(8, u24(*r.aircraft_address & 0xFFFFFFu));
+  if (r.aircraft_id) {
+    std::string id = r.aircraft_id->substr(0, 8);
+    id.resize(8, ' ');
+    std::uint64_t bits = 0;
+    for (char c : id) bits = bits << 6 | icao_code(c);
+    w.item(9, {b(bits, 40), b(bits, 32), b(bits, 24), b(bits, 16), b(bits, 8), b(bits, 0)});
+  }
+  if (r.track_number) w.item(11, u16(*r.track_number & 0x0FFFu));
+  if (r.velocity) {
+    const auto speed = quantise(r.velocity->ground_speed_nm_s, 1.0 / 16384.0, 0, 0xFFFF);
+    const auto heading = circle(r.velocity->heading_deg, 16);
+    w.item(13, {b(speed, 8), b(speed, 0), b(heading, 8), b(heading, 0)});
+  }
+  if (r.track_status) {
+    const auto& s = *r.track_status;
+    const std::uint8_t first = static_cast<std::uint8_t>(
+        s.tentative << 7 | (s.rad & 3) << 5 | s.doubtful << 4 | s.manoeuvre << 3 |
+        (s.climb_mode & 3) << 1 | (s.has_first_extent ? 1 : 0));
+    if (s.has_first_extent) {
+      w.item(14, {first,
+                  static_cast<std::uint8_t>(s.end_of_track << 7 | s.ghost << 6 |
+                                            s.neighbour_supported << 5 | s.slant_corrected << 4)});
+    } else {
+      w.item(14, {first});
+    }
+  }
+  if (r.height_3d_ft) {
+    const auto q = quantise(*r.height_3d_ft, 25.0, -8192, 8191);
+    w.item(19, u16(static_cast<std::uint64_t>(q) & 0x3FFFu));
+  }
+  return w.finish();
+}
+
+std::vector<std::uint8_t> encode_cat034_record(const Cat034Message& m) {
+  RecordWriter w;
+  if (m.source) w.item(1, {m.source->sac, m.source->sic});
+  if (m.message_type) w.item(2, {*m.message_type});
+  if (m.time_of_day_s) w.item(3, time_of_day_item(*m.time_of_day_s));
+  if (m.sector_azimuth_deg)
+    w.item(4, {static_cast<std::uint8_t>(circle(*m.sector_azimuth_deg, 8))});
+  if (m.antenna_rotation_period_s) {
+    w.item(5, u16(static_cast<std::uint64_t>(
+                  quantise(*m.antenna_rotation_period_s, 1.0 / 128.0, 0, 0xFFFF))));
+  }
+  if (m.configuration) {
+    const auto& c = *m.configuration;
+    std::vector<std::uint8_t> item{0};
+    if (c.com) {
+      item[0] |= 0x80;
+      item.push_back(*c.com);
+    }
+    if (c.psr) {
+      item[0] |= 0x10;
+      item.push_back(*c.psr);
+    }
+    if (c.ssr) {
+      item[0] |= 0x08;
+      item.push_back(*c.ssr);
+    }
+    if (c.mds) {
+      item[0] |= 0x04;
+      item.push_back(b(*c.mds, 8));
+      item.push_back(b(*c.mds, 0));
+    }
+    if (item[0] != 0) w.item(6, item);
+  }
+  if (m.processing_mode) {
+    const auto& p = *m.processing_mode;
+    std::vector<std::uint8_t> item{0};
+    if (p.com) {
+      item[0] |= 0x80;
+      item.push_back(*p.com);
+    }
+    if (p.psr) {
+      item[0] |= 0x10;
+      item.push_back(*p.psr);
+    }
+    if (p.ssr) {
+      item[0] |= 0x08;
+      item.push_back(*p.ssr);
+    }
+    if (p.mds) {
+      item[0] |= 0x04;
+      item.push_back(*p.mds);
+    }
+    if (item[0] != 0) w.item(7, item);
+  }
+  return w.finish();
+}
+
+Cat034Message north_marker(DataSource source, double time_of_day_s,
+                           double antenna_rotation_period_s) {
+  Cat034Message m;
+  m.source = source;
+  m.message_type = static_cast<std::uint8_t>(Cat034MessageType::kNorthMarker);
+  m.time_of_day_s = time_of_day_s;
+  m.antenna_rotation_period_s = antenna_rotation_period_s;
+  return m;
+}
+
+void append_data_blocks(std::uint8_t category, std::span<const std::vector<std::uint8_t>> records,
+                        std::vector<std::uint8_t>& out, std::size_t max_block_octets) {
+  max_block_octets = std::clamp<std::size_t>(max_block_octets, 4, 65535);
+  std::size_t header = 0;  // offset of the open block's CAT octet, or npos
+  bool open = false;
+  auto close = [&] {
+    if (!open) return;
+    const std::size_t len = out.size() - header;
+    out[header + 1] = b(len, 8);
+    out[header + 2] = b(len, 0);
+    open = false;
+  };
+  for (const auto& record : records) {
+    if (record.size() + 3 > max_block_octets) continue;
+    if (open && out.size() - header + record.size() > max_block_octets) close();
+    if (!open) {
+      header = out.size();
+      out.insert(out.end(), {category, 0, 0});
+      open = true;
+    }
+    out.insert(out.end(), record.begin(), record.end());
+  }
+  close();
+}
+
+}  // namespace radbias::asterix
