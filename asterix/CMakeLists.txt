@@ -18,6 +18,7 @@ add_library(radbias_asterix
   src/capture.cpp
   src/encoder.cpp
   src/pcap_writer.cpp
+  src/udp_receiver.cpp
 )
 target_include_directories(radbias_asterix PUBLIC include)
 target_link_libraries(radbias_asterix PUBLIC radbias_core PRIVATE ${RADBIAS_PCAP_LIBRARY})
