@@ -49,9 +49,21 @@ target_include_directories(radbias_fuzzed PUBLIC
 target_link_libraries(radbias_fuzzed PUBLIC
   Eigen3::Eigen ${GEOGRAPHICLIB_LIBRARY} yaml-cpp nlohmann_json::nlohmann_json)
 
-foreach(target fuzz_plots_csv fuzz_sites_yaml fuzz_scenario_yaml fuzz_online_estimator)
+# The ASTERIX decoder, frame parser, plot conversion and encoder (not the
+# pcap writer or the UDP receiver, which take no untrusted bytes).
+find_library(PCAP_LIBRARY NAMES pcap REQUIRED)
+add_library(radbias_asterix_fuzzed STATIC
+  ${RADBIAS_ROOT}/asterix/src/decoder.cpp ${RADBIAS_ROOT}/asterix/src/time_of_day.cpp
+  ${RADBIAS_ROOT}/asterix/src/plots.cpp ${RADBIAS_ROOT}/asterix/src/capture.cpp
+  ${RADBIAS_ROOT}/asterix/src/encoder.cpp)
+target_compile_options(radbias_asterix_fuzzed PRIVATE -fsanitize=fuzzer-no-link,${sanitizers})
+target_include_directories(radbias_asterix_fuzzed PUBLIC ${RADBIAS_ROOT}/asterix/include)
+target_link_libraries(radbias_asterix_fuzzed PUBLIC radbias_fuzzed ${PCAP_LIBRARY})
+
+foreach(target fuzz_plots_csv fuzz_sites_yaml fuzz_scenario_yaml fuzz_online_estimator fuzz_asterix)
   add_executable(${target} ${target}.cpp)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer,${sanitizers})
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,${sanitizers})
   target_link_libraries(${target} PRIVATE radbias_fuzzed)
 endforeach()
+target_link_libraries(fuzz_asterix PRIVATE radbias_asterix_fuzzed)

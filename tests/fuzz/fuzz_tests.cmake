@@ -52,7 +52,7 @@ ExternalProject_Add(radbias_fuzz
   BUILD_ALWAYS ON
   INSTALL_COMMAND "")
 
-foreach(target plots_csv sites_yaml scenario_yaml online_estimator)
+foreach(target plots_csv sites_yaml scenario_yaml online_estimator asterix)
   set(dict "")
   if(target STREQUAL "plots_csv")
     set(dict ${PROJECT_SOURCE_DIR}/tests/fuzz/dict/plots_csv.dict)
