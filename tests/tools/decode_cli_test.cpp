@@ -82,4 +82,15 @@ TEST_F(DecodeCli, RefusesATruncatedCapture) {
   EXPECT_EQ(r.out.rfind("radbias decode: " + cut + ": ", 0), 0u) << r.out;
 }
 
+TEST_F(DecodeCli, EstimateReadsAnAsterixFileDirectly) {
+  // The capture's radars (SAC 25) are not among the sample's sites (1, 2):
+  // estimate reads the capture as ASTERIX, leaves them out and says so.
+  const CommandResult r = run_radbias("estimate --sites " + std::string(RADBIAS_SOURCE_DIR) +
+                                      "/samples/paper-two-radar/sites.yaml --plots " + kCapture);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find(kCapture + ": 63 plots of radars not in the sites file left out"),
+            std::string::npos)
+      << r.out;
+}
+
 }  // namespace
