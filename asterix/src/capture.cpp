@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <unordered_set>
 
 namespace radbias::asterix {
 namespace {
@@ -266,27 +267,35 @@ Result<AsterixPlots> read_asterix_plots(const std::string& path,
   std::stable_sort(result.plots.begin(), result.plots.end(),
                    [](const Plot& a, const Plot& b) { return a.time_s < b.time_s; });
   if (!options.keep_duplicates) {
-    // Duplicates share the time, so only plots of one time are compared.
-    auto same = [](const Plot& a, const Plot& b) {
-      const auto& m = a.measurement;
-      const auto& n = b.measurement;
-      return a.radar_id == b.radar_id && a.target_id == b.target_id && m.range_m == n.range_m &&
-             m.azimuth_rad == n.azimuth_rad &&
-             (m.altitude_m == n.altitude_m ||
-              (std::isnan(m.altitude_m) && std::isnan(n.altitude_m)));
+    // Duplicates share the time: the plots seen at the current time, by
+    // their other values (the altitude's NaN made one value), in a set
+    // cleared when the time moves on, so that any input stays linear.
+    auto key = [](const Plot& p) {
+      const double altitude = std::isnan(p.measurement.altitude_m) ? 0.0 : p.measurement.altitude_m;
+      const bool has_altitude = !std::isnan(p.measurement.altitude_m);
+      std::string k(sizeof(std::uint16_t) + sizeof(std::uint32_t) + 3 * sizeof(double) + 1, '\0');
+      char* at = k.data();
+      auto put = [&at](const auto& v) {
+        std::memcpy(at, &v, sizeof v);
+        at += sizeof v;
+      };
+      put(p.radar_id);
+      put(p.target_id);
+      put(p.measurement.range_m);
+      put(p.measurement.azimuth_rad);
+      put(altitude);
+      put(has_altitude);
+      return k;
     };
     std::vector<Plot> unique;
     unique.reserve(result.plots.size());
-    std::size_t run_begin = 0;  // first plot in `unique` of the current time
+    std::unordered_set<std::string> seen_at_time;
     for (const Plot& plot : result.plots) {
-      if (!unique.empty() && unique.back().time_s != plot.time_s) run_begin = unique.size();
-      const bool duplicate =
-          std::any_of(unique.begin() + static_cast<std::ptrdiff_t>(run_begin), unique.end(),
-                      [&](const Plot& p) { return same(p, plot); });
-      if (duplicate) {
-        ++result.duplicate_plots;
-      } else {
+      if (!unique.empty() && unique.back().time_s != plot.time_s) seen_at_time.clear();
+      if (seen_at_time.insert(key(plot)).second) {
         unique.push_back(plot);
+      } else {
+        ++result.duplicate_plots;
       }
     }
     result.plots = std::move(unique);
