@@ -1,6 +1,10 @@
-// `radbias simulate --scenario S.yaml [--seed N] --out DIR` (interfaces.md
-// section 3): the plots, sites and true biases of one simulated run.
+// `radbias simulate --scenario S.yaml [--seed N] --out DIR [--asterix OUT.pcap]
+// [--time-origin UTC_SECONDS]` (interfaces.md section 3): the plots, sites and
+// true biases of one simulated run, and optionally the plots as a radar
+// network would send them (CAT048 reports, a CAT034 north marker per radar and
+// scan, in a pcap).
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
@@ -12,6 +16,9 @@
 #include <vector>
 
 #include "commands.h"
+#include "radbias/asterix/encoder.h"
+#include "radbias/asterix/pcap_writer.h"
+#include "radbias/asterix/time_of_day.h"
 #include "radbias/io/json_output.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/scenario_yaml.h"
@@ -25,6 +32,8 @@ struct SimulateOptions {
   std::string scenario_path;
   std::string seed_text;  // empty: the scenario's seed
   std::string out_dir;
+  std::string asterix_path;     // empty: no ASTERIX capture
+  double time_origin_s = 0.0;  // UTC epoch seconds of scenario time 0
 };
 
 int fail(const std::string& message) {
@@ -32,7 +41,32 @@ int fail(const std::string& message) {
   return 1;
 }
 
+// One north marker per radar per scan: the beam points north at
+// scan_phase_s + k scan_period_s (simulator.h), within [0, duration_s).
+std::vector<asterix::Cat034Message> north_markers(const Scenario& scenario, double time_origin_s) {
+  std::vector<asterix::Cat034Message> markers;
+  for (const SimulatedRadar& radar : scenario.radars) {
+    const double period_s = radar.radar.scan_period_s;
+    if (!(period_s > 0.0)) continue;
+    const asterix::DataSource source{static_cast<std::uint8_t>(radar.radar.id >> 8),
+                                     static_cast<std::uint8_t>(radar.radar.id & 0xFF)};
+    double first_s = std::fmod(radar.scan_phase_s, period_s);
+    if (first_s < 0.0) first_s += period_s;
+    for (double t = first_s; t < scenario.duration_s; t += period_s) {
+      const double utc_s = time_origin_s + t;
+      asterix::Cat034Message marker =
+          asterix::north_marker(source, asterix::time_of_day_from_utc(utc_s), period_s);
+      marker.time_utc_s = utc_s;
+      markers.push_back(marker);
+    }
+  }
+  return markers;
+}
+
 int run_simulate(const SimulateOptions& options) {
+  if (!std::isfinite(options.time_origin_s) || options.time_origin_s < 0.0) {
+    return fail("--time-origin must be UTC seconds since the Unix epoch, 0 or more");
+  }
   const Result<Scenario> scenario = io::read_scenario_yaml(options.scenario_path);
   if (!scenario) return fail(scenario.error());
   std::uint64_t seed = scenario->seed;
@@ -53,7 +87,10 @@ int run_simulate(const SimulateOptions& options) {
 
   std::vector<Plot> plots;
   plots.reserve(simulated.size());
-  for (const SimulatedPlot& plot : simulated) plots.push_back(plot.plot);
+  for (const SimulatedPlot& plot : simulated) {
+    plots.push_back(plot.plot);
+    plots.back().time_s += options.time_origin_s;
+  }
   if (auto written = io::write_plots_csv((out / "plots.csv").string(), plots); !written) {
     return fail(written.error());
   }
@@ -68,6 +105,14 @@ int run_simulate(const SimulateOptions& options) {
     return fail(written.error());
   }
 
+  if (!options.asterix_path.empty()) {
+    if (auto written = asterix::write_plots_pcap(options.asterix_path, plots,
+                                                 north_markers(*scenario, options.time_origin_s));
+        !written) {
+      return fail(options.asterix_path + ": " + written.error());
+    }
+  }
+
   std::map<std::uint16_t, std::size_t> plots_per_radar;
   for (const SimulatedRadar& radar : scenario->radars) plots_per_radar[radar.radar.id] = 0;
   for (const Plot& plot : plots) ++plots_per_radar[plot.radar_id];
@@ -80,6 +125,7 @@ int run_simulate(const SimulateOptions& options) {
     separator = ", ";
   }
   summary << ") -> " << options.out_dir;
+  if (!options.asterix_path.empty()) summary << ", ASTERIX " << options.asterix_path;
   std::cerr << summary.str() << "\n";
   return 0;
 }
@@ -92,6 +138,13 @@ Command add_simulate_command(CLI::App& app) {
   command->add_option("--scenario", options->scenario_path, "scenario YAML file")->required();
   command->add_option("--seed", options->seed_text, "random seed (default: the scenario's seed)");
   command->add_option("--out", options->out_dir, "output directory")->required();
+  command->add_option("--asterix", options->asterix_path,
+                      "also write the plots as ASTERIX CAT048 reports, with a CAT034 north "
+                      "marker per radar and scan, in this pcap");
+  command->add_option("--time-origin", options->time_origin_s,
+                      "UTC seconds since the Unix epoch added to every plot time (CSV and "
+                      "ASTERIX): the date and time of day of scenario time 0")
+      ->capture_default_str();
   return [options] { return run_simulate(*options); };
 }
 
