@@ -12,6 +12,7 @@
 #include <chrono>
 #include <vector>
 
+#include "loopback_sender.h"
 #include "radbias/asterix/decoder.h"
 #include "radbias/asterix/encoder.h"
 
@@ -19,35 +20,7 @@ namespace {
 
 using namespace radbias::asterix;
 
-// A sender of multicast through the loopback interface.
-class LoopbackSender {
- public:
-  LoopbackSender() {
-    fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
-    in_addr loopback{};
-    loopback.s_addr = htonl(INADDR_LOOPBACK);
-    ok_ =
-        fd_ >= 0 && ::setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_IF, &loopback, sizeof loopback) == 0;
-    const unsigned char loop = 1;
-    ok_ = ok_ && ::setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_LOOP, &loop, sizeof loop) == 0;
-  }
-  ~LoopbackSender() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  bool ok() const { return ok_; }
-  bool send(const std::string& group, std::uint16_t port, const std::vector<std::uint8_t>& bytes) {
-    sockaddr_in to{};
-    to.sin_family = AF_INET;
-    to.sin_port = htons(port);
-    inet_pton(AF_INET, group.c_str(), &to.sin_addr);
-    return ::sendto(fd_, bytes.data(), bytes.size(), 0, reinterpret_cast<sockaddr*>(&to),
-                    sizeof to) == static_cast<ssize_t>(bytes.size());
-  }
-
- private:
-  int fd_ = -1;
-  bool ok_ = false;
-};
+using radbias::testing::LoopbackSender;
 
 std::uint16_t test_port() {
   // Spread over runs so that a lingering socket of another run does not matter.

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "../common/asterix_counters.h"
 #include "commands.h"
 #include "radbias/asterix/capture.h"
 #include "radbias/io/plots_csv.h"
@@ -22,17 +23,6 @@ struct DecodeArgs {
   bool keep_duplicates = false;
 };
 
-// "a 3, b 1" of the non-zero counters, or "none".
-std::string nonzero(const std::vector<std::pair<const char*, std::uint64_t>>& counters) {
-  std::ostringstream text;
-  for (const auto& [name, value] : counters) {
-    if (value == 0) continue;
-    if (text.tellp() > 0) text << ", ";
-    text << name << " " << value;
-  }
-  return text.tellp() > 0 ? text.str() : "none";
-}
-
 void print_summary(const std::string& path, const asterix::AsterixPlots& r) {
   const auto& c = r.capture;
   const auto& d = r.decode;
@@ -46,34 +36,7 @@ void print_summary(const std::string& path, const asterix::AsterixPlots& r) {
             << "  plots: " << p.plots << " (without Mode S address " << p.without_mode_s
             << ", without valid Mode C " << p.without_mode_c << "); duplicates dropped "
             << r.duplicate_plots << "\n";
-  if (r.format != asterix::InputFormat::kRawAsterix) {
-    std::cerr << "  skipped packets: "
-              << nonzero({{"not IPv4", c.not_ipv4},
-                          {"not UDP", c.not_udp},
-                          {"IP fragments", c.ip_fragments},
-                          {"truncated frames", c.truncated_frames}})
-              << "\n";
-  }
-  std::cerr << "  skipped blocks: "
-            << nonzero({{"truncated block", d.truncated_block},
-                        {"LEN < 3", d.bad_block_length},
-                        {"unknown category", d.unknown_category},
-                        {"empty", d.empty_blocks}})
-            << "\n  skipped records: "
-            << nonzero({{"FSPEC past the block", d.fspec_overrun},
-                        {"empty FSPEC", d.empty_fspec},
-                        {"item beyond the UAP", d.item_beyond_uap},
-                        {"truncated record", d.truncated_record},
-                        {"undefined subfield", d.undefined_subfield},
-                        {"explicit length 0", d.bad_explicit_length}})
-            << "\n  reports not plots: "
-            << nonzero({{"without position (I048/040)", p.without_position},
-                        {"without source (I048/010)", p.without_source},
-                        {"without time (I048/140)", p.without_time}})
-            << "\n";
-  if (d.bad_time_of_day > 0) {
-    std::cerr << "  times of day >= 24 h dropped: " << d.bad_time_of_day << "\n";
-  }
+  std::cerr << skipped_lines(r.format != asterix::InputFormat::kRawAsterix ? &c : nullptr, d, p);
   if (!r.capture_damage.empty()) {
     std::cerr << "  capture damaged, read stopped there: " << r.capture_damage << "\n";
   }

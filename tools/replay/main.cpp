@@ -21,6 +21,7 @@
 
 #include "../common/bus_options.h"
 #include "../common/plot_batcher.h"
+#include "../common/plot_publisher.h"
 #include "radbias/idl/bus.h"
 #include "radbias/idl/wire.h"
 #include "radbias/io/json_output.h"
@@ -31,19 +32,12 @@
 
 namespace {
 
-namespace dds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
 using radbias::Plot;
 using radbias::Radar;
 
 std::atomic<bool> g_interrupted{false};
 void on_signal(int) { g_interrupted = true; }
-
-// After this many writes the replay waits for every reader's acknowledgement:
-// the plots profile keeps the last 1000 plots per radar, and a writer that ran
-// further ahead would overwrite plots not yet delivered. This is what "as fast
-// as the bus takes them" means.
-constexpr int kPlotsPerAcknowledgement = 900;
 
 struct ReplayArgs {
   std::string scenario_path;
@@ -77,18 +71,6 @@ struct Traffic {
 int fail(const std::string& message) {
   std::cerr << "radbias-replay: " << message << "\n";
   return 1;
-}
-
-// 0 for "max" (as fast as the bus takes them), else the speed-up factor.
-std::optional<double> parse_rate(const std::string& text) {
-  if (text == "max") return 0.0;
-  double rate = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), rate);
-  if (error != std::errc() || end != text.data() + text.size() || !(rate > 0.0) ||
-      !std::isfinite(rate)) {
-    return std::nullopt;
-  }
-  return rate;
 }
 
 radbias::Result<Traffic> load(const ReplayArgs& args) {
@@ -139,18 +121,8 @@ radbias::Result<bool> record(const std::string& dir, const Traffic& traffic,
   return true;
 }
 
-bool wait_for_readers(dds::DataWriter* writer, int readers, double timeout_s) {
-  const Clock::time_point deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                        std::chrono::duration<double>(timeout_s));
-  while (radbias::bus::matched_readers(writer) < readers) {
-    if (g_interrupted || Clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return true;
-}
-
 int run(const ReplayArgs& args) {
-  const std::optional<double> rate = parse_rate(args.rate_text);
+  const std::optional<double> rate = radbias::tools::parse_rate(args.rate_text);
   if (!rate)
     return fail("--rate must be a positive factor or 'max' (got '" + args.rate_text + "')");
   auto traffic = load(args);
@@ -173,36 +145,26 @@ int run(const ReplayArgs& args) {
                *first_ns;
   }
 
-  radbias::bus::BusOptions options = args.bus;
+  radbias::tools::PlotPublisherOptions options;
+  options.bus = args.bus;
   options.participant_name = "radbias-replay";
-  auto bus = radbias::bus::Bus::join(options);
-  if (!bus) return fail(bus.error());
-  auto site_writer = (*bus)->create_writer(radbias::bus::Topic::kSites);
-  if (!site_writer) return fail(site_writer.error());
-  const bool batched = args.batch > 0;
-  auto plot_writer = (*bus)->create_writer(batched ? radbias::bus::Topic::kPlotBatches
-                                                   : radbias::bus::Topic::kPlots);
-  if (!plot_writer) return fail(plot_writer.error());
-  radbias::tools::PlotBatcher batcher(*plot_writer, args.batch, args.batch_span_s);
-
-  for (const Radar& radar : traffic->radars) {
-    radbias::RadarSite site = radbias::wire::site_from_radar(radar);
-    if (!(*site_writer)->write(&site))
-      return fail("cannot write the site of radar " + std::to_string(radar.id));
+  options.batch = args.batch;
+  options.batch_span_s = args.batch_span_s;
+  options.first_sequence = args.first_sequence;
+  auto publisher = radbias::tools::PlotPublisher::open(options);
+  if (!publisher) return fail(publisher.error());
+  const bool batched = (*publisher)->batched();
+  if (auto written = (*publisher)->write_sites(traffic->radars); !written) {
+    return fail(written.error());
   }
-  if (args.wait_readers > 0) {
-    if (!wait_for_readers(*plot_writer, args.wait_readers, args.wait_timeout_s) ||
-        !wait_for_readers(*site_writer, args.wait_readers, args.wait_timeout_s)) {
-      if (g_interrupted) return fail("interrupted");
-      return fail(std::string("no reader of ") +
-                  radbias::bus::topic_name(batched ? radbias::bus::Topic::kPlotBatches
-                                                   : radbias::bus::Topic::kPlots) +
-                  " and radbias/sites matched within " + std::to_string(args.wait_timeout_s) +
-                  " s on DDS domain " + std::to_string(args.bus.domain_id) +
-                  " (is radbias-service running there?); --wait-readers 0 sends regardless");
-    }
-    // The sites first: a plot of a radar whose site has not arrived is rejected.
-    (*site_writer)->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+  if (args.wait_readers > 0 &&
+      !(*publisher)->wait_for_readers(args.wait_readers, args.wait_timeout_s, g_interrupted)) {
+    if (g_interrupted) return fail("interrupted");
+    return fail(std::string("no reader of ") +
+                radbias::bus::topic_name((*publisher)->plot_topic()) +
+                " and radbias/sites matched within " + std::to_string(args.wait_timeout_s) +
+                " s on DDS domain " + std::to_string(args.bus.domain_id) +
+                " (is radbias-service running there?); --wait-readers 0 sends regardless");
   }
 
   std::cerr << "radbias-replay: " << traffic->plots.size() << " plots of " << traffic->radars.size()
@@ -212,12 +174,10 @@ int run(const ReplayArgs& args) {
                               radbias::bus::topic_name(radbias::bus::Topic::kPlotBatches)
                         : std::string())
             << "\n";
-  std::map<std::uint16_t, std::uint64_t> sequence;
   std::vector<Plot> sent;
   sent.reserve(traffic->plots.size());
   const double first_s = traffic->plots.front().time_s;
   const Clock::time_point start = Clock::now();
-  int since_acknowledgement = 0;
   for (const Plot& plot : traffic->plots) {
     if (g_interrupted) break;
     if (*rate > 0.0) {
@@ -228,36 +188,24 @@ int run(const ReplayArgs& args) {
       if (!batched) {
         std::this_thread::sleep_until(due);
       } else if (due > Clock::now() + std::chrono::milliseconds(2)) {
-        if (auto flushed = batcher.flush(); !flushed) return fail(flushed.error());
+        if (auto flushed = (*publisher)->flush(); !flushed) return fail(flushed.error());
         std::this_thread::sleep_until(due);
       }
-    }
-    // Batches need no explicit wait: their writer is KEEP_ALL and waits in write().
-    if (!batched && ++since_acknowledgement >= kPlotsPerAcknowledgement) {
-      (*plot_writer)->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
-      since_acknowledgement = 0;
     }
     const auto file_ns = radbias::wire::file_seconds_to_ns(plot.time_s);
     if (!file_ns) return fail(file_ns.error());
     const std::int64_t time_ns = *file_ns + shift_ns;
-    auto next = sequence.try_emplace(plot.radar_id, args.first_sequence).first;
-    radbias::RadarPlot wire = radbias::wire::plot_to_wire(plot, next->second++, time_ns);
-    if (batched) {
-      if (auto added = batcher.add(wire, plot.time_s); !added) return fail(added.error());
-    } else if (!(*plot_writer)->write(&wire)) {
-      return fail("cannot write a plot of radar " + std::to_string(plot.radar_id));
+    if (auto published = (*publisher)->publish(plot, time_ns); !published) {
+      return fail(published.error());
     }
     Plot as_sent = plot;
     as_sent.time_s = static_cast<double>(time_ns) * 1e-9;
     sent.push_back(as_sent);
   }
-  if (batched) {
-    if (auto flushed = batcher.flush(); !flushed) return fail(flushed.error());
-  }
-  (*plot_writer)->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
+  if (auto finished = (*publisher)->finish(); !finished) return fail(finished.error());
   const double elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
   std::cerr << "radbias-replay: sent " << sent.size() << " plots in " << elapsed_s << " s"
-            << (batched ? " in " + std::to_string(batcher.batches_written()) + " batches"
+            << (batched ? " in " + std::to_string((*publisher)->batches_written()) + " batches"
                         : std::string())
             << (g_interrupted ? " (interrupted)" : "") << "\n";
   if (!args.record_dir.empty()) {
