@@ -26,3 +26,13 @@ if(TARGET throughput_cli_test)
     RADBIAS_THROUGHPUT="$<TARGET_FILE:radbias-throughput>")
   add_dependencies(throughput_cli_test radbias-throughput)
 endif()
+
+# gateway_end_to_end_test runs radbias-gateway (tools/gateway/), makes its
+# capture with `radbias simulate --asterix` and sends it over multicast.
+if(TARGET gateway_end_to_end_test)
+  target_compile_definitions(gateway_end_to_end_test PRIVATE
+    RADBIAS_GATEWAY="$<TARGET_FILE:radbias-gateway>"
+    RADBIAS_CLI="$<TARGET_FILE:radbias>")
+  target_link_libraries(gateway_end_to_end_test PRIVATE radbias_asterix)
+  add_dependencies(gateway_end_to_end_test radbias-gateway radbias)
+endif()

@@ -1,0 +1,20 @@
+# An example configuration of radbias-gateway (tools/gateway/README.md): the
+# same settings as its options, which win over these on the command line.
+# Relative paths are relative to this file's directory.
+udp:                           # live ASTERIX CAT048/CAT034, GROUP:PORT[@IFACE]
+  - 232.1.1.11:21111@eth0      # e.g. the radar LAN ...
+  - 232.2.1.11:21111@eth1      # ... and its redundant twin (duplicates: service/README.md)
+# pcap: /var/lib/radbias/recording.pcap   # instead of udp: replay a capture
+# rate: 1                                  # with pcap: 1, N times faster, or max
+sites: /etc/radbias/sites.yaml # the radars (interfaces.md section 2); plots of others are skipped
+domain_id: 0
+qos_file: radbias-qos.xml
+participant_profile: radbias_participant
+# batch: 64                    # up to 64 plots of a radar per radbias/plot_batches sample
+# batch_span_s: 0.5
+# wait_readers: 0              # live: publish whether or not a service listens
+stats_interval_s: 10           # log the counters this often
+# DDS Security (deploy/security/README.md): the gateway's identity.
+# security:
+#   dir: /etc/radbias/security
+#   identity: gateway-1

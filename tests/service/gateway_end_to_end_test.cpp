@@ -1,0 +1,259 @@
+// radbias-gateway over real Fast DDS on loopback: the 2D network of
+// scenarios/three-radar-2d.yaml, simulated as ASTERIX (radbias simulate
+// --asterix), through the gateway into radbias-service, from the capture and
+// live over UDP multicast on loopback; and the gateway's refusal of bad input.
+// Each test has its own DDS domain and starts and stops its processes.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../asterix/loopback_sender.h"
+#include "../command_runner.h"
+#include "radbias/asterix/capture.h"
+#include "radbias/io/scenario_yaml.h"
+#include "service_test_support.h"
+
+namespace radbias {
+namespace {
+
+using namespace service_test;  // ScratchDir, Process, Subscriber
+using radbias::testing::CommandResult;
+using radbias::testing::run_command;
+
+const std::string kScenario = kSource + "/scenarios/three-radar-2d.yaml";
+const std::string kGateway = RADBIAS_GATEWAY;
+constexpr std::uint16_t kRadars[] = {1, 2, 3};
+
+// Simulates the 2D network into dir/sim (plots.csv, sites.yaml, truth.json)
+// and dir/sim/plots.pcap, times starting at time_origin_s; the number of plots.
+std::size_t simulate_capture(const ScratchDir& dir, std::int64_t time_origin_s) {
+  const CommandResult r = run_command(std::string(RADBIAS_CLI) + " simulate --scenario " +
+                                      kScenario + " --out " + dir.file("sim") + " --asterix " +
+                                      dir.file("sim/plots.pcap") + " --time-origin " +
+                                      std::to_string(time_origin_s));
+  EXPECT_EQ(r.status, 0) << r.out;
+  std::ifstream csv(dir.file("sim/plots.csv"));
+  std::size_t rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  return rows > 0 ? rows - 1 : 0;
+}
+
+std::unique_ptr<Process> start_service(const ScratchDir& dir, int domain_id) {
+  return std::make_unique<Process>(
+      "radbias-service",
+      std::vector<std::string>{
+          RADBIAS_SERVICE, "--config",
+          write_service_config(dir, {.estimator_id = "gateway-" + std::to_string(domain_id),
+                                     .domain_id = domain_id,
+                                     .feed_silence_s = 3.0})},
+      dir.file("service.log"));
+}
+
+std::unique_ptr<Process> start_gateway(const ScratchDir& dir, int domain_id,
+                                       std::vector<std::string> extra) {
+  std::vector<std::string> args = {kGateway,   "--sites", dir.file("sim/sites.yaml"),
+                                   "--domain", std::to_string(domain_id),
+                                   "--qos",    kQos,      "--participant-profile",
+                                   kLoopback};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return std::make_unique<Process>("radbias-gateway", args, dir.file("gateway.log"));
+}
+
+bool all_final(const Subscriber& s) {
+  for (const std::uint16_t radar : kRadars) {
+    const auto e = s.latest(radar);
+    if (!e || e->status() != STALE || e->observations_used() == 0) return false;
+  }
+  return true;
+}
+
+// The service's status once the feed is silent: every plot received, none
+// rejected, none missing (the per-radar sequence numbers are contiguous).
+bool received_all(const Subscriber& s, std::size_t plots) {
+  if (!s.status() || !s.status()->feed_silent()) return false;
+  std::uint64_t missing = 0;
+  for (const RadarFeed& feed : s.status()->radars()) missing += feed.plots_missing();
+  return s.status()->plots_received() == plots && s.status()->plots_rejected() == 0 &&
+         missing == 0 && s.status()->radars().size() == 3;
+}
+
+void expect_within_three_sigma_of_truth(const History& seen) {
+  const auto scenario = io::read_scenario_yaml(kScenario);
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  for (const SimulatedRadar& radar : scenario->radars) {
+    const auto e = latest_of(seen, radar.radar.id);
+    ASSERT_TRUE(e.has_value()) << "radar " << radar.radar.id;
+    const RadarBias& t = radar.bias;
+    std::printf("service wls radar %u: drb %.1f +- %.1f m (truth %.1f), drg %.5f +- %.5f (%.5f), "
+                "da %.5f +- %.5f rad (%.5f), obs %u\n",
+                e->radar_id(), e->range_offset_m(), e->std_range_offset_m(), t.range_offset_m,
+                e->range_gain(), e->std_range_gain(), t.range_gain, e->azimuth_offset_rad(),
+                e->std_azimuth_offset_rad(), t.azimuth_offset_rad,
+                static_cast<unsigned>(e->observations_used()));
+    SCOPED_TRACE("radar " + std::to_string(e->radar_id()));
+    EXPECT_GT(e->std_range_offset_m(), 0.0);
+    EXPECT_LT(std::abs(e->range_offset_m() - t.range_offset_m), 3.0 * e->std_range_offset_m());
+    EXPECT_LT(std::abs(e->range_gain() - t.range_gain), 3.0 * e->std_range_gain());
+    EXPECT_LT(std::abs(e->azimuth_offset_rad() - t.azimuth_offset_rad),
+              3.0 * e->std_azimuth_offset_rad());
+  }
+}
+
+// From a capture at full speed: the service's final WLS estimate finds the
+// truth, its status counts every plot; the gateway's throughput is printed.
+TEST(GatewayEndToEnd, A2dNetworkCaptureThroughTheGatewayFindsTheTruth) {
+  constexpr int kDomain = 101;
+  ScratchDir dir;
+  const std::size_t plots = simulate_capture(dir, 0);
+  ASSERT_GT(plots, 3000u);
+  Subscriber subscriber(kDomain);
+  ASSERT_TRUE(subscriber.error().empty()) << subscriber.error();
+  auto service = start_service(dir, kDomain);
+  ASSERT_TRUE(service->started());
+  auto gateway = start_gateway(
+      dir, kDomain, {"--pcap", dir.file("sim/plots.pcap"), "--rate", "max", "--linger-s", "0.5"});
+  ASSERT_EQ(gateway->wait_exit(60s), 0) << gateway->describe() << service->describe();
+  const std::string said = gateway->output();
+  EXPECT_NE(said.find("published " + std::to_string(plots) + " plots"), std::string::npos)
+      << said;
+  EXPECT_NE(said.find("skipped plots: none"), std::string::npos) << said;
+  std::smatch throughput;
+  if (std::regex_search(said, throughput, std::regex(R"(\(([0-9.e+]+) plots/s\))"))) {
+    std::printf("gateway throughput from the capture (--rate max): %s plots/s over %zu plots\n",
+                throughput[1].str().c_str(), plots);
+  }
+
+  ASSERT_TRUE(subscriber.wait_until(all_final, 30s)) << subscriber.summary() << service->describe();
+  ASSERT_TRUE(subscriber.wait_until([plots](const Subscriber& s) { return received_all(s, plots); },
+                                    10s))
+      << subscriber.summary();
+  expect_within_three_sigma_of_truth(subscriber.snapshot());
+  EXPECT_EQ(service->terminate(10s), 0) << service->describe();
+}
+
+// Live: the capture's datagrams sent to a multicast group on loopback, the
+// gateway joined on "lo", dating each by the system clock.
+TEST(GatewayEndToEnd, LiveMulticastOnLoopbackReachesTheService) {
+  constexpr int kDomain = 102;
+  ScratchDir dir;
+  // Times of day of the last quarter hour: the gateway dates them by the
+  // arrival time (within 12 h), and the service takes no plot from the future.
+  const std::int64_t origin_s = static_cast<std::int64_t>(std::time(nullptr)) - 1000;
+  const std::size_t plots = simulate_capture(dir, origin_s);
+  ASSERT_GT(plots, 3000u);
+  std::vector<std::vector<std::uint8_t>> datagrams;
+  asterix::CaptureCounters capture;
+  ASSERT_TRUE(asterix::read_pcap_datagrams(
+                  dir.file("sim/plots.pcap"),
+                  [&](std::span<const std::uint8_t> payload, double) {
+                    datagrams.emplace_back(payload.begin(), payload.end());
+                  },
+                  capture)
+                  .ok());
+
+  Subscriber subscriber(kDomain);
+  ASSERT_TRUE(subscriber.error().empty()) << subscriber.error();
+  auto service = start_service(dir, kDomain);
+  const std::uint16_t port = static_cast<std::uint16_t>(30000 + (::getpid() % 20000));
+  const std::string group = "239.255.48.7";
+  auto gateway = start_gateway(dir, kDomain,
+                               {"--udp", group + ":" + std::to_string(port) + "@lo",
+                                "--wait-readers", "1", "--stats-interval-s", "1"});
+  // Up, joined and matched with the service: it says so once it waited.
+  const Clock::time_point deadline = Clock::now() + 20s;
+  while (gateway->output().find("UDP group(s)") == std::string::npos && gateway->running() &&
+         Clock::now() < deadline) {
+    std::this_thread::sleep_for(50ms);
+  }
+  ASSERT_NE(gateway->output().find("UDP group(s)"), std::string::npos) << gateway->describe();
+
+  radbias::testing::LoopbackSender sender;
+  ASSERT_TRUE(sender.ok());
+  for (std::size_t i = 0; i < datagrams.size(); ++i) {
+    ASSERT_TRUE(sender.send(group, port, datagrams[i])) << "datagram " << i;
+    // Paced well below what a socket buffer holds.
+    if (i % 20 == 19) std::this_thread::sleep_for(2ms);
+  }
+  ASSERT_TRUE(subscriber.wait_until([plots](const Subscriber& s) { return received_all(s, plots); },
+                                    30s))
+      << subscriber.summary() << gateway->describe() << service->describe();
+
+  // SIGTERM ends the gateway cleanly, with its counters.
+  ASSERT_EQ(gateway->terminate(10s), 0) << gateway->describe();
+  const std::string said = gateway->output();
+  EXPECT_NE(said.find("received " + std::to_string(datagrams.size()) + " UDP datagrams"),
+            std::string::npos)
+      << said;
+  EXPECT_NE(said.find("published " + std::to_string(plots) + " plots"), std::string::npos) << said;
+  EXPECT_EQ(service->terminate(10s), 0) << service->describe();
+}
+
+// Bad input: a clear message on stderr and exit status 1, before joining
+// any bus.
+TEST(GatewayCli, BadInputExitsOneWithAMessage) {
+  ScratchDir dir;
+  const std::string sites = kSource + "/samples/paper-two-radar/sites.yaml";
+  struct Case {
+    std::string arguments;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"--sites " + sites + " --pcap " + dir.file("missing.pcap"),
+       "radbias-gateway: " + dir.file("missing.pcap") + ": No such file or directory"},
+      {"--sites " + sites + " --pcap " + sites, "radbias-gateway: " + sites + ": not ASTERIX"},
+      {"--sites " + sites + " --udp 239.1.48.1", "radbias-gateway: --udp 239.1.48.1: "},
+      {"--sites " + sites + " --udp 239.1.48.1:8600@no-such-iface",
+       "radbias-gateway: --udp 239.1.48.1:8600@no-such-iface: "},
+      {"--sites " + dir.file("missing.yaml") + " --udp 239.1.48.1:8600",
+       "radbias-gateway: " + dir.file("missing.yaml")},
+      {"--sites " + sites, "radbias-gateway: give either --udp"},
+      {"--sites " + sites + " --pcap x.pcap --udp 239.1.48.1:8600",
+       "radbias-gateway: give either --udp"},
+      {"--sites " + sites + " --pcap x.pcap --rate fast", "radbias-gateway: --rate must be"},
+      {"--no-such-option", "no-such-option"},
+      {"--config " + dir.file("missing.yaml"), "radbias-gateway: " + dir.file("missing.yaml")},
+  };
+  for (const Case& c : cases) {
+    const CommandResult r = run_command(kGateway + " " + c.arguments);
+    EXPECT_EQ(r.status, 1) << c.arguments << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.message), std::string::npos) << c.arguments << "\n" << r.out;
+  }
+}
+
+// gateway.yaml: its settings as keys, paths relative to the file, the
+// command line winning; an unknown key refused.
+TEST(GatewayCli, ConfigFileSettingsAndTheCommandLineWins) {
+  ScratchDir dir;
+  std::ofstream(dir.file("gateway.yaml")) << "sites: missing-sites.yaml\nudp: [239.1.48.1:8600]\n";
+  // The file's sites, relative to it, are read (and fail) ...
+  CommandResult r = run_command(kGateway + " --config " + dir.file("gateway.yaml"));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find(dir.file("missing-sites.yaml")), std::string::npos) << r.out;
+  // ... unless the command line gives others.
+  r = run_command(kGateway + " --config " + dir.file("gateway.yaml") + " --sites " +
+                  dir.file("other.yaml"));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find(dir.file("other.yaml")), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("missing-sites.yaml"), std::string::npos) << r.out;
+  std::ofstream(dir.file("bad.yaml")) << "sites: a.yaml\nport: 8600\n";
+  r = run_command(kGateway + " --config " + dir.file("bad.yaml"));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("unknown key 'port'"), std::string::npos) << r.out;
+  // The deployment's example parses (its sites file is not here).
+  r = run_command(kGateway + " --config " + kSource + "/deploy/radbias-gateway.yaml --sites " +
+                  dir.file("absent.yaml"));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find(dir.file("absent.yaml")), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace radbias

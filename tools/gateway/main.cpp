@@ -1,0 +1,508 @@
+// radbias-gateway: the sensor gateway. Reads ASTERIX CAT048/CAT034 live from
+// UDP multicast groups or from a capture, and publishes the radars of a sites
+// file on radbias/sites and their plots on radbias/plots (or
+// radbias/plot_batches), numbered per radar, as radbias-replay does
+// (interfaces.md sections 1 and 4; tools/gateway/README.md).
+#include <signal.h>
+#include <yaml-cpp/yaml.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <span>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../common/asterix_counters.h"
+#include "../common/bus_options.h"
+#include "../common/plot_batcher.h"
+#include "../common/plot_publisher.h"
+#include "radbias/asterix/capture.h"
+#include "radbias/asterix/decoder.h"
+#include "radbias/asterix/plots.h"
+#include "radbias/asterix/udp_receiver.h"
+#include "radbias/idl/wire.h"
+#include "radbias/io/sites_yaml.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using radbias::Plot;
+using radbias::Radar;
+namespace asterix = radbias::asterix;
+
+std::atomic<bool> g_interrupted{false};
+void on_signal(int) { g_interrupted = true; }
+
+// -1 for wait_readers: 1 with --pcap (a replay that starts before the
+// service would be lost), 0 live (the feed does not wait).
+constexpr int kWaitReadersAuto = -1;
+
+struct GatewayArgs {
+  std::vector<std::string> udp;  // GROUP:PORT[@IFACE]
+  std::string pcap_path;
+  std::string rate_text = "1";
+  std::string sites_path;
+  std::string config_path;
+  radbias::bus::BusOptions bus;
+  int batch = 0;
+  double batch_span_s = 0.5;
+  int wait_readers = kWaitReadersAuto;
+  double wait_timeout_s = 10.0;
+  double linger_s = 1.0;
+  double stats_interval_s = 5.0;
+};
+
+int fail(const std::string& message) {
+  std::cerr << "radbias-gateway: " << message << "\n";
+  return 1;
+}
+
+// The settings of a gateway.yaml (deploy/radbias-gateway.yaml): the same as
+// the options, relative paths relative to the file's directory. Read into
+// *args before the command line, which wins.
+radbias::Result<bool> read_config(const std::string& path, GatewayArgs* args) {
+  using R = radbias::Result<bool>;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    return R::failure(path + ": cannot read the file");
+  } catch (const YAML::Exception& e) {
+    return R::failure(path + ": " + e.what());
+  }
+  if (!root.IsMap()) return R::failure(path + ": not a mapping of settings");
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  auto relative = [&dir](const std::string& p) {
+    const std::filesystem::path given(p);
+    return given.is_absolute() || p.empty() ? p : (dir / given).string();
+  };
+  static const std::set<std::string> kKeys = {
+      "udp",         "pcap",           "rate",     "sites",           "domain_id",
+      "qos_file",    "participant_profile",        "security",        "batch",
+      "batch_span_s", "wait_readers",  "wait_timeout_s", "linger_s",  "stats_interval_s"};
+  try {
+    for (const auto& entry : root) {
+      const std::string key = entry.first.as<std::string>();
+      if (!kKeys.count(key)) return R::failure(path + ": unknown key '" + key + "'");
+    }
+    if (root["udp"]) {
+      args->udp.clear();
+      if (root["udp"].IsSequence()) {
+        for (const auto& e : root["udp"]) args->udp.push_back(e.as<std::string>());
+      } else {
+        args->udp.push_back(root["udp"].as<std::string>());
+      }
+    }
+    if (root["pcap"]) args->pcap_path = relative(root["pcap"].as<std::string>());
+    if (root["rate"]) args->rate_text = root["rate"].as<std::string>();
+    if (root["sites"]) args->sites_path = relative(root["sites"].as<std::string>());
+    if (root["domain_id"]) args->bus.domain_id = root["domain_id"].as<int>();
+    if (root["qos_file"]) args->bus.qos_file = relative(root["qos_file"].as<std::string>());
+    if (root["participant_profile"]) {
+      args->bus.participant_profile = root["participant_profile"].as<std::string>();
+    }
+    if (const YAML::Node security = root["security"]) {
+      if (!security["dir"] || !security["identity"]) {
+        return R::failure(path + ": security needs dir and identity");
+      }
+      args->bus.security = radbias::bus::security_files_in(
+          relative(security["dir"].as<std::string>()), security["identity"].as<std::string>());
+    }
+    if (root["batch"]) args->batch = root["batch"].as<int>();
+    if (root["batch_span_s"]) args->batch_span_s = root["batch_span_s"].as<double>();
+    if (root["wait_readers"]) args->wait_readers = root["wait_readers"].as<int>();
+    if (root["wait_timeout_s"]) args->wait_timeout_s = root["wait_timeout_s"].as<double>();
+    if (root["linger_s"]) args->linger_s = root["linger_s"].as<double>();
+    if (root["stats_interval_s"]) args->stats_interval_s = root["stats_interval_s"].as<double>();
+  } catch (const YAML::Exception& e) {
+    return R::failure(path + ": " + e.what());
+  }
+  if (args->bus.domain_id < 0 || args->bus.domain_id > 232) {
+    return R::failure(path + ": domain_id must be in 0..232");
+  }
+  if (args->batch < 0 || args->batch > radbias::tools::kMaxBatchPlots) {
+    return R::failure(path + ": batch must be in 0..512");
+  }
+  if (!(args->batch_span_s > 0.0) || !(args->stats_interval_s > 0.0) ||
+      !(args->wait_timeout_s > 0.0) || !(args->linger_s >= 0.0)) {
+    return R::failure(path + ": batch_span_s, stats_interval_s and wait_timeout_s must be "
+                             "positive, linger_s not negative");
+  }
+  return true;
+}
+
+// What the gateway read, skipped and published, over its whole run.
+struct GatewayCounters {
+  asterix::CaptureCounters capture;  // --pcap only
+  std::uint64_t datagrams_received = 0;  // --udp only
+  asterix::DecodeCounters decode;
+  asterix::PlotCounters plot;
+  std::uint64_t unknown_radar = 0;             // plots of radars not in the sites file
+  std::set<std::uint16_t> unknown_radar_ids;
+  std::uint64_t unpublishable = 0;             // plot times the wire cannot carry
+};
+
+std::string describe(const GatewayCounters& c, const radbias::tools::PlotPublisher& publisher,
+                     bool from_capture) {
+  std::ostringstream text;
+  if (from_capture) {
+    text << "read " << c.capture.packets << " packets, " << c.capture.datagrams
+         << " UDP datagrams";
+  } else {
+    text << "received " << c.datagrams_received << " UDP datagrams";
+  }
+  text << "; decoded " << c.decode.blocks << " data blocks, " << c.decode.cat048_records
+       << " CAT048 records, " << c.decode.cat034_records << " CAT034 records; plots "
+       << c.plot.plots << " (without Mode S address " << c.plot.without_mode_s
+       << ", without valid Mode C " << c.plot.without_mode_c << "); published "
+       << publisher.plots_published() << " plots";
+  if (publisher.batched()) text << " in " << publisher.batches_written() << " batches";
+  text << "\n" << radbias::tools::skipped_lines(from_capture ? &c.capture : nullptr, c.decode, c.plot);
+  text << "  skipped plots: "
+       << radbias::tools::nonzero(
+              {{"radar not in the sites file", c.unknown_radar}, {"bad time", c.unpublishable}});
+  if (!c.unknown_radar_ids.empty()) {
+    text << " (radars";
+    for (std::uint16_t id : c.unknown_radar_ids) text << " " << id;
+    text << ")";
+  }
+  text << "\n";
+  return text.str();
+}
+
+// Decodes one datagram, dated by reference_utc_s, and publishes its plots of
+// known radars.
+class DatagramPublisher {
+ public:
+  DatagramPublisher(radbias::tools::PlotPublisher* publisher, const std::vector<Radar>& radars,
+                    GatewayCounters* counters)
+      : publisher_(publisher), counters_(counters) {
+    for (const Radar& radar : radars) known_.insert(radar.id);
+  }
+
+  radbias::Result<bool> publish(std::span<const std::uint8_t> payload, double reference_utc_s) {
+    records_.cat048.clear();
+    records_.cat034.clear();
+    asterix::decode_blocks(payload, reference_utc_s, records_, counters_->decode);
+    for (const asterix::Cat048Report& report : records_.cat048) {
+      const std::optional<Plot> plot = asterix::plot_from_report(report, counters_->plot);
+      if (!plot) continue;
+      if (!known_.count(plot->radar_id)) {
+        ++counters_->unknown_radar;
+        if (counters_->unknown_radar_ids.size() < 16) {
+          counters_->unknown_radar_ids.insert(plot->radar_id);
+        }
+        continue;
+      }
+      const auto time_ns = radbias::wire::file_seconds_to_ns(plot->time_s);
+      if (!time_ns) {
+        ++counters_->unpublishable;
+        continue;
+      }
+      if (auto published = publisher_->publish(*plot, *time_ns); !published) return published;
+    }
+    return true;
+  }
+
+ private:
+  radbias::tools::PlotPublisher* publisher_;
+  GatewayCounters* counters_;
+  std::set<std::uint16_t> known_;
+  asterix::DecodedRecords records_;
+};
+
+// Logs the counters every interval_s of wall clock.
+class PeriodicLog {
+ public:
+  explicit PeriodicLog(double interval_s)
+      : interval_(std::chrono::duration_cast<Clock::duration>(
+            std::chrono::duration<double>(interval_s))),
+        next_(Clock::now() + interval_) {}
+  bool due() {
+    const Clock::time_point now = Clock::now();
+    if (now < next_) return false;
+    next_ = now + interval_;
+    return true;
+  }
+
+ private:
+  Clock::duration interval_;
+  Clock::time_point next_;
+};
+
+void linger(double linger_s) {
+  const Clock::time_point end =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(linger_s));
+  while (!g_interrupted && Clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+}
+
+// --pcap: the datagrams by packet time, real time, rate times faster, or
+// (rate 0) as fast as the bus takes them.
+int run_pcap(const GatewayArgs& args, double rate, radbias::tools::PlotPublisher& publisher,
+             DatagramPublisher& datagrams, GatewayCounters& counters) {
+  PeriodicLog log(args.stats_interval_s);
+  std::optional<double> first_packet_s;
+  Clock::time_point start;
+  std::string failure;
+  std::string damage;
+  const Clock::time_point started = Clock::now();
+  const auto read = asterix::read_pcap_datagrams(
+      args.pcap_path,
+      [&](std::span<const std::uint8_t> payload, double packet_time_s) {
+        if (g_interrupted || !failure.empty()) return;
+        if (rate > 0.0) {
+          if (!first_packet_s) {
+            first_packet_s = packet_time_s;
+            start = Clock::now();
+          }
+          const auto due = start + std::chrono::duration_cast<Clock::duration>(
+                                       std::chrono::duration<double>(
+                                           (packet_time_s - *first_packet_s) / rate));
+          // What is due goes out before the pause (batches included).
+          if (due > Clock::now() + std::chrono::milliseconds(2)) {
+            if (auto flushed = publisher.flush(); !flushed) failure = flushed.error();
+            while (!g_interrupted && Clock::now() < due) {
+              std::this_thread::sleep_until(std::min(due, Clock::now() + std::chrono::milliseconds(100)));
+            }
+          }
+        }
+        if (auto published = datagrams.publish(payload, packet_time_s); !published) {
+          failure = published.error();
+        }
+        if (log.due()) std::cerr << "radbias-gateway: " << describe(counters, publisher, true);
+      },
+      counters.capture, &damage);
+  if (!read) return fail(args.pcap_path + ": " + read.error());
+  if (!failure.empty()) return fail(failure);
+  if (auto finished = publisher.finish(); !finished) return fail(finished.error());
+  const double elapsed_s = std::chrono::duration<double>(Clock::now() - started).count();
+  std::cerr << "radbias-gateway: " << args.pcap_path << (g_interrupted ? " (interrupted)" : "")
+            << ": " << publisher.plots_published() << " plots in " << elapsed_s << " s ("
+            << (elapsed_s > 0.0 ? publisher.plots_published() / elapsed_s : 0.0)
+            << " plots/s)\n";
+  if (!damage.empty()) std::cerr << "radbias-gateway: capture damaged, read stopped: " << damage << "\n";
+  linger(args.linger_s);
+  std::cerr << "radbias-gateway: " << describe(counters, publisher, true);
+  return 0;
+}
+
+// One thread per group, receiving into a queue the publishing thread drains.
+class DatagramQueue {
+ public:
+  void push(asterix::ReceivedDatagram datagram) {
+    {
+      std::lock_guard lock(mutex_);
+      queue_.push_back(std::move(datagram));
+    }
+    ready_.notify_one();
+  }
+  void fail(const std::string& message) {
+    {
+      std::lock_guard lock(mutex_);
+      if (failure_.empty()) failure_ = message;
+    }
+    ready_.notify_one();
+  }
+  // Waits up to timeout for a datagram; empty on timeout.
+  std::optional<asterix::ReceivedDatagram> pop(std::chrono::milliseconds timeout,
+                                               std::string* failure) {
+    std::unique_lock lock(mutex_);
+    ready_.wait_for(lock, timeout, [this] { return !queue_.empty() || !failure_.empty(); });
+    *failure = failure_;
+    if (queue_.empty()) return std::nullopt;
+    asterix::ReceivedDatagram datagram = std::move(queue_.front());
+    queue_.pop_front();
+    return datagram;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<asterix::ReceivedDatagram> queue_;
+  std::string failure_;
+};
+
+int run_udp(const GatewayArgs& args,
+            std::vector<std::unique_ptr<asterix::UdpMulticastReceiver>>& receivers,
+            radbias::tools::PlotPublisher& publisher, DatagramPublisher& datagrams,
+            GatewayCounters& counters) {
+  DatagramQueue queue;
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> threads;
+  for (auto& receiver : receivers) {
+    threads.emplace_back([&queue, &stop, r = receiver.get()] {
+      while (!stop) {
+        auto received = r->receive(100);
+        if (!received) {
+          queue.fail(r->endpoint().group + ":" + std::to_string(r->endpoint().port) + ": " +
+                     received.error());
+          return;
+        }
+        if (*received) queue.push(std::move(**received));
+      }
+    });
+  }
+  PeriodicLog log(args.stats_interval_s);
+  std::string failure;
+  while (!g_interrupted) {
+    std::optional<asterix::ReceivedDatagram> datagram =
+        queue.pop(std::chrono::milliseconds(100), &failure);
+    if (!failure.empty()) break;
+    if (datagram) {
+      ++counters.datagrams_received;
+      if (auto published = datagrams.publish(datagram->payload, datagram->arrival_utc_s);
+          !published) {
+        failure = published.error();
+        break;
+      }
+    } else if (auto flushed = publisher.flush(); !flushed) {  // a quiet moment: batches out
+      failure = flushed.error();
+      break;
+    }
+    if (log.due()) std::cerr << "radbias-gateway: " << describe(counters, publisher, false);
+  }
+  stop = true;
+  for (std::thread& thread : threads) thread.join();
+  if (failure.empty()) {
+    if (auto finished = publisher.finish(2.0); !finished) failure = finished.error();
+  }
+  std::cerr << "radbias-gateway: " << describe(counters, publisher, false);
+  return failure.empty() ? 0 : fail(failure);
+}
+
+int run(const GatewayArgs& args) {
+  const bool from_capture = !args.pcap_path.empty();
+  if (from_capture == !args.udp.empty()) {
+    return fail("give either --udp GROUP:PORT[@IFACE] (repeatable) or --pcap FILE");
+  }
+  if (args.sites_path.empty()) return fail("--sites F.yaml is required");
+  const std::optional<double> rate = radbias::tools::parse_rate(args.rate_text);
+  if (!rate) return fail("--rate must be a positive factor or 'max' (got '" + args.rate_text + "')");
+  auto radars = radbias::io::read_sites_yaml(args.sites_path);
+  if (!radars) return fail(radars.error());
+  if (radars->empty()) return fail(args.sites_path + ": no radar");
+
+  std::vector<std::unique_ptr<asterix::UdpMulticastReceiver>> receivers;
+  if (from_capture) {
+    if (auto format = asterix::detect_format(args.pcap_path); !format) {
+      return fail(args.pcap_path + ": " + format.error());
+    } else if (*format == asterix::InputFormat::kRawAsterix) {
+      return fail(args.pcap_path + ": a raw ASTERIX stream has no packet times; --pcap takes "
+                                   "a pcap or pcapng capture");
+    }
+  } else {
+    for (const std::string& text : args.udp) {
+      auto endpoint = asterix::parse_udp_endpoint(text);
+      if (!endpoint) return fail("--udp " + text + ": " + endpoint.error());
+      auto receiver = asterix::UdpMulticastReceiver::open(*endpoint);
+      if (!receiver) return fail("--udp " + text + ": " + receiver.error());
+      receivers.push_back(std::move(receiver.value()));
+    }
+  }
+
+  radbias::tools::PlotPublisherOptions options;
+  options.bus = args.bus;
+  options.participant_name = "radbias-gateway";
+  options.batch = args.batch;
+  options.batch_span_s = args.batch_span_s;
+  auto publisher = radbias::tools::PlotPublisher::open(options);
+  if (!publisher) return fail(publisher.error());
+  if (auto written = (*publisher)->write_sites(*radars); !written) return fail(written.error());
+  const int wait_readers =
+      args.wait_readers == kWaitReadersAuto ? (from_capture ? 1 : 0) : args.wait_readers;
+  if (wait_readers > 0 &&
+      !(*publisher)->wait_for_readers(wait_readers, args.wait_timeout_s, g_interrupted)) {
+    if (g_interrupted) return fail("interrupted");
+    return fail(std::string("no reader of ") + radbias::bus::topic_name((*publisher)->plot_topic()) +
+                " and radbias/sites matched within " + std::to_string(args.wait_timeout_s) +
+                " s on DDS domain " + std::to_string(args.bus.domain_id) +
+                " (is radbias-service running there?); --wait-readers 0 sends regardless");
+  }
+  std::cerr << "radbias-gateway: " << radars->size() << " radars of " << args.sites_path
+            << " on DDS domain " << args.bus.domain_id << ", plots on "
+            << radbias::bus::topic_name((*publisher)->plot_topic()) << ", from "
+            << (from_capture ? args.pcap_path + " at rate " + args.rate_text
+                             : std::to_string(receivers.size()) + " UDP group(s)")
+            << "\n";
+
+  GatewayCounters counters;
+  DatagramPublisher datagrams(publisher->get(), *radars, &counters);
+  return from_capture ? run_pcap(args, *rate, **publisher, datagrams, counters)
+                      : run_udp(args, receivers, **publisher, datagrams, counters);
+}
+
+// The value of --config in argv, if given: read before the command line is
+// parsed, so that the options given there win over the file.
+std::optional<std::string> config_argument(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--config" && i + 1 < argc) return std::string(argv[i + 1]);
+    if (arg.rfind("--config=", 0) == 0) return arg.substr(9);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "radbias-gateway: ASTERIX CAT048/CAT034 (live UDP multicast or a capture) to DDS "
+      "(radbias/sites, radbias/plots)"};
+  GatewayArgs args;
+  if (const auto config = config_argument(argc, argv)) {
+    if (auto read = read_config(*config, &args); !read) return fail(read.error());
+  }
+  app.add_option("--config", args.config_path,
+                 "gateway.yaml: the same settings as keys (deploy/radbias-gateway.yaml); the "
+                 "command line wins");
+  app.add_option("--udp", args.udp,
+                 "receive live from this multicast group, GROUP:PORT[@IFACE] (repeatable); "
+                 "each datagram dated by the system clock");
+  app.add_option("--pcap", args.pcap_path, "replay this pcap/pcapng capture by packet time");
+  app.add_option("--rate", args.rate_text,
+                 "--pcap: 1 = real time, N = N times faster, max = as fast as the bus takes them")
+      ->capture_default_str();
+  app.add_option("--sites", args.sites_path, "the radars' sites YAML (interfaces.md section 2)");
+  radbias::tools::add_bus_options(app, &args.bus);
+  radbias::tools::add_batch_options(app, &args.batch, &args.batch_span_s);
+  app.add_option("--wait-readers", args.wait_readers,
+                 "wait for this many readers of the plots before sending (default: 1 with "
+                 "--pcap, 0 live)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--wait-timeout-s", args.wait_timeout_s, "give up waiting after this long")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--linger-s", args.linger_s,
+                 "--pcap: stay on the bus this long after the last plot")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--stats-interval-s", args.stats_interval_s,
+                 "log the counters this often (wall clock)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 1;
+  }
+  struct sigaction action = {};
+  action.sa_handler = on_signal;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  return run(args);
+}
