@@ -5,6 +5,7 @@
 // from the capture must still find the truth, and agree with the estimate
 // from the CSV of the same run.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -34,7 +35,10 @@ nlohmann::json read_json(const std::string& path) {
 class SimulateAsterix : public ::testing::TestWithParam<const char*> {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() / "radbias_simulate_asterix");
+    // One directory per process: ctest runs each test of the suite in a
+    // process of its own, in parallel.
+    dir_ = new fs::path(fs::temp_directory_path() /
+                        ("radbias_simulate_asterix_" + std::to_string(::getpid())));
     fs::remove_all(*dir_);
     const CommandResult r = run_radbias(
         "simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
