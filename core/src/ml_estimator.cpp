@@ -28,8 +28,8 @@ struct Segment {
   Eigen::VectorXd coefficients;
   int nuisance_count() const { return 3 * spline.basis_count() + (altitude_offset ? 1 : 0); }
   // Back-substitution terms of the last accumulation: dc = y - Y dx.
-  Eigen::MatrixXd y_matrix;  // 3K x p
-  Eigen::VectorXd y_vector;  // 3K
+  Eigen::MatrixXd y_matrix;  // nuisance_count() x p
+  Eigen::VectorXd y_vector;  // nuisance_count()
 };
 
 RadarBias bias_of(const Eigen::VectorXd& x, const BiasLayout& layout, int radar_index) {

@@ -1,14 +1,11 @@
 #include "radbias/idl/wire.h"
 
 #include <cmath>
-#include <limits>
 
 #include "radbias/geodesy.h"
 
 namespace radbias::wire {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Floor division: midnight at or before a negative time too.
 std::int64_t floor_div(std::int64_t a, std::int64_t b) {

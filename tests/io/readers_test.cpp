@@ -202,8 +202,9 @@ TEST_F(PlotsCsvTest, TwoDimensionalPlotsRoundTripWithEmptyFieldsForNone) {
     const Polar& actual = (*read)[i].measurement;
     EXPECT_TRUE(same_bits(actual.range_m, expected.range_m));
     EXPECT_EQ(std::isnan(actual.elevation_rad), std::isnan(expected.elevation_rad));
-    if (!std::isnan(expected.elevation_rad))
+    if (!std::isnan(expected.elevation_rad)) {
       EXPECT_EQ(actual.elevation_rad, expected.elevation_rad);
+    }
     EXPECT_EQ(std::isnan(actual.altitude_m), std::isnan(expected.altitude_m));
     if (!std::isnan(expected.altitude_m)) {
       EXPECT_TRUE(same_bits(actual.altitude_m, expected.altitude_m));
