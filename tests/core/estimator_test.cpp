@@ -85,7 +85,9 @@ TEST(Estimator, PruningWorksWithEveryMethod) {
     ASSERT_TRUE(all.ok()) << all.error();
     ASSERT_TRUE(pruned.ok()) << pruned.error();
     EXPECT_LT(pruned->observations_used, all->observations_used) << to_string(method);
-    EXPECT_GE(pruned->deg_all, all->deg_all * (1 - 1e-12)) << to_string(method);
+    // Deg before pruning is that of all the data; the pass raises it.
+    EXPECT_DOUBLE_EQ(pruned->deg_all, all->deg_all) << to_string(method);
+    EXPECT_GT(pruned->deg, pruned->deg_all) << to_string(method);
     if (method == EstimationMethod::kMl) {
       EXPECT_LT(pruned->plots_used, all->plots_used);
     }

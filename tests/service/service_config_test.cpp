@@ -143,7 +143,8 @@ TEST_F(ServiceConfigTest, BadFilesNameTheFileTheLineAndTheReason) {
       "f.yaml:3", "lat_deg");
   expect_error(read_service_config(write("g.yaml", "sites:\n  file: nowhere.yaml\n")), "g.yaml:2",
                "nowhere.yaml");
-  expect_error(read_service_config(write("h.yaml", "estimator: [1, 2\n")), "h.yaml", "");
+  expect_error(read_service_config(write("h.yaml", "estimator: [1, 2\n")), "h.yaml:",
+               "end of sequence flow not found");
   expect_error(read_service_config(write("i.yaml", "estimator:\n  prune: yes please\n")),
                "i.yaml:2", "prune must be true or false");
 }
