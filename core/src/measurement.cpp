@@ -17,6 +17,8 @@ double wrap_azimuth(double azimuth_rad) {
   return wrapped;
 }
 
+double wrap_difference(double angle_rad) { return wrap_azimuth(angle_rad + kPi) - kPi; }
+
 Eigen::Vector3d polar_to_enu(const Polar& m, Eigen::Matrix3d* d_rho_d_rea) {
   const double ce = std::cos(m.elevation_rad);
   const double se = std::sin(m.elevation_rad);

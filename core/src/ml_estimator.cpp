@@ -37,8 +37,6 @@ RadarBias bias_of(const Eigen::VectorXd& x, const BiasLayout& layout, int radar_
   return {x(o), x(o + 1), x(o + 2), layout.estimate_elevation ? x(o + 3) : 0.0};
 }
 
-double wrap_difference(double angle_rad) { return wrap_azimuth(angle_rad + kPi) - kPi; }
-
 std::vector<Segment> make_segments(const std::vector<RadarModel>& radars,
                                    const std::vector<IndexedPlot>& plots,
                                    const MlOptions& options) {

@@ -18,11 +18,9 @@ std::optional<DegKind> deg_kind_from_string(const std::string& name) {
 }
 
 Eigen::MatrixXd deg_matrix(const Eigen::MatrixXd& a, DegKind kind) {
-  if (kind == DegKind::kRaw) return a;
-  const Eigen::VectorXd d = a.diagonal();
-  if ((d.array() <= 0.0).any()) return {};
-  const Eigen::VectorXd s = d.array().rsqrt();
-  return s.asDiagonal() * a * s.asDiagonal();
+  Eigen::MatrixXd m = a;
+  if (!to_deg_matrix(kind, &m)) return {};
+  return m;
 }
 
 DegSpectrum deg_spectrum(const Eigen::MatrixXd& m) {

@@ -40,17 +40,6 @@ double information_along(const Observation& obs, const BiasLayout& layout, const
   return hv.dot(obs.weight * hv);
 }
 
-// The Deg matrix of `a` (deg_matrix for any matrix type); false when the
-// scaled kind meets a non-positive diagonal.
-template <typename Matrix>
-bool to_deg_matrix(DegKind kind, Matrix* a) {
-  if (kind == DegKind::kRaw) return true;
-  if ((a->diagonal().array() <= 0.0).any()) return false;
-  const auto s = a->diagonal().array().rsqrt().matrix().eval();
-  *a = s.asDiagonal() * *a * s.asDiagonal();
-  return true;
-}
-
 // An upper bound of Deg(A - C_m): lambda_min(M') <= u^T M' u and
 // lambda_max(M') >= w^T M' w for unit u, w, taken at the current extreme
 // eigenvectors; +infinity when it says nothing.

@@ -33,9 +33,6 @@ constexpr double kBeamTimeTolerance_s = 1e-9;
 // comes close to 1, and such a crossing is dropped rather than guessed.
 constexpr int kMaxBeamIterations = 100;
 
-// An angle difference wrapped to [-pi, pi).
-double wrap_difference(double angle_rad) { return wrap_azimuth(angle_rad + kPi) - kPi; }
-
 // Standard gravity (m/s^2): a coordinated turn at bank angle phi and speed v
 // has the rate omega = g tan(phi) / v and the radius v^2 / (g tan(phi)).
 constexpr double kGravity_mps2 = 9.80665;

@@ -68,6 +68,9 @@ struct Plot {
 // Wraps an angle to [0, 2 pi).
 double wrap_azimuth(double azimuth_rad);
 
+// An angle difference wrapped to [-pi, pi).
+double wrap_difference(double angle_rad);
+
 // rho(m) = r [cos e sin a, cos e cos a, sin e] (ENU, metres). If d_rho_d_rea
 // is given it receives d rho / d(r, e, a) (3x3, columns r, e, a).
 Eigen::Vector3d polar_to_enu(const Polar& m, Eigen::Matrix3d* d_rho_d_rea = nullptr);

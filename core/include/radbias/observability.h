@@ -22,6 +22,18 @@ double observability(const Eigen::MatrixXd& a, DegKind kind);
 // (p x p). Empty when the scaled kind meets a non-positive diagonal.
 Eigen::MatrixXd deg_matrix(const Eigen::MatrixXd& a, DegKind kind);
 
+// deg_matrix in place, for any Eigen matrix type (the fixed sizes of the
+// pruning pass); false, and *a unchanged, when the scaled kind meets a
+// non-positive diagonal.
+template <typename Matrix>
+bool to_deg_matrix(DegKind kind, Matrix* a) {
+  if (kind == DegKind::kRaw) return true;
+  if ((a->diagonal().array() <= 0.0).any()) return false;
+  const auto s = a->diagonal().array().rsqrt().matrix().eval();
+  *a = s.asDiagonal() * *a * s.asDiagonal();
+  return true;
+}
+
 // The extreme eigenpairs of a Deg matrix M. In SI units cond(A) reaches
 // 1e12, where a symmetric eigen-solver's lambda_min (absolute error about
 // eps * lambda_max) keeps only a few digits; lambda_min is therefore taken
