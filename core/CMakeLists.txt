@@ -14,6 +14,7 @@ add_library(radbias_core
   src/online_estimator.cpp
   src/trajectory.cpp
   src/ml_estimator.cpp
+  src/ml_window.cpp
   src/bound.cpp
 )
 target_include_directories(radbias_core PUBLIC include ${GEOGRAPHICLIB_INCLUDE_DIR})

@@ -18,6 +18,8 @@ sites:
   # radars: []                      # or radars inline, in the sites-file format
 
 estimator:
+  method: ml                   # maximum likelihood on the window's plots (or wls)
+  segment_s: 300               # ml: a target's plots form one segment per 300 s
   deg_kind: scaled             # Deg on D^-1/2 A D^-1/2 (method.md section 4)
   min_deg: 1.0e-3              # below it, enough observations are UNOBSERVABLE
   min_observations: 300        # per radar, before an estimate can be VALID
@@ -26,11 +28,10 @@ estimator:
   solve_every_observations: 2000     # ... and every 2000 new observations
   stale_after_s: 30            # a radar silent this long (measurement time) is STALE
   reorder_window_s: 2          # feeds may be this much out of time order
-  window_s: 3600               # estimate on the last hour of observations
-  max_observations: 200000
+  window_s: 3600               # estimate on the last hour of plots (no cap: ~100 MB at 24 radars)
   time_backwards_tolerance_s: 2   # a radar's plot this much older than its newest: rejected
   duplicate_memory: 4096       # per radar, recent plots remembered for the duplicate check
-  prune: false                 # the paper's greedy pruning pass before each solve
+  prune: false                 # wls only: the paper's greedy pruning pass before each solve
   estimate_elevation: false
   cluster_bucket_s: 120        # clusters of the jackknife: one target over 120 s
 

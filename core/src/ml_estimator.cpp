@@ -3,39 +3,35 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
+#include <thread>
 
+#include "ml_segment.h"
 #include "radbias/solver.h"
-#include "radbias/trajectory.h"
 
 namespace radbias {
+namespace ml {
 namespace {
 
 // Fewer plots per spline coefficient than this and a segment's spline gets
 // fewer intervals than the knot spacing asks for.
 constexpr int kMinPlotsPerBasis = 2;
 
-struct Segment {
-  std::vector<const IndexedPlot*> plots;  // time order
-  CubicBSpline spline{0.0, 1.0, 1.0, 1};
-  // A segment that a 2D radar sees has one more nuisance: the offset (m) of
-  // the target's reported heights from its ellipsoidal height (geoid,
-  // non-standard atmosphere), common to every radar.
-  bool altitude_offset = false;
-  // The nuisance: 3K spline coefficients (ECEF metres), then the altitude
-  // offset if there is one.
-  Eigen::VectorXd coefficients;
-  int nuisance_count() const { return 3 * spline.basis_count() + (altitude_offset ? 1 : 0); }
-  // Back-substitution terms of the last accumulation: dc = y - Y dx.
-  Eigen::MatrixXd y_matrix;  // nuisance_count() x p
-  Eigen::VectorXd y_vector;  // nuisance_count()
-};
+// Below this many segments per thread, threads cost more than they save.
+constexpr int kMinSegmentsPerThread = 16;
 
 RadarBias bias_of(const Eigen::VectorXd& x, const BiasLayout& layout, int radar_index) {
   const int o = layout.offset(radar_index);
   return {x(o), x(o + 1), x(o + 2), layout.estimate_elevation ? x(o + 3) : 0.0};
 }
+
+bool positive_definite(const Eigen::LDLT<Eigen::MatrixXd>& ldlt) {
+  return ldlt.info() == Eigen::Success && (ldlt.vectorD().array() > 0.0).all();
+}
+
+}  // namespace
 
 std::vector<Segment> make_segments(const std::vector<RadarModel>& radars,
                                    const std::vector<IndexedPlot>& plots,
@@ -51,13 +47,13 @@ std::vector<Segment> make_segments(const std::vector<RadarModel>& radars,
   std::vector<Segment> segments;
   const double max_gap_s = options.max_gap_knots * options.knot_spacing_s;
   auto close_segment = [&](std::vector<const IndexedPlot*>&& run) {
-    int first_radar = run.empty() ? -1 : run.front()->radar_index;
-    const bool two_radars = std::any_of(run.begin(), run.end(), [&](const IndexedPlot* p) {
-      return p->radar_index != first_radar;
-    });
-    const int max_intervals = static_cast<int>(run.size()) / kMinPlotsPerBasis - 3;
-    if (!two_radars || max_intervals < 1) return;  // no bias information
     Segment segment;
+    for (const IndexedPlot* p : run) segment.radars.push_back(p->radar_index);
+    std::sort(segment.radars.begin(), segment.radars.end());
+    segment.radars.erase(std::unique(segment.radars.begin(), segment.radars.end()),
+                         segment.radars.end());
+    const int max_intervals = static_cast<int>(run.size()) / kMinPlotsPerBasis - 3;
+    if (segment.radars.size() < 2 || max_intervals < 1) return;  // no bias information
     segment.spline = CubicBSpline(run.front()->plot.time_s, run.back()->plot.time_s,
                                   options.knot_spacing_s, max_intervals);
     segment.altitude_offset = std::any_of(run.begin(), run.end(), [&](const IndexedPlot* p) {
@@ -83,8 +79,6 @@ std::vector<Segment> make_segments(const std::vector<RadarModel>& radars,
   return segments;
 }
 
-// Weighted least-squares fit of a segment's spline to its plots corrected
-// with the biases x.
 bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& layout,
                     const Eigen::VectorXd& x, Segment* segment) {
   const int n = 3 * segment->spline.basis_count();
@@ -105,11 +99,143 @@ bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& lay
     }
   }
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(normal);
-  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().array() > 0.0).all()) return false;
+  if (!positive_definite(ldlt)) return false;
   segment->coefficients = Eigen::VectorXd::Zero(segment->nuisance_count());
   segment->coefficients.head(n) = ldlt.solve(rhs);  // the altitude offset starts at 0
   return true;
 }
+
+bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
+               const Eigen::VectorXd& x, Segment* segment, SegmentSystem* system) {
+  const int q = layout.per_radar();
+  const int k = static_cast<int>(segment->radars.size());
+  const int p = q * k;
+  // The compact block of each radar index of the segment.
+  auto local = [&](int radar_index) {
+    return q * static_cast<int>(std::lower_bound(segment->radars.begin(), segment->radars.end(),
+                                                 radar_index) -
+                                segment->radars.begin());
+  };
+  const int n = segment->nuisance_count();
+  const int offset_index = 3 * segment->spline.basis_count();  // if altitude_offset
+  Eigen::MatrixXd ncc = Eigen::MatrixXd::Zero(n, n);
+  Eigen::MatrixXd ncx = Eigen::MatrixXd::Zero(n, p);
+  Eigen::VectorXd bc = Eigen::VectorXd::Zero(n);
+  system->information = Eigen::MatrixXd::Zero(p, p);
+  system->score = Eigen::VectorXd::Zero(p);
+  system->chi_square = 0.0;
+  system->plots = 0;
+  for (const IndexedPlot* plot : segment->plots) {
+    const int i = plot->radar_index;
+    const int oi = local(i);
+    const RadarModel& radar = radars[i];
+    const RadarBias bias = bias_of(x, layout, i);
+    std::array<double, 4> w{};
+    const int first = segment->spline.evaluate(plot->plot.time_s, &w);
+    Eigen::Vector3d s = Eigen::Vector3d::Zero();
+    for (int a = 0; a < 4; ++a) s += w[a] * segment->coefficients.segment<3>(3 * (first + a));
+    const Polar truth = radar.measure(s);
+    const Polar predicted = apply_bias(truth, bias);
+    const Polar& m = plot->plot.measurement;
+    // A 2D radar's middle component is the height: reported minus
+    // ellipsoidal minus the segment's altitude offset.
+    const bool is_2d = radar.is_2d();
+    const double middle = is_2d ? m.altitude_m - predicted.altitude_m -
+                                      segment->coefficients(offset_index)
+                                : m.elevation_rad - predicted.elevation_rad;
+    const Eigen::Vector3d v(m.range_m - predicted.range_m, middle,
+                            wrap_difference(m.azimuth_rad - predicted.azimuth_rad));
+    Eigen::Matrix3d j;
+    radar.position_ecef(truth, &j);
+    // d(predicted)/d(position): the inverse measurement Jacobian, the range
+    // row scaled by the range gain.
+    Eigen::Matrix3d d = j.inverse();
+    d.row(0) *= 1.0 + bias.range_gain;
+    const Eigen::Matrix<double, 3, Eigen::Dynamic> g = radar.bias_jacobian(truth).leftCols(q);
+    const Eigen::Vector3d weight = radar.noise_covariance().diagonal().cwiseInverse();
+    const Eigen::Matrix3d dtw = d.transpose() * weight.asDiagonal();
+    const Eigen::Matrix3d dtwd = dtw * d;
+    const Eigen::MatrixXd dtwg = dtw * g;
+    const Eigen::Vector3d dtwv = dtw * v;
+    for (int a = 0; a < 4; ++a) {
+      const int ra = 3 * (first + a);
+      for (int b = 0; b < 4; ++b) ncc.block<3, 3>(ra, 3 * (first + b)) += w[a] * w[b] * dtwd;
+      ncx.block(ra, oi, 3, q) += w[a] * dtwg;
+      bc.segment<3>(ra) += w[a] * dtwv;
+    }
+    if (is_2d) {
+      // The predicted height moves by 1 m per metre of offset: the
+      // offset's column of d(predicted)/d(nuisance) is e_h.
+      const double w_h = weight(1);
+      for (int a = 0; a < 4; ++a) {
+        const Eigen::Vector3d cross = w[a] * dtw.col(1);
+        ncc.block<3, 1>(3 * (first + a), offset_index) += cross;
+        ncc.block<1, 3>(offset_index, 3 * (first + a)) += cross.transpose();
+      }
+      ncc(offset_index, offset_index) += w_h;
+      ncx.block(offset_index, oi, 1, q) += w_h * g.row(1);
+      bc(offset_index) += w_h * v(1);
+    }
+    const Eigen::MatrixXd gtw = g.transpose() * weight.asDiagonal();
+    system->information.block(oi, oi, q, q) += gtw * g;
+    system->score.segment(oi, q) += gtw * v;
+    system->chi_square += v.dot(weight.asDiagonal() * v);
+    ++system->plots;
+  }
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(ncc);
+  if (!positive_definite(ldlt)) return false;
+  segment->y_matrix = ldlt.solve(ncx);
+  segment->y_vector = ldlt.solve(bc);
+  system->nuisance_reduction = bc.dot(segment->y_vector);
+  system->information -= ncx.transpose() * segment->y_matrix;
+  system->score -= ncx.transpose() * segment->y_vector;
+  return true;
+}
+
+Eigen::VectorXd gather(const Eigen::VectorXd& x, const BiasLayout& layout,
+                       const std::vector<int>& radars) {
+  const int q = layout.per_radar();
+  Eigen::VectorXd compact(q * static_cast<int>(radars.size()));
+  for (std::size_t a = 0; a < radars.size(); ++a) {
+    compact.segment(q * static_cast<int>(a), q) = x.segment(layout.offset(radars[a]), q);
+  }
+  return compact;
+}
+
+void scatter_add(const SegmentSystem& system, const std::vector<int>& radars,
+                 const BiasLayout& layout, Eigen::MatrixXd* information, Eigen::VectorXd* score) {
+  const int q = layout.per_radar();
+  for (std::size_t a = 0; a < radars.size(); ++a) {
+    const int ra = layout.offset(radars[a]);
+    const int la = q * static_cast<int>(a);
+    score->segment(ra, q) += system.score.segment(la, q);
+    for (std::size_t b = 0; b < radars.size(); ++b) {
+      information->block(ra, layout.offset(radars[b]), q, q) +=
+          system.information.block(la, q * static_cast<int>(b), q, q);
+    }
+  }
+}
+
+void parallel_for(int count, int threads, const std::function<void(int)>& body) {
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::min(threads, std::max(1, count / kMinSegmentsPerThread));
+  if (threads <= 1) {
+    for (int k = 0; k < count; ++k) body(k);
+    return;
+  }
+  std::atomic<int> next{0};
+  auto work = [&] {
+    for (int k = next++; k < count; k = next++) body(k);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& thread : pool) thread.join();
+}
+
+}  // namespace ml
+
+namespace {
 
 struct BiasSystem {
   Eigen::MatrixXd information;  // S
@@ -120,86 +246,29 @@ struct BiasSystem {
 };
 
 // One Gauss-Newton linearisation over all segments at (x, coefficients),
-// each segment's trajectory eliminated by its Schur complement.
+// each segment's trajectory eliminated by its Schur complement. The segments
+// are linearised in parallel and summed in their order.
 Result<BiasSystem> accumulate(const std::vector<RadarModel>& radars, const BiasLayout& layout,
-                              const Eigen::VectorXd& x, std::vector<Segment>* segments) {
-  const int p = layout.size();
-  const int q = layout.per_radar();
+                              const Eigen::VectorXd& x, std::vector<ml::Segment>* segments,
+                              int threads) {
+  const int count = static_cast<int>(segments->size());
+  std::vector<ml::SegmentSystem> systems(segments->size());
+  std::vector<char> determined(segments->size(), 0);
+  ml::parallel_for(count, threads, [&](int k) {
+    determined[k] = ml::linearise(radars, layout, x, &(*segments)[k], &systems[k]) ? 1 : 0;
+  });
   BiasSystem system;
-  system.information = Eigen::MatrixXd::Zero(p, p);
-  system.score = Eigen::VectorXd::Zero(p);
-  for (Segment& segment : *segments) {
-    const int n = segment.nuisance_count();
-    const int offset_index = 3 * segment.spline.basis_count();  // if altitude_offset
-    Eigen::MatrixXd ncc = Eigen::MatrixXd::Zero(n, n);
-    Eigen::MatrixXd ncx = Eigen::MatrixXd::Zero(n, p);
-    Eigen::VectorXd bc = Eigen::VectorXd::Zero(n);
-    for (const IndexedPlot* plot : segment.plots) {
-      const int i = plot->radar_index;
-      const int oi = layout.offset(i);
-      const RadarModel& radar = radars[i];
-      const RadarBias bias = bias_of(x, layout, i);
-      std::array<double, 4> w{};
-      const int first = segment.spline.evaluate(plot->plot.time_s, &w);
-      Eigen::Vector3d s = Eigen::Vector3d::Zero();
-      for (int k = 0; k < 4; ++k) s += w[k] * segment.coefficients.segment<3>(3 * (first + k));
-      const Polar truth = radar.measure(s);
-      const Polar predicted = apply_bias(truth, bias);
-      const Polar& m = plot->plot.measurement;
-      // A 2D radar's middle component is the height: reported minus
-      // ellipsoidal minus the segment's altitude offset.
-      const bool is_2d = radar.is_2d();
-      const double middle =
-          is_2d ? m.altitude_m - predicted.altitude_m - segment.coefficients(offset_index)
-                : m.elevation_rad - predicted.elevation_rad;
-      const Eigen::Vector3d v(m.range_m - predicted.range_m, middle,
-                              wrap_difference(m.azimuth_rad - predicted.azimuth_rad));
-      Eigen::Matrix3d j;
-      radar.position_ecef(truth, &j);
-      // d(predicted)/d(position): the inverse measurement Jacobian, the range
-      // row scaled by the range gain.
-      Eigen::Matrix3d d = j.inverse();
-      d.row(0) *= 1.0 + bias.range_gain;
-      const Eigen::Matrix<double, 3, Eigen::Dynamic> g = radar.bias_jacobian(truth).leftCols(q);
-      const Eigen::Vector3d weight = radar.noise_covariance().diagonal().cwiseInverse();
-      const Eigen::Matrix3d dtw = d.transpose() * weight.asDiagonal();
-      const Eigen::Matrix3d dtwd = dtw * d;
-      const Eigen::MatrixXd dtwg = dtw * g;
-      const Eigen::Vector3d dtwv = dtw * v;
-      for (int a = 0; a < 4; ++a) {
-        const int ra = 3 * (first + a);
-        for (int b = 0; b < 4; ++b) ncc.block<3, 3>(ra, 3 * (first + b)) += w[a] * w[b] * dtwd;
-        ncx.block(ra, oi, 3, q) += w[a] * dtwg;
-        bc.segment<3>(ra) += w[a] * dtwv;
-      }
-      if (is_2d) {
-        // The predicted height moves by 1 m per metre of offset: the
-        // offset's column of d(predicted)/d(nuisance) is e_h.
-        const double w_h = weight(1);
-        for (int a = 0; a < 4; ++a) {
-          const Eigen::Vector3d cross = w[a] * dtw.col(1);
-          ncc.block<3, 1>(3 * (first + a), offset_index) += cross;
-          ncc.block<1, 3>(offset_index, 3 * (first + a)) += cross.transpose();
-        }
-        ncc(offset_index, offset_index) += w_h;
-        ncx.block(offset_index, oi, 1, q) += w_h * g.row(1);
-        bc(offset_index) += w_h * v(1);
-      }
-      const Eigen::MatrixXd gtw = g.transpose() * weight.asDiagonal();
-      system.information.block(oi, oi, q, q) += gtw * g;
-      system.score.segment(oi, q) += gtw * v;
-      system.chi_square += v.dot(weight.asDiagonal() * v);
-      ++system.plots;
-    }
-    const Eigen::LDLT<Eigen::MatrixXd> ldlt(ncc);
-    if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().array() > 0.0).all()) {
+  system.information = Eigen::MatrixXd::Zero(layout.size(), layout.size());
+  system.score = Eigen::VectorXd::Zero(layout.size());
+  for (int k = 0; k < count; ++k) {
+    if (!determined[k]) {
       return Result<BiasSystem>::failure("a target's trajectory is not determined by its plots");
     }
-    segment.y_matrix = ldlt.solve(ncx);
-    segment.y_vector = ldlt.solve(bc);
-    system.information -= ncx.transpose() * segment.y_matrix;
-    system.score -= ncx.transpose() * segment.y_vector;
-    system.nuisance += n;
+    ml::scatter_add(systems[k], (*segments)[k].radars, layout, &system.information,
+                    &system.score);
+    system.chi_square += systems[k].chi_square;
+    system.plots += systems[k].plots;
+    system.nuisance += (*segments)[k].nuisance_count();
   }
   system.information = 0.5 * (system.information + system.information.transpose()).eval();
   return system;
@@ -220,28 +289,33 @@ MlSolution make_solution(const BiasSystem& system, const Eigen::VectorXd& x,
   return solution;
 }
 
-Result<std::vector<Segment>> prepared_segments(const std::vector<RadarModel>& radars,
-                                               const std::vector<IndexedPlot>& plots,
-                                               const BiasLayout& layout, const Eigen::VectorXd& x,
-                                               const MlOptions& options, int* undetermined) {
-  std::vector<Segment> segments = make_segments(radars, plots, options);
+Result<std::vector<ml::Segment>> prepared_segments(const std::vector<RadarModel>& radars,
+                                                   const std::vector<IndexedPlot>& plots,
+                                                   const BiasLayout& layout,
+                                                   const Eigen::VectorXd& x,
+                                                   const MlOptions& options, int* undetermined) {
+  std::vector<ml::Segment> segments = ml::make_segments(radars, plots, options);
   if (segments.empty()) {
-    return Result<std::vector<Segment>>::failure(
+    return Result<std::vector<ml::Segment>>::failure(
         "no target is seen by two radars long enough to fit its trajectory");
   }
   // A segment whose plots leave its spline undetermined (too few of them in
   // some knot interval, as after pruning) carries no usable information: it
   // is left out and counted, not allowed to fail the estimate.
-  std::vector<Segment> determined;
-  for (Segment& segment : segments) {
-    if (fit_trajectory(radars, layout, x, &segment)) {
-      determined.push_back(std::move(segment));
+  std::vector<char> fitted(segments.size(), 0);
+  ml::parallel_for(static_cast<int>(segments.size()), options.threads, [&](int k) {
+    fitted[k] = ml::fit_trajectory(radars, layout, x, &segments[k]) ? 1 : 0;
+  });
+  std::vector<ml::Segment> determined;
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    if (fitted[k]) {
+      determined.push_back(std::move(segments[k]));
     } else {
       ++*undetermined;
     }
   }
   if (determined.empty()) {
-    return Result<std::vector<Segment>>::failure(
+    return Result<std::vector<ml::Segment>>::failure(
         "no target's trajectory is determined by its plots");
   }
   return determined;
@@ -255,7 +329,7 @@ Result<MlSolution> ml_information(const std::vector<RadarModel>& radars,
   int undetermined = 0;
   auto segments = prepared_segments(radars, plots, layout, x, options, &undetermined);
   if (!segments) return Result<MlSolution>::failure(segments.error());
-  const auto system = accumulate(radars, layout, x, &*segments);
+  const auto system = accumulate(radars, layout, x, &*segments, options.threads);
   if (!system) return Result<MlSolution>::failure(system.error());
   const int p = layout.size();
   const auto inverse = solve_normal_equations(system->information, Eigen::MatrixXd::Identity(p, p));
@@ -279,7 +353,7 @@ Result<MlSolution> solve_ml(const std::vector<RadarModel>& radars,
   int iteration = 0;
   while (iteration < options.max_iterations && !converged) {
     ++iteration;
-    const auto system = accumulate(radars, layout, x, &*segments);
+    const auto system = accumulate(radars, layout, x, &*segments, options.threads);
     if (!system) return Result<MlSolution>::failure(system.error());
     Eigen::MatrixXd rhs(p, p + 1);
     rhs << system->score, Eigen::MatrixXd::Identity(p, p);
@@ -287,14 +361,15 @@ Result<MlSolution> solve_ml(const std::vector<RadarModel>& radars,
     if (!solved) return Result<MlSolution>::failure(solved.error());
     const Eigen::VectorXd step = solved->col(0);
     const Eigen::VectorXd sd = solved->rightCols(p).diagonal().cwiseMax(0.0).cwiseSqrt();
-    for (Segment& segment : *segments) {
-      segment.coefficients += segment.y_vector - segment.y_matrix * step;
+    for (ml::Segment& segment : *segments) {
+      segment.coefficients +=
+          segment.y_vector - segment.y_matrix * ml::gather(step, layout, segment.radars);
     }
     x += step;
     converged = (step.cwiseAbs().array() <= options.step_tolerance_sigma * sd.array()).all();
   }
   // The information and chi-square at the final estimate.
-  const auto system = accumulate(radars, layout, x, &*segments);
+  const auto system = accumulate(radars, layout, x, &*segments, options.threads);
   if (!system) return Result<MlSolution>::failure(system.error());
   const auto inverse = solve_normal_equations(system->information, Eigen::MatrixXd::Identity(p, p));
   if (!inverse) return Result<MlSolution>::failure(inverse.error());

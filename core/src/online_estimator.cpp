@@ -174,11 +174,27 @@ bool same_radar_model(const Radar& a, const Radar& b) {
 
 Result<bool> check_options(const OnlineEstimatorOptions& options) {
   auto fail = [](const std::string& why) { return Result<bool>::failure(why); };
-  if (options.estimator.method != EstimationMethod::kWls) {
+  if (options.estimator.method == EstimationMethod::kIterated) {
     return fail(
-        "method: the online estimator runs single-pass wls (the iterated methods need "
-        "every plot again)");
+        "method: the online estimator runs ml or wls (iterated re-synchronises every plot at "
+        "every step)");
   }
+  if (options.estimator.method == EstimationMethod::kMl && options.estimator.prune) {
+    return fail(
+        "prune: the pruning pass chooses among wls's observations; ml weighs every plot by its "
+        "own noise and has none to prune (method: wls to prune)");
+  }
+  if (!(options.ml_segment_s > 0.0) || !std::isfinite(options.ml_segment_s)) {
+    return fail("ml_segment_s must be finite and > 0");
+  }
+  if (!(options.ml_relinearise_sigma > 0.0) || !std::isfinite(options.ml_relinearise_sigma)) {
+    return fail("ml_relinearise_sigma must be finite and > 0");
+  }
+  if (!(options.estimator.trajectory.knot_spacing_s > 0.0) ||
+      !std::isfinite(options.estimator.trajectory.knot_spacing_s)) {
+    return fail("knot_spacing_s must be finite and > 0");
+  }
+  if (options.threads < 0) return fail("threads must be >= 0 (0: one per core)");
   if (!(options.estimator.wls.cluster_bucket_s >= 0.0)) {
     return fail("cluster_bucket_s must be >= 0 (0: automatic)");
   }
@@ -212,13 +228,29 @@ bool OnlineEstimator::LaterFirst::operator()(const BufferedPlot& a, const Buffer
 
 OnlineEstimator::OnlineEstimator(const OnlineEstimatorOptions& options) : options_(options) {
   estimate_.deg_kind = options_.estimator.deg_kind;
+  if (is_ml()) {
+    MlWindowOptions window;
+    window.ml.knot_spacing_s = options_.estimator.trajectory.knot_spacing_s;
+    window.ml.max_iterations = options_.estimator.iteration.max_iterations;
+    window.ml.step_tolerance_sigma = options_.estimator.iteration.step_tolerance_sigma;
+    window.ml.threads = options_.threads;
+    window.segment_s = options_.ml_segment_s;
+    window.relinearise_sigma = options_.ml_relinearise_sigma;
+    ml_window_.emplace(window);
+  }
   rebuild_synchroniser();
+}
+
+int OnlineEstimator::observations_held() const {
+  if (ml_window_) return static_cast<int>(ml_window_->plots_held());
+  return static_cast<int>(observations_.size() - evicted_);
 }
 
 const OnlineCounters& OnlineEstimator::counters() const {
   SyncCounters sync = sync_base_;
   add_sync_counters(synchroniser_->counters(), 1, &sync);
   add_sync_counters(sync_refeed_, -1, &sync);
+  add_sync_counters(window_counts_, 1, &sync);
   counters_.plots_paired = sync.plots_paired;
   counters_.unknown_target = sync.unknown_target;
   counters_.out_of_order = sync.out_of_order;
@@ -251,6 +283,10 @@ Result<OnlineEstimator::RadarChange> OnlineEstimator::set_radar(const Radar& rad
     std::erase_if(observations_, [index](const Observation& o) {
       return o.radar_a == index || o.radar_b == index;
     });
+    if (ml_window_) {
+      ml_window_->drop_radar(index);
+      ml_window_->reset_linearisations();  // every segment saw the old model through x
+    }
     ++counters_.resets;
     change = RadarChange::kReplaced;
   } else {
@@ -276,19 +312,20 @@ void OnlineEstimator::rebuild_synchroniser() {
     add_sync_counters(synchroniser_->counters(), 1, &sync_base_);
     add_sync_counters(sync_refeed_, -1, &sync_base_);
   }
-  std::vector<RadarModel> models;
-  models.reserve(radars_.size());
+  models_.clear();
+  models_.reserve(radars_.size());
   max_scan_period_s_ = 0.0;
   for (const Radar& radar : radars_) {
-    models.emplace_back(radar);
+    models_.emplace_back(radar);
     max_scan_period_s_ = std::max(max_scan_period_s_, radar.scan_period_s);
   }
   layout_ = BiasLayout{static_cast<int>(radars_.size()), options_.estimator.estimate_elevation};
-  synchroniser_.emplace(std::move(models), layout_, options_.estimator.sync);
+  synchroniser_.emplace(models_, layout_, options_.estimator.sync);
   // The observations of the re-feed exist already (a new radar has no plots
   // yet); only the tracks are wanted.
   std::vector<Observation> discarded;
   for (const BufferedPlot& buffered : recent_) {
+    if (is_ml()) break;  // ml keeps no tracks
     synchroniser_->add_plot(buffered.radar_index, buffered.plot, &discarded);
   }
   sync_refeed_ = synchroniser_->counters();
@@ -395,9 +432,28 @@ void OnlineEstimator::release(double until_s) {
 }
 
 void OnlineEstimator::feed(const BufferedPlot& buffered) {
-  const std::size_t before = observations_.size();
-  synchroniser_->add_plot(buffered.radar_index, buffered.plot, &observations_);
-  const int formed = static_cast<int>(observations_.size() - before);
+  int formed = 0;
+  if (ml_window_) {
+    // ml takes the plots themselves: no tracks, no pairs. What the
+    // synchroniser would count, the window counts.
+    ++window_counts_.plots;
+    switch (ml_window_->add(models_[buffered.radar_index], buffered.radar_index, buffered.plot)) {
+      case MlWindowAdd::kHeld:
+        formed = 1;
+        ++window_counts_.plots_paired;
+        break;
+      case MlWindowAdd::kUnknownTarget:
+        ++window_counts_.unknown_target;
+        break;
+      case MlWindowAdd::kNoHeight:
+        ++window_counts_.no_height;
+        break;
+    }
+  } else {
+    const std::size_t before = observations_.size();
+    synchroniser_->add_plot(buffered.radar_index, buffered.plot, &observations_);
+    formed = static_cast<int>(observations_.size() - before);
+  }
   counters_.observations_formed += formed;
   observations_since_solve_ += formed;
   if (formed > 0) observations_changed_ = true;
@@ -445,6 +501,16 @@ void OnlineEstimator::erase_evicted() {
 }
 
 void OnlineEstimator::evict() {
+  if (ml_window_) {
+    std::int64_t dropped = 0;
+    if (options_.window_s > 0.0 && released_any_) {
+      dropped += ml_window_->evict_before(released_s_ - options_.window_s);
+    }
+    if (options_.max_observations > 0) dropped += ml_window_->evict_to(options_.max_observations);
+    counters_.observations_evicted += dropped;
+    if (dropped > 0) observations_changed_ = true;
+    return;
+  }
   const std::span<const Observation> now = held();
   std::size_t drop = 0;
   if (options_.window_s > 0.0 && released_any_) {
@@ -487,11 +553,26 @@ void OnlineEstimator::update(bool scheduled) {
 void OnlineEstimator::solve() {
   const int n = static_cast<int>(radars_.size());
   ++estimate_.solves;
+  // ml warm-starts from the last solution: a solve then re-linearises only
+  // what changed.
+  Eigen::VectorXd x_start = Eigen::VectorXd::Zero(layout_.size());
+  for (int i = 0; i < n && is_ml(); ++i) {
+    const RadarEstimateState& state = estimate_.radars[i];
+    if (!state.has_solution) continue;
+    const int o = layout_.offset(i);
+    x_start.segment<3>(o) << state.bias.range_offset_m, state.bias.range_gain,
+        state.bias.azimuth_offset_rad;
+    if (layout_.estimate_elevation) x_start(o + 3) = state.bias.elevation_offset_rad;
+  }
   std::vector<std::vector<int>> pair_count(n, std::vector<int>(n, 0));
   const std::span<const Observation> window = held();
-  for (const Observation& o : window) {
-    ++pair_count[o.radar_a][o.radar_b];
-    ++pair_count[o.radar_b][o.radar_a];
+  if (ml_window_) {
+    pair_count = ml_window_->pair_counts(n);
+  } else {
+    for (const Observation& o : window) {
+      ++pair_count[o.radar_a][o.radar_b];
+      ++pair_count[o.radar_b][o.radar_a];
+    }
   }
   std::vector<bool> in = radars_with_enough(pair_count, options_.min_observations);
   full_set_ = in;
@@ -505,6 +586,9 @@ void OnlineEstimator::solve() {
     RadarEstimateState& state = estimate_.radars[i];
     state.observations_held = 0;
     for (int j = 0; j < n; ++j) state.observations_held += pair_count[i][j];
+    // ml counts a plot of i in a segment that j plots as an observation of
+    // both, as the synchroniser's pair would be.
+    for (int j = 0; j < n && ml_window_; ++j) state.observations_held += pair_count[j][i];
     state.has_solution = false;
     state.bias = {};
     state.std = no_information();
@@ -518,6 +602,10 @@ void OnlineEstimator::solve() {
   estimate_.observations_used = 0;
   estimate_.observations_pruned = 0;
   estimate_.message.clear();
+  if (ml_window_) {
+    solve_ml(in, x_start);
+    return;
+  }
 
   // Compact the solved radars into their own layout: a radar without common
   // observations would make every other radar's system singular.
@@ -603,9 +691,54 @@ void OnlineEstimator::solve() {
   }
 }
 
+void OnlineEstimator::solve_ml(const std::vector<bool>& in, const Eigen::VectorXd& x_start) {
+  const int n = static_cast<int>(radars_.size());
+  if (std::count(in.begin(), in.end(), true) < 2) {
+    estimate_.message = "no two radars have common plots yet";
+    return;
+  }
+  const auto solution =
+      ml_window_->solve(models_, in, options_.estimator.estimate_elevation, x_start);
+  if (!solution) {
+    estimate_.message = solution.error();
+    return;
+  }
+  const int q = layout_.per_radar();
+  std::vector<int> rows;
+  for (int i = 0; i < n; ++i) {
+    for (int c = 0; in[i] && c < q; ++c) rows.push_back(layout_.offset(i) + c);
+  }
+  const int m = static_cast<int>(rows.size());
+  Eigen::MatrixXd information(m, m);
+  for (int a = 0; a < m; ++a) {
+    for (int b = 0; b < m; ++b) information(a, b) = solution->information(rows[a], rows[b]);
+  }
+  estimate_.deg = observability(information, options_.estimator.deg_kind);
+  estimate_.covariance_kind = CovarianceKind::kInverseFisher;
+  estimate_.clusters = solution->segments;
+  estimate_.observations_used = solution->observations_used;
+  const Eigen::VectorXd& x = solution->x;
+  const Eigen::VectorXd sd = solution->covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+  const bool elevation = options_.estimator.estimate_elevation;
+  for (int i = 0; i < n; ++i) {
+    if (!in[i]) continue;
+    RadarEstimateState& state = estimate_.radars[i];
+    const int o = layout_.offset(i);
+    state.has_solution = true;
+    state.bias = {x(o), x(o + 1), x(o + 2), elevation ? x(o + 3) : 0.0};
+    state.std = {sd(o), sd(o + 1), sd(o + 2), elevation ? sd(o + 3) : 0.0};
+    state.observations_used = solution->observations_used_by_radar[i];
+    state.newest_observation_time_s = solution->newest_used_time_s[i];
+  }
+}
+
 void OnlineEstimator::refresh_statuses() {
   estimate_.feed_silent = silent_;
-  const bool honest = estimate_.covariance_kind == CovarianceKind::kClusterJackknife;
+  // wls: only the cluster jackknife is honest (A^-1 ignores the correlation
+  // of observations that share a track). ml: the inverse Fisher information
+  // of the raw plots is, each plot entering once with its own white noise.
+  const bool honest = estimate_.covariance_kind == CovarianceKind::kClusterJackknife ||
+                      estimate_.covariance_kind == CovarianceKind::kInverseFisher;
   for (std::size_t i = 0; i < radars_.size(); ++i) {
     RadarEstimateState& state = estimate_.radars[i];
     state.last_heard_time_s = last_heard_s_[i];
@@ -636,6 +769,9 @@ OnlineEstimator::State OnlineEstimator::export_state() const {
   State state;
   state.radars = radars_;
   state.observations.assign(held().begin(), held().end());
+  if (ml_window_) {
+    for (const IndexedPlot& p : ml_window_->plots()) state.window_plots.push_back(p.plot);
+  }
   for (const BufferedPlot& buffered : recent_) state.recent_plots.push_back(buffered.plot);
   for (auto queue = reorder_; !queue.empty(); queue.pop()) {
     state.buffered_plots.push_back(queue.top().plot);
@@ -737,6 +873,14 @@ Result<bool> OnlineEstimator::restore(const State& state) {
   counters_ = state.counters;
   reorder_ = {};
   for (const BufferedPlot& plot : buffered) reorder_.push(plot);
+  // ml: the window's plots go back into their segments; their systems are
+  // formed again at the next solve.
+  for (const Plot& plot : state.window_plots) {
+    if (!ml_window_) break;
+    const int index = radar_index(plot.radar_id);
+    if (index < 0 || check_plot(plot, radars_[index].is_2d())) continue;
+    ml_window_->add(models_[index], index, plot);
+  }
   arrivals_ = static_cast<std::int64_t>(buffered.size());
   next_forget_s_ = released_s_ + max_scan_period_s_;
   return true;

@@ -249,12 +249,33 @@ class ConfigParser {
     if (!node.IsMap()) fail(node, "estimator must be a mapping");
     reject_unknown_keys(
         node,
-        {"deg_kind", "min_deg", "min_observations", "require_cluster_covariance", "solve_period_s",
+        {"method", "knot_spacing_s", "segment_s", "relinearise_sigma", "threads", "deg_kind",
+         "min_deg", "min_observations", "require_cluster_covariance", "solve_period_s",
          "solve_every_observations", "stale_after_s", "reorder_window_s", "window_s",
          "max_observations", "prune", "estimate_elevation", "cluster_bucket_s",
          "time_backwards_tolerance_s", "duplicate_memory"},
         "estimator: ");
     EstimatorOptions& offline = options->estimator;
+    if (node["method"]) {
+      const std::string method = text(node["method"], "estimator.method");
+      const std::optional<EstimationMethod> parsed = estimation_method_from_string(method);
+      if (!parsed || *parsed == EstimationMethod::kIterated) {
+        fail(node["method"], "estimator.method must be ml or wls");
+      }
+      offline.method = *parsed;
+    }
+    if (node["knot_spacing_s"]) {
+      offline.trajectory.knot_spacing_s =
+          positive(node["knot_spacing_s"], "estimator.knot_spacing_s");
+    }
+    if (node["segment_s"]) options->ml_segment_s = positive(node["segment_s"], "estimator.segment_s");
+    if (node["relinearise_sigma"]) {
+      options->ml_relinearise_sigma =
+          positive(node["relinearise_sigma"], "estimator.relinearise_sigma");
+    }
+    if (node["threads"]) {
+      options->threads = static_cast<int>(integer(node["threads"], "estimator.threads", 0, 256));
+    }
     if (node["deg_kind"]) {
       const std::string kind = text(node["deg_kind"], "estimator.deg_kind");
       const std::optional<DegKind> parsed = deg_kind_from_string(kind);

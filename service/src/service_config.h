@@ -26,7 +26,14 @@ struct ServiceConfig {
   // a different site on radbias/sites, which is then logged.
   std::vector<Radar> radars;
   bool learn_sites = true;  // take radars that are not configured from radbias/sites
-  OnlineEstimatorOptions estimator;
+  // The service's estimator: ml on the window unless the file says
+  // method: wls.
+  OnlineEstimatorOptions estimator = ml_options();
+  static OnlineEstimatorOptions ml_options() {
+    OnlineEstimatorOptions options;
+    options.estimator.method = EstimationMethod::kMl;
+    return options;
+  }
   // Wall-clock seconds without any plot after which every radar is STALE
   // (a stopped feed stops the measurement clock too).
   double feed_silence_s = 30.0;

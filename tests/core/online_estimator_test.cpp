@@ -539,8 +539,16 @@ TEST(OnlineEstimator, ACountTriggerSolvesEveryNObservations) {
 
 TEST(OnlineEstimator, OptionsOutOfTheirDomainAreRefusedByName) {
   OnlineEstimatorOptions options;
-  options.estimator.method = EstimationMethod::kMl;
+  options.estimator.method = EstimationMethod::kIterated;
   EXPECT_NE(check_options(options).error().find("method"), std::string::npos);
+  options = {};
+  options.estimator.method = EstimationMethod::kMl;
+  EXPECT_TRUE(check_options(options).ok());
+  options.ml_segment_s = 0.0;
+  EXPECT_NE(check_options(options).error().find("ml_segment_s"), std::string::npos);
+  options = {};
+  options.ml_relinearise_sigma = -1.0;
+  EXPECT_NE(check_options(options).error().find("ml_relinearise_sigma"), std::string::npos);
   options = {};
   options.solve_period_s = 0.0;
   options.solve_every_observations = 0;

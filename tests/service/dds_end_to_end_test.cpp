@@ -120,14 +120,16 @@ void expect_same_as_offline(const BiasEstimate& e, const Estimate& offline) {
     if (r.id == e.radar_id()) match = &r;
   }
   ASSERT_NE(match, nullptr);
-  // Same plots, same observations, same solve: equal to rounding (the wire
-  // carries times in nanoseconds).
-  EXPECT_NEAR(e.range_offset_m(), match->bias.range_offset_m, 1e-3 * match->std.range_offset_m);
-  EXPECT_NEAR(e.range_gain(), match->bias.range_gain, 1e-3 * match->std.range_gain);
+  // Same plots, same likelihood: the service cuts each trajectory into
+  // segments of 300 s where the offline solve fits one spline per track, which
+  // moves the estimate by a few hundredths of a sigma (docs/online.md).
+  EXPECT_NEAR(e.range_offset_m(), match->bias.range_offset_m, 0.1 * match->std.range_offset_m);
+  EXPECT_NEAR(e.range_gain(), match->bias.range_gain, 0.1 * match->std.range_gain);
   EXPECT_NEAR(e.azimuth_offset_rad(), match->bias.azimuth_offset_rad,
-              1e-3 * match->std.azimuth_offset_rad);
-  EXPECT_NEAR(e.std_range_offset_m(), match->std.range_offset_m, 1e-3 * match->std.range_offset_m);
-  EXPECT_EQ(static_cast<int>(e.observations_used()), offline.observations_used);
+              0.1 * match->std.azimuth_offset_rad);
+  EXPECT_NEAR(e.std_range_offset_m(), match->std.range_offset_m, 0.03 * match->std.range_offset_m);
+  // Two radars: every plot of a segment is an observation of both.
+  EXPECT_NEAR(e.observations_used(), offline.plots_used, 0.02 * offline.plots_used);
 }
 
 TEST(DdsEndToEnd, APaperScenarioReplayedFastConvergesWithinThreeSigmaOfTheTruth) {

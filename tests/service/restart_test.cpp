@@ -153,7 +153,7 @@ TEST(Restart, KilledMidRunAndRestartedItEndsWithinHalfASigmaOfAnUninterruptedRun
   ASSERT_TRUE(io::write_plots_csv(dir.file("same_plots.csv"), same_plots).ok());
 
   // An uninterrupted service holds the offline estimate of its plots
-  // (DdsEndToEnd checks it to 1e-3 sigma): of the same plots, the reference
+  // (DdsEndToEnd checks it to 0.1 sigma): of the same plots, the reference
   // here; of every plot sent, what the restart cost.
   const Estimate same = offline_estimate(dir.file("sent/sites.yaml"), dir.file("same_plots.csv"));
   const Estimate every = offline_estimate(dir.file("sent/sites.yaml"), dir.file("sent/plots.csv"));
@@ -174,13 +174,14 @@ TEST(Restart, KilledMidRunAndRestartedItEndsWithinHalfASigmaOfAnUninterruptedRun
               << 1e3 * reference.bias.azimuth_offset_rad << ", every plot "
               << 1e3 * every.radars[i].bias.azimuth_offset_rad << "); largest difference " << z
               << " sigma from the same plots, " << z_every << " from every plot; " << used
-              << " observations, " << same.observations_used << " of the same plots, "
-              << every.observations_used << " of every plot (" << missing << " of " << sent->size()
+              << " observations, " << same.plots_used << " of the same plots, "
+              << every.plots_used << " of every plot (" << missing << " of " << sent->size()
               << " plots lost); restored estimate " << restored_after_s << " s after the kill\n";
     EXPECT_LT(z, 0.5);
     EXPECT_LT(z_every, 1.0);
-    EXPECT_LT(std::abs(used - same.observations_used), 0.02 * same.observations_used);
-    EXPECT_GT(used, 0.9 * every.observations_used);
+    // Two radars: every plot of a segment is an observation of both.
+    EXPECT_LT(std::abs(used - same.plots_used), 0.02 * same.plots_used);
+    EXPECT_GT(used, 0.9 * every.plots_used);
   }
   RecordProperty("restored_estimate_after_kill_ms", static_cast<int>(1000 * restored_after_s));
   EXPECT_EQ(restarted->terminate(10s), 0) << restarted->describe();

@@ -42,6 +42,10 @@ TEST_F(ServiceConfigTest, TheShippedExampleReads) {
   EXPECT_GT(config->estimator.min_deg, 0.0);
   EXPECT_TRUE(fs::is_regular_file(config->qos_file)) << config->qos_file;
   EXPECT_TRUE(check_options(config->estimator).ok());
+  // The service's best estimate, on an hour, with no cap that cuts it.
+  EXPECT_EQ(config->estimator.estimator.method, EstimationMethod::kMl);
+  EXPECT_EQ(config->estimator.window_s, 3600.0);
+  EXPECT_EQ(config->estimator.max_observations, 0);
 }
 
 TEST_F(ServiceConfigTest, EveryKeyIsRead) {
@@ -62,6 +66,11 @@ sites:
        sigma_range_m: 90.0, sigma_elevation_rad: 0.008, sigma_azimuth_rad: 0.009,
        scan_period_s: 4.0}
 estimator:
+  method: wls
+  knot_spacing_s: 8
+  segment_s: 240
+  relinearise_sigma: 0.5
+  threads: 1
   deg_kind: raw
   min_deg: 1.0e-12
   min_observations: 50
@@ -92,6 +101,11 @@ max_queued_samples: 5000
   EXPECT_EQ(config->radars[1].id, 0x0203);
   EXPECT_EQ(config->radars[1].scan_period_s, 4.0);
   const OnlineEstimatorOptions& e = config->estimator;
+  EXPECT_EQ(e.estimator.method, EstimationMethod::kWls);
+  EXPECT_EQ(e.estimator.trajectory.knot_spacing_s, 8.0);
+  EXPECT_EQ(e.ml_segment_s, 240.0);
+  EXPECT_EQ(e.ml_relinearise_sigma, 0.5);
+  EXPECT_EQ(e.threads, 1);
   EXPECT_EQ(e.estimator.deg_kind, DegKind::kRaw);
   EXPECT_EQ(e.min_deg, 1e-12);
   EXPECT_EQ(e.min_observations, 50);
@@ -116,6 +130,7 @@ TEST_F(ServiceConfigTest, AnEmptyMappingIsAllDefaults) {
   EXPECT_EQ(config->domain_id, 0);
   EXPECT_TRUE(config->radars.empty());
   EXPECT_TRUE(config->learn_sites);
+  EXPECT_EQ(config->estimator.estimator.method, EstimationMethod::kMl);
 }
 
 void expect_error(const Result<ServiceConfig>& config, const std::string& where,
@@ -136,6 +151,10 @@ TEST_F(ServiceConfigTest, BadFilesNameTheFileTheLineAndTheReason) {
                "min_deg must be a finite number");
   expect_error(read_service_config(write("d.yaml", "log_level: loud\n")), "d.yaml:1",
                "log_level must be one of");
+  expect_error(read_service_config(write("m.yaml", "estimator:\n  method: iterated\n")),
+               "m.yaml:2", "estimator.method must be ml or wls");
+  expect_error(read_service_config(write("p.yaml", "estimator:\n  prune: true\n")), "p.yaml",
+               "prune");
   expect_error(read_service_config(write("e.yaml", "estimator:\n  solve_period_s: 0\n")),
                "e.yaml:2", "nothing would be solved");
   expect_error(

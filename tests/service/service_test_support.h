@@ -276,15 +276,16 @@ class Subscriber {
   std::optional<EstimatorStatus> status_;
 };
 
-// The offline WLS estimate of a sites file and a plots CSV, with the
-// service's options.
-inline Estimate offline_estimate(const std::string& sites, const std::string& plots) {
+// The offline estimate of a sites file and a plots CSV, with the service's
+// options: ml, as the service runs by default.
+inline Estimate offline_estimate(const std::string& sites, const std::string& plots,
+                                 EstimationMethod method = EstimationMethod::kMl) {
   const auto radars = io::read_sites_yaml(sites);
   EXPECT_TRUE(radars.ok()) << radars.error();
   const auto read = io::read_plots_csv(plots, *radars);
   EXPECT_TRUE(read.ok()) << read.error();
   EstimatorOptions options;
-  options.method = EstimationMethod::kWls;
+  options.method = method;
   options.deg_kind = DegKind::kScaled;
   auto estimate = estimate_biases(*radars, *read, options);
   EXPECT_TRUE(estimate.ok()) << estimate.error();

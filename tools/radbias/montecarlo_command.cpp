@@ -33,6 +33,7 @@
 #include "radbias/estimator.h"
 #include "radbias/io/json_output.h"
 #include "radbias/io/scenario_yaml.h"
+#include "radbias/online_estimator.h"
 #include "radbias/simulator.h"
 
 namespace radbias::tools {
@@ -59,11 +60,13 @@ int fail(const std::string& message) {
 }
 
 // One estimator configuration of the table: a method on all observations or
-// on the pruned set.
+// on the pruned set, or the service's own estimator (online).
 struct Variant {
   EstimationMethod method = EstimationMethod::kWls;
   bool pruned = false;
-  std::string name() const { return to_string(method) + (pruned ? " pruned" : " all"); }
+  bool online = false;
+  std::string method_name() const { return online ? "online" : to_string(method); }
+  std::string name() const { return method_name() + (pruned ? " pruned" : " all"); }
 };
 
 // The biases in the order of the table: per radar (drb, drg, da), SI units.
@@ -135,6 +138,60 @@ Result<Estimate> estimate_guarded(const std::vector<Radar>& radars, const std::v
   }
 }
 
+// The service's estimator in process, as radbias-service runs it with the
+// shipped configuration (deploy/radbias-service.yaml): ml on a window of an
+// hour, solved every 10 s of measurement time and every 2000 plots, plots
+// in time order. Its outcome is the estimate after the last plot (the feed
+// then flushed); it converged if every radar was VALID before the flush.
+Outcome estimate_online(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
+                        const MonteCarloArgs& args, DegKind deg) {
+  OnlineEstimatorOptions options;
+  options.estimator.method = EstimationMethod::kMl;
+  options.estimator.deg_kind = deg;
+  options.estimator.wls.cluster_bucket_s = args.cluster_s;
+  options.estimator.trajectory.knot_spacing_s = args.knot_spacing_s;
+  options.window_s = 3600.0;
+  options.solve_every_observations = 2000;
+  options.threads = 1;  // the runs are spread over the threads already
+  Outcome outcome;
+  try {
+    OnlineEstimator estimator(options);
+    for (const Radar& radar : radars) {
+      if (auto added = estimator.set_radar(radar); !added) {
+        outcome.error = added.error();
+        return outcome;
+      }
+    }
+    for (const Plot& plot : plots) estimator.add_plot(plot);
+    outcome.converged = true;
+    for (const RadarEstimateState& state : estimator.estimate().radars) {
+      outcome.converged = outcome.converged && state.status == BiasStatus::kValid;
+    }
+    estimator.flush_silent();
+    const OnlineEstimate& estimate = estimator.estimate();
+    for (const RadarEstimateState& state : estimate.radars) {
+      if (!state.has_solution) {
+        outcome.error = estimate.message.empty() ? "a radar has no solution" : estimate.message;
+        return outcome;
+      }
+      for (int k = 0; k < kParametersPerRadar; ++k) {
+        outcome.value.push_back(component(state.bias, k));
+        outcome.std.push_back(component(state.std, k));
+      }
+    }
+    outcome.ok = true;
+    outcome.deg = estimate.deg;
+    outcome.deg_all = estimate.deg;
+    outcome.observations_used = estimate.observations_used;
+    outcome.observations_total = estimator.observations_held();
+    outcome.iterations = estimate.solves;
+    outcome.covariance_kind = to_string(estimate.covariance_kind);
+  } catch (const std::exception& error) {
+    outcome.error = std::string("exception: ") + error.what();
+  }
+  return outcome;
+}
+
 RunRecord run_one(const Scenario& scenario, const std::vector<Radar>& radars, std::uint64_t seed,
                   const std::vector<Variant>& variants, const MonteCarloArgs& args, DegKind deg) {
   RunRecord record;
@@ -150,6 +207,12 @@ RunRecord run_one(const Scenario& scenario, const std::vector<Radar>& radars, st
   for (const Variant& variant : variants) {
     Outcome outcome;
     const auto start = std::chrono::steady_clock::now();
+    if (variant.online) {
+      outcome = estimate_online(radars, plots, args, deg);
+      outcome.seconds = seconds_since(start);
+      record.outcomes.push_back(std::move(outcome));
+      continue;
+    }
     const Result<Estimate> estimate =
         estimate_guarded(radars, plots, options_for(variant, args, deg));
     outcome.seconds = seconds_since(start);
@@ -531,7 +594,7 @@ nlohmann::json report_json(const Report& report, const std::vector<RunRecord>& r
       errors.push_back({{"message", message}, {"count", count}});
     }
     results.push_back({
-        {"method", to_string(report.variants[v].method)},
+        {"method", report.variants[v].method_name()},
         {"set", report.variants[v].pruned ? "pruned" : "all"},
         {"runs_ok", s.ok},
         {"failures", s.failures},
@@ -572,25 +635,34 @@ nlohmann::json report_json(const Report& report, const std::vector<RunRecord>& r
   };
 }
 
-// "wls,iterated,ml" -> the methods, in the order given, each once.
-Result<std::vector<EstimationMethod>> parse_methods(const std::string& text) {
-  using R = Result<std::vector<EstimationMethod>>;
-  std::vector<EstimationMethod> methods;
+// "wls,iterated,ml,online" -> the estimators, in the order given, each once
+// (online: the service's estimator, Variant::online).
+Result<std::vector<Variant>> parse_methods(const std::string& text) {
+  using R = Result<std::vector<Variant>>;
+  std::vector<Variant> methods;
   std::stringstream stream(text);
   std::string name;
   while (std::getline(stream, name, ',')) {
-    const std::optional<EstimationMethod> method = estimation_method_from_string(name);
-    if (!method) {
-      return R::failure("--methods: unknown method '" + name + "' (known: wls, iterated, ml)");
+    Variant variant;
+    if (name == "online") {
+      variant.method = EstimationMethod::kMl;
+      variant.online = true;
+    } else if (const auto method = estimation_method_from_string(name)) {
+      variant.method = *method;
+    } else {
+      return R::failure("--methods: unknown method '" + name +
+                        "' (known: wls, iterated, ml, online)");
     }
-    if (std::find(methods.begin(), methods.end(), *method) != methods.end()) {
+    if (std::any_of(methods.begin(), methods.end(),
+                    [&](const Variant& v) { return v.name() == variant.name(); })) {
       return R::failure("--methods: '" + name + "' is listed twice");
     }
-    methods.push_back(*method);
+    methods.push_back(variant);
   }
   if (methods.empty() || text.back() == ',') {
-    return R::failure("--methods: expected a comma-separated list of wls, iterated, ml (got '" +
-                      text + "')");
+    return R::failure(
+        "--methods: expected a comma-separated list of wls, iterated, ml, online (got '" + text +
+        "')");
   }
   return methods;
 }
@@ -622,9 +694,10 @@ int run_montecarlo(const MonteCarloArgs& args) {
   report.args = &args;
   report.seed0 = seed0;
   report.deg = deg;
-  for (EstimationMethod method : *methods) {
-    report.variants.push_back({method, false});
-    if (!args.no_prune) report.variants.push_back({method, true});
+  for (const Variant& variant : *methods) {
+    report.variants.push_back(variant);
+    // The service's estimator runs as configured, without a pruned twin.
+    if (!args.no_prune && !variant.online) report.variants.push_back({variant.method, true});
   }
   for (const SimulatedRadar& radar : scenario->radars) {
     report.radar_ids.push_back(radar.radar.id);
@@ -712,7 +785,7 @@ Command add_montecarlo_command(CLI::App& app) {
       ->required()
       ->check(CLI::Range(1, 10000000));
   sub->add_option("--seed0", args->seed0_text, "seed of the first run (default: the scenario's)");
-  sub->add_option("--methods", args->methods_text, "comma-separated estimators: wls,iterated,ml")
+  sub->add_option("--methods", args->methods_text, "comma-separated estimators: wls, iterated, ml, and online (the service's estimator)")
       ->capture_default_str();
   sub->add_option("--deg", args->deg, "observability measure for Deg and pruning: raw or scaled")
       ->check(CLI::IsMember({"raw", "scaled"}))

@@ -28,6 +28,9 @@ struct MlOptions {
   double max_gap_knots = 2.0;
   int max_iterations = 30;
   double step_tolerance_sigma = 1e-4;
+  // Threads that linearise the segments (0: one per core); the result is
+  // the same for any number.
+  int threads = 0;
 };
 
 struct MlSolution {

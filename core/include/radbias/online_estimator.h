@@ -1,8 +1,10 @@
 // The streaming estimator behind radbias-service (architecture.md): plots in,
-// one estimate per radar with its status out. It holds the synchroniser, the
-// observations of a measurement-time window, and re-solves them by WLS (and
-// the pruning pass, if configured) on a period of measurement time and every
-// N new observations. It is pure: no DDS, no logging, no clock of its own —
+// one estimate per radar with its status out. With method ml (the default of
+// the service) it holds the plots of a measurement-time window per segment
+// (ml_window.h) and re-solves the likelihood of the raw plots; with wls it
+// holds the synchroniser and the observations of the window and re-solves them
+// by WLS (and the pruning pass, if configured). Solves run on a period of
+// measurement time and every N new observations (plots held, with ml). It is pure: no DDS, no logging, no clock of its own —
 // time is the plots' measurement time, so the same plots give the same
 // estimates however fast they arrive.
 #pragma once
@@ -22,6 +24,7 @@
 
 #include "radbias/estimator.h"
 #include "radbias/measurement.h"
+#include "radbias/ml_window.h"
 #include "radbias/observability.h"
 #include "radbias/observation.h"
 #include "radbias/result.h"
@@ -62,19 +65,28 @@ inline constexpr int kPlotRejectionCount = 11;
 std::string to_string(PlotRejection rejection);
 
 struct OnlineEstimatorOptions {
-  // method must be wls (the iterated methods need every plot again);
-  // estimate_elevation, prune, deg_kind, sync and wls are used as offline.
+  // method ml or wls (iterated needs every plot again at every step);
+  // estimate_elevation, deg_kind, trajectory, iteration and wls are used as
+  // offline; sync and prune only by wls.
   EstimatorOptions estimator;
+  // ml: a target's plots form one segment per this much measurement time
+  // (MlWindowOptions::segment_s), and a segment is linearised again when the
+  // estimate has moved this many standard deviations from where it was.
+  double ml_segment_s = 300.0;
+  double ml_relinearise_sigma = 0.25;
+  // ml: threads that linearise segments (0: one per core).
+  int threads = 0;
   // A radar's estimate is CONVERGING until this many observations of it
   // (with radars that also have this many) are held.
   int min_observations = 300;
   // Below this Deg (of estimator.deg_kind) an estimate with enough
   // observations is UNOBSERVABLE.
   double min_deg = 0.0;
-  // VALID also needs the cluster-jackknife covariance (enough clusters,
-  // WlsOptions::min_clusters_per_parameter): A^-1 understates the spread
-  // several times over (method.md section 4), and a VALID estimate's standard
-  // deviations must be honest.
+  // VALID also needs an honest covariance. wls: the cluster-jackknife one
+  // (enough clusters, WlsOptions::min_clusters_per_parameter), since A^-1
+  // understates the spread several times over (method.md section 4). ml: the
+  // inverse Fisher information, which is honest as it stands: each plot
+  // enters the likelihood once, with its own white noise.
   bool require_cluster_covariance = true;
   // Re-solve when the measurement clock crosses a multiple of this period
   // (seconds from the caller's epoch; 0 = never on time) ...
@@ -98,7 +110,8 @@ struct OnlineEstimatorOptions {
   // window_s / 2. Eviction runs on the solve schedule: up to one solve period
   // more may be held.
   double window_s = 0.0;
-  // At most this many observations are held, the oldest leave first; 0 = no cap.
+  // At most this many observations (ml: plots) are held, the oldest leave
+  // first; 0 = no cap.
   int max_observations = 0;
   // A plot older than its radar's newest accepted plot by more than this is
   // rejected (time backwards); a negative value (the default) means
@@ -211,7 +224,8 @@ class OnlineEstimator {
   const OnlineEstimate& estimate() const { return estimate_; }
   const OnlineCounters& counters() const;
   const std::vector<Radar>& radars() const { return radars_; }
-  int observations_held() const { return static_cast<int>(observations_.size() - evicted_); }
+  // Observations held (wls) or plots held (ml).
+  int observations_held() const;
   // Tracks the synchroniser holds now, and plots remembered for the
   // duplicate check (every radar): both bounded (forget_tracks, duplicate_memory).
   int live_tracks() const { return synchroniser_->track_count(); }
@@ -246,7 +260,9 @@ class OnlineEstimator {
   // due) also evict: when eviction happens depends on the plots alone.
   void update(bool scheduled);
   void solve();
+  void solve_ml(const std::vector<bool>& in, const Eigen::VectorXd& x_start);
   void refresh_statuses();
+  bool is_ml() const { return options_.estimator.method == EstimationMethod::kMl; }
   int radar_index(std::uint16_t radar_id) const;
 
   OnlineEstimatorOptions options_;
@@ -264,6 +280,11 @@ class OnlineEstimator {
   // of the whole window per solve, for at most half a window more memory.
   std::vector<Observation> observations_;
   std::size_t evicted_ = 0;
+  // ml: the plots of the window, per segment, with their stored systems,
+  // and what the synchroniser would have counted of the plots it took.
+  std::optional<MlWindow> ml_window_;
+  SyncCounters window_counts_;
+  std::vector<RadarModel> models_;  // of radars_
   // The observations held: observations_ without the evicted ones.
   std::span<const Observation> held() const {
     return std::span<const Observation>(observations_).subspan(evicted_);
@@ -312,7 +333,8 @@ class OnlineEstimator {
   // the plots still in the reorder buffer go back into it.
   struct State {
     std::vector<Radar> radars;
-    std::vector<Observation> observations;  // the window, in release order
+    std::vector<Observation> observations;  // wls: the window, in release order
+    std::vector<Plot> window_plots;         // ml: the plots of the window
     std::vector<Plot> recent_plots;         // released, of the last few scans, in release order
     std::vector<Plot> buffered_plots;       // in the reorder buffer, in release order
     OnlineEstimate estimate;

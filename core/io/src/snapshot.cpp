@@ -267,7 +267,7 @@ void write_payload(Writer& w, const ServiceSnapshot& s) {
     write_matrix(w, o.weight);
     write_matrix(w, o.altitude_column);
   }
-  for (const auto* plots : {&e.recent_plots, &e.buffered_plots}) {
+  for (const auto* plots : {&e.recent_plots, &e.buffered_plots, &e.window_plots}) {
     w.u32(static_cast<std::uint32_t>(plots->size()));
     for (const Plot& plot : *plots) {
       w.f64(plot.time_s);
@@ -386,7 +386,7 @@ ServiceSnapshot read_payload(Reader& r) {
     read_matrix(r, &o.weight);
     read_matrix(r, &o.altitude_column);
   }
-  for (auto* plots : {&e.recent_plots, &e.buffered_plots}) {
+  for (auto* plots : {&e.recent_plots, &e.buffered_plots, &e.window_plots}) {
     plots->resize(r.count(kPlotBytes));
     for (Plot& plot : *plots) {
       plot.time_s = r.f64();

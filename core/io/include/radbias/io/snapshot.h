@@ -24,7 +24,8 @@
 
 namespace radbias::io {
 
-inline constexpr std::uint32_t kSnapshotVersion = 2;  // 2: 2D radars, Mode C altitude
+// 2: 2D radars, Mode C altitude; 3: the ml window's plots
+inline constexpr std::uint32_t kSnapshotVersion = 3;
 inline constexpr std::size_t kSnapshotHeaderBytes = 32;
 
 // The service's count of one radar's feed (EstimatorStatus.radars).

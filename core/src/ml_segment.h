@@ -1,0 +1,79 @@
+// The unit of the ml method (method.md section 7): one target's plots over a
+// span without long gaps, its trajectory a cubic B-spline nuisance that is
+// eliminated by a Schur complement. The offline solve (ml_estimator.cpp) and
+// the online window (ml_window.cpp) both linearise segments here; each
+// segment's reduced system is compact, over the radars that plot it only.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "radbias/ml_estimator.h"
+#include "radbias/trajectory.h"
+
+namespace radbias::ml {
+
+struct Segment {
+  std::vector<const IndexedPlot*> plots;  // time order
+  CubicBSpline spline{0.0, 1.0, 1.0, 1};
+  // A segment that a 2D radar sees has one more nuisance: the offset (m) of
+  // the target's reported heights from its ellipsoidal height (geoid,
+  // non-standard atmosphere), common to every radar.
+  bool altitude_offset = false;
+  // The radar indices with plots in the segment, ascending: the blocks of its
+  // compact system, in this order.
+  std::vector<int> radars;
+  // The nuisance: 3K spline coefficients (ECEF metres), then the altitude
+  // offset if there is one.
+  Eigen::VectorXd coefficients;
+  int nuisance_count() const { return 3 * spline.basis_count() + (altitude_offset ? 1 : 0); }
+  // Back-substitution terms of the last linearisation: dc = y - Y dx_compact.
+  Eigen::MatrixXd y_matrix;  // nuisance_count() x (q radars.size())
+  Eigen::VectorXd y_vector;  // nuisance_count()
+};
+
+// A segment's reduced system at one linearisation, over segment.radars.
+struct SegmentSystem {
+  Eigen::MatrixXd information;  // S_c
+  Eigen::VectorXd score;        // r_c
+  double chi_square = 0.0;  // at the segment's coefficients
+  // What the Gauss-Newton step of the coefficients alone (x fixed) takes off
+  // chi_square: b_c^T N_cc^-1 b_c. chi_square minus it is the profile
+  // chi-square at x, to second order.
+  double nuisance_reduction = 0.0;
+  int plots = 0;
+};
+
+// The segments of the plots: per target, time order, split at gaps longer
+// than options.max_gap_knots knot spacings; only those that two radars see
+// with enough plots for a spline (the others carry no bias information).
+std::vector<Segment> make_segments(const std::vector<RadarModel>& radars,
+                                   const std::vector<IndexedPlot>& plots,
+                                   const MlOptions& options);
+
+// Weighted least-squares fit of the segment's spline to its plots corrected
+// with the biases x (full layout); false if the plots leave it undetermined.
+bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& layout,
+                    const Eigen::VectorXd& x, Segment* segment);
+
+// One Gauss-Newton linearisation of the segment at (x, its coefficients):
+// its reduced system, and its back-substitution terms kept in the segment.
+// False if its trajectory is not determined by its plots.
+bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
+               const Eigen::VectorXd& x, Segment* segment, SegmentSystem* system);
+
+// The compact entries of a full-layout vector for the segment's radars.
+Eigen::VectorXd gather(const Eigen::VectorXd& x, const BiasLayout& layout,
+                       const std::vector<int>& radars);
+// Adds a compact system into the full one.
+void scatter_add(const SegmentSystem& system, const std::vector<int>& radars,
+                 const BiasLayout& layout, Eigen::MatrixXd* information, Eigen::VectorXd* score);
+
+// Runs body(k) for k in [0, count) on up to `threads` threads (fewer for
+// small counts); each k is handled by exactly one call, so results written
+// per k are the same however many threads ran.
+void parallel_for(int count, int threads, const std::function<void(int)>& body);
+
+}  // namespace radbias::ml

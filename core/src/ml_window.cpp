@@ -1,0 +1,277 @@
+#include "radbias/ml_window.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "ml_segment.h"
+#include "radbias/solver.h"
+
+namespace radbias {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+}  // namespace
+
+MlWindow::MlWindow(const MlWindowOptions& options) : options_(options) {}
+
+MlWindowAdd MlWindow::add(const RadarModel& radar, int radar_index, const Plot& plot) {
+  if (plot.target_id == 0) return MlWindowAdd::kUnknownTarget;
+  // A 2D radar's plot is placed by its Mode C height; one that its range
+  // cannot reach has nothing to say about the trajectory.
+  if (radar.is_2d() && !radar.position_ecef(plot.measurement).allFinite()) {
+    return MlWindowAdd::kNoHeight;
+  }
+  const auto bucket = static_cast<std::int64_t>(std::floor(plot.time_s / options_.segment_s));
+  Segment& segment = segments_[Key{bucket, plot.target_id}];
+  segment.plots.push_back({radar_index, plot});
+  segment.linearised = false;
+  ++plots_held_;
+  return MlWindowAdd::kHeld;
+}
+
+std::int64_t MlWindow::evict_before(double oldest_s) {
+  std::int64_t evicted = 0;
+  for (auto it = segments_.begin(); it != segments_.end();) {
+    const double end_s = static_cast<double>(it->first.first + 1) * options_.segment_s;
+    if (end_s > oldest_s) break;  // keys are in bucket order
+    evicted += static_cast<std::int64_t>(it->second.plots.size());
+    it = segments_.erase(it);
+  }
+  plots_held_ -= evicted;
+  return evicted;
+}
+
+std::int64_t MlWindow::evict_to(std::int64_t max_plots) {
+  std::int64_t evicted = 0;
+  while (!segments_.empty() && plots_held_ - evicted > max_plots) {
+    evicted += static_cast<std::int64_t>(segments_.begin()->second.plots.size());
+    segments_.erase(segments_.begin());
+  }
+  plots_held_ -= evicted;
+  return evicted;
+}
+
+std::int64_t MlWindow::drop_radar(int radar_index) {
+  std::int64_t dropped = 0;
+  for (auto it = segments_.begin(); it != segments_.end();) {
+    std::vector<IndexedPlot>& plots = it->second.plots;
+    const std::size_t before = plots.size();
+    std::erase_if(plots, [radar_index](const IndexedPlot& p) { return p.radar_index == radar_index; });
+    if (plots.size() != before) {
+      dropped += static_cast<std::int64_t>(before - plots.size());
+      it->second.linearised = false;
+    }
+    it = plots.empty() ? segments_.erase(it) : std::next(it);
+  }
+  plots_held_ -= dropped;
+  return dropped;
+}
+
+void MlWindow::reset_linearisations() {
+  for (auto& [key, segment] : segments_) segment.linearised = false;
+}
+
+std::vector<std::vector<int>> MlWindow::pair_counts(int radar_count) const {
+  std::vector<std::vector<int>> count(radar_count, std::vector<int>(radar_count, 0));
+  std::vector<int> per_radar(radar_count, 0);
+  for (const auto& [key, segment] : segments_) {
+    std::fill(per_radar.begin(), per_radar.end(), 0);
+    for (const IndexedPlot& p : segment.plots) {
+      if (p.radar_index < radar_count) ++per_radar[p.radar_index];
+    }
+    for (int i = 0; i < radar_count; ++i) {
+      if (per_radar[i] == 0) continue;
+      for (int j = 0; j < radar_count; ++j) {
+        if (j != i && per_radar[j] > 0) count[i][j] += per_radar[i];
+      }
+    }
+  }
+  return count;
+}
+
+std::vector<int> MlWindow::plots_held_by_radar(int radar_count) const {
+  std::vector<int> count(radar_count, 0);
+  for (const auto& [key, segment] : segments_) {
+    for (const IndexedPlot& p : segment.plots) {
+      if (p.radar_index < radar_count) ++count[p.radar_index];
+    }
+  }
+  return count;
+}
+
+std::vector<IndexedPlot> MlWindow::plots() const {
+  std::vector<IndexedPlot> all;
+  all.reserve(static_cast<std::size_t>(plots_held_));
+  for (const auto& [key, segment] : segments_) {
+    all.insert(all.end(), segment.plots.begin(), segment.plots.end());
+  }
+  return all;
+}
+
+void MlWindow::linearise(const std::vector<RadarModel>& radars, const std::vector<bool>& in,
+                         const BiasLayout& layout, const Eigen::VectorXd& x,
+                         Segment* segment) const {
+  std::vector<IndexedPlot> plots;
+  plots.reserve(segment->plots.size());
+  for (const IndexedPlot& p : segment->plots) {
+    if (p.radar_index < static_cast<int>(in.size()) && in[p.radar_index]) plots.push_back(p);
+  }
+  segment->systems.clear();
+  segment->undetermined = 0;
+  for (ml::Segment& part : ml::make_segments(radars, plots, options_.ml)) {
+    ml::SegmentSystem system;
+    if (!ml::fit_trajectory(radars, layout, x, &part) ||
+        !ml::linearise(radars, layout, x, &part, &system)) {
+      ++segment->undetermined;
+      continue;
+    }
+    Linearised stored;
+    stored.radars = part.radars;
+    stored.information = std::move(system.information);
+    stored.score = std::move(system.score);
+    stored.x_lin = ml::gather(x, layout, part.radars);
+    stored.chi_square = system.chi_square - system.nuisance_reduction;
+    stored.plots = system.plots;
+    stored.nuisance = part.nuisance_count();
+    segment->systems.push_back(std::move(stored));
+  }
+  segment->linearised = true;
+}
+
+Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
+                                         const std::vector<bool>& in, bool estimate_elevation,
+                                         const Eigen::VectorXd& x_start) {
+  using R = Result<MlWindowSolution>;
+  const int n = static_cast<int>(radars.size());
+  const BiasLayout layout{n, estimate_elevation};
+  const int q = layout.per_radar();
+  const int p = layout.size();
+  if (static_cast<int>(in.size()) != n) return R::failure("the solved set does not match the radars");
+  if (in != linearised_for_) {
+    reset_linearisations();
+    linearised_for_ = in;
+  }
+  std::vector<int> rows;  // full-layout rows of the solved radars
+  for (int i = 0; i < n; ++i) {
+    for (int c = 0; in[i] && c < q; ++c) rows.push_back(layout.offset(i) + c);
+  }
+  if (rows.size() < 2 * static_cast<std::size_t>(q)) return R::failure("fewer than two radars to solve");
+  const int m = static_cast<int>(rows.size());
+
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(p);
+  for (const int row : rows) {
+    if (row < x_start.size() && std::isfinite(x_start(row))) x(row) = x_start(row);
+  }
+  Eigen::VectorXd sd = Eigen::VectorXd::Constant(p, std::numeric_limits<double>::infinity());
+  MlWindowSolution solution;
+  Eigen::MatrixXd information;
+  Eigen::MatrixXd inverse;
+  double chi_square = 0.0;
+  int plots = 0;
+  int nuisance = 0;
+  int segments = 0;
+  int undetermined = 0;
+  const int max_steps = std::max(1, options_.ml.max_iterations);
+  for (solution.iterations = 0; solution.iterations < max_steps;) {
+    // Which segments the estimate has left (or that changed): those are
+    // linearised at x, in parallel.
+    std::vector<Segment*> due;
+    for (auto& [key, segment] : segments_) {
+      bool stale = !segment.linearised;
+      for (std::size_t s = 0; !stale && s < segment.systems.size(); ++s) {
+        const Linearised& stored = segment.systems[s];
+        const Eigen::VectorXd d = ml::gather(x, layout, stored.radars) - stored.x_lin;
+        const Eigen::VectorXd band = ml::gather(sd, layout, stored.radars);
+        stale = (d.cwiseAbs().array() > options_.relinearise_sigma * band.array()).any();
+      }
+      if (stale) due.push_back(&segment);
+    }
+    if (due.empty() && solution.iterations > 0) {
+      solution.converged = true;
+      break;
+    }
+    ml::parallel_for(static_cast<int>(due.size()), options_.ml.threads,
+                     [&](int k) { linearise(radars, in, layout, x, due[k]); });
+    solution.linearised += static_cast<int>(due.size());
+
+    // Every segment's quadratic model at x: score r_c - S_c (x - x_lin).
+    information = Eigen::MatrixXd::Zero(p, p);
+    Eigen::VectorXd score = Eigen::VectorXd::Zero(p);
+    chi_square = 0.0;
+    plots = nuisance = segments = undetermined = 0;
+    for (const auto& [key, segment] : segments_) {
+      undetermined += segment.undetermined;
+      for (const Linearised& stored : segment.systems) {
+        const Eigen::VectorXd d = ml::gather(x, layout, stored.radars) - stored.x_lin;
+        ml::SegmentSystem at_x;
+        at_x.information = stored.information;
+        at_x.score = stored.score - stored.information * d;
+        ml::scatter_add(at_x, stored.radars, layout, &information, &score);
+        chi_square += stored.chi_square - 2.0 * stored.score.dot(d) + d.dot(stored.information * d);
+        plots += stored.plots;
+        nuisance += stored.nuisance;
+        ++segments;
+      }
+    }
+    if (segments == 0) return R::failure("no target is seen by two radars long enough to fit its trajectory");
+    Eigen::MatrixXd s_in(m, m);
+    Eigen::MatrixXd rhs(m, m + 1);
+    for (int a = 0; a < m; ++a) {
+      for (int b = 0; b < m; ++b) s_in(a, b) = 0.5 * (information(rows[a], rows[b]) + information(rows[b], rows[a]));
+      rhs(a, 0) = score(rows[a]);
+    }
+    rhs.rightCols(m) = Eigen::MatrixXd::Identity(m, m);
+    const auto solved = solve_normal_equations(s_in, rhs);
+    if (!solved) return R::failure(solved.error());
+    inverse = solved->rightCols(m);
+    for (int a = 0; a < m; ++a) {
+      x(rows[a]) += (*solved)(a, 0);
+      sd(rows[a]) = std::sqrt(std::max(0.0, inverse(a, a)));
+    }
+    ++solution.iterations;
+  }
+
+  solution.x = x;
+  solution.information = information;
+  solution.solved = in;
+  solution.chi_square = chi_square;
+  const int dof = 3 * plots - m - nuisance;
+  solution.chi_square_normalised = dof > 0 ? chi_square / dof : 0.0;
+  solution.covariance = Eigen::MatrixXd::Zero(p, p);
+  const double scale = std::max(1.0, solution.chi_square_normalised);
+  for (int a = 0; a < m; ++a) {
+    for (int b = 0; b < m; ++b) solution.covariance(rows[a], rows[b]) = scale * inverse(a, b);
+  }
+  solution.segments = segments;
+  solution.segments_undetermined = undetermined;
+  solution.plots_used = plots;
+  solution.plots_used_by_radar.assign(n, 0);
+  solution.observations_used_by_radar.assign(n, 0);
+  solution.newest_used_time_s.assign(n, kNaN);
+  for (const auto& [key, segment] : segments_) {
+    if (segment.systems.empty()) continue;
+    std::vector<int> count(n, 0);
+    int present = 0;
+    for (const IndexedPlot& p : segment.plots) {
+      if (!in[p.radar_index]) continue;
+      present += count[p.radar_index] == 0 ? 1 : 0;
+      ++count[p.radar_index];
+      double& newest = solution.newest_used_time_s[p.radar_index];
+      newest = std::isnan(newest) ? p.plot.time_s : std::max(newest, p.plot.time_s);
+    }
+    int total = 0;
+    for (int i = 0; i < n; ++i) total += count[i];
+    for (int i = 0; i < n; ++i) {
+      if (count[i] == 0) continue;
+      solution.plots_used_by_radar[i] += count[i];
+      // Its plots with each other radar, and theirs with it.
+      solution.observations_used_by_radar[i] += count[i] * (present - 1) + (total - count[i]);
+      solution.observations_used += count[i] * (present - 1);
+    }
+  }
+  return solution;
+}
+
+}  // namespace radbias

@@ -1,0 +1,221 @@
+// The service's ml estimator: the window of plots with its stored segment
+// systems (ml_window.h) against the offline ml solve, and the online
+// estimator running it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "paper_sample.h"
+#include "radbias/estimator.h"
+#include "radbias/ml_estimator.h"
+#include "radbias/ml_window.h"
+#include "radbias/online_estimator.h"
+
+namespace radbias {
+namespace {
+
+using test::paper_sample;
+
+std::vector<RadarModel> models_of(const std::vector<Radar>& radars) {
+  return std::vector<RadarModel>(radars.begin(), radars.end());
+}
+
+int index_of(const std::vector<Radar>& radars, std::uint16_t id) {
+  for (std::size_t i = 0; i < radars.size(); ++i) {
+    if (radars[i].id == id) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+MlWindow window_of(const std::vector<Plot>& plots, double segment_s, double until_s,
+                   double relinearise_sigma = MlWindowOptions{}.relinearise_sigma) {
+  const auto& sample = paper_sample();
+  const std::vector<RadarModel> models = models_of(sample.radars);
+  MlWindowOptions options;
+  options.segment_s = segment_s;
+  options.relinearise_sigma = relinearise_sigma;
+  MlWindow window(options);
+  for (const Plot& plot : plots) {
+    if (plot.time_s >= until_s) break;
+    const int i = index_of(sample.radars, plot.radar_id);
+    window.add(models[i], i, plot);
+  }
+  return window;
+}
+
+// Largest |a - b| / sd over the biases.
+double largest_z(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::MatrixXd& cov) {
+  return ((a - b).cwiseAbs().array() / cov.diagonal().cwiseSqrt().array()).maxCoeff();
+}
+
+TEST(MlWindow, OneSegmentPerTrackIsTheOfflineMlSolve) {
+  const auto& sample = paper_sample();
+  const std::vector<RadarModel> models = models_of(sample.radars);
+  const BiasLayout layout{2, false};
+  std::vector<IndexedPlot> indexed;
+  for (const Plot& plot : sample.plots) {
+    indexed.push_back({index_of(sample.radars, plot.radar_id), plot});
+  }
+  const auto offline = solve_ml(models, indexed, layout, Eigen::VectorXd::Zero(6), MlOptions{});
+  ASSERT_TRUE(offline.ok()) << offline.error();
+
+  // Buckets longer than the recording: every track is one segment, as offline.
+  MlWindow window = window_of(sample.plots, 1e6, 1e9);
+  const auto online = window.solve(models, {true, true}, false, Eigen::VectorXd::Zero(6));
+  ASSERT_TRUE(online.ok()) << online.error();
+  EXPECT_TRUE(online->converged);
+  EXPECT_LT(largest_z(online->x, offline->x, offline->covariance), 1e-3);
+  EXPECT_NEAR(online->covariance(0, 0), offline->covariance(0, 0), 1e-3 * offline->covariance(0, 0));
+  EXPECT_EQ(online->plots_used, offline->plots_used);
+  EXPECT_NEAR(online->chi_square, offline->chi_square, 1e-3 * offline->chi_square);
+}
+
+TEST(MlWindow, SegmentsOfFiveMinutesCostAFewHundredthsOfASigma) {
+  const auto& sample = paper_sample();
+  const std::vector<RadarModel> models = models_of(sample.radars);
+  MlWindow whole = window_of(sample.plots, 1e6, 1e9);
+  MlWindow cut = window_of(sample.plots, 300.0, 1e9);
+  const auto a = whole.solve(models, {true, true}, false, Eigen::VectorXd::Zero(6));
+  const auto b = cut.solve(models, {true, true}, false, Eigen::VectorXd::Zero(6));
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_GT(cut.segment_count(), whole.segment_count());
+  EXPECT_LT(largest_z(a->x, b->x, a->covariance), 0.1);
+  // Cutting the trajectories loses a little information, never gains any.
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_GE(b->covariance(k, k), a->covariance(k, k) * (1.0 - 1e-9));
+    EXPECT_LT(b->covariance(k, k), a->covariance(k, k) * 1.1);
+  }
+}
+
+TEST(MlWindow, AWarmSolveLinearisesOnlyWhatChangedAndMatchesAColdOne) {
+  const auto& sample = paper_sample();
+  const std::vector<RadarModel> models = models_of(sample.radars);
+  const double t0 = sample.plots.front().time_s;
+  // A threshold of a sigma: ten seconds more do not move the estimate that
+  // far, so only the segments that gained plots are linearised again.
+  MlWindow window = window_of(sample.plots, 300.0, t0 + 600.0, 1.0);
+  const auto first = window.solve(models, {true, true}, false, Eigen::VectorXd::Zero(6));
+  ASSERT_TRUE(first.ok()) << first.error();
+  EXPECT_GE(first->iterations, 2);  // from zero, the estimate leaves every linearisation
+  const int segments_before = window.segment_count();
+  // Ten more seconds of plots: only the open segments change.
+  for (const Plot& plot : sample.plots) {
+    if (plot.time_s < t0 + 600.0 || plot.time_s >= t0 + 610.0) continue;
+    const int i = index_of(sample.radars, plot.radar_id);
+    window.add(models[i], i, plot);
+  }
+  const auto warm = window.solve(models, {true, true}, false, first->x);
+  ASSERT_TRUE(warm.ok()) << warm.error();
+  EXPECT_LT(warm->linearised, segments_before);
+  EXPECT_TRUE(warm->converged);
+  MlWindow cold_window = window_of(sample.plots, 300.0, t0 + 610.0);
+  const auto cold = cold_window.solve(models, {true, true}, false, Eigen::VectorXd::Zero(6));
+  ASSERT_TRUE(cold.ok()) << cold.error();
+  EXPECT_LT(largest_z(warm->x, cold->x, cold->covariance), 0.01);
+}
+
+TEST(MlWindow, WholeSegmentsLeaveTheWindow) {
+  const auto& sample = paper_sample();
+  MlWindow window = window_of(sample.plots, 300.0, 1e9);
+  const std::int64_t held = window.plots_held();
+  const int segments = window.segment_count();
+  const double t0 = sample.plots.front().time_s;
+  const double first_end = (std::floor(t0 / 300.0) + 1.0) * 300.0;
+  EXPECT_EQ(window.evict_before(first_end - 1.0), 0);  // the first bucket has not ended
+  const std::int64_t evicted = window.evict_before(first_end);
+  EXPECT_GT(evicted, 0);
+  EXPECT_EQ(window.plots_held(), held - evicted);
+  EXPECT_LT(window.segment_count(), segments);
+  for (const IndexedPlot& p : window.plots()) EXPECT_GE(p.plot.time_s, first_end);
+  const std::int64_t before = window.plots_held();
+  const std::int64_t capped = window.evict_to(100);
+  EXPECT_GT(capped, 0);
+  EXPECT_EQ(window.plots_held(), before - capped);
+  EXPECT_LE(window.plots_held(), 100);
+}
+
+OnlineEstimatorOptions ml_options() {
+  OnlineEstimatorOptions options = test::service_like_options();
+  options.estimator.method = EstimationMethod::kMl;
+  return options;
+}
+
+TEST(OnlineEstimatorMl, EndsOnTheOfflineMlEstimateAndValid) {
+  const auto& sample = paper_sample();
+  OnlineEstimator online(ml_options());
+  for (const Radar& radar : sample.radars) ASSERT_TRUE(online.set_radar(radar).ok());
+  for (const Plot& plot : sample.plots) online.add_plot(plot);
+  for (const RadarEstimateState& state : online.estimate().radars) {
+    EXPECT_EQ(state.status, BiasStatus::kValid) << state.radar_id;
+  }
+  online.flush_silent();
+  EstimatorOptions offline_options;
+  offline_options.method = EstimationMethod::kMl;
+  const auto offline = estimate_biases(sample.radars, sample.plots, offline_options);
+  ASSERT_TRUE(offline.ok()) << offline.error();
+  const OnlineEstimate& estimate = online.estimate();
+  EXPECT_EQ(estimate.covariance_kind, CovarianceKind::kInverseFisher);
+  EXPECT_GT(estimate.deg, 0.0);
+  for (std::size_t i = 0; i < sample.radars.size(); ++i) {
+    const RadarEstimateState& state = estimate.radars[i];
+    const RadarEstimate& reference = offline->radars[i];
+    EXPECT_NEAR(state.bias.range_offset_m, reference.bias.range_offset_m,
+                0.1 * reference.std.range_offset_m);
+    EXPECT_NEAR(state.bias.range_gain, reference.bias.range_gain, 0.1 * reference.std.range_gain);
+    EXPECT_NEAR(state.bias.azimuth_offset_rad, reference.bias.azimuth_offset_rad,
+                0.1 * reference.std.azimuth_offset_rad);
+    EXPECT_NEAR(state.std.range_offset_m, reference.std.range_offset_m,
+                0.05 * reference.std.range_offset_m);
+    // Two radars: every plot of a segment is an observation of both.
+    EXPECT_NEAR(state.observations_used, offline->plots_used, 0.02 * offline->plots_used);
+  }
+  EXPECT_EQ(online.observations_held(), static_cast<int>(online.counters().observations_formed));
+}
+
+TEST(OnlineEstimatorMl, ARestoredStateSolvesToTheSameEstimate) {
+  const auto& sample = paper_sample();
+  OnlineEstimator first(ml_options());
+  for (const Radar& radar : sample.radars) ASSERT_TRUE(first.set_radar(radar).ok());
+  const std::size_t half = sample.plots.size() / 2;
+  for (std::size_t k = 0; k < half; ++k) first.add_plot(sample.plots[k]);
+  const OnlineEstimator::State state = first.export_state();
+  EXPECT_EQ(static_cast<int>(state.window_plots.size()), first.observations_held());
+  OnlineEstimator second(ml_options());
+  ASSERT_TRUE(second.restore(state).ok());
+  EXPECT_EQ(second.observations_held(), first.observations_held());
+  for (std::size_t k = half; k < sample.plots.size(); ++k) {
+    first.add_plot(sample.plots[k]);
+    second.add_plot(sample.plots[k]);
+  }
+  first.flush_silent();
+  second.flush_silent();
+  for (std::size_t i = 0; i < sample.radars.size(); ++i) {
+    const RadarEstimateState& a = first.estimate().radars[i];
+    const RadarEstimateState& b = second.estimate().radars[i];
+    // The restored window is linearised afresh: equal to well within the
+    // re-linearisation threshold.
+    EXPECT_NEAR(a.bias.range_offset_m, b.bias.range_offset_m, 0.05 * a.std.range_offset_m);
+    EXPECT_NEAR(a.bias.azimuth_offset_rad, b.bias.azimuth_offset_rad,
+                0.05 * a.std.azimuth_offset_rad);
+    EXPECT_EQ(a.observations_used, b.observations_used);
+  }
+}
+
+TEST(OnlineEstimatorMl, ASiteChangeDropsThatRadarsPlots) {
+  const auto& sample = paper_sample();
+  OnlineEstimator online(ml_options());
+  for (const Radar& radar : sample.radars) ASSERT_TRUE(online.set_radar(radar).ok());
+  for (const Plot& plot : sample.plots) online.add_plot(plot);
+  const int held = online.observations_held();
+  Radar moved = sample.radars[1];
+  moved.site.height_m += 50.0;
+  ASSERT_EQ(*online.set_radar(moved), OnlineEstimator::RadarChange::kReplaced);
+  EXPECT_LT(online.observations_held(), held);
+  EXPECT_GT(online.observations_held(), 0);
+  EXPECT_EQ(online.counters().resets, 1);
+}
+
+}  // namespace
+}  // namespace radbias
