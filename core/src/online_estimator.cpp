@@ -586,9 +586,6 @@ void OnlineEstimator::solve() {
     RadarEstimateState& state = estimate_.radars[i];
     state.observations_held = 0;
     for (int j = 0; j < n; ++j) state.observations_held += pair_count[i][j];
-    // ml counts a plot of i in a segment that j plots as an observation of
-    // both, as the synchroniser's pair would be.
-    for (int j = 0; j < n && ml_window_; ++j) state.observations_held += pair_count[j][i];
     state.has_solution = false;
     state.bias = {};
     state.std = no_information();

@@ -9,9 +9,14 @@ function(radbias_service_test name)
     RADBIAS_REPLAY="$<TARGET_FILE:radbias-replay>"
     RADBIAS_ECHO="$<TARGET_FILE:radbias-echo>")
   add_dependencies(${name} radbias-service radbias-replay radbias-echo)
-  # Every wait inside is bounded; the timeout is the last line of defence.
+  # Every wait inside is bounded; the timeout is the last line of defence
+  # (national_test replays half a million plots and estimates them offline).
+  set(timeout 120)
+  if(name STREQUAL "national_test")
+    set(timeout 400)
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 120)
+                       PROPERTIES TIMEOUT ${timeout})
 endfunction()
 
 file(GLOB service_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)

@@ -40,6 +40,51 @@ class MonteCarloCli : public ::testing::Test {
   fs::path dir_;
 };
 
+// The service's own estimator (OnlineEstimator with ml on the window, as
+// deploy/radbias-service.yaml runs it) over simulated runs: unbiased,
+// at the Cramer-Rao bound, and honest about its spread. docs/results.md
+// quotes the same with 1000 runs (mean under 0.1 sigma, spread <= 1.1 x CRLB,
+// reported within 10 % of the spread); with N runs here the limits widen by
+// two standard errors of each statistic: sigma / sqrt(N) for the mean, a
+// relative 1 / sqrt(2 N) for a spread.
+void expect_online_at_the_bound(const nlohmann::json& mc, int runs) {
+  ASSERT_EQ(mc["results"].size(), 1u);
+  const auto& result = mc["results"][0];
+  EXPECT_EQ(result["method"], "online");
+  EXPECT_EQ(result["runs_ok"], runs);
+  // Every radar VALID when the feed ends.
+  EXPECT_EQ(result["not_converged"], 0);
+  const double n = runs;
+  const double spread_margin = 2.0 / std::sqrt(2.0 * n);
+  for (const auto& p : result["parameters"]) {
+    SCOPED_TRACE(p["name"].get<std::string>() + " of radar " + p["radar_id"].dump());
+    const double spread = p["std"].get<double>();
+    const double error = p["mean"].get<double>() - p["truth"].get<double>();
+    EXPECT_LT(std::abs(error), 3.0 * spread / std::sqrt(n));
+    EXPECT_LT(p["spread_over_crlb"].get<double>(), 1.1 + spread_margin);
+    EXPECT_LT(std::abs(p["reported_over_spread"].get<double>() - 1.0), 0.1 + spread_margin);
+  }
+}
+
+TEST_F(MonteCarloCli, TheServicesEstimatorIsAtTheBoundOnThePaperScenario) {
+  const CommandResult r = run_radbias("montecarlo --scenario " + kScenarios +
+                                          "/paper-two-radar.yaml --runs 200 --methods online "
+                                          "--no-prune --json " + path("mc.json"),
+                                      false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("online all"), std::string::npos) << r.out;
+  expect_online_at_the_bound(read_json("mc.json"), 200);
+}
+
+TEST_F(MonteCarloCli, TheServicesEstimatorIsAtTheBoundThroughTurns) {
+  const CommandResult r = run_radbias("montecarlo --scenario " + kScenarios +
+                                          "/three-radar-turning.yaml --runs 100 --methods online "
+                                          "--no-prune --json " + path("mc.json"),
+                                      false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  expect_online_at_the_bound(read_json("mc.json"), 100);
+}
+
 TEST_F(MonteCarloCli, SmallRunOfPaperPath1GivesTheTableAndTheJson) {
   const CommandResult r = run_radbias(
       "montecarlo --scenario " + kScenarios +
