@@ -11,6 +11,7 @@ add_library(radbias_core
   src/synchroniser.cpp
   src/estimator.cpp
   src/simulator.cpp
+  src/plot_admission.cpp
   src/online_estimator.cpp
   src/trajectory.cpp
   src/ml_estimator.cpp

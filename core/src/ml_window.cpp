@@ -84,7 +84,7 @@ std::vector<std::vector<int>> MlWindow::pair_counts(int radar_count) const {
     for (int i = 0; i < radar_count; ++i) {
       if (per_radar[i] == 0) continue;
       for (int j = 0; j < radar_count; ++j) {
-        if (j != i && per_radar[j] > 0) count[i][j] += per_radar[i] + per_radar[j];
+        if (j != i && per_radar[j] > 0) count[i][j] += per_radar[i];
       }
     }
   }

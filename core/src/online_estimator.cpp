@@ -29,49 +29,6 @@ constexpr double kForgetScans = 5.0;
 
 RadarBias no_information() { return {kInfinity, kInfinity, kInfinity, kInfinity}; }
 
-Result<bool> check_radar(const Radar& radar) {
-  const std::string who = "radar " + std::to_string(radar.id) + ": ";
-  auto fail = [&](const std::string& why) { return Result<bool>::failure(who + why); };
-  if (radar.id == 0) return fail("id 0 is not a radar id");
-  const GeodeticPoint& s = radar.site;
-  if (!std::isfinite(s.latitude_rad) || std::abs(s.latitude_rad) > kPi / 2) {
-    return fail("latitude must be finite and within +-90 degrees");
-  }
-  if (!std::isfinite(s.longitude_rad) || !std::isfinite(s.height_m)) {
-    return fail("longitude and height must be finite");
-  }
-  const RadarNoise& n = radar.noise;
-  // A 2D radar's sigma_elevation_rad is NaN; its heights have sigma_altitude_m.
-  const double sigma_middle = radar.is_2d() ? n.sigma_altitude_m : n.sigma_elevation_rad;
-  for (const double sigma : {n.sigma_range_m, sigma_middle, n.sigma_azimuth_rad}) {
-    if (!std::isfinite(sigma) || sigma <= 0.0) return fail("sigmas must be positive and finite");
-  }
-  if (!std::isfinite(radar.scan_period_s) || radar.scan_period_s <= 0.0) {
-    return fail("scan period must be positive and finite");
-  }
-  return true;
-}
-
-// A plot of a 3D radar needs its elevation; one of a 2D radar its Mode C
-// altitude (its elevation, NaN as reported, is not read).
-std::optional<PlotRejection> check_plot(const Plot& plot, bool radar_is_2d) {
-  const Polar& m = plot.measurement;
-  // NaN is how a plot says "none"; a missing elevation or altitude is its own reason.
-  if (!radar_is_2d && std::isnan(m.elevation_rad)) return PlotRejection::kNoElevation;
-  if (radar_is_2d && std::isnan(m.altitude_m)) return PlotRejection::kNoAltitude;
-  const double middle = radar_is_2d ? m.altitude_m : m.elevation_rad;
-  if (!std::isfinite(plot.time_s) || !std::isfinite(m.range_m) || !std::isfinite(m.azimuth_rad) ||
-      !std::isfinite(middle)) {
-    return PlotRejection::kNotFinite;
-  }
-  if (m.range_m < 0.0) return PlotRejection::kNegativeRange;
-  if (m.azimuth_rad < 0.0 || m.azimuth_rad >= 2.0 * kPi) return PlotRejection::kAzimuthOutOfRange;
-  if (!radar_is_2d && std::abs(m.elevation_rad) > kPi / 2) {
-    return PlotRejection::kElevationOutOfRange;
-  }
-  return std::nullopt;
-}
-
 // The radars whose observations with each other number at least `threshold`
 // each: radars are removed until every remaining one has enough observations
 // with the remaining others. pair_count is n x n, symmetric.
@@ -117,34 +74,6 @@ std::string to_string(BiasStatus status) {
       return "UNOBSERVABLE";
     case BiasStatus::kStale:
       return "STALE";
-  }
-  return "unknown";
-}
-
-std::string to_string(PlotRejection rejection) {
-  switch (rejection) {
-    case PlotRejection::kUnknownRadar:
-      return "unknown radar";
-    case PlotRejection::kNotFinite:
-      return "not finite";
-    case PlotRejection::kNoElevation:
-      return "no elevation";
-    case PlotRejection::kNegativeRange:
-      return "negative range";
-    case PlotRejection::kAzimuthOutOfRange:
-      return "azimuth out of range";
-    case PlotRejection::kElevationOutOfRange:
-      return "elevation out of range";
-    case PlotRejection::kLate:
-      return "late";
-    case PlotRejection::kTimeBackwards:
-      return "time backwards";
-    case PlotRejection::kFuture:
-      return "future";
-    case PlotRejection::kDuplicate:
-      return "duplicate";
-    case PlotRejection::kNoAltitude:
-      return "no altitude";
   }
   return "unknown";
 }
@@ -226,7 +155,13 @@ bool OnlineEstimator::LaterFirst::operator()(const BufferedPlot& a, const Buffer
          std::tie(b.plot.time_s, b.plot.radar_id, b.plot.target_id, b.arrival);
 }
 
-OnlineEstimator::OnlineEstimator(const OnlineEstimatorOptions& options) : options_(options) {
+OnlineEstimator::OnlineEstimator(const OnlineEstimatorOptions& options)
+    : options_(options),
+      // A negative tolerance means the reorder window: what the reorder
+      // buffer could still have put in order.
+      admission_(options.time_backwards_tolerance_s < 0.0 ? options.reorder_window_s
+                                                          : options.time_backwards_tolerance_s,
+                 options.duplicate_memory) {
   estimate_.deg_kind = options_.estimator.deg_kind;
   if (is_ml()) {
     MlWindowOptions window;
@@ -331,16 +266,7 @@ void OnlineEstimator::rebuild_synchroniser() {
   sync_refeed_ = synchroniser_->counters();
 }
 
-double OnlineEstimator::backwards_tolerance_s() const {
-  return options_.time_backwards_tolerance_s < 0.0 ? options_.reorder_window_s
-                                                   : options_.time_backwards_tolerance_s;
-}
-
-int OnlineEstimator::duplicate_memory_size() const {
-  std::size_t size = 0;
-  for (const FeedMemory& memory : feed_memory_) size += memory.accepted.size();
-  return static_cast<int>(size);
-}
+int OnlineEstimator::duplicate_memory_size() const { return admission_.size(); }
 
 std::optional<PlotRejection> OnlineEstimator::add_plot(const Plot& plot,
                                                        double latest_plausible_s) {
@@ -355,32 +281,10 @@ std::optional<PlotRejection> OnlineEstimator::add_plot(const Plot& plot,
   const bool radar_is_2d = radars_[index].is_2d();
   if (const auto bad = check_plot(plot, radar_is_2d)) return reject(*bad);
   if (plot.time_s > latest_plausible_s) return reject(PlotRejection::kFuture);
-  // Grown here rather than in set_radar, so that every way of adding radars
-  // (a restored state included) finds its entry.
-  if (feed_memory_.size() < radars_.size()) feed_memory_.resize(radars_.size());
-  FeedMemory& memory = feed_memory_[index];
-  const double tolerance_s = backwards_tolerance_s();
-  if (memory.any && plot.time_s < memory.newest_s - tolerance_s) {
-    return reject(PlotRejection::kTimeBackwards);
-  }
-  // A 2D plot's elevation is NaN, which orders nothing: its height stands in.
-  const PlotKey key{plot.time_s, plot.target_id, plot.measurement.range_m,
-                    plot.measurement.azimuth_rad,
-                    radar_is_2d ? plot.measurement.altitude_m : plot.measurement.elevation_rad};
-  if (memory.accepted.count(key) != 0) return reject(PlotRejection::kDuplicate);
+  if (const auto bad = admission_.check(index, plot, radar_is_2d)) return reject(*bad);
   if (released_any_ && plot.time_s < released_s_) return reject(PlotRejection::kLate);
   ++counters_.plots_accepted;
-  memory.newest_s = memory.any ? std::max(memory.newest_s, plot.time_s) : plot.time_s;
-  memory.any = true;
-  memory.accepted.insert(key);
-  // A plot older than newest - tolerance is refused as time backwards before
-  // the duplicate check, so only the last tolerance needs remembering.
-  const double forget_before_s = memory.newest_s - tolerance_s;
-  while (!memory.accepted.empty() &&
-         (memory.accepted.begin()->time_s < forget_before_s ||
-          memory.accepted.size() > static_cast<std::size_t>(options_.duplicate_memory))) {
-    memory.accepted.erase(memory.accepted.begin());
-  }
+  admission_.accept(index, plot, radar_is_2d);
 
   if (!clock_started_) {
     clock_started_ = true;
@@ -574,6 +478,8 @@ void OnlineEstimator::solve() {
       ++pair_count[o.radar_b][o.radar_a];
     }
   }
+  // ml: a radar needs min_observations of its own plots in segments that
+  // another radar also plots (wls: observations it takes part in).
   std::vector<bool> in = radars_with_enough(pair_count, options_.min_observations);
   full_set_ = in;
   if (std::count(in.begin(), in.end(), true) < 2) {
@@ -586,6 +492,9 @@ void OnlineEstimator::solve() {
     RadarEstimateState& state = estimate_.radars[i];
     state.observations_held = 0;
     for (int j = 0; j < n; ++j) state.observations_held += pair_count[i][j];
+    // ml: and the other radars' plots in segments that i plots, so that the
+    // count means what wls's does (the observations the radar takes part in).
+    for (int j = 0; j < n && ml_window_; ++j) state.observations_held += pair_count[j][i];
     state.has_solution = false;
     state.bias = {};
     state.std = no_information();

@@ -10,9 +10,14 @@
 # trace` on seed 1 of each paper path, tools/figures/make_figures.py for the
 # figures and tools/figures/write_results.py for the page, which keeps its
 # Discussion from docs/results-discussion.md. Intermediate files stay in
-# build/results/ (WORK). 3-7 minutes on two cores, depending on their load.
+# build/results/ (WORK). 15-25 minutes on two cores, depending on their load.
 #
-# Environment: RUNS (default 1000), TURNING_RUNS (default 300), THREADS
+# It also runs the service's estimator (--methods online,ml) on the paper
+# scenario and three-radar-turning (ONLINE_RUNS runs) and one run of
+# scenarios/national-24.yaml with wls, ml and online.
+#
+# Environment: RUNS (default 1000), TURNING_RUNS (default 300), ONLINE_RUNS
+# (default 1000), THREADS
 # (default: every core), RADBIAS (default build/tools/radbias), PYTHON
 # (default /usr/bin/python3, Debian's, which has matplotlib), MC_ARGS (extra
 # arguments for every montecarlo run, e.g. "--cluster-s 50"), WORK (default
@@ -22,6 +27,7 @@ cd "$(dirname "$0")/../.."
 
 RUNS=${RUNS:-1000}
 TURNING_RUNS=${TURNING_RUNS:-300}
+ONLINE_RUNS=${ONLINE_RUNS:-1000}
 RADBIAS=${RADBIAS:-build/tools/radbias}
 PYTHON=${PYTHON:-/usr/bin/python3}
 MC_ARGS=${MC_ARGS:-}
@@ -43,11 +49,11 @@ figures=docs/figures
 mkdir -p "$work" "$figures"
 make_figures=("$PYTHON" tools/figures/make_figures.py)
 
-montecarlo() {  # scenario runs deg out.json
-  echo "== radbias montecarlo --scenario $1 --runs $2 --deg $3" >&2
+montecarlo() {  # scenario runs deg out.json [more arguments]
+  echo "== radbias montecarlo --scenario $1 --runs $2 --deg $3 ${*:5}" >&2
   # shellcheck disable=SC2086  # MC_ARGS is a list of words on purpose
   "$RADBIAS" montecarlo --scenario "$1" --runs "$2" --deg "$3" "${threads[@]}" \
-    --json "$4" $MC_ARGS > "${4%.json}.txt"
+    --json "$4" "${@:5}" $MC_ARGS > "${4%.json}.txt"
 }
 
 for path in 1 2; do
@@ -102,9 +108,19 @@ for set in all pruned; do
     --out "$figures/turning-histograms-$set.png"
 done
 
+# The service's estimator against offline ml, and one run of a national network.
+for scenario in paper-two-radar three-radar-turning; do
+  montecarlo "scenarios/$scenario.yaml" "$ONLINE_RUNS" raw "$work/online-$scenario.json" \
+    --methods online,ml --no-prune
+done
+montecarlo scenarios/national-24.yaml 1 raw "$work/national-24.json" --methods wls,ml,online \
+  --no-prune
+
 "$PYTHON" tools/figures/write_results.py --template tools/figures/results-template.md \
   --discussion docs/results-discussion.md \
   --path1 "$work/path1-raw.json" "$work/path1-scaled.json" \
   --path2 "$work/path2-raw.json" "$work/path2-scaled.json" \
-  --turning "$work/turning.json" --out docs/results.md
+  --turning "$work/turning.json" \
+  --online "$work/online-paper-two-radar.json" "$work/online-three-radar-turning.json" \
+  --national "$work/national-24.json" --out docs/results.md
 echo "make_results.sh: wrote docs/results.md and $figures/" >&2

@@ -17,7 +17,8 @@ PARAMETERS = [
     ("range_gain", "drg", "%", 100.0, 4),
     ("azimuth_offset_rad", "da", "mrad", 1000.0, 3),
 ]
-METHODS = ["wls", "iterated", "ml"]
+# "online": the service's estimator (radbias montecarlo --methods online).
+METHODS = ["wls", "iterated", "ml", "online"]
 
 # The paper's Table 1 (method.md section 6): per path and set, per radar
 # (drb m, drg %, da mrad) as "mean / std" exactly as published.
@@ -247,6 +248,65 @@ def turning_section(mc):
                       figures("turning", turning=True)])
 
 
+def online_section(runs):
+    """The service's estimator beside offline ml on each scenario."""
+    parts = []
+    for mc in runs:
+        parts.append("### %s\n\n%d runs (seeds %d..%d) of `%s`, `--methods online,ml "
+                     "--no-prune`.\n" % (mc["scenario"], mc["runs"], mc["seed0"],
+                                         mc["seed0"] + mc["runs"] - 1, mc["scenario_file"]))
+        parts.append(table1(None, [mc]))
+        parts.append(statistic_table(
+            [mc], "Bias: (mean - truth) in standard errors of the mean (std / sqrt(runs)):",
+            bias_in_standard_errors))
+        parts.append(statistic_table(
+            [mc], "Bias in reported standard deviations, (mean - truth) / mean reported std:",
+            bias_in_reported_std))
+        parts.append(statistic_table(
+            [mc], "Efficiency: the spread divided by the Cramer-Rao bound:",
+            lambda s, p, r: ratio(s["spread_over_crlb"])))
+        parts.append(statistic_table(
+            [mc], "Honesty: the mean reported standard deviation divided by the spread:",
+            lambda s, p, r: ratio(s["reported_over_spread"])))
+        parts.append(run_table([mc]))
+    return "\n".join(parts)
+
+
+def national_section(mc):
+    """One run of a national network: per method, how far each bias is from
+    the truth in its own reported sigma, and how the sigmas compare with the
+    bound."""
+    truth = {r["id"]: r for r in mc["truth"]["radars"]}
+    bound = {r["id"]: r for r in mc["crlb"]["radars"]} if mc["crlb"]["ok"] else {}
+    out = ("One run (seed %d) of `%s`: %d radars, %d plots. Per method, the errors of its "
+           "%d biases over their reported standard deviations (honest: an rms near 1, "
+           "the largest near 3), and the reported standard deviations over the Cramer-Rao "
+           "bound (1 is the best possible).\n\n" % (
+               mc["seed0"], mc["scenario_file"], len(mc["truth"]["radars"]),
+               mc["plots_per_run"][0], 3 * len(mc["truth"]["radars"])))
+    out += ("| method | rms of error / reported std | largest abs(error) / reported std | "
+            "reported std / CRLB, mean [max] | estimate time (s, one core) |\n"
+            "|---|---|---|---|---|\n")
+    for result in mc["results"]:
+        if result["runs_ok"] != 1:
+            out += "| %s | failed | | | |\n" % result["method"]
+            continue
+        radars = {r["id"]: r for r in result["per_run"]["radars"]}
+        z, over_bound = [], []
+        for radar_id, p in columns(mc):
+            run = radars[radar_id]
+            value, std = run[p[0]][0], run["std_" + p[0]][0]
+            z.append((value - truth[radar_id][p[0]]) / std)
+            if bound:
+                over_bound.append(std / bound[radar_id]["std_" + p[0]])
+        rms = math.sqrt(sum(v * v for v in z) / len(z))
+        out += "| %s | %.2f | %.2f | %s | %.1f |\n" % (
+            result["method"], rms, max(abs(v) for v in z),
+            "%.2f [%.2f]" % (sum(over_bound) / len(over_bound), max(over_bound))
+            if over_bound else "n/a", result["estimate_seconds_total"])
+    return out
+
+
 def observability_table(path_runs):
     out = ("| path | plots per run | observations | Deg mean (%s) | Deg mean (%s) | %s |\n"
            % (path_runs[0][1][0]["deg_kind"],
@@ -273,9 +333,16 @@ def observability_table(path_runs):
 def run_summary(all_runs):
     lines = []
     for mc in all_runs:
-        lines.append("* `radbias montecarlo --scenario %s --runs %d --deg %s`: %d threads, "
-                     "%.0f s" % (mc["scenario_file"], mc["runs"], mc["deg_kind"], mc["threads"],
-                                 mc["wall_time_s"]))
+        methods = []
+        for result in mc["results"]:
+            if result["method"] not in methods:
+                methods.append(result["method"])
+        extra = "" if methods == ["wls", "iterated", "ml"] else " --methods " + ",".join(methods)
+        if all(result["set"] == "all" for result in mc["results"]):
+            extra += " --no-prune"
+        lines.append("* `radbias montecarlo --scenario %s --runs %d --deg %s%s`: %d threads, "
+                     "%.0f s" % (mc["scenario_file"], mc["runs"], mc["deg_kind"], extra,
+                                 mc["threads"], mc["wall_time_s"]))
     return "Monte-Carlo runs behind this page (wall time on this machine):\n\n" + "\n".join(lines)
 
 
@@ -288,12 +355,18 @@ def main():
                         help="montecarlo JSON of path 1: raw Deg first, then scaled")
     parser.add_argument("--path2", nargs="+", required=True)
     parser.add_argument("--turning", required=True)
+    parser.add_argument("--online", nargs="+", required=True,
+                        help="montecarlo JSONs of --methods online,ml, one per scenario")
+    parser.add_argument("--national", required=True,
+                        help="montecarlo JSON of one run of a national network")
     parser.add_argument("--out", required=True)
     args = parser.parse_args()
 
     path1 = [load(p) for p in args.path1]
     path2 = [load(p) for p in args.path2]
     turning = load(args.turning)
+    online = [load(p) for p in args.online]
+    national = load(args.national)
     try:
         with open(args.template, encoding="utf-8") as f:
             page = f.read()
@@ -306,11 +379,13 @@ def main():
         discussion = ("*(Not written yet: the discussion is kept from "
                       "`docs/results-discussion.md` when that file exists.)*")
     fills = {
-        "{{RUN_SUMMARY}}": run_summary(path1 + path2 + [turning]),
+        "{{RUN_SUMMARY}}": run_summary(path1 + path2 + [turning] + online + [national]),
         "{{OBSERVABILITY_TABLE}}": observability_table([("1", path1), ("2", path2)]),
         "{{PATH1}}": path_section("1", "path1", path1),
         "{{PATH2}}": path_section("2", "path2", path2),
         "{{TURNING}}": turning_section(turning),
+        "{{ONLINE}}": online_section(online),
+        "{{NATIONAL}}": national_section(national),
         "{{DISCUSSION}}": discussion,
     }
     for placeholder, text in fills.items():

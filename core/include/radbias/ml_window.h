@@ -75,9 +75,7 @@ class MlWindow {
   // of every segment it was in are dropped.
   std::int64_t drop_radar(int radar_index);
 
-  // Per radar pair (i, j), symmetric: the plots of i and of j in the
-  // segments that both plot (as the synchroniser would pair them, a plot of
-  // i with j's track and one of j with i's).
+  // Per radar pair (i, j): the plots of i in the segments that j also plots.
   std::vector<std::vector<int>> pair_counts(int radar_count) const;
   std::int64_t plots_held() const { return plots_held_; }
   std::vector<int> plots_held_by_radar(int radar_count) const;

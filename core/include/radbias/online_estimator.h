@@ -25,6 +25,7 @@
 #include "radbias/estimator.h"
 #include "radbias/measurement.h"
 #include "radbias/ml_window.h"
+#include "radbias/plot_admission.h"
 #include "radbias/observability.h"
 #include "radbias/observation.h"
 #include "radbias/result.h"
@@ -42,27 +43,6 @@ enum class BiasStatus {
   kStale,         // silent for stale_after_s of measurement time, or the feed is silent
 };
 std::string to_string(BiasStatus status);
-
-// Why a plot was not used. Every plot handed to add_plot is either accepted
-// or counted under exactly one of these.
-enum class PlotRejection {
-  kUnknownRadar,         // no site known for its radar id
-  kNotFinite,            // time, range, azimuth or elevation infinite, or NaN but elevation
-  kNoElevation,          // elevation NaN from a 3D radar (its site has sigma_elevation_rad)
-  kNegativeRange,        // range_m < 0
-  kAzimuthOutOfRange,    // azimuth outside [0, 2 pi)
-  kElevationOutOfRange,  // |elevation| > pi / 2
-  kLate,                 // older than a plot already released from the reorder window
-  // Older than its radar's newest accepted plot by more than
-  // time_backwards_tolerance_s: a radar's own feed runs forward in time.
-  kTimeBackwards,
-  kFuture,      // later than the caller's latest plausible time (add_plot)
-  kDuplicate,   // identical to an accepted plot of its radar (time, target, r, a, e or h)
-  kNoAltitude,  // a 2D radar's plot without a finite Mode C altitude: nothing places it
-};
-inline constexpr int kPlotRejectionCount = 11;
-// Short lowercase names ("unknown radar", "late", ...) for counters and logs.
-std::string to_string(PlotRejection rejection);
 
 struct OnlineEstimatorOptions {
   // method ml or wls (iterated needs every plot again at every step);
@@ -253,8 +233,6 @@ class OnlineEstimator {
   // Forgets the tracks whose newest plot is older than kForgetScans of their
   // radar's scans before released_s_; runs once per scan of the slowest radar.
   void forget_tracks();
-  // The time-backwards tolerance in effect (the option, or the reorder window).
-  double backwards_tolerance_s() const;
   // Solves when the observations changed since the last solution, then
   // recomputes every status. `scheduled` updates (a period or a count came
   // due) also evict: when eviction happens depends on the plots alone.
@@ -304,23 +282,8 @@ class OnlineEstimator {
   std::vector<bool> full_set_;
   double max_scan_period_s_ = 0.0;
   double next_forget_s_ = 0.0;  // released_s_ at which forget_tracks runs next
-  // Per radar index (grown on demand): what the checks of a radar's own feed
-  // need — its newest accepted plot, and its accepted plots of the last
-  // tolerance, ordered by time first (the oldest leave first).
-  struct PlotKey {
-    double time_s;
-    std::uint32_t target_id;
-    double range_m;
-    double azimuth_rad;
-    double elevation_rad;
-    auto operator<=>(const PlotKey&) const = default;
-  };
-  struct FeedMemory {
-    bool any = false;
-    double newest_s = 0.0;
-    std::set<PlotKey> accepted;
-  };
-  std::vector<FeedMemory> feed_memory_;
+  // The checks of each radar's own feed (time backwards, duplicates).
+  FeedAdmission admission_;
   OnlineEstimate estimate_;
   mutable OnlineCounters counters_;  // the synchroniser's part is summed on reading
 
