@@ -16,8 +16,10 @@ add_library(radbias_core
   src/ml_estimator.cpp
   src/bound.cpp
 )
+find_package(Threads REQUIRED)  # the offline estimator streams observations on two threads
 target_include_directories(radbias_core PUBLIC include ${GEOGRAPHICLIB_INCLUDE_DIR})
-target_link_libraries(radbias_core PUBLIC Eigen3::Eigen ${GEOGRAPHICLIB_LIBRARY})
+target_link_libraries(radbias_core PUBLIC Eigen3::Eigen ${GEOGRAPHICLIB_LIBRARY}
+                      PRIVATE Threads::Threads)
 
 # radbias_io: readers and writers of the project's files; the math never includes it.
 add_library(radbias_io

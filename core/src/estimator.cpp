@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <set>
+#include <thread>
+#include <tuple>
 #include <unordered_map>
 #include <utility>
 
@@ -56,6 +59,124 @@ double deg_of(const std::vector<Observation>& observations, const std::vector<bo
     if (used.empty() || used[k]) normal.add(observations[k]);
   }
   return observability(normal.a(), kind);
+}
+
+// What the ml method takes from the observations: their normal equations
+// (for Deg and its starting point), their count and, for the cluster count
+// it reports beside the likelihood's, which plots formed one. Without
+// pruning the observations are streamed into it through the synchroniser and
+// never held (3.7 M of them on national-24, 330 B each).
+struct ObservationSummary {
+  ObservationSummary(const BiasLayout& layout, std::size_t plot_count)
+      : normal(layout), plot_observed(plot_count, false) {}
+
+  void add(const Observation& obs) {
+    normal.add(obs);
+    plot_observed[obs.plot_index] = true;
+  }
+
+  NormalEquations normal;
+  SyncCounters sync;
+  // Per plot of the input: whether an observation of its time and target
+  // (its radar's side) was added.
+  std::vector<bool> plot_observed;
+};
+
+void add_counters(const SyncCounters& part, SyncCounters* sum) {
+  sum->plots += part.plots;
+  sum->plots_paired += part.plots_paired;
+  sum->unknown_target += part.unknown_target;
+  sum->out_of_order += part.out_of_order;
+  sum->no_height += part.no_height;
+  sum->observations += part.observations;
+  sum->manoeuvre_restarts += part.manoeuvre_restarts;
+  sum->observations_discarded += part.observations_discarded;
+  sum->tracks_forgotten += part.tracks_forgotten;
+}
+
+// Synchronisation is per target (a plot pairs only with tracks of its own
+// target), so the targets split into parts that are synchronised apart: a
+// target's part depends on its id alone, never on timing.
+int part_of_target(std::uint32_t target_id, int parts) {
+  return static_cast<int>(((std::uint64_t{target_id} * 0x9E3779B97F4A7C15ULL) >> 32) %
+                          static_cast<std::uint64_t>(parts));
+}
+
+// Streams the observations of the plots whose target is in `part` of `parts`
+// into *summary. radar_index[k] is plot k's radar in `radars`.
+void summarise_part(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
+                    const std::vector<int>& radar_index, const BiasLayout& layout,
+                    const SyncOptions& options, int part, int parts, ObservationSummary* summary) {
+  Synchroniser synchroniser(std::vector<RadarModel>(radars.begin(), radars.end()), layout, options);
+  std::vector<Observation> released;  // what one plot releases: a few, reused
+  auto take = [&] {
+    for (const Observation& obs : released) summary->add(obs);
+    released.clear();
+  };
+  for (std::size_t k = 0; k < plots.size(); ++k) {
+    if (part_of_target(plots[k].target_id, parts) != part) continue;
+    synchroniser.add_plot(radar_index[k], plots[k], &released, static_cast<int>(k));
+    take();
+  }
+  synchroniser.flush(&released);
+  take();
+  summary->sync = synchroniser.counters();
+}
+
+// The summary of all observations, the targets split in two parts streamed
+// on two threads and summed in part order: the result does not depend on
+// scheduling.
+ObservationSummary summarise_observations(const std::vector<Radar>& radars,
+                                          const std::vector<Plot>& plots,
+                                          const std::vector<int>& radar_index,
+                                          const BiasLayout& layout, const SyncOptions& options) {
+  constexpr int kParts = 2;
+  ObservationSummary first(layout, plots.size());
+  ObservationSummary second(layout, plots.size());
+  std::thread worker(summarise_part, std::cref(radars), std::cref(plots), std::cref(radar_index),
+                     std::cref(layout), std::cref(options), 1, kParts, &second);
+  summarise_part(radars, plots, radar_index, layout, options, 0, kParts, &first);
+  worker.join();
+  ObservationSummary sum(layout, plots.size());
+  for (const ObservationSummary* part : {&first, &second}) {
+    sum.normal.add(part->normal);
+    add_counters(part->sync, &sum.sync);
+  }
+  for (std::size_t k = 0; k < plots.size(); ++k) {
+    sum.plot_observed[k] = first.plot_observed[k] || second.plot_observed[k];
+  }
+  return sum;
+}
+
+// The clusters (one target over one bucket, WlsOptions) that solve_wls
+// forms from the observations of the plots with observed[k]: their bucket
+// and count. An observation has the time and target of its radar's plot.
+std::pair<double, int> clusters_of(const std::vector<Plot>& plots,
+                                   const std::vector<bool>& observed, int parameters,
+                                   const WlsOptions& options) {
+  double bucket_s = options.cluster_bucket_s;
+  if (!(bucket_s > 0.0)) {
+    std::map<std::uint32_t, std::pair<double, double>> span_s;  // summed in target order
+    for (std::size_t k = 0; k < plots.size(); ++k) {
+      if (!observed[k]) continue;
+      const double t = plots[k].time_s;
+      auto [it, inserted] = span_s.try_emplace(plots[k].target_id, t, t);
+      it->second.first = std::min(it->second.first, t);
+      it->second.second = std::max(it->second.second, t);
+    }
+    double total_s = 0.0;
+    for (const auto& [target, span] : span_s) total_s += span.second - span.first;
+    bucket_s = automatic_cluster_bucket_s(total_s, parameters);
+  }
+  std::vector<std::pair<std::uint32_t, long long>> keys;
+  for (std::size_t k = 0; k < plots.size(); ++k) {
+    if (!observed[k]) continue;
+    keys.emplace_back(plots[k].target_id,
+                      static_cast<long long>(std::floor(plots[k].time_s / bucket_s)));
+  }
+  std::sort(keys.begin(), keys.end());
+  const auto distinct = std::unique(keys.begin(), keys.end()) - keys.begin();
+  return {bucket_s, static_cast<int>(distinct)};
 }
 
 bool step_is_negligible(const Eigen::VectorXd& step, const Eigen::MatrixXd& covariance,
@@ -120,6 +241,108 @@ Result<std::vector<Observation>> form_observations(
   return observations;
 }
 
+namespace {
+
+// The per-radar estimates and standard deviations from the solution.
+void finish(const std::vector<Radar>& radars, const BiasLayout& layout, Estimate* estimate) {
+  estimate->observations_used = estimate->solution.observations;
+
+  const Eigen::VectorXd& x = estimate->solution.x;
+  const Eigen::VectorXd sd = estimate->solution.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+  const std::vector<RadarBias> biases = biases_of(x, layout);
+  const std::vector<RadarBias> stds = biases_of(sd, layout);
+  for (int i = 0; i < layout.radar_count; ++i) {
+    estimate->radars.push_back({radars[i].id, biases[i], stds[i]});
+  }
+}
+
+// The ml method: Gauss-Newton on the plots (solve_ml) from the WLS point
+// estimate of the observations, A^-1 b, without their covariance (the
+// likelihood gives its own) and, for 2D radars, without the altitude offsets
+// (only the starting point lacks them).
+Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
+                             const BiasLayout& layout, const EstimatorOptions& options,
+                             Estimate estimate) {
+  const int p = layout.size();
+  std::unordered_map<std::uint16_t, int> index_of;
+  for (int i = 0; i < layout.radar_count; ++i) index_of.emplace(radars[i].id, i);
+  ObservationSummary summary(layout, plots.size());
+  std::vector<bool> plot_used;  // the plots in the likelihood; empty: all
+  if (!options.prune) {
+    std::vector<int> radar_index(plots.size());
+    for (std::size_t k = 0; k < plots.size(); ++k) {
+      const auto it = index_of.find(plots[k].radar_id);
+      if (it == index_of.end()) {
+        return Result<Estimate>::failure("plot of unknown radar " +
+                                         std::to_string(plots[k].radar_id));
+      }
+      radar_index[k] = it->second;
+    }
+    summary = summarise_observations(radars, plots, radar_index, layout, options.sync);
+    estimate.sync = summary.sync;
+    estimate.observations_total = summary.normal.count();
+    if (summary.normal.count() > 0) {
+      estimate.deg_all = observability(summary.normal.a(), options.deg_kind);
+      estimate.deg = estimate.deg_all;
+    }
+  } else {
+    auto observations = form_observations(radars, plots, layout, options.sync, &estimate.sync);
+    if (!observations) return Result<Estimate>::failure(observations.error());
+    estimate.observations_total = static_cast<int>(observations->size());
+    if (!observations->empty()) {
+      const PruneResult pruned = prune_observations(*observations, layout, options.deg_kind);
+      estimate.deg_all = pruned.deg_before;
+      estimate.deg = pruned.deg_after;
+      for (std::size_t k = 0; k < observations->size(); ++k) {
+        if (pruned.kept[k]) summary.add((*observations)[k]);
+      }
+      // The likelihood takes the plots of the kept observations.
+      plot_used = summary.plot_observed;
+    }
+  }
+  if (estimate.observations_total == 0) {
+    return Result<Estimate>::failure(
+        "no observations: no two radars saw the same target within a scan period");
+  }
+  WlsSolution& s = estimate.solution;
+  s.observations = summary.normal.count();
+  std::tie(s.cluster_bucket_s, s.clusters) =
+      clusters_of(plots, summary.plot_observed, p, options.wls);
+  const auto x0 = solve_normal_equations(summary.normal.a(), summary.normal.b());
+  if (!x0) {
+    return Result<Estimate>::failure(
+        "the normal matrix of " + std::to_string(s.observations) +
+        " observations is not positive definite: the biases are not observable");
+  }
+
+  std::vector<RadarModel> models(radars.begin(), radars.end());
+  std::vector<IndexedPlot> indexed;
+  indexed.reserve(plot_used.empty() ? plots.size() : 0);
+  for (std::size_t k = 0; k < plots.size(); ++k) {
+    if (plot_used.empty() || plot_used[k]) {
+      indexed.push_back({index_of.at(plots[k].radar_id), plots[k]});
+    }
+  }
+  MlOptions ml;
+  ml.knot_spacing_s = options.trajectory.knot_spacing_s;
+  ml.max_iterations = options.iteration.max_iterations;
+  ml.step_tolerance_sigma = options.iteration.step_tolerance_sigma;
+  const auto result = solve_ml(models, indexed, layout, x0->col(0), ml);
+  if (!result) return Result<Estimate>::failure(result.error());
+  estimate.iterations = result->iterations;
+  estimate.converged = result->converged;
+  estimate.plots_used = result->plots_used;
+  estimate.segments_undetermined = result->segments_undetermined;
+  s.x = result->x;
+  s.covariance = result->covariance;
+  s.covariance_kind = CovarianceKind::kInverseFisher;
+  s.chi_square = result->chi_square;
+  s.chi_square_normalised = result->chi_square_normalised;
+  return estimate;
+}
+
+}  // namespace
+
 Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
                                  const EstimatorOptions& options) {
   const BiasLayout layout{static_cast<int>(radars.size()), options.estimate_elevation};
@@ -135,6 +358,11 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
   estimate.deg_kind = options.deg_kind;
   estimate.estimate_elevation = options.estimate_elevation;
   estimate.pruned = options.prune;
+  if (options.method == EstimationMethod::kMl) {
+    auto ml = estimate_ml(radars, plots, layout, options, std::move(estimate));
+    if (ml) finish(radars, layout, &*ml);
+    return ml;
+  }
 
   auto observations = form_observations(radars, plots, layout, options.sync, &estimate.sync);
   if (!observations) return Result<Estimate>::failure(observations.error());
@@ -193,45 +421,8 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
       estimate.deg = deg_of(*relinearised, used_now, layout, options.deg_kind);
     }
     estimate.solution.x = x;
-  } else if (options.method == EstimationMethod::kMl) {
-    std::vector<RadarModel> models(radars.begin(), radars.end());
-    std::unordered_map<std::uint16_t, int> index_of;
-    for (int i = 0; i < layout.radar_count; ++i) index_of.emplace(radars[i].id, i);
-    // With pruning, the likelihood takes the plots of the kept observations.
-    std::vector<bool> plot_used(plots.size(), !options.prune);
-    for (std::size_t k = 0; k < observations->size() && options.prune; ++k) {
-      if (used[k]) plot_used[(*observations)[k].plot_index] = true;
-    }
-    std::vector<IndexedPlot> indexed;
-    for (std::size_t k = 0; k < plots.size(); ++k) {
-      if (plot_used[k]) indexed.push_back({index_of.at(plots[k].radar_id), plots[k]});
-    }
-    MlOptions ml;
-    ml.knot_spacing_s = options.trajectory.knot_spacing_s;
-    ml.max_iterations = options.iteration.max_iterations;
-    ml.step_tolerance_sigma = options.iteration.step_tolerance_sigma;
-    const auto result = solve_ml(models, indexed, layout, estimate.solution.x, ml);
-    if (!result) return Result<Estimate>::failure(result.error());
-    estimate.iterations = result->iterations;
-    estimate.converged = result->converged;
-    estimate.plots_used = result->plots_used;
-    estimate.segments_undetermined = result->segments_undetermined;
-    WlsSolution& s = estimate.solution;
-    s.x = result->x;
-    s.covariance = result->covariance;
-    s.covariance_kind = CovarianceKind::kInverseFisher;
-    s.chi_square = result->chi_square;
-    s.chi_square_normalised = result->chi_square_normalised;
   }
-  estimate.observations_used = estimate.solution.observations;
-
-  const Eigen::VectorXd& x = estimate.solution.x;
-  const Eigen::VectorXd sd = estimate.solution.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
-  const std::vector<RadarBias> biases = biases_of(x, layout);
-  const std::vector<RadarBias> stds = biases_of(sd, layout);
-  for (int i = 0; i < layout.radar_count; ++i) {
-    estimate.radars.push_back({radars[i].id, biases[i], stds[i]});
-  }
+  finish(radars, layout, &estimate);
   return estimate;
 }
 

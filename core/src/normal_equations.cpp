@@ -22,6 +22,12 @@ void NormalEquations::accumulate(const Observation& observation, double sign) {
   count_ += sign > 0 ? 1 : -1;
 }
 
+void NormalEquations::add(const NormalEquations& other) {
+  a_ += other.a_;
+  b_ += other.b_;
+  count_ += other.count_;
+}
+
 void NormalEquations::contribution(const Observation& observation, const BiasLayout& layout,
                                    Eigen::MatrixXd* information, Eigen::VectorXd* score) {
   *information = Eigen::MatrixXd::Zero(layout.size(), layout.size());

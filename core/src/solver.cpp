@@ -79,11 +79,15 @@ double automatic_bucket_s(std::span<const Observation> observations, const std::
   std::sort(spans.begin(), spans.end());
   double total_s = 0.0;
   for (const auto& [target, span] : spans) total_s += span;
-  return std::clamp(total_s / (kClustersPerParameter * parameters), kShortestBucket_s,
-                    kLongestBucket_s);
+  return automatic_cluster_bucket_s(total_s, parameters);
 }
 
 }  // namespace
+
+double automatic_cluster_bucket_s(double total_span_s, int parameters) {
+  return std::clamp(total_span_s / (kClustersPerParameter * parameters), kShortestBucket_s,
+                    kLongestBucket_s);
+}
 
 std::string to_string(CovarianceKind kind) {
   switch (kind) {

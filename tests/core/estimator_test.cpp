@@ -85,8 +85,10 @@ TEST(Estimator, PruningWorksWithEveryMethod) {
     ASSERT_TRUE(all.ok()) << all.error();
     ASSERT_TRUE(pruned.ok()) << pruned.error();
     EXPECT_LT(pruned->observations_used, all->observations_used) << to_string(method);
-    // Deg before pruning is that of all the data; the pass raises it.
-    EXPECT_DOUBLE_EQ(pruned->deg_all, all->deg_all) << to_string(method);
+    // Deg before pruning is that of all the data; the pass raises it. (ml
+    // without pruning sums the normal matrix on two threads, in another
+    // order: Deg agrees to rounding amplified by cond(A) ~ 1e12.)
+    EXPECT_NEAR(pruned->deg_all, all->deg_all, 1e-9 * all->deg_all) << to_string(method);
     EXPECT_GT(pruned->deg, pruned->deg_all) << to_string(method);
     if (method == EstimationMethod::kMl) {
       EXPECT_LT(pruned->plots_used, all->plots_used);

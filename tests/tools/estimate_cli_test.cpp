@@ -87,7 +87,10 @@ TEST(EstimateCli, PruneAndScaledDegAreReported) {
   EXPECT_EQ(p["observations_total"], a["observations_total"]);
   EXPECT_LT(p["observations_used"].get<int>(), a["observations_used"].get<int>());
   EXPECT_GE(p["deg"].get<double>(), a["deg"].get<double>());
-  EXPECT_DOUBLE_EQ(p["deg_all_observations"].get<double>(), a["deg"].get<double>());
+  // ml without pruning sums the normal matrix on two threads, in another
+  // order than the pruning pass: equal to rounding amplified by cond(A).
+  EXPECT_NEAR(p["deg_all_observations"].get<double>(), a["deg"].get<double>(),
+              1e-9 * a["deg"].get<double>());
 }
 
 class BadInput : public ::testing::Test {

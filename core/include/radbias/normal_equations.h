@@ -15,6 +15,9 @@ class NormalEquations {
 
   void add(const Observation& observation) { accumulate(observation, 1.0); }
   void remove(const Observation& observation) { accumulate(observation, -1.0); }
+  // Adds the sums of another set of observations of the same layout: the
+  // equations of the union of two disjoint sets.
+  void add(const NormalEquations& other);
 
   const BiasLayout& layout() const { return layout_; }
   const Eigen::MatrixXd& a() const { return a_; }  // p x p

@@ -51,6 +51,12 @@ struct WlsSolution {
   double chi_square_normalised = 0.0;  // chi_square / (3 n - p)
 };
 
+// The cluster bucket that WlsOptions::cluster_bucket_s = 0 chooses for
+// `parameters` unknowns when the targets' observations span total_span_s
+// seconds in all (each target's last minus first observation time, summed in
+// target order).
+double automatic_cluster_bucket_s(double total_span_s, int parameters);
+
 // Solves the WLS problem over the observations with used[k] true (all if used
 // is empty) and computes the covariance. Fails if A is not positive definite.
 Result<WlsSolution> solve_wls(std::span<const Observation> observations,
