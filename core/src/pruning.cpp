@@ -1,6 +1,10 @@
 #include "radbias/pruning.h"
 
+#include <algorithm>
 #include <limits>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "extreme_eigen.h"
 #include "radbias/normal_equations.h"
@@ -40,20 +44,21 @@ double information_along(const Observation& obs, const BiasLayout& layout, const
   return hv.dot(obs.weight * hv);
 }
 
-// An upper bound of Deg(A - C_m): lambda_min(M') <= u^T M' u and
-// lambda_max(M') >= w^T M' w for unit u, w, taken at the current extreme
-// eigenvectors; +infinity when it says nothing.
+// The Rayleigh quotients (v_min^T M' v_min, v_max^T M' v_max) of the Deg
+// matrix M' of A - C_m at the unit vectors v_min, v_max; lambda_min and
+// lambda_max are those of the Deg matrix of A at the same vectors (used in
+// SI units only). Empty when M' has a non-positive diagonal.
 template <typename Matrix, typename Vector>
-double deg_upper_bound(const Observation& obs, const BiasLayout& layout, DegKind kind,
-                       const Matrix& a, const Vector& v_min, double lambda_min, const Vector& v_max,
-                       double lambda_max) {
-  const double infinity = std::numeric_limits<double>::infinity();
+std::optional<std::pair<double, double>> quotients_without(const Observation& obs,
+                                                           const BiasLayout& layout, DegKind kind,
+                                                           const Matrix& a, const Vector& v_min,
+                                                           double lambda_min, const Vector& v_max,
+                                                           double lambda_max) {
   if (kind == DegKind::kRaw) {
     // For an eigenpair (lambda, v) of A, v^T (A - C) v = lambda - v^T C v,
     // without the cancellation of forming A - C.
-    const double lower_max = lambda_max - information_along(obs, layout, v_max);
-    if (!(lower_max > 0.0)) return infinity;
-    return (lambda_min - information_along(obs, layout, v_min)) / lower_max;
+    return std::pair{lambda_min - information_along(obs, layout, v_min),
+                     lambda_max - information_along(obs, layout, v_max)};
   }
   // Scaled: M' = D'^-1/2 (A - C) D'^-1/2 with D' = diag(A - C); the quotient
   // of v on M' is that of y = D'^-1/2 v on A - C.
@@ -63,15 +68,26 @@ double deg_upper_bound(const Observation& obs, const BiasLayout& layout, DegKind
       (obs.h_a.leftCols(q).transpose() * obs.weight * obs.h_a.leftCols(q)).diagonal();
   d_without.segment(layout.offset(obs.radar_b), q) -=
       (obs.h_b.leftCols(q).transpose() * obs.weight * obs.h_b.leftCols(q)).diagonal();
-  if ((d_without.array() <= 0.0).any()) return infinity;
+  if ((d_without.array() <= 0.0).any()) return std::nullopt;
   const Vector s = d_without.array().rsqrt();
   auto quotient = [&](const Vector& v) {
     const Vector y = s.cwiseProduct(v);
     return (y.dot(a * y) - information_along(obs, layout, y)) / v.squaredNorm();
   };
-  const double lower_max = quotient(v_max);
-  if (!(lower_max > 0.0)) return infinity;
-  return quotient(v_min) / lower_max;
+  return std::pair{quotient(v_min), quotient(v_max)};
+}
+
+// An upper bound of Deg(A - C_m): lambda_min(M') <= u^T M' u and
+// lambda_max(M') >= w^T M' w for unit u, w, taken at the current extreme
+// eigenvectors; +infinity when it says nothing.
+template <typename Matrix, typename Vector>
+double deg_upper_bound(const Observation& obs, const BiasLayout& layout, DegKind kind,
+                       const Matrix& a, const Vector& v_min, double lambda_min, const Vector& v_max,
+                       double lambda_max) {
+  const auto quotients =
+      quotients_without(obs, layout, kind, a, v_min, lambda_min, v_max, lambda_max);
+  if (!quotients || !(quotients->second > 0.0)) return std::numeric_limits<double>::infinity();
+  return quotients->first / quotients->second;
 }
 
 // k: the block size of the eigen-iterations (extreme_eigen.h).
@@ -188,10 +204,90 @@ PruneResult prune_observations(std::span<const Observation> observations, const 
     default:
       break;
   }
-  if (layout.size() <= kMaxStackParameters) {
+  static_assert(kMaxExactPruningParameters <= kMaxStackParameters);
+  if (layout.size() <= kMaxExactPruningParameters) {
     return fast_pass<StackMatrix, StackVector, 3>(observations, layout, kind);
   }
-  return fast_pass<Eigen::MatrixXd, Eigen::VectorXd, 3>(observations, layout, kind);
+  return prune_observations_first_order(observations, layout, kind);
+}
+
+PruneResult prune_observations_first_order(std::span<const Observation> observations,
+                                           const BiasLayout& layout, DegKind kind,
+                                           int refresh_drops) {
+  PruneResult result;
+  result.first_order = true;
+  result.kept.assign(observations.size(), true);
+  Eigen::MatrixXd a = information_of(observations, layout);
+  DegSpectrum spectrum = deg_spectrum(deg_matrix(a, kind));
+  result.deg_before = spectrum.deg();
+  result.deg_after = result.deg_before;
+  // A singular A stays singular whatever is removed: nothing to drop.
+  if (!spectrum.positive_definite) return result;
+  // The state at the last refresh, exact: A, its Deg and extreme eigenpairs.
+  Eigen::MatrixXd a_refreshed = a;
+  DegSpectrum refreshed = spectrum;
+  // The Rayleigh quotients of the current Deg matrix at the refreshed
+  // vectors: its extreme eigenvalues at a refresh, first-order estimates
+  // after the drops since.
+  double low = refreshed.lambda_min;
+  double high = refreshed.lambda_max;
+  std::vector<std::size_t> batch;  // dropped since the last refresh
+  std::size_t batch_start = 0;     // the first observation after it
+  if (refresh_drops <= 0) {
+    refresh_drops = static_cast<int>(std::clamp<std::size_t>(
+        observations.size() / kFirstOrderRefreshFraction, 1, kFirstOrderRefreshDrops));
+  }
+  int interval = refresh_drops;
+  // Recomputes the spectrum after a batch of drops. A batch that did not
+  // raise Deg (each C_m large against A, where first order misleads) is
+  // undone: a single drop is then kept for good, a longer batch replayed
+  // from its start at half the interval. Returns where to go on.
+  auto refresh = [&](std::size_t next) {
+    spectrum = deg_spectrum(deg_matrix(a, kind));
+    ++result.refreshes;
+    if (spectrum.positive_definite && spectrum.deg() > refreshed.deg()) {
+      a_refreshed = a;
+      refreshed = spectrum;
+      batch.clear();
+      batch_start = next;
+      interval = std::min(2 * interval, refresh_drops);
+    } else {
+      a = a_refreshed;
+      for (std::size_t m : batch) result.kept[m] = true;
+      result.dropped -= static_cast<int>(batch.size());
+      if (batch.size() == 1) {
+        batch_start = next;
+      } else {
+        interval = std::max(1, static_cast<int>(batch.size()) / 2);
+      }
+      batch.clear();
+    }
+    low = refreshed.lambda_min;
+    high = refreshed.lambda_max;
+    return batch_start;
+  };
+  std::size_t m = 0;
+  while (m < observations.size() || !batch.empty()) {
+    if (m == observations.size()) {
+      m = refresh(m);
+      continue;
+    }
+    const Observation& obs = observations[m];
+    const auto quotients =
+        quotients_without(obs, layout, kind, a, refreshed.v_min, low, refreshed.v_max, high);
+    ++m;
+    if (!quotients || !(quotients->first > 0.0) || !(quotients->second > 0.0)) continue;
+    if (quotients->first / quotients->second <= low / high) continue;  // kept
+    result.kept[m - 1] = false;
+    ++result.dropped;
+    batch.push_back(m - 1);
+    add_information(obs, layout, -1.0, &a);
+    low = quotients->first;
+    high = quotients->second;
+    if (static_cast<int>(batch.size()) >= interval) m = refresh(m);
+  }
+  result.deg_after = refreshed.deg();
+  return result;
 }
 
 PruneResult prune_observations_plain(std::span<const Observation> observations,

@@ -254,5 +254,92 @@ TEST(FastPruning, HandBuiltAndRandomSetsMatchThePlainPass) {
             prune_observations_plain(observations, layout, DegKind::kRaw).kept);
 }
 
+// Random observations of `radars` radars, columns of very different size as
+// in SI units (drb, drg, da, de).
+std::vector<Observation> random_observations(const BiasLayout& layout, int count,
+                                             std::mt19937_64& rng) {
+  std::normal_distribution<double> n01;
+  std::vector<Observation> observations;
+  for (int k = 0; k < count; ++k) {
+    Observation obs;
+    obs.radar_a = k % layout.radar_count;
+    obs.radar_b =
+        (obs.radar_a + 1 + k / layout.radar_count % (layout.radar_count - 1)) % layout.radar_count;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 4; ++c) {
+        const double unit = c == 1 ? 1e5 : (c == 0 ? 1.0 : 1e4);
+        obs.h_a(r, c) = unit * n01(rng);
+        obs.h_b(r, c) = unit * n01(rng);
+      }
+    }
+    obs.z_m.setZero();
+    const Eigen::Matrix3d l = Eigen::Matrix3d::Random();
+    obs.weight = 1e-4 * (l * l.transpose() + 0.1 * Eigen::Matrix3d::Identity());
+    observations.push_back(obs);
+  }
+  return observations;
+}
+
+class FirstOrderPruning : public ::testing::TestWithParam<DegKind> {};
+
+// On the three-radar scenario, where the exact pass runs in a blink: the
+// first-order pass keeps what the bound keeps, raises Deg, reports the Deg of
+// what it kept, and lands close to the exact pass in what it drops and the
+// Deg it reaches at its automatic refresh interval (here every 10 drops);
+// refreshed after every drop it takes the exact pass's decisions.
+TEST_P(FirstOrderPruning, LandsCloseToTheExactPass) {
+  const DegKind kind = GetParam();
+  const auto scenario = io::read_scenario_yaml("scenarios/three-radar.yaml");
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  std::vector<Plot> plots;
+  for (const SimulatedPlot& p : simulate(*scenario, 21)) plots.push_back(p.plot);
+  const std::vector<Radar> radars = scenario_radars(*scenario);
+  const BiasLayout layout{static_cast<int>(radars.size()), false};
+  const auto observations = form_observations(radars, plots, layout, {}, nullptr);
+  ASSERT_TRUE(observations.ok()) << observations.error();
+  const PruneResult exact = prune_observations(*observations, layout, kind);
+  EXPECT_FALSE(exact.first_order);
+  for (int refresh : {1, 0}) {
+    const PruneResult first = prune_observations_first_order(*observations, layout, kind, refresh);
+    std::printf("%s refresh %d: dropped %d (exact %d), Deg %.6g (exact %.6g), %d refreshes\n",
+                to_string(kind).c_str(), refresh, first.dropped, exact.dropped, first.deg_after,
+                exact.deg_after, first.refreshes);
+    EXPECT_TRUE(first.first_order);
+    EXPECT_DOUBLE_EQ(first.deg_before, exact.deg_before);
+    EXPECT_GT(first.deg_after, first.deg_before);
+    if (refresh == 1) {
+      EXPECT_EQ(first.kept, exact.kept);
+    }
+    EXPECT_NEAR(first.dropped, exact.dropped, 0.1 * exact.dropped) << "refresh " << refresh;
+    EXPECT_GT(first.deg_after, 0.95 * exact.deg_after) << "refresh " << refresh;
+    NormalEquations kept(layout);
+    for (std::size_t k = 0; k < observations->size(); ++k) {
+      if (first.kept[k]) kept.add((*observations)[k]);
+    }
+    EXPECT_NEAR(observability(kept.a(), kind), first.deg_after, 1e-9 * first.deg_after);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, FirstOrderPruning,
+                         ::testing::Values(DegKind::kRaw, DegKind::kScaled));
+
+TEST(FirstOrderPruning, TakesOverBeyondTheExactPassLimit) {
+  std::mt19937_64 rng(23);
+  const BiasLayout small{kMaxExactPruningParameters / 3, false};
+  const BiasLayout large{kMaxExactPruningParameters / 3 + 1, false};
+  ASSERT_LE(small.size(), kMaxExactPruningParameters);
+  ASSERT_GT(large.size(), kMaxExactPruningParameters);
+  EXPECT_FALSE(
+      prune_observations(random_observations(small, 400, rng), small, DegKind::kRaw).first_order);
+  const std::vector<Observation> observations = random_observations(large, 400, rng);
+  for (DegKind kind : {DegKind::kRaw, DegKind::kScaled}) {
+    const PruneResult pass = prune_observations(observations, large, kind);
+    const PruneResult first = prune_observations_first_order(observations, large, kind);
+    EXPECT_TRUE(pass.first_order);
+    EXPECT_EQ(pass.kept, first.kept);
+    EXPECT_GE(pass.deg_after, pass.deg_before);
+  }
+}
+
 }  // namespace
 }  // namespace radbias
