@@ -3,3 +3,5 @@
 find_package(benchmark REQUIRED)
 add_executable(core_benchmark core_benchmark.cpp)
 target_link_libraries(core_benchmark PRIVATE radbias_core radbias_io benchmark::benchmark)
+# The national cases read scenarios/ from the source tree.
+target_compile_definitions(core_benchmark PRIVATE RADBIAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,13 +1,17 @@
 // Benchmarks of each stage of the core for 1e3 to 1e6 observations and 2 to
-// 16 radars, with the complexity fitted (docs/performance.md).
+// 16 radars, with the complexity fitted, and of the whole offline estimate on
+// the national networks of 24 and 48 radars (docs/performance.md).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <string>
 #include <tuple>
 
+#include "radbias/estimator.h"
+#include "radbias/io/scenario_yaml.h"
 #include "radbias/io/snapshot.h"
 #include "radbias/normal_equations.h"
 #include "radbias/online_estimator.h"
@@ -168,6 +172,53 @@ void BM_Prune(benchmark::State& state) {
   state.counters["exact_checks"] = result.exact_checks;
 }
 
+// The plots of scenarios/national-<radars>.yaml (seed 24), simulated once.
+struct NationalNetwork {
+  std::vector<Radar> radars;
+  std::vector<Plot> plots;
+};
+
+const NationalNetwork* national(int radar_count) {
+  static std::map<int, std::unique_ptr<NationalNetwork>> cache;
+  auto& slot = cache[radar_count];
+  if (slot) return slot.get();
+  const std::string path = std::string(RADBIAS_SOURCE_DIR) + "/scenarios/national-" +
+                           std::to_string(radar_count) + ".yaml";
+  const auto scenario = io::read_scenario_yaml(path);
+  if (!scenario) return nullptr;
+  slot = std::make_unique<NationalNetwork>();
+  slot->radars = scenario_radars(*scenario);
+  for (const SimulatedPlot& p : simulate(*scenario, scenario->seed)) slot->plots.push_back(p.plot);
+  return slot.get();
+}
+
+// The whole offline estimate (estimate_biases: synchronise, observe, Deg,
+// solve) of a national network by one method, as `radbias estimate` runs it
+// after reading the files.
+void BM_National(benchmark::State& state, EstimationMethod method, bool prune) {
+  const NationalNetwork* network = national(static_cast<int>(state.range(0)));
+  if (network == nullptr) {
+    state.SkipWithError("scenarios/national-N.yaml not readable");
+    return;
+  }
+  EstimatorOptions options;
+  options.method = method;
+  options.prune = prune;
+  Estimate estimate;
+  for (auto _ : state) {
+    auto result = estimate_biases(network->radars, network->plots, options);
+    if (!result) {
+      state.SkipWithError(result.error().c_str());
+      return;
+    }
+    estimate = std::move(*result);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(network->plots.size()));
+  state.counters["plots"] = static_cast<double>(network->plots.size());
+  state.counters["observations"] = estimate.observations_used;
+  state.counters["gauss_newton"] = estimate.iterations;
+}
+
 // The service's snapshot (core/io/snapshot.h) of an OnlineEstimator holding
 // about `observations` observations of two radars (never solved: only the
 // state's size matters here).
@@ -269,6 +320,25 @@ BENCHMARK(BM_Prune<prune_observations_plain>)
     ->Name("BM_PrunePlain")
     ->Apply([](auto* b) { sizes(b, 100000); }) -> Unit(benchmark::kMillisecond)
         -> Complexity(benchmark::oN);
+
+BENCHMARK_CAPTURE(BM_National, wls, EstimationMethod::kWls, false)
+    ->Arg(24)
+    ->Arg(48)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_National, ml, EstimationMethod::kMl, false)
+    ->Arg(24)
+    ->Arg(48)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_National, wls_pruned, EstimationMethod::kWls, true)
+    ->Arg(24)
+    ->Arg(48)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace radbias
