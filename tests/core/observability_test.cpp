@@ -215,45 +215,6 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, FastPruning,
                                                               "scenarios/three-radar.yaml"),
                                             ::testing::Values(DegKind::kRaw, DegKind::kScaled)));
 
-TEST(FastPruning, HandBuiltAndRandomSetsMatchThePlainPass) {
-  std::mt19937_64 rng(17);
-  std::normal_distribution<double> n01;
-  for (int trial = 0; trial < 20; ++trial) {
-    const BiasLayout layout{2 + trial % 3, trial % 2 == 1};
-    std::vector<Observation> observations;
-    for (int k = 0; k < 300; ++k) {
-      Observation obs;
-      obs.radar_a = k % layout.radar_count;
-      obs.radar_b = (obs.radar_a + 1 + k / layout.radar_count % (layout.radar_count - 1)) %
-                    layout.radar_count;
-      for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 4; ++c) {
-          // Columns of very different size, as in SI units.
-          const double unit = c == 1 ? 1e5 : (c == 0 ? 1.0 : 1e4);
-          obs.h_a(r, c) = unit * n01(rng);
-          obs.h_b(r, c) = unit * n01(rng);
-        }
-      }
-      obs.z_m.setZero();
-      Eigen::Matrix3d l = Eigen::Matrix3d::Random();
-      obs.weight = 1e-4 * (l * l.transpose() + 0.1 * Eigen::Matrix3d::Identity());
-      observations.push_back(obs);
-    }
-    for (DegKind kind : {DegKind::kRaw, DegKind::kScaled}) {
-      const PruneResult fast = prune_observations(observations, layout, kind);
-      const PruneResult plain = prune_observations_plain(observations, layout, kind);
-      EXPECT_EQ(fast.kept, plain.kept) << "trial " << trial << " " << to_string(kind);
-    }
-  }
-  // And the hand-built set of steps a-d.
-  const BiasLayout layout{2, false};
-  std::vector<Observation> observations;
-  for (int c = 0; c < 6; ++c) observations.push_back(unit_observation(c, 1.0));
-  observations.push_back(unit_observation(0, 10.0));
-  EXPECT_EQ(prune_observations(observations, layout, DegKind::kRaw).kept,
-            prune_observations_plain(observations, layout, DegKind::kRaw).kept);
-}
-
 // Random observations of `radars` radars, columns of very different size as
 // in SI units (drb, drg, da, de).
 std::vector<Observation> random_observations(const BiasLayout& layout, int count,
@@ -278,6 +239,26 @@ std::vector<Observation> random_observations(const BiasLayout& layout, int count
     observations.push_back(obs);
   }
   return observations;
+}
+
+TEST(FastPruning, HandBuiltAndRandomSetsMatchThePlainPass) {
+  std::mt19937_64 rng(17);
+  for (int trial = 0; trial < 20; ++trial) {
+    const BiasLayout layout{2 + trial % 3, trial % 2 == 1};
+    const std::vector<Observation> observations = random_observations(layout, 300, rng);
+    for (DegKind kind : {DegKind::kRaw, DegKind::kScaled}) {
+      const PruneResult fast = prune_observations(observations, layout, kind);
+      const PruneResult plain = prune_observations_plain(observations, layout, kind);
+      EXPECT_EQ(fast.kept, plain.kept) << "trial " << trial << " " << to_string(kind);
+    }
+  }
+  // And the hand-built set of steps a-d.
+  const BiasLayout layout{2, false};
+  std::vector<Observation> observations;
+  for (int c = 0; c < 6; ++c) observations.push_back(unit_observation(c, 1.0));
+  observations.push_back(unit_observation(0, 10.0));
+  EXPECT_EQ(prune_observations(observations, layout, DegKind::kRaw).kept,
+            prune_observations_plain(observations, layout, DegKind::kRaw).kept);
 }
 
 class FirstOrderPruning : public ::testing::TestWithParam<DegKind> {};

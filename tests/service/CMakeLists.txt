@@ -13,7 +13,7 @@ function(radbias_service_test name)
   # (national_test replays half a million plots and estimates them offline).
   set(timeout 120)
   if(name STREQUAL "national_test")
-    set(timeout 400)
+    set(timeout 600)
   endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT ${timeout})

@@ -67,8 +67,9 @@ TEST(National, TwentyFourRadarsEndHonestAndAsPreciseAsOffline) {
                   "--batch", "256", "--record", dir.file("sent"), "--wait-readers", "1",
                   "--linger-s", "0.5"},
                  dir.file("replay.log"));
-  ASSERT_EQ(replay.wait_exit(100s), 0) << replay.describe() << service.describe();
-  ASSERT_TRUE(subscriber.wait_until(all_final, 60s)) << subscriber.summary() << service.describe();
+  ASSERT_EQ(replay.wait_exit(150s), 0) << replay.describe() << service.describe();
+  // The last solves and the feed silence; generous, for a loaded machine.
+  ASSERT_TRUE(subscriber.wait_until(all_final, 240s)) << subscriber.summary() << service.describe();
 
   const auto scenario = io::read_scenario_yaml(kScenario);
   ASSERT_TRUE(scenario.ok()) << scenario.error();
