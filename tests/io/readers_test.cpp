@@ -408,6 +408,17 @@ void expect_same_radar(const Radar& actual, const Radar& expected) {
   EXPECT_TRUE(same_bits(actual.scan_period_s, expected.scan_period_s));
 }
 
+TEST_F(SitesYamlTest, APlotsCsvPassedAsSitesIsNamedInAShortMessage) {
+  std::string csv = "time_s,radar_id,target_id,range_m,elevation_rad,azimuth_rad\n";
+  for (int k = 0; k < 2000; ++k) csv += "0.5,1,101,150000.0,0.02,1.5\n";
+  const Result<std::vector<Radar>> read = read_sites_yaml(write("plots.csv", csv));
+  ASSERT_FALSE(read.ok());
+  EXPECT_NE(read.error().find("expected a mapping with a 'radars' list"), std::string::npos)
+      << read.error();
+  EXPECT_NE(read.error().find("time_s,radar_id"), std::string::npos) << read.error();
+  EXPECT_LT(read.error().size(), 300u) << read.error();
+}
+
 TEST_F(SitesYamlTest, RoundTripIsBitIdentical) {
   // rad_to_deg(deg_to_rad(45.4)) is 45.39999999999999, (16.7) 16.699999999999996.
   std::vector<Radar> radars = {make_radar(1, 45.4, 16.7), make_radar(258, -90.0, -180.0),

@@ -39,7 +39,12 @@ std::string kind_of(const YAML::Node& node) {
   if (node.IsNull()) return "nothing";
   if (node.IsSequence()) return "a list";
   if (node.IsMap()) return "a mapping";
-  return "'" + node.Scalar() + "'";
+  // A long scalar is a file of something else (a CSV passed as sites): its
+  // beginning says which, the rest would bury the message.
+  constexpr std::size_t kMaxShown = 60;
+  const std::string& text = node.Scalar();
+  if (text.size() > kMaxShown) return "'" + text.substr(0, kMaxShown) + "...'";
+  return "'" + text + "'";
 }
 
 // A number read from a scalar, or the reason it is not one. from_chars keeps
