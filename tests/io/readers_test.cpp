@@ -263,6 +263,14 @@ TEST_F(PlotsCsvTest, BadHeadersFailAtLineOne) {
     const std::string file_path = write("plots.csv", header + "\n1.0,1,1,1000,0,0\n");
     EXPECT_TRUE(fails_at(read_plots_csv(file_path, {}), file_path, 1, "expected the header"));
   }
+  // The message names the first column that differs.
+  const std::string renamed =
+      write("plots.csv", "time_s,radar,target_id,range_m,elevation_rad,azimuth_rad\n");
+  EXPECT_TRUE(fails_at(read_plots_csv(renamed, {}), renamed, 1,
+                       "column 2 is 'radar', expected 'radar_id'"));
+  const std::string short_header = write("plots.csv", "time_s,radar_id,target_id,range_m\n");
+  EXPECT_TRUE(fails_at(read_plots_csv(short_header, {}), short_header, 1,
+                       "column 5 is missing, expected 'elevation_rad'"));
 }
 
 struct BadRow {

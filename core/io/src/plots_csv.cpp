@@ -178,6 +178,26 @@ bool is_header(std::string_view line) {
   return line.size() == kHeader.size() || line[kHeader.size()] == ',';
 }
 
+// Which column of a header that is not ours differs first, for the message:
+// "column 2 is 'radar', expected 'radar_id'".
+std::string first_difference(std::string_view line) {
+  std::string_view expected = kHeader;
+  for (int column = 1;; ++column) {
+    const std::size_t e = expected.find(',');
+    const std::size_t g = line.find(',');
+    const std::string_view want = expected.substr(0, e);
+    const std::string_view got = trim(line.substr(0, g));
+    if (got != want) {
+      return "column " + std::to_string(column) + " is " +
+             (got.empty() ? std::string("missing") : "'" + quoted(got) + "'") + ", expected '" +
+             std::string(want) + "'";
+    }
+    if (e == std::string_view::npos) return "the header differs";
+    expected.remove_prefix(e + 1);
+    line = g == std::string_view::npos ? std::string_view() : line.substr(g + 1);
+  }
+}
+
 // Whether the column after the required ones is altitude_m (other columns
 // may follow the required ones and are not read).
 bool has_altitude_column(std::string_view header) {
@@ -246,8 +266,8 @@ Result<std::vector<Plot>> parse_plots_csv(std::string_view contents, const std::
       // Spreadsheet exports often start with a UTF-8 byte order mark.
       if (line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
       if (!is_header(line)) {
-        return R::failure(where() + "expected the header '" + std::string(kHeader) + "' (got '" +
-                          quoted(line) + "')");
+        return R::failure(where() + "expected the header '" + std::string(kHeader) + "': " +
+                          first_difference(line));
       }
       have_header = true;
       has_altitude = has_altitude_column(line);
