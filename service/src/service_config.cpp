@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "radbias/io/sites_yaml.h"
+#include "radbias/io/yaml_keys.h"
 
 namespace radbias::service {
 namespace {
@@ -105,9 +106,8 @@ class ConfigParser {
 
   void reject_unknown_keys(const YAML::Node& map, const std::set<std::string>& known,
                            const std::string& context) const {
-    for (const auto& entry : map) {
-      const std::string key = entry.first.Scalar();
-      if (known.count(key) == 0) fail(entry.first, context + "unknown key '" + key + "'");
+    if (const auto problem = io::check_keys(map, known)) {
+      fail(problem->key, context + problem->message);
     }
   }
 

@@ -151,6 +151,8 @@ TEST_F(ServiceConfigTest, BadFilesNameTheFileTheLineAndTheReason) {
                "min_deg must be a finite number");
   expect_error(read_service_config(write("d.yaml", "log_level: loud\n")), "d.yaml:1",
                "log_level must be one of");
+  expect_error(read_service_config(write("k.yaml", "domain_id: 1\nlog_level: info\ndomain_id: 2\n")),
+               "k.yaml:3", "key 'domain_id' given twice (first on line 1)");
   expect_error(read_service_config(write("m.yaml", "estimator:\n  method: iterated\n")),
                "m.yaml:2", "estimator.method must be ml or wls");
   expect_error(read_service_config(write("p.yaml", "estimator:\n  prune: true\n")), "p.yaml",

@@ -19,6 +19,7 @@
 
 #include "radbias/geodesy.h"
 #include "radbias/io/sites_yaml.h"
+#include "radbias/io/yaml_keys.h"
 
 namespace radbias::io {
 namespace {
@@ -108,10 +109,7 @@ class ScenarioParser {
   // default.
   void reject_unknown_keys(const YAML::Node& map, const std::set<std::string>& known,
                            const std::string& context) const {
-    for (const auto& entry : map) {
-      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
-      if (!known.contains(key)) fail(entry.first, context + "unknown key '" + key + "'");
-    }
+    if (const auto problem = check_keys(map, known)) fail(problem->key, context + problem->message);
   }
 
   // A finite number; `what` names it in messages ("target 101: speed_mps").
