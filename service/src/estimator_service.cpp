@@ -417,7 +417,16 @@ void EstimatorService::restore_snapshot() {
   const std::string& path = config_.snapshot_file;
   std::error_code error;
   if (path.empty() || !std::filesystem::exists(path, error)) {
-    if (!path.empty()) log_->info("no snapshot {} yet: starting afresh", path);
+    if (path.empty()) return;
+    const std::filesystem::path directory = std::filesystem::path(path).parent_path();
+    if (!directory.empty() && !std::filesystem::is_directory(directory, error)) {
+      log_->warn(
+          "no directory {} for the snapshot {}: no snapshot will be written until it exists "
+          "(the systemd unit makes it; or set persistence.file)",
+          directory.string(), path);
+    } else {
+      log_->info("no snapshot {} yet: starting afresh", path);
+    }
     return;
   }
   auto snapshot = io::read_snapshot_file(path);
@@ -485,11 +494,19 @@ void EstimatorService::write_snapshots() {
     const std::string bytes = io::encode_snapshot(*snapshot);
     const auto written = io::write_snapshot_file(config_.snapshot_file, bytes);
     const double ms = 1e3 * seconds_between(start, Clock::now());
+    // A failure is logged when it starts or changes, and its end once: a
+    // missing directory must not fill the log every period.
     if (!written) {
-      log_->error("snapshot not written: {}", written.error());
+      if (written.error() != failed_snapshot_) {
+        log_->error("snapshot not written: {} (logged again when this changes)", written.error());
+        failed_snapshot_ = written.error();
+      }
     } else {
-      log_->debug("snapshot {} written: {} observations, {} bytes, {:.1f} ms",
-                  config_.snapshot_file, snapshot->estimator.observations.size(), bytes.size(), ms);
+      if (!failed_snapshot_.empty()) log_->info("snapshots written again to {}", config_.snapshot_file);
+      failed_snapshot_.clear();
+      log_->debug("snapshot {} written: {} observations, {} window plots, {} bytes, {:.1f} ms",
+                  config_.snapshot_file, snapshot->estimator.observations.size(),
+                  snapshot->estimator.window_plots.size(), bytes.size(), ms);
     }
   }
 }

@@ -158,6 +158,8 @@ class EstimatorService {
   std::condition_variable snapshot_ready_;
   std::optional<io::ServiceSnapshot> pending_snapshot_;
   bool snapshots_done_ = false;
+  // The last write failure logged (the snapshot thread's own; empty: none).
+  std::string failed_snapshot_;
   std::thread snapshot_thread_;
 };
 
