@@ -340,9 +340,10 @@ def run_summary(all_runs):
         extra = "" if methods == ["wls", "iterated", "ml"] else " --methods " + ",".join(methods)
         if all(result["set"] == "all" for result in mc["results"]):
             extra += " --no-prune"
-        lines.append("* `radbias montecarlo --scenario %s --runs %d --deg %s%s`: %d threads, "
+        lines.append("* `radbias montecarlo --scenario %s --runs %d --deg %s%s`: %d thread%s, "
                      "%.0f s" % (mc["scenario_file"], mc["runs"], mc["deg_kind"], extra,
-                                 mc["threads"], mc["wall_time_s"]))
+                                 mc["threads"], "" if mc["threads"] == 1 else "s",
+                                 mc["wall_time_s"]))
     return "Monte-Carlo runs behind this page (wall time on this machine):\n\n" + "\n".join(lines)
 
 
