@@ -10,7 +10,9 @@ Result<BiasBound> cramer_rao_bound(const Scenario& scenario,
                                    const std::vector<SimulatedPlot>& plots,
                                    const EstimatorOptions& options) {
   const std::vector<Radar> radars = scenario_radars(scenario);
-  const BiasLayout layout{static_cast<int>(radars.size()), options.estimate_elevation};
+  const auto made = make_layout(radars, options);
+  if (!made) return Result<BiasBound>::failure(made.error());
+  const BiasLayout layout = *made;
   std::vector<RadarModel> models(radars.begin(), radars.end());
   std::unordered_map<std::uint16_t, int> index_of;
   for (int i = 0; i < layout.radar_count; ++i) index_of.emplace(radars[i].id, i);
@@ -18,12 +20,7 @@ Result<BiasBound> cramer_rao_bound(const Scenario& scenario,
   // Noise-free plots: the true measurement under the true bias, at the
   // simulated times; the information is evaluated at the true biases.
   Eigen::VectorXd truth = Eigen::VectorXd::Zero(layout.size());
-  for (int i = 0; i < layout.radar_count; ++i) {
-    const RadarBias& b = scenario.radars[i].bias;
-    const int o = layout.offset(i);
-    truth.segment(o, 3) << b.range_offset_m, b.range_gain, b.azimuth_offset_rad;
-    if (layout.estimate_elevation) truth(o + 3) = b.elevation_offset_rad;
-  }
+  for (int i = 0; i < layout.radar_count; ++i) layout.set_bias(scenario.radars[i].bias, i, &truth);
   std::vector<IndexedPlot> noise_free;
   for (const SimulatedPlot& p : plots) {
     const int i = index_of.at(p.plot.radar_id);
@@ -39,13 +36,22 @@ Result<BiasBound> cramer_rao_bound(const Scenario& scenario,
   BiasBound bound;
   // S^-1 itself: the chi-square of noise-free plots says nothing about noise.
   bound.covariance = information->covariance / std::max(1.0, information->chi_square_normalised);
+  // The truth and the bound against the estimate's time reference.
+  if (layout.estimate_time && !options.time_reference) {
+    refer_time_offsets_to_mean(layout, &truth, &bound.covariance);
+  } else if (layout.estimate_time) {
+    const double held = layout.bias(truth, layout.time_gauge).time_offset_s;
+    for (int i = 0; i < layout.radar_count; ++i) {
+      truth(layout.offset(i) + layout.time_column()) -= held;
+    }
+  }
   const Eigen::VectorXd sd = bound.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
   for (int i = 0; i < layout.radar_count; ++i) {
-    const int o = layout.offset(i);
     RadarEstimate r;
     r.id = radars[i].id;
     r.bias = scenario.radars[i].bias;
-    r.std = {sd(o), sd(o + 1), sd(o + 2), layout.estimate_elevation ? sd(o + 3) : 0.0};
+    r.bias.time_offset_s = layout.estimate_time ? layout.bias(truth, i).time_offset_s : 0.0;
+    r.std = layout.bias(sd, i);
     bound.radars.push_back(r);
   }
   return bound;

@@ -45,11 +45,15 @@ void advise_huge_pages(void* data, std::size_t bytes) {
 
 std::vector<RadarBias> biases_of(const Eigen::VectorXd& x, const BiasLayout& layout) {
   std::vector<RadarBias> biases;
-  for (int i = 0; i < layout.radar_count; ++i) {
-    const int o = layout.offset(i);
-    biases.push_back({x(o), x(o + 1), x(o + 2), layout.estimate_elevation ? x(o + 3) : 0.0});
-  }
+  for (int i = 0; i < layout.radar_count; ++i) biases.push_back(layout.bias(x, i));
   return biases;
+}
+
+// Deg of normal equations, the held time offset left out (fix_time_gauge).
+double deg_of(const NormalEquations& normal, DegKind kind) {
+  Eigen::MatrixXd a = normal.a();
+  fix_time_gauge(normal.layout(), &a);
+  return observability(a, kind);
 }
 
 double deg_of(const std::vector<Observation>& observations, const std::vector<bool>& used,
@@ -58,7 +62,7 @@ double deg_of(const std::vector<Observation>& observations, const std::vector<bo
   for (std::size_t k = 0; k < observations.size(); ++k) {
     if (used.empty() || used[k]) normal.add(observations[k]);
   }
-  return observability(normal.a(), kind);
+  return deg_of(normal, kind);
 }
 
 // What the ml method takes from the observations: their normal equations
@@ -187,6 +191,48 @@ bool step_is_negligible(const Eigen::VectorXd& step, const Eigen::MatrixXd& cova
 
 }  // namespace
 
+Result<BiasLayout> make_layout(const std::vector<Radar>& radars, const EstimatorOptions& options) {
+  BiasLayout layout{static_cast<int>(radars.size()), options.estimate_elevation,
+                    options.estimate_time, 0};
+  for (const Radar& radar : radars) {
+    if (options.estimate_elevation && radar.is_2d()) {
+      return Result<BiasLayout>::failure("radar " + std::to_string(radar.id) +
+                                         " is 2D (no sigma_elevation_rad): it has no elevation "
+                                         "offset to estimate");
+    }
+  }
+  if (options.estimate_time && options.time_reference) {
+    const auto it = std::find_if(radars.begin(), radars.end(), [&](const Radar& radar) {
+      return radar.id == *options.time_reference;
+    });
+    if (it == radars.end()) {
+      return Result<BiasLayout>::failure("the time reference radar " +
+                                         std::to_string(*options.time_reference) +
+                                         " is not among the sites");
+    }
+    layout.time_gauge = static_cast<int>(it - radars.begin());
+  }
+  return layout;
+}
+
+void refer_time_offsets_to_mean(const BiasLayout& layout, Eigen::VectorXd* x,
+                                Eigen::MatrixXd* covariance) {
+  if (!layout.estimate_time || layout.radar_count == 0) return;
+  // L = I - (1/n) sum_i e_t(i) sum_j e_t(j)^T on the time components.
+  const int p = layout.size();
+  Eigen::MatrixXd l = Eigen::MatrixXd::Identity(p, p);
+  const double share = 1.0 / layout.radar_count;
+  for (int i = 0; i < layout.radar_count; ++i) {
+    for (int j = 0; j < layout.radar_count; ++j) {
+      l(layout.offset(i) + layout.time_column(), layout.offset(j) + layout.time_column()) -= share;
+    }
+  }
+  *x = l * *x;
+  if (covariance != nullptr && covariance->rows() == p) {
+    *covariance = l * *covariance * l.transpose();
+  }
+}
+
 std::string to_string(EstimationMethod method) {
   switch (method) {
     case EstimationMethod::kWls:
@@ -227,14 +273,29 @@ Result<std::vector<Observation>> form_observations(
       plots.size() * std::min<std::size_t>(2, radars.empty() ? 0 : radars.size() - 1);
   observations.reserve(std::min(bound, kMaxReservedObservations));
   advise_huge_pages(observations.data(), observations.capacity() * sizeof(Observation));
-  for (std::size_t k = 0; k < plots.size(); ++k) {
-    const Plot& plot = plots[k];
-    const auto it = index_of.find(plot.radar_id);
-    if (it == index_of.end()) {
+  // Time offsets in the correction move each radar's plots apart in time:
+  // they are fed in the order of their corrected times, as the synchroniser
+  // needs (a plot pairs with tracks whose last plot is not later).
+  std::vector<std::size_t> order(plots.size());
+  for (std::size_t k = 0; k < plots.size(); ++k) order[k] = k;
+  const bool retimed = std::any_of(correction.begin(), correction.end(),
+                                   [](const RadarBias& b) { return b.time_offset_s != 0.0; });
+  for (const Plot& plot : plots) {
+    if (index_of.count(plot.radar_id) == 0) {
       return Result<std::vector<Observation>>::failure("plot of unknown radar " +
                                                        std::to_string(plot.radar_id));
     }
-    synchroniser.add_plot(it->second, plot, &observations, static_cast<int>(k));
+  }
+  if (retimed) {
+    auto corrected_s = [&](std::size_t k) {
+      return correct_time(plots[k].time_s, correction[index_of.at(plots[k].radar_id)]);
+    };
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return corrected_s(a) < corrected_s(b); });
+  }
+  for (const std::size_t k : order) {
+    synchroniser.add_plot(index_of.at(plots[k].radar_id), plots[k], &observations,
+                          static_cast<int>(k));
   }
   synchroniser.flush(&observations);
   if (counters != nullptr) *counters = synchroniser.counters();
@@ -243,9 +304,19 @@ Result<std::vector<Observation>> form_observations(
 
 namespace {
 
-// The per-radar estimates and standard deviations from the solution.
-void finish(const std::vector<Radar>& radars, const BiasLayout& layout, Estimate* estimate) {
+// The per-radar estimates and standard deviations from the solution, the
+// time offsets against the reference asked for.
+void finish(const std::vector<Radar>& radars, const BiasLayout& layout,
+            const EstimatorOptions& options, Estimate* estimate) {
   estimate->observations_used = estimate->solution.observations;
+  if (layout.estimate_time) {
+    if (options.time_reference) {
+      estimate->time_reference = std::to_string(*options.time_reference);
+    } else {
+      estimate->time_reference = "mean";
+      refer_time_offsets_to_mean(layout, &estimate->solution.x, &estimate->solution.covariance);
+    }
+  }
 
   const Eigen::VectorXd& x = estimate->solution.x;
   const Eigen::VectorXd sd = estimate->solution.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
@@ -282,7 +353,7 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
     estimate.sync = summary.sync;
     estimate.observations_total = summary.normal.count();
     if (summary.normal.count() > 0) {
-      estimate.deg_all = observability(summary.normal.a(), options.deg_kind);
+      estimate.deg_all = deg_of(summary.normal, options.deg_kind);
       estimate.deg = estimate.deg_all;
     }
   } else {
@@ -308,7 +379,9 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
   s.observations = summary.normal.count();
   std::tie(s.cluster_bucket_s, s.clusters) =
       clusters_of(plots, summary.plot_observed, p, options.wls);
-  const auto x0 = solve_normal_equations(summary.normal.a(), summary.normal.b());
+  Eigen::MatrixXd a0 = summary.normal.a();
+  fix_time_gauge(layout, &a0);
+  const auto x0 = solve_normal_equations(a0, summary.normal.b());
   if (!x0) {
     return Result<Estimate>::failure(
         "the normal matrix of " + std::to_string(s.observations) +
@@ -345,22 +418,22 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
 
 Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
                                  const EstimatorOptions& options) {
-  const BiasLayout layout{static_cast<int>(radars.size()), options.estimate_elevation};
-  for (const Radar& radar : radars) {
-    if (options.estimate_elevation && radar.is_2d()) {
-      return Result<Estimate>::failure("radar " + std::to_string(radar.id) +
-                                       " is 2D (no sigma_elevation_rad): it has no elevation "
-                                       "offset to estimate");
-    }
+  const auto made = make_layout(radars, options);
+  if (!made) return Result<Estimate>::failure(made.error());
+  const BiasLayout layout = *made;
+  if (options.estimate_time && options.prune) {
+    return Result<Estimate>::failure(
+        "pruning does not take time offsets yet: estimate time offsets without --prune");
   }
   Estimate estimate;
   estimate.method = options.method;
   estimate.deg_kind = options.deg_kind;
   estimate.estimate_elevation = options.estimate_elevation;
+  estimate.estimate_time = options.estimate_time;
   estimate.pruned = options.prune;
   if (options.method == EstimationMethod::kMl) {
     auto ml = estimate_ml(radars, plots, layout, options, std::move(estimate));
-    if (ml) finish(radars, layout, &*ml);
+    if (ml) finish(radars, layout, options, &*ml);
     return ml;
   }
 
@@ -422,7 +495,7 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
     }
     estimate.solution.x = x;
   }
-  finish(radars, layout, &estimate);
+  finish(radars, layout, options, &estimate);
   return estimate;
 }
 

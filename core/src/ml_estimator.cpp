@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "ml_segment.h"
+#include "radbias/normal_equations.h"
 #include "radbias/solver.h"
 
 namespace radbias {
@@ -21,11 +22,6 @@ constexpr int kMinPlotsPerBasis = 2;
 
 // Below this many segments per thread, threads cost more than they save.
 constexpr int kMinSegmentsPerThread = 16;
-
-RadarBias bias_of(const Eigen::VectorXd& x, const BiasLayout& layout, int radar_index) {
-  const int o = layout.offset(radar_index);
-  return {x(o), x(o + 1), x(o + 2), layout.estimate_elevation ? x(o + 3) : 0.0};
-}
 
 bool positive_definite(const Eigen::LDLT<Eigen::MatrixXd>& ldlt) {
   return ldlt.info() == Eigen::Success && (ldlt.vectorD().array() > 0.0).all();
@@ -86,11 +82,16 @@ bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& lay
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
   for (const IndexedPlot* p : segment->plots) {
     const RadarModel& radar = radars[p->radar_index];
-    const Polar corrected = remove_bias(p->plot.measurement, bias_of(x, layout, p->radar_index));
+    const Polar corrected = remove_bias(p->plot.measurement, layout.bias(x, p->radar_index));
     const Eigen::Vector3d position = radar.position_ecef(corrected);
     const Eigen::Matrix3d weight = radar.position_covariance(corrected).inverse();
     std::array<double, 4> w{};
-    const int first = segment->spline.evaluate(p->plot.time_s, &w);
+    std::array<double, 4> dw{};
+    const int first =
+        layout.estimate_time
+            ? segment->spline.evaluate(correct_time(p->plot.time_s, layout.bias(x, p->radar_index)),
+                                       &w, &dw)
+            : segment->spline.evaluate(p->plot.time_s, &w);
     for (int a = 0; a < 4; ++a) {
       rhs.segment<3>(3 * (first + a)) += w[a] * weight * position;
       for (int b = 0; b < 4; ++b) {
@@ -112,9 +113,9 @@ bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
   const int p = q * k;
   // The compact block of each radar index of the segment.
   auto local = [&](int radar_index) {
-    return q * static_cast<int>(std::lower_bound(segment->radars.begin(), segment->radars.end(),
-                                                 radar_index) -
-                                segment->radars.begin());
+    return q * static_cast<int>(
+                   std::lower_bound(segment->radars.begin(), segment->radars.end(), radar_index) -
+                   segment->radars.begin());
   };
   const int n = segment->nuisance_count();
   const int offset_index = 3 * segment->spline.basis_count();  // if altitude_offset
@@ -129,20 +130,28 @@ bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
     const int i = plot->radar_index;
     const int oi = local(i);
     const RadarModel& radar = radars[i];
-    const RadarBias bias = bias_of(x, layout, i);
+    const RadarBias bias = layout.bias(x, i);
     std::array<double, 4> w{};
-    const int first = segment->spline.evaluate(plot->plot.time_s, &w);
+    std::array<double, 4> dw{};
+    // The plot shows the trajectory at its true time: reported less dt.
+    const int first = layout.estimate_time
+                          ? segment->spline.evaluate(correct_time(plot->plot.time_s, bias), &w, &dw)
+                          : segment->spline.evaluate(plot->plot.time_s, &w);
     Eigen::Vector3d s = Eigen::Vector3d::Zero();
-    for (int a = 0; a < 4; ++a) s += w[a] * segment->coefficients.segment<3>(3 * (first + a));
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+    for (int a = 0; a < 4; ++a) {
+      s += w[a] * segment->coefficients.segment<3>(3 * (first + a));
+      velocity += dw[a] * segment->coefficients.segment<3>(3 * (first + a));
+    }
     const Polar truth = radar.measure(s);
     const Polar predicted = apply_bias(truth, bias);
     const Polar& m = plot->plot.measurement;
     // A 2D radar's middle component is the height: reported minus
     // ellipsoidal minus the segment's altitude offset.
     const bool is_2d = radar.is_2d();
-    const double middle = is_2d ? m.altitude_m - predicted.altitude_m -
-                                      segment->coefficients(offset_index)
-                                : m.elevation_rad - predicted.elevation_rad;
+    const double middle =
+        is_2d ? m.altitude_m - predicted.altitude_m - segment->coefficients(offset_index)
+              : m.elevation_rad - predicted.elevation_rad;
     const Eigen::Vector3d v(m.range_m - predicted.range_m, middle,
                             wrap_difference(m.azimuth_rad - predicted.azimuth_rad));
     Eigen::Matrix3d j;
@@ -151,7 +160,15 @@ bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
     // row scaled by the range gain.
     Eigen::Matrix3d d = j.inverse();
     d.row(0) *= 1.0 + bias.range_gain;
-    const Eigen::Matrix<double, 3, Eigen::Dynamic> g = radar.bias_jacobian(truth).leftCols(q);
+    Eigen::Matrix<double, 3, Eigen::Dynamic> g(3, q);
+    g.leftCols(std::min(q, 4)) = radar.bias_jacobian(truth).leftCols(std::min(q, 4));
+    if (layout.estimate_time) {
+      // A later true time moves the predicted measurement along the
+      // trajectory: d(predicted)/d(dt) = -d(predicted)/d(position) v. The
+      // held radar's column stays zero (BiasLayout).
+      g.col(layout.time_column()) =
+          i == layout.time_gauge ? Eigen::Vector3d::Zero() : Eigen::Vector3d(-(d * velocity));
+    }
     const Eigen::Vector3d weight = radar.noise_covariance().diagonal().cwiseInverse();
     const Eigen::Matrix3d dtw = d.transpose() * weight.asDiagonal();
     const Eigen::Matrix3d dtwd = dtw * d;
@@ -264,13 +281,13 @@ Result<BiasSystem> accumulate(const std::vector<RadarModel>& radars, const BiasL
     if (!determined[k]) {
       return Result<BiasSystem>::failure("a target's trajectory is not determined by its plots");
     }
-    ml::scatter_add(systems[k], (*segments)[k].radars, layout, &system.information,
-                    &system.score);
+    ml::scatter_add(systems[k], (*segments)[k].radars, layout, &system.information, &system.score);
     system.chi_square += systems[k].chi_square;
     system.plots += systems[k].plots;
     system.nuisance += (*segments)[k].nuisance_count();
   }
   system.information = 0.5 * (system.information + system.information.transpose()).eval();
+  fix_time_gauge(layout, &system.information);
   return system;
 }
 
@@ -283,9 +300,10 @@ MlSolution make_solution(const BiasSystem& system, const Eigen::VectorXd& x,
   solution.segments = segments;
   solution.nuisance_parameters = system.nuisance;
   solution.chi_square = system.chi_square;
-  const int dof = 3 * system.plots - layout.size() - system.nuisance;
+  const int dof = 3 * system.plots - layout.free_parameters() - system.nuisance;
   solution.chi_square_normalised = dof > 0 ? system.chi_square / dof : 0.0;
   solution.covariance = inverse * std::max(1.0, solution.chi_square_normalised);
+  clear_time_gauge(layout, &solution.covariance);
   return solution;
 }
 

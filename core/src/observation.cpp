@@ -18,11 +18,36 @@ Eigen::MatrixXd Observation::dense_h(const BiasLayout& layout) const {
   return h;
 }
 
+RadarBias BiasLayout::bias(const Eigen::VectorXd& x, int radar_index) const {
+  const int o = offset(radar_index);
+  RadarBias b{x(o), x(o + 1), x(o + 2)};
+  if (estimate_elevation) b.elevation_offset_rad = x(o + 3);
+  if (estimate_time) b.time_offset_s = x(o + time_column());
+  return b;
+}
+
+void BiasLayout::set_bias(const RadarBias& b, int radar_index, Eigen::VectorXd* x) const {
+  const int o = offset(radar_index);
+  x->segment<3>(o) << b.range_offset_m, b.range_gain, b.azimuth_offset_rad;
+  if (estimate_elevation) (*x)(o + 3) = b.elevation_offset_rad;
+  if (estimate_time) (*x)(o + time_column()) = b.time_offset_s;
+}
+
+void set_time_columns(const BiasLayout& layout, const Eigen::Vector3d& velocity_mps,
+                      Observation* obs) {
+  if (!layout.estimate_time) return;
+  const int t = layout.time_column();
+  const Eigen::Vector3d column = -velocity_mps;
+  obs->h_a.col(t) = obs->radar_a == layout.time_gauge ? Eigen::Vector3d::Zero() : column;
+  obs->h_b.col(t) = obs->radar_b == layout.time_gauge ? Eigen::Vector3d::Zero() : column;
+}
+
 MeasuredSide measured_side(const RadarModel& radar, const Polar& m, double gain) {
   MeasuredSide side;
   Eigen::Matrix3d j;
   side.position_m = radar.position_ecef(m, &j);
-  side.h = j * radar.bias_jacobian(m, gain);
+  side.h.leftCols<4>() = j * radar.bias_jacobian(m, gain);
+  side.h.col(4).setZero();
   side.covariance_m2 = j * radar.noise_covariance() * j.transpose();
   if (radar.is_2d()) side.altitude_column = j.col(1);
   return side;
@@ -43,7 +68,8 @@ Observation combine(const MeasuredSide& a, int index_a, const RadarModel& radar_
   obs.time_s = time_s;
   obs.z_m = a.position_m - b_ecef_m;
   obs.h_a = a.h;
-  obs.h_b = j_b * radar_b.bias_jacobian(Polar{range_b_m, 0.0, 0.0}, gain_b);
+  obs.h_b.leftCols<4>() = j_b * radar_b.bias_jacobian(Polar{range_b_m, 0.0, 0.0}, gain_b);
+  obs.h_b.col(4).setZero();
   obs.altitude_column = a.altitude_column - b_altitude_column;
   // Q_k = (J_a Sigma_a J_a^T + cov_b)^-1: a 3x3 SPD weight, not the estimate.
   const Eigen::Matrix3d covariance = a.covariance_m2 + b_covariance_m2;

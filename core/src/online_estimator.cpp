@@ -108,6 +108,11 @@ Result<bool> check_options(const OnlineEstimatorOptions& options) {
         "method: the online estimator runs ml or wls (iterated re-synchronises every plot at "
         "every step)");
   }
+  if (options.estimator.estimate_time) {
+    return fail(
+        "time offsets: the online estimator does not estimate them yet (radbias estimate "
+        "--time-offset does, offline)");
+  }
   if (options.estimator.method == EstimationMethod::kMl && options.estimator.prune) {
     return fail(
         "prune: the pruning pass chooses among wls's observations; ml weighs every plot by its "

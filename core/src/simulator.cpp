@@ -384,7 +384,8 @@ std::vector<SimulatedPlot> simulate(const Scenario& scenario, std::uint64_t seed
         }
         SimulatedPlot simulated;
         simulated.truth = truth;
-        simulated.plot.time_s = time_s;
+        // Stamped by the radar's clock: true time plus its time offset.
+        simulated.plot.time_s = time_s + bias_at(radar, time_s).time_offset_s;
         simulated.plot.radar_id = radar.radar.id;
         simulated.plot.target_id = target.id;
         // Draws in the order range, elevation (a 2D radar: altitude),
@@ -418,7 +419,8 @@ RadarBias bias_at(const SimulatedRadar& radar, double time_s) {
   const RadarBias& d = radar.drift_per_hour;
   return {b.range_offset_m + d.range_offset_m * hours, b.range_gain + d.range_gain * hours,
           b.azimuth_offset_rad + d.azimuth_offset_rad * hours,
-          b.elevation_offset_rad + d.elevation_offset_rad * hours};
+          b.elevation_offset_rad + d.elevation_offset_rad * hours,
+          b.time_offset_s + d.time_offset_s * hours};
 }
 
 std::vector<Radar> scenario_radars(const Scenario& scenario) {

@@ -198,6 +198,7 @@ Result<WlsSolution> solve_wls_sized(std::span<const Observation> observations,
       ++altitude_offsets;
     }
   }
+  fix_time_gauge(layout, &a);
   solution.observations = count;
   solution.normal = a;
   const EquilibratedLdlt<Matrix> ldlt(a);
@@ -252,7 +253,7 @@ Result<WlsSolution> solve_wls_sized(std::span<const Observation> observations,
       score[c] += rest.u * rest.offset(x);
     }
   }
-  const int dof = 3 * solution.observations - p - altitude_offsets;
+  const int dof = 3 * solution.observations - layout.free_parameters() - altitude_offsets;
   solution.chi_square_normalised = dof > 0 ? solution.chi_square / dof : 0.0;
   solution.clusters = static_cast<int>(information.size());
 
@@ -278,6 +279,8 @@ Result<WlsSolution> solve_wls_sized(std::span<const Observation> observations,
     solution.covariance = solution.inverse_normal * std::max(1.0, solution.chi_square_normalised);
     solution.covariance_kind = CovarianceKind::kInverseNormal;
   }
+  clear_time_gauge(layout, &solution.inverse_normal);
+  clear_time_gauge(layout, &solution.covariance);
   return solution;
 }
 

@@ -33,6 +33,7 @@ void Synchroniser::add_plot(int radar_index, const Plot& measured, std::vector<O
   double gain = 0.0;
   if (!correction_.empty()) {
     plot.measurement = remove_bias(measured.measurement, correction_[radar_index]);
+    plot.time_s = correct_time(measured.time_s, correction_[radar_index]);
     gain = correction_[radar_index].range_gain;
   }
   const RadarModel& radar = radars_[radar_index];
@@ -61,6 +62,7 @@ void Synchroniser::add_plot(int radar_index, const Plot& measured, std::vector<O
         side, radar_index, radars_[other], other, prediction.position_ecef_m,
         prediction.covariance_m2, plot.target_id, t, other_gain, prediction.altitude_column));
     track.pending.back().plot_index = plot_index;
+    set_time_columns(layout_, prediction.velocity_ecef_mps, &track.pending.back());
     paired = true;
   }
   if (paired) ++counters_.plots_paired;

@@ -123,6 +123,7 @@ TrackPrediction ConstantVelocityTrack::predict(double time_s) const {
                              covariance_.topLeftCorner<3, 3>() + dt_s * (b + b.transpose()) +
                                  (dt_s * dt_s) * covariance_.bottomRightCorner<3, 3>()};
   prediction.covariance_m2.diagonal().array() += acceleration_psd_m2ps3_ * t * t * t / 3.0;
+  prediction.velocity_ecef_mps = state_.tail<3>();
   if (altitude_sensitive_) {
     prediction.altitude_column = altitude_state_.head<3>() + dt_s * altitude_state_.tail<3>();
   }

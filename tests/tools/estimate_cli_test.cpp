@@ -180,4 +180,51 @@ TEST(SimulateCli, WritesTheThreeFilesThatEstimateReads) {
   fs::remove_all(out);
 }
 
+TEST(SimulateCli, ClocksThatAreOffComeOutOfEstimateAgainstTheReferenceAsked) {
+  const fs::path out = fs::temp_directory_path() / "radbias_simulate_clocks_cli";
+  fs::remove_all(out);
+  const CommandResult sim =
+      run_radbias("simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
+                  "/scenarios/three-radar-clocks.yaml --seed 2 --out " + out.string());
+  ASSERT_EQ(sim.status, 0) << sim.out;
+  // truth.json has the clock of each radar whose clock is off.
+  const auto truth = read_json((out / "truth.json").string());
+  EXPECT_DOUBLE_EQ(truth["radars"][0]["time_offset_s"].get<double>(), 0.3);
+  EXPECT_FALSE(truth["radars"][1].contains("time_offset_s"));
+  const std::string files =
+      " --sites " + (out / "sites.yaml").string() + " --plots " + (out / "plots.csv").string();
+  const CommandResult mean = run_radbias("estimate --time-offset" + files, false);
+  ASSERT_EQ(mean.status, 0) << mean.out;
+  const auto m = nlohmann::json::parse(mean.out);
+  EXPECT_EQ(m["time_reference"], "mean");
+  const double truth_about_mean[3] = {0.3 - 0.1 / 3.0, -0.1 / 3.0, -0.2 - 0.1 / 3.0};
+  for (int i = 0; i < 3; ++i) {
+    const auto& radar = m["radars"][i];
+    EXPECT_NEAR(radar["time_offset_s"].get<double>(), truth_about_mean[i],
+                3.0 * radar["std_time_offset_s"].get<double>())
+        << radar.dump();
+  }
+  const CommandResult radar3 =
+      run_radbias("estimate --time-offset --time-reference 3" + files, false);
+  ASSERT_EQ(radar3.status, 0) << radar3.out;
+  const auto r3 = nlohmann::json::parse(radar3.out);
+  EXPECT_EQ(r3["time_reference"], 3);
+  EXPECT_EQ(r3["radars"][2]["time_offset_s"], 0.0);
+  EXPECT_EQ(r3["radars"][2]["std_time_offset_s"], 0.0);
+  // Without the flag the estimate has no time keys.
+  const CommandResult plain = run_radbias("estimate" + files, false);
+  ASSERT_EQ(plain.status, 0) << plain.out;
+  EXPECT_FALSE(nlohmann::json::parse(plain.out).contains("time_reference"));
+  EXPECT_FALSE(nlohmann::json::parse(plain.out)["radars"][0].contains("time_offset_s"));
+  // A reference that is not a radar of the sites, or not a radar id.
+  const CommandResult unknown = run_radbias("estimate --time-offset --time-reference 9" + files);
+  EXPECT_NE(unknown.status, 0);
+  EXPECT_NE(unknown.out.find("time reference radar 9 is not among the sites"), std::string::npos)
+      << unknown.out;
+  const CommandResult junk = run_radbias("estimate --time-offset --time-reference first" + files);
+  EXPECT_NE(junk.status, 0);
+  EXPECT_NE(junk.out.find("--time-reference"), std::string::npos) << junk.out;
+  fs::remove_all(out);
+}
+
 }  // namespace

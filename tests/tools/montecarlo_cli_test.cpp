@@ -69,7 +69,8 @@ void expect_online_at_the_bound(const nlohmann::json& mc, int runs) {
 TEST_F(MonteCarloCli, TheServicesEstimatorIsAtTheBoundOnThePaperScenario) {
   const CommandResult r = run_radbias("montecarlo --scenario " + kScenarios +
                                           "/paper-two-radar.yaml --runs 200 --methods online "
-                                          "--no-prune --json " + path("mc.json"),
+                                          "--no-prune --json " +
+                                          path("mc.json"),
                                       false);
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("online all"), std::string::npos) << r.out;
@@ -79,10 +80,45 @@ TEST_F(MonteCarloCli, TheServicesEstimatorIsAtTheBoundOnThePaperScenario) {
 TEST_F(MonteCarloCli, TheServicesEstimatorIsAtTheBoundThroughTurns) {
   const CommandResult r = run_radbias("montecarlo --scenario " + kScenarios +
                                           "/three-radar-turning.yaml --runs 100 --methods online "
-                                          "--no-prune --json " + path("mc.json"),
+                                          "--no-prune --json " +
+                                          path("mc.json"),
                                       false);
   ASSERT_EQ(r.status, 0) << r.out;
   expect_online_at_the_bound(read_json("mc.json"), 100);
+}
+
+// Clocks that are off (three-radar-clocks.yaml): ml with --time-offset
+// over 200 runs recovers every bias, time offsets included, unbiased (mean
+// within 3 standard errors), at the bound, and reports honest sigmas (the
+// spread within 15 % of the mean reported sigma). The time offsets are
+// against the mean of the three radars, as the truth in the JSON.
+TEST_F(MonteCarloCli, MlRecoversTheClocksAtTheBoundWithHonestSigmas) {
+  constexpr int kRuns = 200;
+  const CommandResult r = run_radbias(
+      "montecarlo --scenario " + kScenarios + "/three-radar-clocks.yaml --runs " +
+          std::to_string(kRuns) + " --methods ml --time-offset --json " + path("mc.json"),
+      false);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("dt1 ms"), std::string::npos) << r.out;
+  const nlohmann::json mc = read_json("mc.json");
+  ASSERT_EQ(mc["results"].size(), 1u);  // no pruned set: pruning takes no time offsets
+  const auto& result = mc["results"][0];
+  EXPECT_EQ(result["runs_ok"], kRuns);
+  ASSERT_EQ(result["parameters"].size(), 12u);
+  const double n = kRuns;
+  int time_offsets = 0;
+  for (const auto& p : result["parameters"]) {
+    SCOPED_TRACE(p["name"].get<std::string>() + " of radar " + p["radar_id"].dump());
+    const double spread = p["std"].get<double>();
+    const double error = p["mean"].get<double>() - p["truth"].get<double>();
+    EXPECT_LT(std::abs(error), 3.0 * spread / std::sqrt(n));
+    EXPECT_LT(std::abs(p["reported_over_spread"].get<double>() - 1.0), 0.15);
+    EXPECT_LT(p["spread_over_crlb"].get<double>(), 1.1 + 2.0 / std::sqrt(2.0 * n));
+    if (p["name"] == "time_offset_s") ++time_offsets;
+  }
+  EXPECT_EQ(time_offsets, 3);
+  // Against the mean: 0.3, 0 and -0.2 s less their mean.
+  EXPECT_NEAR(result["parameters"][3]["truth"].get<double>(), 0.3 - 0.1 / 3.0, 1e-12);
 }
 
 TEST_F(MonteCarloCli, SmallRunOfPaperPath1GivesTheTableAndTheJson) {

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.h"
@@ -15,6 +16,19 @@
 namespace radbias::tools {
 namespace {
 
+// A radar id written in decimal, 1..65535.
+std::optional<std::uint16_t> parse_radar_id(const std::string& text) {
+  std::size_t used = 0;
+  long value = 0;
+  try {
+    value = std::stol(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used != text.size() || value < 1 || value > 65535) return std::nullopt;
+  return static_cast<std::uint16_t>(value);
+}
+
 struct EstimateArgs {
   std::string sites_path;
   std::string plots_path;
@@ -24,6 +38,8 @@ struct EstimateArgs {
   std::string deg = "raw";
   bool prune = false;
   bool elevation = false;
+  bool time_offset = false;
+  std::string time_reference = "mean";
   bool table = false;
   double cluster_s = 0.0;  // automatic
   double knot_spacing_s = 10.0;
@@ -38,13 +54,24 @@ void print_table(const Estimate& estimate) {
               to_string(estimate.solution.covariance_kind).c_str(),
               likelihood ? estimate.plots_used : estimate.solution.clusters,
               likelihood ? "plots" : "clusters");
-  std::printf("%-6s %12s %10s %12s %10s %12s %10s\n", "radar", "drb m", "+-", "drg %", "+-",
+  std::printf("%-6s %12s %10s %12s %10s %12s %10s", "radar", "drb m", "+-", "drg %", "+-",
               "da mrad", "+-");
+  if (estimate.estimate_time) std::printf(" %10s %8s", "dt ms", "+-");
+  std::printf("\n");
   for (const RadarEstimate& r : estimate.radars) {
-    std::printf("%-6u %12.2f %10.2f %12.5f %10.5f %12.4f %10.4f\n", static_cast<unsigned>(r.id),
+    std::printf("%-6u %12.2f %10.2f %12.5f %10.5f %12.4f %10.4f", static_cast<unsigned>(r.id),
                 r.bias.range_offset_m, r.std.range_offset_m, 100.0 * r.bias.range_gain,
                 100.0 * r.std.range_gain, 1e3 * r.bias.azimuth_offset_rad,
                 1e3 * r.std.azimuth_offset_rad);
+    if (estimate.estimate_time) {
+      std::printf(" %10.2f %8.2f", 1e3 * r.bias.time_offset_s, 1e3 * r.std.time_offset_s);
+    }
+    std::printf("\n");
+  }
+  if (estimate.estimate_time) {
+    std::printf("time offsets against %s\n", estimate.time_reference == "mean"
+                                                 ? "the mean of all radars"
+                                                 : ("radar " + estimate.time_reference).c_str());
   }
 }
 
@@ -88,6 +115,15 @@ int run_estimate(const EstimateArgs& args) {
   EstimatorOptions options;
   options.prune = args.prune;
   options.estimate_elevation = args.elevation;
+  options.estimate_time = args.time_offset;
+  if (args.time_reference != "mean") {
+    const auto id = parse_radar_id(args.time_reference);
+    if (!id) {
+      return fail("--time-reference: expected a radar id (1..65535) or mean, got '" +
+                  args.time_reference + "'");
+    }
+    options.time_reference = *id;
+  }
   options.deg_kind = *deg_kind_from_string(args.deg);  // CLI11 checked the name
   options.wls.cluster_bucket_s = args.cluster_s;
   options.method = *estimation_method_from_string(args.method);  // CLI11 checked the name
@@ -126,6 +162,11 @@ Command add_estimate_command(CLI::App& app) {
       ->check(CLI::IsMember({"raw", "scaled"}))
       ->capture_default_str();
   sub->add_flag("--elevation", args->elevation, "also estimate each radar's elevation offset");
+  sub->add_flag("--time-offset", args->time_offset,
+                "also estimate each radar's time offset (reported minus true time, s)");
+  sub->add_option("--time-reference", args->time_reference,
+                  "what the time offsets are relative to: a radar id (its offset is 0) or mean")
+      ->capture_default_str();
   sub->add_option("--cluster-s", args->cluster_s,
                   "time bucket of the cluster jackknife covariance, seconds (0: 120 s, "
                   "shortened towards 30 s for short recordings)")

@@ -52,6 +52,9 @@ struct MonteCarloArgs {
   bool no_prune = false;
   double cluster_s = 0.0;  // automatic, as radbias estimate
   double knot_spacing_s = 10.0;
+  bool time_offset = false;                        // also estimate each radar's time offset
+  std::string time_reference = "mean";             // a radar id or mean
+  std::optional<std::uint16_t> time_reference_id;  // parsed from time_reference
 };
 
 int fail(const std::string& message) {
@@ -69,14 +72,17 @@ struct Variant {
   std::string name() const { return method_name() + (pruned ? " pruned" : " all"); }
 };
 
-// The biases in the order of the table: per radar (drb, drg, da), SI units.
-constexpr int kParametersPerRadar = 3;
-const char* const kParameterKeys[kParametersPerRadar] = {"range_offset_m", "range_gain",
-                                                         "azimuth_offset_rad"};
-// Units for people: drb in m, drg in %, da in mrad (method.md section 2).
-const char* const kParameterLabels[kParametersPerRadar] = {"drb", "drg", "da"};
-const char* const kParameterUnits[kParametersPerRadar] = {"m", "%", "mrad"};
-const double kDisplayScale[kParametersPerRadar] = {1.0, 100.0, 1000.0};
+// The biases in the order of the table: per radar (drb, drg, da[, dt]), SI
+// units; dt with --time-offset.
+constexpr int kMaxParametersPerRadar = 4;
+const char* const kParameterKeys[kMaxParametersPerRadar] = {"range_offset_m", "range_gain",
+                                                            "azimuth_offset_rad", "time_offset_s"};
+// Units for people: drb in m, drg in %, da in mrad (method.md section 2), dt in ms.
+const char* const kParameterLabels[kMaxParametersPerRadar] = {"drb", "drg", "da", "dt"};
+const char* const kParameterUnits[kMaxParametersPerRadar] = {"m", "%", "mrad", "ms"};
+const double kDisplayScale[kMaxParametersPerRadar] = {1.0, 100.0, 1000.0, 1000.0};
+
+int parameters_per_radar(const MonteCarloArgs& args) { return args.time_offset ? 4 : 3; }
 
 double component(const RadarBias& bias, int k) {
   switch (k) {
@@ -84,8 +90,10 @@ double component(const RadarBias& bias, int k) {
       return bias.range_offset_m;
     case 1:
       return bias.range_gain;
-    default:
+    case 2:
       return bias.azimuth_offset_rad;
+    default:
+      return bias.time_offset_s;
   }
 }
 
@@ -123,6 +131,8 @@ EstimatorOptions options_for(const Variant& variant, const MonteCarloArgs& args,
   options.deg_kind = deg;
   options.wls.cluster_bucket_s = args.cluster_s;
   options.trajectory.knot_spacing_s = args.knot_spacing_s;
+  options.estimate_time = args.time_offset;
+  options.time_reference = args.time_reference_id;
   return options;
 }
 
@@ -174,7 +184,7 @@ Outcome estimate_online(const std::vector<Radar>& radars, const std::vector<Plot
         outcome.error = estimate.message.empty() ? "a radar has no solution" : estimate.message;
         return outcome;
       }
-      for (int k = 0; k < kParametersPerRadar; ++k) {
+      for (int k = 0; k < parameters_per_radar(args); ++k) {
         outcome.value.push_back(component(state.bias, k));
         outcome.std.push_back(component(state.std, k));
       }
@@ -221,7 +231,7 @@ RunRecord run_one(const Scenario& scenario, const std::vector<Radar>& radars, st
     } else {
       outcome.ok = true;
       for (const RadarEstimate& radar : estimate->radars) {
-        for (int k = 0; k < kParametersPerRadar; ++k) {
+        for (int k = 0; k < parameters_per_radar(args); ++k) {
           outcome.value.push_back(component(radar.bias, k));
           outcome.std.push_back(component(radar.std, k));
         }
@@ -388,11 +398,12 @@ std::string general(double value) {
 
 // Decimals of a "mean / std" cell per parameter kind (in display units):
 // drb in m to 0.1, drg in % to 1e-4, da in mrad to 1e-3.
-const int kDecimals[kParametersPerRadar] = {1, 4, 3};
+const int kDecimals[kMaxParametersPerRadar] = {1, 4, 3, 2};
 
 struct Report {
   const Scenario* scenario = nullptr;
   const MonteCarloArgs* args = nullptr;
+  int per_radar = 3;  // parameters per radar
   std::uint64_t seed0 = 0;
   int threads = 0;
   DegKind deg = DegKind::kRaw;
@@ -408,13 +419,15 @@ struct Report {
 };
 
 std::string parameter_label(const Report& report, std::size_t k) {
-  const std::size_t radar = k / kParametersPerRadar;
-  const int kind = static_cast<int>(k % kParametersPerRadar);
+  const std::size_t radar = k / report.per_radar;
+  const int kind = static_cast<int>(k % report.per_radar);
   return std::string(kParameterLabels[kind]) + std::to_string(report.radar_ids[radar]) + " " +
          kParameterUnits[kind];
 }
 
-double display(double si, std::size_t k) { return si * kDisplayScale[k % kParametersPerRadar]; }
+double display(const Report& report, double si, std::size_t k) {
+  return si * kDisplayScale[k % static_cast<std::size_t>(report.per_radar)];
+}
 
 void print_table(const Report& report) {
   const Scenario& scenario = *report.scenario;
@@ -424,7 +437,8 @@ void print_table(const Report& report) {
               scenario.name.c_str(), runs, static_cast<unsigned long long>(report.seed0),
               static_cast<unsigned long long>(report.seed0 + static_cast<std::uint64_t>(runs) - 1),
               to_string(report.deg).c_str(), report.threads, report.wall_s);
-  std::printf("\nmean / standard deviation over the runs (drb in m, drg in %%, da in mrad)\n");
+  std::printf("\nmean / standard deviation over the runs (drb in m, drg in %%, da in mrad%s)\n",
+              report.per_radar == 4 ? ", dt in ms" : "");
   constexpr int kCell = 20;
   std::printf("%-16s", "method, set");
   for (std::size_t k = 0; k < parameters; ++k) {
@@ -432,26 +446,27 @@ void print_table(const Report& report) {
   }
   std::printf("\n%-16s", "truth");
   for (std::size_t k = 0; k < parameters; ++k) {
-    std::printf("%*s", kCell,
-                number(display(report.truth[k], k), kDecimals[k % kParametersPerRadar]).c_str());
+    std::printf(
+        "%*s", kCell,
+        number(display(report, report.truth[k], k), kDecimals[k % report.per_radar]).c_str());
   }
   std::printf("\n");
   for (std::size_t v = 0; v < report.variants.size(); ++v) {
     std::printf("%-16s", report.variants[v].name().c_str());
     for (std::size_t k = 0; k < parameters; ++k) {
       const ParameterStats& p = report.stats[v].parameters[k];
-      const int decimals = kDecimals[k % kParametersPerRadar];
-      const std::string cell = number(display(p.estimate.mean, k), decimals) + " / " +
-                               number(display(p.estimate.std, k), decimals + 1);
+      const int decimals = kDecimals[k % report.per_radar];
+      const std::string cell = number(display(report, p.estimate.mean, k), decimals) + " / " +
+                               number(display(report, p.estimate.std, k), decimals + 1);
       std::printf("%*s", kCell, cell.c_str());
     }
     std::printf("\n");
   }
   std::printf("%-16s", "CRLB std");
   for (std::size_t k = 0; k < parameters; ++k) {
-    std::printf(
-        "%*s", kCell,
-        number(display(report.crlb_std[k], k), kDecimals[k % kParametersPerRadar] + 1).c_str());
+    std::printf("%*s", kCell,
+                number(display(report, report.crlb_std[k], k), kDecimals[k % report.per_radar] + 1)
+                    .c_str());
   }
   std::printf("\n");
   if (!report.bound) std::printf("(the Cramer-Rao bound failed: %s)\n", report.bound_error.c_str());
@@ -479,7 +494,7 @@ void print_table(const Report& report) {
       for (std::size_t k = 0; k < parameters; ++k) {
         const double value = report.stats[v].parameters[k].*row.field;
         const std::string cell =
-            row.scaled ? number(display(value, k), kDecimals[k % kParametersPerRadar] + 1)
+            row.scaled ? number(display(report, value, k), kDecimals[k % report.per_radar] + 1)
                        : number(value, 3);
         std::printf("%*s", kCell, cell.c_str());
       }
@@ -529,8 +544,8 @@ nlohmann::json report_json(const Report& report, const std::vector<RunRecord>& r
   for (std::size_t radar = 0; radar < report.radar_ids.size(); ++radar) {
     json entry = {{"id", report.radar_ids[radar]}};
     json bound_entry = {{"id", report.radar_ids[radar]}};
-    for (int k = 0; k < kParametersPerRadar; ++k) {
-      const std::size_t index = radar * kParametersPerRadar + static_cast<std::size_t>(k);
+    for (int k = 0; k < report.per_radar; ++k) {
+      const std::size_t index = radar * report.per_radar + static_cast<std::size_t>(k);
       entry[kParameterKeys[k]] = report.truth[index];
       bound_entry[std::string("std_") + kParameterKeys[k]] =
           report.bound ? component(report.bound->radars[radar].std, k) : kNaN;
@@ -545,8 +560,8 @@ nlohmann::json report_json(const Report& report, const std::vector<RunRecord>& r
     for (std::size_t k = 0; k < parameters; ++k) {
       const ParameterStats& p = s.parameters[k];
       parameter_stats.push_back({
-          {"radar_id", report.radar_ids[k / kParametersPerRadar]},
-          {"name", kParameterKeys[k % kParametersPerRadar]},
+          {"radar_id", report.radar_ids[k / report.per_radar]},
+          {"name", kParameterKeys[k % report.per_radar]},
           {"truth", p.truth},
           {"mean", p.estimate.mean},
           {"std", p.estimate.std},
@@ -581,8 +596,8 @@ nlohmann::json report_json(const Report& report, const std::vector<RunRecord>& r
     json per_run_radars = json::array();
     for (std::size_t radar = 0; radar < report.radar_ids.size(); ++radar) {
       json entry = {{"id", report.radar_ids[radar]}};
-      for (int k = 0; k < kParametersPerRadar; ++k) {
-        const std::size_t index = radar * kParametersPerRadar + static_cast<std::size_t>(k);
+      for (int k = 0; k < report.per_radar; ++k) {
+        const std::size_t index = radar * report.per_radar + static_cast<std::size_t>(k);
         entry[kParameterKeys[k]] = std::move(value_columns[index]);
         entry[std::string("std_") + kParameterKeys[k]] = std::move(std_columns[index]);
       }
@@ -667,7 +682,17 @@ Result<std::vector<Variant>> parse_methods(const std::string& text) {
   return methods;
 }
 
-int run_montecarlo(const MonteCarloArgs& args) {
+int run_montecarlo(const MonteCarloArgs& given) {
+  MonteCarloArgs args = given;
+  if (args.time_reference != "mean") {
+    std::uint16_t id = 0;
+    const std::string& text = args.time_reference;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), id);
+    if (error != std::errc() || end != text.data() + text.size() || id == 0) {
+      return fail("--time-reference: expected a radar id (1..65535) or mean, got '" + text + "'");
+    }
+    args.time_reference_id = id;
+  }
   const Result<Scenario> scenario = io::read_scenario_yaml(args.scenario_path);
   if (!scenario) return fail(scenario.error());
   std::uint64_t seed0 = scenario->seed;
@@ -681,6 +706,17 @@ int run_montecarlo(const MonteCarloArgs& args) {
   }
   const auto methods = parse_methods(args.methods_text);
   if (!methods) return fail(methods.error());
+  if (args.time_offset) {
+    if (std::any_of(methods->begin(), methods->end(), [](const Variant& v) { return v.online; })) {
+      return fail("--time-offset: the online estimator does not estimate time offsets yet");
+    }
+    if (args.time_reference_id && std::none_of(scenario->radars.begin(), scenario->radars.end(),
+                                               [&](const SimulatedRadar& r) {
+                                                 return r.radar.id == *args.time_reference_id;
+                                               })) {
+      return fail("--time-reference: radar " + args.time_reference + " is not in the scenario");
+    }
+  }
   const DegKind deg = *deg_kind_from_string(args.deg);  // CLI11 checked the name
   // Fail on an unwritable output now rather than after the runs.
   if (!args.json_path.empty()) {
@@ -697,11 +733,24 @@ int run_montecarlo(const MonteCarloArgs& args) {
   for (const Variant& variant : *methods) {
     report.variants.push_back(variant);
     // The service's estimator runs as configured, without a pruned twin.
-    if (!args.no_prune && !variant.online) report.variants.push_back({variant.method, true});
+    if (!args.no_prune && !args.time_offset && !variant.online)
+      report.variants.push_back({variant.method, true});
+  }
+  report.per_radar = parameters_per_radar(args);
+  // The true time offsets against the estimate's reference.
+  double reference_time_s = 0.0;
+  for (const SimulatedRadar& radar : scenario->radars) {
+    if (!args.time_reference_id) {
+      reference_time_s += radar.bias.time_offset_s / static_cast<double>(scenario->radars.size());
+    } else if (radar.radar.id == *args.time_reference_id) {
+      reference_time_s = radar.bias.time_offset_s;
+    }
   }
   for (const SimulatedRadar& radar : scenario->radars) {
     report.radar_ids.push_back(radar.radar.id);
-    for (int k = 0; k < kParametersPerRadar; ++k) report.truth.push_back(component(radar.bias, k));
+    RadarBias truth = radar.bias;
+    truth.time_offset_s -= reference_time_s;
+    for (int k = 0; k < report.per_radar; ++k) report.truth.push_back(component(truth, k));
   }
   const std::vector<Radar> radars = scenario_radars(*scenario);
 
@@ -729,6 +778,8 @@ int run_montecarlo(const MonteCarloArgs& args) {
     const std::vector<SimulatedPlot> first = simulate(*scenario, seed0);
     EstimatorOptions options;
     options.trajectory.knot_spacing_s = args.knot_spacing_s;
+    options.estimate_time = args.time_offset;
+    options.time_reference = args.time_reference_id;
     Result<BiasBound> bound = cramer_rao_bound(*scenario, first, options);
     if (bound) {
       report.bound = std::move(bound).value();
@@ -750,8 +801,8 @@ int run_montecarlo(const MonteCarloArgs& args) {
   report.crlb_std.assign(report.truth.size(), kNaN);
   if (report.bound) {
     for (std::size_t radar = 0; radar < report.radar_ids.size(); ++radar) {
-      for (int k = 0; k < kParametersPerRadar; ++k) {
-        report.crlb_std[radar * kParametersPerRadar + static_cast<std::size_t>(k)] =
+      for (int k = 0; k < report.per_radar; ++k) {
+        report.crlb_std[radar * report.per_radar + static_cast<std::size_t>(k)] =
             component(report.bound->radars[radar].std, k);
       }
     }
@@ -785,7 +836,9 @@ Command add_montecarlo_command(CLI::App& app) {
       ->required()
       ->check(CLI::Range(1, 10000000));
   sub->add_option("--seed0", args->seed0_text, "seed of the first run (default: the scenario's)");
-  sub->add_option("--methods", args->methods_text, "comma-separated estimators: wls, iterated, ml, and online (the service's estimator)")
+  sub->add_option(
+         "--methods", args->methods_text,
+         "comma-separated estimators: wls, iterated, ml, and online (the service's estimator)")
       ->capture_default_str();
   sub->add_option("--deg", args->deg, "observability measure for Deg and pruning: raw or scaled")
       ->check(CLI::IsMember({"raw", "scaled"}))
@@ -794,6 +847,11 @@ Command add_montecarlo_command(CLI::App& app) {
       ->check(CLI::Range(1, 1024));
   sub->add_option("--json", args->json_path, "also write every statistic and per-run value (SI)");
   sub->add_flag("--no-prune", args->no_prune, "skip the pruned set");
+  sub->add_flag("--time-offset", args->time_offset,
+                "also estimate each radar's time offset (pruning then is skipped)");
+  sub->add_option("--time-reference", args->time_reference,
+                  "with --time-offset: the reference of the time offsets, a radar id or mean")
+      ->capture_default_str();
   sub->add_option("--cluster-s", args->cluster_s,
                   "time bucket of the cluster jackknife covariance, seconds (0: automatic)")
       ->check(CLI::NonNegativeNumber)

@@ -13,8 +13,10 @@
 namespace radbias {
 
 struct BiasBound {
-  Eigen::MatrixXd covariance;         // p x p, layout of BiasLayout
-  std::vector<RadarEstimate> radars;  // bias = the truth, std = the bound's std
+  Eigen::MatrixXd covariance;  // p x p, layout of BiasLayout
+  // bias = the truth (time offsets against the estimate's reference), std =
+  // the bound's std.
+  std::vector<RadarEstimate> radars;
 };
 
 // The bound for the plot times and true geometry of one simulated run

@@ -42,6 +42,12 @@ struct TrajectoryOptions {
 struct EstimatorOptions {
   EstimationMethod method = EstimationMethod::kWls;
   bool estimate_elevation = false;
+  // Time offsets (RadarBias::time_offset_s) as unknowns. Radar-to-radar
+  // differences see only their differences: they are reported against
+  // time_reference, a radar id whose offset is 0 by definition, or (empty)
+  // the mean of all radars' offsets, which is then 0.
+  bool estimate_time = false;
+  std::optional<std::uint16_t> time_reference;
   bool prune = false;
   DegKind deg_kind = DegKind::kRaw;
   SyncOptions sync;
@@ -60,7 +66,9 @@ struct Estimate {
   EstimationMethod method = EstimationMethod::kWls;
   DegKind deg_kind = DegKind::kRaw;
   bool estimate_elevation = false;
-  bool pruned = false;  // the pruning pass ran
+  bool estimate_time = false;
+  std::string time_reference;  // with time offsets: "mean" or the reference radar's id
+  bool pruned = false;         // the pruning pass ran
   SyncCounters sync;
   int observations_total = 0;
   int observations_used = 0;
@@ -73,6 +81,17 @@ struct Estimate {
   WlsSolution solution;
   std::vector<RadarEstimate> radars;  // in the order of the radar list
 };
+
+// The layout of the bias state for these radars and options: the held time
+// offset is the reference radar's, or the first radar's for the mean. Fails
+// for an elevation offset of a 2D radar or a reference radar not in the list.
+Result<BiasLayout> make_layout(const std::vector<Radar>& radars, const EstimatorOptions& options);
+
+// Expresses the time offsets of a solution (x, and its covariance if not
+// null) of `layout` against the mean of all radars' offsets instead of the
+// held one: dt_i - mean(dt). Exact, since a common offset is unobservable.
+void refer_time_offsets_to_mean(const BiasLayout& layout, Eigen::VectorXd* x,
+                                Eigen::MatrixXd* covariance);
 
 // Forms every observation of the plots (sorted by time; radar ids must be in
 // `radars`), each plot first corrected with `correction` (one bias per radar,

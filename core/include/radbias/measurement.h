@@ -32,6 +32,11 @@ struct RadarBias {
   double range_gain = 0.0;            // drg, unitless (0.005 = 0.5 %)
   double azimuth_offset_rad = 0.0;    // da, radians
   double elevation_offset_rad = 0.0;  // de, radians (optional 4th component)
+  // dt, seconds: the radar's reported time minus the true time of its plots
+  // (a clock that is off). Optional; it moves a plot along its target's
+  // track, so correcting a plot is time_s - dt (remove_bias leaves the
+  // measurement's time alone: correct_time does it).
+  double time_offset_s = 0.0;
 };
 
 // Standard deviations of a radar's white measurement noise.
@@ -84,6 +89,11 @@ Polar apply_bias(const Polar& truth, const RadarBias& bias);
 // Correcting a plot (interfaces.md): r = (r' - drb) / (1 + drg), a = a' - da,
 // e = e' - de. Exact inverse of apply_bias.
 Polar remove_bias(const Polar& measured, const RadarBias& bias);
+
+// The true time of a plot reported at time_s by a radar of this bias.
+inline double correct_time(double time_s, const RadarBias& bias) {
+  return time_s - bias.time_offset_s;
+}
 
 // G = d(r, e, a) / d(drb, drg, da, de) at range r (3x4). The first three
 // columns are the paper's G_i; the fourth is the elevation offset.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 
 #include "radbias/observation.h"
 
@@ -45,7 +46,7 @@ void add_contribution(const Observation& observation, const BiasLayout& layout, 
 
 namespace detail {
 // The four q x q blocks of sign * H^T Q H; Q is the number of unknowns per
-// radar (3, or 4 with the elevation offset).
+// radar (3, 4 or 5 with the elevation and time offsets).
 template <int Q, typename Matrix>
 void add_information_blocks(const Observation& obs, const BiasLayout& layout, double sign,
                             Matrix* a) {
@@ -68,11 +69,43 @@ void add_information_blocks(const Observation& obs, const BiasLayout& layout, do
 // four q x q blocks of H^T Q H).
 template <typename Matrix>
 void add_information(const Observation& obs, const BiasLayout& layout, double sign, Matrix* a) {
-  if (layout.per_radar() == 3) {
-    detail::add_information_blocks<3>(obs, layout, sign, a);
-  } else {
-    detail::add_information_blocks<4>(obs, layout, sign, a);
+  switch (layout.per_radar()) {
+    case 3:
+      detail::add_information_blocks<3>(obs, layout, sign, a);
+      break;
+    case 4:
+      detail::add_information_blocks<4>(obs, layout, sign, a);
+      break;
+    default:
+      detail::add_information_blocks<5>(obs, layout, sign, a);
   }
+}
+
+// The held time offset (BiasLayout::gauge_index) has a zero row and column
+// in every normal matrix; this gives it a decoupled diagonal entry, so that
+// the matrix can be factorised and the solve keeps that offset where it is
+// (its right-hand side is zero). The entry is the largest other diagonal
+// entry: it lies inside the spectrum of the rest, so Deg (either kind) is
+// that of the determinable unknowns alone. Does nothing without time offsets.
+template <typename Matrix>
+void fix_time_gauge(const BiasLayout& layout, Matrix* a) {
+  const int g = layout.gauge_index();
+  if (g < 0) return;
+  a->row(g).setZero();
+  a->col(g).setZero();
+  double largest = 0.0;
+  for (int k = 0; k < a->rows(); ++k) largest = std::max(largest, (*a)(k, k));
+  (*a)(g, g) = largest > 0.0 ? largest : 1.0;
+}
+
+// Zeroes the held time offset's row and column of a covariance: that
+// offset is held, not estimated.
+template <typename Matrix>
+void clear_time_gauge(const BiasLayout& layout, Matrix* covariance) {
+  const int g = layout.gauge_index();
+  if (g < 0) return;
+  covariance->row(g).setZero();
+  covariance->col(g).setZero();
 }
 
 }  // namespace radbias

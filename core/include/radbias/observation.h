@@ -11,14 +11,35 @@
 namespace radbias {
 
 // How the bias state X is laid out: radar index i (position in the radar
-// list, not its id) owns entries [i*q, i*q + q) = (drb, drg, da[, de]).
+// list, not its id) owns entries [i*q, i*q + q) = (drb, drg, da[, de][, dt]).
+//
+// Time offsets are relative: radar-to-radar differences cannot see a clock
+// error common to every radar (it moves every plot of a target along its
+// track alike). The solve holds the time offset of radar `time_gauge` at
+// its value (its columns are zero in every observation, and the normal
+// matrix gets a decoupled diagonal entry there: fix_time_gauge); the
+// estimate is then expressed against the reference the user chose
+// (estimator.h).
 struct BiasLayout {
   int radar_count = 0;
   bool estimate_elevation = false;
+  bool estimate_time = false;
+  int time_gauge = 0;  // radar index whose time offset the solve holds
 
-  int per_radar() const { return estimate_elevation ? 4 : 3; }
+  int per_radar() const { return 3 + (estimate_elevation ? 1 : 0) + (estimate_time ? 1 : 0); }
   int size() const { return radar_count * per_radar(); }  // p
   int offset(int radar_index) const { return radar_index * per_radar(); }
+  // Position of dt within a radar's block (valid when estimate_time).
+  int time_column() const { return estimate_elevation ? 4 : 3; }
+  // Index in X of the held time offset, or -1 without time offsets.
+  int gauge_index() const { return estimate_time ? offset(time_gauge) + time_column() : -1; }
+  // Unknowns the data can determine: p less the held time offset.
+  int free_parameters() const { return size() - (estimate_time ? 1 : 0); }
+
+  // Radar i's biases in X (the components not estimated are 0).
+  RadarBias bias(const Eigen::VectorXd& x, int radar_index) const;
+  // Writes radar i's estimated components of `bias` into X.
+  void set_bias(const RadarBias& bias, int radar_index, Eigen::VectorXd* x) const;
 };
 
 // One observation k. Only the two non-zero 3xq blocks of H_k are stored.
@@ -26,11 +47,13 @@ struct Observation {
   int radar_a = 0;  // index i of the measured plot
   int radar_b = 0;  // index j of the predicted (synchronised) measurement
   std::uint32_t target_id = 0;
-  int plot_index = -1;              // radar a's plot in the input sequence, if known
-  double time_s = 0.0;              // t_k, the time of radar a's plot
-  Eigen::Vector3d z_m;              // Z_k, ECEF metres
-  Eigen::Matrix<double, 3, 4> h_a;  // J_i G_i (3x4; columns drb, drg, da, de)
-  Eigen::Matrix<double, 3, 4> h_b;  // J_j G_j; enters H_k with a minus sign
+  int plot_index = -1;  // radar a's plot in the input sequence, if known
+  double time_s = 0.0;  // t_k, the time of radar a's plot
+  Eigen::Vector3d z_m;  // Z_k, ECEF metres
+  // J_i G_i, its columns in the order of the layout: drb, drg, da, then de
+  // and dt as estimated (the first per_radar() columns are read).
+  Eigen::Matrix<double, 3, 5> h_a;
+  Eigen::Matrix<double, 3, 5> h_b;  // J_j G_j; enters H_k with a minus sign
   Eigen::Matrix3d weight;           // Q_k (1/m^2)
   // dZ_k / d(altitude offset), metres per metre: how Z_k moves when the
   // reported heights of the target are all off by the same amount (geoid,
@@ -44,13 +67,21 @@ struct Observation {
   Eigen::MatrixXd dense_h(const BiasLayout& layout) const;
 };
 
+// Fills the time-offset columns of an observation for the layout: a plot
+// reported dt late sits where the target was dt earlier, so both sides'
+// columns are -v, v the target's velocity (ECEF, m/s) at the observation's
+// time (H_k dt = -v dt_a + v dt_b: a clock error common to both cancels).
+// The held radar's column stays zero. Does nothing without time offsets.
+void set_time_columns(const BiasLayout& layout, const Eigen::Vector3d& velocity_mps,
+                      Observation* observation);
+
 // Radar a's side of an observation: everything that depends only on its
 // measured plot. A plot is paired with the track of every other radar that
 // sees the target, and its own track is updated with the same position and
 // covariance, so the conversion is done once per plot and shared.
 struct MeasuredSide {
   Eigen::Vector3d position_m;     // p_i(m_i), ECEF metres
-  Eigen::Matrix<double, 3, 4> h;  // J_i G_i (bias_jacobian at gain)
+  Eigen::Matrix<double, 3, 5> h;  // J_i G_i (bias_jacobian at gain; column 4 zero)
   Eigen::Matrix3d covariance_m2;  // J_i Sigma_i J_i^T
   // dp_i / dh at fixed (r, a) for a 2D radar, zero for a 3D one.
   Eigen::Vector3d altitude_column = Eigen::Vector3d::Zero();

@@ -16,9 +16,12 @@ namespace radbias {
 // simulator knows (its true bias, antenna phase and coverage).
 struct SimulatedRadar {
   Radar radar;
-  RadarBias bias;  // true systematic error at time 0
+  // True systematic error at time 0; its time_offset_s is the radar's clock
+  // error (a plot at true time t is stamped t + dt).
+  RadarBias bias;
   // Linear drift of the true bias, per hour of scenario time (each component):
   // the bias at time t is bias + drift_per_hour * t / 3600 (bias_at).
+  // time_offset_s drifts too: a clock running fast by 1e-6 is 0.0036 s/h.
   RadarBias drift_per_hour;
   double scan_phase_s = 0.0;       // time at which the beam points north, seconds
   double max_range_m = 0.0;        // no plot beyond this true slant range
@@ -60,8 +63,8 @@ struct Scenario {
 // A 2D radar's plot has no elevation (NaN) and the target's Mode C height,
 // offset by altitude_offset_m, with noise sigma_altitude_m, as altitude_m.
 struct SimulatedPlot {
-  Plot plot;    // what the radar reports: biased and noisy
-  Polar truth;  // the true (r, e, a) at plot.time_s
+  Plot plot;    // what the radar reports: biased and noisy, stamped by its clock
+  Polar truth;  // the true (r, e, a) at the true time (plot.time_s less the time offset)
 };
 
 // The true bias of a simulated radar at time t (seconds of scenario time).

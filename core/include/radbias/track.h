@@ -9,7 +9,8 @@ namespace radbias {
 
 struct TrackPrediction {
   Eigen::Vector3d position_ecef_m;
-  Eigen::Matrix3d covariance_m2;  // position covariance, ECEF, m^2
+  Eigen::Matrix3d covariance_m2;                                // position covariance, ECEF, m^2
+  Eigen::Vector3d velocity_ecef_mps = Eigen::Vector3d::Zero();  // the track's velocity there
   // d position / d(altitude offset) (m per m): how the prediction moves when
   // the heights of the plots it was built from are all off by the same
   // amount (a 2D radar's track); zero for a 3D radar.

@@ -19,6 +19,11 @@ class CubicBSpline {
   // The four non-zero basis values at time_s and the index of the first;
   // times outside the span are clamped to it.
   int evaluate(double time_s, std::array<double, 4>* weights) const;
+  // The same with d(weight)/d(time) (1/s) in *derivatives; a time outside
+  // the span extends the cubic of the nearest interval instead of clamping
+  // (a plot whose time correction moves it just past the ends).
+  int evaluate(double time_s, std::array<double, 4>* weights,
+               std::array<double, 4>* derivatives) const;
 
   // Position (ECEF, m) from coefficients (3K: basis k at rows 3k..3k+2).
   Eigen::Vector3d position(double time_s, const Eigen::VectorXd& coefficients) const;

@@ -18,6 +18,10 @@ nlohmann::json estimate_json(const Estimate& estimate) {
       entry["elevation_offset_rad"] = radar.bias.elevation_offset_rad;
       entry["std_elevation_offset_rad"] = radar.std.elevation_offset_rad;
     }
+    if (estimate.estimate_time) {
+      entry["time_offset_s"] = radar.bias.time_offset_s;
+      entry["std_time_offset_s"] = radar.std.time_offset_s;
+    }
     radars.push_back(std::move(entry));
   }
   json covariance = json::array();
@@ -28,7 +32,7 @@ nlohmann::json estimate_json(const Estimate& estimate) {
     }
     covariance.push_back(std::move(values));
   }
-  return {
+  nlohmann::json out = {
       {"method", to_string(estimate.method)},
       {"deg_kind", to_string(estimate.deg_kind)},
       {"pruned", estimate.pruned},
@@ -57,6 +61,13 @@ nlohmann::json estimate_json(const Estimate& estimate) {
       {"radars", std::move(radars)},
       {"covariance", std::move(covariance)},
   };
+  if (estimate.estimate_time) {
+    // A radar id as an integer, or "mean".
+    const std::string& reference = estimate.time_reference;
+    out["time_reference"] =
+        reference == "mean" || reference == "adsb" ? json(reference) : json(std::stoi(reference));
+  }
+  return out;
 }
 
 }  // namespace radbias::io

@@ -19,13 +19,19 @@ namespace radbias::io {
 nlohmann::json truth_json(const Scenario& scenario) {
   nlohmann::json radars = nlohmann::json::array();
   for (const SimulatedRadar& simulated : scenario.radars) {
-    radars.push_back({
+    nlohmann::json entry = {
         {"id", simulated.radar.id},
         {"range_offset_m", simulated.bias.range_offset_m},
         {"range_gain", simulated.bias.range_gain},
         {"azimuth_offset_rad", simulated.bias.azimuth_offset_rad},
         {"elevation_offset_rad", simulated.bias.elevation_offset_rad},
-    });
+    };
+    // Only a radar whose clock is off has the key (absolute: reported
+    // minus true time).
+    if (simulated.bias.time_offset_s != 0.0) {
+      entry["time_offset_s"] = simulated.bias.time_offset_s;
+    }
+    radars.push_back(std::move(entry));
   }
   return nlohmann::json{{"radars", std::move(radars)}};
 }
@@ -111,6 +117,10 @@ Result<std::vector<TruthEntry>> read_truth_json(const std::string& path) {
       if (entry.contains("elevation_offset_rad") &&
           !read_truth_number(entry, "elevation_offset_rad", where, &truth.bias.elevation_offset_rad,
                              &error)) {
+        return R::failure(error);
+      }
+      if (entry.contains("time_offset_s") &&
+          !read_truth_number(entry, "time_offset_s", where, &truth.bias.time_offset_s, &error)) {
         return R::failure(error);
       }
       entries.push_back(truth);

@@ -190,9 +190,10 @@ class ScenarioParser {
     const YAML::Node bias = required(node, "bias", context);
     const std::string bias_context = context + "bias: ";
     if (!bias.IsMap()) fail(bias, bias_context + "expected a mapping");
-    reject_unknown_keys(
-        bias, {"range_offset_m", "range_gain", "azimuth_offset_rad", "elevation_offset_rad"},
-        bias_context);
+    reject_unknown_keys(bias,
+                        {"range_offset_m", "range_gain", "azimuth_offset_rad",
+                         "elevation_offset_rad", "time_offset_s"},
+                        bias_context);
     radar.bias.range_offset_m = number(bias, "range_offset_m", bias_context);
     radar.bias.range_gain = number(bias, "range_gain", bias_context);
     // 1 + drg scales every measured range; it must stay positive.
@@ -210,6 +211,14 @@ class ScenarioParser {
              bias_context + "elevation_offset_rad must be in (-pi/2, pi/2)");
       }
     }
+    // Optional: the radar's clock error, seconds (reported minus true time).
+    // Beyond a minute it is a wrong clock, not an offset to estimate.
+    if (bias["time_offset_s"]) {
+      radar.bias.time_offset_s = number(bias, "time_offset_s", bias_context);
+      if (std::abs(radar.bias.time_offset_s) > 60.0) {
+        fail(bias["time_offset_s"], bias_context + "time_offset_s must be within +-60 s");
+      }
+    }
     // Optional: a linear drift of the true bias per hour (the soak runs).
     // Checked for finiteness only; a drifted range gain that reaches -1 over
     // a long scenario is the scenario's own choice.
@@ -217,9 +226,10 @@ class ScenarioParser {
       const YAML::Node drift = node["drift_per_hour"];
       const std::string drift_context = context + "drift_per_hour: ";
       if (!drift.IsMap()) fail(drift, drift_context + "expected a mapping");
-      reject_unknown_keys(
-          drift, {"range_offset_m", "range_gain", "azimuth_offset_rad", "elevation_offset_rad"},
-          drift_context);
+      reject_unknown_keys(drift,
+                          {"range_offset_m", "range_gain", "azimuth_offset_rad",
+                           "elevation_offset_rad", "time_offset_s"},
+                          drift_context);
       RadarBias& d = radar.drift_per_hour;
       if (drift["range_offset_m"]) {
         d.range_offset_m = number(drift, "range_offset_m", drift_context);
@@ -231,6 +241,7 @@ class ScenarioParser {
       if (drift["elevation_offset_rad"]) {
         d.elevation_offset_rad = number(drift, "elevation_offset_rad", drift_context);
       }
+      if (drift["time_offset_s"]) d.time_offset_s = number(drift, "time_offset_s", drift_context);
     }
     return radar;
   }

@@ -1,0 +1,262 @@
+// Per-radar time offsets (issue: clocks that are off): the observation's
+// time columns, the gauge that a relative estimate needs, the simulator's
+// clocks and every method on three-radar-clocks.yaml.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <tuple>
+#include <vector>
+
+#include "radbias/bound.h"
+#include "radbias/estimator.h"
+#include "radbias/io/scenario_yaml.h"
+#include "radbias/simulator.h"
+#include "radbias/synchroniser.h"
+
+namespace radbias {
+namespace {
+
+constexpr const char* kScenario = "scenarios/three-radar-clocks.yaml";
+
+Scenario clocks_scenario() {
+  auto scenario = io::read_scenario_yaml(kScenario);
+  EXPECT_TRUE(scenario.ok()) << scenario.error();
+  return *scenario;
+}
+
+std::vector<Plot> plots_of(const Scenario& scenario, std::uint64_t seed) {
+  std::vector<Plot> plots;
+  for (const SimulatedPlot& p : simulate(scenario, seed)) plots.push_back(p.plot);
+  return plots;
+}
+
+// The true time offsets at time 0 against the mean of all radars.
+std::vector<double> true_offsets_about_mean(const Scenario& scenario) {
+  std::vector<double> offsets;
+  for (const SimulatedRadar& r : scenario.radars) offsets.push_back(r.bias.time_offset_s);
+  const double mean =
+      std::accumulate(offsets.begin(), offsets.end(), 0.0) / static_cast<double>(offsets.size());
+  for (double& dt : offsets) dt -= mean;
+  return offsets;
+}
+
+TEST(TimeOffset, TheSimulatorStampsPlotsWithTheRadarsClock) {
+  Scenario scenario = clocks_scenario();
+  const std::vector<SimulatedPlot> plots = simulate(scenario, 1);
+  for (SimulatedRadar& r : scenario.radars) {
+    r.bias.time_offset_s = 0.0;
+    r.drift_per_hour.time_offset_s = 0.0;
+  }
+  const std::vector<SimulatedPlot> true_time = simulate(scenario, 1);
+  ASSERT_EQ(plots.size(), true_time.size());
+  // The same plots (the clock moves their stamps, not the beam), each
+  // stamped with its radar's offset plus drift at its true time.
+  auto key_less = [](const SimulatedPlot* a, const SimulatedPlot* b) {
+    return std::tie(a->plot.radar_id, a->plot.target_id, a->truth.range_m) <
+           std::tie(b->plot.radar_id, b->plot.target_id, b->truth.range_m);
+  };
+  std::vector<const SimulatedPlot*> stamped;
+  std::vector<const SimulatedPlot*> truth;
+  for (const SimulatedPlot& p : plots) stamped.push_back(&p);
+  for (const SimulatedPlot& p : true_time) truth.push_back(&p);
+  std::sort(stamped.begin(), stamped.end(), key_less);
+  std::sort(truth.begin(), truth.end(), key_less);
+  const Scenario original = clocks_scenario();
+  for (std::size_t k = 0; k < stamped.size(); ++k) {
+    ASSERT_EQ(stamped[k]->plot.radar_id, truth[k]->plot.radar_id);
+    ASSERT_EQ(stamped[k]->truth.range_m, truth[k]->truth.range_m);
+    const SimulatedRadar& radar = original.radars[stamped[k]->plot.radar_id - 1];
+    const double expected = bias_at(radar, truth[k]->plot.time_s).time_offset_s;
+    EXPECT_NEAR(stamped[k]->plot.time_s - truth[k]->plot.time_s, expected, 1e-9);
+  }
+  // Radar 2's clock drifts 0.01 s an hour: a plot near the end of the
+  // 1200 s is stamped about 3 ms late.
+  EXPECT_NEAR(bias_at(original.radars[1], 1200.0).time_offset_s, 0.01 / 3.0, 1e-12);
+}
+
+TEST(TimeOffset, TheTimeColumnsCancelForAClockErrorCommonToBothRadars) {
+  const Scenario scenario = clocks_scenario();
+  const std::vector<Radar> radars = scenario_radars(scenario);
+  EstimatorOptions options;
+  options.estimate_time = true;
+  options.time_reference = 3;
+  const auto layout = make_layout(radars, options);
+  ASSERT_TRUE(layout.ok()) << layout.error();
+  EXPECT_EQ(layout->per_radar(), 4);
+  EXPECT_EQ(layout->time_gauge, 2);
+  EXPECT_EQ(layout->gauge_index(), 11);
+  SyncCounters counters;
+  const auto observations =
+      form_observations(radars, plots_of(scenario, 1), *layout, options.sync, &counters);
+  ASSERT_TRUE(observations.ok()) << observations.error();
+  ASSERT_GT(observations->size(), 1000u);
+  const int t = layout->time_column();
+  int between_free_radars = 0;
+  std::vector<double> speeds;
+  for (const Observation& obs : *observations) {
+    // Radar 3 (index 2) is held: its column is zero.
+    if (obs.radar_a == 2) {
+      EXPECT_TRUE(obs.h_a.col(t).isZero());
+    }
+    if (obs.radar_b == 2) {
+      EXPECT_TRUE(obs.h_b.col(t).isZero());
+    }
+    if (obs.radar_a == 2 || obs.radar_b == 2) continue;
+    ++between_free_radars;
+    // -v for both sides.
+    EXPECT_EQ(obs.h_a.col(t), obs.h_b.col(t));
+    speeds.push_back(obs.h_a.col(t).norm());
+    // Both clocks late by the same 1 s: H X = 0.
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(layout->size());
+    for (int i = 0; i < layout->radar_count; ++i) x(layout->offset(i) + t) = 1.0;
+    EXPECT_LT(obs.predict(x, *layout).norm(), 1e-9);
+  }
+  // The velocity is the synchronised track's: noisy on a young track, the
+  // targets' 150-260 m/s in the middle.
+  std::nth_element(speeds.begin(), speeds.begin() + speeds.size() / 2, speeds.end());
+  EXPECT_GT(speeds[speeds.size() / 2], 150.0);
+  EXPECT_LT(speeds[speeds.size() / 2], 270.0);
+  EXPECT_GT(between_free_radars, 1000);
+}
+
+TEST(TimeOffset, TheReferenceRadarIsZeroAndTheMeanReferenceSumsToZero) {
+  const Scenario scenario = clocks_scenario();
+  const std::vector<Radar> radars = scenario_radars(scenario);
+  const std::vector<Plot> plots = plots_of(scenario, 2);
+  for (EstimationMethod method : {EstimationMethod::kWls, EstimationMethod::kMl}) {
+    EstimatorOptions options;
+    options.method = method;
+    options.estimate_time = true;
+    const auto mean = estimate_biases(radars, plots, options);
+    options.time_reference = 2;
+    const auto radar2 = estimate_biases(radars, plots, options);
+    ASSERT_TRUE(mean.ok()) << mean.error();
+    ASSERT_TRUE(radar2.ok()) << radar2.error();
+    EXPECT_EQ(mean->time_reference, "mean");
+    EXPECT_EQ(radar2->time_reference, "2");
+    double sum = 0.0;
+    for (const RadarEstimate& r : mean->radars) {
+      sum += r.bias.time_offset_s;
+      EXPECT_GT(r.std.time_offset_s, 0.0);
+    }
+    EXPECT_NEAR(sum, 0.0, 1e-12) << to_string(method);
+    EXPECT_EQ(radar2->radars[1].bias.time_offset_s, 0.0);
+    EXPECT_EQ(radar2->radars[1].std.time_offset_s, 0.0);
+    // A change of reference shifts every offset alike and leaves the
+    // other biases where they were: exactly for wls, whose common time
+    // offset is an exact null direction, within 0.15 sigma for ml,
+    // whose trajectory splines absorb a common shift only approximately.
+    const double tolerance = method == EstimationMethod::kWls ? 1e-6 : 0.15;
+    const double shift = mean->radars[1].bias.time_offset_s;
+    for (std::size_t i = 0; i < radars.size(); ++i) {
+      EXPECT_NEAR(radar2->radars[i].bias.time_offset_s, mean->radars[i].bias.time_offset_s - shift,
+                  tolerance * mean->radars[i].std.time_offset_s)
+          << to_string(method) << " radar " << radars[i].id;
+      EXPECT_NEAR(radar2->radars[i].bias.range_offset_m, mean->radars[i].bias.range_offset_m,
+                  tolerance * mean->radars[i].std.range_offset_m);
+    }
+    // dt1 - dt3 is the same in both: its standard deviation too.
+    const double var_mean = mean->solution.covariance(3, 3) + mean->solution.covariance(11, 11) -
+                            2.0 * mean->solution.covariance(3, 11);
+    const double var_radar2 = radar2->solution.covariance(3, 3) +
+                              radar2->solution.covariance(11, 11) -
+                              2.0 * radar2->solution.covariance(3, 11);
+    EXPECT_NEAR(std::sqrt(var_radar2), std::sqrt(var_mean), tolerance * std::sqrt(var_mean));
+  }
+}
+
+TEST(TimeOffset, EveryMethodRecoversTheClocksAndKeepsTheRangeOffsetsUnbiased) {
+  const Scenario scenario = clocks_scenario();
+  const std::vector<Radar> radars = scenario_radars(scenario);
+  const std::vector<Plot> plots = plots_of(scenario, 4);
+  const std::vector<double> truth = true_offsets_about_mean(scenario);
+  for (EstimationMethod method :
+       {EstimationMethod::kWls, EstimationMethod::kIterated, EstimationMethod::kMl}) {
+    EstimatorOptions options;
+    options.method = method;
+    options.estimate_time = true;
+    const auto estimate = estimate_biases(radars, plots, options);
+    ASSERT_TRUE(estimate.ok()) << estimate.error();
+    for (std::size_t i = 0; i < radars.size(); ++i) {
+      const RadarEstimate& r = estimate->radars[i];
+      const RadarBias& true_bias = scenario.radars[i].bias;
+      EXPECT_NEAR(r.bias.time_offset_s, truth[i], 3.0 * r.std.time_offset_s)
+          << to_string(method) << " radar " << r.id;
+      EXPECT_NEAR(r.bias.range_offset_m, true_bias.range_offset_m, 3.0 * r.std.range_offset_m)
+          << to_string(method) << " radar " << r.id;
+      EXPECT_NEAR(r.bias.range_gain, true_bias.range_gain, 3.0 * r.std.range_gain)
+          << to_string(method) << " radar " << r.id;
+      EXPECT_NEAR(r.bias.azimuth_offset_rad, true_bias.azimuth_offset_rad,
+                  3.0 * r.std.azimuth_offset_rad)
+          << to_string(method) << " radar " << r.id;
+    }
+  }
+}
+
+TEST(TimeOffset, IgnoringTheClocksBiasesTheRangeGains) {
+  // What the time offsets are for: without them, ml puts the clocks into
+  // the other biases, many sigmas off in the same data.
+  const Scenario scenario = clocks_scenario();
+  const std::vector<Radar> radars = scenario_radars(scenario);
+  const std::vector<Plot> plots = plots_of(scenario, 4);
+  EstimatorOptions options;
+  options.method = EstimationMethod::kMl;
+  const auto estimate = estimate_biases(radars, plots, options);
+  ASSERT_TRUE(estimate.ok()) << estimate.error();
+  double worst_sigmas = 0.0;
+  for (std::size_t i = 0; i < radars.size(); ++i) {
+    const RadarEstimate& r = estimate->radars[i];
+    worst_sigmas =
+        std::max(worst_sigmas, std::abs(r.bias.range_gain - scenario.radars[i].bias.range_gain) /
+                                   r.std.range_gain);
+  }
+  EXPECT_GT(worst_sigmas, 4.0);
+}
+
+TEST(TimeOffset, TheBoundHasTheTimeOffsetsAndMlIsNearIt) {
+  const Scenario scenario = clocks_scenario();
+  const std::vector<SimulatedPlot> simulated = simulate(scenario, 5);
+  EstimatorOptions options;
+  options.method = EstimationMethod::kMl;
+  options.estimate_time = true;
+  const auto bound = cramer_rao_bound(scenario, simulated, options);
+  ASSERT_TRUE(bound.ok()) << bound.error();
+  std::vector<Plot> plots;
+  for (const SimulatedPlot& p : simulated) plots.push_back(p.plot);
+  const auto estimate = estimate_biases(scenario_radars(scenario), plots, options);
+  ASSERT_TRUE(estimate.ok()) << estimate.error();
+  const std::vector<double> truth = true_offsets_about_mean(scenario);
+  for (std::size_t i = 0; i < scenario.radars.size(); ++i) {
+    EXPECT_NEAR(bound->radars[i].bias.time_offset_s, truth[i], 1e-12);
+    const double bound_std = bound->radars[i].std.time_offset_s;
+    EXPECT_GT(bound_std, 0.002);
+    EXPECT_LT(bound_std, 0.1);
+    // ml's reported sigma is its inverse Fisher information at the
+    // estimate: within a few per cent of the bound at the truth.
+    EXPECT_NEAR(estimate->radars[i].std.time_offset_s, bound_std, 0.1 * bound_std);
+  }
+}
+
+TEST(TimeOffset, RefusesWhatItCannotDo) {
+  const Scenario scenario = clocks_scenario();
+  const std::vector<Radar> radars = scenario_radars(scenario);
+  const std::vector<Plot> plots = plots_of(scenario, 1);
+  EstimatorOptions options;
+  options.estimate_time = true;
+  options.time_reference = 9;
+  auto estimate = estimate_biases(radars, plots, options);
+  ASSERT_FALSE(estimate.ok());
+  EXPECT_NE(estimate.error().find("time reference radar 9 is not among the sites"),
+            std::string::npos)
+      << estimate.error();
+  options.time_reference.reset();
+  options.prune = true;
+  estimate = estimate_biases(radars, plots, options);
+  ASSERT_FALSE(estimate.ok());
+  EXPECT_NE(estimate.error().find("--prune"), std::string::npos) << estimate.error();
+}
+
+}  // namespace
+}  // namespace radbias
