@@ -1,6 +1,6 @@
-# radbias_asterix: EUROCONTROL ASTERIX CAT048/CAT034 in and out (README.md):
+# radbias_asterix: EUROCONTROL ASTERIX CAT048/CAT034/CAT021 in and out (README.md):
 # decoding, encoding, pcap/pcapng and raw files, live UDP multicast, and the
-# conversion to the core's plots. No DDS, no logging.
+# conversion to the core's plots and ADS-B reports. No DDS, no logging.
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
   pkg_check_modules(PCAP QUIET IMPORTED_TARGET libpcap)
@@ -15,6 +15,7 @@ add_library(radbias_asterix
   src/decoder.cpp
   src/time_of_day.cpp
   src/plots.cpp
+  src/adsb_reports.cpp
   src/capture.cpp
   src/encoder.cpp
   src/pcap_writer.cpp

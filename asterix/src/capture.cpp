@@ -217,8 +217,8 @@ Result<InputFormat> detect_format(const std::string& path) {
   }
   if (starts_with_asterix_block(b)) return InputFormat::kRawAsterix;
   return Result<InputFormat>::failure(
-      "not ASTERIX: neither a pcap/pcapng capture nor a stream starting with a CAT048 or CAT034 "
-      "data block");
+      "not ASTERIX: neither a pcap/pcapng capture nor a stream starting with a CAT048, CAT034 or "
+      "CAT021 data block");
 }
 
 bool looks_like_asterix(const std::string& path) { return detect_format(path).ok(); }
@@ -301,6 +301,42 @@ Result<AsterixPlots> read_asterix_plots(const std::string& path,
     result.plots = std::move(unique);
   }
   result.service_messages = std::move(records.cat034);
+
+  result.adsb_reports.reserve(records.cat021.size());
+  for (const Cat021Report& report : records.cat021) {
+    if (auto adsb = adsb_from_report(report, result.adsb)) result.adsb_reports.push_back(*adsb);
+  }
+  std::stable_sort(result.adsb_reports.begin(), result.adsb_reports.end(),
+                   [](const AdsbReport& a, const AdsbReport& b) { return a.time_s < b.time_s; });
+  if (!options.keep_duplicates) {
+    // As for plots: the reports seen at the current time, by ground station,
+    // address and position (the rest of a repeated datagram repeats too).
+    auto key = [](const AdsbReport& a) {
+      std::string k(sizeof(std::uint16_t) + sizeof(std::uint32_t) + 2 * sizeof(double), '\0');
+      char* at = k.data();
+      auto put = [&at](const auto& v) {
+        std::memcpy(at, &v, sizeof v);
+        at += sizeof v;
+      };
+      put(a.source_id);
+      put(a.address);
+      put(a.position.latitude_rad);
+      put(a.position.longitude_rad);
+      return k;
+    };
+    std::vector<AdsbReport> unique;
+    unique.reserve(result.adsb_reports.size());
+    std::unordered_set<std::string> seen_at_time;
+    for (const AdsbReport& report : result.adsb_reports) {
+      if (!unique.empty() && unique.back().time_s != report.time_s) seen_at_time.clear();
+      if (seen_at_time.insert(key(report)).second) {
+        unique.push_back(report);
+      } else {
+        ++result.duplicate_adsb_reports;
+      }
+    }
+    result.adsb_reports = std::move(unique);
+  }
   return result;
 }
 

@@ -1,7 +1,9 @@
 #include "radbias/asterix/decoder.h"
 
+#include <algorithm>
 #include <array>
 #include <optional>
+#include <string>
 #include <type_traits>
 
 #include "radbias/asterix/time_of_day.h"
@@ -25,13 +27,18 @@ struct ItemSpec {
   int item = 0;  // the item's number (I048/xxx), 0 for spare
 };
 
-// A compound item's subfields, in primary-subfield bit order (bit 8 first);
-// kSpare where the bit is spare. Only the first primary octet defines any.
+// A compound item's subfields, in primary-subfield bit order (bit 8 of the
+// first octet first, 7 per octet); kSpare where the bit is spare. Up to four
+// primary octets (I021/295 has 23 subfields); CAT048's and CAT034's define
+// subfields in the first octet only.
 struct SubfieldSpec {
   Format format = Format::kSpare;
   std::uint8_t size = 0;
 };
-using CompoundSpec = std::array<SubfieldSpec, 7>;
+constexpr std::size_t kMaxSubfields = 28;
+using CompoundSpec = std::array<SubfieldSpec, kMaxSubfields>;
+// Offsets of a compound item's subfields inside the item, -1 where absent.
+using SubfieldOffsets = std::array<int, kMaxSubfields>;
 
 constexpr SubfieldSpec F1{Format::kFixed, 1};
 constexpr SubfieldSpec F2{Format::kFixed, 2};
@@ -45,6 +52,14 @@ constexpr CompoundSpec kI048_120{F2, SubfieldSpec{Format::kRepetitive, 6}, SP, S
 constexpr CompoundSpec kI034_050{F1, SP, SP, F1, F1, F2, SP};
 // I034/060: COM, spare, spare, PSR, SSR, MDS, spare.
 constexpr CompoundSpec kI034_060{F1, SP, SP, F1, F1, F1, SP};
+// I021/220 met information: WS, WD, TMP (2 each), TRB (1).
+constexpr CompoundSpec kI021_220{F2, F2, F2, F1};
+// I021/110 trajectory intent: TIS (extended), TID (repetitive, 15 each).
+constexpr CompoundSpec kI021_110{SubfieldSpec{Format::kExtended, 1},
+                                 SubfieldSpec{Format::kRepetitive, 15}};
+// I021/295 data ages: 23 subfields of one octet (AOS ... SCC).
+constexpr CompoundSpec kI021_295{F1, F1, F1, F1, F1, F1, F1, F1, F1, F1, F1, F1,
+                                 F1, F1, F1, F1, F1, F1, F1, F1, F1, F1, F1};
 
 constexpr ItemSpec fixed(int item, std::uint8_t n) { return {Format::kFixed, n, item}; }
 constexpr ItemSpec extended(int item) { return {Format::kExtended, 1, item}; }
@@ -77,11 +92,37 @@ constexpr std::array<ItemSpec, 14> kCat034Uap{
     fixed(90, 2),      explicit_length(902), explicit_length(901),  // 8-14
 };
 
+// CAT021 UAP, edition 2.1 and later (2.6: FRN 1..49; 43-47 spare).
+// clang-format off
+constexpr std::array<ItemSpec, 49> kCat021Uap{
+    fixed(10, 2),  extended(40),   fixed(161, 2),  fixed(15, 1),   fixed(71, 3),
+    fixed(130, 6), fixed(131, 8),                                                  // FRN 1-7
+    fixed(72, 3),  fixed(150, 2),  fixed(151, 2),  fixed(80, 3),   fixed(73, 3),
+    fixed(74, 4),  fixed(75, 3),                                                   // 8-14
+    fixed(76, 4),  fixed(140, 2),  extended(90),   fixed(210, 1),  fixed(70, 2),
+    fixed(230, 2), fixed(145, 2),                                                  // 15-21
+    fixed(152, 2), fixed(200, 1),  fixed(155, 2),  fixed(157, 2),  fixed(160, 4),
+    fixed(165, 2), fixed(77, 3),                                                   // 22-28
+    fixed(170, 6), fixed(20, 1),   compound(220),  fixed(146, 2),  fixed(148, 2),
+    compound(110), fixed(16, 1),                                                   // 29-35
+    fixed(8, 1),   extended(271),  fixed(132, 1),  repetitive(250, 8), fixed(260, 7),
+    fixed(400, 1), compound(295),                                                  // 36-42
+    spare(),       spare(),        spare(),        spare(),        spare(),
+    explicit_length(902), explicit_length(901),                                    // 43-49 (RE, SP)
+};
+// clang-format on
+
+// The most FRNs of these UAPs.
+constexpr std::size_t kMaxFrns = 49;
+
 const CompoundSpec* compound_spec(int category, int item) {
   if (category == 48 && item == 130) return &kI048_130;
   if (category == 48 && item == 120) return &kI048_120;
   if (category == 34 && item == 50) return &kI034_050;
   if (category == 34 && item == 60) return &kI034_060;
+  if (category == 21 && item == 220) return &kI021_220;
+  if (category == 21 && item == 110) return &kI021_110;
+  if (category == 21 && item == 295) return &kI021_295;
   return nullptr;
 }
 
@@ -154,17 +195,24 @@ RecordError measure(Format format, std::size_t size, std::span<const std::uint8_
 // A compound item: its primary subfield, then the subfields it announces.
 // `offsets[i]` receives the offset of subfield i inside the item, or -1.
 RecordError measure_compound(const CompoundSpec& spec, std::span<const std::uint8_t> bytes,
-                             std::size_t& length, std::array<int, 7>& offsets) {
+                             std::size_t& length, SubfieldOffsets& offsets) {
   offsets.fill(-1);
   std::size_t primary = 0;
   do {
     if (primary >= bytes.size()) return RecordError::kTruncated;
-    // Only the first primary octet names subfields in these UAPs.
-    if (primary > 0 && (bytes[primary] & 0xFE) != 0) return RecordError::kUndefinedSubfield;
+    // A later primary octet may only announce subfields the item defines
+    // (none in CAT048 and CAT034); checked as the chain is read.
+    for (std::size_t bit = 0; primary > 0 && bit < 7; ++bit) {
+      const std::size_t i = primary * 7 + bit;
+      if ((bytes[primary] & (0x80 >> bit)) != 0 &&
+          (i >= kMaxSubfields || spec[i].format == Format::kSpare)) {
+        return RecordError::kUndefinedSubfield;
+      }
+    }
   } while ((bytes[primary++] & 1) != 0);
   std::size_t pos = primary;
-  for (int i = 0; i < 7; ++i) {
-    if ((bytes[0] & (0x80 >> i)) == 0) continue;
+  for (std::size_t i = 0; i < std::min(primary * 7, kMaxSubfields); ++i) {
+    if ((bytes[i / 7] & (0x80 >> (i % 7))) == 0) continue;
     if (spec[i].format == Format::kSpare) return RecordError::kUndefinedSubfield;
     std::size_t n = 0;
     const RecordError e = measure(spec[i].format, spec[i].size, bytes.subspan(pos), n);
@@ -182,11 +230,11 @@ std::uint32_t be(std::span<const std::uint8_t> b, std::size_t n) {
   return v;
 }
 
-// Two's complement of the low `bits` bits of v.
-std::int32_t signed_bits(std::uint32_t v, int bits) {
-  v &= (1u << bits) - 1u;
-  const std::uint32_t sign = 1u << (bits - 1);
-  return static_cast<std::int32_t>(v ^ sign) - static_cast<std::int32_t>(sign);
+// Two's complement of the low `bits` bits of v (bits 1..32).
+std::int64_t signed_bits(std::uint32_t v, int bits) {
+  const std::uint64_t mask = (std::uint64_t{1} << bits) - 1u;
+  const std::int64_t sign = std::int64_t{1} << (bits - 1);
+  return static_cast<std::int64_t>((v & mask) ^ static_cast<std::uint64_t>(sign)) - sign;
 }
 
 char icao_char(unsigned six_bits) {
@@ -205,7 +253,15 @@ std::optional<double> time_of_day(std::span<const std::uint8_t> item, DecodeCoun
   return tod_s;
 }
 
-void decode_cat048_item(int item, std::span<const std::uint8_t> b, const std::array<int, 7>& sub,
+std::string icao_string(std::span<const std::uint8_t> b) {
+  std::string id(8, ' ');
+  std::uint64_t bits = 0;
+  for (int i = 0; i < 6; ++i) bits = bits << 8 | b[static_cast<std::size_t>(i)];
+  for (int i = 0; i < 8; ++i) id[i] = icao_char((bits >> (42 - 6 * i)) & 0x3F);
+  return id;
+}
+
+void decode_cat048_item(int item, std::span<const std::uint8_t> b, const SubfieldOffsets& sub,
                         Cat048Report& r, DecodeCounters& counters) {
   switch (item) {
     case 10:
@@ -287,20 +343,15 @@ void decode_cat048_item(int item, std::span<const std::uint8_t> b, const std::ar
     case 220:
       r.aircraft_address = be(b, 3);
       break;
-    case 240: {
-      std::string id(8, ' ');
-      std::uint64_t bits = 0;
-      for (int i = 0; i < 6; ++i) bits = bits << 8 | b[static_cast<std::size_t>(i)];
-      for (int i = 0; i < 8; ++i) id[i] = icao_char((bits >> (42 - 6 * i)) & 0x3F);
-      r.aircraft_id = id;
+    case 240:
+      r.aircraft_id = icao_string(b);
       break;
-    }
     default:
       break;  // skipped by its length
   }
 }
 
-void decode_cat034_item(int item, std::span<const std::uint8_t> b, const std::array<int, 7>& sub,
+void decode_cat034_item(int item, std::span<const std::uint8_t> b, const SubfieldOffsets& sub,
                         Cat034Message& m, DecodeCounters& counters) {
   auto at = [&](int i) { return b[static_cast<std::size_t>(sub[i])]; };
   switch (item) {
@@ -342,6 +393,123 @@ void decode_cat034_item(int item, std::span<const std::uint8_t> b, const std::ar
   }
 }
 
+VerticalRate vertical_rate(std::span<const std::uint8_t> b) {
+  return VerticalRate{(b[0] & 0x80) != 0, static_cast<double>(signed_bits(be(b, 2), 15)) * 6.25};
+}
+
+void decode_cat021_item(int item, std::span<const std::uint8_t> b, Cat021Report& r,
+                        DecodeCounters& counters) {
+  switch (item) {
+    case 10:
+      r.source = DataSource{b[0], b[1]};
+      break;
+    case 40: {
+      AdsbDescriptor d;
+      d.address_type = b[0] >> 5;
+      d.altitude_reporting = (b[0] >> 3) & 0x03;
+      d.range_check = (b[0] & 0x04) != 0;
+      d.fixed_transponder = (b[0] & 0x02) != 0;
+      if (b.size() > 1) {
+        d.has_first_extent = true;
+        d.differential_correction = (b[1] & 0x80) != 0;
+        d.ground = (b[1] & 0x40) != 0;
+        d.simulated = (b[1] & 0x20) != 0;
+        d.test_target = (b[1] & 0x10) != 0;
+        d.no_selected_altitude = (b[1] & 0x08) != 0;
+        d.confidence_level = (b[1] >> 1) & 0x03;
+      }
+      r.descriptor = d;
+      break;
+    }
+    case 161:
+      r.track_number = static_cast<std::uint16_t>(be(b, 2) & 0x0FFF);
+      break;
+    case 71:
+      r.time_of_applicability_position_s = time_of_day(b, counters);
+      break;
+    case 72:
+      r.time_of_applicability_velocity_s = time_of_day(b, counters);
+      break;
+    case 73:
+      r.time_of_reception_position_s = time_of_day(b, counters);
+      break;
+    case 75:
+      r.time_of_reception_velocity_s = time_of_day(b, counters);
+      break;
+    case 77:
+      r.time_of_transmission_s = time_of_day(b, counters);
+      break;
+    case 130:
+      r.position = Wgs84Position{signed_bits(be(b, 3), 24) * (180.0 / 8388608.0),
+                                 signed_bits(be(b.subspan(3), 3), 24) * (180.0 / 8388608.0)};
+      break;
+    case 131:
+      r.position_high_resolution =
+          Wgs84Position{signed_bits(be(b, 4), 32) * (180.0 / 1073741824.0),
+                        signed_bits(be(b.subspan(4), 4), 32) * (180.0 / 1073741824.0)};
+      break;
+    case 150: {
+      const bool mach = (b[0] & 0x80) != 0;
+      const double value = be(b, 2) & 0x7FFF;
+      r.air_speed = AirSpeed{mach, mach ? value * 0.001 : value / 16384.0};
+      break;
+    }
+    case 151:
+      r.true_airspeed = TrueAirspeed{(b[0] & 0x80) != 0, static_cast<double>(be(b, 2) & 0x7FFF)};
+      break;
+    case 80:
+      r.target_address = be(b, 3);
+      break;
+    case 140:
+      r.geometric_height_ft = static_cast<double>(signed_bits(be(b, 2), 16)) * 6.25;
+      break;
+    case 90: {
+      AdsbQuality q;
+      q.nucr_nacv = b[0] >> 5;
+      q.nucp_nic = (b[0] >> 1) & 0x0F;
+      if (b.size() > 1) {
+        q.nic_baro = b[1] >> 7;
+        q.sil = (b[1] >> 5) & 0x03;
+        q.nacp = (b[1] >> 1) & 0x0F;
+      }
+      if (b.size() > 2) {
+        q.sil_supplement = (b[2] >> 5) & 0x01;
+        q.sda = (b[2] >> 3) & 0x03;
+        q.gva = (b[2] >> 1) & 0x03;
+      }
+      if (b.size() > 3) q.pic = b[3] >> 4;
+      r.quality = q;
+      break;
+    }
+    case 210:
+      r.mops_version =
+          MopsVersion{(b[0] & 0x40) != 0, static_cast<std::uint8_t>((b[0] >> 3) & 0x07),
+                      static_cast<std::uint8_t>(b[0] & 0x07)};
+      break;
+    case 145:
+      r.flight_level = static_cast<double>(signed_bits(be(b, 2), 16)) / 4.0;
+      break;
+    case 152:
+      r.magnetic_heading_deg = be(b, 2) * (360.0 / 65536.0);
+      break;
+    case 155:
+      r.barometric_vertical_rate = vertical_rate(b);
+      break;
+    case 157:
+      r.geometric_vertical_rate = vertical_rate(b);
+      break;
+    case 160:
+      r.ground_vector = GroundVector{(b[0] & 0x80) != 0, (be(b, 2) & 0x7FFF) / 16384.0,
+                                     be(b.subspan(2), 2) * (360.0 / 65536.0)};
+      break;
+    case 170:
+      r.target_id = icao_string(b);
+      break;
+    default:
+      break;  // skipped by its length
+  }
+}
+
 // Decodes the record at the start of `bytes` (the rest of its block); on
 // success `length` is its size in octets.
 template <typename Record, typename Uap>
@@ -358,9 +526,9 @@ RecordError decode_record(int category, const Uap& uap, std::span<const std::uin
   struct Located {
     int item;
     std::size_t offset, length;
-    std::array<int, 7> sub;
+    SubfieldOffsets sub;
   };
-  std::array<Located, 7 * 5> located{};  // 28 or 14 FRNs at most
+  std::array<Located, kMaxFrns> located{};  // one per FRN of the UAP at most
   std::size_t n_located = 0;
   for (std::size_t octet = 0; octet < fspec; ++octet) {
     for (int bit = 0; bit < 7; ++bit) {
@@ -389,6 +557,8 @@ RecordError decode_record(int category, const Uap& uap, std::span<const std::uin
     const auto item = bytes.subspan(l.offset, l.length);
     if constexpr (std::is_same_v<Record, Cat048Report>) {
       decode_cat048_item(l.item, item, l.sub, record, counters);
+    } else if constexpr (std::is_same_v<Record, Cat021Report>) {
+      decode_cat021_item(l.item, item, record, counters);
     } else {
       decode_cat034_item(l.item, item, l.sub, record, counters);
     }
@@ -403,6 +573,7 @@ DecodeCounters& DecodeCounters::operator+=(const DecodeCounters& o) {
   blocks += o.blocks;
   cat048_records += o.cat048_records;
   cat034_records += o.cat034_records;
+  cat021_records += o.cat021_records;
   empty_blocks += o.empty_blocks;
   truncated_block += o.truncated_block;
   bad_block_length += o.bad_block_length;
@@ -443,7 +614,7 @@ void decode_blocks(std::span<const std::uint8_t> bytes, double reference_utc_s, 
       ++counters.empty_blocks;
       continue;
     }
-    if (category != 48 && category != 34) {
+    if (category != 48 && category != 34 && category != 21) {
       ++counters.unknown_category;
       continue;
     }
@@ -461,6 +632,17 @@ void decode_blocks(std::span<const std::uint8_t> bytes, double reference_utc_s, 
           }
           out.cat048.push_back(std::move(report));
           ++counters.cat048_records;
+        }
+      } else if (category == 21) {
+        Cat021Report report;
+        error = decode_record(21, kCat021Uap, rest, report, length, counters);
+        if (error == RecordError::kNone) {
+          const auto& tod = report.time_of_applicability_position_s
+                                ? report.time_of_applicability_position_s
+                                : report.time_of_reception_position_s;
+          if (tod) report.time_utc_s = utc_from_time_of_day(*tod, reference_utc_s);
+          out.cat021.push_back(std::move(report));
+          ++counters.cat021_records;
         }
       } else {
         Cat034Message message;
@@ -486,12 +668,14 @@ bool starts_with_asterix_block(std::span<const std::uint8_t> bytes) {
   if (bytes.size() < 3) return false;
   const int category = bytes[0];
   const std::size_t len = static_cast<std::size_t>(bytes[1]) << 8 | bytes[2];
-  if ((category != 48 && category != 34) || len < 4 || len > bytes.size()) return false;
+  if ((category != 48 && category != 34 && category != 21) || len < 4 || len > bytes.size()) {
+    return false;
+  }
   DecodedRecords records;
   DecodeCounters counters;
   decode_blocks(bytes.first(len), 0.0, records, counters);
   return counters.malformed_blocks() == 0 && counters.malformed_records() == 0 &&
-         records.cat048.size() + records.cat034.size() > 0;
+         records.cat048.size() + records.cat034.size() + records.cat021.size() > 0;
 }
 
 }  // namespace radbias::asterix

@@ -44,6 +44,12 @@ std::uint8_t b(std::uint64_t v, int shift) { return static_cast<std::uint8_t>(v 
 
 std::vector<std::uint8_t> u16(std::uint64_t v) { return {b(v, 8), b(v, 0)}; }
 std::vector<std::uint8_t> u24(std::uint64_t v) { return {b(v, 16), b(v, 8), b(v, 0)}; }
+std::vector<std::uint8_t> u32(std::uint64_t v) { return {b(v, 24), b(v, 16), b(v, 8), b(v, 0)}; }
+
+// The low `bits` bits of a two's complement value.
+std::uint64_t twos(std::int64_t v, int bits) {
+  return static_cast<std::uint64_t>(v) & ((std::uint64_t{1} << bits) - 1u);
+}
 
 std::vector<std::uint8_t> time_of_day_item(double tod_s) {
   // 24 bits of 1/128 s; a time that rounds to 24 h wraps to midnight.
@@ -67,6 +73,40 @@ unsigned icao_code(char c) {
   if (c >= 'a' && c <= 'z') return static_cast<unsigned>(c - 'a' + 1);
   if (c >= '0' && c <= '9') return static_cast<unsigned>(c - '0' + 48);
   return 32;  // space, also for characters outside the alphabet
+}
+
+// Eight characters in the ICAO 6-bit alphabet (I048/240, I021/170).
+std::vector<std::uint8_t> icao_item(const std::string& text) {
+  std::string id = text.substr(0, 8);
+  id.resize(8, ' ');
+  std::uint64_t bits = 0;
+  for (char c : id) bits = bits << 6 | icao_code(c);
+  return {b(bits, 40), b(bits, 32), b(bits, 24), b(bits, 16), b(bits, 8), b(bits, 0)};
+}
+
+// A latitude or longitude in degrees as `bits` bits of two's complement of
+// 180/2^fraction_bits degrees (I021/130: 24 and 23, I021/131: 32 and 30);
+// latitudes are clamped to +-90 deg, longitudes wrapped to [-180, 180).
+std::uint64_t wgs84_angle(double deg, int bits, int fraction_bits, bool longitude) {
+  const std::int64_t half_circle = std::int64_t{1} << fraction_bits;  // 180 deg
+  const double lsb = 180.0 / static_cast<double>(half_circle);
+  std::int64_t q = 0;
+  if (longitude) {
+    double wrapped = std::fmod(std::isfinite(deg) ? deg : 0.0, 360.0);
+    if (wrapped >= 180.0) wrapped -= 360.0;
+    if (wrapped < -180.0) wrapped += 360.0;
+    q = quantise(wrapped, lsb, -half_circle, half_circle);
+    if (q == half_circle) q = -half_circle;  // rounded up to +180
+  } else {
+    q = quantise(deg, lsb, -half_circle / 2, half_circle / 2);
+  }
+  return twos(q, bits);
+}
+
+// I021/155, I021/157: RE and a 15-bit two's complement rate of 6.25 ft/min.
+std::vector<std::uint8_t> vertical_rate_item(const VerticalRate& v) {
+  const auto q = quantise(v.rate_ft_min, 6.25, -16384, 16383);
+  return u16((v.range_exceeded ? 0x8000u : 0u) | twos(q, 15));
 }
 
 }  // namespace
@@ -125,13 +165,7 @@ std::vector<std::uint8_t> encode_cat048_record(const Cat048Report& r) {
     if (item[0] != 0) w.item(7, item);
   }
   if (r.aircraft_address) w.item(8, u24(*r.aircraft_address & 0xFFFFFFu));
-  if (r.aircraft_id) {
-    std::string id = r.aircraft_id->substr(0, 8);
-    id.resize(8, ' ');
-    std::uint64_t bits = 0;
-    for (char c : id) bits = bits << 6 | icao_code(c);
-    w.item(9, {b(bits, 40), b(bits, 32), b(bits, 24), b(bits, 16), b(bits, 8), b(bits, 0)});
-  }
+  if (r.aircraft_id) w.item(9, icao_item(*r.aircraft_id));
   if (r.track_number) w.item(11, u16(*r.track_number & 0x0FFFu));
   if (r.velocity) {
     const auto speed = quantise(r.velocity->ground_speed_nm_s, 1.0 / 16384.0, 0, 0xFFFF);
@@ -212,6 +246,103 @@ std::vector<std::uint8_t> encode_cat034_record(const Cat034Message& m) {
     }
     if (item[0] != 0) w.item(7, item);
   }
+  return w.finish();
+}
+
+std::vector<std::uint8_t> encode_cat021_record(const Cat021Report& r) {
+  RecordWriter w;
+  if (r.source) w.item(1, {r.source->sac, r.source->sic});
+  if (r.descriptor) {
+    const auto& d = *r.descriptor;
+    const std::uint8_t first = static_cast<std::uint8_t>(
+        (d.address_type & 7) << 5 | (d.altitude_reporting & 3) << 3 | d.range_check << 2 |
+        d.fixed_transponder << 1 | (d.has_first_extent ? 1 : 0));
+    if (d.has_first_extent) {
+      w.item(2, {first, static_cast<std::uint8_t>(d.differential_correction << 7 | d.ground << 6 |
+                                                  d.simulated << 5 | d.test_target << 4 |
+                                                  d.no_selected_altitude << 3 |
+                                                  (d.confidence_level & 3) << 1)});
+    } else {
+      w.item(2, {first});
+    }
+  }
+  if (r.track_number) w.item(3, u16(*r.track_number & 0x0FFFu));
+  if (r.time_of_applicability_position_s) {
+    w.item(5, time_of_day_item(*r.time_of_applicability_position_s));
+  }
+  if (r.position) {
+    const auto lat = wgs84_angle(r.position->latitude_deg, 24, 23, false);
+    const auto lon = wgs84_angle(r.position->longitude_deg, 24, 23, true);
+    w.item(6, {b(lat, 16), b(lat, 8), b(lat, 0), b(lon, 16), b(lon, 8), b(lon, 0)});
+  }
+  if (r.position_high_resolution) {
+    std::vector<std::uint8_t> item =
+        u32(wgs84_angle(r.position_high_resolution->latitude_deg, 32, 30, false));
+    const auto lon = u32(wgs84_angle(r.position_high_resolution->longitude_deg, 32, 30, true));
+    item.insert(item.end(), lon.begin(), lon.end());
+    w.item(7, item);
+  }
+  if (r.time_of_applicability_velocity_s) {
+    w.item(8, time_of_day_item(*r.time_of_applicability_velocity_s));
+  }
+  if (r.air_speed) {
+    const auto q = r.air_speed->mach ? quantise(r.air_speed->value, 0.001, 0, 0x7FFF)
+                                     : quantise(r.air_speed->value, 1.0 / 16384.0, 0, 0x7FFF);
+    w.item(9, u16((r.air_speed->mach ? 0x8000u : 0u) | static_cast<std::uint64_t>(q)));
+  }
+  if (r.true_airspeed) {
+    const auto q = quantise(r.true_airspeed->speed_kt, 1.0, 0, 0x7FFF);
+    w.item(10,
+           u16((r.true_airspeed->range_exceeded ? 0x8000u : 0u) | static_cast<std::uint64_t>(q)));
+  }
+  if (r.target_address) w.item(11, u24(*r.target_address & 0xFFFFFFu));
+  if (r.time_of_reception_position_s) w.item(12, time_of_day_item(*r.time_of_reception_position_s));
+  if (r.time_of_reception_velocity_s) w.item(14, time_of_day_item(*r.time_of_reception_velocity_s));
+  if (r.geometric_height_ft) {
+    w.item(16, u16(twos(quantise(*r.geometric_height_ft, 6.25, -32768, 32767), 16)));
+  }
+  if (r.quality) {
+    const auto& q = *r.quality;
+    // The extents up to the last that carries a value, FX set on all but it.
+    const int extents = q.pic                                  ? 3
+                        : (q.sil_supplement || q.sda || q.gva) ? 2
+                        : (q.nic_baro || q.sil || q.nacp)      ? 1
+                                                               : 0;
+    std::vector<std::uint8_t> item{
+        static_cast<std::uint8_t>((q.nucr_nacv & 7) << 5 | (q.nucp_nic & 0x0F) << 1)};
+    if (extents >= 1) {
+      item.push_back(static_cast<std::uint8_t>((q.nic_baro.value_or(0) & 1) << 7 |
+                                               (q.sil.value_or(0) & 3) << 5 |
+                                               (q.nacp.value_or(0) & 0x0F) << 1));
+    }
+    if (extents >= 2) {
+      item.push_back(static_cast<std::uint8_t>((q.sil_supplement.value_or(0) & 1) << 5 |
+                                               (q.sda.value_or(0) & 3) << 3 |
+                                               (q.gva.value_or(0) & 3) << 1));
+    }
+    if (extents >= 3) item.push_back(static_cast<std::uint8_t>((*q.pic & 0x0F) << 4));
+    for (std::size_t i = 0; i + 1 < item.size(); ++i) item[i] |= 1;
+    w.item(17, item);
+  }
+  if (r.mops_version) {
+    const auto& m = *r.mops_version;
+    w.item(18,
+           {static_cast<std::uint8_t>(m.not_supported << 6 | (m.version & 7) << 3 | (m.link & 7))});
+  }
+  if (r.flight_level) w.item(21, u16(twos(quantise(*r.flight_level, 0.25, -32768, 32767), 16)));
+  if (r.magnetic_heading_deg) w.item(22, u16(circle(*r.magnetic_heading_deg, 16)));
+  if (r.barometric_vertical_rate) w.item(24, vertical_rate_item(*r.barometric_vertical_rate));
+  if (r.geometric_vertical_rate) w.item(25, vertical_rate_item(*r.geometric_vertical_rate));
+  if (r.ground_vector) {
+    const auto& g = *r.ground_vector;
+    const auto speed = quantise(g.ground_speed_nm_s, 1.0 / 16384.0, 0, 0x7FFF);
+    const auto track = circle(g.track_angle_deg, 16);
+    const std::uint64_t first =
+        (g.range_exceeded ? 0x8000u : 0u) | static_cast<std::uint64_t>(speed);
+    w.item(26, {b(first, 8), b(first, 0), b(track, 8), b(track, 0)});
+  }
+  if (r.time_of_transmission_s) w.item(28, time_of_day_item(*r.time_of_transmission_s));
+  if (r.target_id) w.item(29, icao_item(*r.target_id));
   return w.finish();
 }
 

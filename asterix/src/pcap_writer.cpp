@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
+#include "radbias/asterix/adsb_reports.h"
 #include "radbias/asterix/encoder.h"
 #include "radbias/asterix/plots.h"
 #include "radbias/asterix/time_of_day.h"
@@ -116,65 +118,91 @@ Result<bool> PcapWriter::close() {
 Result<bool> write_plots_pcap(const std::string& path, const std::vector<Plot>& plots,
                               const std::vector<Cat034Message>& service_messages,
                               const PlotPcapOptions& options) {
+  return write_asterix_pcap(path, plots, service_messages, {}, options);
+}
+
+Result<bool> write_asterix_pcap(const std::string& path, const std::vector<Plot>& plots,
+                                const std::vector<Cat034Message>& service_messages,
+                                const std::vector<AdsbReport>& adsb_reports,
+                                const PlotPcapOptions& options) {
   auto writer = PcapWriter::open(path);
   if (!writer) return Result<bool>::failure(writer.error());
   // Datagrams are built first, then written in time order.
   struct Datagram {
     double time_s;
     std::vector<std::uint8_t> payload;
+    const UdpFlow* flow;
   };
   std::vector<Datagram> datagrams;
-  std::vector<const Plot*> order;
-  order.reserve(plots.size());
-  for (const Plot& p : plots) order.push_back(&p);
-  std::stable_sort(order.begin(), order.end(),
-                   [](const Plot* a, const Plot* b) { return a->time_s < b->time_s; });
-  // Per radar, an open group of records since its first plot's time.
+  // Per source (a radar, a ground station), an open group of records since
+  // its first report's time; `sources` hold the records of one category.
   struct Open {
     double first_s = 0, last_s = 0;
     std::vector<std::vector<std::uint8_t>> records;
     std::size_t octets = 0;
   };
-  std::vector<std::pair<std::uint16_t, Open>> open;
-  auto flush = [&](Open& o) {
+  struct Sources {
+    std::uint8_t category;
+    const UdpFlow* flow;
+    std::vector<std::pair<std::uint16_t, Open>> open;
+  };
+  auto flush = [&](const Sources& sources, Open& o) {
     if (o.records.empty()) return;
-    Datagram d{o.last_s, {}};
-    append_data_blocks(48, o.records, d.payload, options.max_datagram_octets);
+    Datagram d{o.last_s, {}, sources.flow};
+    append_data_blocks(sources.category, o.records, d.payload, options.max_datagram_octets);
     datagrams.push_back(std::move(d));
     o = Open{};
   };
-  for (const Plot* p : order) {
-    auto it = std::find_if(open.begin(), open.end(),
-                           [&](const auto& e) { return e.first == p->radar_id; });
-    if (it == open.end()) {
-      open.emplace_back(p->radar_id, Open{});
-      it = open.end() - 1;
+  auto add = [&](Sources& sources, std::uint16_t source, double time_s,
+                 std::vector<std::uint8_t> record) {
+    auto it = std::find_if(sources.open.begin(), sources.open.end(),
+                           [&](const auto& e) { return e.first == source; });
+    if (it == sources.open.end()) {
+      sources.open.emplace_back(source, Open{});
+      it = sources.open.end() - 1;
     }
     Open& o = it->second;
-    auto record = encode_cat048_record(report_from_plot(*p));
-    if (!o.records.empty() && (p->time_s - o.first_s > options.datagram_span_s ||
+    if (!o.records.empty() && (time_s - o.first_s > options.datagram_span_s ||
                                o.octets + record.size() + 3 > options.max_datagram_octets)) {
-      flush(o);
+      flush(sources, o);
     }
-    if (o.records.empty()) o.first_s = p->time_s;
-    o.last_s = p->time_s;
+    if (o.records.empty()) o.first_s = time_s;
+    o.last_s = time_s;
     o.octets += record.size();
     o.records.push_back(std::move(record));
+  };
+  auto in_time_order = [](const auto& items) {
+    std::vector<const std::remove_reference_t<decltype(items[0])>*> order;
+    order.reserve(items.size());
+    for (const auto& item : items) order.push_back(&item);
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto* a, const auto* b) { return a->time_s < b->time_s; });
+    return order;
+  };
+
+  Sources radars{48, &options.flow, {}};
+  for (const Plot* p : in_time_order(plots)) {
+    add(radars, p->radar_id, p->time_s, encode_cat048_record(report_from_plot(*p)));
   }
-  for (auto& [id, o] : open) flush(o);
+  for (auto& [id, o] : radars.open) flush(radars, o);
+  Sources stations{21, &options.adsb_flow, {}};
+  for (const AdsbReport* a : in_time_order(adsb_reports)) {
+    add(stations, a->source_id, a->time_s, encode_cat021_record(report_from_adsb(*a)));
+  }
+  for (auto& [id, o] : stations.open) flush(stations, o);
   for (const Cat034Message& m : service_messages) {
     Cat034Message copy = m;
     if (!copy.time_of_day_s && std::isfinite(m.time_utc_s))
       copy.time_of_day_s = time_of_day_from_utc(m.time_utc_s);
     const std::vector<std::vector<std::uint8_t>> records{encode_cat034_record(copy)};
-    Datagram d{m.time_utc_s, {}};
+    Datagram d{m.time_utc_s, {}, &options.flow};
     append_data_blocks(34, records, d.payload);
     datagrams.push_back(std::move(d));
   }
   std::stable_sort(datagrams.begin(), datagrams.end(),
                    [](const Datagram& a, const Datagram& b) { return a.time_s < b.time_s; });
   for (const Datagram& d : datagrams) {
-    const auto written = (*writer)->write_datagram(d.payload, d.time_s, options.flow);
+    const auto written = (*writer)->write_datagram(d.payload, d.time_s, *d.flow);
     if (!written) return Result<bool>::failure(path + ": " + written.error());
   }
   const auto closed = (*writer)->close();

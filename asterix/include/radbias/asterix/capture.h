@@ -1,6 +1,6 @@
 // ASTERIX from files: pcap and pcapng captures (through libpcap) of UDP
 // datagrams, and raw streams of concatenated data blocks; and the one call
-// the tools use, read_asterix_plots.
+// the tools use, read_asterix_plots (plots and ADS-B reports).
 #pragma once
 
 #include <cstdint>
@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "radbias/adsb.h"
+#include "radbias/asterix/adsb_reports.h"
 #include "radbias/asterix/decoder.h"
 #include "radbias/asterix/plots.h"
 #include "radbias/measurement.h"
@@ -55,7 +57,8 @@ const char* to_string(InputFormat format);
 
 // The format of a file by its content: the pcap magics (a1b2c3d4, d4c3b2a1,
 // a1b23c4d, 4d3cb2a1), the pcapng section header (0a0d0d0a), else raw
-// ASTERIX if the first block parses; a failure says why neither.
+// ASTERIX if the first block (CAT048, CAT034 or CAT021) parses; a failure
+// says why neither.
 Result<InputFormat> detect_format(const std::string& path);
 
 // True if detect_format recognises the file (the CLI's choice between the
@@ -69,7 +72,8 @@ struct AsterixReadOptions {
   // Radar networks often send every datagram twice, over redundant LANs
   // (the shared capture does: 232.1.x.x and 232.2.x.x). A plot equal to an
   // earlier one in radar, time, target, range, azimuth and altitude is
-  // dropped and counted, unless this is set.
+  // dropped and counted, unless this is set; so is an ADS-B report equal
+  // to an earlier one in ground station, time, address and position.
   bool keep_duplicates = false;
 };
 
@@ -78,17 +82,23 @@ struct AsterixPlots {
   InputFormat format = InputFormat::kRawAsterix;
   std::vector<Plot> plots;  // sorted by time_s (stable: file order within a time)
   std::vector<Cat034Message> service_messages;
+  // The CAT021 reports (adsb_from_report), sorted by time_s (stable: file
+  // order within a time), without duplicates.
+  std::vector<AdsbReport> adsb_reports;
   CaptureCounters capture;  // zero for a raw stream
   DecodeCounters decode;
   PlotCounters plot;
-  std::uint64_t duplicate_plots = 0;  // dropped (AsterixReadOptions::keep_duplicates)
+  AdsbCounters adsb;
+  std::uint64_t duplicate_plots = 0;         // dropped (AsterixReadOptions::keep_duplicates)
+  std::uint64_t duplicate_adsb_reports = 0;  // likewise
   // libpcap's message when a damaged packet record ended the read early
   // (the packets before it are kept); empty otherwise.
   std::string capture_damage;
 };
 
-// Reads a pcap, pcapng or raw ASTERIX file into plots (without duplicates). Fails ("reason", the
-// caller adds the path) on a file that cannot be read or is not ASTERIX.
+// Reads a pcap, pcapng or raw ASTERIX file into plots and ADS-B reports
+// (without duplicates). Fails ("reason", the caller adds the path) on a
+// file that cannot be read or is not ASTERIX.
 Result<AsterixPlots> read_asterix_plots(const std::string& path,
                                         const AsterixReadOptions& options = {});
 

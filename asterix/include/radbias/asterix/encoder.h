@@ -1,5 +1,5 @@
-// Writing ASTERIX: CAT048 target reports and CAT034 service messages as
-// records, records as data blocks. Values are rounded to each item's LSB
+// Writing ASTERIX: CAT048 target reports, CAT034 service messages and CAT021
+// ADS-B target reports as records, records as data blocks. Values are rounded to each item's LSB
 // (and clamped to its range); the decoder reads back the same within LSB/2.
 #pragma once
 
@@ -19,6 +19,12 @@ std::vector<std::uint8_t> encode_cat048_record(const Cat048Report& report);
 // One CAT034 record with the items present of 010, 000, 030, 020, 041, 050
 // and 060.
 std::vector<std::uint8_t> encode_cat034_record(const Cat034Message& message);
+
+// One CAT021 record (edition 2.x UAP) with the items present of 010, 040
+// (first octet, and the first extent when has_first_extent), 161, 071, 130,
+// 131, 072, 150, 151, 080, 073, 075, 140, 090 (the extents up to the last
+// one with a value), 210, 145, 152, 155, 157, 160, 077 and 170.
+std::vector<std::uint8_t> encode_cat021_record(const Cat021Report& report);
 
 // A north marker: I034/010, 000 (type 1), 030, 041.
 Cat034Message north_marker(DataSource source, double time_of_day_s,

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "radbias/adsb.h"
 #include "radbias/asterix/records.h"
 #include "radbias/measurement.h"
 #include "radbias/result.h"
@@ -46,9 +47,11 @@ class PcapWriter {
 
 struct PlotPcapOptions {
   UdpFlow flow;
-  // Consecutive plots (in time order) of one radar at most this far apart
-  // share a datagram (one data block); each datagram leaves at its last
-  // plot's time.
+  // CAT021 goes to a group of its own, as ADS-B ground stations send it.
+  UdpFlow adsb_flow{{10, 0, 0, 2}, {239, 1, 21, 1}, 8600, 8600};
+  // Consecutive plots (in time order) of one radar (ADS-B reports of one
+  // ground station) at most this far apart share a datagram (one data
+  // block); each datagram leaves at its last report's time.
   double datagram_span_s = 0.05;
   std::size_t max_datagram_octets = 1400;
 };
@@ -59,5 +62,13 @@ struct PlotPcapOptions {
 Result<bool> write_plots_pcap(const std::string& path, const std::vector<Plot>& plots,
                               const std::vector<Cat034Message>& service_messages = {},
                               const PlotPcapOptions& options = {});
+
+// The same, with ADS-B reports (any order) as CAT021 (report_from_adsb),
+// grouped per ground station (source_id = SAC << 8 | SIC) as plots are per
+// radar, on options.adsb_flow; all datagrams merged by time.
+Result<bool> write_asterix_pcap(const std::string& path, const std::vector<Plot>& plots,
+                                const std::vector<Cat034Message>& service_messages,
+                                const std::vector<AdsbReport>& adsb_reports,
+                                const PlotPcapOptions& options = {});
 
 }  // namespace radbias::asterix

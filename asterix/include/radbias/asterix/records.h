@@ -1,8 +1,9 @@
-// The decoded content of ASTERIX records: CAT048 monoradar target reports and
-// CAT034 monoradar service messages (EUROCONTROL UAPs, CAT048 edition 1.2x,
-// CAT034 edition 1.2x). Values are in the units of the standard, named in
-// each field; every LSB of the standard is a power of two, so these doubles
-// hold the transmitted values exactly.
+// The decoded content of ASTERIX records: CAT048 monoradar target reports,
+// CAT034 monoradar service messages and CAT021 ADS-B target reports
+// (EUROCONTROL UAPs, CAT048 edition 1.2x, CAT034 edition 1.2x, CAT021
+// edition 2.x). Values are in the units of the standard, named in each
+// field; every LSB used here is a power of two (or 6.25, 0.001 and 1), so
+// these doubles hold the transmitted values exactly.
 #pragma once
 
 #include <cstdint>
@@ -144,6 +145,112 @@ struct Cat034Message {
   std::optional<SystemConfiguration> configuration;  // I034/050
   std::optional<ProcessingMode> processing_mode;     // I034/060
   double time_utc_s = kNaN;                          // as Cat048Report::time_utc_s
+};
+
+// I021/040: the target report descriptor. The first octet and the first
+// extent are kept; later extents are skipped.
+struct AdsbDescriptor {
+  // ATP: 0 24-bit ICAO address, 1 duplicate address, 2 surface vehicle
+  // address, 3 anonymous address, 4-7 reserved.
+  std::uint8_t address_type = 0;
+  std::uint8_t altitude_reporting = 0;   // ARC: 0 25 ft, 1 100 ft, 2 unknown, 3 invalid
+  bool range_check = false;              // RC: range check passed, CPR validation pending
+  bool fixed_transponder = false;        // RAB: report from a field monitor
+  bool has_first_extent = false;         // the flags below were present
+  bool differential_correction = false;  // DCR
+  bool ground = false;                   // GBS: ground bit set
+  bool simulated = false;                // SIM
+  bool test_target = false;              // TST
+  bool no_selected_altitude = false;     // SAA: equipment not capable of selected altitude
+  std::uint8_t confidence_level = 0;     // CL: 0 valid, 1 suspect, 2 no information
+};
+
+// I021/090: the quality indicators the aircraft transmits (per its MOPS
+// version, I021/210). The extents' values are empty when the extent was not
+// sent.
+struct AdsbQuality {
+  std::uint8_t nucr_nacv = 0;                  // NUCr or NACv, 3 bits
+  std::uint8_t nucp_nic = 0;                   // NUCp (MOPS version 0) or NIC, 4 bits
+  std::optional<std::uint8_t> nic_baro;        // first extent: NIC for barometric altitude
+  std::optional<std::uint8_t> sil;             // SIL, 2 bits
+  std::optional<std::uint8_t> nacp;            // NACp, 4 bits
+  std::optional<std::uint8_t> sil_supplement;  // second extent: SIL supplement
+  std::optional<std::uint8_t> sda;             // SDA, 2 bits
+  std::optional<std::uint8_t> gva;             // GVA, 2 bits
+  std::optional<std::uint8_t> pic;             // third extent: PIC, 4 bits
+};
+
+// I021/210: MOPS version.
+struct MopsVersion {
+  bool not_supported = false;  // VNS
+  std::uint8_t version = 0;    // VN: 0 DO-260, 1 DO-260A, 2 DO-260B, 3 DO-260C
+  std::uint8_t link = 0;       // LTT: 0 other, 1 UAT, 2 1090 ES, 3 VDL 4
+};
+
+// WGS-84 latitude and longitude, degrees (I021/130: LSB 180/2^23, I021/131:
+// LSB 180/2^30; both two's complement).
+struct Wgs84Position {
+  double latitude_deg = 0.0;
+  double longitude_deg = 0.0;
+};
+
+// I021/150: air speed, IAS or Mach.
+struct AirSpeed {
+  bool mach = false;   // IM: the value is Mach (LSB 0.001), else IAS (LSB 2^-14 NM/s)
+  double value = 0.0;  // NM/s or Mach
+};
+
+// I021/151: true airspeed.
+struct TrueAirspeed {
+  bool range_exceeded = false;  // RE: the true value is above this one
+  double speed_kt = 0.0;        // LSB 1 kt
+};
+
+// I021/155 and I021/157: a vertical rate, two's complement.
+struct VerticalRate {
+  bool range_exceeded = false;  // RE: the true value is beyond this one
+  double rate_ft_min = 0.0;     // LSB 6.25 ft/min, up positive
+};
+
+// I021/160: airborne ground vector.
+struct GroundVector {
+  bool range_exceeded = false;     // RE: the true speed is above this one
+  double ground_speed_nm_s = 0.0;  // LSB 2^-14 NM/s
+  double track_angle_deg = 0.0;    // clockwise from true north, LSB 360/2^16, in [0, 360)
+};
+
+// One CAT021 ADS-B target report. An item the record did not carry is empty.
+struct Cat021Report {
+  std::optional<DataSource> source;           // I021/010: the ground station
+  std::optional<AdsbDescriptor> descriptor;   // I021/040
+  std::optional<std::uint16_t> track_number;  // I021/161, 12 bits
+  // Times of day, s since midnight UTC, LSB 1/128 s:
+  std::optional<double> time_of_applicability_position_s;  // I021/071
+  std::optional<double> time_of_applicability_velocity_s;  // I021/072
+  std::optional<double> time_of_reception_position_s;      // I021/073
+  std::optional<double> time_of_reception_velocity_s;      // I021/075
+  std::optional<double> time_of_transmission_s;            // I021/077
+  std::optional<Wgs84Position> position;                   // I021/130
+  std::optional<Wgs84Position> position_high_resolution;   // I021/131
+  std::optional<AirSpeed> air_speed;                       // I021/150
+  std::optional<TrueAirspeed> true_airspeed;               // I021/151
+  std::optional<std::uint32_t> target_address;             // I021/080, 24 bits
+  // I021/140: above the WGS-84 ellipsoid (the standard: from a plane
+  // tangent to it), LSB 6.25 ft, two's complement; 204793.75 ft (0x7fff)
+  // means "greater than".
+  std::optional<double> geometric_height_ft;
+  std::optional<AdsbQuality> quality;                    // I021/090
+  std::optional<MopsVersion> mops_version;               // I021/210
+  std::optional<double> flight_level;                    // I021/145, LSB 1/4 FL, two's complement
+  std::optional<double> magnetic_heading_deg;            // I021/152, LSB 360/2^16
+  std::optional<VerticalRate> barometric_vertical_rate;  // I021/155
+  std::optional<VerticalRate> geometric_vertical_rate;   // I021/157
+  std::optional<GroundVector> ground_vector;             // I021/160
+  std::optional<std::string> target_id;  // I021/170, 8 characters, trailing spaces kept
+  // The position's time placed on the reference's day (time_of_day.h): UTC
+  // seconds since the Unix epoch of I021/071, else of I021/073; NaN without
+  // either.
+  double time_utc_s = kNaN;
 };
 
 }  // namespace radbias::asterix
