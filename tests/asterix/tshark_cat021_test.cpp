@@ -1,0 +1,277 @@
+// The CAT021 encoder and decoder against Wireshark's ASTERIX dissector
+// (CAT021 edition 2.6, tshark's default): reports with every item the
+// encoder writes, varied over their ranges, written to a pcap one record a
+// datagram, read by tshark (-T fields) and by the decoder, item by item.
+// The test runs tshark itself.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../command_runner.h"
+#include "radbias/asterix/capture.h"
+#include "radbias/asterix/decoder.h"
+#include "radbias/asterix/encoder.h"
+#include "radbias/asterix/pcap_writer.h"
+
+namespace {
+
+using namespace radbias::asterix;
+namespace fs = std::filesystem;
+
+constexpr double kMidnight = 1462406400.0;  // 2016-05-05T00:00:00Z
+constexpr int kReports = 300;
+
+// A deterministic spread of values (a linear congruential generator).
+class Draws {
+ public:
+  double uniform(double lo, double hi) {
+    state_ = state_ * 6364136223846793005ull + 1442695040888963407ull;
+    return lo + (hi - lo) * static_cast<double>(state_ >> 11) / 9007199254740992.0;
+  }
+  int integer(int lo, int hi) { return static_cast<int>(std::floor(uniform(lo, hi + 1 - 1e-9))); }
+  bool chance(double p) { return uniform(0.0, 1.0) < p; }
+
+ private:
+  std::uint64_t state_ = 2016;
+};
+
+std::vector<Cat021Report> reports() {
+  Draws d;
+  std::vector<Cat021Report> out;
+  for (int k = 0; k < kReports; ++k) {
+    Cat021Report r;
+    r.source = DataSource{static_cast<std::uint8_t>(d.integer(0, 255)),
+                          static_cast<std::uint8_t>(d.integer(0, 255))};
+    AdsbDescriptor descriptor;
+    descriptor.address_type = static_cast<std::uint8_t>(d.integer(0, 3));
+    descriptor.altitude_reporting = static_cast<std::uint8_t>(d.integer(0, 3));
+    r.descriptor = descriptor;
+    const double tod = 27000.0 + k * 0.37;
+    r.time_of_applicability_position_s = tod;
+    if (d.chance(0.8)) r.time_of_reception_position_s = tod + 0.1;
+    if (d.chance(0.5)) r.time_of_reception_velocity_s = tod + 0.2;
+    r.time_of_transmission_s = tod + 0.5;
+    if (d.chance(0.7)) r.position = Wgs84Position{d.uniform(-90, 90), d.uniform(-180, 180)};
+    r.position_high_resolution = Wgs84Position{d.uniform(-90, 90), d.uniform(-180, 180)};
+    if (d.chance(0.5)) {
+      const bool mach = d.chance(0.5);
+      r.air_speed = AirSpeed{mach, mach ? d.uniform(0.1, 0.95) : d.uniform(0.01, 0.15)};
+    }
+    if (d.chance(0.5)) r.true_airspeed = TrueAirspeed{d.chance(0.1), d.uniform(50, 600)};
+    r.target_address = static_cast<std::uint32_t>(d.integer(0, 0xFFFFFF));
+    if (d.chance(0.9)) r.geometric_height_ft = d.uniform(-1500, 50000);
+    AdsbQuality q;
+    q.nucr_nacv = static_cast<std::uint8_t>(d.integer(0, 7));
+    q.nucp_nic = static_cast<std::uint8_t>(d.integer(0, 11));
+    if (d.chance(0.8)) {
+      q.nic_baro = static_cast<std::uint8_t>(d.integer(0, 1));
+      q.sil = static_cast<std::uint8_t>(d.integer(0, 3));
+      q.nacp = static_cast<std::uint8_t>(d.integer(0, 11));
+    }
+    r.quality = q;
+    r.mops_version = MopsVersion{false, static_cast<std::uint8_t>(d.integer(0, 2)), 2};
+    if (d.chance(0.9)) r.flight_level = d.uniform(-15, 500);
+    if (d.chance(0.5)) r.magnetic_heading_deg = d.uniform(0, 360);
+    if (d.chance(0.5)) r.barometric_vertical_rate = VerticalRate{false, d.uniform(-6000, 6000)};
+    if (d.chance(0.8))
+      r.geometric_vertical_rate = VerticalRate{d.chance(0.1), d.uniform(-6000, 6000)};
+    if (d.chance(0.9)) {
+      r.ground_vector = GroundVector{d.chance(0.1), d.uniform(0.0, 0.3), d.uniform(0, 360)};
+    }
+    if (d.chance(0.5)) r.target_id = k % 2 ? "DLH4AB" : "EZY12KP";
+    out.push_back(r);
+  }
+  return out;
+}
+
+// tshark's fields, in this order, one line per packet.
+const std::vector<std::string> kFields = {
+    "021_010_SAC",     "021_010_SIC",   "021_040_ATP",   "021_040_ARC",      "021_071_VALUE",
+    "021_073_VALUE",   "021_075_VALUE", "021_077_VALUE", "021_130_LAT",      "021_130_LON",
+    "021_131_LAT",     "021_131_LON",   "021_150_IM",    "021_150_AS",       "021_151_RE",
+    "021_151_TAS",     "021_080_VALUE", "021_140_VALUE", "021_090_NUCRNACV", "021_090_NUCPNIC",
+    "021_090_NICBARO", "021_090_SIL",   "021_090_NACP",  "021_210_VN",       "021_210_LTT",
+    "021_145_VALUE",   "021_152_VALUE", "021_155_BVR",   "021_157_RE",       "021_157_GVR",
+    "021_160_RE",      "021_160_GS",    "021_160_TA",    "021_170_VALUE"};
+
+std::vector<std::string> split_tabs(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t tab = line.find('\t', start);
+    out.push_back(line.substr(start, tab == std::string::npos ? std::string::npos : tab - start));
+    if (tab == std::string::npos) return out;
+    start = tab + 1;
+  }
+}
+
+class AsterixTsharkCat021 : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / "radbias_tshark_cat021";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(AsterixTsharkCat021, EveryItemTheEncoderWritesAsWiresharkReadsIt) {
+  const std::string pcap = (dir_ / "cat021.pcap").string();
+  const std::vector<Cat021Report> in = reports();
+  {
+    auto writer = PcapWriter::open(pcap);
+    ASSERT_TRUE(writer.ok()) << writer.error();
+    for (std::size_t k = 0; k < in.size(); ++k) {
+      const std::vector<std::vector<std::uint8_t>> records{encode_cat021_record(in[k])};
+      std::vector<std::uint8_t> payload;
+      append_data_blocks(21, records, payload);
+      ASSERT_TRUE((*writer)->write_datagram(payload, kMidnight + 27000.0 + k * 0.37).ok());
+    }
+    ASSERT_TRUE((*writer)->close().ok());
+  }
+
+  // Port 8600 is ASTERIX's: tshark decodes it without being told.
+  std::string command = "tshark -r " + pcap + " -T fields -E separator=/t";
+  for (const std::string& field : kFields) command += " -e asterix." + field;
+  const auto run = radbias::testing::run_command(command, radbias::testing::Stderr::kDiscarded);
+  ASSERT_EQ(run.status, 0) << "tshark did not run (Debian package tshark, deploy/install-deps.sh)";
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(run.out);
+  for (std::string line; std::getline(lines, line);) rows.push_back(split_tabs(line));
+  ASSERT_EQ(rows.size(), in.size());
+
+  DecodedRecords decoded;
+  DecodeCounters counters;
+  CaptureCounters capture;
+  ASSERT_TRUE(read_pcap_datagrams(
+                  pcap,
+                  [&](std::span<const std::uint8_t> payload, double packet_time_s) {
+                    decode_blocks(payload, packet_time_s, decoded, counters);
+                  },
+                  capture)
+                  .ok());
+  EXPECT_EQ(counters.malformed_records() + counters.malformed_blocks(), 0u);
+  ASSERT_EQ(decoded.cat021.size(), in.size());
+
+  int compared = 0;
+  double max_difference = 0.0;  // tshark prints 15 significant digits
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    SCOPED_TRACE("CAT021 record " + std::to_string(k));
+    const std::vector<std::string>& t = rows[k];
+    ASSERT_EQ(t.size(), kFields.size());
+    auto column = [&](const std::string& name) -> std::optional<std::string> {
+      for (std::size_t i = 0; i < kFields.size(); ++i) {
+        if (kFields[i] == name) return t[i].empty() ? std::nullopt : std::optional(t[i]);
+      }
+      ADD_FAILURE() << "no field " << name;
+      return std::nullopt;
+    };
+    // An item of ours against tshark's field: present in both or neither,
+    // and equal (numbers within tshark's printed precision).
+    auto number = [&](const std::string& name, std::optional<double> ours) {
+      const auto theirs = column(name);
+      ASSERT_EQ(ours.has_value(), theirs.has_value()) << name;
+      if (!ours) return;
+      const double value = std::stod(*theirs);
+      const double difference = std::abs(*ours - value);
+      max_difference = std::max(max_difference, difference / std::max(1.0, std::abs(value)));
+      EXPECT_LE(difference, 1e-12 * std::max(1.0, std::abs(value))) << name << " " << *theirs;
+      ++compared;
+    };
+    auto integer = [&](const std::string& name, std::optional<long> ours) {
+      const auto theirs = column(name);
+      ASSERT_EQ(ours.has_value(), theirs.has_value()) << name;
+      if (!ours) return;
+      EXPECT_EQ(*ours, std::stol(*theirs, nullptr, 0)) << name;
+      ++compared;
+    };
+    auto flag = [](bool b) { return std::optional<long>(b ? 1 : 0); };
+    const Cat021Report& r = decoded.cat021[k];
+    integer("021_010_SAC", r.source->sac);
+    integer("021_010_SIC", r.source->sic);
+    integer("021_040_ATP", r.descriptor->address_type);
+    integer("021_040_ARC", r.descriptor->altitude_reporting);
+    number("021_071_VALUE", r.time_of_applicability_position_s);
+    number("021_073_VALUE", r.time_of_reception_position_s);
+    number("021_075_VALUE", r.time_of_reception_velocity_s);
+    number("021_077_VALUE", r.time_of_transmission_s);
+    number("021_130_LAT", r.position ? std::optional(r.position->latitude_deg) : std::nullopt);
+    number("021_130_LON", r.position ? std::optional(r.position->longitude_deg) : std::nullopt);
+    number("021_131_LAT", r.position_high_resolution->latitude_deg);
+    number("021_131_LON", r.position_high_resolution->longitude_deg);
+    if (r.air_speed) {
+      integer("021_150_IM", r.air_speed->mach ? 1 : 0);
+      // tshark gives the raw 15 bits.
+      integer("021_150_AS", std::lround(r.air_speed->mach ? r.air_speed->value * 1000.0
+                                                          : r.air_speed->value * 16384.0));
+    } else {
+      integer("021_150_IM", std::nullopt);
+    }
+    if (r.true_airspeed) {
+      integer("021_151_RE", flag(r.true_airspeed->range_exceeded));
+      number("021_151_TAS", r.true_airspeed->speed_kt);
+    } else {
+      number("021_151_TAS", std::nullopt);
+    }
+    integer("021_080_VALUE", *r.target_address);
+    number("021_140_VALUE", r.geometric_height_ft);
+    integer("021_090_NUCRNACV", r.quality->nucr_nacv);
+    integer("021_090_NUCPNIC", r.quality->nucp_nic);
+    integer("021_090_NICBARO", r.quality->nic_baro);
+    integer("021_090_SIL", r.quality->sil);
+    integer("021_090_NACP", r.quality->nacp);
+    integer("021_210_VN", r.mops_version->version);
+    integer("021_210_LTT", r.mops_version->link);
+    number("021_145_VALUE", r.flight_level);
+    number("021_152_VALUE", r.magnetic_heading_deg);
+    number("021_155_BVR", r.barometric_vertical_rate
+                              ? std::optional(r.barometric_vertical_rate->rate_ft_min)
+                              : std::nullopt);
+    if (r.geometric_vertical_rate) {
+      integer("021_157_RE", flag(r.geometric_vertical_rate->range_exceeded));
+      number("021_157_GVR", r.geometric_vertical_rate->rate_ft_min);
+    } else {
+      number("021_157_GVR", std::nullopt);
+    }
+    if (r.ground_vector) {
+      integer("021_160_RE", flag(r.ground_vector->range_exceeded));
+      number("021_160_GS", r.ground_vector->ground_speed_nm_s);
+      number("021_160_TA", r.ground_vector->track_angle_deg);
+    } else {
+      number("021_160_GS", std::nullopt);
+    }
+    const auto id = column("021_170_VALUE");
+    ASSERT_EQ(r.target_id.has_value(), id.has_value());
+    if (id) {
+      EXPECT_EQ(r.target_id->substr(0, id->size()), *id);
+    }
+
+    // And the decoded values are the encoded ones within half an LSB.
+    const Cat021Report& e = in[k];
+    EXPECT_NEAR(r.position_high_resolution->latitude_deg, e.position_high_resolution->latitude_deg,
+                0.5 * 180.0 / 1073741824.0);
+    EXPECT_NEAR(r.position_high_resolution->longitude_deg,
+                e.position_high_resolution->longitude_deg, 0.5 * 180.0 / 1073741824.0);
+    if (e.geometric_height_ft) {
+      EXPECT_NEAR(*r.geometric_height_ft, *e.geometric_height_ft, 3.125);
+    }
+    if (e.flight_level) {
+      EXPECT_NEAR(*r.flight_level, *e.flight_level, 0.125);
+    }
+  }
+  std::ostringstream figures;
+  figures << in.size() << " CAT021 reports, " << compared
+          << " values compared with tshark; largest relative difference " << max_difference;
+  std::cout << "tshark CAT021 comparison: " << figures.str() << "\n";
+  ::testing::Test::RecordProperty("tshark_cat021_comparison", figures.str());
+}
+
+}  // namespace
