@@ -27,6 +27,7 @@ target_link_libraries(radbias_core PUBLIC Eigen3::Eigen ${GEOGRAPHICLIB_LIBRARY}
 # radbias_io: readers and writers of the project's files; the math never includes it.
 add_library(radbias_io
   io/src/plots_csv.cpp
+  io/src/adsb_csv.cpp
   io/src/sites_yaml.cpp
   io/src/scenario_yaml.cpp
   io/src/json_output.cpp

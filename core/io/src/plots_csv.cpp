@@ -2,16 +2,12 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
-#include <limits>
-#include <sstream>
 #include <string_view>
-#include <system_error>
 #include <unordered_set>
 
+#include "csv_fields.h"
 #include "number_text.h"
 #include "radbias/geodesy.h"
 #include "radbias/io/json_output.h"
@@ -24,83 +20,14 @@ constexpr std::string_view kAltitudeColumn = "altitude_m";
 constexpr std::size_t kRequiredFields = 6;
 // The required fields and the optional altitude_m after them.
 constexpr std::size_t kKnownFields = 7;
-// Offending text is quoted in messages; a binary file must not flood them.
-constexpr std::size_t kMaxQuotedChars = 40;
 
-std::string quoted(std::string_view text) {
-  if (text.size() <= kMaxQuotedChars) return std::string(text);
-  return std::string(text.substr(0, kMaxQuotedChars)) + "...";
-}
-
-std::string_view trim(std::string_view text) {
-  const auto is_space = [](char c) { return c == ' ' || c == '\t'; };
-  while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
-  while (!text.empty() && is_space(text.back())) text.remove_suffix(1);
-  return text;
-}
-
-// A field that failed to parse or validate; the caller adds "PATH:LINE: ".
-struct FieldError {
-  std::string reason;
-};
-
-// Parses the whole of `text` as a finite double. std::from_chars is used
-// because it is locale-independent and reads back exactly what to_chars wrote.
-bool parse_finite(std::string_view column, std::string_view text, double* value,
-                  FieldError* error) {
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, *value);
-  if (ec == std::errc::result_out_of_range && ptr == end) {
-    error->reason = std::string(column) + " is out of range (" + quoted(text) + ")";
-    return false;
-  }
-  if (ec != std::errc() || ptr != end) {
-    error->reason = std::string(column) + " is not a number (" + quoted(text) + ")";
-    return false;
-  }
-  if (!std::isfinite(*value)) {
-    error->reason = std::string(column) + " is not a finite number (" + quoted(text) + ")";
-    return false;
-  }
-  return true;
-}
-
-// Parses the whole of `text` as an integer in [min_value, max_value].
-bool parse_integer(std::string_view column, std::string_view text, std::int64_t min_value,
-                   std::int64_t max_value, std::int64_t* value, FieldError* error) {
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, *value);
-  const bool out_of_range = (ec == std::errc::result_out_of_range && ptr == end) ||
-                            (ec == std::errc() && (*value < min_value || *value > max_value));
-  if (out_of_range) {
-    error->reason = std::string(column) + " must be an integer in " + std::to_string(min_value) +
-                    ".." + std::to_string(max_value) + " (" + quoted(text) + ")";
-    return false;
-  }
-  if (ec != std::errc() || ptr != end) {
-    error->reason = std::string(column) + " is not an integer (" + quoted(text) + ")";
-    return false;
-  }
-  return true;
-}
-
-// Splits a row at commas (quoting is not part of the format) into the
-// first kKnownFields fields; returns the number of fields in the row.
-// Fixed storage: this runs once per row of recordings of millions.
-std::size_t split_fields(std::string_view line,
-                         std::array<std::string_view, kKnownFields>* fields) {
-  std::size_t count = 0;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    const std::string_view field =
-        comma == std::string_view::npos ? line.substr(start) : line.substr(start, comma - start);
-    if (count < kKnownFields) (*fields)[count] = trim(field);
-    ++count;
-    if (comma == std::string_view::npos) return count;
-    start = comma + 1;
-  }
-}
+using csv::FieldError;
+using csv::parse_finite;
+using csv::parse_integer;
+using csv::parse_optional;
+using csv::quoted;
+using csv::split_fields;
+using csv::trim;
 
 // What the reader knows of a radar id from the sites: 2D radars may leave
 // elevation_rad empty.
@@ -108,16 +35,6 @@ struct KnownRadars {
   std::unordered_set<std::uint16_t> ids;
   std::unordered_set<std::uint16_t> ids_2d;
 };
-
-// An empty field is NaN ("none"); anything else must be a finite number.
-bool parse_optional(std::string_view column, std::string_view text, double* value,
-                    FieldError* error) {
-  if (text.empty()) {
-    *value = std::numeric_limits<double>::quiet_NaN();
-    return true;
-  }
-  return parse_finite(column, text, value, error);
-}
 
 bool parse_row(std::string_view line, const KnownRadars& known, bool has_altitude, Plot* plot,
                std::string_view* time_text, FieldError* error) {
@@ -173,30 +90,7 @@ bool parse_row(std::string_view line, const KnownRadars& known, bool has_altitud
   return true;
 }
 
-bool is_header(std::string_view line) {
-  if (line.substr(0, kHeader.size()) != kHeader) return false;
-  return line.size() == kHeader.size() || line[kHeader.size()] == ',';
-}
-
-// Which column of a header that is not ours differs first, for the message:
-// "column 2 is 'radar', expected 'radar_id'".
-std::string first_difference(std::string_view line) {
-  std::string_view expected = kHeader;
-  for (int column = 1;; ++column) {
-    const std::size_t e = expected.find(',');
-    const std::size_t g = line.find(',');
-    const std::string_view want = expected.substr(0, e);
-    const std::string_view got = trim(line.substr(0, g));
-    if (got != want) {
-      return "column " + std::to_string(column) + " is " +
-             (got.empty() ? std::string("missing") : "'" + quoted(got) + "'") + ", expected '" +
-             std::string(want) + "'";
-    }
-    if (e == std::string_view::npos) return "the header differs";
-    expected.remove_prefix(e + 1);
-    line = g == std::string_view::npos ? std::string_view() : line.substr(g + 1);
-  }
-}
+bool is_header(std::string_view line) { return csv::starts_with_header(line, kHeader); }
 
 // Whether the column after the required ones is altitude_m (other columns
 // may follow the required ones and are not read).
@@ -211,28 +105,9 @@ bool has_altitude_column(std::string_view header) {
 
 Result<std::vector<Plot>> read_plots_csv(const std::string& path,
                                          const std::vector<Radar>& known_radars) {
-  using R = Result<std::vector<Plot>>;
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return R::failure(path + ": cannot open file");
-  // Read at the size the file has (no doubling of a string stream); a
-  // stream without a size (a pipe), or what was appended since, is read on.
-  std::string contents;
-  file.seekg(0, std::ios::end);
-  const std::streamoff size = file.tellg();
-  file.seekg(0, std::ios::beg);
-  if (size > 0 && file) {
-    contents.resize(static_cast<std::size_t>(size));
-    file.read(contents.data(), size);
-    contents.resize(static_cast<std::size_t>(file.gcount()));
-  }
-  file.clear(file.rdstate() & std::ios::badbit);
-  if (!file.bad() && file.peek() != std::char_traits<char>::eof()) {
-    std::ostringstream rest;
-    rest << file.rdbuf();
-    contents += rest.view();
-  }
-  if (file.bad()) return R::failure(path + ": cannot read file");
-  return parse_plots_csv(contents, path, known_radars);
+  const auto contents = csv::read_whole_file(path);
+  if (!contents) return Result<std::vector<Plot>>::failure(contents.error());
+  return parse_plots_csv(*contents, path, known_radars);
 }
 
 Result<std::vector<Plot>> parse_plots_csv(std::string_view contents, const std::string& path,
@@ -266,8 +141,8 @@ Result<std::vector<Plot>> parse_plots_csv(std::string_view contents, const std::
       // Spreadsheet exports often start with a UTF-8 byte order mark.
       if (line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
       if (!is_header(line)) {
-        return R::failure(where() + "expected the header '" + std::string(kHeader) + "': " +
-                          first_difference(line));
+        return R::failure(where() + "expected the header '" + std::string(kHeader) +
+                          "': " + csv::first_difference(line, kHeader));
       }
       have_header = true;
       has_altitude = has_altitude_column(line);

@@ -1,0 +1,172 @@
+// Internal to radbias_io: what the CSV readers share (plots_csv.cpp,
+// adsb_csv.cpp): the file read whole, rows split at commas, fields parsed
+// completely or refused with a reason, the header compared column by column.
+#pragma once
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <system_error>
+
+#include "radbias/result.h"
+
+namespace radbias::io::csv {
+
+// Offending text is quoted in messages; a binary file must not flood them.
+inline constexpr std::size_t kMaxQuotedChars = 40;
+
+inline std::string quoted(std::string_view text) {
+  if (text.size() <= kMaxQuotedChars) return std::string(text);
+  return std::string(text.substr(0, kMaxQuotedChars)) + "...";
+}
+
+inline std::string_view trim(std::string_view text) {
+  const auto is_space = [](char c) { return c == ' ' || c == '\t'; };
+  while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
+  while (!text.empty() && is_space(text.back())) text.remove_suffix(1);
+  return text;
+}
+
+// A field that failed to parse or validate; the caller adds "PATH:LINE: ".
+struct FieldError {
+  std::string reason;
+};
+
+// Parses the whole of `text` as a finite double. std::from_chars is used
+// because it is locale-independent and reads back exactly what to_chars wrote.
+inline bool parse_finite(std::string_view column, std::string_view text, double* value,
+                         FieldError* error) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, *value);
+  if (ec == std::errc::result_out_of_range && ptr == end) {
+    error->reason = std::string(column) + " is out of range (" + quoted(text) + ")";
+    return false;
+  }
+  if (ec != std::errc() || ptr != end) {
+    error->reason = std::string(column) + " is not a number (" + quoted(text) + ")";
+    return false;
+  }
+  if (!std::isfinite(*value)) {
+    error->reason = std::string(column) + " is not a finite number (" + quoted(text) + ")";
+    return false;
+  }
+  return true;
+}
+
+// An empty field is NaN ("none"); anything else must be a finite number.
+inline bool parse_optional(std::string_view column, std::string_view text, double* value,
+                           FieldError* error) {
+  if (text.empty()) {
+    *value = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
+  return parse_finite(column, text, value, error);
+}
+
+// Parses the whole of `text` as an integer in [min_value, max_value].
+inline bool parse_integer(std::string_view column, std::string_view text, std::int64_t min_value,
+                          std::int64_t max_value, std::int64_t* value, FieldError* error) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, *value);
+  const bool out_of_range = (ec == std::errc::result_out_of_range && ptr == end) ||
+                            (ec == std::errc() && (*value < min_value || *value > max_value));
+  if (out_of_range) {
+    error->reason = std::string(column) + " must be an integer in " + std::to_string(min_value) +
+                    ".." + std::to_string(max_value) + " (" + quoted(text) + ")";
+    return false;
+  }
+  if (ec != std::errc() || ptr != end) {
+    error->reason = std::string(column) + " is not an integer (" + quoted(text) + ")";
+    return false;
+  }
+  return true;
+}
+
+// Splits a row at commas (quoting is not part of the formats) into its
+// first N fields, trimmed; returns the number of fields in the row. Fixed
+// storage: this runs once per row of recordings of millions.
+template <std::size_t N>
+std::size_t split_fields(std::string_view line, std::array<std::string_view, N>* fields) {
+  std::size_t count = 0;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    const std::string_view field =
+        comma == std::string_view::npos ? line.substr(start) : line.substr(start, comma - start);
+    if (count < N) (*fields)[count] = trim(field);
+    ++count;
+    if (comma == std::string_view::npos) return count;
+    start = comma + 1;
+  }
+}
+
+// Whether `line` is `header`, or `header` followed by more columns.
+inline bool starts_with_header(std::string_view line, std::string_view header) {
+  if (line.substr(0, header.size()) != header) return false;
+  return line.size() == header.size() || line[header.size()] == ',';
+}
+
+// Which column of a header that is not `header` differs first, for the
+// message: "column 2 is 'radar', expected 'radar_id'".
+inline std::string first_difference(std::string_view line, std::string_view header) {
+  std::string_view expected = header;
+  for (int column = 1;; ++column) {
+    const std::size_t e = expected.find(',');
+    const std::size_t g = line.find(',');
+    const std::string_view want = expected.substr(0, e);
+    const std::string_view got = trim(line.substr(0, g));
+    if (got != want) {
+      // Appended piece by piece: GCC 12 warns (-Wrestrict, falsely) on
+      // "'" + std::string temporaries here.
+      std::string message = "column " + std::to_string(column) + " is ";
+      if (got.empty()) {
+        message += "missing";
+      } else {
+        message += '\'';
+        message += quoted(got);
+        message += '\'';
+      }
+      message += ", expected '";
+      message += want;
+      message += '\'';
+      return message;
+    }
+    if (e == std::string_view::npos) return "the header differs";
+    expected.remove_prefix(e + 1);
+    line = g == std::string_view::npos ? std::string_view() : line.substr(g + 1);
+  }
+}
+
+// The whole file, read at the size it has (no doubling of a string stream);
+// a stream without a size (a pipe), or what was appended since, is read on.
+// Fails with "PATH: cannot open file" or "PATH: cannot read file".
+inline Result<std::string> read_whole_file(const std::string& path) {
+  using R = Result<std::string>;
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return R::failure(path + ": cannot open file");
+  std::string contents;
+  file.seekg(0, std::ios::end);
+  const std::streamoff size = file.tellg();
+  file.seekg(0, std::ios::beg);
+  if (size > 0 && file) {
+    contents.resize(static_cast<std::size_t>(size));
+    file.read(contents.data(), size);
+    contents.resize(static_cast<std::size_t>(file.gcount()));
+  }
+  file.clear(file.rdstate() & std::ios::badbit);
+  if (!file.bad() && file.peek() != std::char_traits<char>::eof()) {
+    std::ostringstream rest;
+    rest << file.rdbuf();
+    contents += rest.view();
+  }
+  if (file.bad()) return R::failure(path + ": cannot read file");
+  return contents;
+}
+
+}  // namespace radbias::io::csv
