@@ -27,6 +27,8 @@ foreach(src IN LISTS asterix_tests)
   get_filename_component(name ${src} NAME_WE)
   target_link_libraries(${name} PRIVATE radbias_asterix)
 endforeach()
+# decode_adsb_cli_test writes its capture with the asterix library.
+target_link_libraries(decode_adsb_cli_test PRIVATE radbias_asterix)
 add_subdirectory(bench)
 add_subdirectory(service)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_tests.cmake)

@@ -1,13 +1,16 @@
 // The asterix library's counters as the tools print them (radbias decode,
-// radbias-gateway): what was skipped, by reason, one line per stage.
+// radbias-gateway): what was skipped, by reason, one line per stage; and
+// what became of the CAT021 reports.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "radbias/asterix/adsb_reports.h"
 #include "radbias/asterix/capture.h"
 #include "radbias/asterix/decoder.h"
 #include "radbias/asterix/plots.h"
@@ -29,8 +32,7 @@ inline std::string nonzero(const std::vector<std::pair<const char*, std::uint64_
 // "  skipped records: ...", "  reports not plots: ..." and, when there were
 // any, "  times of day >= 24 h dropped: N".
 inline std::string skipped_lines(const asterix::CaptureCounters* capture,
-                                 const asterix::DecodeCounters& d,
-                                 const asterix::PlotCounters& p) {
+                                 const asterix::DecodeCounters& d, const asterix::PlotCounters& p) {
   std::ostringstream text;
   if (capture != nullptr) {
     const asterix::CaptureCounters& c = *capture;
@@ -58,7 +60,28 @@ inline std::string skipped_lines(const asterix::CaptureCounters* capture,
                    {"without source (I048/010)", p.without_source},
                    {"without time (I048/140)", p.without_time}})
        << "\n";
-  if (d.bad_time_of_day > 0) text << "  times of day >= 24 h dropped: " << d.bad_time_of_day << "\n";
+  if (d.bad_time_of_day > 0)
+    text << "  times of day >= 24 h dropped: " << d.bad_time_of_day << "\n";
+  return text.str();
+}
+
+// "  ADS-B reports: N (without geometric height H, without NACp P); duplicates
+// dropped D\n" (D only when given: the gateway drops none) and
+// "  CAT021 records not ADS-B reports: ...\n".
+inline std::string adsb_lines(const asterix::AdsbCounters& a,
+                              std::optional<std::uint64_t> duplicates = std::nullopt) {
+  std::ostringstream text;
+  text << "  ADS-B reports: " << a.adsb_reports << " (without geometric height "
+       << a.without_geometric_height << ", without NACp " << a.without_nacp << ")";
+  if (duplicates) text << "; duplicates dropped " << *duplicates;
+  text << "\n  CAT021 records not ADS-B reports: "
+       << nonzero({{"without position (I021/130, 131)", a.without_position},
+                   {"without source (I021/010)", a.without_source},
+                   {"without time (I021/071, 073)", a.without_time},
+                   {"without address (I021/080)", a.without_address},
+                   {"not an ICAO address (I021/040 ATP)", a.not_icao_address},
+                   {"position out of range", a.bad_position}})
+       << "\n";
   return text.str();
 }
 

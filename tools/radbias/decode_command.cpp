@@ -1,5 +1,6 @@
-// radbias decode: ASTERIX (pcap, pcapng or a raw stream) -> the plots CSV,
-// with what was read, decoded and skipped on stderr.
+// radbias decode: ASTERIX (pcap, pcapng or a raw stream) -> the plots CSV
+// (CAT048) and the ADS-B CSV (CAT021), with what was read, decoded and
+// skipped on stderr.
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -11,6 +12,7 @@
 #include "../common/asterix_counters.h"
 #include "commands.h"
 #include "radbias/asterix/capture.h"
+#include "radbias/io/adsb_csv.h"
 #include "radbias/io/plots_csv.h"
 
 namespace radbias::tools {
@@ -19,6 +21,7 @@ namespace {
 struct DecodeArgs {
   std::string input_path;
   std::string out_path;
+  std::string adsb_out_path;
   std::optional<double> reference_utc_s;
   bool keep_duplicates = false;
 };
@@ -32,10 +35,12 @@ void print_summary(const std::string& path, const asterix::AsterixPlots& r) {
     std::cerr << ", " << c.packets << " packets, " << c.datagrams << " UDP datagrams";
   }
   std::cerr << "\n  decoded: " << d.blocks << " data blocks, " << d.cat048_records
-            << " CAT048 records, " << d.cat034_records << " CAT034 records\n"
+            << " CAT048 records, " << d.cat034_records << " CAT034 records, " << d.cat021_records
+            << " CAT021 records\n"
             << "  plots: " << p.plots << " (without Mode S address " << p.without_mode_s
             << ", without valid Mode C " << p.without_mode_c << "); duplicates dropped "
             << r.duplicate_plots << "\n";
+  if (d.cat021_records > 0) std::cerr << adsb_lines(r.adsb, r.duplicate_adsb_reports);
   std::cerr << skipped_lines(r.format != asterix::InputFormat::kRawAsterix ? &c : nullptr, d, p);
   if (!r.capture_damage.empty()) {
     std::cerr << "  capture damaged, read stopped there: " << r.capture_damage << "\n";
@@ -56,6 +61,15 @@ int run_decode(const DecodeArgs& args) {
   const auto written = io::write_plots_csv(args.out_path, read->plots);
   if (!written) return fail(written.error());
   std::cerr << "wrote " << read->plots.size() << " plots to " << args.out_path << "\n";
+  if (!args.adsb_out_path.empty()) {
+    const auto adsb_written = io::write_adsb_csv(args.adsb_out_path, read->adsb_reports);
+    if (!adsb_written) return fail(adsb_written.error());
+    std::cerr << "wrote " << read->adsb_reports.size() << " ADS-B reports to " << args.adsb_out_path
+              << "\n";
+  } else if (!read->adsb_reports.empty()) {
+    std::cerr << read->adsb_reports.size()
+              << " ADS-B reports (CAT021) not written: --adsb-out FILE writes them\n";
+  }
   return 0;
 }
 
@@ -64,14 +78,19 @@ int run_decode(const DecodeArgs& args) {
 Command add_decode_command(CLI::App& app) {
   auto args = std::make_shared<DecodeArgs>();
   CLI::App* sub = app.add_subcommand(
-      "decode", "ASTERIX CAT048 (pcap, pcapng or raw stream) to the plots CSV; counts on stderr");
+      "decode",
+      "ASTERIX CAT048 (pcap, pcapng or raw stream) to the plots CSV, CAT021 to the ADS-B CSV; "
+      "counts on stderr");
   sub->add_option("FILE", args->input_path, "pcap, pcapng or raw ASTERIX file")->required();
   sub->add_option("--out", args->out_path, "plots CSV to write")->required();
+  sub->add_option("--adsb-out", args->adsb_out_path,
+                  "ADS-B CSV to write the CAT021 reports to (interfaces.md section 4)");
   sub->add_option("--reference-utc-s", args->reference_utc_s,
                   "UTC time (s since 1970) near the recording, whose day dates the times of "
                   "day (default: each packet's time; for a raw stream, the file's mtime)");
   sub->add_flag("--keep-duplicates", args->keep_duplicates,
-                "keep plots repeated exactly (the same datagram over redundant networks)");
+                "keep plots and ADS-B reports repeated exactly (the same datagram over redundant "
+                "networks)");
   return [args] { return run_decode(*args); };
 }
 
