@@ -6,7 +6,8 @@
   the QoS lives here only.
 
   Resource limits: Fast DDS defaults to max_instances 10, and every topic but
-  status is keyed by radar_id; 1024 radars is far beyond any deployment.
+  status and adsb is keyed by radar_id; 1024 radars is far beyond any
+  deployment. radbias/adsb is keyed by aircraft address: unlimited (see there).
   max_samples = max_instances * max_samples_per_instance, which Fast DDS
   requires for consistency; memory is taken as samples arrive
   (PREALLOCATED_WITH_REALLOC), not up front.
@@ -202,6 +203,53 @@
           <max_instances>1024</max_instances>
           <max_samples_per_instance>64</max_samples_per_instance>
           <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+
+    <!-- radbias/adsb: ADS-B reports keyed by aircraft address. Reliable,
+         volatile, keep-last 16 per aircraft (eight seconds of two reports a
+         second, from more than one ground station); loss is not numbered, a
+         lost report is one of many. Keyed by aircraft, not radar: a bound on
+         instances would be reached by the distinct aircraft of a long run
+         (a reader reclaims an instance only once it has no live writer), so
+         max_instances and max_samples are unlimited (0) and memory is taken
+         as aircraft appear (PREALLOCATED_WITH_REALLOC): some hundred bytes
+         per aircraft ever seen, tens of MB for a busy day. -->
+    <data_writer profile_name="radbias_adsb_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>0</max_samples>
+          <max_instances>0</max_instances>
+          <max_samples_per_instance>16</max_samples_per_instance>
+          <allocated_samples>1000</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="radbias_adsb_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>0</max_samples>
+          <max_instances>0</max_instances>
+          <max_samples_per_instance>16</max_samples_per_instance>
+          <allocated_samples>1000</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>

@@ -268,9 +268,9 @@ rules_of() {
   case "$1" in
     service)
       topics_xml publish radbias/biases radbias/status
-      topics_xml subscribe radbias/plots radbias/plot_batches radbias/sites
+      topics_xml subscribe radbias/plots radbias/plot_batches radbias/sites radbias/adsb
       ;;
-    gateway) topics_xml publish radbias/plots radbias/plot_batches radbias/sites ;;
+    gateway) topics_xml publish radbias/plots radbias/plot_batches radbias/sites radbias/adsb ;;
     subscriber) topics_xml subscribe radbias/biases radbias/status ;;
     bench)
       topics_xml publish radbias/plots radbias/plot_batches radbias/sites

@@ -39,7 +39,8 @@ Result<bool> load_profiles_once(const std::string& path) {
   return true;
 }
 
-const char* kTopicStems[kTopicCount] = {"sites", "plots", "biases", "status", "plot_batches"};
+const char* kTopicStems[kTopicCount] = {"sites",  "plots",        "biases",
+                                        "status", "plot_batches", "adsb"};
 
 // The participant properties that turn on Fast DDS's builtin security
 // plugins (Fast DDS manual, "Security"). Paths become absolute file://
@@ -124,6 +125,8 @@ const char* topic_name(Topic topic) {
       return "radbias/status";
     case Topic::kPlotBatches:
       return "radbias/plot_batches";
+    case Topic::kAdsb:
+      return "radbias/adsb";
   }
   return "";
 }
@@ -202,6 +205,7 @@ Result<std::unique_ptr<Bus>> Bus::join(const BusOptions& options) {
       dds::TypeSupport(new BiasEstimatePubSubType()),
       dds::TypeSupport(new EstimatorStatusPubSubType()),
       dds::TypeSupport(new RadarPlotBatchPubSubType()),
+      dds::TypeSupport(new AdsbTargetReportPubSubType()),
   };
   for (int i = 0; i < kTopicCount; ++i) {
     const Topic which = static_cast<Topic>(i);

@@ -101,6 +101,40 @@ RadarPlot plot_to_wire(const Plot& plot, std::uint64_t sequence_number, std::int
   return wire;
 }
 
+AdsbTargetReport adsb_to_wire(const AdsbReport& report, std::int64_t time_ns) {
+  AdsbTargetReport wire;
+  wire.address(report.address);
+  wire.source_id(report.source_id);
+  wire.time_ns(time_ns);
+  wire.latitude_deg(rad_to_deg(report.position.latitude_rad));
+  wire.longitude_deg(rad_to_deg(report.position.longitude_rad));
+  wire.height_m(report.position.height_m);
+  wire.pressure_altitude_m(report.pressure_altitude_m);
+  wire.nacp(static_cast<std::int16_t>(report.nacp));
+  wire.nic(static_cast<std::int16_t>(report.nic));
+  wire.east_mps(report.east_mps);
+  wire.north_mps(report.north_mps);
+  wire.up_mps(report.up_mps);
+  return wire;
+}
+
+AdsbReport adsb_from_wire(const AdsbTargetReport& wire, const MeasurementEpoch& epoch) {
+  AdsbReport report;
+  report.time_s = epoch.seconds_since(wire.time_ns());
+  report.address = wire.address();
+  report.source_id = wire.source_id();
+  report.position.latitude_rad = deg_to_rad(wire.latitude_deg());
+  report.position.longitude_rad = deg_to_rad(wire.longitude_deg());
+  report.position.height_m = wire.height_m();
+  report.pressure_altitude_m = wire.pressure_altitude_m();
+  report.nacp = wire.nacp();
+  report.nic = wire.nic();
+  report.east_mps = wire.east_mps();
+  report.north_mps = wire.north_mps();
+  report.up_mps = wire.up_mps();
+  return report;
+}
+
 EstimateStatus status_to_wire(BiasStatus status) {
   switch (status) {
     case BiasStatus::kConverging:

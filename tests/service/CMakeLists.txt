@@ -41,3 +41,12 @@ if(TARGET gateway_end_to_end_test)
   target_link_libraries(gateway_end_to_end_test PRIVATE radbias_asterix)
   add_dependencies(gateway_end_to_end_test radbias-gateway radbias)
 endif()
+
+# gateway_adsb_test runs radbias-gateway on a capture of CAT048 and CAT021
+# that it writes with the asterix library.
+if(TARGET gateway_adsb_test)
+  target_compile_definitions(gateway_adsb_test PRIVATE
+    RADBIAS_GATEWAY="$<TARGET_FILE:radbias-gateway>")
+  target_link_libraries(gateway_adsb_test PRIVATE radbias_asterix)
+  add_dependencies(gateway_adsb_test radbias-gateway)
+endif()

@@ -143,6 +143,9 @@ class PlotPublisher {
     return true;
   }
 
+  // The bus joined, for a program's other writers (radbias-gateway's ADS-B).
+  bus::Bus& bus() { return *bus_; }
+
   std::uint64_t plots_published() const { return plots_published_; }
   std::uint64_t batches_written() const { return batcher_.batches_written(); }
 

@@ -1,8 +1,9 @@
-// radbias-gateway: the sensor gateway. Reads ASTERIX CAT048/CAT034 live from
-// UDP multicast groups or from a capture, and publishes the radars of a sites
-// file on radbias/sites and their plots on radbias/plots (or
-// radbias/plot_batches), numbered per radar, as radbias-replay does
-// (interfaces.md sections 1 and 4; tools/gateway/README.md).
+// radbias-gateway: the sensor gateway. Reads ASTERIX CAT048/CAT034/CAT021
+// live from UDP multicast groups or from a capture, and publishes the radars
+// of a sites file on radbias/sites and their plots on radbias/plots (or
+// radbias/plot_batches), numbered per radar, as radbias-replay does, and the
+// ADS-B reports on radbias/adsb (interfaces.md sections 1 and 4;
+// tools/gateway/README.md).
 #include <signal.h>
 #include <yaml-cpp/yaml.h>
 
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -30,6 +32,7 @@
 #include "../common/bus_options.h"
 #include "../common/plot_batcher.h"
 #include "../common/plot_publisher.h"
+#include "radbias/asterix/adsb_reports.h"
 #include "radbias/asterix/capture.h"
 #include "radbias/asterix/decoder.h"
 #include "radbias/asterix/plots.h"
@@ -154,6 +157,10 @@ struct GatewayCounters {
   std::uint64_t unknown_radar = 0;             // plots of radars not in the sites file
   std::set<std::uint16_t> unknown_radar_ids;
   std::uint64_t unpublishable = 0;             // plot times the wire cannot carry
+  asterix::AdsbCounters adsb;
+  std::uint64_t adsb_published = 0;
+  std::uint64_t adsb_unpublishable = 0;  // ADS-B times the wire cannot carry
+  std::uint64_t adsb_not_allowed = 0;    // no radbias/adsb writer (permissions without it)
 };
 
 std::string describe(const GatewayCounters& c, const radbias::tools::PlotPublisher& publisher,
@@ -166,12 +173,19 @@ std::string describe(const GatewayCounters& c, const radbias::tools::PlotPublish
     text << "received " << c.datagrams_received << " UDP datagrams";
   }
   text << "; decoded " << c.decode.blocks << " data blocks, " << c.decode.cat048_records
-       << " CAT048 records, " << c.decode.cat034_records << " CAT034 records; plots "
-       << c.plot.plots << " (without Mode S address " << c.plot.without_mode_s
-       << ", without valid Mode C " << c.plot.without_mode_c << "); published "
-       << publisher.plots_published() << " plots";
+       << " CAT048 records, " << c.decode.cat034_records << " CAT034 records, "
+       << c.decode.cat021_records << " CAT021 records; plots " << c.plot.plots
+       << " (without Mode S address " << c.plot.without_mode_s << ", without valid Mode C "
+       << c.plot.without_mode_c << "); published " << publisher.plots_published() << " plots";
   if (publisher.batched()) text << " in " << publisher.batches_written() << " batches";
+  text << ", " << c.adsb_published << " ADS-B reports";
   text << "\n" << radbias::tools::skipped_lines(from_capture ? &c.capture : nullptr, c.decode, c.plot);
+  if (c.decode.cat021_records > 0) {
+    text << radbias::tools::adsb_lines(c.adsb) << "  skipped ADS-B reports: "
+         << radbias::tools::nonzero({{"bad time", c.adsb_unpublishable},
+                                     {"radbias/adsb not allowed", c.adsb_not_allowed}})
+         << "\n";
+  }
   text << "  skipped plots: "
        << radbias::tools::nonzero(
               {{"radar not in the sites file", c.unknown_radar}, {"bad time", c.unpublishable}});
@@ -185,19 +199,42 @@ std::string describe(const GatewayCounters& c, const radbias::tools::PlotPublish
 }
 
 // Decodes one datagram, dated by reference_utc_s, and publishes its plots of
-// known radars.
+// known radars, and its ADS-B reports (of any ground station) on adsb_writer
+// (none: counted as not allowed).
 class DatagramPublisher {
  public:
-  DatagramPublisher(radbias::tools::PlotPublisher* publisher, const std::vector<Radar>& radars,
-                    GatewayCounters* counters)
-      : publisher_(publisher), counters_(counters) {
+  DatagramPublisher(radbias::tools::PlotPublisher* publisher,
+                    eprosima::fastdds::dds::DataWriter* adsb_writer,
+                    const std::vector<Radar>& radars, GatewayCounters* counters)
+      : publisher_(publisher), adsb_writer_(adsb_writer), counters_(counters) {
     for (const Radar& radar : radars) known_.insert(radar.id);
   }
 
   radbias::Result<bool> publish(std::span<const std::uint8_t> payload, double reference_utc_s) {
     records_.cat048.clear();
     records_.cat034.clear();
+    records_.cat021.clear();
     asterix::decode_blocks(payload, reference_utc_s, records_, counters_->decode);
+    for (const asterix::Cat021Report& report : records_.cat021) {
+      const std::optional<radbias::AdsbReport> adsb =
+          asterix::adsb_from_report(report, counters_->adsb);
+      if (!adsb) continue;
+      const auto time_ns = radbias::wire::file_seconds_to_ns(adsb->time_s);
+      if (!time_ns) {
+        ++counters_->adsb_unpublishable;
+        continue;
+      }
+      if (adsb_writer_ == nullptr) {
+        ++counters_->adsb_not_allowed;
+        continue;
+      }
+      radbias::AdsbTargetReport wire = radbias::wire::adsb_to_wire(*adsb, *time_ns);
+      if (!adsb_writer_->write(&wire)) {
+        return radbias::Result<bool>::failure("cannot write an ADS-B report of address " +
+                                              std::to_string(adsb->address));
+      }
+      ++counters_->adsb_published;
+    }
     for (const asterix::Cat048Report& report : records_.cat048) {
       const std::optional<Plot> plot = asterix::plot_from_report(report, counters_->plot);
       if (!plot) continue;
@@ -218,8 +255,18 @@ class DatagramPublisher {
     return true;
   }
 
+  // Waits (at most timeout_s) for the readers' acknowledgement of the ADS-B
+  // reports, as PlotPublisher::finish does for the plots.
+  void finish(double timeout_s) {
+    if (adsb_writer_ == nullptr) return;
+    adsb_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+        static_cast<std::int32_t>(timeout_s),
+        static_cast<std::uint32_t>((timeout_s - std::floor(timeout_s)) * 1e9)));
+  }
+
  private:
   radbias::tools::PlotPublisher* publisher_;
+  eprosima::fastdds::dds::DataWriter* adsb_writer_;
   GatewayCounters* counters_;
   std::set<std::uint16_t> known_;
   asterix::DecodedRecords records_;
@@ -289,6 +336,7 @@ int run_pcap(const GatewayArgs& args, double rate, radbias::tools::PlotPublisher
   if (!read) return fail(args.pcap_path + ": " + read.error());
   if (!failure.empty()) return fail(failure);
   if (auto finished = publisher.finish(); !finished) return fail(finished.error());
+  datagrams.finish(10.0);
   const double elapsed_s = std::chrono::duration<double>(Clock::now() - started).count();
   std::cerr << "radbias-gateway: " << args.pcap_path << (g_interrupted ? " (interrupted)" : "")
             << ": " << publisher.plots_published() << " plots in " << elapsed_s << " s ("
@@ -379,6 +427,7 @@ int run_udp(const GatewayArgs& args,
   for (std::thread& thread : threads) thread.join();
   if (failure.empty()) {
     if (auto finished = publisher.finish(2.0); !finished) failure = finished.error();
+    datagrams.finish(2.0);
   }
   std::cerr << "radbias-gateway: " << describe(counters, publisher, false);
   return failure.empty() ? 0 : fail(failure);
@@ -422,6 +471,17 @@ int run(const GatewayArgs& args) {
   auto publisher = radbias::tools::PlotPublisher::open(options);
   if (!publisher) return fail(publisher.error());
   if (auto written = (*publisher)->write_sites(*radars); !written) return fail(written.error());
+  // ADS-B on radbias/adsb. A secured gateway whose permissions predate the
+  // topic goes on with the plots and counts the reports it cannot publish.
+  eprosima::fastdds::dds::DataWriter* adsb_writer = nullptr;
+  if (auto created = (*publisher)->bus().create_writer(radbias::bus::Topic::kAdsb); created) {
+    adsb_writer = *created;
+  } else if ((*publisher)->bus().secured()) {
+    std::cerr << "radbias-gateway: " << created.error()
+              << "; ADS-B reports are counted, not published\n";
+  } else {
+    return fail(created.error());
+  }
   const int wait_readers =
       args.wait_readers == kWaitReadersAuto ? (from_capture ? 1 : 0) : args.wait_readers;
   if (wait_readers > 0 &&
@@ -440,7 +500,7 @@ int run(const GatewayArgs& args) {
             << "\n";
 
   GatewayCounters counters;
-  DatagramPublisher datagrams(publisher->get(), *radars, &counters);
+  DatagramPublisher datagrams(publisher->get(), adsb_writer, *radars, &counters);
   return from_capture ? run_pcap(args, *rate, **publisher, datagrams, counters)
                       : run_udp(args, receivers, **publisher, datagrams, counters);
 }
@@ -460,8 +520,8 @@ std::optional<std::string> config_argument(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "radbias-gateway: ASTERIX CAT048/CAT034 (live UDP multicast or a capture) to DDS "
-      "(radbias/sites, radbias/plots)"};
+      "radbias-gateway: ASTERIX CAT048/CAT034/CAT021 (live UDP multicast or a capture) to DDS "
+      "(radbias/sites, radbias/plots, radbias/adsb)"};
   GatewayArgs args;
   if (const auto config = config_argument(argc, argv)) {
     if (auto read = read_config(*config, &args); !read) return fail(read.error());

@@ -2,7 +2,8 @@
 // with the QoS profiles of deploy/radbias-qos.xml and the four topics of
 // interfaces.md section 1. Readers and writers are created from the
 // profiles, so the QoS lives in one place, the XML file. radbias/plot_batches
-// (the plots of radbias/plots, many to a sample) extends the contract's four.
+// (the plots of radbias/plots, many to a sample) and radbias/adsb (ADS-B
+// reports, keyed by aircraft address) extend the contract's four.
 #pragma once
 
 #include <algorithm>
@@ -27,11 +28,11 @@
 
 namespace radbias::bus {
 
-enum class Topic { kSites, kPlots, kBiases, kStatus, kPlotBatches };
-inline constexpr int kTopicCount = 5;
+enum class Topic { kSites, kPlots, kBiases, kStatus, kPlotBatches, kAdsb };
+inline constexpr int kTopicCount = 6;
 
 // "radbias/sites", "radbias/plots", "radbias/biases", "radbias/status",
-// "radbias/plot_batches".
+// "radbias/plot_batches", "radbias/adsb".
 const char* topic_name(Topic topic);
 // The profile names of deploy/radbias-qos.xml: radbias_<topic>_writer and
 // radbias_<topic>_reader.

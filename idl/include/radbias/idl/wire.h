@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "radbias/adsb.h"
 #include "radbias/idl/radbias_types.h"
 #include "radbias/measurement.h"
 #include "radbias/online_estimator.h"
@@ -49,6 +50,12 @@ RadarSite site_from_radar(const Radar& radar);
 Plot plot_from_wire(const RadarPlot& plot, const MeasurementEpoch& epoch);
 // A wire plot of a core plot measured at time_ns; altitude NaN (none).
 RadarPlot plot_to_wire(const Plot& plot, std::uint64_t sequence_number, std::int64_t time_ns);
+
+// An ADS-B report on the wire (radbias/adsb) measured at time_ns: degrees
+// for the core's radians, the same NaN and -1 unknowns; and back, its time
+// in seconds since `epoch`.
+AdsbTargetReport adsb_to_wire(const AdsbReport& report, std::int64_t time_ns);
+AdsbReport adsb_from_wire(const AdsbTargetReport& report, const MeasurementEpoch& epoch);
 
 EstimateStatus status_to_wire(BiasStatus status);
 std::string status_name(EstimateStatus status);  // "CONVERGING", ...
