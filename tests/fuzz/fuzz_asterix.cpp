@@ -1,15 +1,17 @@
 // Fuzzes the ASTERIX decoder (asterix/src/decoder.cpp) and the capture
 // frame parser (udp_payload). The first byte chooses the input: even, the
-// rest is a UDP payload of data blocks; odd, a captured frame of one of the
-// handled link types. Any input must decode without a crash, every counted
-// outcome must add up, every decoded value must be inside its item's range,
-// and a decoded report re-encoded must decode to the same values.
+// rest is a UDP payload of data blocks (CAT048, CAT034 and CAT021 decoded);
+// odd, a captured frame of one of the handled link types. Any input must
+// decode without a crash, every counted outcome must add up, every decoded
+// value must be inside its item's range, and a decoded report re-encoded
+// must decode to the same values.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
 
+#include "radbias/asterix/adsb_reports.h"
 #include "radbias/asterix/capture.h"
 #include "radbias/asterix/decoder.h"
 #include "radbias/asterix/encoder.h"
@@ -83,6 +85,7 @@ void decode_and_check(std::span<const std::uint8_t> payload) {
   decode_blocks(payload, kReferenceUtcS, records, counters);
   check(records.cat048.size() == counters.cat048_records);
   check(records.cat034.size() == counters.cat034_records);
+  check(records.cat021.size() == counters.cat021_records);
   // A datagram stops at its first bad block header, so at most one of these.
   check(counters.truncated_block + counters.bad_block_length <= 1);
   check(counters.blocks <= payload.size() / 3);
@@ -100,6 +103,22 @@ void decode_and_check(std::span<const std::uint8_t> payload) {
   check(plot_counters.plots + plot_counters.without_position + plot_counters.without_source +
             plot_counters.without_time ==
         plot_counters.reports);
+  AdsbCounters adsb_counters;
+  for (const Cat021Report& r : records.cat021) {
+    if (r.target_address) check(*r.target_address < (1u << 24));
+    if (r.ground_vector) check(r.ground_vector->track_angle_deg < 360.0);
+    if (const auto a = adsb_from_report(r, adsb_counters)) {
+      check(std::isfinite(a->time_s) && std::abs(a->time_s - kReferenceUtcS) <= 43200.0);
+      check(std::abs(a->position.latitude_rad) <= 1.5707963267948967);
+      check(std::abs(a->position.longitude_rad) <= 3.1415926535897936);
+      check(a->nacp >= -1 && a->nacp <= 15 && a->nic >= -1 && a->nic <= 15);
+    }
+  }
+  check(adsb_counters.reports == records.cat021.size());
+  check(adsb_counters.adsb_reports + adsb_counters.without_position + adsb_counters.without_source +
+            adsb_counters.without_time + adsb_counters.without_address +
+            adsb_counters.not_icao_address + adsb_counters.bad_position ==
+        adsb_counters.reports);
   for (const Cat034Message& m : records.cat034) {
     if (m.time_of_day_s) check(*m.time_of_day_s >= 0.0 && *m.time_of_day_s < 86400.0);
     if (m.sector_azimuth_deg) check(*m.sector_azimuth_deg >= 0.0 && *m.sector_azimuth_deg < 360.0);
