@@ -55,7 +55,7 @@ find_library(PCAP_LIBRARY NAMES pcap REQUIRED)
 add_library(radbias_asterix_fuzzed STATIC
   ${RADBIAS_ROOT}/asterix/src/decoder.cpp ${RADBIAS_ROOT}/asterix/src/time_of_day.cpp
   ${RADBIAS_ROOT}/asterix/src/plots.cpp ${RADBIAS_ROOT}/asterix/src/capture.cpp
-  ${RADBIAS_ROOT}/asterix/src/encoder.cpp)
+  ${RADBIAS_ROOT}/asterix/src/encoder.cpp ${RADBIAS_ROOT}/asterix/src/adsb_reports.cpp)
 target_compile_options(radbias_asterix_fuzzed PRIVATE -fsanitize=fuzzer-no-link,${sanitizers})
 target_include_directories(radbias_asterix_fuzzed PUBLIC ${RADBIAS_ROOT}/asterix/include)
 target_link_libraries(radbias_asterix_fuzzed PUBLIC radbias_fuzzed ${PCAP_LIBRARY})

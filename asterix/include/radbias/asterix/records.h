@@ -2,8 +2,9 @@
 // CAT034 monoradar service messages and CAT021 ADS-B target reports
 // (EUROCONTROL UAPs, CAT048 edition 1.2x, CAT034 edition 1.2x, CAT021
 // edition 2.x). Values are in the units of the standard, named in each
-// field; every LSB used here is a power of two (or 6.25, 0.001 and 1), so
-// these doubles hold the transmitted values exactly.
+// field; every LSB is a power of two or a small multiple of one (6.25 ft,
+// 25 ft, 1 kt), so these doubles hold the transmitted values exactly (Mach
+// in I021/150, LSB 0.001, excepted).
 #pragma once
 
 #include <cstdint>
