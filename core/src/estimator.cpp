@@ -309,7 +309,7 @@ namespace {
 void finish(const std::vector<Radar>& radars, const BiasLayout& layout,
             const EstimatorOptions& options, Estimate* estimate) {
   estimate->observations_used = estimate->solution.observations;
-  if (layout.estimate_time) {
+  if (layout.estimate_time && estimate->time_reference != "adsb") {
     if (options.time_reference) {
       estimate->time_reference = std::to_string(*options.time_reference);
     } else {
@@ -333,7 +333,8 @@ void finish(const std::vector<Radar>& radars, const BiasLayout& layout,
 // (only the starting point lacks them).
 Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
                              const BiasLayout& layout, const EstimatorOptions& options,
-                             Estimate estimate) {
+                             Estimate estimate, const std::vector<AdsbMeasurement>& adsb) {
+  const bool referenced = !adsb.empty();
   const int p = layout.size();
   std::unordered_map<std::uint16_t, int> index_of;
   for (int i = 0; i < layout.radar_count; ++i) index_of.emplace(radars[i].id, i);
@@ -371,7 +372,7 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
       plot_used = summary.plot_observed;
     }
   }
-  if (estimate.observations_total == 0) {
+  if (estimate.observations_total == 0 && !referenced) {
     return Result<Estimate>::failure(
         "no observations: no two radars saw the same target within a scan period");
   }
@@ -381,12 +382,20 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
       clusters_of(plots, summary.plot_observed, p, options.wls);
   Eigen::MatrixXd a0 = summary.normal.a();
   fix_time_gauge(layout, &a0);
-  const auto x0 = solve_normal_equations(a0, summary.normal.b());
+  auto x0 = solve_normal_equations(a0, summary.normal.b());
+  if (!x0 && referenced) {
+    // A radar that no other radar sees has no pair observations; against
+    // ADS-B the likelihood starts from no bias.
+    x0 = Eigen::MatrixXd(Eigen::MatrixXd::Zero(p, 1));
+  }
   if (!x0) {
     return Result<Estimate>::failure(
         "the normal matrix of " + std::to_string(s.observations) +
         " observations is not positive definite: the biases are not observable");
   }
+  // ADS-B is absolute: no time offset is held.
+  BiasLayout ml_layout = layout;
+  if (referenced) ml_layout.time_gauge = -1;
 
   std::vector<RadarModel> models(radars.begin(), radars.end());
   std::vector<IndexedPlot> indexed;
@@ -400,8 +409,29 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
   ml.knot_spacing_s = options.trajectory.knot_spacing_s;
   ml.max_iterations = options.iteration.max_iterations;
   ml.step_tolerance_sigma = options.iteration.step_tolerance_sigma;
-  const auto result = solve_ml(models, indexed, layout, x0->col(0), ml);
+  // An aircraft whose ADS-B the radars contradict is left out, the worst
+  // first, until every one left agrees (a few rounds at most in practice).
+  std::vector<AdsbMeasurement> used = adsb;
+  auto result = solve_ml(models, indexed, ml_layout, x0->col(0), ml, used);
+  while (result && referenced) {
+    const std::vector<AdsbConsistency> consistency =
+        adsb_consistency(models, indexed, ml_layout, result->x, ml, used);
+    const auto worst = std::max_element(
+        consistency.begin(), consistency.end(),
+        [](const AdsbConsistency& a, const AdsbConsistency& b) { return a.z() < b.z(); });
+    if (worst == consistency.end() || !(worst->z() > options.adsb.reject_z)) break;
+    const std::uint32_t address = worst->address;
+    estimate.adsb->addresses_rejected.push_back(address);
+    std::erase_if(used, [&](const AdsbMeasurement& m) { return m.target_id == address; });
+    result = solve_ml(models, indexed, used.empty() ? layout : ml_layout, x0->col(0), ml, used);
+    if (used.empty()) break;
+  }
   if (!result) return Result<Estimate>::failure(result.error());
+  if (referenced) {
+    std::sort(estimate.adsb->addresses_rejected.begin(), estimate.adsb->addresses_rejected.end());
+    estimate.adsb->reports_used = result->adsb_used;
+    if (result->adsb_used > 0) estimate.time_reference = "adsb";
+  }
   estimate.iterations = result->iterations;
   estimate.converged = result->converged;
   estimate.plots_used = result->plots_used;
@@ -414,10 +444,41 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
   return estimate;
 }
 
+// The ADS-B reports as measurements of their aircraft's trajectories, with
+// their noise; those without a geometric height or a noise are counted.
+std::vector<AdsbMeasurement> adsb_measurements(std::span<const AdsbReport> reports,
+                                               const AdsbOptions& options, AdsbUse* use) {
+  std::vector<AdsbMeasurement> measurements;
+  measurements.reserve(reports.size());
+  for (const AdsbReport& report : reports) {
+    ++use->reports_offered;
+    const double sigma_h = options.sigma_horizontal_m > 0.0 ? options.sigma_horizontal_m
+                                                            : nacp_epu_m(report.nacp) / 2.448;
+    if (!std::isfinite(sigma_h) || !std::isfinite(report.position.height_m) ||
+        !std::isfinite(report.position.latitude_rad) ||
+        !std::isfinite(report.position.longitude_rad) || report.address == 0) {
+      ++use->reports_unusable;
+      continue;
+    }
+    const SiteFrame frame(report.position);
+    const Eigen::Vector3d variance(sigma_h * sigma_h, sigma_h * sigma_h,
+                                   options.sigma_vertical_m * options.sigma_vertical_m);
+    const Eigen::Matrix3d& r = frame.enu_to_ecef();
+    AdsbMeasurement m;
+    m.time_s = report.time_s;
+    m.target_id = report.address;
+    m.position_ecef_m = frame.origin_ecef_m();
+    m.weight = r * variance.cwiseInverse().asDiagonal() * r.transpose();
+    measurements.push_back(m);
+  }
+  return measurements;
+}
+
 }  // namespace
 
 Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
-                                 const EstimatorOptions& options) {
+                                 const EstimatorOptions& options,
+                                 std::span<const AdsbReport> adsb) {
   const auto made = make_layout(radars, options);
   if (!made) return Result<Estimate>::failure(made.error());
   const BiasLayout layout = *made;
@@ -431,8 +492,18 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
   estimate.estimate_elevation = options.estimate_elevation;
   estimate.estimate_time = options.estimate_time;
   estimate.pruned = options.prune;
+  std::vector<AdsbMeasurement> measurements;
+  if (!adsb.empty()) {
+    if (options.method != EstimationMethod::kMl) {
+      return Result<Estimate>::failure(
+          "ADS-B reports are used by ml only: estimate with --method ml, or leave ADS-B out "
+          "(--no-adsb)");
+    }
+    estimate.adsb.emplace();
+    measurements = adsb_measurements(adsb, options.adsb, &*estimate.adsb);
+  }
   if (options.method == EstimationMethod::kMl) {
-    auto ml = estimate_ml(radars, plots, layout, options, std::move(estimate));
+    auto ml = estimate_ml(radars, plots, layout, options, std::move(estimate), measurements);
     if (ml) finish(radars, layout, options, &*ml);
     return ml;
   }

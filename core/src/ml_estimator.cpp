@@ -20,6 +20,10 @@ namespace {
 // fewer intervals than the knot spacing asks for.
 constexpr int kMinPlotsPerBasis = 2;
 
+// A segment that one radar sees needs this many ADS-B measurements to
+// carry bias information worth its spline.
+constexpr std::size_t kMinAdsbPerSegment = 4;
+
 // Below this many segments per thread, threads cost more than they save.
 constexpr int kMinSegmentsPerThread = 16;
 
@@ -30,8 +34,15 @@ bool positive_definite(const Eigen::LDLT<Eigen::MatrixXd>& ldlt) {
 }  // namespace
 
 std::vector<Segment> make_segments(const std::vector<RadarModel>& radars,
-                                   const std::vector<IndexedPlot>& plots,
-                                   const MlOptions& options) {
+                                   const std::vector<IndexedPlot>& plots, const MlOptions& options,
+                                   std::span<const AdsbMeasurement> adsb) {
+  std::map<std::uint32_t, std::vector<const AdsbMeasurement*>> adsb_of;
+  for (const AdsbMeasurement& m : adsb) adsb_of[m.target_id].push_back(&m);
+  for (auto& [target, measurements] : adsb_of) {
+    std::stable_sort(
+        measurements.begin(), measurements.end(),
+        [](const AdsbMeasurement* a, const AdsbMeasurement* b) { return a->time_s < b->time_s; });
+  }
   std::map<std::uint32_t, std::vector<const IndexedPlot*>> by_target;
   for (const IndexedPlot& p : plots) {
     // A 2D radar's plot is placed by its Mode C height; one without a
@@ -49,7 +60,17 @@ std::vector<Segment> make_segments(const std::vector<RadarModel>& radars,
     segment.radars.erase(std::unique(segment.radars.begin(), segment.radars.end()),
                          segment.radars.end());
     const int max_intervals = static_cast<int>(run.size()) / kMinPlotsPerBasis - 3;
-    if (segment.radars.size() < 2 || max_intervals < 1) return;  // no bias information
+    if (const auto it = adsb_of.find(run.front()->plot.target_id); it != adsb_of.end()) {
+      const double first_s = run.front()->plot.time_s;
+      const double last_s = run.back()->plot.time_s;
+      for (const AdsbMeasurement* m : it->second) {
+        if (m->time_s >= first_s && m->time_s <= last_s) segment.adsb.push_back(m);
+      }
+    }
+    const bool referenced = segment.adsb.size() >= kMinAdsbPerSegment;
+    if ((segment.radars.size() < 2 && !referenced) || max_intervals < 1) {
+      return;  // no bias information
+    }
     segment.spline = CubicBSpline(run.front()->plot.time_s, run.back()->plot.time_s,
                                   options.knot_spacing_s, max_intervals);
     segment.altitude_offset = std::any_of(run.begin(), run.end(), [&](const IndexedPlot* p) {
@@ -76,11 +97,22 @@ std::vector<Segment> make_segments(const std::vector<RadarModel>& radars,
 }
 
 bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& layout,
-                    const Eigen::VectorXd& x, Segment* segment) {
+                    const Eigen::VectorXd& x, Segment* segment, FitSources sources,
+                    Eigen::MatrixXd* normal_out) {
   const int n = 3 * segment->spline.basis_count();
   Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
-  for (const IndexedPlot* p : segment->plots) {
+  auto add = [&](int first, const std::array<double, 4>& w, const Eigen::Matrix3d& weight,
+                 const Eigen::Vector3d& position) {
+    for (int a = 0; a < 4; ++a) {
+      rhs.segment<3>(3 * (first + a)) += w[a] * weight * position;
+      for (int b = 0; b < 4; ++b) {
+        normal.block<3, 3>(3 * (first + a), 3 * (first + b)) += w[a] * w[b] * weight;
+      }
+    }
+  };
+  for (const IndexedPlot* p :
+       sources == FitSources::kAdsbOnly ? std::vector<const IndexedPlot*>{} : segment->plots) {
     const RadarModel& radar = radars[p->radar_index];
     const Polar corrected = remove_bias(p->plot.measurement, layout.bias(x, p->radar_index));
     const Eigen::Vector3d position = radar.position_ecef(corrected);
@@ -92,17 +124,20 @@ bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& lay
             ? segment->spline.evaluate(correct_time(p->plot.time_s, layout.bias(x, p->radar_index)),
                                        &w, &dw)
             : segment->spline.evaluate(p->plot.time_s, &w);
-    for (int a = 0; a < 4; ++a) {
-      rhs.segment<3>(3 * (first + a)) += w[a] * weight * position;
-      for (int b = 0; b < 4; ++b) {
-        normal.block<3, 3>(3 * (first + a), 3 * (first + b)) += w[a] * w[b] * weight;
-      }
+    add(first, w, weight, position);
+  }
+  if (sources != FitSources::kPlotsOnly) {
+    for (const AdsbMeasurement* m : segment->adsb) {
+      std::array<double, 4> w{};
+      const int first = segment->spline.evaluate(m->time_s, &w);
+      add(first, w, m->weight, m->position_ecef_m);
     }
   }
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(normal);
   if (!positive_definite(ldlt)) return false;
   segment->coefficients = Eigen::VectorXd::Zero(segment->nuisance_count());
   segment->coefficients.head(n) = ldlt.solve(rhs);  // the altitude offset starts at 0
+  if (normal_out != nullptr) *normal_out = std::move(normal);
   return true;
 }
 
@@ -199,6 +234,23 @@ bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
     system->chi_square += v.dot(weight.asDiagonal() * v);
     ++system->plots;
   }
+  // ADS-B: the trajectory itself, measured without bias; residual m - s(t).
+  system->adsb = 0;
+  for (const AdsbMeasurement* m : segment->adsb) {
+    std::array<double, 4> w{};
+    const int first = segment->spline.evaluate(m->time_s, &w);
+    Eigen::Vector3d s = Eigen::Vector3d::Zero();
+    for (int a = 0; a < 4; ++a) s += w[a] * segment->coefficients.segment<3>(3 * (first + a));
+    const Eigen::Vector3d v = m->position_ecef_m - s;
+    const Eigen::Vector3d wv = m->weight * v;
+    for (int a = 0; a < 4; ++a) {
+      const int ra = 3 * (first + a);
+      for (int b = 0; b < 4; ++b) ncc.block<3, 3>(ra, 3 * (first + b)) += w[a] * w[b] * m->weight;
+      bc.segment<3>(ra) += w[a] * wv;
+    }
+    system->chi_square += v.dot(wv);
+    ++system->adsb;
+  }
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(ncc);
   if (!positive_definite(ldlt)) return false;
   segment->y_matrix = ldlt.solve(ncx);
@@ -259,6 +311,7 @@ struct BiasSystem {
   Eigen::VectorXd score;        // r
   double chi_square = 0.0;
   int plots = 0;
+  int adsb = 0;
   int nuisance = 0;
 };
 
@@ -284,6 +337,7 @@ Result<BiasSystem> accumulate(const std::vector<RadarModel>& radars, const BiasL
     ml::scatter_add(systems[k], (*segments)[k].radars, layout, &system.information, &system.score);
     system.chi_square += systems[k].chi_square;
     system.plots += systems[k].plots;
+    system.adsb += systems[k].adsb;
     system.nuisance += (*segments)[k].nuisance_count();
   }
   system.information = 0.5 * (system.information + system.information.transpose()).eval();
@@ -297,25 +351,26 @@ MlSolution make_solution(const BiasSystem& system, const Eigen::VectorXd& x,
   solution.x = x;
   solution.information = system.information;
   solution.plots_used = system.plots;
+  solution.adsb_used = system.adsb;
   solution.segments = segments;
   solution.nuisance_parameters = system.nuisance;
   solution.chi_square = system.chi_square;
-  const int dof = 3 * system.plots - layout.free_parameters() - system.nuisance;
+  const int dof = 3 * (system.plots + system.adsb) - layout.free_parameters() - system.nuisance;
   solution.chi_square_normalised = dof > 0 ? system.chi_square / dof : 0.0;
   solution.covariance = inverse * std::max(1.0, solution.chi_square_normalised);
   clear_time_gauge(layout, &solution.covariance);
   return solution;
 }
 
-Result<std::vector<ml::Segment>> prepared_segments(const std::vector<RadarModel>& radars,
-                                                   const std::vector<IndexedPlot>& plots,
-                                                   const BiasLayout& layout,
-                                                   const Eigen::VectorXd& x,
-                                                   const MlOptions& options, int* undetermined) {
-  std::vector<ml::Segment> segments = ml::make_segments(radars, plots, options);
+Result<std::vector<ml::Segment>> prepared_segments(
+    const std::vector<RadarModel>& radars, const std::vector<IndexedPlot>& plots,
+    const BiasLayout& layout, const Eigen::VectorXd& x, const MlOptions& options,
+    std::span<const AdsbMeasurement> adsb, int* undetermined) {
+  std::vector<ml::Segment> segments = ml::make_segments(radars, plots, options, adsb);
   if (segments.empty()) {
     return Result<std::vector<ml::Segment>>::failure(
-        "no target is seen by two radars long enough to fit its trajectory");
+        "no target is seen by two radars (or by a radar and ADS-B) long enough to fit its "
+        "trajectory");
   }
   // A segment whose plots leave its spline undetermined (too few of them in
   // some knot interval, as after pruning) carries no usable information: it
@@ -343,9 +398,10 @@ Result<std::vector<ml::Segment>> prepared_segments(const std::vector<RadarModel>
 
 Result<MlSolution> ml_information(const std::vector<RadarModel>& radars,
                                   const std::vector<IndexedPlot>& plots, const BiasLayout& layout,
-                                  const Eigen::VectorXd& x, const MlOptions& options) {
+                                  const Eigen::VectorXd& x, const MlOptions& options,
+                                  std::span<const AdsbMeasurement> adsb) {
   int undetermined = 0;
-  auto segments = prepared_segments(radars, plots, layout, x, options, &undetermined);
+  auto segments = prepared_segments(radars, plots, layout, x, options, adsb, &undetermined);
   if (!segments) return Result<MlSolution>::failure(segments.error());
   const auto system = accumulate(radars, layout, x, &*segments, options.threads);
   if (!system) return Result<MlSolution>::failure(system.error());
@@ -361,9 +417,10 @@ Result<MlSolution> ml_information(const std::vector<RadarModel>& radars,
 
 Result<MlSolution> solve_ml(const std::vector<RadarModel>& radars,
                             const std::vector<IndexedPlot>& plots, const BiasLayout& layout,
-                            const Eigen::VectorXd& x0, const MlOptions& options) {
+                            const Eigen::VectorXd& x0, const MlOptions& options,
+                            std::span<const AdsbMeasurement> adsb) {
   int undetermined = 0;
-  auto segments = prepared_segments(radars, plots, layout, x0, options, &undetermined);
+  auto segments = prepared_segments(radars, plots, layout, x0, options, adsb, &undetermined);
   if (!segments) return Result<MlSolution>::failure(segments.error());
   const int p = layout.size();
   Eigen::VectorXd x = x0;
@@ -397,6 +454,64 @@ Result<MlSolution> solve_ml(const std::vector<RadarModel>& radars,
   solution.converged = converged;
   solution.segments_undetermined = undetermined;
   return solution;
+}
+
+double AdsbConsistency::z() const {
+  if (dof <= 0) return 0.0;
+  const double k = dof;
+  const double c = 2.0 / (9.0 * k);
+  return (std::cbrt(chi_square / k) - (1.0 - c)) / std::sqrt(c);
+}
+
+std::vector<AdsbConsistency> adsb_consistency(const std::vector<RadarModel>& radars,
+                                              const std::vector<IndexedPlot>& plots,
+                                              const BiasLayout& layout, const Eigen::VectorXd& x,
+                                              const MlOptions& options,
+                                              std::span<const AdsbMeasurement> adsb) {
+  std::map<std::uint32_t, AdsbConsistency> by_address;
+  for (ml::Segment& segment : ml::make_segments(radars, plots, options, adsb)) {
+    if (segment.adsb.size() < ml::kMinAdsbPerSegment) continue;
+    ml::Segment from_radars = segment;
+    ml::Segment from_adsb = segment;
+    Eigen::MatrixXd normal_radars;
+    Eigen::MatrixXd normal_adsb;
+    if (!ml::fit_trajectory(radars, layout, x, &from_radars, ml::FitSources::kPlotsOnly,
+                            &normal_radars) ||
+        !ml::fit_trajectory(radars, layout, x, &from_adsb, ml::FitSources::kAdsbOnly,
+                            &normal_adsb)) {
+      continue;  // one side alone does not fix the spline: nothing to compare
+    }
+    const int n = static_cast<int>(normal_radars.rows());
+    const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
+    const Eigen::MatrixXd covariance = Eigen::LDLT<Eigen::MatrixXd>(normal_radars).solve(identity) +
+                                       Eigen::LDLT<Eigen::MatrixXd>(normal_adsb).solve(identity);
+    const Eigen::LDLT<Eigen::MatrixXd> of_covariance(covariance);
+    if (!ml::positive_definite(of_covariance)) continue;
+    const Eigen::VectorXd dc = from_adsb.coefficients.head(n) - from_radars.coefficients.head(n);
+    const Eigen::VectorXd m_dc = of_covariance.solve(dc);
+    double chi_square = dc.dot(m_dc);
+    int dof = n;
+    if (segment.altitude_offset) {
+      // Mode C heights differ from geometric ones by an offset of the
+      // aircraft's: it is left free (the B-spline basis sums to one, so
+      // adding u to every coefficient lifts the trajectory by u).
+      const Eigen::Vector3d mean_position =
+          from_adsb.coefficients.head(n).reshaped(3, n / 3).rowwise().mean();
+      const Eigen::Vector3d up = mean_position.normalized();
+      const Eigen::VectorXd g = up.replicate(n / 3, 1);
+      const Eigen::VectorXd m_g = of_covariance.solve(g);
+      chi_square -= std::pow(g.dot(m_dc), 2) / g.dot(m_g);
+      --dof;
+    }
+    AdsbConsistency& entry = by_address[segment.plots.front()->plot.target_id];
+    entry.address = segment.plots.front()->plot.target_id;
+    entry.chi_square += chi_square;
+    entry.dof += dof;
+    entry.measurements += static_cast<int>(segment.adsb.size());
+  }
+  std::vector<AdsbConsistency> result;
+  for (const auto& [address, entry] : by_address) result.push_back(entry);
+  return result;
 }
 
 }  // namespace radbias

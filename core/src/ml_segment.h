@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <vector>
 
 #include "radbias/ml_estimator.h"
@@ -17,6 +18,8 @@ namespace radbias::ml {
 
 struct Segment {
   std::vector<const IndexedPlot*> plots;  // time order
+  // ADS-B measurements of the target within the plots' time span, time order.
+  std::vector<const AdsbMeasurement*> adsb;
   CubicBSpline spline{0.0, 1.0, 1.0, 1};
   // A segment that a 2D radar sees has one more nuisance: the offset (m) of
   // the target's reported heights from its ellipsoidal height (geoid,
@@ -38,25 +41,34 @@ struct Segment {
 struct SegmentSystem {
   Eigen::MatrixXd information;  // S_c
   Eigen::VectorXd score;        // r_c
-  double chi_square = 0.0;  // at the segment's coefficients
+  double chi_square = 0.0;      // at the segment's coefficients
   // What the Gauss-Newton step of the coefficients alone (x fixed) takes off
   // chi_square: b_c^T N_cc^-1 b_c. chi_square minus it is the profile
   // chi-square at x, to second order.
   double nuisance_reduction = 0.0;
   int plots = 0;
+  int adsb = 0;  // ADS-B measurements
 };
 
 // The segments of the plots: per target, time order, split at gaps longer
-// than options.max_gap_knots knot spacings; only those that two radars see
-// with enough plots for a spline (the others carry no bias information).
+// than options.max_gap_knots knot spacings; only those with enough plots
+// for a spline that two radars see, or one radar and ADS-B (the others
+// carry no bias information). Each takes the ADS-B measurements of its
+// target within its time span.
 std::vector<Segment> make_segments(const std::vector<RadarModel>& radars,
-                                   const std::vector<IndexedPlot>& plots,
-                                   const MlOptions& options);
+                                   const std::vector<IndexedPlot>& plots, const MlOptions& options,
+                                   std::span<const AdsbMeasurement> adsb = {});
+
+// What a trajectory fit takes of a segment.
+enum class FitSources { kAll, kPlotsOnly, kAdsbOnly };
 
 // Weighted least-squares fit of the segment's spline to its plots corrected
-// with the biases x (full layout); false if the plots leave it undetermined.
+// with the biases x (full layout) and its ADS-B; false if they leave it
+// undetermined. With *normal given, the fit's normal matrix (3K x 3K) is
+// written there.
 bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& layout,
-                    const Eigen::VectorXd& x, Segment* segment);
+                    const Eigen::VectorXd& x, Segment* segment,
+                    FitSources sources = FitSources::kAll, Eigen::MatrixXd* normal = nullptr);
 
 // One Gauss-Newton linearisation of the segment at (x, its coefficients):
 // its reduced system, and its back-substitution terms kept in the segment.

@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "radbias/asterix/capture.h"
 #include "radbias/estimator.h"
+#include "radbias/io/adsb_csv.h"
 #include "radbias/io/estimate_json.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/sites_yaml.h"
@@ -40,6 +41,9 @@ struct EstimateArgs {
   bool elevation = false;
   bool time_offset = false;
   std::string time_reference = "mean";
+  std::string adsb_path;  // CSV or ASTERIX; empty: the CAT021 of an ASTERIX --plots
+  bool no_adsb = false;
+  double adsb_sigma_vertical_m = 15.0;
   bool table = false;
   double cluster_s = 0.0;  // automatic
   double knot_spacing_s = 10.0;
@@ -68,27 +72,45 @@ void print_table(const Estimate& estimate) {
     }
     std::printf("\n");
   }
+  if (estimate.adsb) {
+    std::printf("ADS-B: %d of %d reports used, %zu aircraft left out\n",
+                estimate.adsb->reports_used, estimate.adsb->reports_offered,
+                estimate.adsb->addresses_rejected.size());
+  }
+  if (estimate.adsb) {
+    std::printf("ADS-B: %d of %d reports used, %zu aircraft left out\n",
+                estimate.adsb->reports_used, estimate.adsb->reports_offered,
+                estimate.adsb->addresses_rejected.size());
+  }
   if (estimate.estimate_time) {
-    std::printf("time offsets against %s\n", estimate.time_reference == "mean"
-                                                 ? "the mean of all radars"
-                                                 : ("radar " + estimate.time_reference).c_str());
+    const std::string reference = estimate.time_reference == "mean" ? "the mean of all radars"
+                                  : estimate.time_reference == "adsb"
+                                      ? "ADS-B (absolute)"
+                                      : "radar " + estimate.time_reference;
+    std::printf("time offsets against %s\n", reference.c_str());
   }
 }
 
-// An ASTERIX recording's plots of the radars in the sites file; a capture
-// often carries more radars than one estimates, so the others are dropped
-// and counted on stderr rather than refused.
-Result<std::vector<Plot>> read_asterix_of_sites(const std::string& path,
-                                                const std::vector<Radar>& radars) {
-  const auto read = asterix::read_asterix_plots(path);
-  if (!read) return Result<std::vector<Plot>>::failure(path + ": " + read.error());
+// An ASTERIX recording's plots of the radars in the sites file, and its
+// ADS-B reports; a capture often carries more radars than one estimates, so
+// the others are dropped and counted on stderr rather than refused.
+struct AsterixInput {
   std::vector<Plot> plots;
+  std::vector<AdsbReport> adsb;
+};
+
+Result<AsterixInput> read_asterix_of_sites(const std::string& path,
+                                           const std::vector<Radar>& radars) {
+  const auto read = asterix::read_asterix_plots(path);
+  if (!read) return Result<AsterixInput>::failure(path + ": " + read.error());
+  AsterixInput input;
+  input.adsb = read->adsb_reports;
   std::size_t other_radars = 0;
   for (const Plot& plot : read->plots) {
     const bool known = std::any_of(radars.begin(), radars.end(),
                                    [&](const Radar& r) { return r.id == plot.radar_id; });
     if (known) {
-      plots.push_back(plot);
+      input.plots.push_back(plot);
     } else {
       ++other_radars;
     }
@@ -97,7 +119,15 @@ Result<std::vector<Plot>> read_asterix_of_sites(const std::string& path,
     std::cerr << "radbias estimate: " << path << ": " << other_radars
               << " plots of radars not in the sites file left out\n";
   }
-  return plots;
+  return input;
+}
+
+// The ADS-B reports of --adsb: the ADS-B CSV, or the CAT021 of an ASTERIX file.
+Result<std::vector<AdsbReport>> read_adsb_file(const std::string& path) {
+  if (!asterix::looks_like_asterix(path)) return io::read_adsb_csv(path);
+  const auto read = asterix::read_asterix_plots(path);
+  if (!read) return Result<std::vector<AdsbReport>>::failure(path + ": " + read.error());
+  return read->adsb_reports;
 }
 
 int run_estimate(const EstimateArgs& args) {
@@ -107,10 +137,25 @@ int run_estimate(const EstimateArgs& args) {
   };
   const auto radars = io::read_sites_yaml(args.sites_path);
   if (!radars) return fail(radars.error());
-  const auto plots = asterix::looks_like_asterix(args.plots_path)
-                         ? read_asterix_of_sites(args.plots_path, *radars)
-                         : io::read_plots_csv(args.plots_path, *radars);
-  if (!plots) return fail(plots.error());
+  std::vector<Plot> plots;
+  std::vector<AdsbReport> adsb;
+  if (asterix::looks_like_asterix(args.plots_path)) {
+    auto input = read_asterix_of_sites(args.plots_path, *radars);
+    if (!input) return fail(input.error());
+    plots = std::move(input->plots);
+    adsb = std::move(input->adsb);
+  } else {
+    auto read = io::read_plots_csv(args.plots_path, *radars);
+    if (!read) return fail(read.error());
+    plots = std::move(read.value());
+  }
+  if (!args.adsb_path.empty()) {
+    if (args.no_adsb) return fail("--adsb and --no-adsb contradict each other");
+    auto read = read_adsb_file(args.adsb_path);
+    if (!read) return fail(read.error());
+    adsb = std::move(read.value());
+  }
+  if (args.no_adsb) adsb.clear();
 
   EstimatorOptions options;
   options.prune = args.prune;
@@ -128,7 +173,8 @@ int run_estimate(const EstimateArgs& args) {
   options.wls.cluster_bucket_s = args.cluster_s;
   options.method = *estimation_method_from_string(args.method);  // CLI11 checked the name
   options.trajectory.knot_spacing_s = args.knot_spacing_s;
-  const auto estimate = estimate_biases(*radars, *plots, options);
+  options.adsb.sigma_vertical_m = args.adsb_sigma_vertical_m;
+  const auto estimate = estimate_biases(*radars, plots, options, adsb);
   if (!estimate) return fail(args.plots_path + ": " + estimate.error());
   if (args.table) {
     print_table(*estimate);
@@ -171,6 +217,14 @@ Command add_estimate_command(CLI::App& app) {
                   "time bucket of the cluster jackknife covariance, seconds (0: 120 s, "
                   "shortened towards 30 s for short recordings)")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sub->add_option("--adsb", args->adsb_path,
+                  "ADS-B reports as an absolute reference (ml): the ADS-B CSV or an ASTERIX "
+                  "file's CAT021; by default those of an ASTERIX --plots");
+  sub->add_flag("--no-adsb", args->no_adsb, "leave ADS-B reports out");
+  sub->add_option("--adsb-sigma-vertical-m", args->adsb_sigma_vertical_m,
+                  "noise of ADS-B geometric heights, metres")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   sub->add_flag("--table", args->table, "print a table for people (drg in %, da in mrad)");
   return [args] { return run_estimate(*args); };

@@ -4,9 +4,11 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "radbias/adsb.h"
 #include "radbias/measurement.h"
 #include "radbias/observability.h"
 #include "radbias/result.h"
@@ -39,6 +41,18 @@ struct TrajectoryOptions {
   double knot_spacing_s = 10.0;
 };
 
+// How ml uses ADS-B reports as an absolute reference.
+struct AdsbOptions {
+  // Horizontal noise per axis, metres; 0: from each report's NACp (its 95 %
+  // bound / 2.448, the radius holding 95 % of a circular 2D Gaussian).
+  double sigma_horizontal_m = 0.0;
+  double sigma_vertical_m = 15.0;  // noise of the geometric height, metres
+  // An aircraft whose ADS-B disagrees with what the radars see of it by
+  // more than this (AdsbConsistency::z) is left out, the worst first, and
+  // the estimate made again without it.
+  double reject_z = 5.0;
+};
+
 struct EstimatorOptions {
   EstimationMethod method = EstimationMethod::kWls;
   bool estimate_elevation = false;
@@ -54,6 +68,15 @@ struct EstimatorOptions {
   WlsOptions wls;
   IterationOptions iteration;
   TrajectoryOptions trajectory;
+  AdsbOptions adsb;
+};
+
+// What became of the ADS-B reports given to the estimate.
+struct AdsbUse {
+  int reports_offered = 0;
+  int reports_used = 0;      // in the likelihood (inside a segment of their aircraft)
+  int reports_unusable = 0;  // no geometric height, or no NACp and no configured sigma
+  std::vector<std::uint32_t> addresses_rejected;  // their ADS-B disagreed with the radars
 };
 
 struct RadarEstimate {
@@ -77,6 +100,7 @@ struct Estimate {
   int plots_used = 0;             // ml: plots in the likelihood
   int segments_undetermined = 0;  // ml: trajectory segments left out (too few plots)
   int iterations = 1;             // Gauss-Newton iterations (1 for wls)
+  std::optional<AdsbUse> adsb;    // when ADS-B reports were given
   bool converged = true;          // the iterated methods met the step tolerance
   WlsSolution solution;
   std::vector<RadarEstimate> radars;  // in the order of the radar list
@@ -103,7 +127,12 @@ Result<std::vector<Observation>> form_observations(const std::vector<Radar>& rad
                                                    SyncCounters* counters,
                                                    const std::vector<RadarBias>& correction = {});
 
+// With ADS-B reports (ml only), their aircraft's positions enter the
+// likelihood as unbiased measurements: the biases, time offsets included,
+// are then absolute (time_reference "adsb"), and a radar that no other
+// radar sees is estimated against ADS-B alone.
 Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
-                                 const EstimatorOptions& options);
+                                 const EstimatorOptions& options,
+                                 std::span<const AdsbReport> adsb = {});
 
 }  // namespace radbias

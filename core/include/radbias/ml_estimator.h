@@ -7,6 +7,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "radbias/measurement.h"
@@ -19,6 +21,15 @@ namespace radbias {
 struct IndexedPlot {
   int radar_index = 0;
   Plot plot;
+};
+
+// An ADS-B position as a measurement of a target's trajectory, unbiased:
+// the absolute reference (adsb.h). Its time is true (GNSS) time.
+struct AdsbMeasurement {
+  double time_s = 0.0;
+  std::uint32_t target_id = 0;  // the aircraft's address, as the plots' target_id
+  Eigen::Vector3d position_ecef_m = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d weight = Eigen::Matrix3d::Zero();  // inverse covariance, ECEF, 1/m^2
 };
 
 struct MlOptions {
@@ -38,6 +49,7 @@ struct MlSolution {
   Eigen::MatrixXd information;  // S: the Schur complement, p x p
   Eigen::MatrixXd covariance;   // S^-1 scaled by max(1, chi_square_normalised)
   int plots_used = 0;           // plots in segments that two radars or more see
+  int adsb_used = 0;            // ADS-B measurements in the likelihood
   int segments = 0;
   int segments_undetermined = 0;  // left out: their plots do not fix the spline
   int nuisance_parameters = 0;
@@ -48,10 +60,14 @@ struct MlSolution {
 };
 
 // Gauss-Newton from the biases x0 (e.g. a WLS estimate); the trajectories
-// start from the plots corrected with x0.
+// start from the plots corrected with x0. ADS-B measurements of a target
+// inside one of its segments' time spans enter that segment's likelihood:
+// with them, a segment that one radar sees carries bias information, and
+// the biases (time offsets too) are absolute.
 Result<MlSolution> solve_ml(const std::vector<RadarModel>& radars,
                             const std::vector<IndexedPlot>& plots, const BiasLayout& layout,
-                            const Eigen::VectorXd& x0, const MlOptions& options);
+                            const Eigen::VectorXd& x0, const MlOptions& options,
+                            std::span<const AdsbMeasurement> adsb = {});
 
 // The bias information S of the model at biases x with the trajectories
 // fitted to the plots corrected with x, without iterating: at the true biases
@@ -59,6 +75,29 @@ Result<MlSolution> solve_ml(const std::vector<RadarModel>& radars,
 // Cramer-Rao bound.
 Result<MlSolution> ml_information(const std::vector<RadarModel>& radars,
                                   const std::vector<IndexedPlot>& plots, const BiasLayout& layout,
-                                  const Eigen::VectorXd& x, const MlOptions& options);
+                                  const Eigen::VectorXd& x, const MlOptions& options,
+                                  std::span<const AdsbMeasurement> adsb = {});
+
+// How far one aircraft's ADS-B is from what the radars see of it at biases
+// x: per segment with ADS-B, the trajectory fitted to the radars' plots
+// alone against the one fitted to the ADS-B alone, chi_square =
+// dc^T (N_radar^-1 + N_adsb^-1)^-1 dc over their spline coefficients (a
+// common vertical offset left free where a 2D radar's Mode C heights place
+// the plots), summed over the aircraft's segments. Chi-square distributed
+// with `dof` degrees of freedom when its ADS-B is right.
+struct AdsbConsistency {
+  std::uint32_t address = 0;
+  double chi_square = 0.0;
+  int dof = 0;
+  int measurements = 0;
+  // The chi-square as a standard normal deviate (Wilson-Hilferty): above 5
+  // is a one-in-3.5-million chance for a right transponder.
+  double z() const;
+};
+std::vector<AdsbConsistency> adsb_consistency(const std::vector<RadarModel>& radars,
+                                              const std::vector<IndexedPlot>& plots,
+                                              const BiasLayout& layout, const Eigen::VectorXd& x,
+                                              const MlOptions& options,
+                                              std::span<const AdsbMeasurement> adsb);
 
 }  // namespace radbias

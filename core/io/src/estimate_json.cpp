@@ -61,6 +61,12 @@ nlohmann::json estimate_json(const Estimate& estimate) {
       {"radars", std::move(radars)},
       {"covariance", std::move(covariance)},
   };
+  if (estimate.adsb) {
+    out["adsb"] = {{"reports_offered", estimate.adsb->reports_offered},
+                   {"reports_used", estimate.adsb->reports_used},
+                   {"reports_unusable", estimate.adsb->reports_unusable},
+                   {"addresses_rejected", estimate.adsb->addresses_rejected}};
+  }
   if (estimate.estimate_time) {
     // A radar id as an integer, or "mean".
     const std::string& reference = estimate.time_reference;
