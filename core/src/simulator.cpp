@@ -335,10 +335,10 @@ class GaussianStream {
     return u * factor;
   }
 
- private:
   // Uniform in [0, 1) from the top 53 bits: every double is exact.
   double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
 
+ private:
   std::mt19937_64 engine_;
   double spare_ = 0.0;
   bool has_spare_ = false;
@@ -350,6 +350,22 @@ std::uint64_t stream_seed(std::uint64_t seed, std::uint16_t radar_id, std::uint3
   const std::uint64_t pair = (static_cast<std::uint64_t>(radar_id) << 32) | target_id;
   return splitmix64(splitmix64(seed) ^ pair);
 }
+
+// One stream per ADS-B equipped target: bit 48 set, above every (radar,
+// target) pair (radar ids take bits 32-47), so no radar's stream is shared.
+std::uint64_t adsb_stream_seed(std::uint64_t seed, std::uint32_t target_id) {
+  constexpr std::uint64_t kAdsbStream = std::uint64_t{1} << 48;
+  return splitmix64(splitmix64(seed) ^ (kAdsbStream | target_id));
+}
+
+// EPU (the 95 % radius of a circular 2D Gaussian) over the sigma of each
+// axis: sqrt(-2 ln 0.05).
+constexpr double kEpuPerSigma = 2.448;
+// Half the time step of the velocity's central difference, seconds: the
+// chord of a turn of 14 km radius over it is the arc's to 1e-10.
+constexpr double kVelocityHalfStep_s = 0.05;
+// The integrity category every simulated transponder announces.
+constexpr int kSimulatedNic = 8;
 
 }  // namespace
 
@@ -411,6 +427,61 @@ std::vector<SimulatedPlot> simulate(const Scenario& scenario, std::uint64_t seed
            std::tie(b.plot.time_s, b.plot.radar_id, b.plot.target_id);
   });
   return plots;
+}
+
+std::vector<AdsbReport> simulate_adsb(const Scenario& scenario, std::uint64_t seed) {
+  std::vector<AdsbReport> reports;
+  for (const SimulatedTarget& target : scenario.targets) {
+    if (!target.adsb) continue;
+    const SimulatedAdsb& adsb = *target.adsb;
+    const FlightPath path(target);
+    if (!path.has_legs() || !(adsb.interval_s > 0.0) || !std::isfinite(adsb.interval_s)) continue;
+    GaussianStream random(adsb_stream_seed(seed, target.id));
+    // Report k is at first_s + k interval_s, counted from the start of the
+    // flight so that the run's start does not move the phase.
+    const double first_s = path.start_time_s() + adsb.interval_s * random.uniform();
+    const double begin_s = std::max(0.0, path.start_time_s());
+    const double end_s = std::min(scenario.duration_s, path.arrival_time_s());
+    // Report counts beyond 2^53 are not whole numbers in a double; the
+    // scenario reader refuses such intervals.
+    const double skipped = std::ceil(std::max(0.0, (begin_s - first_s) / adsb.interval_s));
+    if (!(skipped < 0x1p53)) continue;
+    const double sigma_horizontal_m = nacp_epu_m(adsb.nacp) / kEpuPerSigma;
+    const std::uint32_t address = adsb.address != 0 ? adsb.address : (target.id & 0xFFFFFFu);
+    for (double k = skipped;; k += 1.0) {
+      const double time_s = first_s + k * adsb.interval_s;
+      if (time_s >= end_s) break;
+      if (time_s < begin_s) continue;
+      const Eigen::Vector3d true_ecef_m = path.position_ecef(time_s);
+      const SiteFrame frame(ecef_to_geodetic(true_ecef_m));
+      // Draws in the order east, north, up, three per report.
+      Eigen::Vector3d error_enu_m;
+      error_enu_m.x() = sigma_horizontal_m * random.next();
+      error_enu_m.y() = sigma_horizontal_m * random.next();
+      error_enu_m.z() = adsb.sigma_vertical_m * random.next();
+      const Eigen::Vector3d velocity_enu_mps = frame.enu_to_ecef().transpose() *
+                                               (path.position_ecef(time_s + kVelocityHalfStep_s) -
+                                                path.position_ecef(time_s - kVelocityHalfStep_s)) /
+                                               (2.0 * kVelocityHalfStep_s);
+
+      AdsbReport report;
+      report.time_s = time_s;
+      report.address = address;
+      report.source_id = scenario.adsb_source_id;
+      report.position = ecef_to_geodetic(frame.ecef_from_enu(error_enu_m + adsb.fault_enu_m));
+      report.pressure_altitude_m = target.altitude_m + target.altitude_offset_m;
+      report.nacp = adsb.nacp;
+      report.nic = kSimulatedNic;
+      report.east_mps = velocity_enu_mps.x();
+      report.north_mps = velocity_enu_mps.y();
+      report.up_mps = velocity_enu_mps.z();
+      reports.push_back(report);
+    }
+  }
+  std::sort(reports.begin(), reports.end(), [](const AdsbReport& a, const AdsbReport& b) {
+    return std::tie(a.time_s, a.address) < std::tie(b.time_s, b.address);
+  });
+  return reports;
 }
 
 RadarBias bias_at(const SimulatedRadar& radar, double time_s) {

@@ -4,9 +4,11 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "radbias/adsb.h"
 #include "radbias/geodesy.h"
 #include "radbias/measurement.h"
 
@@ -34,6 +36,21 @@ struct Waypoint {
   double longitude_rad = 0.0;
 };
 
+// A target's ADS-B transponder: it broadcasts its GNSS position every
+// interval_s, with the noise its NACp announces, plus fault_enu_m when the
+// GNSS or the transponder is faulty (or spoofed).
+struct SimulatedAdsb {
+  int nacp = 8;                    // 1..11: horizontal noise per axis nacp_epu_m(nacp) / 2.448
+  double interval_s = 1.0;         // position update period, seconds, > 0
+  double sigma_vertical_m = 15.0;  // noise of the geometric height, metres
+  // 24-bit ICAO address, 1..2^24-1; 0 means the target's id (which must
+  // then fit in 24 bits).
+  std::uint32_t address = 0;
+  // A constant position error (east, north, up, metres) in the ENU frame of
+  // the true position: zero for a sound transponder.
+  Eigen::Vector3d fault_enu_m = Eigen::Vector3d::Zero();
+};
+
 // A target flying geodesic legs between waypoints at constant speed and
 // altitude, from start_time_s until it reaches its last waypoint. At each
 // interior waypoint it flies a coordinated turn (fly-by: an arc tangent to
@@ -49,7 +66,11 @@ struct SimulatedTarget {
   double start_time_s = 0.0;
   double bank_rad = deg_to_rad(25.0);  // bank angle of the turns, in (0, pi/3]
   std::vector<Waypoint> waypoints;     // at least two
+  std::optional<SimulatedAdsb> adsb;   // empty: not ADS-B equipped
 };
+
+// The ADS-B ground station of a scenario that gives none: SAC 0, SIC 250.
+inline constexpr std::uint16_t kDefaultAdsbSourceId = 250;
 
 struct Scenario {
   std::string name;
@@ -57,6 +78,8 @@ struct Scenario {
   std::uint64_t seed = 1;   // default seed; a command-line seed overrides it
   std::vector<SimulatedRadar> radars;
   std::vector<SimulatedTarget> targets;
+  // The ground station that receives every ADS-B report (SAC << 8 | SIC).
+  std::uint16_t adsb_source_id = kDefaultAdsbSourceId;
 };
 
 // A simulated plot with the true (unbiased, noise-free) measurement beside it.
@@ -79,6 +102,19 @@ bool target_position_ecef(const SimulatedTarget& target, double time_s, Eigen::V
 // period from north at scan_phase_s, passes the target's azimuth, provided the
 // target is within coverage. The result depends only on the scenario and seed.
 std::vector<SimulatedPlot> simulate(const Scenario& scenario, std::uint64_t seed);
+
+// The ADS-B reports of a scenario's equipped targets, sorted by time (ties by
+// address). Each target reports every adsb->interval_s while it is flying in
+// [0, duration_s), the first at start_time_s plus a phase in [0, interval_s)
+// drawn from its stream. A report's time is the true (GNSS) time, with no
+// radar clock; its position is the true one plus Gaussian noise in the ENU
+// frame of the true position (east and north nacp_epu_m(nacp) / 2.448 each,
+// EPU being the 95 % radius of a circular Gaussian; up sigma_vertical_m)
+// plus fault_enu_m. Velocity is the true one; pressure altitude is the
+// target's height plus altitude_offset_m (its Mode C); nic is 8. The random
+// stream of each target is its own and shared with no radar's, so the plots
+// of simulate() do not depend on ADS-B.
+std::vector<AdsbReport> simulate_adsb(const Scenario& scenario, std::uint64_t seed);
 
 // The radars of a scenario as the estimator sees them.
 std::vector<Radar> scenario_radars(const Scenario& scenario);

@@ -40,7 +40,9 @@ class ScenarioParser {
   Scenario parse(const YAML::Node& root) const {
     if (!root.IsMap()) fail(root, "expected a mapping with name, duration_s, radars, targets");
     reject_unknown_keys(
-        root, {"name", "duration_s", "seed", "altitude_offset_m", "radars", "targets"}, "");
+        root,
+        {"name", "duration_s", "seed", "altitude_offset_m", "adsb_station", "radars", "targets"},
+        "");
     Scenario scenario;
     scenario.name = text(root, "name", "");
     scenario.duration_s = number(root, "duration_s", "");
@@ -57,6 +59,8 @@ class ScenarioParser {
       altitude_offset_m = altitude_offset(root, "");
     }
 
+    if (root["adsb_station"]) scenario.adsb_source_id = adsb_station(root["adsb_station"]);
+
     std::set<std::uint16_t> radar_ids;
     for (const YAML::Node& node : sequence(root, "radars", "")) {
       scenario.radars.push_back(radar(node));
@@ -71,6 +75,24 @@ class ScenarioParser {
       if (!target_ids.insert(id).second) {
         fail(node, "target " + std::to_string(id) + ": duplicate id");
       }
+    }
+    std::set<std::uint32_t> addresses;
+    for (std::size_t i = 0; i < scenario.targets.size(); ++i) {
+      const SimulatedTarget& target = scenario.targets[i];
+      if (!target.adsb) continue;
+      // Two aircraft on one address are one aircraft to every ADS-B user.
+      if (!addresses.insert(target.adsb->address).second) {
+        const YAML::Node adsb = root["targets"][i]["adsb"];
+        fail(adsb["address"] ? adsb["address"] : adsb,
+             "target " + std::to_string(target.id) + ": adsb: address " +
+                 std::to_string(target.adsb->address) + " is another target's too");
+      }
+    }
+    const double adsb_bound = scenario_adsb_report_bound(scenario);
+    if (!(adsb_bound <= kMaxScenarioPlots)) {
+      fail(root, "the scenario could make up to " + fixed(adsb_bound, 0) +
+                     " ADS-B reports, more than the " + fixed(kMaxScenarioPlots, 0) +
+                     " that fit in memory: lengthen adsb interval_s or shorten the flights");
     }
     const double plot_bound = scenario_plot_bound(scenario);
     if (!(plot_bound <= kMaxScenarioPlots)) {
@@ -136,6 +158,28 @@ class ScenarioParser {
     const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), number);
     if (digits.empty() || error != std::errc() || end != digits.data() + digits.size()) {
       fail(value, context + key + " must be an integer in 0..2^64-1 (got '" + digits + "')");
+    }
+    return number;
+  }
+
+  // An integer in [min, max], written in decimal (or, with `hex`, also as
+  // 0x followed by hexadecimal digits).
+  std::int64_t bounded_integer(const YAML::Node& map, const std::string& key,
+                               const std::string& context, std::int64_t min, std::int64_t max,
+                               bool hex = false) const {
+    const YAML::Node value = required(map, key, context);
+    const std::string digits = value.IsScalar() ? value.Scalar() : std::string();
+    const bool is_hex =
+        hex && digits.size() > 2 && digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X');
+    const char* begin = digits.data() + (is_hex ? 2 : 0);
+    const char* end_of_text = digits.data() + digits.size();
+    std::int64_t number = 0;
+    const auto [end, error] = std::from_chars(begin, end_of_text, number, is_hex ? 16 : 10);
+    if (digits.empty() || error != std::errc() || end != end_of_text || number < min ||
+        number > max) {
+      fail(value, context + key + " must be an integer in " + std::to_string(min) + ".." +
+                      std::to_string(max) + (hex ? " (decimal, or hexadecimal after 0x)" : "") +
+                      " (got '" + digits + "')");
     }
     return number;
   }
@@ -260,7 +304,7 @@ class ScenarioParser {
     if (!node.IsMap()) fail(node, "target: expected a mapping");
     reject_unknown_keys(node,
                         {"id", "speed_mps", "altitude_m", "altitude_offset_m", "start_time_s",
-                         "bank_deg", "waypoints"},
+                         "bank_deg", "waypoints", "adsb"},
                         "target: ");
     SimulatedTarget target;
     target.altitude_offset_m = default_altitude_offset_m;
@@ -315,7 +359,69 @@ class ScenarioParser {
       target.waypoints.push_back(waypoint);
     }
     check_turns_fit(target, waypoints, context);
+    if (node["adsb"]) target.adsb = adsb(node["adsb"], target.id, context);
     return target;
+  }
+
+  // The ground station of the scenario's ADS-B reports: {sac, sic}.
+  std::uint16_t adsb_station(const YAML::Node& node) const {
+    const std::string context = "adsb_station: ";
+    if (!node.IsMap()) fail(node, context + "expected a mapping {sac, sic}");
+    reject_unknown_keys(node, {"sac", "sic"}, context);
+    const std::int64_t sac = bounded_integer(node, "sac", context, 0, 255);
+    const std::int64_t sic = bounded_integer(node, "sic", context, 0, 255);
+    return static_cast<std::uint16_t>(sac << 8 | sic);
+  }
+
+  // A target's ADS-B transponder.
+  SimulatedAdsb adsb(const YAML::Node& node, std::uint32_t target_id,
+                     const std::string& target_context) const {
+    const std::string context = target_context + "adsb: ";
+    if (!node.IsMap()) fail(node, context + "expected a mapping with at least nacp");
+    reject_unknown_keys(node, {"nacp", "interval_s", "sigma_vertical_m", "address", "fault"},
+                        context);
+    SimulatedAdsb adsb;
+    // NACp 0 announces no bound: such a report has no noise to weight it by.
+    adsb.nacp = static_cast<int>(bounded_integer(node, "nacp", context, 1, 11));
+    if (node["interval_s"]) {
+      adsb.interval_s = number(node, "interval_s", context);
+      if (!(adsb.interval_s > 0.0)) fail(node["interval_s"], context + "interval_s must be > 0");
+    }
+    if (node["sigma_vertical_m"]) {
+      adsb.sigma_vertical_m = number(node, "sigma_vertical_m", context);
+      if (!(adsb.sigma_vertical_m >= 0.0)) {
+        fail(node["sigma_vertical_m"], context + "sigma_vertical_m must be >= 0");
+      }
+    }
+    constexpr std::int64_t kMaxAddress = (std::int64_t{1} << 24) - 1;
+    if (node["address"]) {
+      adsb.address = static_cast<std::uint32_t>(
+          bounded_integer(node, "address", context, 1, kMaxAddress, true));
+    } else if (target_id > kMaxAddress) {
+      fail(node, context + "the target id " + std::to_string(target_id) +
+                     " is no 24-bit ICAO address: give address (1.." + std::to_string(kMaxAddress) +
+                     ")");
+    } else {
+      adsb.address = target_id;
+    }
+    if (node["fault"]) {
+      const YAML::Node fault = node["fault"];
+      const std::string fault_context = context + "fault: ";
+      if (!fault.IsMap()) fail(fault, fault_context + "expected a mapping {east_m, north_m, up_m}");
+      reject_unknown_keys(fault, {"east_m", "north_m", "up_m"}, fault_context);
+      const char* const keys[3] = {"east_m", "north_m", "up_m"};
+      for (int axis = 0; axis < 3; ++axis) {
+        if (!fault[keys[axis]]) continue;
+        const double error_m = number(fault, keys[axis], fault_context);
+        // A GNSS position 1000 km off is a unit mistake, not a fault.
+        if (!(std::abs(error_m) <= kMaxAdsbFault_m)) {
+          fail(fault[keys[axis]], fault_context + keys[axis] + " must be within +-" +
+                                      fixed(kMaxAdsbFault_m, 0) + " m");
+        }
+        adsb.fault_enu_m[axis] = error_m;
+      }
+    }
+    return adsb;
   }
 
   // Each interior waypoint is flown by as a coordinated turn that takes
@@ -398,6 +504,16 @@ double scenario_plot_bound(const Scenario& scenario) {
     for (const SimulatedRadar& radar : scenario.radars) {
       bound += 2.0 * flying_s / radar.radar.scan_period_s + 16.0;
     }
+  }
+  return bound;
+}
+
+double scenario_adsb_report_bound(const Scenario& scenario) {
+  double bound = 0.0;
+  for (const SimulatedTarget& target : scenario.targets) {
+    if (!target.adsb) continue;
+    // At most one report per interval over the run, however long the flight.
+    bound += scenario.duration_s / target.adsb->interval_s + 1.0;
   }
   return bound;
 }

@@ -16,7 +16,11 @@ Result<Scenario> read_scenario_yaml(const std::string& path);
 // flying (the lengths of its legs over its speed; turns only shorten a path).
 double scenario_plot_bound(const Scenario& scenario);
 
-// read_scenario_yaml refuses a scenario whose bound is above this: its plots
+// An upper bound of the number of ADS-B reports simulate_adsb() makes of a
+// scenario: per equipped target, duration_s / interval_s + 1.
+double scenario_adsb_report_bound(const Scenario& scenario);
+
+// read_scenario_yaml refuses a scenario whose bound (either bound) is above this: its plots
 // (about 64 bytes each) would not fit in memory, and a run would end killed
 // rather than with a message.
 inline constexpr double kMaxScenarioPlots = 2e7;
@@ -26,5 +30,7 @@ inline constexpr double kMaxScenarioDuration_s = 1e9;
 // ... and every radar's scan_period_s at least this (scan_phase_s must be in
 // [0, scan_period_s)), so that the simulator's scan counts fit in integers.
 inline constexpr double kMinScenarioScanPeriod_s = 1e-3;
+// ... and an ADS-B fault at most this far (metres) on each axis.
+inline constexpr double kMaxAdsbFault_m = 1e6;
 
 }  // namespace radbias::io
