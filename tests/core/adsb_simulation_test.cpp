@@ -1,5 +1,5 @@
 // Tests of the simulated ADS-B (simulate_adsb in core/src/simulator.cpp), of
-// the scenario keys that configure it.
+// the scenario keys that configure it, and of scenarios/three-radar-adsb.yaml.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -261,6 +261,49 @@ TEST(AdsbSimulationTest, EquippingATargetChangesNoPlotAndNoOtherTargetsReports) 
     }
   }
   EXPECT_TRUE(simulate_adsb(plain, 1).empty());
+}
+
+Scenario shipped(const std::string& file) {
+  const Result<Scenario> scenario =
+      io::read_scenario_yaml(std::string(RADBIAS_SOURCE_DIR) + "/scenarios/" + file);
+  EXPECT_TRUE(scenario.ok()) << scenario.error();
+  return scenario.ok() ? *scenario : Scenario{};
+}
+
+TEST(AdsbShippedScenarioTest, ThreeRadarAdsbHasTheClocksScenariosPlotsAndItsOwnAdsb) {
+  const Scenario adsb = shipped("three-radar-adsb.yaml");
+  const Scenario clocks = shipped("three-radar-clocks.yaml");
+  ASSERT_EQ(adsb.targets.size(), 6u);
+  EXPECT_EQ(adsb.adsb_source_id, 250);
+  EXPECT_EQ(clocks.adsb_source_id, kDefaultAdsbSourceId);
+  for (std::uint64_t seed : {adsb.seed, std::uint64_t{5}}) {
+    const std::vector<SimulatedPlot> p = simulate(adsb, seed);
+    const std::vector<SimulatedPlot> q = simulate(clocks, seed);
+    ASSERT_EQ(p.size(), q.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      ASSERT_EQ(p[i].plot.time_s, q[i].plot.time_s);
+      ASSERT_EQ(p[i].plot.radar_id, q[i].plot.radar_id);
+      ASSERT_EQ(p[i].plot.target_id, q[i].plot.target_id);
+      ASSERT_EQ(p[i].plot.measurement.range_m, q[i].plot.measurement.range_m);
+      ASSERT_EQ(p[i].plot.measurement.elevation_rad, q[i].plot.measurement.elevation_rad);
+      ASSERT_EQ(p[i].plot.measurement.azimuth_rad, q[i].plot.measurement.azimuth_rad);
+    }
+  }
+  const std::vector<AdsbReport> reports = simulate_adsb(adsb, adsb.seed);
+  std::map<std::uint32_t, std::vector<AdsbReport>> by_address;
+  for (const AdsbReport& r : reports) by_address[r.address].push_back(r);
+  ASSERT_EQ(by_address.size(), 5u);
+  EXPECT_EQ(by_address.count(305), 0u);  // not equipped
+  for (const SimulatedTarget& target : adsb.targets) {
+    if (!target.adsb) continue;
+    SCOPED_TRACE("target " + std::to_string(target.id));
+    const Moments m = moments(enu_errors_m(target, by_address[target.id]));
+    const double north_m = target.id == 306 ? 2500.0 : 0.0;
+    EXPECT_NEAR(m.mean_m.y(), north_m, 5.0);
+    EXPECT_NEAR(m.mean_m.x(), 0.0, 5.0);
+    EXPECT_NEAR(m.std_m.x(), nacp_epu_m(target.adsb->nacp) / 2.448,
+                0.1 * nacp_epu_m(target.adsb->nacp) / 2.448);
+  }
 }
 
 // Writes `text` to a fresh file and returns its path.
