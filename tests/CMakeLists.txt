@@ -29,6 +29,8 @@ foreach(src IN LISTS asterix_tests)
 endforeach()
 # decode_adsb_cli_test writes its capture with the asterix library.
 target_link_libraries(decode_adsb_cli_test PRIVATE radbias_asterix)
+# simulate_adsb_cli_test reads the capture back with it.
+target_link_libraries(simulate_adsb_cli_test PRIVATE radbias_asterix)
 add_subdirectory(bench)
 add_subdirectory(service)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_tests.cmake)

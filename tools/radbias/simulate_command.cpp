@@ -1,8 +1,10 @@
 // `radbias simulate --scenario S.yaml [--seed N] --out DIR [--asterix OUT.pcap]
 // [--time-origin UTC_SECONDS]` (interfaces.md section 3): the plots, sites and
-// true biases of one simulated run, and optionally the plots as a radar
-// network would send them (CAT048 reports, a CAT034 north marker per radar and
-// scan, in a pcap).
+// true biases of one simulated run, the ADS-B reports of its equipped
+// targets (adsb.csv, when there are any), and optionally all of it as a radar
+// network would send it (CAT048 reports, a CAT034 north marker per radar and
+// scan, CAT021 ADS-B reports, in a pcap).
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -10,6 +12,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -19,6 +22,7 @@
 #include "radbias/asterix/encoder.h"
 #include "radbias/asterix/pcap_writer.h"
 #include "radbias/asterix/time_of_day.h"
+#include "radbias/io/adsb_csv.h"
 #include "radbias/io/json_output.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/scenario_yaml.h"
@@ -32,7 +36,7 @@ struct SimulateOptions {
   std::string scenario_path;
   std::string seed_text;  // empty: the scenario's seed
   std::string out_dir;
-  std::string asterix_path;     // empty: no ASTERIX capture
+  std::string asterix_path;    // empty: no ASTERIX capture
   double time_origin_s = 0.0;  // UTC epoch seconds of scenario time 0
 };
 
@@ -79,6 +83,10 @@ int run_simulate(const SimulateOptions& options) {
     }
   }
   const std::vector<SimulatedPlot> simulated = simulate(*scenario, seed);
+  std::vector<AdsbReport> adsb = simulate_adsb(*scenario, seed);
+  for (AdsbReport& report : adsb) report.time_s += options.time_origin_s;
+  const bool equipped = std::any_of(scenario->targets.begin(), scenario->targets.end(),
+                                    [](const SimulatedTarget& t) { return t.adsb.has_value(); });
 
   std::error_code error;
   std::filesystem::create_directories(options.out_dir, error);
@@ -105,9 +113,17 @@ int run_simulate(const SimulateOptions& options) {
     return fail(written.error());
   }
 
+  // Written even when no equipped target flew inside the run: the scenario
+  // asked for ADS-B, and an empty file says none came.
+  if (equipped) {
+    if (auto written = io::write_adsb_csv((out / "adsb.csv").string(), adsb); !written) {
+      return fail(written.error());
+    }
+  }
+
   if (!options.asterix_path.empty()) {
-    if (auto written = asterix::write_plots_pcap(options.asterix_path, plots,
-                                                 north_markers(*scenario, options.time_origin_s));
+    if (auto written = asterix::write_asterix_pcap(
+            options.asterix_path, plots, north_markers(*scenario, options.time_origin_s), adsb);
         !written) {
       return fail(options.asterix_path + ": " + written.error());
     }
@@ -124,7 +140,13 @@ int run_simulate(const SimulateOptions& options) {
     summary << separator << "radar " << radar_id << ": " << count;
     separator = ", ";
   }
-  summary << ") -> " << options.out_dir;
+  summary << ")";
+  if (equipped) {
+    std::set<std::uint32_t> aircraft;
+    for (const AdsbReport& report : adsb) aircraft.insert(report.address);
+    summary << ", " << adsb.size() << " ADS-B reports (" << aircraft.size() << " aircraft)";
+  }
+  summary << " -> " << options.out_dir;
   if (!options.asterix_path.empty()) summary << ", ASTERIX " << options.asterix_path;
   std::cerr << summary.str() << "\n";
   return 0;
@@ -140,10 +162,11 @@ Command add_simulate_command(CLI::App& app) {
   command->add_option("--out", options->out_dir, "output directory")->required();
   command->add_option("--asterix", options->asterix_path,
                       "also write the plots as ASTERIX CAT048 reports, with a CAT034 north "
-                      "marker per radar and scan, in this pcap");
-  command->add_option("--time-origin", options->time_origin_s,
-                      "UTC seconds since the Unix epoch added to every plot time (CSV and "
-                      "ASTERIX): the date and time of day of scenario time 0")
+                      "marker per radar and scan and the ADS-B reports as CAT021, in this pcap");
+  command
+      ->add_option("--time-origin", options->time_origin_s,
+                   "UTC seconds since the Unix epoch added to every plot and ADS-B time (CSV "
+                   "and ASTERIX): the date and time of day of scenario time 0")
       ->capture_default_str();
   return [options] { return run_simulate(*options); };
 }
