@@ -292,6 +292,7 @@ TEST(AdsbShippedScenarioTest, ThreeRadarAdsbHasTheClocksScenariosPlotsAndItsOwnA
   const std::vector<AdsbReport> reports = simulate_adsb(adsb, adsb.seed);
   std::map<std::uint32_t, std::vector<AdsbReport>> by_address;
   for (const AdsbReport& r : reports) by_address[r.address].push_back(r);
+  EXPECT_EQ(reports.size(), 4744u);  // scenarios/README.md, seed 1
   ASSERT_EQ(by_address.size(), 5u);
   EXPECT_EQ(by_address.count(305), 0u);  // not equipped
   for (const SimulatedTarget& target : adsb.targets) {
