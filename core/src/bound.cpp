@@ -8,11 +8,31 @@ namespace radbias {
 
 Result<BiasBound> cramer_rao_bound(const Scenario& scenario,
                                    const std::vector<SimulatedPlot>& plots,
-                                   const EstimatorOptions& options) {
+                                   const EstimatorOptions& options,
+                                   const std::vector<AdsbReport>& adsb) {
   const std::vector<Radar> radars = scenario_radars(scenario);
   const auto made = make_layout(radars, options);
   if (!made) return Result<BiasBound>::failure(made.error());
-  const BiasLayout layout = *made;
+  BiasLayout layout = *made;
+  // Noise-free ADS-B of the sound transponders, at the true positions.
+  std::vector<AdsbReport> sound;
+  for (const AdsbReport& report : adsb) {
+    for (const SimulatedTarget& target : scenario.targets) {
+      if (!target.adsb || !target.adsb->fault_enu_m.isZero()) continue;
+      const std::uint32_t address = target.adsb->address != 0 ? target.adsb->address : target.id;
+      Eigen::Vector3d truth;
+      if (address != report.address || !target_position_ecef(target, report.time_s, &truth)) {
+        continue;
+      }
+      AdsbReport exact = report;
+      exact.position = ecef_to_geodetic(truth);
+      sound.push_back(exact);
+    }
+  }
+  AdsbUse use;
+  const std::vector<AdsbMeasurement> measurements = adsb_measurements(sound, options.adsb, &use);
+  const bool referenced = !measurements.empty();
+  if (referenced) layout.time_gauge = -1;  // absolute
   std::vector<RadarModel> models(radars.begin(), radars.end());
   std::unordered_map<std::uint16_t, int> index_of;
   for (int i = 0; i < layout.radar_count; ++i) index_of.emplace(radars[i].id, i);
@@ -30,14 +50,16 @@ Result<BiasBound> cramer_rao_bound(const Scenario& scenario,
   }
   MlOptions ml;
   ml.knot_spacing_s = options.trajectory.knot_spacing_s;
-  const auto information = ml_information(models, noise_free, layout, truth, ml);
+  const auto information = ml_information(models, noise_free, layout, truth, ml, measurements);
   if (!information) return Result<BiasBound>::failure(information.error());
 
   BiasBound bound;
   // S^-1 itself: the chi-square of noise-free plots says nothing about noise.
   bound.covariance = information->covariance / std::max(1.0, information->chi_square_normalised);
   // The truth and the bound against the estimate's time reference.
-  if (layout.estimate_time && !options.time_reference) {
+  if (referenced) {
+    // Absolute: the truth as it is.
+  } else if (layout.estimate_time && !options.time_reference) {
     refer_time_offsets_to_mean(layout, &truth, &bound.covariance);
   } else if (layout.estimate_time) {
     const double held = layout.bias(truth, layout.time_gauge).time_offset_s;

@@ -444,8 +444,8 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
   return estimate;
 }
 
-// The ADS-B reports as measurements of their aircraft's trajectories, with
-// their noise; those without a geometric height or a noise are counted.
+}  // namespace
+
 std::vector<AdsbMeasurement> adsb_measurements(std::span<const AdsbReport> reports,
                                                const AdsbOptions& options, AdsbUse* use) {
   std::vector<AdsbMeasurement> measurements;
@@ -473,8 +473,6 @@ std::vector<AdsbMeasurement> adsb_measurements(std::span<const AdsbReport> repor
   }
   return measurements;
 }
-
-}  // namespace
 
 Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
                                  const EstimatorOptions& options,

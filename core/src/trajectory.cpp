@@ -14,11 +14,12 @@ CubicBSpline::CubicBSpline(double start_s, double end_s, double max_knot_spacing
   interval_s_ = span_s / intervals_;
 }
 
-int CubicBSpline::evaluate(double time_s, std::array<double, 4>* weights) const {
-  const double x =
-      std::clamp((time_s - start_s_) / interval_s_, 0.0, static_cast<double>(intervals_));
-  const int j = std::min(static_cast<int>(x), intervals_ - 1);
-  const double u = x - j;
+namespace {
+
+// The four basis values (and their derivatives in 1/interval, if asked) at
+// u in interval j's own parameter (0 at its start, 1 at its end; beyond
+// them the interval's cubic goes on).
+void basis_at(double u, std::array<double, 4>* weights, std::array<double, 4>* derivatives) {
   const double u2 = u * u;
   const double u3 = u2 * u;
   const double v = 1.0 - u;
@@ -26,6 +27,20 @@ int CubicBSpline::evaluate(double time_s, std::array<double, 4>* weights) const 
   (*weights)[1] = (3.0 * u3 - 6.0 * u2 + 4.0) / 6.0;
   (*weights)[2] = (-3.0 * u3 + 3.0 * u2 + 3.0 * u + 1.0) / 6.0;
   (*weights)[3] = u3 / 6.0;
+  if (derivatives == nullptr) return;
+  (*derivatives)[0] = -0.5 * v * v;
+  (*derivatives)[1] = 1.5 * u2 - 2.0 * u;
+  (*derivatives)[2] = -1.5 * u2 + u + 0.5;
+  (*derivatives)[3] = 0.5 * u2;
+}
+
+}  // namespace
+
+int CubicBSpline::evaluate(double time_s, std::array<double, 4>* weights) const {
+  const double x =
+      std::clamp((time_s - start_s_) / interval_s_, 0.0, static_cast<double>(intervals_));
+  const int j = std::min(static_cast<int>(x), intervals_ - 1);
+  basis_at(x - j, weights, nullptr);
   return j;
 }
 
@@ -33,19 +48,8 @@ int CubicBSpline::evaluate(double time_s, std::array<double, 4>* weights,
                            std::array<double, 4>* derivatives) const {
   const double x = (time_s - start_s_) / interval_s_;
   const int j = std::clamp(static_cast<int>(std::floor(x)), 0, intervals_ - 1);
-  const double u = x - j;
-  const double u2 = u * u;
-  const double u3 = u2 * u;
-  const double v = 1.0 - u;
-  (*weights)[0] = v * v * v / 6.0;
-  (*weights)[1] = (3.0 * u3 - 6.0 * u2 + 4.0) / 6.0;
-  (*weights)[2] = (-3.0 * u3 + 3.0 * u2 + 3.0 * u + 1.0) / 6.0;
-  (*weights)[3] = u3 / 6.0;
-  const double per_s = 1.0 / interval_s_;
-  (*derivatives)[0] = -0.5 * v * v * per_s;
-  (*derivatives)[1] = (1.5 * u2 - 2.0 * u) * per_s;
-  (*derivatives)[2] = (-1.5 * u2 + u + 0.5) * per_s;
-  (*derivatives)[3] = 0.5 * u2 * per_s;
+  basis_at(x - j, weights, derivatives);
+  for (double& d : *derivatives) d /= interval_s_;
   return j;
 }
 

@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "clocks_scenario.h"
 #include "radbias/adsb.h"
 #include "radbias/estimator.h"
 #include "radbias/geodesy.h"
@@ -19,17 +20,8 @@
 namespace radbias {
 namespace {
 
-Scenario clocks_scenario() {
-  auto scenario = io::read_scenario_yaml("scenarios/three-radar-clocks.yaml");
-  EXPECT_TRUE(scenario.ok()) << scenario.error();
-  return *scenario;
-}
-
-std::vector<Plot> plots_of(const Scenario& scenario, std::uint64_t seed) {
-  std::vector<Plot> plots;
-  for (const SimulatedPlot& p : simulate(scenario, seed)) plots.push_back(p.plot);
-  return plots;
-}
+using testing::clocks_scenario;
+using testing::plots_of;
 
 // One report a second of every target (GNSS time: true time), NACp 9 (95 %
 // within 30 m), the geometric height with 15 m noise; `fault_north_m` moves

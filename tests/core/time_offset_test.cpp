@@ -9,6 +9,7 @@
 #include <tuple>
 #include <vector>
 
+#include "clocks_scenario.h"
 #include "radbias/bound.h"
 #include "radbias/estimator.h"
 #include "radbias/io/scenario_yaml.h"
@@ -18,19 +19,8 @@
 namespace radbias {
 namespace {
 
-constexpr const char* kScenario = "scenarios/three-radar-clocks.yaml";
-
-Scenario clocks_scenario() {
-  auto scenario = io::read_scenario_yaml(kScenario);
-  EXPECT_TRUE(scenario.ok()) << scenario.error();
-  return *scenario;
-}
-
-std::vector<Plot> plots_of(const Scenario& scenario, std::uint64_t seed) {
-  std::vector<Plot> plots;
-  for (const SimulatedPlot& p : simulate(scenario, seed)) plots.push_back(p.plot);
-  return plots;
-}
+using testing::clocks_scenario;
+using testing::plots_of;
 
 // The true time offsets at time 0 against the mean of all radars.
 std::vector<double> true_offsets_about_mean(const Scenario& scenario) {

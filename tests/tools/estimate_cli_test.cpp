@@ -227,4 +227,43 @@ TEST(SimulateCli, ClocksThatAreOffComeOutOfEstimateAgainstTheReferenceAsked) {
   fs::remove_all(out);
 }
 
+TEST(SimulateCli, EstimateTakesAdsbFromACsvOrACaptureAndNamesTheFaultyTransponder) {
+  const fs::path out = fs::temp_directory_path() / "radbias_simulate_adsb_estimate_cli";
+  fs::remove_all(out);
+  const CommandResult sim =
+      run_radbias("simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
+                  "/scenarios/three-radar-adsb.yaml --seed 3 --out " + out.string() +
+                  " --asterix " + (out / "run.pcap").string() + " --time-origin 1700000000");
+  ASSERT_EQ(sim.status, 0) << sim.out;
+  const std::string files =
+      " --sites " + (out / "sites.yaml").string() + " --plots " + (out / "plots.csv").string();
+  for (const std::string adsb : {"adsb.csv", "run.pcap"}) {
+    SCOPED_TRACE(adsb);
+    const CommandResult r =
+        run_radbias("estimate --time-offset --adsb " + (out / adsb).string() + files, false);
+    ASSERT_EQ(r.status, 0) << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["time_reference"], "adsb");
+    EXPECT_GT(j["adsb"]["reports_used"].get<int>(), 2000);
+    ASSERT_EQ(j["adsb"]["addresses_rejected"].size(), 1u);
+    EXPECT_EQ(j["adsb"]["addresses_rejected"][0], 306);  // 2.5 km off
+    const double truth[3] = {0.3, 0.0, -0.2};            // absolute
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(j["radars"][i]["time_offset_s"].get<double>(), truth[i],
+                  3.0 * j["radars"][i]["std_time_offset_s"].get<double>());
+    }
+  }
+  const CommandResult wls =
+      run_radbias("estimate --method wls --adsb " + (out / "adsb.csv").string() + files);
+  EXPECT_NE(wls.status, 0);
+  EXPECT_NE(wls.out.find("--no-adsb"), std::string::npos) << wls.out;
+  const CommandResult both =
+      run_radbias("estimate --no-adsb --adsb " + (out / "adsb.csv").string() + files);
+  EXPECT_NE(both.status, 0);
+  const CommandResult missing = run_radbias("estimate --adsb /nonexistent.csv" + files);
+  EXPECT_NE(missing.status, 0);
+  EXPECT_NE(missing.out.find("/nonexistent.csv"), std::string::npos) << missing.out;
+  fs::remove_all(out);
+}
+
 }  // namespace

@@ -121,6 +121,56 @@ TEST_F(MonteCarloCli, MlRecoversTheClocksAtTheBoundWithHonestSigmas) {
   EXPECT_NEAR(result["parameters"][3]["truth"].get<double>(), 0.3 - 0.1 / 3.0, 1e-12);
 }
 
+// The same clocks with ADS-B on four of the six aircraft and a faulty
+// transponder on a fifth (three-radar-adsb.yaml): ml registered against
+// ADS-B recovers the absolute time offsets (0.3, 0 and -0.2 s, no
+// reference), unbiased and at its bound, with honest sigmas, every one
+// smaller than without ADS-B. The limits widen by two standard errors of
+// each statistic over the runs.
+TEST_F(MonteCarloCli, AgainstAdsbTheClocksAreAbsoluteAndTheSigmasSmaller) {
+  constexpr int kRuns = 100;
+  const CommandResult with = run_radbias(
+      "montecarlo --scenario " + kScenarios + "/three-radar-adsb.yaml --runs " +
+          std::to_string(kRuns) + " --methods ml --time-offset --json " + path("adsb.json"),
+      false);
+  ASSERT_EQ(with.status, 0) << with.out;
+  const CommandResult without = run_radbias(
+      "montecarlo --scenario " + kScenarios +
+          "/three-radar-adsb.yaml --runs 2 --methods ml --time-offset --no-adsb --json " +
+          path("relative.json"),
+      false);
+  ASSERT_EQ(without.status, 0) << without.out;
+  const nlohmann::json mc = read_json("adsb.json");
+  const nlohmann::json relative = read_json("relative.json");
+  EXPECT_TRUE(mc["adsb"].get<bool>());
+  EXPECT_EQ(mc["time_reference"], "adsb");
+  EXPECT_FALSE(relative["adsb"].get<bool>());
+  EXPECT_EQ(relative["time_reference"], "mean");
+  const auto& result = mc["results"][0];
+  EXPECT_EQ(result["runs_ok"], kRuns);
+  const double n = kRuns;
+  const double spread_margin = 2.0 / std::sqrt(2.0 * n);
+  for (std::size_t k = 0; k < result["parameters"].size(); ++k) {
+    const auto& p = result["parameters"][k];
+    SCOPED_TRACE(p["name"].get<std::string>() + " of radar " + p["radar_id"].dump());
+    const double spread = p["std"].get<double>();
+    EXPECT_LT(std::abs(p["mean"].get<double>() - p["truth"].get<double>()),
+              3.0 * spread / std::sqrt(n));
+    EXPECT_LT(std::abs(p["reported_over_spread"].get<double>() - 1.0), 0.15 + spread_margin);
+    EXPECT_LT(p["spread_over_crlb"].get<double>(), 1.1 + spread_margin);
+    // The bound against ADS-B is below the relative one.
+    EXPECT_LT(p["crlb_std"].get<double>(),
+              relative["results"][0]["parameters"][k]["crlb_std"].get<double>());
+  }
+  // Absolute truth: radar 1's clock is 0.3 s late.
+  EXPECT_DOUBLE_EQ(result["parameters"][3]["truth"].get<double>(), 0.3);
+  // Only ml takes ADS-B.
+  const CommandResult wls = run_radbias("montecarlo --scenario " + kScenarios +
+                                        "/three-radar-adsb.yaml --runs 2 --methods wls,ml");
+  EXPECT_NE(wls.status, 0);
+  EXPECT_NE(wls.out.find("--no-adsb"), std::string::npos) << wls.out;
+}
+
 TEST_F(MonteCarloCli, SmallRunOfPaperPath1GivesTheTableAndTheJson) {
   const CommandResult r = run_radbias(
       "montecarlo --scenario " + kScenarios +

@@ -116,11 +116,24 @@ done
 montecarlo scenarios/national-24.yaml 1 raw "$work/national-24.json" --methods wls,ml,online \
   --no-prune
 
+# Clocks and ADS-B: ml on three-radar-adsb in the four combinations of
+# estimating the time offsets and using the ADS-B.
+CLOCK_RUNS=${CLOCK_RUNS:-200}
+clock_args=("--no-adsb" "--no-adsb --time-offset" "" "--time-offset")
+clocks=()
+for k in 0 1 2 3; do
+  # shellcheck disable=SC2086  # the arguments are words on purpose
+  montecarlo scenarios/three-radar-adsb.yaml "$CLOCK_RUNS" raw "$work/clocks-$k.json" \
+    --methods ml --no-prune ${clock_args[$k]}
+  clocks+=("$work/clocks-$k.json")
+done
+"$PYTHON" tools/figures/clocks_figure.py --clocks "${clocks[@]}" --out "$figures/clocks-adsb.png"
+
 "$PYTHON" tools/figures/write_results.py --template tools/figures/results-template.md \
   --discussion docs/results-discussion.md \
   --path1 "$work/path1-raw.json" "$work/path1-scaled.json" \
   --path2 "$work/path2-raw.json" "$work/path2-scaled.json" \
   --turning "$work/turning.json" \
   --online "$work/online-paper-two-radar.json" "$work/online-three-radar-turning.json" \
-  --national "$work/national-24.json" --out docs/results.md
+  --national "$work/national-24.json" --clocks "${clocks[@]}" --out docs/results.md
 echo "make_results.sh: wrote docs/results.md and $figures/" >&2

@@ -330,6 +330,74 @@ def observability_table(path_runs):
     return out
 
 
+# The configurations of "Clocks and ADS-B", in their order on the page:
+# (label, time offsets estimated, ADS-B used).
+CLOCK_RUNS = [
+    ("clocks ignored, no ADS-B", False, False),
+    ("time offsets, no ADS-B", True, False),
+    ("clocks ignored, ADS-B", False, True),
+    ("time offsets and ADS-B", True, True),
+]
+TIME_OFFSET = ("time_offset_s", "dt", "ms", 1000.0, 1)
+
+
+def clocks_section(runs):
+    """What time offsets and ADS-B change: ml on three-radar-adsb.yaml in
+    the four combinations, each parameter's error of the mean and spread
+    against the truth and the bound."""
+    if len(runs) != len(CLOCK_RUNS):
+        fail("--clocks: expected %d montecarlo JSONs (%s)" %
+             (len(CLOCK_RUNS), "; ".join(label for label, _, _ in CLOCK_RUNS)))
+    radar_ids = [r["id"] for r in runs[0]["truth"]["radars"]]
+    names = [p for p in PARAMETERS] + [TIME_OFFSET]
+    head = "| configuration | time reference |" + "".join(
+        " %s%d %s |" % (label, radar, unit) for radar in radar_ids
+        for key, label, unit, _, _ in names) + "\n"
+    rule = "|---|---|" + "---|" * (len(radar_ids) * len(names)) + "\n"
+    bias_rows, spread_rows, honesty_rows = "", "", ""
+    for (label, timed, adsb), mc in zip(CLOCK_RUNS, runs):
+        if bool(mc.get("time_offsets")) != timed or bool(mc.get("adsb")) != adsb:
+            fail("--clocks: %s is not '%s'" % (mc["scenario_file"], label))
+        result = mc["results"][0]
+        reference = mc.get("time_reference") or "(none)"
+        bias_cells, spread_cells, honesty_cells = "", "", ""
+        for radar in radar_ids:
+            for parameter in names:
+                stats = next((q for q in result["parameters"]
+                              if q["radar_id"] == radar and q["name"] == parameter[0]), None)
+                if stats is None:
+                    bias_cells += " |"
+                    spread_cells += " |"
+                    honesty_cells += " |"
+                    continue
+                factor, decimals = parameter[3], parameter[4]
+                error = (stats["mean"] - stats["truth"]) * factor
+                se = stats["std"] * factor / math.sqrt(result["runs_ok"])
+                bias_cells += " %s (%.1f) |" % (fixed(error, decimals + 1), error / se)
+                spread_cells += " %s / %s |" % (fixed(stats["std"] * factor, decimals + 1),
+                                                fixed(stats["crlb_std"] * factor, decimals + 1))
+                honesty_cells += " %s |" % ratio(stats["reported_over_spread"])
+        bias_rows += "| %s | %s |%s\n" % (label, reference, bias_cells)
+        spread_rows += "| %s | %s |%s\n" % (label, reference, spread_cells)
+        honesty_rows += "| %s | %s |%s\n" % (label, reference, honesty_cells)
+    runs_ok = runs[0]["results"][0]["runs_ok"]
+    return (
+        "ml on `%s` (three radars whose clocks are off: radar 1 0.3 s late, radar 3 0.2 s "
+        "early, radar 2 drifting 0.01 s an hour; ADS-B on four of the six aircraft and a "
+        "2.5 km fault on a fifth), %d runs of each combination of estimating the time offsets "
+        "and using the ADS-B. The truth of the time offsets is absolute against ADS-B and "
+        "relative to the mean of the three radars without it.\n\n"
+        "Error of the mean over the runs (display units; in brackets, in standard errors of "
+        "the mean):\n\n%s%s%s\n"
+        "Spread over the runs / Cramer-Rao bound of the same configuration (display units):\n\n"
+        "%s%s%s\n"
+        "Mean reported standard deviation / spread:\n\n%s%s%s\n"
+        "![Errors of the mean, in standard errors, of each configuration]"
+        "(figures/clocks-adsb.png)\n"
+        % (runs[0]["scenario_file"], runs_ok, head, rule, bias_rows, head, rule, spread_rows,
+           head, rule, honesty_rows))
+
+
 def run_summary(all_runs):
     lines = []
     for mc in all_runs:
@@ -338,8 +406,13 @@ def run_summary(all_runs):
             if result["method"] not in methods:
                 methods.append(result["method"])
         extra = "" if methods == ["wls", "iterated", "ml"] else " --methods " + ",".join(methods)
-        if all(result["set"] == "all" for result in mc["results"]):
+        if all(result["set"] == "all" for result in mc["results"]) and not (
+                mc.get("time_offsets") or mc.get("adsb")):
             extra += " --no-prune"
+        if mc.get("time_offsets"):
+            extra += " --time-offset"
+        if mc.get("no_adsb"):
+            extra += " --no-adsb"
         lines.append("* `radbias montecarlo --scenario %s --runs %d --deg %s%s`: %d thread%s, "
                      "%.0f s" % (mc["scenario_file"], mc["runs"], mc["deg_kind"], extra,
                                  mc["threads"], "" if mc["threads"] == 1 else "s",
@@ -360,6 +433,10 @@ def main():
                         help="montecarlo JSONs of --methods online,ml, one per scenario")
     parser.add_argument("--national", required=True,
                         help="montecarlo JSON of one run of a national network")
+    parser.add_argument("--clocks", nargs="+", required=True,
+                        help="montecarlo JSONs of three-radar-adsb with ml: clocks ignored "
+                             "and no ADS-B, time offsets without ADS-B, ADS-B with the clocks "
+                             "ignored, time offsets and ADS-B")
     parser.add_argument("--out", required=True)
     args = parser.parse_args()
 
@@ -368,6 +445,7 @@ def main():
     turning = load(args.turning)
     online = [load(p) for p in args.online]
     national = load(args.national)
+    clocks = [load(p) for p in args.clocks]
     try:
         with open(args.template, encoding="utf-8") as f:
             page = f.read()
@@ -380,13 +458,14 @@ def main():
         discussion = ("*(Not written yet: the discussion is kept from "
                       "`docs/results-discussion.md` when that file exists.)*")
     fills = {
-        "{{RUN_SUMMARY}}": run_summary(path1 + path2 + [turning] + online + [national]),
+        "{{RUN_SUMMARY}}": run_summary(path1 + path2 + [turning] + online + [national] + clocks),
         "{{OBSERVABILITY_TABLE}}": observability_table([("1", path1), ("2", path2)]),
         "{{PATH1}}": path_section("1", "path1", path1),
         "{{PATH2}}": path_section("2", "path2", path2),
         "{{TURNING}}": turning_section(turning),
         "{{ONLINE}}": online_section(online),
         "{{NATIONAL}}": national_section(national),
+        "{{CLOCKS}}": clocks_section(clocks),
         "{{DISCUSSION}}": discussion,
     }
     for placeholder, text in fills.items():

@@ -77,11 +77,6 @@ void print_table(const Estimate& estimate) {
                 estimate.adsb->reports_used, estimate.adsb->reports_offered,
                 estimate.adsb->addresses_rejected.size());
   }
-  if (estimate.adsb) {
-    std::printf("ADS-B: %d of %d reports used, %zu aircraft left out\n",
-                estimate.adsb->reports_used, estimate.adsb->reports_offered,
-                estimate.adsb->addresses_rejected.size());
-  }
   if (estimate.estimate_time) {
     const std::string reference = estimate.time_reference == "mean" ? "the mean of all radars"
                                   : estimate.time_reference == "adsb"

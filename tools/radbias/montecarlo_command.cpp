@@ -55,6 +55,8 @@ struct MonteCarloArgs {
   bool time_offset = false;                        // also estimate each radar's time offset
   std::string time_reference = "mean";             // a radar id or mean
   std::optional<std::uint16_t> time_reference_id;  // parsed from time_reference
+  bool no_adsb = false;                            // leave the scenario's ADS-B out
+  bool use_adsb = false;  // the scenario has ADS-B and ml takes it (set by run_montecarlo)
 };
 
 int fail(const std::string& message) {
@@ -140,9 +142,10 @@ EstimatorOptions options_for(const Variant& variant, const MonteCarloArgs& args,
 // a failed run: counted like any failure instead of taking every other run
 // down with the process.
 Result<Estimate> estimate_guarded(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
-                                  const EstimatorOptions& options) {
+                                  const EstimatorOptions& options,
+                                  const std::vector<AdsbReport>& adsb) {
   try {
-    return estimate_biases(radars, plots, options);
+    return estimate_biases(radars, plots, options, adsb);
   } catch (const std::exception& error) {
     return Result<Estimate>::failure(std::string("exception: ") + error.what());
   }
@@ -212,6 +215,8 @@ RunRecord run_one(const Scenario& scenario, const std::vector<Radar>& radars, st
   plots.reserve(simulated.size());
   for (const SimulatedPlot& p : simulated) plots.push_back(p.plot);
   record.plots = static_cast<int>(plots.size());
+  const std::vector<AdsbReport> adsb =
+      args.use_adsb ? simulate_adsb(scenario, seed) : std::vector<AdsbReport>{};
   record.simulate_seconds = seconds_since(simulate_start);
 
   for (const Variant& variant : variants) {
@@ -224,7 +229,7 @@ RunRecord run_one(const Scenario& scenario, const std::vector<Radar>& radars, st
       continue;
     }
     const Result<Estimate> estimate =
-        estimate_guarded(radars, plots, options_for(variant, args, deg));
+        estimate_guarded(radars, plots, options_for(variant, args, deg), adsb);
     outcome.seconds = seconds_since(start);
     if (!estimate) {
       outcome.error = estimate.error();
@@ -636,6 +641,12 @@ nlohmann::json report_json(const Report& report, const std::vector<RunRecord>& r
       {"deg_kind", to_string(report.deg)},
       {"cluster_bucket_s", report.args->cluster_s},
       {"knot_spacing_s", report.args->knot_spacing_s},
+      {"time_offsets", report.args->time_offset},
+      {"time_reference", !report.args->time_offset ? json(nullptr)
+                         : report.args->use_adsb   ? json("adsb")
+                                                   : json(report.args->time_reference)},
+      {"adsb", report.args->use_adsb},
+      {"no_adsb", report.args->no_adsb},
       {"threads", report.threads},
       {"wall_time_s", report.wall_s},
       {"simulate_seconds_total", report.simulate_seconds_total},
@@ -706,6 +717,13 @@ int run_montecarlo(const MonteCarloArgs& given) {
   }
   const auto methods = parse_methods(args.methods_text);
   if (!methods) return fail(methods.error());
+  args.use_adsb = !args.no_adsb && std::any_of(scenario->targets.begin(), scenario->targets.end(),
+                                               [](const SimulatedTarget& t) { return t.adsb; });
+  if (args.use_adsb && std::any_of(methods->begin(), methods->end(), [](const Variant& v) {
+        return v.online || v.method != EstimationMethod::kMl;
+      })) {
+    return fail("the scenario has ADS-B, which only ml takes: --methods ml, or --no-adsb");
+  }
   if (args.time_offset) {
     if (std::any_of(methods->begin(), methods->end(), [](const Variant& v) { return v.online; })) {
       return fail("--time-offset: the online estimator does not estimate time offsets yet");
@@ -733,14 +751,16 @@ int run_montecarlo(const MonteCarloArgs& given) {
   for (const Variant& variant : *methods) {
     report.variants.push_back(variant);
     // The service's estimator runs as configured, without a pruned twin.
-    if (!args.no_prune && !args.time_offset && !variant.online)
+    if (!args.no_prune && !args.time_offset && !args.use_adsb && !variant.online)
       report.variants.push_back({variant.method, true});
   }
   report.per_radar = parameters_per_radar(args);
   // The true time offsets against the estimate's reference.
   double reference_time_s = 0.0;
   for (const SimulatedRadar& radar : scenario->radars) {
-    if (!args.time_reference_id) {
+    if (args.use_adsb) {
+      break;  // against ADS-B the time offsets are absolute
+    } else if (!args.time_reference_id) {
       reference_time_s += radar.bias.time_offset_s / static_cast<double>(scenario->radars.size());
     } else if (radar.radar.id == *args.time_reference_id) {
       reference_time_s = radar.bias.time_offset_s;
@@ -780,7 +800,9 @@ int run_montecarlo(const MonteCarloArgs& given) {
     options.trajectory.knot_spacing_s = args.knot_spacing_s;
     options.estimate_time = args.time_offset;
     options.time_reference = args.time_reference_id;
-    Result<BiasBound> bound = cramer_rao_bound(*scenario, first, options);
+    Result<BiasBound> bound = cramer_rao_bound(
+        *scenario, first, options,
+        args.use_adsb ? simulate_adsb(*scenario, seed0) : std::vector<AdsbReport>{});
     if (bound) {
       report.bound = std::move(bound).value();
     } else {
@@ -847,6 +869,8 @@ Command add_montecarlo_command(CLI::App& app) {
       ->check(CLI::Range(1, 1024));
   sub->add_option("--json", args->json_path, "also write every statistic and per-run value (SI)");
   sub->add_flag("--no-prune", args->no_prune, "skip the pruned set");
+  sub->add_flag("--no-adsb", args->no_adsb,
+                "leave the scenario's ADS-B out (with it, only ml runs, against ADS-B)");
   sub->add_flag("--time-offset", args->time_offset,
                 "also estimate each radar's time offset (pruning then is skipped)");
   sub->add_option("--time-reference", args->time_reference,

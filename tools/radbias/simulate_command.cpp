@@ -122,6 +122,17 @@ int run_simulate(const SimulateOptions& options) {
   }
 
   if (!options.asterix_path.empty()) {
+    // A radar whose clock is early stamps plots before scenario time 0: a
+    // pcap cannot date them before the Unix epoch.
+    const auto earliest =
+        std::min_element(plots.begin(), plots.end(),
+                         [](const Plot& a, const Plot& b) { return a.time_s < b.time_s; });
+    if (earliest != plots.end() && earliest->time_s < 0.0) {
+      return fail(options.asterix_path + ": radar " + std::to_string(earliest->radar_id) +
+                  " stamps a plot " + std::to_string(-earliest->time_s) +
+                  " s before the Unix epoch (its clock is early): give --time-origin, e.g. " +
+                  "--time-origin 1700000000");
+    }
     if (auto written = asterix::write_asterix_pcap(
             options.asterix_path, plots, north_markers(*scenario, options.time_origin_s), adsb);
         !written) {

@@ -22,8 +22,13 @@ struct BiasBound {
 // The bound for the plot times and true geometry of one simulated run
 // (`plots` from simulate(); only their times, radars and true measurements
 // are used). The radars are those of scenario_radars(scenario).
+// With ADS-B reports (simulate_adsb) the bound is that of ml registered
+// against them: absolute, each report at its aircraft's true position with
+// the noise of options.adsb; the reports of a faulty transponder (its
+// fault_enu_m non-zero), which the estimator leaves out, are left out.
 Result<BiasBound> cramer_rao_bound(const Scenario& scenario,
                                    const std::vector<SimulatedPlot>& plots,
-                                   const EstimatorOptions& options);
+                                   const EstimatorOptions& options,
+                                   const std::vector<AdsbReport>& adsb = {});
 
 }  // namespace radbias

@@ -10,6 +10,7 @@
 
 #include "radbias/adsb.h"
 #include "radbias/measurement.h"
+#include "radbias/ml_estimator.h"
 #include "radbias/observability.h"
 #include "radbias/result.h"
 #include "radbias/solver.h"
@@ -126,6 +127,13 @@ Result<std::vector<Observation>> form_observations(const std::vector<Radar>& rad
                                                    const SyncOptions& options,
                                                    SyncCounters* counters,
                                                    const std::vector<RadarBias>& correction = {});
+
+// The ADS-B reports as measurements of their aircraft's trajectories with
+// the noise of the options (AdsbOptions); those without a geometric height,
+// or without a NACp when no horizontal noise is configured, are left out and
+// counted in *use.
+std::vector<AdsbMeasurement> adsb_measurements(std::span<const AdsbReport> reports,
+                                               const AdsbOptions& options, AdsbUse* use);
 
 // With ADS-B reports (ml only), their aircraft's positions enter the
 // likelihood as unbiased measurements: the biases, time offsets included,
