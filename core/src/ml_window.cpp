@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "ml_segment.h"
+#include "radbias/normal_equations.h"
 #include "radbias/solver.h"
 
 namespace radbias {
@@ -58,7 +59,8 @@ std::int64_t MlWindow::drop_radar(int radar_index) {
   for (auto it = segments_.begin(); it != segments_.end();) {
     std::vector<IndexedPlot>& plots = it->second.plots;
     const std::size_t before = plots.size();
-    std::erase_if(plots, [radar_index](const IndexedPlot& p) { return p.radar_index == radar_index; });
+    std::erase_if(plots,
+                  [radar_index](const IndexedPlot& p) { return p.radar_index == radar_index; });
     if (plots.size() != before) {
       dropped += static_cast<std::int64_t>(before - plots.size());
       it->second.linearised = false;
@@ -142,13 +144,15 @@ void MlWindow::linearise(const std::vector<RadarModel>& radars, const std::vecto
 
 Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
                                          const std::vector<bool>& in, bool estimate_elevation,
-                                         const Eigen::VectorXd& x_start) {
+                                         bool estimate_time, const Eigen::VectorXd& x_start) {
   using R = Result<MlWindowSolution>;
   const int n = static_cast<int>(radars.size());
-  const BiasLayout layout{n, estimate_elevation};
+  const int first_in = static_cast<int>(std::find(in.begin(), in.end(), true) - in.begin());
+  const BiasLayout layout{n, estimate_elevation, estimate_time, std::min(first_in, n - 1)};
   const int q = layout.per_radar();
   const int p = layout.size();
-  if (static_cast<int>(in.size()) != n) return R::failure("the solved set does not match the radars");
+  if (static_cast<int>(in.size()) != n)
+    return R::failure("the solved set does not match the radars");
   if (in != linearised_for_) {
     reset_linearisations();
     linearised_for_ = in;
@@ -157,7 +161,8 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
   for (int i = 0; i < n; ++i) {
     for (int c = 0; in[i] && c < q; ++c) rows.push_back(layout.offset(i) + c);
   }
-  if (rows.size() < 2 * static_cast<std::size_t>(q)) return R::failure("fewer than two radars to solve");
+  if (rows.size() < 2 * static_cast<std::size_t>(q))
+    return R::failure("fewer than two radars to solve");
   const int m = static_cast<int>(rows.size());
 
   Eigen::VectorXd x = Eigen::VectorXd::Zero(p);
@@ -215,17 +220,25 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
         ++segments;
       }
     }
-    if (segments == 0) return R::failure("no target is seen by two radars long enough to fit its trajectory");
+    if (segments == 0)
+      return R::failure("no target is seen by two radars long enough to fit its trajectory");
     Eigen::MatrixXd s_in(m, m);
     Eigen::MatrixXd rhs(m, m + 1);
     for (int a = 0; a < m; ++a) {
-      for (int b = 0; b < m; ++b) s_in(a, b) = 0.5 * (information(rows[a], rows[b]) + information(rows[b], rows[a]));
+      for (int b = 0; b < m; ++b)
+        s_in(a, b) = 0.5 * (information(rows[a], rows[b]) + information(rows[b], rows[a]));
       rhs(a, 0) = score(rows[a]);
     }
     rhs.rightCols(m) = Eigen::MatrixXd::Identity(m, m);
+    // The held time offset: its row is zero; rows[] keeps the full layout's
+    // order, so the compact layout of the solved radars has it at the same
+    // place in their blocks.
+    const BiasLayout compact{m / q, estimate_elevation, estimate_time, 0};
+    fix_time_gauge(compact, &s_in);
     const auto solved = solve_normal_equations(s_in, rhs);
     if (!solved) return R::failure(solved.error());
     inverse = solved->rightCols(m);
+    clear_time_gauge(compact, &inverse);
     for (int a = 0; a < m; ++a) {
       x(rows[a]) += (*solved)(a, 0);
       sd(rows[a]) = std::sqrt(std::max(0.0, inverse(a, a)));
@@ -237,7 +250,7 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
   solution.information = information;
   solution.solved = in;
   solution.chi_square = chi_square;
-  const int dof = 3 * plots - m - nuisance;
+  const int dof = 3 * plots - (m - (estimate_time ? 1 : 0)) - nuisance;
   solution.chi_square_normalised = dof > 0 ? chi_square / dof : 0.0;
   solution.covariance = Eigen::MatrixXd::Zero(p, p);
   const double scale = std::max(1.0, solution.chi_square_normalised);

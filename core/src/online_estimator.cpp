@@ -108,10 +108,12 @@ Result<bool> check_options(const OnlineEstimatorOptions& options) {
         "method: the online estimator runs ml or wls (iterated re-synchronises every plot at "
         "every step)");
   }
-  if (options.estimator.estimate_time) {
+  if (options.estimator.estimate_time && options.estimator.method != EstimationMethod::kMl) {
+    return fail("time_offset: the online estimator estimates time offsets with method ml only");
+  }
+  if (options.estimator.estimate_time && options.estimator.time_reference) {
     return fail(
-        "time offsets: the online estimator does not estimate them yet (radbias estimate "
-        "--time-offset does, offline)");
+        "time offsets online are against the mean of the solved radars (no time_reference radar)");
   }
   if (options.estimator.method == EstimationMethod::kMl && options.estimator.prune) {
     return fail(
@@ -259,7 +261,8 @@ void OnlineEstimator::rebuild_synchroniser() {
     models_.emplace_back(radar);
     max_scan_period_s_ = std::max(max_scan_period_s_, radar.scan_period_s);
   }
-  layout_ = BiasLayout{static_cast<int>(radars_.size()), options_.estimator.estimate_elevation};
+  layout_ = BiasLayout{static_cast<int>(radars_.size()), options_.estimator.estimate_elevation,
+                       options_.estimator.estimate_time, 0};
   synchroniser_.emplace(models_, layout_, options_.estimator.sync);
   // The observations of the re-feed exist already (a new radar has no plots
   // yet); only the tracks are wanted.
@@ -467,11 +470,7 @@ void OnlineEstimator::solve() {
   Eigen::VectorXd x_start = Eigen::VectorXd::Zero(layout_.size());
   for (int i = 0; i < n && is_ml(); ++i) {
     const RadarEstimateState& state = estimate_.radars[i];
-    if (!state.has_solution) continue;
-    const int o = layout_.offset(i);
-    x_start.segment<3>(o) << state.bias.range_offset_m, state.bias.range_gain,
-        state.bias.azimuth_offset_rad;
-    if (layout_.estimate_elevation) x_start(o + 3) = state.bias.elevation_offset_rad;
+    if (state.has_solution) layout_.set_bias(state.bias, i, &x_start);
   }
   std::vector<std::vector<int>> pair_count(n, std::vector<int>(n, 0));
   const std::span<const Observation> window = held();
@@ -608,8 +607,8 @@ void OnlineEstimator::solve_ml(const std::vector<bool>& in, const Eigen::VectorX
     estimate_.message = "no two radars have common plots yet";
     return;
   }
-  const auto solution =
-      ml_window_->solve(models_, in, options_.estimator.estimate_elevation, x_start);
+  auto solution = ml_window_->solve(models_, in, options_.estimator.estimate_elevation,
+                                    options_.estimator.estimate_time, x_start);
   if (!solution) {
     estimate_.message = solution.error();
     return;
@@ -624,20 +623,35 @@ void OnlineEstimator::solve_ml(const std::vector<bool>& in, const Eigen::VectorX
   for (int a = 0; a < m; ++a) {
     for (int b = 0; b < m; ++b) information(a, b) = solution->information(rows[a], rows[b]);
   }
+  // The first solved radar's time offset is held: Deg of the rest.
+  fix_time_gauge(BiasLayout{m / q, layout_.estimate_elevation, layout_.estimate_time, 0},
+                 &information);
   estimate_.deg = observability(information, options_.estimator.deg_kind);
   estimate_.covariance_kind = CovarianceKind::kInverseFisher;
   estimate_.clusters = solution->segments;
   estimate_.observations_used = solution->observations_used;
+  if (layout_.estimate_time) {
+    // Against the mean of the solved radars' offsets (the window held the
+    // first solved radar's): dt_i - mean, covariance L P L^T.
+    std::vector<int> time_rows;
+    for (int i = 0; i < n; ++i) {
+      if (in[i]) time_rows.push_back(layout_.offset(i) + layout_.time_column());
+    }
+    Eigen::MatrixXd l = Eigen::MatrixXd::Identity(layout_.size(), layout_.size());
+    for (const int a : time_rows) {
+      for (const int b : time_rows) l(a, b) -= 1.0 / static_cast<double>(time_rows.size());
+    }
+    solution->x = l * solution->x;
+    solution->covariance = l * solution->covariance * l.transpose();
+  }
   const Eigen::VectorXd& x = solution->x;
   const Eigen::VectorXd sd = solution->covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
-  const bool elevation = options_.estimator.estimate_elevation;
   for (int i = 0; i < n; ++i) {
     if (!in[i]) continue;
     RadarEstimateState& state = estimate_.radars[i];
-    const int o = layout_.offset(i);
     state.has_solution = true;
-    state.bias = {x(o), x(o + 1), x(o + 2), elevation ? x(o + 3) : 0.0};
-    state.std = {sd(o), sd(o + 1), sd(o + 2), elevation ? sd(o + 3) : 0.0};
+    state.bias = layout_.bias(x, i);
+    state.std = layout_.bias(sd, i);
     state.observations_used = solution->observations_used_by_radar[i];
     state.newest_observation_time_s = solution->newest_used_time_s[i];
   }

@@ -247,14 +247,29 @@ class ConfigParser {
 
   void estimator(const YAML::Node& node, OnlineEstimatorOptions* options) const {
     if (!node.IsMap()) fail(node, "estimator must be a mapping");
-    reject_unknown_keys(
-        node,
-        {"method", "knot_spacing_s", "segment_s", "relinearise_sigma", "threads", "deg_kind",
-         "min_deg", "min_observations", "require_cluster_covariance", "solve_period_s",
-         "solve_every_observations", "stale_after_s", "reorder_window_s", "window_s",
-         "max_observations", "prune", "estimate_elevation", "cluster_bucket_s",
-         "time_backwards_tolerance_s", "duplicate_memory"},
-        "estimator: ");
+    reject_unknown_keys(node,
+                        {"method",
+                         "knot_spacing_s",
+                         "segment_s",
+                         "relinearise_sigma",
+                         "threads",
+                         "deg_kind",
+                         "min_deg",
+                         "min_observations",
+                         "require_cluster_covariance",
+                         "solve_period_s",
+                         "solve_every_observations",
+                         "stale_after_s",
+                         "reorder_window_s",
+                         "window_s",
+                         "max_observations",
+                         "prune",
+                         "estimate_elevation",
+                         "estimate_time",
+                         "cluster_bucket_s",
+                         "time_backwards_tolerance_s",
+                         "duplicate_memory"},
+                        "estimator: ");
     EstimatorOptions& offline = options->estimator;
     if (node["method"]) {
       const std::string method = text(node["method"], "estimator.method");
@@ -268,7 +283,8 @@ class ConfigParser {
       offline.trajectory.knot_spacing_s =
           positive(node["knot_spacing_s"], "estimator.knot_spacing_s");
     }
-    if (node["segment_s"]) options->ml_segment_s = positive(node["segment_s"], "estimator.segment_s");
+    if (node["segment_s"])
+      options->ml_segment_s = positive(node["segment_s"], "estimator.segment_s");
     if (node["relinearise_sigma"]) {
       options->ml_relinearise_sigma =
           positive(node["relinearise_sigma"], "estimator.relinearise_sigma");
@@ -323,6 +339,9 @@ class ConfigParser {
     if (node["estimate_elevation"]) {
       offline.estimate_elevation =
           boolean(node["estimate_elevation"], "estimator.estimate_elevation");
+    }
+    if (node["estimate_time"]) {
+      offline.estimate_time = boolean(node["estimate_time"], "estimator.estimate_time");
     }
     if (node["cluster_bucket_s"]) {
       offline.wls.cluster_bucket_s =

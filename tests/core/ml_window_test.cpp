@@ -63,7 +63,7 @@ TEST(MlWindow, OneSegmentPerTrackIsTheOfflineMlSolve) {
 
   // Buckets longer than the recording: every track is one segment, as offline.
   MlWindow window = window_of(sample.plots, 1e6, 1e9);
-  const auto online = window.solve(models, {true, true}, false, Eigen::VectorXd::Zero(6));
+  const auto online = window.solve(models, {true, true}, false, false, Eigen::VectorXd::Zero(6));
   ASSERT_TRUE(online.ok()) << online.error();
   EXPECT_TRUE(online->converged);
   EXPECT_LT(largest_z(online->x, offline->x, offline->covariance), 1e-3);
@@ -77,8 +77,8 @@ TEST(MlWindow, SegmentsOfFiveMinutesCostAFewHundredthsOfASigma) {
   const std::vector<RadarModel> models = models_of(sample.radars);
   MlWindow whole = window_of(sample.plots, 1e6, 1e9);
   MlWindow cut = window_of(sample.plots, 300.0, 1e9);
-  const auto a = whole.solve(models, {true, true}, false, Eigen::VectorXd::Zero(6));
-  const auto b = cut.solve(models, {true, true}, false, Eigen::VectorXd::Zero(6));
+  const auto a = whole.solve(models, {true, true}, false, false, Eigen::VectorXd::Zero(6));
+  const auto b = cut.solve(models, {true, true}, false, false, Eigen::VectorXd::Zero(6));
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_GT(cut.segment_count(), whole.segment_count());
   EXPECT_LT(largest_z(a->x, b->x, a->covariance), 0.1);
@@ -96,7 +96,7 @@ TEST(MlWindow, AWarmSolveLinearisesOnlyWhatChangedAndMatchesAColdOne) {
   // A threshold of a sigma: ten seconds more do not move the estimate that
   // far, so only the segments that gained plots are linearised again.
   MlWindow window = window_of(sample.plots, 300.0, t0 + 600.0, 1.0);
-  const auto first = window.solve(models, {true, true}, false, Eigen::VectorXd::Zero(6));
+  const auto first = window.solve(models, {true, true}, false, false, Eigen::VectorXd::Zero(6));
   ASSERT_TRUE(first.ok()) << first.error();
   EXPECT_GE(first->iterations, 2);  // from zero, the estimate leaves every linearisation
   const int segments_before = window.segment_count();
@@ -106,12 +106,12 @@ TEST(MlWindow, AWarmSolveLinearisesOnlyWhatChangedAndMatchesAColdOne) {
     const int i = index_of(sample.radars, plot.radar_id);
     window.add(models[i], i, plot);
   }
-  const auto warm = window.solve(models, {true, true}, false, first->x);
+  const auto warm = window.solve(models, {true, true}, false, false, first->x);
   ASSERT_TRUE(warm.ok()) << warm.error();
   EXPECT_LT(warm->linearised, segments_before);
   EXPECT_TRUE(warm->converged);
   MlWindow cold_window = window_of(sample.plots, 300.0, t0 + 610.0);
-  const auto cold = cold_window.solve(models, {true, true}, false, Eigen::VectorXd::Zero(6));
+  const auto cold = cold_window.solve(models, {true, true}, false, false, Eigen::VectorXd::Zero(6));
   ASSERT_TRUE(cold.ok()) << cold.error();
   EXPECT_LT(largest_z(warm->x, cold->x, cold->covariance), 0.01);
 }

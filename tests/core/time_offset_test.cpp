@@ -13,6 +13,7 @@
 #include "radbias/bound.h"
 #include "radbias/estimator.h"
 #include "radbias/io/scenario_yaml.h"
+#include "radbias/online_estimator.h"
 #include "radbias/simulator.h"
 #include "radbias/synchroniser.h"
 
@@ -227,6 +228,51 @@ TEST(TimeOffset, TheBoundHasTheTimeOffsetsAndMlIsNearIt) {
     // estimate: within a few per cent of the bound at the truth.
     EXPECT_NEAR(estimate->radars[i].std.time_offset_s, bound_std, 0.1 * bound_std);
   }
+}
+
+TEST(TimeOffset, TheServicesEstimatorFindsTheClocksAsOfflineMlDoes) {
+  // OnlineEstimator with ml on its window, as radbias-service runs it with
+  // estimator.estimate_time: true, against radbias estimate --time-offset.
+  const Scenario scenario = clocks_scenario();
+  const std::vector<Radar> radars = scenario_radars(scenario);
+  const std::vector<Plot> plots = plots_of(scenario, 6);
+  OnlineEstimatorOptions options;
+  options.estimator.method = EstimationMethod::kMl;
+  options.estimator.estimate_time = true;
+  options.window_s = 3600.0;
+  options.solve_every_observations = 2000;
+  options.threads = 1;
+  OnlineEstimator online(options);
+  for (const Radar& radar : radars) ASSERT_TRUE(online.set_radar(radar).ok());
+  for (const Plot& plot : plots) online.add_plot(plot);
+  online.flush_silent();
+  EstimatorOptions offline_options;
+  offline_options.method = EstimationMethod::kMl;
+  offline_options.estimate_time = true;
+  const auto offline = estimate_biases(radars, plots, offline_options);
+  ASSERT_TRUE(offline.ok()) << offline.error();
+  const std::vector<double> truth = true_offsets_about_mean(scenario);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < radars.size(); ++i) {
+    SCOPED_TRACE("radar " + std::to_string(radars[i].id));
+    const RadarEstimateState& state = online.estimate().radars[i];
+    ASSERT_TRUE(state.has_solution) << online.estimate().message;
+    const RadarEstimate& reference = offline->radars[i];
+    EXPECT_NEAR(state.bias.time_offset_s, truth[i], 3.0 * state.std.time_offset_s);
+    EXPECT_NEAR(state.bias.time_offset_s, reference.bias.time_offset_s,
+                0.2 * reference.std.time_offset_s);
+    EXPECT_NEAR(state.std.time_offset_s, reference.std.time_offset_s,
+                0.05 * reference.std.time_offset_s);
+    EXPECT_NEAR(state.bias.range_gain, reference.bias.range_gain, 0.2 * reference.std.range_gain);
+    sum += state.bias.time_offset_s;
+  }
+  EXPECT_NEAR(sum, 0.0, 1e-9);
+  EXPECT_GT(online.estimate().deg, 0.0);
+  EXPECT_TRUE(check_options(options).ok());
+  // wls online takes no time offsets: refused by name.
+  options.estimator.method = EstimationMethod::kWls;
+  ASSERT_FALSE(check_options(options).ok());
+  EXPECT_NE(check_options(options).error().find("time_offset"), std::string::npos);
 }
 
 TEST(TimeOffset, RefusesWhatItCannotDo) {

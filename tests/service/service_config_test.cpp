@@ -133,6 +133,21 @@ TEST_F(ServiceConfigTest, AnEmptyMappingIsAllDefaults) {
   EXPECT_EQ(config->estimator.estimator.method, EstimationMethod::kMl);
 }
 
+TEST_F(ServiceConfigTest, TimeOffsetsAreMlsAndOffByDefault) {
+  const auto plain = read_service_config(write("plain.yaml", "{}\n"));
+  ASSERT_TRUE(plain.ok()) << plain.error();
+  EXPECT_FALSE(plain->estimator.estimator.estimate_time);
+  const auto timed = read_service_config(write("t.yaml", "estimator:\n  estimate_time: true\n"));
+  ASSERT_TRUE(timed.ok()) << timed.error();
+  EXPECT_TRUE(timed->estimator.estimator.estimate_time);
+  const auto wls = read_service_config(
+      write("w.yaml", "estimator:\n  method: wls\n  estimate_time: true\n"));
+  ASSERT_FALSE(wls.ok());
+  EXPECT_NE(wls.error().find("w.yaml"), std::string::npos) << wls.error();
+  EXPECT_NE(wls.error().find("time offsets with method ml only"), std::string::npos)
+      << wls.error();
+}
+
 void expect_error(const Result<ServiceConfig>& config, const std::string& where,
                   const std::string& what) {
   ASSERT_FALSE(config.ok());

@@ -48,15 +48,15 @@ struct MlWindowSolution {
   int segments = 0;               // segments in the solution (clusters)
   int segments_undetermined = 0;  // left out: their plots do not fix the spline
   int plots_used = 0;
-  std::vector<int> plots_used_by_radar;           // per radar index
+  std::vector<int> plots_used_by_radar;  // per radar index
   // The synchroniser's count, for comparison with wls: a plot and another
   // radar that plots the same segment are one observation. In all, and per
   // radar index of the observations it takes part in.
   int observations_used = 0;
   std::vector<int> observations_used_by_radar;
-  std::vector<double> newest_used_time_s;         // per radar index, NaN without
-  int iterations = 0;       // Gauss-Newton steps of this solve
-  int linearised = 0;       // segments linearised by this solve
+  std::vector<double> newest_used_time_s;  // per radar index, NaN without
+  int iterations = 0;                      // Gauss-Newton steps of this solve
+  int linearised = 0;                      // segments linearised by this solve
   bool converged = false;
 };
 
@@ -85,9 +85,12 @@ class MlWindow {
 
   // Solves for the biases of the radars with in[i] (at least two), starting
   // from x_start (full layout of radars.size() radars). A change of the set
-  // or of the radar models (reset()) re-linearises every segment.
+  // or of the radar models (reset()) re-linearises every segment. With time
+  // offsets, the first radar in the set holds its offset (BiasLayout): the
+  // offsets of the solution are relative to it.
   Result<MlWindowSolution> solve(const std::vector<RadarModel>& radars, const std::vector<bool>& in,
-                                 bool estimate_elevation, const Eigen::VectorXd& x_start);
+                                 bool estimate_elevation, bool estimate_time,
+                                 const Eigen::VectorXd& x_start);
   // The radar models changed: every stored system is dropped.
   void reset_linearisations();
 
