@@ -170,6 +170,7 @@ OnlineEstimator::OnlineEstimator(const OnlineEstimatorOptions& options)
                                                           : options.time_backwards_tolerance_s,
                  options.duplicate_memory) {
   estimate_.deg_kind = options_.estimator.deg_kind;
+  estimate_.time_reference = options_.estimator.estimate_time ? "mean" : "";
   if (is_ml()) {
     MlWindowOptions window;
     window.ml.knot_spacing_s = options_.estimator.trajectory.knot_spacing_s;
@@ -774,6 +775,7 @@ Result<bool> OnlineEstimator::restore(const State& state) {
   evicted_ = 0;
   estimate_ = state.estimate;
   estimate_.deg_kind = options_.estimator.deg_kind;
+  estimate_.time_reference = options_.estimator.estimate_time ? "mean" : "";
   clock_started_ = state.clock_started;
   clock_s_ = state.clock_s;
   released_any_ = state.released_any;

@@ -267,14 +267,14 @@ topics_xml() {  # element (publish, subscribe), then topic names
 rules_of() {
   case "$1" in
     service)
-      topics_xml publish radbias/biases radbias/status
+      topics_xml publish radbias/biases radbias/v2/biases radbias/status
       topics_xml subscribe radbias/plots radbias/plot_batches radbias/sites radbias/adsb
       ;;
     gateway) topics_xml publish radbias/plots radbias/plot_batches radbias/sites radbias/adsb ;;
-    subscriber) topics_xml subscribe radbias/biases radbias/status ;;
+    subscriber) topics_xml subscribe radbias/biases radbias/v2/biases radbias/status ;;
     bench)
       topics_xml publish radbias/plots radbias/plot_batches radbias/sites
-      topics_xml subscribe radbias/biases radbias/status
+      topics_xml subscribe radbias/biases radbias/v2/biases radbias/status
       ;;
     *) die "unknown role '$1'" ;;
   esac

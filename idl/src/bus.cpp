@@ -39,8 +39,8 @@ Result<bool> load_profiles_once(const std::string& path) {
   return true;
 }
 
-const char* kTopicStems[kTopicCount] = {"sites",  "plots",        "biases",
-                                        "status", "plot_batches", "adsb"};
+const char* kTopicStems[kTopicCount] = {"sites",        "plots", "biases",   "status",
+                                        "plot_batches", "adsb",  "v2_biases"};
 
 // The participant properties that turn on Fast DDS's builtin security
 // plugins (Fast DDS manual, "Security"). Paths become absolute file://
@@ -127,6 +127,8 @@ const char* topic_name(Topic topic) {
       return "radbias/plot_batches";
     case Topic::kAdsb:
       return "radbias/adsb";
+    case Topic::kBiasesV2:
+      return "radbias/v2/biases";
   }
   return "";
 }
@@ -206,6 +208,7 @@ Result<std::unique_ptr<Bus>> Bus::join(const BusOptions& options) {
       dds::TypeSupport(new EstimatorStatusPubSubType()),
       dds::TypeSupport(new RadarPlotBatchPubSubType()),
       dds::TypeSupport(new AdsbTargetReportPubSubType()),
+      dds::TypeSupport(new v2::BiasEstimatePubSubType()),
   };
   for (int i = 0; i < kTopicCount; ++i) {
     const Topic which = static_cast<Topic>(i);

@@ -1,6 +1,8 @@
 #include "radbias/idl/wire.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 
 #include "radbias/geodesy.h"
 
@@ -185,29 +187,75 @@ BiasEstimate estimate_to_wire(const RadarEstimateState& radar, const OnlineEstim
   return wire;
 }
 
+v2::BiasEstimate estimate_to_wire_v2(const RadarEstimateState& radar,
+                                     const OnlineEstimate& estimate,
+                                     const MeasurementEpoch& epoch) {
+  const BiasEstimate v1 = estimate_to_wire(radar, estimate, epoch);
+  v2::BiasEstimate wire;
+  wire.radar_id(v1.radar_id());
+  wire.time_ns(v1.time_ns());
+  wire.range_offset_m(v1.range_offset_m());
+  wire.range_gain(v1.range_gain());
+  wire.azimuth_offset_rad(v1.azimuth_offset_rad());
+  wire.elevation_offset_rad(v1.elevation_offset_rad());
+  wire.std_range_offset_m(v1.std_range_offset_m());
+  wire.std_range_gain(v1.std_range_gain());
+  wire.std_azimuth_offset_rad(v1.std_azimuth_offset_rad());
+  wire.std_elevation_offset_rad(v1.std_elevation_offset_rad());
+  wire.observability(v1.observability());
+  wire.observations_used(v1.observations_used());
+  wire.observations_pruned(v1.observations_pruned());
+  wire.status(v1.status());
+  const bool timed = !estimate.time_reference.empty();
+  wire.time_offset_s(timed && radar.has_solution ? radar.bias.time_offset_s : 0.0);
+  wire.std_time_offset_s(!timed               ? 0.0
+                         : radar.has_solution ? radar.std.time_offset_s
+                                              : std::numeric_limits<double>::infinity());
+  wire.time_reference(estimate.time_reference);  // bounded: 16 characters
+  return wire;
+}
+
 RadarBias bias_of(const BiasEstimate& estimate) {
   return {estimate.range_offset_m(), estimate.range_gain(), estimate.azimuth_offset_rad(),
           estimate.elevation_offset_rad()};
 }
 
-Result<RadarPlot> correct_plot(const RadarPlot& plot, const BiasEstimate& estimate,
-                               bool accept_stale) {
+RadarBias bias_of(const v2::BiasEstimate& estimate) {
+  return {estimate.range_offset_m(), estimate.range_gain(), estimate.azimuth_offset_rad(),
+          estimate.elevation_offset_rad(), estimate.time_offset_s()};
+}
+
+namespace {
+
+// correct_plot of either version: the estimate's radar, status and biases.
+Result<RadarPlot> correct_with(const RadarPlot& plot, std::uint16_t radar_id, EstimateStatus status,
+                               const RadarBias& bias, bool accept_stale) {
   auto fail = [](const std::string& why) { return Result<RadarPlot>::failure(why); };
-  if (plot.radar_id() != estimate.radar_id()) {
-    return fail("the estimate is of radar " + std::to_string(estimate.radar_id()) +
-                ", the plot of radar " + std::to_string(plot.radar_id()));
+  if (plot.radar_id() != radar_id) {
+    return fail("the estimate is of radar " + std::to_string(radar_id) + ", the plot of radar " +
+                std::to_string(plot.radar_id()));
   }
-  const bool usable = estimate.status() == VALID || (accept_stale && estimate.status() == STALE);
+  const bool usable = status == VALID || (accept_stale && status == STALE);
   if (!usable) {
-    return fail("the estimate of radar " + std::to_string(estimate.radar_id()) + " is " +
-                status_name(estimate.status()) + ", not a correction to apply");
+    return fail("the estimate of radar " + std::to_string(radar_id) + " is " + status_name(status) +
+                ", not a correction to apply");
   }
-  const RadarBias bias = bias_of(estimate);
+  std::int64_t time_offset_ns = 0;
   if (!std::isfinite(bias.range_offset_m) || !std::isfinite(bias.range_gain) ||
       !std::isfinite(bias.azimuth_offset_rad) || !std::isfinite(bias.elevation_offset_rad) ||
       bias.range_gain <= -1.0) {
-    return fail("the estimate of radar " + std::to_string(estimate.radar_id()) +
-                " has non-finite biases");
+    return fail("the estimate of radar " + std::to_string(radar_id) + " has non-finite biases");
+  }
+  // A clock error beyond a day is no clock error to correct (and would not fit).
+  if (!seconds_to_ns(bias.time_offset_s, &time_offset_ns) ||
+      std::abs(time_offset_ns) > MeasurementEpoch::kDayNs) {
+    return fail("the estimate of radar " + std::to_string(radar_id) + " has a time offset of " +
+                std::to_string(bias.time_offset_s) + " s, not a clock error to correct");
+  }
+  std::int64_t time_ns = 0;  // the core's correct_time, in nanoseconds
+  if (__builtin_sub_overflow(plot.time_ns(), time_offset_ns, &time_ns)) {
+    return fail("the plot's time " + std::to_string(plot.time_ns()) +
+                " ns leaves int64 nanoseconds when corrected");
   }
   // One correction formula in the project: the core's remove_bias.
   const Polar corrected =
@@ -216,7 +264,22 @@ Result<RadarPlot> correct_plot(const RadarPlot& plot, const BiasEstimate& estima
   out.range_m(corrected.range_m);
   out.elevation_rad(corrected.elevation_rad);  // NaN - de stays NaN
   out.azimuth_rad(corrected.azimuth_rad);
+  out.time_ns(time_ns);
   return out;
+}
+
+}  // namespace
+
+Result<RadarPlot> correct_plot(const RadarPlot& plot, const BiasEstimate& estimate,
+                               bool accept_stale) {
+  return correct_with(plot, estimate.radar_id(), estimate.status(), bias_of(estimate),
+                      accept_stale);
+}
+
+Result<RadarPlot> correct_plot(const RadarPlot& plot, const v2::BiasEstimate& estimate,
+                               bool accept_stale) {
+  return correct_with(plot, estimate.radar_id(), estimate.status(), bias_of(estimate),
+                      accept_stale);
 }
 
 }  // namespace radbias::wire

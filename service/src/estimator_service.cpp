@@ -96,6 +96,20 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
   auto bias_writer = service->bus_->create_writer(bus::Topic::kBiases);
   if (!bias_writer) return Failure::failure(bias_writer.error());
   service->bias_writer_ = *bias_writer;
+  // radbias/v2/biases: the same estimates with the time offsets. Credentials
+  // made before the topic existed do not grant it; the service then runs on
+  // without it (today's topics are complete) and says so.
+  auto bias_v2_writer = service->bus_->create_writer(bus::Topic::kBiasesV2);
+  if (bias_v2_writer) {
+    service->bias_v2_writer_ = *bias_v2_writer;
+  } else if (service->bus_->secured()) {
+    service->log_->warn(
+        "{}: radbias/v2/biases (the time offsets) is not published; make-credentials.sh of this "
+        "release grants it to the service role",
+        bias_v2_writer.error());
+  } else {
+    return Failure::failure(bias_v2_writer.error());
+  }
   auto status_writer = service->bus_->create_writer(bus::Topic::kStatus);
   if (!status_writer) return Failure::failure(status_writer.error());
   service->status_writer_ = *status_writer;
@@ -324,6 +338,11 @@ void EstimatorService::publish_estimate() {
     if (!bias_writer_->write(&sample)) {
       log_->warn("radar {}: could not write its BiasEstimate", radar.radar_id);
     }
+    if (bias_v2_writer_ == nullptr) continue;
+    v2::BiasEstimate sample_v2 = wire::estimate_to_wire_v2(radar, estimate, epoch);
+    if (!bias_v2_writer_->write(&sample_v2)) {
+      log_->warn("radar {}: could not write its v2::BiasEstimate", radar.radar_id);
+    }
   }
   log_estimate();
 }
@@ -502,7 +521,8 @@ void EstimatorService::write_snapshots() {
         failed_snapshot_ = written.error();
       }
     } else {
-      if (!failed_snapshot_.empty()) log_->info("snapshots written again to {}", config_.snapshot_file);
+      if (!failed_snapshot_.empty())
+        log_->info("snapshots written again to {}", config_.snapshot_file);
       failed_snapshot_.clear();
       log_->debug("snapshot {} written: {} observations, {} window plots, {} bytes, {:.1f} ms",
                   config_.snapshot_file, snapshot->estimator.observations.size(),

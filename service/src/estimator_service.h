@@ -125,6 +125,7 @@ class EstimatorService {
   // Declared after the listeners: the bus (and its readers) goes first.
   std::unique_ptr<bus::Bus> bus_;
   eprosima::fastdds::dds::DataWriter* bias_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* bias_v2_writer_ = nullptr;  // null: not granted
   eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
 
   std::optional<wire::MeasurementEpoch> epoch_;  // by the first plot within max_future_s

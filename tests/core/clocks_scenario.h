@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <numeric>
 #include <vector>
 
 #include "radbias/io/scenario_yaml.h"
@@ -22,6 +23,16 @@ inline std::vector<Plot> plots_of(const Scenario& scenario, std::uint64_t seed) 
   std::vector<Plot> plots;
   for (const SimulatedPlot& p : simulate(scenario, seed)) plots.push_back(p.plot);
   return plots;
+}
+
+// The true time offsets at time 0 against the mean of all radars.
+inline std::vector<double> true_offsets_about_mean(const Scenario& scenario) {
+  std::vector<double> offsets;
+  for (const SimulatedRadar& r : scenario.radars) offsets.push_back(r.bias.time_offset_s);
+  const double mean =
+      std::accumulate(offsets.begin(), offsets.end(), 0.0) / static_cast<double>(offsets.size());
+  for (double& dt : offsets) dt -= mean;
+  return offsets;
 }
 
 }  // namespace radbias::testing

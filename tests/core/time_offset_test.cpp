@@ -22,16 +22,7 @@ namespace {
 
 using testing::clocks_scenario;
 using testing::plots_of;
-
-// The true time offsets at time 0 against the mean of all radars.
-std::vector<double> true_offsets_about_mean(const Scenario& scenario) {
-  std::vector<double> offsets;
-  for (const SimulatedRadar& r : scenario.radars) offsets.push_back(r.bias.time_offset_s);
-  const double mean =
-      std::accumulate(offsets.begin(), offsets.end(), 0.0) / static_cast<double>(offsets.size());
-  for (double& dt : offsets) dt -= mean;
-  return offsets;
-}
+using testing::true_offsets_about_mean;
 
 TEST(TimeOffset, TheSimulatorStampsPlotsWithTheRadarsClock) {
   Scenario scenario = clocks_scenario();

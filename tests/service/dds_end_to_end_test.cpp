@@ -23,12 +23,14 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "../core/clocks_scenario.h"
 #include "radbias/estimator.h"
 #include "radbias/idl/bus.h"
 #include "radbias/idl/radbias_typesPubSubTypes.h"
@@ -199,6 +201,92 @@ TEST(DdsEndToEnd, APaperScenarioReplayedFastConvergesWithinThreeSigmaOfTheTruth)
   // SIGTERM shuts the service down cleanly.
   EXPECT_EQ(service->terminate(10s), 0) << service->describe();
   EXPECT_NE(service->output().find("SIGTERM: shutting down"), std::string::npos);
+}
+
+// estimator.estimate_time on three radars whose clocks are off
+// (scenarios/three-radar-clocks.yaml): radbias/v2/biases carries each
+// radar's time offset against the mean of the three, within three sigma of
+// the scenario's clocks, beside biases equal to radbias/biases's, which a
+// subscriber built for today's types keeps receiving. radbias-echo --v2
+// prints them.
+TEST(DdsEndToEnd, TimeOffsetsReachSubscribersOnV2BesideTheUnchangedBiases) {
+  constexpr int kDomain = 48;
+  const std::vector<std::uint16_t> radars = {1, 2, 3};
+  ScratchDir dir;
+  Subscriber subscriber(kDomain);
+  ASSERT_TRUE(subscriber.error().empty()) << subscriber.error();
+  Process service(
+      "radbias-service",
+      {RADBIAS_SERVICE, "--config",
+       service_test::write_service_config(dir, {.estimator_id = "e2e-48",
+                                                .domain_id = kDomain,
+                                                .feed_silence_s = 3.0,
+                                                .estimator_yaml = "  estimate_time: true\n"})},
+      dir.file("service.log"));
+  ASSERT_TRUE(service.started());
+  Process echo("radbias-echo",
+               {RADBIAS_ECHO, "--domain", std::to_string(kDomain), "--qos", kQos,
+                "--participant-profile", kLoopback, "--v2", "--json", "--biases-only"},
+               dir.file("echo.log"));
+  // 1200 s of traffic at 300 times real time; seed 6 as TimeOffset's
+  // TheServicesEstimatorFindsTheClocksAsOfflineMlDoes (tests/core).
+  auto replay =
+      start_replay(dir, kDomain,
+                   {"--scenario", kSource + "/scenarios/three-radar-clocks.yaml", "--seed", "6",
+                    "--rate", "300", "--wait-readers", "1", "--linger-s", "0.5"});
+  ASSERT_EQ(replay->wait_exit(40s), 0) << replay->describe() << service.describe();
+  ASSERT_TRUE(subscriber.wait_until(
+      [&radars](const Subscriber& s) {
+        for (const std::uint16_t radar : radars) {
+          const auto e = s.latest(radar);
+          if (!e || e->status() != STALE || e->observations_used() == 0) return false;
+        }
+        return true;
+      },
+      30s))
+      << subscriber.summary() << service.describe();
+  // The echo has had the last estimates when the subscriber has: give the
+  // samples a moment in flight, then end it.
+  std::this_thread::sleep_for(1s);
+  ASSERT_EQ(echo.terminate(5s), 0) << echo.describe();
+  std::map<std::uint16_t, nlohmann::json> last_v2;
+  std::istringstream lines(echo.output());
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line.front() != '{') continue;
+    const nlohmann::json sample = nlohmann::json::parse(line);
+    EXPECT_EQ(sample.at("topic"), "radbias/v2/biases");
+    last_v2[sample.at("radar_id").get<std::uint16_t>()] = sample;
+  }
+  const auto scenario = io::read_scenario_yaml(kSource + "/scenarios/three-radar-clocks.yaml");
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  const std::vector<double> truth = testing::true_offsets_about_mean(*scenario);
+  ASSERT_EQ(truth.size(), radars.size());
+  const History seen = subscriber.snapshot();
+  double sum = 0.0;
+  for (std::size_t i = 0; i < radars.size(); ++i) {
+    SCOPED_TRACE("radar " + std::to_string(radars[i]));
+    ASSERT_EQ(last_v2.count(radars[i]), 1u) << echo.output();
+    const nlohmann::json& v2 = last_v2.at(radars[i]);
+    const auto v1 = latest_of(seen, radars[i]);
+    ASSERT_TRUE(v1.has_value());
+    // One estimate on two topics.
+    EXPECT_EQ(v2.at("status"), "STALE");
+    EXPECT_EQ(v2.at("range_offset_m").get<double>(), v1->range_offset_m());
+    EXPECT_EQ(v2.at("range_gain").get<double>(), v1->range_gain());
+    EXPECT_EQ(v2.at("azimuth_offset_rad").get<double>(), v1->azimuth_offset_rad());
+    EXPECT_EQ(v2.at("std_range_offset_m").get<double>(), v1->std_range_offset_m());
+    EXPECT_EQ(v2.at("observations_used").get<std::uint32_t>(), v1->observations_used());
+    // The clock, against the mean of the solved radars.
+    EXPECT_EQ(v2.at("time_reference"), "mean");
+    const double dt = v2.at("time_offset_s").get<double>();
+    const double sigma = v2.at("std_time_offset_s").get<double>();
+    EXPECT_GT(sigma, 0.0);
+    EXPECT_LT(sigma, 0.05);
+    EXPECT_NEAR(dt, truth[i], 3.0 * sigma);
+    sum += dt;
+  }
+  EXPECT_NEAR(sum, 0.0, 1e-9);
+  EXPECT_EQ(service.terminate(10s), 0) << service.describe();
 }
 
 // Plots in batches (radbias/plot_batches) at full speed, into a service whose

@@ -351,6 +351,47 @@ TEST_F(Security, AGatewayCannotPublishBiases) {
   EXPECT_EQ(service->terminate(10s), 0) << service->describe();
 }
 
+// Permissions signed before radbias/v2/biases existed grant the service
+// radbias/biases and radbias/status only: it says what it does not publish
+// and serves today's topics, which a secured subscriber receives.
+TEST_F(Security, PermissionsWithoutTheV2TopicRunTheServiceOnTodaysTopics) {
+  constexpr int kDomain = 74;
+  ScratchDir dir;
+  const std::string old = dir.file("old-material");
+  fs::copy(ours(), old, fs::copy_options::recursive);
+  const std::string xml = old + "/service/permissions.xml";
+  std::string permissions = read_text(xml);
+  const std::string v2 = "<topic>radbias/v2/biases</topic>";
+  ASSERT_NE(permissions.find(v2), std::string::npos) << permissions;
+  for (std::size_t at; (at = permissions.find(v2)) != std::string::npos;) {
+    permissions.erase(at, v2.size());
+  }
+  std::ofstream(xml) << permissions;
+  const auto signed_now =
+      run_command("openssl smime -sign -text -in " + shell_quoted(xml) + " -out " +
+                  shell_quoted(old + "/service/permissions.p7s") + " -signer " +
+                  shell_quoted(old + "/permissions-ca.pem") + " -inkey " +
+                  shell_quoted(old + "/private/permissions-ca.key") + " 2>&1");
+  ASSERT_EQ(signed_now.status, 0) << signed_now.out;
+
+  const std::string config = write_service_config(
+      dir, {.estimator_id = "secured-74",
+            .domain_id = kDomain,
+            .feed_silence_s = 3.0,
+            .extra_yaml = "security:\n  dir: " + old + "\n  identity: service\n"});
+  Process service("radbias-service", {RADBIAS_SERVICE, "--config", config},
+                  dir.file("service.log"));
+  auto echo = start_echo(dir, "echo", kDomain, security_args(old, "subscriber"));
+  ASSERT_TRUE(eventually([&] { return !lines_of(*echo, "radbias/status").empty(); }, 20s))
+      << service.describe() << echo->describe();
+  EXPECT_NE(service.output().find("radbias/v2/biases (the time offsets) is not published"),
+            std::string::npos)
+      << service.describe();
+  EXPECT_NE(service.output().find("access denied"), std::string::npos) << service.describe();
+  EXPECT_EQ(echo->terminate(5s), 0) << echo->describe();
+  EXPECT_EQ(service.terminate(10s), 0) << service.describe();
+}
+
 // The material: idempotent, CAs kept unless --force, errors that say what.
 TEST_F(Security, MakeCredentialsKeepsItsCasAndIdentitiesUnlessForced) {
   ScratchDir dir;

@@ -70,6 +70,7 @@ struct TestServiceConfig {
   double feed_silence_s = 30.0;
   double status_period_s = 0.5;
   std::string extra_yaml{};  // more top-level keys (security, persistence, ...), lines ending in \n
+  std::string estimator_yaml{};  // more keys of estimator:, lines "  key: value\n"
 };
 
 // Writes `config` as DIR/service.yaml and returns its path.
@@ -86,7 +87,8 @@ inline std::string write_service_config(const ScratchDir& dir, const TestService
                       << "  min_observations: 300\n"
                       << "  solve_period_s: 30\n"
                       << "  stale_after_s: " << config.stale_after_s << "\n"
-                      << "feed_silence_s: " << config.feed_silence_s << "\n"
+                      << config.estimator_yaml << "feed_silence_s: " << config.feed_silence_s
+                      << "\n"
                       << "status_period_s: " << config.status_period_s << "\n"
                       << config.extra_yaml;
   return path;

@@ -186,5 +186,122 @@ TEST(Estimates, CarryTheStatusInTheWireOrder) {
   EXPECT_EQ(none.observability(), 0.0);
 }
 
+// radbias/v2/biases: every field of radbias/biases as estimate_to_wire
+// writes it, then the time offset, its sigma and what it is against.
+TEST(EstimatesV2, CarryTheV1FieldsAndTheTimeOffset) {
+  OnlineEstimate estimate;
+  estimate.deg = 0.004;
+  estimate.time_reference = "mean";
+  RadarEstimateState radar;
+  radar.radar_id = 7;
+  radar.status = BiasStatus::kValid;
+  radar.has_solution = true;
+  radar.bias = {990.0, 0.0049, 0.0088, 0.0011, 0.267};
+  radar.std = {30.0, 0.0003, 0.0002, 0.0001, 0.004};
+  radar.observations_used = 1200;
+  radar.observations_pruned = 3;
+  radar.newest_observation_time_s = 45'296.123456789;
+  const MeasurementEpoch epoch = MeasurementEpoch::day_of(kMay2024Ns);
+  const BiasEstimate v1 = estimate_to_wire(radar, estimate, epoch);
+  const v2::BiasEstimate v2 = estimate_to_wire_v2(radar, estimate, epoch);
+  EXPECT_EQ(v2.radar_id(), v1.radar_id());
+  EXPECT_EQ(v2.time_ns(), v1.time_ns());
+  EXPECT_EQ(v2.range_offset_m(), v1.range_offset_m());
+  EXPECT_EQ(v2.range_gain(), v1.range_gain());
+  EXPECT_EQ(v2.azimuth_offset_rad(), v1.azimuth_offset_rad());
+  EXPECT_EQ(v2.elevation_offset_rad(), v1.elevation_offset_rad());
+  EXPECT_EQ(v2.std_range_offset_m(), v1.std_range_offset_m());
+  EXPECT_EQ(v2.std_range_gain(), v1.std_range_gain());
+  EXPECT_EQ(v2.std_azimuth_offset_rad(), v1.std_azimuth_offset_rad());
+  EXPECT_EQ(v2.std_elevation_offset_rad(), v1.std_elevation_offset_rad());
+  EXPECT_EQ(v2.observability(), v1.observability());
+  EXPECT_EQ(v2.observations_used(), v1.observations_used());
+  EXPECT_EQ(v2.observations_pruned(), 3u);
+  EXPECT_EQ(v2.status(), v1.status());
+  EXPECT_EQ(v2.time_offset_s(), 0.267);
+  EXPECT_EQ(v2.std_time_offset_s(), 0.004);
+  EXPECT_EQ(v2.time_reference().to_string(), "mean");
+  EXPECT_EQ(bias_of(v2).time_offset_s, 0.267);
+  EXPECT_EQ(bias_of(v2).range_offset_m, 990.0);
+
+  // Estimated, no solution yet: no information about the offset.
+  radar.has_solution = false;
+  const v2::BiasEstimate none = estimate_to_wire_v2(radar, estimate, epoch);
+  EXPECT_EQ(none.time_offset_s(), 0.0);
+  EXPECT_TRUE(std::isinf(none.std_time_offset_s()));
+  // Not estimated: 0, 0 and no reference, whatever the state holds.
+  radar.has_solution = true;
+  estimate.time_reference.clear();
+  const v2::BiasEstimate untimed = estimate_to_wire_v2(radar, estimate, epoch);
+  EXPECT_EQ(untimed.time_offset_s(), 0.0);
+  EXPECT_EQ(untimed.std_time_offset_s(), 0.0);
+  EXPECT_EQ(untimed.time_reference().size(), 0u);
+}
+
+v2::BiasEstimate valid_estimate_v2(std::uint16_t radar_id, double time_offset_s) {
+  const BiasEstimate v1 = valid_estimate(radar_id);
+  v2::BiasEstimate e;
+  e.radar_id(radar_id);
+  e.range_offset_m(v1.range_offset_m());
+  e.range_gain(v1.range_gain());
+  e.azimuth_offset_rad(v1.azimuth_offset_rad());
+  e.elevation_offset_rad(v1.elevation_offset_rad());
+  e.status(VALID);
+  e.time_offset_s(time_offset_s);
+  e.time_reference("mean");
+  return e;
+}
+
+TEST(CorrectPlotV2, CorrectsTheTimeAsWellAsTheMeasurement) {
+  RadarPlot plot;
+  plot.radar_id(1);
+  plot.sequence_number(9);
+  plot.time_ns(kMay2024Ns);
+  plot.range_m(100'500.0);
+  plot.azimuth_rad(1.0);
+  plot.elevation_rad(0.051);
+  // A clock 0.3 s late: the true time is 0.3 s before the stamp.
+  const auto corrected = correct_plot(plot, valid_estimate_v2(1, 0.3));
+  ASSERT_TRUE(corrected.ok()) << corrected.error();
+  EXPECT_EQ(corrected->time_ns(), kMay2024Ns - 300'000'000);
+  const auto spatial = correct_plot(plot, valid_estimate(1));
+  ASSERT_TRUE(spatial.ok());
+  EXPECT_EQ(spatial->time_ns(), kMay2024Ns);  // radbias/biases has no clock
+  EXPECT_EQ(corrected->range_m(), spatial->range_m());
+  EXPECT_EQ(corrected->azimuth_rad(), spatial->azimuth_rad());
+  EXPECT_EQ(corrected->elevation_rad(), spatial->elevation_rad());
+  EXPECT_EQ(corrected->sequence_number(), 9u);
+  // An early clock, to the nanosecond.
+  EXPECT_EQ(correct_plot(plot, valid_estimate_v2(1, -0.2000000004))->time_ns(),
+            kMay2024Ns + 200'000'000);
+  // The core's correction of the same plot is the same time.
+  const double stamped_s = 45'000.0;
+  RadarBias bias;
+  bias.time_offset_s = 0.3;
+  EXPECT_DOUBLE_EQ(correct_time(stamped_s, bias), stamped_s - 0.3);
+}
+
+TEST(CorrectPlotV2, RefusesWhatV1RefusesAndAnOffsetThatIsNoClockError) {
+  RadarPlot plot;
+  plot.radar_id(1);
+  plot.time_ns(kMay2024Ns);
+  EXPECT_NE(correct_plot(plot, valid_estimate_v2(2, 0.1)).error().find("radar 2"),
+            std::string::npos);
+  v2::BiasEstimate e = valid_estimate_v2(1, 0.1);
+  e.status(CONVERGING);
+  EXPECT_NE(correct_plot(plot, e).error().find("CONVERGING"), std::string::npos);
+  e.status(STALE);
+  EXPECT_FALSE(correct_plot(plot, e).ok());
+  EXPECT_TRUE(correct_plot(plot, e, /*accept_stale=*/true).ok());
+  e.status(VALID);
+  e.time_offset_s(kNaN);
+  EXPECT_NE(correct_plot(plot, e).error().find("time offset"), std::string::npos);
+  e.time_offset_s(2.0 * 86'400.0);
+  EXPECT_NE(correct_plot(plot, e).error().find("not a clock error"), std::string::npos);
+  e.time_offset_s(0.1);
+  e.range_gain(std::numeric_limits<double>::infinity());
+  EXPECT_NE(correct_plot(plot, e).error().find("non-finite"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace radbias::wire

@@ -1,5 +1,6 @@
-// radbias-echo: subscribes to radbias/biases and radbias/status and prints
-// them as they change — what a user starts to see what the service says.
+// radbias-echo: subscribes to radbias/biases (or, with --v2, to
+// radbias/v2/biases, which adds the time offsets) and radbias/status and
+// prints them as they change — what a user starts to see what the service says.
 #include <signal.h>
 
 #include <CLI/CLI.hpp>
@@ -17,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <variant>
 
 #include "../common/bus_options.h"
@@ -27,7 +29,8 @@ namespace {
 
 namespace dds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
-using Sample = std::variant<radbias::BiasEstimate, radbias::EstimatorStatus>;
+using Sample =
+    std::variant<radbias::BiasEstimate, radbias::v2::BiasEstimate, radbias::EstimatorStatus>;
 
 std::atomic<bool> g_interrupted{false};
 void on_signal(int) { g_interrupted = true; }
@@ -36,6 +39,7 @@ struct EchoArgs {
   radbias::bus::BusOptions bus;  // domain, QoS file, participant profile
   bool json = false;
   bool biases_only = false;
+  bool v2 = false;  // radbias/v2/biases instead of radbias/biases
   double exit_after_s = 0.0;
 };
 
@@ -99,10 +103,13 @@ nlohmann::json number_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
-void print_bias(const radbias::BiasEstimate& e, bool json) {
+// Either version of the estimate; the v2 one prints its time offset too.
+template <typename Estimate>
+void print_bias(const Estimate& e, bool json) {
+  constexpr bool kV2 = std::is_same_v<Estimate, radbias::v2::BiasEstimate>;
   if (json) {
     nlohmann::json line = {
-        {"topic", "radbias/biases"},
+        {"topic", kV2 ? "radbias/v2/biases" : "radbias/biases"},
         {"radar_id", e.radar_id()},
         {"status", radbias::wire::status_name(e.status())},
         {"time_ns", e.time_ns()},
@@ -118,17 +125,39 @@ void print_bias(const radbias::BiasEstimate& e, bool json) {
         {"observations_used", e.observations_used()},
         {"observations_pruned", e.observations_pruned()},
     };
+    if constexpr (kV2) {
+      line["time_offset_s"] = number_or_null(e.time_offset_s());
+      line["std_time_offset_s"] = number_or_null(e.std_time_offset_s());
+      line["time_reference"] = e.time_reference().to_string();
+    }
     std::printf("%s\n", line.dump().c_str());
   } else {
+    std::string clock;
+    if constexpr (kV2) {
+      if (e.time_reference().size() > 0) {
+        char text[96];
+        std::snprintf(text, sizeof(text), "  dt %7.1f +- %5.1f ms (%s)", 1e3 * e.time_offset_s(),
+                      1e3 * e.std_time_offset_s(), e.time_reference().c_str());
+        clock = text;
+      }
+    }
     std::printf(
-        "radar %-5u %-12s drb %8.1f +- %6.1f m  drg %7.4f +- %6.4f %%  da %7.3f +- %6.3f mrad  "
+        "radar %-5u %-12s drb %8.1f +- %6.1f m  drg %7.4f +- %6.4f %%  da %7.3f +- %6.3f mrad%s  "
         "Deg %.2e  obs %u  newest %s\n",
         static_cast<unsigned>(e.radar_id()), radbias::wire::status_name(e.status()).c_str(),
         e.range_offset_m(), e.std_range_offset_m(), 100.0 * e.range_gain(),
         100.0 * e.std_range_gain(), 1e3 * e.azimuth_offset_rad(), 1e3 * e.std_azimuth_offset_rad(),
-        e.observability(), e.observations_used(), utc_text(e.time_ns()).c_str());
+        clock.c_str(), e.observability(), e.observations_used(), utc_text(e.time_ns()).c_str());
   }
   std::fflush(stdout);
+}
+
+// Prints an estimate unless it repeats the radar's last one.
+template <typename Estimate>
+void print_if_changed(const Estimate& e, bool json, std::map<std::uint16_t, Estimate>* last) {
+  auto [it, inserted] = last->try_emplace(e.radar_id(), e);
+  if (inserted || !(it->second == e)) print_bias(e, json);
+  it->second = e;
 }
 
 void print_status(const radbias::EstimatorStatus& s, bool json) {
@@ -204,6 +233,7 @@ int run(const EchoArgs& args) {
   options.participant_name = "radbias-echo";
   Inbox inbox;
   HandOver<radbias::BiasEstimate> bias_listener(&inbox);
+  HandOver<radbias::v2::BiasEstimate> bias_v2_listener(&inbox);
   HandOver<radbias::EstimatorStatus> status_listener(&inbox);
   {
     auto bus = radbias::bus::Bus::join(options);
@@ -211,7 +241,8 @@ int run(const EchoArgs& args) {
       std::cerr << "radbias-echo: " << bus.error() << "\n";
       return 1;
     }
-    auto biases = (*bus)->create_reader(radbias::bus::Topic::kBiases, &bias_listener);
+    auto biases = args.v2 ? (*bus)->create_reader(radbias::bus::Topic::kBiasesV2, &bias_v2_listener)
+                          : (*bus)->create_reader(radbias::bus::Topic::kBiases, &bias_listener);
     if (!biases) {
       std::cerr << "radbias-echo: " << biases.error() << "\n";
       return 1;
@@ -223,10 +254,13 @@ int run(const EchoArgs& args) {
         return 1;
       }
     }
-    std::cerr << "radbias-echo: listening on DDS domain " << args.bus.domain_id
-              << " (radbias/biases" << (args.biases_only ? "" : ", radbias/status") << ")\n";
+    std::cerr << "radbias-echo: listening on DDS domain " << args.bus.domain_id << " ("
+              << radbias::bus::topic_name(args.v2 ? radbias::bus::Topic::kBiasesV2
+                                                  : radbias::bus::Topic::kBiases)
+              << (args.biases_only ? "" : ", radbias/status") << ")\n";
 
     std::map<std::uint16_t, radbias::BiasEstimate> last_bias;
+    std::map<std::uint16_t, radbias::v2::BiasEstimate> last_bias_v2;
     std::map<std::string, radbias::EstimatorStatus> last_status;
     const Clock::time_point start = Clock::now();
     while (!g_interrupted) {
@@ -236,9 +270,9 @@ int run(const EchoArgs& args) {
       }
       for (const Sample& sample : inbox.pop_all(std::chrono::milliseconds(100))) {
         if (const auto* bias = std::get_if<radbias::BiasEstimate>(&sample)) {
-          auto [it, inserted] = last_bias.try_emplace(bias->radar_id(), *bias);
-          if (inserted || !(it->second == *bias)) print_bias(*bias, args.json);
-          it->second = *bias;
+          print_if_changed(*bias, args.json, &last_bias);
+        } else if (const auto* bias_v2 = std::get_if<radbias::v2::BiasEstimate>(&sample)) {
+          print_if_changed(*bias_v2, args.json, &last_bias_v2);
         } else {
           const auto& status = std::get<radbias::EstimatorStatus>(sample);
           auto [it, inserted] = last_status.try_emplace(status.estimator_id().to_string(), status);
@@ -259,6 +293,9 @@ int main(int argc, char** argv) {
   radbias::tools::add_bus_options(app, &args.bus);
   app.add_flag("--json", args.json, "one JSON object per line (SI units; null = no information)");
   app.add_flag("--biases-only", args.biases_only, "do not subscribe to radbias/status");
+  app.add_flag("--v2", args.v2,
+               "radbias/v2/biases instead of radbias/biases: the estimates with the radars' time "
+               "offsets");
   app.add_option("--exit-after-s", args.exit_after_s, "exit after this many seconds (0: never)")
       ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);

@@ -145,6 +145,9 @@ struct OnlineEstimate {
   int observations_pruned = 0;
   bool feed_silent = false;                // flush_silent() marked every radar STALE
   std::string message;                     // why there is no solution (empty when there is one)
+  // What the radars' time offsets are against, with estimator.estimate_time:
+  // "mean" (of the solved radars); empty when time offsets are not estimated.
+  std::string time_reference;
   std::vector<RadarEstimateState> radars;  // in the order of radars()
 };
 

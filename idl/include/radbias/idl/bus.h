@@ -2,8 +2,9 @@
 // with the QoS profiles of deploy/radbias-qos.xml and the four topics of
 // interfaces.md section 1. Readers and writers are created from the
 // profiles, so the QoS lives in one place, the XML file. radbias/plot_batches
-// (the plots of radbias/plots, many to a sample) and radbias/adsb (ADS-B
-// reports, keyed by aircraft address) extend the contract's four.
+// (the plots of radbias/plots, many to a sample), radbias/adsb (ADS-B
+// reports, keyed by aircraft address) and radbias/v2/biases (the biases with
+// the radars' time offsets) extend the contract's four.
 #pragma once
 
 #include <algorithm>
@@ -28,14 +29,15 @@
 
 namespace radbias::bus {
 
-enum class Topic { kSites, kPlots, kBiases, kStatus, kPlotBatches, kAdsb };
-inline constexpr int kTopicCount = 6;
+enum class Topic { kSites, kPlots, kBiases, kStatus, kPlotBatches, kAdsb, kBiasesV2 };
+inline constexpr int kTopicCount = 7;
 
 // "radbias/sites", "radbias/plots", "radbias/biases", "radbias/status",
-// "radbias/plot_batches", "radbias/adsb".
+// "radbias/plot_batches", "radbias/adsb", "radbias/v2/biases".
 const char* topic_name(Topic topic);
 // The profile names of deploy/radbias-qos.xml: radbias_<topic>_writer and
-// radbias_<topic>_reader.
+// radbias_<topic>_reader, the topic's name after radbias/ with '/' as '_'
+// (radbias_v2_biases_writer).
 std::string writer_profile(Topic topic);
 std::string reader_profile(Topic topic);
 

@@ -65,8 +65,16 @@ std::string status_name(EstimateStatus status);  // "CONVERGING", ...
 BiasEstimate estimate_to_wire(const RadarEstimateState& radar, const OnlineEstimate& estimate,
                               const MeasurementEpoch& epoch);
 
-// The biases a BiasEstimate carries, SI.
+// The same with the radar's time offset (radbias/v2/biases): time_offset_s
+// and its sigma as estimated and time_reference as the estimate states it;
+// 0, 0 and "" where time offsets are not estimated, and a sigma of +inf
+// where they are but the radar has no solution.
+v2::BiasEstimate estimate_to_wire_v2(const RadarEstimateState& radar,
+                                     const OnlineEstimate& estimate, const MeasurementEpoch& epoch);
+
+// The biases a BiasEstimate carries, SI (the v2 one with time_offset_s).
 RadarBias bias_of(const BiasEstimate& estimate);
+RadarBias bias_of(const v2::BiasEstimate& estimate);
 
 // Applies an estimate to a plot of its radar (interfaces.md section 1):
 //   r = (r_meas - range_offset_m) / (1 + range_gain)
@@ -77,6 +85,12 @@ RadarBias bias_of(const BiasEstimate& estimate);
 // accept_stale. CONVERGING and UNOBSERVABLE ones fail, as do an estimate of
 // another radar and non-finite biases. Every other field is copied.
 Result<RadarPlot> correct_plot(const RadarPlot& plot, const BiasEstimate& estimate,
+                               bool accept_stale = false);
+// The same with a radbias/v2/biases estimate, which also corrects the time:
+//   time_ns = time_ns_meas - round(time_offset_s * 1e9)
+// (a time offset that does not fit int64 nanoseconds fails like a
+// non-finite bias). Its rules for status, radar and finiteness are the above.
+Result<RadarPlot> correct_plot(const RadarPlot& plot, const v2::BiasEstimate& estimate,
                                bool accept_stale = false);
 
 }  // namespace radbias::wire
