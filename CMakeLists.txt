@@ -11,20 +11,29 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(RADBIAS_BUILD_TESTS "Build the GoogleTest suite" ON)
+# Without DDS: core, io, asterix and the radbias command (and their tests);
+# no idl/, service/, DDS tools or DDS tests, and no Fast DDS needed.
+option(RADBIAS_WITH_DDS "Build the DDS types, radbias-service and the DDS tools" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+include(GNUInstallDirs)
+# Find modules of the dependencies without a CMake package of their own
+# (GeographicLib, libpcap); installed beside radbiasConfig.cmake.
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)
-find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/Geocentric.hpp REQUIRED)
+find_package(GeographicLib REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(asterix)
-add_subdirectory(idl)
-add_subdirectory(service)
+if(RADBIAS_WITH_DDS)
+  add_subdirectory(idl)
+  add_subdirectory(service)
+endif()
 add_subdirectory(tools)
 
 if(RADBIAS_BUILD_TESTS)

@@ -1,15 +1,7 @@
 # radbias_asterix: EUROCONTROL ASTERIX CAT048/CAT034/CAT021 in and out (README.md):
 # decoding, encoding, pcap/pcapng and raw files, live UDP multicast, and the
 # conversion to the core's plots and ADS-B reports. No DDS, no logging.
-find_package(PkgConfig QUIET)
-if(PkgConfig_FOUND)
-  pkg_check_modules(PCAP QUIET IMPORTED_TARGET libpcap)
-endif()
-if(TARGET PkgConfig::PCAP)
-  set(RADBIAS_PCAP_LIBRARY PkgConfig::PCAP)
-else()
-  find_library(RADBIAS_PCAP_LIBRARY NAMES pcap REQUIRED)
-endif()
+find_package(PCAP REQUIRED)  # cmake/FindPCAP.cmake
 
 add_library(radbias_asterix
   src/decoder.cpp
@@ -21,5 +13,8 @@ add_library(radbias_asterix
   src/pcap_writer.cpp
   src/udp_receiver.cpp
 )
-target_include_directories(radbias_asterix PUBLIC include)
-target_link_libraries(radbias_asterix PUBLIC radbias_core PRIVATE ${RADBIAS_PCAP_LIBRARY})
+target_include_directories(radbias_asterix PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(radbias_asterix PUBLIC radbias_core PRIVATE PCAP::PCAP)
+set_target_properties(radbias_asterix PROPERTIES EXPORT_NAME asterix)
+add_library(radbias::asterix ALIAS radbias_asterix)

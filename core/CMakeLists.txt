@@ -20,9 +20,12 @@ add_library(radbias_core
   src/adsb.cpp
 )
 find_package(Threads REQUIRED)  # the offline estimator streams observations on two threads
-target_include_directories(radbias_core PUBLIC include ${GEOGRAPHICLIB_INCLUDE_DIR})
-target_link_libraries(radbias_core PUBLIC Eigen3::Eigen ${GEOGRAPHICLIB_LIBRARY}
+target_include_directories(radbias_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(radbias_core PUBLIC Eigen3::Eigen GeographicLib::GeographicLib
                       PRIVATE Threads::Threads)
+set_target_properties(radbias_core PROPERTIES EXPORT_NAME core)
+add_library(radbias::core ALIAS radbias_core)
 
 # radbias_io: readers and writers of the project's files; the math never includes it.
 add_library(radbias_io
@@ -34,5 +37,8 @@ add_library(radbias_io
   io/src/estimate_json.cpp
   io/src/snapshot.cpp
 )
-target_include_directories(radbias_io PUBLIC io/include)
+target_include_directories(radbias_io PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(radbias_io PUBLIC radbias_core yaml-cpp nlohmann_json::nlohmann_json)
+set_target_properties(radbias_io PROPERTIES EXPORT_NAME io)
+add_library(radbias::io ALIAS radbias_io)

@@ -25,16 +25,23 @@ add_custom_command(
 # The generated code is not ours to fix: its warnings are silenced for this
 # target only, and its headers are SYSTEM headers for everyone who includes them.
 add_library(radbias_idl_types STATIC ${radbias_idl_gen_sources} ${radbias_idl_gen_headers})
-target_include_directories(radbias_idl_types SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(radbias_idl_types SYSTEM PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(radbias_idl_types PUBLIC fastrtps fastcdr)
 target_compile_options(radbias_idl_types PRIVATE -w)
+set_target_properties(radbias_idl_types PROPERTIES EXPORT_NAME idl_types)
+add_library(radbias::idl_types ALIAS radbias_idl_types)
 
 # Conversions between the wire and the core, the measurement epoch, the plot
 # correction for subscribers, and the DDS entities every program shares.
 add_library(radbias_idl
   src/wire.cpp
   src/bus.cpp)
-target_include_directories(radbias_idl PUBLIC include)
+target_include_directories(radbias_idl PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(radbias_idl PUBLIC radbias_core radbias_idl_types)
+set_target_properties(radbias_idl PROPERTIES EXPORT_NAME idl)
+add_library(radbias::idl ALIAS radbias_idl)
+
 target_compile_definitions(radbias_idl PUBLIC
   RADBIAS_DEFAULT_QOS_FILE="${PROJECT_SOURCE_DIR}/deploy/radbias-qos.xml")

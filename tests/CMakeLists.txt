@@ -32,5 +32,7 @@ target_link_libraries(decode_adsb_cli_test PRIVATE radbias_asterix)
 # simulate_adsb_cli_test reads the capture back with it.
 target_link_libraries(simulate_adsb_cli_test PRIVATE radbias_asterix)
 add_subdirectory(bench)
-add_subdirectory(service)
+if(RADBIAS_WITH_DDS)
+  add_subdirectory(service)
+endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_tests.cmake)
