@@ -43,5 +43,10 @@ target_link_libraries(radbias_idl PUBLIC radbias_core radbias_idl_types)
 set_target_properties(radbias_idl PROPERTIES EXPORT_NAME idl)
 add_library(radbias::idl ALIAS radbias_idl)
 
-target_compile_definitions(radbias_idl PUBLIC
-  RADBIAS_DEFAULT_QOS_FILE="${PROJECT_SOURCE_DIR}/deploy/radbias-qos.xml")
+# No path is compiled in: a program finds its QoS profiles in the nearest
+# share/radbias above its executable (bus.h, qos_file_of). Installed, that is
+# <prefix>/share/radbias; in this build tree it is <build>/share/radbias,
+# where this link to the source tree's file is made.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/radbias)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/deploy/radbias-qos.xml
+  ${PROJECT_BINARY_DIR}/share/radbias/radbias-qos.xml COPY_ON_ERROR SYMBOLIC)

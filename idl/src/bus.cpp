@@ -139,12 +139,28 @@ std::string reader_profile(Topic topic) {
   return std::string("radbias_") + kTopicStems[static_cast<int>(topic)] + "_reader";
 }
 
+std::filesystem::path executable_directory() {
+  std::error_code error;
+  const std::filesystem::path executable = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error) return {};
+  return executable.parent_path();
+}
+
 std::string qos_file_of(const BusOptions& options) {
   if (!options.qos_file.empty()) return options.qos_file;
   if (const char* env = std::getenv("RADBIAS_QOS_FILE"); env != nullptr && *env != '\0') {
     return env;
   }
-  return RADBIAS_DEFAULT_QOS_FILE;
+  const std::filesystem::path relative =
+      std::filesystem::path("share") / "radbias" / "radbias-qos.xml";
+  const std::filesystem::path directory = executable_directory();
+  if (directory.empty()) return relative.string();
+  std::error_code error;
+  for (std::filesystem::path d = directory;; d = d.parent_path()) {
+    if (std::filesystem::is_regular_file(d / relative, error)) return (d / relative).string();
+    if (d == d.parent_path()) break;
+  }
+  return (directory.parent_path() / relative).string();
 }
 
 Result<std::unique_ptr<Bus>> Bus::join(const BusOptions& options) {

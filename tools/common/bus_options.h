@@ -17,8 +17,10 @@ inline void add_bus_options(CLI::App& app, bus::BusOptions* options, bool with_p
   app.add_option("--domain", options->domain_id, "DDS domain id")
       ->check(CLI::Range(0, 232))
       ->capture_default_str();
-  app.add_option("--qos", options->qos_file,
-                 "Fast DDS profiles (default: $RADBIAS_QOS_FILE, else deploy/radbias-qos.xml)");
+  app.add_option(
+      "--qos", options->qos_file,
+      "Fast DDS profiles (default: $RADBIAS_QOS_FILE, else share/radbias/radbias-qos.xml "
+      "above the program)");
   if (with_profile) {
     app.add_option("--participant-profile", options->participant_profile,
                    "radbias_participant or radbias_participant_loopback")

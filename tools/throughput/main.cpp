@@ -47,11 +47,25 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
+// The radbias-service it starts unless told: the one beside it (installed,
+// both in bin/), else the build tree's (<build>/service/ from
+// <build>/tools/throughput/). No path is compiled in.
+std::string default_service_path() {
+  const fs::path directory = radbias::bus::executable_directory();
+  const fs::path beside = directory / "radbias-service";
+  const fs::path build_tree = directory / ".." / ".." / "service" / "radbias-service";
+  std::error_code error;
+  if (!fs::exists(beside, error) && fs::exists(build_tree, error)) {
+    return build_tree.lexically_normal().string();
+  }
+  return beside.string();
+}
+
 std::atomic<bool> g_interrupted{false};
 void on_signal(int) { g_interrupted = true; }
 
 struct Args {
-  std::string service_path = RADBIAS_DEFAULT_SERVICE;
+  std::string service_path = default_service_path();
   int domain_id = 77;
   std::string qos_file;
   // DDS Security: make-credentials.sh's output with a --bench identity; the
@@ -838,13 +852,16 @@ int main(int argc, char** argv) {
       "with the plots of N simulated radars at rising rates and reports the sustained plots/s, "
       "latency, CPU and memory"};
   Args args;
-  app.add_option("--service", args.service_path, "the radbias-service binary")
-      ->capture_default_str();
+  app.add_option("--service", args.service_path,
+                 "the radbias-service binary (default: the one beside this program, else the "
+                 "build tree's service/radbias-service)");
   app.add_option("--domain", args.domain_id, "DDS domain id")
       ->check(CLI::Range(0, 232))
       ->capture_default_str();
-  app.add_option("--qos", args.qos_file,
-                 "Fast DDS profiles (default: $RADBIAS_QOS_FILE, else deploy/radbias-qos.xml)");
+  app.add_option(
+      "--qos", args.qos_file,
+      "Fast DDS profiles (default: $RADBIAS_QOS_FILE, else share/radbias/radbias-qos.xml "
+      "above the program)");
   app.add_option("--security-dir", args.security_dir,
                  "DDS Security: make-credentials.sh's output (with --bench NAME)");
   app.add_option("--identity", args.bench_identity,

@@ -17,6 +17,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -65,8 +66,12 @@ Result<bool> check_security_files(const SecurityFiles& files);
 
 struct BusOptions {
   int domain_id = 0;  // 0..232 (Fast DDS's port mapping)
-  // The profiles file. Empty: $RADBIAS_QOS_FILE if set, else the
-  // deploy/radbias-qos.xml of the source tree this program was built from.
+  // The profiles file. Empty: $RADBIAS_QOS_FILE if set, else the nearest
+  // share/radbias/radbias-qos.xml at or above the running executable's
+  // directory: <prefix>/share/radbias for an installed program, and
+  // <build>/share/radbias (a link the build makes to the source tree's
+  // deploy/radbias-qos.xml) for a program of a build tree. No path is
+  // compiled in.
   std::string qos_file;
   // radbias_participant: the default transports (shared memory on one host,
   // UDPv4 between hosts). radbias_participant_loopback: UDPv4 on 127.0.0.1
@@ -76,8 +81,14 @@ struct BusOptions {
   SecurityFiles security;        // none set: unsecured
 };
 
-// The profiles file BusOptions would load.
+// The profiles file BusOptions would load. When none is found above the
+// executable: <executable's directory>/../share/radbias/radbias-qos.xml,
+// where an installed program expects it (the error then names it).
 std::string qos_file_of(const BusOptions& options);
+
+// The directory of the running executable (/proc/self/exe); empty when it
+// cannot be read.
+std::filesystem::path executable_directory();
 
 class Bus {
  public:
