@@ -36,6 +36,8 @@ if(RADBIAS_WITH_DDS)
 endif()
 add_subdirectory(tools)
 
+include(cmake/install.cmake)
+
 if(RADBIAS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

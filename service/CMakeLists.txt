@@ -12,10 +12,4 @@ target_link_libraries(radbias_service_lib PUBLIC radbias_idl radbias_io spdlog::
 
 add_executable(radbias-service src/main.cpp)
 target_link_libraries(radbias-service PRIVATE radbias_service_lib CLI11::CLI11)
-
-install(TARGETS radbias-service RUNTIME DESTINATION bin)
-install(FILES
-  ${PROJECT_SOURCE_DIR}/deploy/radbias-qos.xml
-  ${PROJECT_SOURCE_DIR}/deploy/radbias-service.yaml
-  ${PROJECT_SOURCE_DIR}/deploy/radbias-service.service
-  DESTINATION share/radbias)
+# Installed by cmake/install.cmake.

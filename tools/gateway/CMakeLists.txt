@@ -2,4 +2,3 @@ find_package(Threads REQUIRED)
 add_executable(radbias-gateway main.cpp)
 target_link_libraries(radbias-gateway PRIVATE radbias_idl radbias_io radbias_asterix yaml-cpp
                                               CLI11::CLI11 Threads::Threads)
-install(TARGETS radbias-gateway RUNTIME DESTINATION bin)

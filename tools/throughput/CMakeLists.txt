@@ -5,4 +5,3 @@ target_link_libraries(radbias-throughput PRIVATE radbias_idl nlohmann_json::nloh
 # The service it starts by default is found beside it (main.cpp): no path is
 # compiled in; it must be built first for the build tree's layout.
 add_dependencies(radbias-throughput radbias-service)
-install(TARGETS radbias-throughput RUNTIME DESTINATION bin)
