@@ -37,6 +37,7 @@ endif()
 add_subdirectory(tools)
 
 include(cmake/install.cmake)
+include(cmake/packaging.cmake)
 
 if(RADBIAS_BUILD_TESTS)
   enable_testing()

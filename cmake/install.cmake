@@ -47,10 +47,11 @@ if(RADBIAS_WITH_DDS)
   # from the Debian package, /usr/local/lib/systemd/system by default), and
   # the configuration they name in SYSCONFDIR/radbias. SYSCONFDIR is decided
   # at install time, GNUInstallDirs' way: /etc for the prefix /usr (the
-  # package), PREFIX/etc for any other.
-  install(FILES deploy/radbias-service.service deploy/radbias-gateway.service
-    DESTINATION lib/systemd/system)
+  # package), PREFIX/etc for any other. The units of deploy/ name the
+  # package's paths (/usr/bin, /etc/radbias); installed, they name the
+  # install's.
   install(CODE "
+    set(radbias_bindir \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}\")
     if(CMAKE_INSTALL_PREFIX STREQUAL \"/usr\")
       set(radbias_sysconfdir /etc)
     else()
@@ -61,6 +62,16 @@ if(RADBIAS_WITH_DDS)
       \"${PROJECT_SOURCE_DIR}/deploy/radbias-gateway.yaml\"
       \"${PROJECT_SOURCE_DIR}/deploy/radbias-qos.xml\"
       DESTINATION \"\${radbias_sysconfdir}/radbias\")
+    foreach(unit radbias-service.service radbias-gateway.service)
+      file(READ \"${PROJECT_SOURCE_DIR}/deploy/\${unit}\" text)
+      string(REPLACE \"/usr/bin/\" \"\${radbias_bindir}/\" text \"\${text}\")
+      string(REPLACE \"/etc/radbias\" \"\${radbias_sysconfdir}/radbias\" text \"\${text}\")
+      file(WRITE \"${PROJECT_BINARY_DIR}/systemd/\${unit}\" \"\${text}\")
+    endforeach()
+    file(INSTALL
+      \"${PROJECT_BINARY_DIR}/systemd/radbias-service.service\"
+      \"${PROJECT_BINARY_DIR}/systemd/radbias-gateway.service\"
+      DESTINATION \"\${CMAKE_INSTALL_PREFIX}/lib/systemd/system\")
   ")
 endif()
 

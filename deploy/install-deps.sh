@@ -14,8 +14,9 @@ packages=(
   # libpcap reads ASTERIX recordings (pcap, pcapng); tshark's ASTERIX dissector
   # is the independent oracle of the decoder's tests.
   libpcap-dev tshark
-  # help2man makes the installed programs' manual pages.
-  help2man
+  # lintian checks the Debian package (ctest Package.deb); help2man makes
+  # the installed programs' manual pages.
+  lintian help2man
 )
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
