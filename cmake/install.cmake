@@ -37,6 +37,8 @@ set(radbias_datadir ${CMAKE_INSTALL_DATADIR}/radbias)
 install(FILES deploy/radbias-qos.xml deploy/radbias-service.yaml deploy/radbias-gateway.yaml
   deploy/radbias-service.service deploy/radbias-gateway.service
   DESTINATION ${radbias_datadir})
+install(FILES deploy/standby/README.md deploy/standby/primary.yaml deploy/standby/standby.yaml
+  DESTINATION ${radbias_datadir}/standby)
 install(PROGRAMS deploy/security/make-credentials.sh DESTINATION ${radbias_datadir}/security)
 install(FILES deploy/security/README.md deploy/security/governance.xml.in
   deploy/security/permissions.xml.in DESTINATION ${radbias_datadir}/security)

@@ -141,6 +141,14 @@ std::string reader_profile(Topic topic) {
   return std::string("radbias_") + kTopicStems[static_cast<int>(topic)] + "_reader";
 }
 
+std::string exclusive_writer_profile(Topic topic) {
+  return std::string("radbias_") + kTopicStems[static_cast<int>(topic)] + "_exclusive_writer";
+}
+
+std::string exclusive_reader_profile(Topic topic) {
+  return std::string("radbias_") + kTopicStems[static_cast<int>(topic)] + "_exclusive_reader";
+}
+
 std::filesystem::path executable_directory() {
   std::error_code error;
   const std::filesystem::path executable = std::filesystem::read_symlink("/proc/self/exe", error);
@@ -282,6 +290,47 @@ Result<dds::DataReader*> Bus::create_reader(Topic which, dds::DataReaderListener
   if (reader == nullptr && secured() &&
       subscriber_->get_datareader_qos_from_profile(profile, profile_qos) ==
           ReturnCode_t::RETCODE_OK) {
+    return Result<dds::DataReader*>::failure(refused("subscribe", which));
+  }
+  if (reader == nullptr) {
+    return Result<dds::DataReader*>::failure("cannot create a reader of " +
+                                             std::string(topic_name(which)) + " with profile '" +
+                                             profile + "' (is it in the QoS file?)");
+  }
+  return reader;
+}
+
+Result<dds::DataWriter*> Bus::create_exclusive_writer(Topic which, std::uint32_t strength) {
+  const std::string profile = exclusive_writer_profile(which);
+  dds::DataWriterQos qos;
+  if (publisher_->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    return Result<dds::DataWriter*>::failure("no writer profile '" + profile +
+                                             "' in the QoS file (a hot standby needs it)");
+  }
+  if (qos.ownership().kind != dds::EXCLUSIVE_OWNERSHIP_QOS) {
+    return Result<dds::DataWriter*>::failure("the writer profile '" + profile +
+                                             "' does not set EXCLUSIVE ownership");
+  }
+  qos.ownership_strength().value = strength;
+  dds::DataWriter* writer = publisher_->create_datawriter(topic(which), qos);
+  if (writer == nullptr && secured()) {
+    return Result<dds::DataWriter*>::failure(refused("publish", which));
+  }
+  if (writer == nullptr) {
+    return Result<dds::DataWriter*>::failure("cannot create an exclusive writer of " +
+                                             std::string(topic_name(which)) + " with profile '" +
+                                             profile + "'");
+  }
+  return writer;
+}
+
+Result<dds::DataReader*> Bus::create_exclusive_reader(Topic which,
+                                                      dds::DataReaderListener* listener,
+                                                      const dds::StatusMask& mask) {
+  const std::string profile = exclusive_reader_profile(which);
+  dds::DataReader* reader =
+      subscriber_->create_datareader_with_profile(topic(which), profile, listener, mask);
+  if (reader == nullptr && secured()) {
     return Result<dds::DataReader*>::failure(refused("subscribe", which));
   }
   if (reader == nullptr) {

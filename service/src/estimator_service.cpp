@@ -93,13 +93,20 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
   if (!joined) return Failure::failure(joined.error());
   service->bus_ = std::move(joined.value());
 
-  auto bias_writer = service->bus_->create_writer(bus::Topic::kBiases);
+  // The bias topics: shared ownership, or exclusive at the configured
+  // strength for a hot standby.
+  const std::optional<std::uint32_t> strength = config.ownership_strength;
+  auto bias_writer = strength
+                         ? service->bus_->create_exclusive_writer(bus::Topic::kBiases, *strength)
+                         : service->bus_->create_writer(bus::Topic::kBiases);
   if (!bias_writer) return Failure::failure(bias_writer.error());
   service->bias_writer_ = *bias_writer;
   // radbias/v2/biases: the same estimates with the time offsets. Credentials
   // made before the topic existed do not grant it; the service then runs on
   // without it (today's topics are complete) and says so.
-  auto bias_v2_writer = service->bus_->create_writer(bus::Topic::kBiasesV2);
+  auto bias_v2_writer =
+      strength ? service->bus_->create_exclusive_writer(bus::Topic::kBiasesV2, *strength)
+               : service->bus_->create_writer(bus::Topic::kBiasesV2);
   if (bias_v2_writer) {
     service->bias_v2_writer_ = *bias_v2_writer;
   } else if (service->bus_->secured()) {
@@ -109,6 +116,20 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
         bias_v2_writer.error());
   } else {
     return Failure::failure(bias_v2_writer.error());
+  }
+  if (strength) {
+    // Liveliness is MANUAL_BY_TOPIC (deploy/radbias-qos.xml): a thread of
+    // its own asserts it four times a lease, so that a long solve on the
+    // service thread does not hand the corrections to the standby, while a
+    // dead process or a lost network does within the lease. A reader takes
+    // the standby's samples once the primary is dead to it and the standby
+    // writes again: the estimates are written again twice a lease.
+    dds::DataWriterQos qos;
+    (*bias_writer)->get_qos(qos);
+    double lease_s = static_cast<double>(qos.liveliness().lease_duration.to_ns()) * 1e-9;
+    if (!std::isfinite(lease_s) || lease_s <= 0.0 || lease_s > 3600.0) lease_s = 1.0;
+    service->republish_period_s_ = 0.5 * lease_s;
+    service->liveliness_period_s_ = 0.25 * lease_s;
   }
   auto status_writer = service->bus_->create_writer(bus::Topic::kStatus);
   if (!status_writer) return Failure::failure(status_writer.error());
@@ -136,12 +157,21 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
       "from radbias/sites {}",
       config.estimator_id, config.domain_id, config.participant_profile, bus::qos_file_of(options),
       config.radars.size(), config.learn_sites ? "on" : "off");
+  if (strength) {
+    service->log_->info(
+        "hot standby: radbias/biases and radbias/v2/biases with EXCLUSIVE ownership, strength "
+        "{}; their subscribers need the exclusive reader profiles (service/README.md)",
+        *strength);
+  }
   if (config.security.enabled()) {
     service->log_->info("DDS Security on: certificate {}, permissions {}, governance {}",
                         config.security.identity_certificate, config.security.permissions,
                         config.security.governance);
   }
   service->thread_ = std::thread([raw = service.get()] { raw->run(); });
+  if (service->liveliness_period_s_ > 0.0) {
+    service->liveliness_thread_ = std::thread([raw = service.get()] { raw->assert_liveliness(); });
+  }
   if (!config.snapshot_file.empty()) {
     service->snapshot_thread_ = std::thread([raw = service.get()] { raw->write_snapshots(); });
   }
@@ -168,11 +198,26 @@ void EstimatorService::stop() {
   queue_.close();
   if (thread_.joinable()) thread_.join();  // its last act is the shutdown snapshot
   {
+    const std::lock_guard<std::mutex> lock(liveliness_mutex_);
+    liveliness_done_ = true;
+  }
+  liveliness_stop_.notify_all();
+  if (liveliness_thread_.joinable()) liveliness_thread_.join();
+  {
     const std::lock_guard<std::mutex> lock(snapshot_mutex_);
     snapshots_done_ = true;
   }
   snapshot_ready_.notify_all();
   if (snapshot_thread_.joinable()) snapshot_thread_.join();
+}
+
+void EstimatorService::assert_liveliness() {
+  const auto period = std::chrono::duration<double>(liveliness_period_s_);
+  std::unique_lock<std::mutex> lock(liveliness_mutex_);
+  while (!liveliness_stop_.wait_for(lock, period, [this] { return liveliness_done_; })) {
+    bias_writer_->assert_liveliness();
+    if (bias_v2_writer_ != nullptr) bias_v2_writer_->assert_liveliness();
+  }
 }
 
 void EstimatorService::run() {
@@ -232,7 +277,14 @@ void EstimatorService::run() {
       estimator_.flush_silent();
     }
     const bool changed = estimator_.estimate().sequence != published_sequence_;
-    if (changed) publish_estimate();
+    if (changed) {
+      publish_estimate();
+      last_estimate_write_wall_ = now;
+    } else if (republish_period_s_ > 0.0 &&
+               seconds_between(last_estimate_write_wall_, now) >= republish_period_s_) {
+      write_estimates();  // a hot standby's: see start()
+      last_estimate_write_wall_ = now;
+    }
     if (changed || seconds_between(last_status_wall_, now) >= config_.status_period_s) {
       publish_status();
       last_status_wall_ = now;
@@ -332,6 +384,12 @@ void EstimatorService::publish_estimate() {
     published_solves_ = estimate.solves;
     last_estimate_wall_ns_ = wall_now_ns();
   }
+  write_estimates();
+  log_estimate();
+}
+
+void EstimatorService::write_estimates() {
+  const OnlineEstimate& estimate = estimator_.estimate();
   const wire::MeasurementEpoch epoch = epoch_.value_or(wire::MeasurementEpoch());
   for (const RadarEstimateState& radar : estimate.radars) {
     BiasEstimate sample = wire::estimate_to_wire(radar, estimate, epoch);
@@ -344,7 +402,6 @@ void EstimatorService::publish_estimate() {
       log_->warn("radar {}: could not write its v2::BiasEstimate", radar.radar_id);
     }
   }
-  log_estimate();
 }
 
 void EstimatorService::log_estimate() {

@@ -107,7 +107,8 @@ class EstimatorService {
   void check_radar_silence(std::chrono::steady_clock::time_point now);
   void handle_site(const RadarSite& site);
   void handle_plot(const RadarPlot& plot);
-  void publish_estimate();
+  void publish_estimate();  // writes the estimates and logs them
+  void write_estimates();   // every radar's estimate on the bias topics
   void publish_status();
   void log_estimate();
 
@@ -140,6 +141,10 @@ class EstimatorService {
   std::int64_t last_estimate_wall_ns_ = 0;
   std::chrono::steady_clock::time_point last_plot_wall_;
   std::chrono::steady_clock::time_point last_status_wall_;
+  // With ownership_strength: the estimates are written again this often
+  // (wall clock) while unchanged; 0 otherwise.
+  double republish_period_s_ = 0.0;
+  std::chrono::steady_clock::time_point last_estimate_write_wall_;
 
   std::atomic<bool> stopping_{false};
   std::thread thread_;
@@ -162,6 +167,14 @@ class EstimatorService {
   // The last write failure logged (the snapshot thread's own; empty: none).
   std::string failed_snapshot_;
   std::thread snapshot_thread_;
+  // With ownership_strength: the thread that asserts the bias writers'
+  // liveliness every liveliness_period_s_ (0: none).
+  void assert_liveliness();
+  double liveliness_period_s_ = 0.0;
+  std::mutex liveliness_mutex_;
+  std::condition_variable liveliness_stop_;
+  bool liveliness_done_ = false;
+  std::thread liveliness_thread_;
 };
 
 }  // namespace radbias::service

@@ -37,7 +37,7 @@ class ConfigParser {
         root,
         {"estimator_id", "domain_id", "qos_file", "participant_profile", "log_level", "sites",
          "estimator", "feed_silence_s", "status_period_s", "max_queued_samples", "security",
-         "radar_silence_s", "persistence", "max_future_s", "log_interval_s"},
+         "radar_silence_s", "persistence", "max_future_s", "log_interval_s", "ownership_strength"},
         "");
     ServiceConfig config;
     if (root["estimator_id"]) {
@@ -87,6 +87,12 @@ class ConfigParser {
     }
     if (root["log_interval_s"]) {
       config.log_interval_s = non_negative(root["log_interval_s"], "log_interval_s");
+    }
+    if (root["ownership_strength"]) {
+      // DDS's strength is a 32-bit integer; non-negative keeps it one on
+      // every vendor (the specification's long, Fast DDS's unsigned).
+      config.ownership_strength = static_cast<std::uint32_t>(
+          integer(root["ownership_strength"], "ownership_strength", 0, 2'147'483'647));
     }
     if (const Result<bool> checked = check_options(config.estimator); !checked) {
       fail(root["estimator"], "estimator: " + checked.error());

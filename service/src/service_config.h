@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,6 +59,11 @@ struct ServiceConfig {
   // Wall-clock seconds between two warnings of the same radar and reason; the
   // line counts those suppressed in between. 0: every one is logged.
   double log_interval_s = 10.0;
+  // Hot standby (service/README.md): the bias topics with EXCLUSIVE
+  // ownership at this strength, so that subscribers that ask for exclusive
+  // ownership take the strongest live service's corrections only. Absent:
+  // today's shared ownership, which every existing subscriber matches.
+  std::optional<std::uint32_t> ownership_strength;
 };
 
 // Reads and checks a configuration. Relative paths in it (qos_file,

@@ -133,6 +133,24 @@ TEST_F(ServiceConfigTest, AnEmptyMappingIsAllDefaults) {
   EXPECT_EQ(config->estimator.estimator.method, EstimationMethod::kMl);
 }
 
+TEST_F(ServiceConfigTest, OwnershipStrengthTurnsOnTheHotStandbyAndIsAbsentByDefault) {
+  const auto plain = read_service_config(write("plain.yaml", "{}\n"));
+  ASSERT_TRUE(plain.ok()) << plain.error();
+  EXPECT_FALSE(plain->ownership_strength.has_value());
+  const auto primary = read_service_config(write("p.yaml", "ownership_strength: 20\n"));
+  ASSERT_TRUE(primary.ok()) << primary.error();
+  EXPECT_EQ(primary->ownership_strength, 20u);
+  for (const char* bad : {"-1", "2147483648", "high", "1.5"}) {
+    const auto refused =
+        read_service_config(write("bad.yaml", std::string("\nownership_strength: ") + bad + "\n"));
+    ASSERT_FALSE(refused.ok()) << bad;
+    EXPECT_NE(refused.error().find("bad.yaml:2: ownership_strength must be an integer in "
+                                   "0..2147483647"),
+              std::string::npos)
+        << refused.error();
+  }
+}
+
 TEST_F(ServiceConfigTest, TimeOffsetsAreMlsAndOffByDefault) {
   const auto plain = read_service_config(write("plain.yaml", "{}\n"));
   ASSERT_TRUE(plain.ok()) << plain.error();

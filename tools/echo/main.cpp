@@ -39,7 +39,8 @@ struct EchoArgs {
   radbias::bus::BusOptions bus;  // domain, QoS file, participant profile
   bool json = false;
   bool biases_only = false;
-  bool v2 = false;  // radbias/v2/biases instead of radbias/biases
+  bool v2 = false;         // radbias/v2/biases instead of radbias/biases
+  bool exclusive = false;  // the exclusive reader profile: a hot-standby pair's estimates
   double exit_after_s = 0.0;
 };
 
@@ -241,8 +242,12 @@ int run(const EchoArgs& args) {
       std::cerr << "radbias-echo: " << bus.error() << "\n";
       return 1;
     }
-    auto biases = args.v2 ? (*bus)->create_reader(radbias::bus::Topic::kBiasesV2, &bias_v2_listener)
-                          : (*bus)->create_reader(radbias::bus::Topic::kBiases, &bias_listener);
+    const radbias::bus::Topic topic =
+        args.v2 ? radbias::bus::Topic::kBiasesV2 : radbias::bus::Topic::kBiases;
+    dds::DataReaderListener* listener =
+        args.v2 ? static_cast<dds::DataReaderListener*>(&bias_v2_listener) : &bias_listener;
+    auto biases = args.exclusive ? (*bus)->create_exclusive_reader(topic, listener)
+                                 : (*bus)->create_reader(topic, listener);
     if (!biases) {
       std::cerr << "radbias-echo: " << biases.error() << "\n";
       return 1;
@@ -296,6 +301,9 @@ int main(int argc, char** argv) {
   app.add_flag("--v2", args.v2,
                "radbias/v2/biases instead of radbias/biases: the estimates with the radars' time "
                "offsets");
+  app.add_flag("--exclusive", args.exclusive,
+               "read the biases with EXCLUSIVE ownership: the estimates of a hot-standby pair "
+               "(services with ownership_strength), which a shared reader does not match");
   app.add_option("--exit-after-s", args.exit_after_s, "exit after this many seconds (0: never)")
       ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);

@@ -41,6 +41,11 @@ const char* topic_name(Topic topic);
 // (radbias_v2_biases_writer).
 std::string writer_profile(Topic topic);
 std::string reader_profile(Topic topic);
+// The profiles of a hot standby's topics, EXCLUSIVE ownership:
+// radbias_<topic>_exclusive_writer and radbias_<topic>_exclusive_reader
+// (radbias/biases and radbias/v2/biases have them).
+std::string exclusive_writer_profile(Topic topic);
+std::string exclusive_reader_profile(Topic topic);
 
 // The files of DDS Security (builtin PKI-DH authentication, Access-Permissions
 // access control, AES-GCM-GMAC crypto; deploy/security/README.md). All six or
@@ -107,6 +112,15 @@ class Bus {
       Topic topic, eprosima::fastdds::dds::DataWriterListener* listener = nullptr,
       const eprosima::fastdds::dds::StatusMask& mask = eprosima::fastdds::dds::StatusMask::none());
   Result<eprosima::fastdds::dds::DataReader*> create_reader(
+      Topic topic, eprosima::fastdds::dds::DataReaderListener* listener = nullptr,
+      const eprosima::fastdds::dds::StatusMask& mask =
+          eprosima::fastdds::dds::StatusMask::data_available());
+  // A writer with the topic's exclusive profile at ownership `strength`: of
+  // the live writers of an instance, its readers take the strongest's samples
+  // only. And a reader that follows the strongest live writer.
+  Result<eprosima::fastdds::dds::DataWriter*> create_exclusive_writer(Topic topic,
+                                                                      std::uint32_t strength);
+  Result<eprosima::fastdds::dds::DataReader*> create_exclusive_reader(
       Topic topic, eprosima::fastdds::dds::DataReaderListener* listener = nullptr,
       const eprosima::fastdds::dds::StatusMask& mask =
           eprosima::fastdds::dds::StatusMask::data_available());
