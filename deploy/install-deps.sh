@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libgeographiclib-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libspdlog-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libspdlog-dev libgtest-dev libgmock-dev libbenchmark-dev libcpp-httplib-dev
   python3-matplotlib python3-numpy python3-yaml
   libfastrtps-dev fastddsgen fastdds-tools default-jre-headless
   # clang with its sanitizer and libFuzzer runtimes builds tests/fuzz.

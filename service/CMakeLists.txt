@@ -2,13 +2,17 @@
 # core's OnlineEstimator (architecture.md).
 find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
+# /metrics and /healthz: Debian's cpp-httplib (libcpp-httplib-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 
 add_library(radbias_service_lib
   src/service_config.cpp
-  src/estimator_service.cpp)
+  src/estimator_service.cpp
+  src/metrics.cpp)
 target_include_directories(radbias_service_lib PUBLIC src)
 target_link_libraries(radbias_service_lib PUBLIC radbias_idl radbias_io spdlog::spdlog
-                                                 Threads::Threads)
+                                                 Threads::Threads PRIVATE PkgConfig::HTTPLIB)
 
 add_executable(radbias-service src/main.cpp)
 target_link_libraries(radbias-service PRIVATE radbias_service_lib CLI11::CLI11)

@@ -168,6 +168,15 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
                         config.security.identity_certificate, config.security.permissions,
                         config.security.governance);
   }
+  if (config.http_port) {
+    // The loop beats at least every 100 ms (kIdleWait); a loop silent for
+    // 10 s is stuck.
+    auto endpoint = MetricsEndpoint::start(*config.http_port, /*stall_s=*/10.0);
+    if (!endpoint) return Failure::failure(endpoint.error());
+    service->metrics_ = std::move(endpoint.value());
+    service->log_->info("metrics on http://0.0.0.0:{}/metrics, liveness on /healthz",
+                        *config.http_port);
+  }
   service->thread_ = std::thread([raw = service.get()] { raw->run(); });
   if (service->liveliness_period_s_ > 0.0) {
     service->liveliness_thread_ = std::thread([raw = service.get()] { raw->assert_liveliness(); });
@@ -227,6 +236,9 @@ void EstimatorService::run() {
   publish_estimate();
   while (!stopping_) {
     const std::vector<Sample> batch = queue_.pop_all(kIdleWait);
+    if (metrics_) metrics_->beat();
+    const Clock::time_point batch_start = Clock::now();
+    const int solves_before = estimator_.estimate().solves;
     bool plots_arrived = false;
     const Clock::time_point arrived = Clock::now();
     for (const Sample& sample : batch) {
@@ -275,6 +287,9 @@ void EstimatorService::run() {
             config_.feed_silence_s);
       }
       estimator_.flush_silent();
+    }
+    if (estimator_.estimate().solves != solves_before) {
+      last_solve_s_ = seconds_between(batch_start, Clock::now());
     }
     const bool changed = estimator_.estimate().sequence != published_sequence_;
     if (changed) {
@@ -485,6 +500,15 @@ void EstimatorService::publish_status() {
   status.message(estimate.message.substr(0, 256));
   status.sites_rejected(sites_rejected_);
   if (!status_writer_->write(&status)) log_->warn("could not write EstimatorStatus");
+  if (metrics_) {
+    MetricsExtras extras;
+    extras.queue_depth = queue_.depth();
+    extras.last_solve_s = last_solve_s_;
+    if (last_snapshot_taken_) {
+      extras.snapshot_age_s = seconds_between(*last_snapshot_taken_, Clock::now());
+    }
+    metrics_->publish(render_metrics(status, estimate, extras));
+  }
 }
 
 // ---- Restart without loss; gateway faults ----------------------------------
@@ -532,6 +556,7 @@ void EstimatorService::restore_snapshot() {
 }
 
 void EstimatorService::take_snapshot() {
+  last_snapshot_taken_ = Clock::now();
   const auto mark = std::make_tuple(estimator_.counters().plots_received,
                                     estimator_.estimate().sequence, estimator_.radars().size());
   if (snapshot_mark_ == mark) return;  // the file holds this state already

@@ -24,6 +24,7 @@
 #include "radbias/io/snapshot.h"
 #include "radbias/online_estimator.h"
 #include "radbias/result.h"
+#include "metrics.h"
 #include "sample_queue.h"
 #include "service_config.h"
 
@@ -175,6 +176,11 @@ class EstimatorService {
   std::condition_variable liveliness_stop_;
   bool liveliness_done_ = false;
   std::thread liveliness_thread_;
+  // http: /metrics and /healthz (null: not configured), and what only the
+  // metrics say.
+  std::unique_ptr<MetricsEndpoint> metrics_;
+  std::optional<double> last_solve_s_;
+  std::optional<std::chrono::steady_clock::time_point> last_snapshot_taken_;
 };
 
 }  // namespace radbias::service

@@ -91,6 +91,12 @@ class SampleQueue {
     return out;
   }
 
+  // Plots queued now (a batch weighs its plots).
+  std::size_t depth() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return weight_;
+  }
+
   void close() {
     {
       const std::lock_guard<std::mutex> lock(mutex_);

@@ -37,7 +37,8 @@ class ConfigParser {
         root,
         {"estimator_id", "domain_id", "qos_file", "participant_profile", "log_level", "sites",
          "estimator", "feed_silence_s", "status_period_s", "max_queued_samples", "security",
-         "radar_silence_s", "persistence", "max_future_s", "log_interval_s", "ownership_strength"},
+         "radar_silence_s", "persistence", "max_future_s", "log_interval_s", "ownership_strength",
+         "http"},
         "");
     ServiceConfig config;
     if (root["estimator_id"]) {
@@ -93,6 +94,13 @@ class ConfigParser {
       // every vendor (the specification's long, Fast DDS's unsigned).
       config.ownership_strength = static_cast<std::uint32_t>(
           integer(root["ownership_strength"], "ownership_strength", 0, 2'147'483'647));
+    }
+    if (root["http"]) {
+      const YAML::Node http = root["http"];
+      if (!http.IsMap()) fail(http, "http must be a mapping: http: {port: N}");
+      reject_unknown_keys(http, {"port"}, "http: ");
+      if (!http["port"]) fail(http, "http: port is missing");
+      config.http_port = static_cast<int>(integer(http["port"], "http.port", 1, 65535));
     }
     if (const Result<bool> checked = check_options(config.estimator); !checked) {
       fail(root["estimator"], "estimator: " + checked.error());

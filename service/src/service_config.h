@@ -64,6 +64,9 @@ struct ServiceConfig {
   // ownership take the strongest live service's corrections only. Absent:
   // today's shared ownership, which every existing subscriber matches.
   std::optional<std::uint32_t> ownership_strength;
+  // http: {port: N}: /metrics (Prometheus text) and /healthz on this TCP
+  // port of every interface (service/README.md, "Metrics"). Absent: none.
+  std::optional<int> http_port;
 };
 
 // Reads and checks a configuration. Relative paths in it (qos_file,

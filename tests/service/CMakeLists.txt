@@ -50,3 +50,8 @@ if(TARGET gateway_adsb_test)
   target_link_libraries(gateway_adsb_test PRIVATE radbias_asterix)
   add_dependencies(gateway_adsb_test radbias-gateway)
 endif()
+
+# metrics_test reads /metrics with cpp-httplib's client.
+if(TARGET metrics_test)
+  target_link_libraries(metrics_test PRIVATE PkgConfig::HTTPLIB)
+endif()

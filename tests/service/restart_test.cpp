@@ -113,7 +113,7 @@ TEST(Restart, KilledMidRunAndRestartedItEndsWithinHalfASigmaOfAnUninterruptedRun
     EXPECT_GT(first.time_ns(), before_kill.time_ns() - 60'000'000'000);
   }
   const std::string log = restarted->output();
-  EXPECT_NE(log.find("restored " + dir.file("state.snapshot")), std::string::npos) << log;
+  EXPECT_NE(log.find("restored " + dir.file("state.snapshot")), std::string::npos) << log << service->describe();
   EXPECT_NE(log.find("s ago"), std::string::npos) << log;
 
   // The replay kept sending; what the dead service missed is lost.

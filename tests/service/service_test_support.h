@@ -228,6 +228,10 @@ class Subscriber {
     const std::lock_guard<std::mutex> lock(mutex_);
     return history_;
   }
+  std::optional<EstimatorStatus> status_snapshot() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return status_;
+  }
   std::string summary() {
     const std::lock_guard<std::mutex> lock(mutex_);
     std::ostringstream out;

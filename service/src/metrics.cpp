@@ -1,0 +1,254 @@
+#include "metrics.h"
+
+#include <sys/socket.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string_view>
+
+#include "radbias/idl/wire.h"
+// Last: a macro of its system headers (resolv.h) would rename Eigen's code.
+#include <httplib.h>
+
+namespace radbias::service {
+namespace {
+
+std::int64_t steady_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+// A sample value as Prometheus writes it: shortest round trip, +Inf, NaN.
+std::string number(double value) {
+  if (std::isnan(value)) return "NaN";
+  if (std::isinf(value)) return value > 0 ? "+Inf" : "-Inf";
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.17g", value);
+  return text;
+}
+
+// Label values escape backslash, double quote and newline.
+std::string escaped(std::string_view value) {
+  std::string out;
+  for (const char c : value) {
+    if (c == '\\' || c == '"') out += '\\';
+    out += c == '\n' ? 'n' : c;
+  }
+  return out;
+}
+
+class Exposition {
+ public:
+  // One metric family: its HELP and TYPE lines, once.
+  void family(const std::string& name, const char* type, const char* help) {
+    text_ += "# HELP " + name + " " + help + "\n# TYPE " + name + " " + type + "\n";
+  }
+  void sample(const std::string& name, const std::string& labels, double value) {
+    text_ += name + (labels.empty() ? "" : "{" + labels + "}") + " " + number(value) + "\n";
+  }
+  std::string take() { return std::move(text_); }
+
+ private:
+  std::string text_;
+};
+
+std::string radar_label(std::uint16_t radar_id) {
+  return "radar=\"" + std::to_string(radar_id) + "\"";
+}
+
+}  // namespace
+
+std::string render_metrics(const EstimatorStatus& status, const OnlineEstimate& estimate,
+                           const MetricsExtras& extras) {
+  Exposition out;
+  // Feeds, per radar as the service received them.
+  struct FeedCounter {
+    const char* name;
+    const char* help;
+    std::uint64_t (RadarFeed::*value)() const;
+  };
+  const FeedCounter feed_counters[] = {
+      {"radbias_plots_received_total", "Plots received, by radar.", &RadarFeed::plots_received},
+      {"radbias_sequence_gaps_total", "Times a radar's sequence_number jumped forward.",
+       &RadarFeed::sequence_gaps},
+      {"radbias_plots_missing_total", "Plots missing: the sum of the sequence jumps.",
+       &RadarFeed::plots_missing},
+      {"radbias_sequence_repeats_total", "Plots whose sequence_number was not above the last.",
+       &RadarFeed::sequence_repeats},
+      {"radbias_writer_changes_total", "Times a radar's plots came from a new writer.",
+       &RadarFeed::writer_changes},
+  };
+  for (const FeedCounter& counter : feed_counters) {
+    out.family(counter.name, "counter", counter.help);
+    for (const RadarFeed& feed : status.radars()) {
+      out.sample(counter.name, radar_label(feed.radar_id()),
+                 static_cast<double>((feed.*counter.value)()));
+    }
+  }
+  out.family("radbias_plots_rejected_total", "counter",
+             "Plots the service did not use, by radar and reason.");
+  for (const RadarFeed& feed : status.radars()) {
+    for (const RejectionCount& r : feed.rejections()) {
+      out.sample(
+          "radbias_plots_rejected_total",
+          radar_label(feed.radar_id()) + ",reason=\"" + escaped(r.reason().to_string()) + "\"",
+          static_cast<double>(r.count()));
+    }
+  }
+  out.family("radbias_service_plots_rejected_total", "counter",
+             "Plots the service did not use, by reason, whatever their radar (queue full "
+             "included).");
+  for (const RejectionCount& r : status.rejections()) {
+    out.sample("radbias_service_plots_rejected_total",
+               "reason=\"" + escaped(r.reason().to_string()) + "\"",
+               static_cast<double>(r.count()));
+  }
+  out.family("radbias_service_plots_received_total", "counter",
+             "Plots handed over by DDS, every radar.");
+  out.sample("radbias_service_plots_received_total", "",
+             static_cast<double>(status.plots_received()));
+  out.family("radbias_sites_rejected_total", "counter", "radbias/sites samples refused.");
+  out.sample("radbias_sites_rejected_total", "", static_cast<double>(status.sites_rejected()));
+
+  // The estimator.
+  out.family("radbias_queue_depth", "gauge", "Samples handed over by DDS, not yet processed.");
+  out.sample("radbias_queue_depth", "", static_cast<double>(extras.queue_depth));
+  out.family("radbias_observations_formed_total", "counter", "Observations formed.");
+  out.sample("radbias_observations_formed_total", "",
+             static_cast<double>(status.observations_formed()));
+  out.family("radbias_observations_held", "gauge", "Observations in the estimation window.");
+  out.sample("radbias_observations_held", "", static_cast<double>(status.observations_held()));
+  out.family("radbias_estimates_computed_total", "counter", "Solutions attempted.");
+  out.sample("radbias_estimates_computed_total", "",
+             static_cast<double>(status.estimates_computed()));
+  out.family("radbias_observability", "gauge", "Deg of the last solution (0 without one).");
+  out.sample("radbias_observability", "kind=\"" + escaped(status.deg_kind().to_string()) + "\"",
+             status.observability());
+  out.family("radbias_feed_silent", "gauge", "1 while no plot arrived for feed_silence_s.");
+  out.sample("radbias_feed_silent", "", status.feed_silent() ? 1.0 : 0.0);
+  if (extras.last_solve_s) {
+    out.family("radbias_last_solve_duration_seconds", "gauge",
+               "Wall time of the service loop's batch in which the last solve ran.");
+    out.sample("radbias_last_solve_duration_seconds", "", *extras.last_solve_s);
+  }
+  if (extras.snapshot_age_s) {
+    out.family("radbias_snapshot_age_seconds", "gauge", "Seconds since the last snapshot.");
+    out.sample("radbias_snapshot_age_seconds", "", *extras.snapshot_age_s);
+  }
+
+  // Each radar's estimate, as radbias/v2/biases carries it.
+  struct BiasGauge {
+    const char* name;
+    const char* help;
+    double RadarBias::*field;
+  };
+  const BiasGauge gauges[] = {
+      {"radbias_range_offset_meters", "Range offset drb.", &RadarBias::range_offset_m},
+      {"radbias_range_gain_ratio", "Range gain drg (0.005 = 0.5 %).", &RadarBias::range_gain},
+      {"radbias_azimuth_offset_radians", "Azimuth offset da.", &RadarBias::azimuth_offset_rad},
+      {"radbias_elevation_offset_radians", "Elevation offset de (0 where not estimated).",
+       &RadarBias::elevation_offset_rad},
+      {"radbias_time_offset_seconds",
+       "Time offset dt, reported minus true time (0 where not "
+       "estimated).",
+       &RadarBias::time_offset_s},
+  };
+  for (const BiasGauge& gauge : gauges) {
+    // radbias_range_offset_meters -> radbias_range_offset_sigma_meters
+    std::string sigma = gauge.name;
+    sigma.insert(sigma.rfind('_'), "_sigma");
+    out.family(gauge.name, "gauge", gauge.help);
+    for (const RadarEstimateState& radar : estimate.radars) {
+      out.sample(gauge.name, radar_label(radar.radar_id),
+                 radar.has_solution ? radar.bias.*gauge.field : 0.0);
+    }
+    out.family(sigma, "gauge", "Standard deviation of the above (+Inf: no solution).");
+    for (const RadarEstimateState& radar : estimate.radars) {
+      out.sample(
+          sigma, radar_label(radar.radar_id),
+          radar.has_solution ? radar.std.*gauge.field : std::numeric_limits<double>::infinity());
+    }
+  }
+  out.family("radbias_observations_used", "gauge", "Observations of the radar in its solution.");
+  for (const RadarEstimateState& radar : estimate.radars) {
+    out.sample("radbias_observations_used", radar_label(radar.radar_id),
+               static_cast<double>(radar.observations_used));
+  }
+  out.family(
+      "radbias_radar_status", "gauge",
+      "1 for the radar's status (CONVERGING, VALID, UNOBSERVABLE, STALE), 0 for the others.");
+  for (const RadarEstimateState& radar : estimate.radars) {
+    for (const BiasStatus s : {BiasStatus::kConverging, BiasStatus::kValid,
+                               BiasStatus::kUnobservable, BiasStatus::kStale}) {
+      out.sample("radbias_radar_status",
+                 radar_label(radar.radar_id) + ",status=\"" +
+                     wire::status_name(wire::status_to_wire(s)) + "\"",
+                 radar.status == s ? 1.0 : 0.0);
+    }
+  }
+  return out.take();
+}
+
+MetricsEndpoint::MetricsEndpoint(double stall_s)
+    : stall_s_(stall_s), server_(std::make_unique<httplib::Server>()) {}
+
+Result<std::unique_ptr<MetricsEndpoint>> MetricsEndpoint::start(int port, double stall_s) {
+  using Failure = Result<std::unique_ptr<MetricsEndpoint>>;
+  std::unique_ptr<MetricsEndpoint> endpoint(new MetricsEndpoint(stall_s));
+  MetricsEndpoint* raw = endpoint.get();
+  endpoint->beat();
+  endpoint->server_->Get("/metrics", [raw](const httplib::Request&, httplib::Response& response) {
+    const std::lock_guard<std::mutex> lock(raw->mutex_);
+    response.set_content(raw->text_, "text/plain; version=0.0.4; charset=utf-8");
+  });
+  endpoint->server_->Get("/healthz", [raw](const httplib::Request&, httplib::Response& response) {
+    const double since_s = static_cast<double>(steady_now_ns() - raw->last_beat_ns_.load()) * 1e-9;
+    if (since_s <= raw->stall_s_) {
+      response.set_content("ok\n", "text/plain");
+    } else {
+      response.status = 503;
+      response.set_content("the service loop has not run for " + number(since_s) + " s\n",
+                           "text/plain");
+    }
+  });
+  // SO_REUSEADDR only: a restart may take the port out of TIME_WAIT, but
+  // cpp-httplib's default SO_REUSEPORT would let a second service bind the
+  // same port without a word.
+  endpoint->server_->set_socket_options([](int socket) {
+    int yes = 1;
+    setsockopt(socket, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+  });
+  if (!endpoint->server_->bind_to_port("0.0.0.0", port)) {
+    return Failure::failure("http: cannot listen on port " + std::to_string(port) +
+                            " (in use, or not allowed)");
+  }
+  auto ended = std::make_shared<std::atomic<bool>>(false);
+  endpoint->thread_ = std::thread([raw, ended] {
+    raw->server_->listen_after_bind();
+    *ended = true;
+  });
+  // Serving before returning: a stop() that came before the accept loop ran
+  // would be lost, and the loop would never end.
+  while (!endpoint->server_->is_running() && !*ended) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  if (*ended) return Failure::failure("http: port " + std::to_string(port) + " stopped serving");
+  return endpoint;
+}
+
+MetricsEndpoint::~MetricsEndpoint() {
+  server_->stop();
+  if (thread_.joinable()) thread_.join();
+}
+
+void MetricsEndpoint::publish(std::string text) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  text_ = std::move(text);
+}
+
+void MetricsEndpoint::beat() { last_beat_ns_ = steady_now_ns(); }
+
+}  // namespace radbias::service

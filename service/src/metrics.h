@@ -1,0 +1,66 @@
+// The service's state in Prometheus's text exposition format (version 0.0.4)
+// and the HTTP endpoint that serves it: /metrics and /healthz on the port of
+// the configuration's http block (service/README.md, "Metrics").
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "radbias/idl/radbias_types.h"
+#include "radbias/online_estimator.h"
+#include "radbias/result.h"
+
+namespace httplib {
+class Server;
+}
+
+namespace radbias::service {
+
+// What the metrics say beyond the status the service publishes.
+struct MetricsExtras {
+  std::uint64_t queue_depth = 0;  // samples handed over by DDS, not yet processed
+  // Wall-clock seconds of the service loop's batch in which the last solve
+  // ran; absent before the first.
+  std::optional<double> last_solve_s;
+  // Wall-clock seconds since the last snapshot was written; absent without
+  // snapshots or before the first.
+  std::optional<double> snapshot_age_s;
+};
+
+// The exposition of one moment: the counters of `status` (the EstimatorStatus
+// just published), each radar's estimate, and the extras. Every name starts
+// radbias_, counters end _total, units are SI and named (Prometheus's
+// conventions).
+std::string render_metrics(const EstimatorStatus& status, const OnlineEstimate& estimate,
+                           const MetricsExtras& extras);
+
+// An HTTP server on its own thread: GET /metrics returns the last text given
+// to publish(), GET /healthz 200 "ok" while the service loop has beaten
+// within `stall_s`, else 503.
+class MetricsEndpoint {
+ public:
+  // Binds the port (0.0.0.0) or fails naming it.
+  static Result<std::unique_ptr<MetricsEndpoint>> start(int port, double stall_s);
+  ~MetricsEndpoint();
+  MetricsEndpoint(const MetricsEndpoint&) = delete;
+  MetricsEndpoint& operator=(const MetricsEndpoint&) = delete;
+
+  void publish(std::string text);
+  void beat();  // the service loop is alive now
+
+ private:
+  explicit MetricsEndpoint(double stall_s);
+  double stall_s_;
+  std::unique_ptr<httplib::Server> server_;
+  std::thread thread_;
+  std::mutex mutex_;
+  std::string text_;
+  std::atomic<std::int64_t> last_beat_ns_{0};
+};
+
+}  // namespace radbias::service

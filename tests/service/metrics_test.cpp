@@ -1,0 +1,224 @@
+// /metrics and /healthz of radbias-service (http: {port: N}) over real HTTP
+// on loopback, read with cpp-httplib's client while the service takes a
+// replay over real DDS; the metrics are checked against what the service
+// publishes on radbias/status and radbias/biases.
+#include "metrics.h"
+
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "service_config.h"
+#include "service_test_support.h"
+// Last: a macro of its system headers (resolv.h) would rename Eigen's code.
+#include <httplib.h>
+
+namespace radbias {
+namespace {
+
+using namespace service_test;  // ScratchDir, Process, Subscriber, kQos, ...
+
+// A TCP port nobody listens on now (the kernel's choice for port 0).
+int free_port() {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = 0;
+  bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address));
+  socklen_t length = sizeof(address);
+  getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
+  close(fd);
+  return ntohs(address.sin_port);
+}
+
+// The samples of an exposition: "name{labels}" -> value; and its TYPE lines.
+struct Parsed {
+  std::map<std::string, double> samples;
+  std::map<std::string, std::string> types;
+};
+
+Parsed parse(const std::string& text) {
+  Parsed parsed;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("# TYPE ", 0) == 0) {
+      std::istringstream words(line.substr(7));
+      std::string name, type;
+      words >> name >> type;
+      parsed.types[name] = type;
+      continue;
+    }
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t space = line.rfind(' ');
+    const std::string value = line.substr(space + 1);
+    parsed.samples[line.substr(0, space)] = value == "+Inf"  ? INFINITY
+                                            : value == "NaN" ? NAN
+                                                             : std::stod(value);
+  }
+  return parsed;
+}
+
+std::optional<double> sample(const Parsed& p, const std::string& key) {
+  const auto it = p.samples.find(key);
+  if (it == p.samples.end()) return std::nullopt;
+  return it->second;
+}
+
+TEST(Metrics, PrometheusTextMatchesWhatTheServicePublishes) {
+  constexpr int kDomain = 55;
+  const int port = free_port();
+  ScratchDir dir;
+  Subscriber subscriber(kDomain);
+  ASSERT_TRUE(subscriber.error().empty()) << subscriber.error();
+  Process service(
+      "radbias-service",
+      {RADBIAS_SERVICE, "--config",
+       write_service_config(dir, {.estimator_id = "metrics-55",
+                                  .domain_id = kDomain,
+                                  .feed_silence_s = 3.0,
+                                  .extra_yaml = "http: {port: " + std::to_string(port) + "}\n"})},
+      dir.file("service.log"));
+  ASSERT_TRUE(service.started());
+  httplib::Client http("127.0.0.1", port);
+  http.set_connection_timeout(2);
+  // Alive as soon as it listens.
+  auto health = http.Get("/healthz");
+  for (int i = 0; i < 100 && !health; ++i) {
+    std::this_thread::sleep_for(100ms);
+    health = http.Get("/healthz");
+  }
+  ASSERT_TRUE(health) << service.describe();
+  EXPECT_EQ(health->status, 200);
+  EXPECT_EQ(health->body, "ok\n");
+
+  Process replay(
+      "radbias-replay",
+      {RADBIAS_REPLAY, "--domain", std::to_string(kDomain), "--qos", kQos, "--participant-profile",
+       kLoopback, "--scenario", kSource + "/scenarios/paper-two-radar.yaml", "--seed", "3",
+       "--rate", "300", "--batch", "64", "--wait-readers", "1", "--linger-s", "0.5"},
+      dir.file("replay.log"));
+  ASSERT_EQ(replay.wait_exit(40s), 0) << replay.describe();
+  // The feed is silent and the final estimates are out.
+  ASSERT_TRUE(subscriber.wait_until(
+      [](const Subscriber& s) {
+        if (!s.status() || !s.status()->feed_silent()) return false;
+        for (const std::uint16_t radar : {1, 2}) {
+          const auto e = s.latest(radar);
+          if (!e || e->status() != STALE || e->observations_used() == 0) return false;
+        }
+        return true;
+      },
+      20s))
+      << subscriber.summary() << service.describe();
+  // The metrics are those of the last status (written with it): wait for one
+  // after the final estimate.
+  std::this_thread::sleep_for(1500ms);
+  const auto response = http.Get("/metrics");
+  ASSERT_TRUE(response);
+  EXPECT_EQ(response->status, 200);
+  EXPECT_NE(response->get_header_value("Content-Type").find("text/plain; version=0.0.4"),
+            std::string::npos);
+  const Parsed metrics = parse(response->body);
+  const EstimatorStatus status = *subscriber.status_snapshot();
+
+  // Counters per radar, as on radbias/status.
+  EXPECT_EQ(metrics.types.at("radbias_plots_received_total"), "counter");
+  std::uint64_t received = 0;
+  for (const RadarFeed& feed : status.radars()) {
+    const std::string radar = "{radar=\"" + std::to_string(feed.radar_id()) + "\"}";
+    EXPECT_EQ(sample(metrics, "radbias_plots_received_total" + radar),
+              static_cast<double>(feed.plots_received()));
+    EXPECT_EQ(sample(metrics, "radbias_sequence_gaps_total" + radar), 0.0);
+    received += feed.plots_received();
+  }
+  EXPECT_GT(received, 3000u);
+  EXPECT_EQ(sample(metrics, "radbias_service_plots_received_total"),
+            static_cast<double>(status.plots_received()));
+  EXPECT_EQ(sample(metrics, "radbias_service_plots_rejected_total{reason=\"late\"}"), 0.0);
+  EXPECT_EQ(sample(metrics, "radbias_observations_held"),
+            static_cast<double>(status.observations_held()));
+  EXPECT_EQ(sample(metrics, "radbias_feed_silent"), 1.0);
+  EXPECT_EQ(metrics.types.at("radbias_queue_depth"), "gauge");
+  EXPECT_GT(*sample(metrics, "radbias_last_solve_duration_seconds"), 0.0);
+  // Each radar's estimate, as on radbias/biases.
+  for (const std::uint16_t radar : {1, 2}) {
+    const BiasEstimate e = *subscriber.latest(radar);
+    const std::string label = "{radar=\"" + std::to_string(radar) + "\"}";
+    EXPECT_DOUBLE_EQ(*sample(metrics, "radbias_range_offset_meters" + label), e.range_offset_m());
+    EXPECT_DOUBLE_EQ(*sample(metrics, "radbias_range_offset_sigma_meters" + label),
+                     e.std_range_offset_m());
+    EXPECT_DOUBLE_EQ(*sample(metrics, "radbias_range_gain_ratio" + label), e.range_gain());
+    EXPECT_DOUBLE_EQ(*sample(metrics, "radbias_azimuth_offset_radians" + label),
+                     e.azimuth_offset_rad());
+    EXPECT_EQ(sample(metrics, "radbias_observations_used" + label),
+              static_cast<double>(e.observations_used()));
+    const std::string status_label = "{radar=\"" + std::to_string(radar) + "\",status=\"";
+    EXPECT_EQ(sample(metrics, "radbias_radar_status" + status_label + "STALE\"}"), 1.0);
+    EXPECT_EQ(sample(metrics, "radbias_radar_status" + status_label + "VALID\"}"), 0.0);
+  }
+  // Every sample's name is radbias_-prefixed and has a TYPE.
+  for (const auto& [key, value] : metrics.samples) {
+    const std::string name = key.substr(0, key.find('{'));
+    EXPECT_EQ(name.rfind("radbias_", 0), 0u) << key;
+    EXPECT_EQ(metrics.types.count(name), 1u) << key;
+  }
+  EXPECT_EQ(http.Get("/nothing")->status, 404);
+  EXPECT_EQ(service.terminate(10s), 0) << service.describe();
+}
+
+TEST(Metrics, ABadOrBusyPortIsRefusedByName) {
+  ScratchDir dir;
+  const auto write = [&dir](const std::string& text) {
+    const std::string path = dir.file("c.yaml");
+    std::ofstream(path) << text;
+    return path;
+  };
+  for (const char* bad : {"http: {port: 0}\n", "http: {port: 70000}\n", "http: {prt: 80}\n",
+                          "http: 8080\n", "http: {}\n"}) {
+    const auto config = service::read_service_config(write(bad));
+    ASSERT_FALSE(config.ok()) << bad;
+    EXPECT_NE(config.error().find("c.yaml:1:"), std::string::npos) << config.error();
+  }
+  const auto config = service::read_service_config(write("http: {port: 9100}\n"));
+  ASSERT_TRUE(config.ok()) << config.error();
+  EXPECT_EQ(config->http_port, 9100);
+  // A port already listened on.
+  const int port = free_port();
+  auto holder = service::MetricsEndpoint::start(port, 10.0);
+  ASSERT_TRUE(holder.ok()) << holder.error();
+  auto busy = service::MetricsEndpoint::start(port, 10.0);
+  ASSERT_FALSE(busy.ok());
+  EXPECT_NE(busy.error().find("cannot listen on port " + std::to_string(port)), std::string::npos)
+      << busy.error();
+}
+
+TEST(Metrics, HealthzTurns503WhenTheLoopStopsBeating) {
+  const int port = free_port();
+  auto endpoint = service::MetricsEndpoint::start(port, /*stall_s=*/0.3);
+  ASSERT_TRUE(endpoint.ok()) << endpoint.error();
+  httplib::Client http("127.0.0.1", port);
+  EXPECT_EQ(http.Get("/healthz")->status, 200);
+  std::this_thread::sleep_for(500ms);
+  const auto stalled = http.Get("/healthz");
+  ASSERT_TRUE(stalled);
+  EXPECT_EQ(stalled->status, 503);
+  EXPECT_NE(stalled->body.find("has not run for"), std::string::npos);
+  (*endpoint)->beat();
+  EXPECT_EQ(http.Get("/healthz")->status, 200);
+  (*endpoint)->publish("radbias_x 1\n");
+  EXPECT_EQ(http.Get("/metrics")->body, "radbias_x 1\n");
+}
+
+}  // namespace
+}  // namespace radbias
