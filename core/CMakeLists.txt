@@ -12,6 +12,8 @@ add_library(radbias_core
   src/estimator.cpp
   src/simulator.cpp
   src/plot_admission.cpp
+  src/reorder_buffer.cpp
+  src/solve_schedule.cpp
   src/online_estimator.cpp
   src/trajectory.cpp
   src/ml_estimator.cpp

@@ -53,15 +53,6 @@ std::vector<bool> radars_with_enough(const std::vector<std::vector<int>>& pair_c
   return in;
 }
 
-void add_sync_counters(const SyncCounters& c, int sign, SyncCounters* total) {
-  total->plots += sign * c.plots;
-  total->plots_paired += sign * c.plots_paired;
-  total->unknown_target += sign * c.unknown_target;
-  total->out_of_order += sign * c.out_of_order;
-  total->no_height += sign * c.no_height;
-  total->observations += sign * c.observations;
-}
-
 }  // namespace
 
 std::string to_string(BiasStatus status) {
@@ -156,14 +147,9 @@ Result<bool> check_options(const OnlineEstimatorOptions& options) {
   return true;
 }
 
-bool OnlineEstimator::LaterFirst::operator()(const BufferedPlot& a, const BufferedPlot& b) const {
-  // priority_queue keeps the greatest on top; the greatest here is the earliest.
-  return std::tie(a.plot.time_s, a.plot.radar_id, a.plot.target_id, a.arrival) >
-         std::tie(b.plot.time_s, b.plot.radar_id, b.plot.target_id, b.arrival);
-}
-
 OnlineEstimator::OnlineEstimator(const OnlineEstimatorOptions& options)
     : options_(options),
+      schedule_(options.solve_period_s, options.solve_every_observations),
       // A negative tolerance means the reorder window: what the reorder
       // buffer could still have put in order.
       admission_(options.time_backwards_tolerance_s < 0.0 ? options.reorder_window_s
@@ -186,18 +172,6 @@ OnlineEstimator::OnlineEstimator(const OnlineEstimatorOptions& options)
 int OnlineEstimator::observations_held() const {
   if (ml_window_) return static_cast<int>(ml_window_->plots_held());
   return static_cast<int>(observations_.size() - evicted_);
-}
-
-const OnlineCounters& OnlineEstimator::counters() const {
-  SyncCounters sync = sync_base_;
-  add_sync_counters(synchroniser_->counters(), 1, &sync);
-  add_sync_counters(sync_refeed_, -1, &sync);
-  add_sync_counters(window_counts_, 1, &sync);
-  counters_.plots_paired = sync.plots_paired;
-  counters_.unknown_target = sync.unknown_target;
-  counters_.out_of_order = sync.out_of_order;
-  counters_.no_height = sync.no_height;
-  return counters_;
 }
 
 int OnlineEstimator::radar_index(std::uint16_t radar_id) const {
@@ -250,10 +224,6 @@ Result<OnlineEstimator::RadarChange> OnlineEstimator::set_radar(const Radar& rad
 }
 
 void OnlineEstimator::rebuild_synchroniser() {
-  if (synchroniser_) {
-    add_sync_counters(synchroniser_->counters(), 1, &sync_base_);
-    add_sync_counters(sync_refeed_, -1, &sync_base_);
-  }
   models_.clear();
   models_.reserve(radars_.size());
   max_scan_period_s_ = 0.0;
@@ -265,13 +235,13 @@ void OnlineEstimator::rebuild_synchroniser() {
                        options_.estimator.estimate_time, 0};
   synchroniser_.emplace(models_, layout_, options_.estimator.sync);
   // The observations of the re-feed exist already (a new radar has no plots
-  // yet); only the tracks are wanted.
+  // yet); only the tracks are wanted, and its plots were counted when they
+  // were fed first (feed counts, the re-feed does not).
   std::vector<Observation> discarded;
   for (const BufferedPlot& buffered : recent_) {
     if (is_ml()) break;  // ml keeps no tracks
     synchroniser_->add_plot(buffered.radar_index, buffered.plot, &discarded);
   }
-  sync_refeed_ = synchroniser_->counters();
 }
 
 int OnlineEstimator::duplicate_memory_size() const { return admission_.size(); }
@@ -290,7 +260,7 @@ std::optional<PlotRejection> OnlineEstimator::add_plot(const Plot& plot,
   if (const auto bad = check_plot(plot, radar_is_2d)) return reject(*bad);
   if (plot.time_s > latest_plausible_s) return reject(PlotRejection::kFuture);
   if (const auto bad = admission_.check(index, plot, radar_is_2d)) return reject(*bad);
-  if (released_any_ && plot.time_s < released_s_) return reject(PlotRejection::kLate);
+  if (reorder_.is_late(plot.time_s)) return reject(PlotRejection::kLate);
   ++counters_.plots_accepted;
   admission_.accept(index, plot, radar_is_2d);
 
@@ -301,33 +271,20 @@ std::optional<PlotRejection> OnlineEstimator::add_plot(const Plot& plot,
   }
   clock_s_ = std::max(clock_s_, plot.time_s);
   last_heard_s_[index] = std::max(last_heard_s_[index], plot.time_s);
-  reorder_.push(BufferedPlot{plot, index, arrivals_++});
+  reorder_.push(plot, index);
 
   const bool resumed = silent_ || radar_silent_[index];
   silent_ = false;
   radar_silent_[index] = false;
-  const int formed_before = observations_since_solve_;
-  const bool had_released = released_any_;
+  const int formed_before = schedule_.observations_since_solve();
+  const bool had_released = reorder_.released_any();
   release(clock_s_ - options_.reorder_window_s);
-  if (released_any_ && released_s_ >= next_forget_s_) forget_tracks();
+  const bool released_any = reorder_.released_any();
+  const double released_s = reorder_.released_s();
+  if (released_any && released_s >= next_forget_s_) forget_tracks();
 
-  bool due = false;
-  if (released_any_ && options_.solve_period_s > 0.0) {
-    if (!had_released) {
-      next_solve_s_ =
-          (std::floor(released_s_ / options_.solve_period_s) + 1.0) * options_.solve_period_s;
-    } else if (released_s_ >= next_solve_s_) {
-      due = true;
-      next_solve_s_ =
-          (std::floor(released_s_ / options_.solve_period_s) + 1.0) * options_.solve_period_s;
-    }
-  }
-  if (options_.solve_every_observations > 0 && observations_since_solve_ > formed_before &&
-      observations_since_solve_ >= options_.solve_every_observations) {
-    due = true;
-  }
-  if (due) {
-    observations_since_solve_ = 0;
+  if (schedule_.due(released_any, released_s, released_any && !had_released,
+                    schedule_.observations_since_solve() > formed_before)) {
     update(/*scheduled=*/true);
   } else if (resumed) {
     update(/*scheduled=*/false);  // the statuses the silence overrode come back
@@ -336,11 +293,7 @@ std::optional<PlotRejection> OnlineEstimator::add_plot(const Plot& plot,
 }
 
 void OnlineEstimator::release(double until_s) {
-  while (!reorder_.empty() && reorder_.top().plot.time_s <= until_s) {
-    const BufferedPlot buffered = reorder_.top();
-    reorder_.pop();
-    feed(buffered);
-  }
+  reorder_.release(until_s, [this](const BufferedPlot& buffered) { feed(buffered); });
 }
 
 void OnlineEstimator::feed(const BufferedPlot& buffered) {
@@ -348,32 +301,36 @@ void OnlineEstimator::feed(const BufferedPlot& buffered) {
   if (ml_window_) {
     // ml takes the plots themselves: no tracks, no pairs. What the
     // synchroniser would count, the window counts.
-    ++window_counts_.plots;
     switch (ml_window_->add(models_[buffered.radar_index], buffered.radar_index, buffered.plot)) {
       case MlWindowAdd::kHeld:
         formed = 1;
-        ++window_counts_.plots_paired;
+        ++counters_.plots_paired;
         break;
       case MlWindowAdd::kUnknownTarget:
-        ++window_counts_.unknown_target;
+        ++counters_.unknown_target;
         break;
       case MlWindowAdd::kNoHeight:
-        ++window_counts_.no_height;
+        ++counters_.no_height;
         break;
     }
   } else {
     const std::size_t before = observations_.size();
+    const SyncCounters counted = synchroniser_->counters();
     synchroniser_->add_plot(buffered.radar_index, buffered.plot, &observations_);
     formed = static_cast<int>(observations_.size() - before);
+    // Counted here, plot by plot: a rebuilt synchroniser's re-feed is not.
+    const SyncCounters& now = synchroniser_->counters();
+    counters_.plots_paired += now.plots_paired - counted.plots_paired;
+    counters_.unknown_target += now.unknown_target - counted.unknown_target;
+    counters_.out_of_order += now.out_of_order - counted.out_of_order;
+    counters_.no_height += now.no_height - counted.no_height;
   }
   counters_.observations_formed += formed;
-  observations_since_solve_ += formed;
+  schedule_.count(formed);
   if (formed > 0) observations_changed_ = true;
-  released_s_ = buffered.plot.time_s;
-  released_any_ = true;
   recent_.push_back(buffered);
   const double history_s = kHistoryScans * max_scan_period_s_;
-  while (!recent_.empty() && recent_.front().plot.time_s < released_s_ - history_s) {
+  while (!recent_.empty() && recent_.front().plot.time_s < buffered.plot.time_s - history_s) {
     recent_.pop_front();
   }
 }
@@ -383,7 +340,7 @@ void OnlineEstimator::forget_tracks() {
   oldest_s.reserve(radars_.size());
   for (const Radar& radar : radars_) {
     const double scans = std::max(kForgetScans, options_.estimator.sync.max_prediction_scans + 1.0);
-    oldest_s.push_back(released_s_ - scans * radar.scan_period_s);
+    oldest_s.push_back(reorder_.released_s() - scans * radar.scan_period_s);
   }
   const std::size_t before = observations_.size();
   counters_.tracks_forgotten += synchroniser_->forget_tracks(oldest_s, &observations_);
@@ -392,7 +349,7 @@ void OnlineEstimator::forget_tracks() {
   if (released > 0) observations_changed_ = true;
   // Once per scan of the slowest radar: a track outlives its horizon by at
   // most that, and the walk over the tracks stays rare.
-  next_forget_s_ = released_s_ + max_scan_period_s_;
+  next_forget_s_ = reorder_.released_s() + max_scan_period_s_;
 }
 
 void OnlineEstimator::flush_silent() {
@@ -415,8 +372,8 @@ void OnlineEstimator::erase_evicted() {
 void OnlineEstimator::evict() {
   if (ml_window_) {
     std::int64_t dropped = 0;
-    if (options_.window_s > 0.0 && released_any_) {
-      dropped += ml_window_->evict_before(released_s_ - options_.window_s);
+    if (options_.window_s > 0.0 && reorder_.released_any()) {
+      dropped += ml_window_->evict_before(reorder_.released_s() - options_.window_s);
     }
     if (options_.max_observations > 0) dropped += ml_window_->evict_to(options_.max_observations);
     counters_.observations_evicted += dropped;
@@ -425,8 +382,8 @@ void OnlineEstimator::evict() {
   }
   const std::span<const Observation> now = held();
   std::size_t drop = 0;
-  if (options_.window_s > 0.0 && released_any_) {
-    const double oldest_s = released_s_ - options_.window_s;
+  if (options_.window_s > 0.0 && reorder_.released_any()) {
+    const double oldest_s = reorder_.released_s() - options_.window_s;
     while (drop < now.size() && now[drop].time_s < oldest_s) ++drop;
   }
   if (options_.max_observations > 0) {
@@ -698,17 +655,15 @@ OnlineEstimator::State OnlineEstimator::export_state() const {
     for (const IndexedPlot& p : ml_window_->plots()) state.window_plots.push_back(p.plot);
   }
   for (const BufferedPlot& buffered : recent_) state.recent_plots.push_back(buffered.plot);
-  for (auto queue = reorder_; !queue.empty(); queue.pop()) {
-    state.buffered_plots.push_back(queue.top().plot);
-  }
+  state.buffered_plots = reorder_.plots();
   state.estimate = estimate_;
-  state.counters = counters();
+  state.counters = counters_;
   state.clock_started = clock_started_;
   state.clock_s = clock_s_;
-  state.released_any = released_any_;
-  state.released_s = released_s_;
-  state.next_solve_s = next_solve_s_;
-  state.observations_since_solve = observations_since_solve_;
+  state.released_any = reorder_.released_any();
+  state.released_s = reorder_.released_s();
+  state.next_solve_s = schedule_.next_solve_s();
+  state.observations_since_solve = schedule_.observations_since_solve();
   state.observations_changed = observations_changed_;
   state.silent = silent_;
   state.last_heard_s = last_heard_s_;
@@ -752,7 +707,6 @@ Result<bool> OnlineEstimator::restore(const State& state) {
     if (!std::isfinite(t)) return fail("a clock is not finite");
   }
   std::vector<BufferedPlot> recent;
-  std::vector<BufferedPlot> buffered;
   for (const auto* plots : {&state.recent_plots, &state.buffered_plots}) {
     for (const Plot& plot : *plots) {
       int index = -1;
@@ -764,8 +718,7 @@ Result<bool> OnlineEstimator::restore(const State& state) {
            plot.time_s < state.released_s)) {
         return fail("a held plot of radar " + std::to_string(plot.radar_id) + " is not valid");
       }
-      (plots == &state.recent_plots ? recent : buffered)
-          .push_back(BufferedPlot{plot, index, static_cast<std::int64_t>(buffered.size())});
+      if (plots == &state.recent_plots) recent.push_back(BufferedPlot{plot, index, 0});
     }
   }
 
@@ -776,10 +729,7 @@ Result<bool> OnlineEstimator::restore(const State& state) {
   estimate_.deg_kind = options_.estimator.deg_kind;
   clock_started_ = state.clock_started;
   clock_s_ = state.clock_s;
-  released_any_ = state.released_any;
-  released_s_ = state.released_s;
-  next_solve_s_ = state.next_solve_s;
-  observations_since_solve_ = state.observations_since_solve;
+  schedule_.restore(state.next_solve_s, state.observations_since_solve);
   observations_changed_ = state.observations_changed;
   silent_ = state.silent;
   last_heard_s_ = state.last_heard_s;
@@ -789,15 +739,9 @@ Result<bool> OnlineEstimator::restore(const State& state) {
   // the old ones counted becomes the base of the counters.
   recent_.assign(recent.begin(), recent.end());
   rebuild_synchroniser();
-  sync_base_ = SyncCounters{};
-  sync_base_.plots_paired = static_cast<int>(state.counters.plots_paired);
-  sync_base_.unknown_target = static_cast<int>(state.counters.unknown_target);
-  sync_base_.out_of_order = static_cast<int>(state.counters.out_of_order);
-  sync_base_.no_height = static_cast<int>(state.counters.no_height);
-  sync_refeed_ = synchroniser_->counters();
   counters_ = state.counters;
-  reorder_ = {};
-  for (const BufferedPlot& plot : buffered) reorder_.push(plot);
+  reorder_.restore(state.released_any, state.released_s, state.buffered_plots,
+                   [this](const Plot& plot) { return radar_index(plot.radar_id); });
   // ml: the window's plots go back into their segments; their systems are
   // formed again at the next solve.
   for (const Plot& plot : state.window_plots) {
@@ -806,8 +750,7 @@ Result<bool> OnlineEstimator::restore(const State& state) {
     if (index < 0 || check_plot(plot, radars_[index].is_2d())) continue;
     ml_window_->add(models_[index], index, plot);
   }
-  arrivals_ = static_cast<std::int64_t>(buffered.size());
-  next_forget_s_ = released_s_ + max_scan_period_s_;
+  next_forget_s_ = reorder_.released_s() + max_scan_period_s_;
   return true;
 }
 

@@ -25,10 +25,12 @@
 #include "radbias/estimator.h"
 #include "radbias/measurement.h"
 #include "radbias/ml_window.h"
-#include "radbias/plot_admission.h"
 #include "radbias/observability.h"
 #include "radbias/observation.h"
+#include "radbias/plot_admission.h"
+#include "radbias/reorder_buffer.h"
 #include "radbias/result.h"
+#include "radbias/solve_schedule.h"
 #include "radbias/solver.h"
 #include "radbias/synchroniser.h"
 
@@ -202,7 +204,7 @@ class OnlineEstimator {
   void flush_silent();
 
   const OnlineEstimate& estimate() const { return estimate_; }
-  const OnlineCounters& counters() const;
+  const OnlineCounters& counters() const { return counters_; }
   const std::vector<Radar>& radars() const { return radars_; }
   // Observations held (wls) or plots held (ml).
   int observations_held() const;
@@ -213,17 +215,8 @@ class OnlineEstimator {
   const OnlineEstimatorOptions& options() const { return options_; }
 
  private:
-  struct BufferedPlot {
-    Plot plot;
-    int radar_index = 0;
-    std::int64_t arrival = 0;  // breaks ties: equal keys keep arrival order
-  };
-  struct LaterFirst {
-    bool operator()(const BufferedPlot& a, const BufferedPlot& b) const;
-  };
-
   // Moves plots not newer than `until_s` from the reorder buffer to the
-  // synchroniser, in time order.
+  // synchroniser (ml: the window), in time order.
   void release(double until_s);
   void feed(const BufferedPlot& buffered);
   // A new synchroniser over radars_; re-feeds the recent plots so that the
@@ -247,9 +240,7 @@ class OnlineEstimator {
   std::vector<Radar> radars_;
   BiasLayout layout_;
   std::optional<Synchroniser> synchroniser_;
-  SyncCounters sync_base_;    // counted by the synchronisers before the current one
-  SyncCounters sync_refeed_;  // counted by the current one while it was re-fed
-  std::priority_queue<BufferedPlot, std::vector<BufferedPlot>, LaterFirst> reorder_;
+  ReorderBuffer reorder_;
   std::deque<BufferedPlot> recent_;  // released plots of the last few scans
   // In release order: time order to within a scan (the synchroniser holds an
   // observation until its track's next plot). The first `evicted_` have left
@@ -258,34 +249,29 @@ class OnlineEstimator {
   // of the whole window per solve, for at most half a window more memory.
   std::vector<Observation> observations_;
   std::size_t evicted_ = 0;
-  // ml: the plots of the window, per segment, with their stored systems,
-  // and what the synchroniser would have counted of the plots it took.
+  // ml: the plots of the window, per segment, with their stored systems.
   std::optional<MlWindow> ml_window_;
-  SyncCounters window_counts_;
   std::vector<RadarModel> models_;  // of radars_
   // The observations held: observations_ without the evicted ones.
   std::span<const Observation> held() const {
     return std::span<const Observation>(observations_).subspan(evicted_);
   }
   void erase_evicted();
-  std::int64_t arrivals_ = 0;
   bool clock_started_ = false;
-  double clock_s_ = 0.0;     // newest accepted plot
-  double released_s_ = 0.0;  // newest plot released to the synchroniser
-  bool released_any_ = false;
-  double next_solve_s_ = 0.0;
-  int observations_since_solve_ = 0;
+  double clock_s_ = 0.0;  // newest accepted plot
+  SolveSchedule schedule_;
   bool observations_changed_ = false;
   bool silent_ = false;
   std::vector<double> last_heard_s_;  // per radar index
   // Per radar index: in the last solution with at least min_observations.
   std::vector<bool> full_set_;
   double max_scan_period_s_ = 0.0;
-  double next_forget_s_ = 0.0;  // released_s_ at which forget_tracks runs next
+  double next_forget_s_ = 0.0;  // released time at which forget_tracks runs next
   // The checks of each radar's own feed (time backwards, duplicates).
   FeedAdmission admission_;
   OnlineEstimate estimate_;
-  mutable OnlineCounters counters_;  // the synchroniser's part is summed on reading
+  // Counted where they happen; the synchroniser's part plot by plot in feed.
+  OnlineCounters counters_;
 
   // ---- Snapshot and restore; per-radar silence -------------------------------
  public:
