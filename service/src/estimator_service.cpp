@@ -430,8 +430,10 @@ void EstimatorService::restore_snapshot() {
     return;
   }
   auto snapshot = io::read_snapshot_file(path);
-  Result<bool> restored =
-      snapshot ? estimator_.restore(snapshot->estimator) : Result<bool>::failure(snapshot.error());
+  auto feeds = snapshot ? decode_feeds(snapshot->service_state)
+                        : Result<std::vector<FeedSnapshot>>::failure(snapshot.error());
+  Result<bool> restored = !feeds ? Result<bool>::failure(feeds.error())
+                                 : estimator_.restore(snapshot->estimator);
   if (!restored) {
     const std::string aside = path + ".corrupt";
     std::filesystem::rename(path, aside, error);
@@ -440,8 +442,8 @@ void EstimatorService::restore_snapshot() {
     return;
   }
   if (snapshot->epoch_ns) epoch_ = wire::MeasurementEpoch::day_of(*snapshot->epoch_ns);
-  for (const io::FeedSnapshot& f : snapshot->feeds) {
-    static_cast<io::FeedSnapshot&>(feeds_[f.radar_id]) = f;
+  for (const FeedSnapshot& f : *feeds) {
+    static_cast<FeedSnapshot&>(feeds_[f.radar_id]) = f;
     plots_taken_ += static_cast<std::int64_t>(f.plots);  // EstimatorStatus.plots_received goes on
   }
   snapshot_mark_ = std::make_tuple(estimator_.counters().plots_received,
@@ -464,11 +466,13 @@ void EstimatorService::take_snapshot() {
   io::ServiceSnapshot snapshot;
   snapshot.written_wall_ns = wall_now_ns();
   if (epoch_) snapshot.epoch_ns = epoch_->epoch_ns();
+  std::vector<FeedSnapshot> feeds;
   for (const auto& [radar_id, feed] : feeds_) {
-    io::FeedSnapshot f = feed;  // the counters, without the writer
+    FeedSnapshot f = feed;  // the counters, without the writer
     f.radar_id = radar_id;
-    snapshot.feeds.push_back(f);
+    feeds.push_back(f);
   }
+  snapshot.service_state = encode_feeds(feeds);
   snapshot.estimator = estimator_.export_state();
   const double copy_ms = 1e3 * seconds_between(start, Clock::now());
   log_->debug("snapshot of {} observations taken in {:.1f} ms",

@@ -18,6 +18,7 @@
 #include <thread>
 #include <tuple>
 
+#include "feed_state.h"
 #include "log_rate_limiter.h"
 #include "radbias/idl/bus.h"
 #include "radbias/idl/wire.h"
@@ -59,10 +60,10 @@ class EstimatorService {
   };
 
   // The feed of one radar as received, for EstimatorStatus.
-  // The counters are what a snapshot keeps (io::FeedSnapshot: plots, gaps,
-  // missing, repeats, last sequence and plot time, writer changes — a new
-  // writer's sequence numbers start their own count); the writer is not.
-  struct Feed : io::FeedSnapshot {
+  // The counters are what a snapshot keeps (FeedSnapshot, feed_state.h: plots,
+  // gaps, missing, repeats, last sequence and plot time, writer changes — a
+  // new writer's sequence numbers start their own count); the writer is not.
+  struct Feed : FeedSnapshot {
     std::optional<eprosima::fastrtps::rtps::GUID_t> writer;
   };
 

@@ -11,8 +11,10 @@
 #include <iterator>
 #include <string>
 
+#include "radbias/io/field_codec.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/sites_yaml.h"
+#include "radbias/online_state.h"
 
 namespace radbias::io {
 namespace {
@@ -20,7 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // A snapshot of a real estimator part-way through the paper sample, with a
-// service part that exercises every optional.
+// service part of bytes the file carries without reading them (a NUL among
+// them).
 ServiceSnapshot sample_snapshot() {
   auto radars = read_sites_yaml("samples/paper-two-radar/sites.yaml");
   EXPECT_TRUE(radars.ok()) << radars.error();
@@ -40,18 +43,7 @@ ServiceSnapshot sample_snapshot() {
   ServiceSnapshot snapshot;
   snapshot.written_wall_ns = 1'714'564'800'123'456'789;
   snapshot.epoch_ns = 1'714'521'600'000'000'000;
-  FeedSnapshot one;
-  one.radar_id = 1;
-  one.plots = 1700;
-  one.gaps = 2;
-  one.missing = 5;
-  one.repeats = 1;
-  one.last_sequence = 1706;
-  one.last_plot_time_ns = 399'000'000'000;
-  one.writer_changes = 3;
-  FeedSnapshot two;
-  two.radar_id = 2;
-  snapshot.feeds = {one, two};
+  snapshot.service_state = std::string("the service's\0part", 18);
   snapshot.estimator = estimator.export_state();
   return snapshot;
 }
@@ -86,10 +78,7 @@ TEST(Snapshot, ARoundTripIsExact) {
   EXPECT_EQ(encode_snapshot(*read), bytes);
   EXPECT_EQ(read->written_wall_ns, written.written_wall_ns);
   EXPECT_EQ(read->epoch_ns, written.epoch_ns);
-  ASSERT_EQ(read->feeds.size(), 2u);
-  EXPECT_EQ(read->feeds[0].last_sequence, 1706u);
-  EXPECT_EQ(read->feeds[0].writer_changes, 3u);
-  EXPECT_FALSE(read->feeds[1].last_sequence.has_value());
+  EXPECT_EQ(read->service_state, written.service_state);
   const auto& a = read->estimator;
   const auto& b = written.estimator;
   ASSERT_EQ(a.observations.size(), b.observations.size());
@@ -154,6 +143,34 @@ TEST(Snapshot, AnotherVersionOrAForeignFileIsRefusedByName) {
   const auto text = decode_snapshot("estimator_id: radbias\ndomain_id: 0\n........");
   ASSERT_FALSE(text.ok());
   EXPECT_NE(text.error().find("RBSNAP"), std::string::npos) << text.error();
+}
+
+// A file of format 3 (before the field lists) is refused by its version, as
+// any other: the service moves it aside and starts afresh (restart_test).
+TEST(Snapshot, AnOlderFormatIsRefusedByItsVersion) {
+  std::string older = encode_snapshot(ServiceSnapshot{});
+  older[8] = 3;
+  const auto read = decode_snapshot(older);
+  ASSERT_FALSE(read.ok());
+  EXPECT_NE(read.error().find("version 3, this build reads " + std::to_string(kSnapshotVersion)),
+            std::string::npos)
+      << read.error();
+}
+
+// The field lists give the bytes: a plot is its time, radar id, target id and
+// four doubles; an observation its four integers, its time and its matrices
+// (z 3, h_a and h_b 3 x 5, Q 3 x 3, the altitude column 3).
+TEST(Snapshot, TheFieldListsGiveTheSizes) {
+  EXPECT_EQ(smallest_bytes<Plot>(), 8u + 2 + 4 + 4 * 8);
+  EXPECT_EQ(smallest_bytes<Observation>(), 4u * 4 + 8 * (1 + 3 + 15 + 15 + 9 + 3));
+  const ServiceSnapshot small = sample_snapshot();
+  const std::size_t plots = small.estimator.recent_plots.size() +
+                            small.estimator.buffered_plots.size() +
+                            small.estimator.window_plots.size();
+  EXPECT_GT(encode_snapshot(small).size(),
+            kSnapshotHeaderBytes + small.estimator.observations.size() *
+                                       smallest_bytes<Observation>() +
+                plots * smallest_bytes<Plot>());
 }
 
 // A checksum-valid payload whose fields are out of their domain: refused by

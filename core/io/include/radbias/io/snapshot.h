@@ -7,8 +7,10 @@
 //   bytes 12..15  zero
 //   bytes 16..23  payload length in bytes (uint64)
 //   bytes 24..31  FNV-1a 64 of the payload (uint64)
-//   bytes 32..    the payload: the service's own part, then the estimator's
-//                 State (snapshot.cpp writes and reads it field by field)
+//   bytes 32..    the payload, in the encoding of field_codec.h: the wall
+//                 time, the epoch, the service's own part (bytes this
+//                 library does not read), then the estimator's State through
+//                 its field list (core/include/radbias/online_state.h)
 // A file whose length, magic, version or checksum does not match is refused
 // whole: a snapshot is either exactly what was written or nothing.
 #pragma once
@@ -24,26 +26,19 @@
 
 namespace radbias::io {
 
-// 2: 2D radars, Mode C altitude; 3: the ml window's plots
-inline constexpr std::uint32_t kSnapshotVersion = 3;
+// 2: 2D radars, Mode C altitude; 3: the ml window's plots; 4: the payload
+// follows the field lists (per-radar lists counted, the time offsets of the
+// estimate kept), the service's part opaque. An older file is refused by
+// its version, as any other.
+inline constexpr std::uint32_t kSnapshotVersion = 4;
 inline constexpr std::size_t kSnapshotHeaderBytes = 32;
-
-// The service's count of one radar's feed (EstimatorStatus.radars).
-struct FeedSnapshot {
-  std::uint16_t radar_id = 0;
-  std::uint64_t plots = 0;
-  std::uint64_t gaps = 0;
-  std::uint64_t missing = 0;
-  std::uint64_t repeats = 0;
-  std::optional<std::uint64_t> last_sequence;
-  std::int64_t last_plot_time_ns = 0;
-  std::uint64_t writer_changes = 0;  // a gateway that came back as a new writer
-};
 
 struct ServiceSnapshot {
   std::int64_t written_wall_ns = 0;      // UTC wall clock when the state was taken
   std::optional<std::int64_t> epoch_ns;  // the measurement epoch, once a plot came
-  std::vector<FeedSnapshot> feeds;
+  // The service's own part, encoded and read by the service (its feed
+  // counters: service/src/feed_state.h); carried as it is.
+  std::string service_state;
   OnlineEstimator::State estimator;
 };
 
