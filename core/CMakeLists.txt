@@ -14,6 +14,7 @@ add_library(radbias_core
   src/plot_admission.cpp
   src/reorder_buffer.cpp
   src/solve_schedule.cpp
+  src/status_rules.cpp
   src/online_estimator.cpp
   src/trajectory.cpp
   src/ml_estimator.cpp

@@ -55,20 +55,6 @@ std::vector<bool> radars_with_enough(const std::vector<std::vector<int>>& pair_c
 
 }  // namespace
 
-std::string to_string(BiasStatus status) {
-  switch (status) {
-    case BiasStatus::kConverging:
-      return "CONVERGING";
-    case BiasStatus::kValid:
-      return "VALID";
-    case BiasStatus::kUnobservable:
-      return "UNOBSERVABLE";
-    case BiasStatus::kStale:
-      return "STALE";
-  }
-  return "unknown";
-}
-
 std::int64_t OnlineCounters::plots_rejected() const {
   std::int64_t total = 0;
   for (const std::int64_t count : rejected) total += count;
@@ -616,32 +602,17 @@ void OnlineEstimator::solve_ml(const std::vector<bool>& in, const Eigen::VectorX
 
 void OnlineEstimator::refresh_statuses() {
   estimate_.feed_silent = silent_;
-  // wls: only the cluster jackknife is honest (A^-1 ignores the correlation
-  // of observations that share a track). ml: the inverse Fisher information
-  // of the raw plots is, each plot entering once with its own white noise.
-  const bool honest = estimate_.covariance_kind == CovarianceKind::kClusterJackknife ||
-                      estimate_.covariance_kind == CovarianceKind::kInverseFisher;
+  const StatusRules rules{options_.stale_after_s, options_.min_deg,
+                          options_.require_cluster_covariance};
   for (std::size_t i = 0; i < radars_.size(); ++i) {
     RadarEstimateState& state = estimate_.radars[i];
     state.last_heard_time_s = last_heard_s_[i];
-    const bool stale = silent_ || radar_silent_[i] ||
-                       (clock_started_ && !std::isnan(last_heard_s_[i]) &&
-                        clock_s_ - last_heard_s_[i] > options_.stale_after_s);
-    if (stale) {
-      state.status = BiasStatus::kStale;
-    } else if (!full_set_[i]) {
-      state.status = BiasStatus::kConverging;
-    } else if (!state.has_solution) {
-      state.status = BiasStatus::kUnobservable;  // enough observations, singular normal matrix
-    } else if (options_.require_cluster_covariance && !honest) {
-      // Too few clusters to judge the spread yet: still converging, whatever
-      // Deg says, so that a status does not flap UNOBSERVABLE -> CONVERGING.
-      state.status = BiasStatus::kConverging;
-    } else if (estimate_.deg < options_.min_deg) {
-      state.status = BiasStatus::kUnobservable;
-    } else {
-      state.status = BiasStatus::kValid;
-    }
+    RadarStatusFacts facts;
+    facts.marked_silent = silent_ || radar_silent_[i];
+    facts.heard_age_s = clock_started_ ? clock_s_ - last_heard_s_[i] : kNaN;
+    facts.enough_observations = full_set_[i];
+    facts.has_solution = state.has_solution;
+    state.status = bias_status(facts, estimate_.covariance_kind, estimate_.deg, rules);
   }
 }
 

@@ -32,19 +32,10 @@
 #include "radbias/result.h"
 #include "radbias/solve_schedule.h"
 #include "radbias/solver.h"
+#include "radbias/status_rules.h"
 #include "radbias/synchroniser.h"
 
 namespace radbias {
-
-// The status of one radar's estimate; the order is the wire's
-// (radbias::EstimateStatus of idl/radbias_types.idl).
-enum class BiasStatus {
-  kConverging,    // fewer than min_observations, or no honest covariance yet
-  kValid,         // enough observations, Deg >= min_deg, cluster-jackknife covariance
-  kUnobservable,  // enough observations, but Deg < min_deg or the normal matrix singular
-  kStale,         // silent for stale_after_s of measurement time, or the feed is silent
-};
-std::string to_string(BiasStatus status);
 
 struct OnlineEstimatorOptions {
   // method ml or wls (iterated needs every plot again at every step);
