@@ -36,6 +36,7 @@ add_library(radbias_io
   io/src/json_output.cpp
   io/src/estimate_json.cpp
   io/src/snapshot.cpp
+  io/src/memory_advice.cpp
 )
 target_include_directories(radbias_io PUBLIC io/include)
 target_link_libraries(radbias_io PUBLIC radbias_core yaml-cpp nlohmann_json::nlohmann_json)

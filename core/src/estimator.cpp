@@ -1,9 +1,5 @@
 #include "radbias/estimator.h"
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -23,25 +19,6 @@ namespace {
 
 // 2^20 observations are about 330 MB of address space.
 constexpr std::size_t kMaxReservedObservations = std::size_t{1} << 20;
-
-// Asks the kernel to back the whole 2 MiB pages inside [data, data + bytes)
-// with huge pages (transparent huge pages in madvise mode): a buffer of many
-// MB filled once then takes a page fault per 2 MiB instead of per 4 KiB. A
-// hint only; nothing depends on it being taken.
-void advise_huge_pages(void* data, std::size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
-  const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(data);
-  const std::uintptr_t first = (begin + kHugePage - 1) & ~(kHugePage - 1);
-  const std::uintptr_t last = (begin + bytes) & ~(kHugePage - 1);
-  if (data != nullptr && last > first) {
-    madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-  }
-#else
-  (void)data;
-  (void)bytes;
-#endif
-}
 
 std::vector<RadarBias> biases_of(const Eigen::VectorXd& x, const BiasLayout& layout) {
   std::vector<RadarBias> biases;
@@ -255,7 +232,8 @@ std::optional<EstimationMethod> estimation_method_from_string(const std::string&
 
 Result<std::vector<Observation>> form_observations(
     const std::vector<Radar>& radars, const std::vector<Plot>& plots, const BiasLayout& layout,
-    const SyncOptions& options, SyncCounters* counters, const std::vector<RadarBias>& correction) {
+    const SyncOptions& options, SyncCounters* counters, const std::vector<RadarBias>& correction,
+    BufferAdvice advise) {
   std::unordered_map<std::uint16_t, int> index_of;
   std::vector<RadarModel> models;
   for (const Radar& radar : radars) {
@@ -272,7 +250,7 @@ Result<std::vector<Observation>> form_observations(
   const std::size_t bound =
       plots.size() * std::min<std::size_t>(2, radars.empty() ? 0 : radars.size() - 1);
   observations.reserve(std::min(bound, kMaxReservedObservations));
-  advise_huge_pages(observations.data(), observations.capacity() * sizeof(Observation));
+  if (advise != nullptr) advise(observations.data(), observations.capacity() * sizeof(Observation));
   // Time offsets in the correction move each radar's plots apart in time:
   // they are fed in the order of their corrected times, as the synchroniser
   // needs (a plot pairs with tracks whose last plot is not later).
@@ -358,7 +336,8 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
       estimate.deg = estimate.deg_all;
     }
   } else {
-    auto observations = form_observations(radars, plots, layout, options.sync, &estimate.sync);
+    auto observations = form_observations(radars, plots, layout, options.sync, &estimate.sync, {},
+                                          options.advise_buffer);
     if (!observations) return Result<Estimate>::failure(observations.error());
     estimate.observations_total = static_cast<int>(observations->size());
     if (!observations->empty()) {
@@ -506,7 +485,8 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
     return ml;
   }
 
-  auto observations = form_observations(radars, plots, layout, options.sync, &estimate.sync);
+  auto observations = form_observations(radars, plots, layout, options.sync, &estimate.sync, {},
+                                          options.advise_buffer);
   if (!observations) return Result<Estimate>::failure(observations.error());
   estimate.observations_total = static_cast<int>(observations->size());
   if (observations->empty()) {
@@ -547,7 +527,7 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
     while (estimate.iterations < options.iteration.max_iterations && !estimate.converged) {
       ++estimate.iterations;
       auto relinearised = form_observations(radars, plots, layout, options.sync, &estimate.sync,
-                                            biases_of(x, layout));
+                                            biases_of(x, layout), options.advise_buffer);
       if (!relinearised) return Result<Estimate>::failure(relinearised.error());
       estimate.observations_total = static_cast<int>(relinearised->size());
       std::vector<bool> used_now;

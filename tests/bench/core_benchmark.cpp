@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "radbias/estimator.h"
+#include "radbias/io/memory_advice.h"
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/io/snapshot.h"
 #include "radbias/normal_equations.h"
@@ -204,6 +205,7 @@ void BM_National(benchmark::State& state, EstimationMethod method, bool prune) {
   EstimatorOptions options;
   options.method = method;
   options.prune = prune;
+  options.advise_buffer = io::advise_huge_pages;  // as radbias estimate
   Estimate estimate;
   for (auto _ : state) {
     auto result = estimate_biases(network->radars, network->plots, options);

@@ -11,6 +11,7 @@
 #include "radbias/estimator.h"
 #include "radbias/io/adsb_csv.h"
 #include "radbias/io/estimate_json.h"
+#include "radbias/io/memory_advice.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/sites_yaml.h"
 
@@ -153,6 +154,7 @@ int run_estimate(const EstimateArgs& args) {
   if (args.no_adsb) adsb.clear();
 
   EstimatorOptions options;
+  options.advise_buffer = io::advise_huge_pages;
   options.prune = args.prune;
   options.estimate_elevation = args.elevation;
   options.estimate_time = args.time_offset;

@@ -32,6 +32,7 @@
 #include "radbias/bound.h"
 #include "radbias/estimator.h"
 #include "radbias/io/json_output.h"
+#include "radbias/io/memory_advice.h"
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/online_estimator.h"
 #include "radbias/simulator.h"
@@ -128,6 +129,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 EstimatorOptions options_for(const Variant& variant, const MonteCarloArgs& args, DegKind deg) {
   EstimatorOptions options;
+  options.advise_buffer = io::advise_huge_pages;
   options.method = variant.method;
   options.prune = variant.pruned;
   options.deg_kind = deg;

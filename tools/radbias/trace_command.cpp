@@ -19,6 +19,7 @@
 #include "commands.h"
 #include "radbias/estimator.h"
 #include "radbias/io/json_output.h"
+#include "radbias/io/memory_advice.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/sites_yaml.h"
 #include "radbias/normal_equations.h"
@@ -84,6 +85,7 @@ int run_trace(const TraceArgs& args) {
   }
 
   EstimatorOptions options;
+  options.advise_buffer = io::advise_huge_pages;
   options.method = *estimation_method_from_string(args.method);  // CLI11 checked the names
   options.deg_kind = *deg_kind_from_string(args.deg);
   options.wls.cluster_bucket_s = args.cluster_s;
@@ -92,7 +94,8 @@ int run_trace(const TraceArgs& args) {
   // Deg(n) of the first n observations, all kept.
   const BiasLayout layout{static_cast<int>(radars->size()), options.estimate_elevation};
   const auto observations =
-      form_observations(*radars, *plots, layout, options.sync, /*counters=*/nullptr);
+      form_observations(*radars, *plots, layout, options.sync, /*counters=*/nullptr, {},
+                        options.advise_buffer);
   if (!observations) return fail(args.plots_path + ": " + observations.error());
   if (observations->empty()) {
     return fail(args.plots_path +

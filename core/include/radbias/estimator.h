@@ -54,6 +54,8 @@ struct AdsbOptions {
   double reject_z = 5.0;
 };
 
+using BufferAdvice = void (*)(void* data, std::size_t bytes);
+
 struct EstimatorOptions {
   EstimationMethod method = EstimationMethod::kWls;
   bool estimate_elevation = false;
@@ -70,6 +72,11 @@ struct EstimatorOptions {
   IterationOptions iteration;
   TrajectoryOptions trajectory;
   AdsbOptions adsb;
+  // A platform's hint for the buffer of observations (address, capacity in
+  // bytes), called once before it fills; null: none. The core makes no
+  // system calls of its own: its callers pass io::advise_huge_pages
+  // (core/io/include/radbias/io/memory_advice.h).
+  BufferAdvice advise_buffer = nullptr;
 };
 
 // What became of the ADS-B reports given to the estimate.
@@ -120,13 +127,15 @@ void refer_time_offsets_to_mean(const BiasLayout& layout, Eigen::VectorXd* x,
 
 // Forms every observation of the plots (sorted by time; radar ids must be in
 // `radars`), each plot first corrected with `correction` (one bias per radar,
-// in the order of `radars`) if it is not empty.
+// in the order of `radars`) if it is not empty. `advise`, if not null, is
+// given the buffer of observations before it fills (EstimatorOptions::advise_buffer).
 Result<std::vector<Observation>> form_observations(const std::vector<Radar>& radars,
                                                    const std::vector<Plot>& plots,
                                                    const BiasLayout& layout,
                                                    const SyncOptions& options,
                                                    SyncCounters* counters,
-                                                   const std::vector<RadarBias>& correction = {});
+                                                   const std::vector<RadarBias>& correction = {},
+                                                   BufferAdvice advise = nullptr);
 
 // The ADS-B reports as measurements of their aircraft's trajectories with
 // the noise of the options (AdsbOptions); those without a geometric height,
