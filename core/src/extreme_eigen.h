@@ -18,19 +18,6 @@ constexpr int kMaxBlockIterations = 6;
 // The relative width within which the certificates bound each eigenvalue.
 constexpr double kCertificateMargin = 1e-9;
 
-// LDLT of the equilibrated s M s (s = diag(M)^-1/2); false if M is not
-// positive definite (a pivot not above p * eps times the largest).
-template <typename Matrix, typename Vector>
-bool factorise_equilibrated(const Matrix& m, Vector* scale, Eigen::LDLT<Matrix>* ldlt) {
-  if (!m.allFinite() || (m.diagonal().array() <= 0.0).any()) return false;
-  *scale = m.diagonal().array().rsqrt();
-  ldlt->compute(scale->asDiagonal() * m * scale->asDiagonal());
-  if (ldlt->info() != Eigen::Success) return false;
-  const double tolerance = static_cast<double>(m.rows()) * std::numeric_limits<double>::epsilon() *
-                           ldlt->vectorD().cwiseAbs().maxCoeff();
-  return ldlt->vectorD().minCoeff() > tolerance;
-}
-
 // The size of a square matrix type, a compile-time constant when it has one
 // (the loops below then unroll completely).
 template <typename Matrix>

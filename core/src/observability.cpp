@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "equilibrated_ldlt.h"
 #include "extreme_eigen.h"
 
 namespace radbias {
@@ -25,12 +26,11 @@ Eigen::MatrixXd deg_matrix(const Eigen::MatrixXd& a, DegKind kind) {
 
 DegSpectrum deg_spectrum(const Eigen::MatrixXd& m) {
   DegSpectrum spectrum;
-  Eigen::VectorXd scale;
-  Eigen::LDLT<Eigen::MatrixXd> ldlt;
-  if (m.size() == 0 || !detail::factorise_equilibrated(m, &scale, &ldlt)) return spectrum;
+  if (m.size() == 0) return spectrum;
+  const detail::EquilibratedLdlt<> ldlt(m);
+  if (!ldlt.ok()) return spectrum;
   const int p = static_cast<int>(m.rows());
-  const Eigen::MatrixXd inverse =
-      scale.asDiagonal() * ldlt.solve(Eigen::MatrixXd(scale.asDiagonal()));
+  const Eigen::MatrixXd inverse = ldlt.solve(Eigen::MatrixXd(Eigen::MatrixXd::Identity(p, p)));
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> of_m(m);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> of_inverse(0.5 *
                                                                   (inverse + inverse.transpose()));

@@ -9,44 +9,13 @@
 #include <utility>
 #include <vector>
 
+#include "equilibrated_ldlt.h"
 #include "radbias/normal_equations.h"
 
 namespace radbias {
 namespace {
 
-// LDLT of the equilibrated matrix S = D^-1/2 A D^-1/2 (D = diag A): the bias
-// components differ by ten orders of magnitude in SI units, and equilibration
-// keeps the factorisation accurate.
-template <typename Matrix = Eigen::MatrixXd>
-class EquilibratedLdlt {
- public:
-  using Vector = Eigen::Matrix<double, Matrix::RowsAtCompileTime, 1, Eigen::ColMajor,
-                               Matrix::MaxRowsAtCompileTime, 1>;
-
-  explicit EquilibratedLdlt(const Matrix& a) {
-    const Vector d = a.diagonal();
-    if (!a.allFinite() || (d.array() <= 0.0).any()) return;
-    scale_ = d.array().rsqrt();
-    ldlt_.compute(scale_.asDiagonal() * a * scale_.asDiagonal());
-    if (ldlt_.info() != Eigen::Success) return;
-    const Vector pivots = ldlt_.vectorD();
-    const double tolerance = static_cast<double>(a.rows()) *
-                             std::numeric_limits<double>::epsilon() * pivots.cwiseAbs().maxCoeff();
-    ok_ = pivots.minCoeff() > tolerance;
-  }
-
-  bool ok() const { return ok_; }
-
-  template <typename Rhs>
-  Rhs solve(const Rhs& rhs) const {
-    return scale_.asDiagonal() * ldlt_.solve(scale_.asDiagonal() * rhs);
-  }
-
- private:
-  Vector scale_;
-  Eigen::LDLT<Matrix> ldlt_;
-  bool ok_ = false;
-};
+using detail::EquilibratedLdlt;
 
 struct ClusterKeyHash {
   std::size_t operator()(const std::pair<std::uint32_t, long long>& key) const {
