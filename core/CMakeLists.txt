@@ -15,6 +15,7 @@ add_library(radbias_core
   src/reorder_buffer.cpp
   src/solve_schedule.cpp
   src/status_rules.cpp
+  src/solved_radars.cpp
   src/online_estimator.cpp
   src/trajectory.cpp
   src/ml_estimator.cpp

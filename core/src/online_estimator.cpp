@@ -8,6 +8,7 @@
 
 #include "radbias/normal_equations.h"
 #include "radbias/pruning.h"
+#include "radbias/solved_radars.h"
 
 namespace radbias {
 namespace {
@@ -28,30 +29,6 @@ constexpr double kHistoryScans = 8.0;
 constexpr double kForgetScans = 5.0;
 
 RadarBias no_information() { return {kInfinity, kInfinity, kInfinity, kInfinity}; }
-
-// The radars whose observations with each other number at least `threshold`
-// each: radars are removed until every remaining one has enough observations
-// with the remaining others. pair_count is n x n, symmetric.
-std::vector<bool> radars_with_enough(const std::vector<std::vector<int>>& pair_count,
-                                     int threshold) {
-  const int n = static_cast<int>(pair_count.size());
-  std::vector<bool> in(n, true);
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (int i = 0; i < n; ++i) {
-      if (!in[i]) continue;
-      int count = 0;
-      for (int j = 0; j < n; ++j) {
-        if (in[j]) count += pair_count[i][j];
-      }
-      if (count < threshold) {
-        in[i] = false;
-        changed = true;
-      }
-    }
-  }
-  return in;
-}
 
 }  // namespace
 
@@ -427,13 +404,9 @@ void OnlineEstimator::solve() {
   }
   // ml: a radar needs min_observations of its own plots in segments that
   // another radar also plots (wls: observations it takes part in).
-  std::vector<bool> in = radars_with_enough(pair_count, options_.min_observations);
-  full_set_ = in;
-  if (std::count(in.begin(), in.end(), true) < 2) {
-    // Nobody has enough yet: a provisional solution over whoever has any.
-    std::fill(full_set_.begin(), full_set_.end(), false);
-    in = radars_with_enough(pair_count, 1);
-  }
+  SolvedRadars chosen = choose_solved_radars(pair_count, options_.min_observations);
+  full_set_ = std::move(chosen.full);
+  const std::vector<bool> in = std::move(chosen.solved);
 
   for (int i = 0; i < n; ++i) {
     RadarEstimateState& state = estimate_.radars[i];

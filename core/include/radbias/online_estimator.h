@@ -270,7 +270,9 @@ class OnlineEstimator {
   // (service/README.md, "Restart without loss"). The tracks of the
   // synchroniser are not in it as filter states: they are formed again from
   // the released plots of the last few scans, as after a change of site, and
-  // the plots still in the reorder buffer go back into it.
+  // the plots still in the reorder buffer go back into it. Its field list,
+  // which the snapshot file writes and reads, is in online_state.h: a field
+  // added here is added there, once.
   struct State {
     std::vector<Radar> radars;
     std::vector<Observation> observations;  // wls: the window, in release order
