@@ -12,6 +12,10 @@ add_library(radbias_core
   src/estimator.cpp
   src/simulator.cpp
   src/plot_admission.cpp
+  src/reorder_buffer.cpp
+  src/solve_schedule.cpp
+  src/status_rules.cpp
+  src/solved_radars.cpp
   src/online_estimator.cpp
   src/trajectory.cpp
   src/ml_estimator.cpp
@@ -36,6 +40,7 @@ add_library(radbias_io
   io/src/json_output.cpp
   io/src/estimate_json.cpp
   io/src/snapshot.cpp
+  io/src/memory_advice.cpp
 )
 target_include_directories(radbias_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -25,24 +25,17 @@
 #include "radbias/estimator.h"
 #include "radbias/measurement.h"
 #include "radbias/ml_window.h"
-#include "radbias/plot_admission.h"
 #include "radbias/observability.h"
 #include "radbias/observation.h"
+#include "radbias/plot_admission.h"
+#include "radbias/reorder_buffer.h"
 #include "radbias/result.h"
+#include "radbias/solve_schedule.h"
 #include "radbias/solver.h"
+#include "radbias/status_rules.h"
 #include "radbias/synchroniser.h"
 
 namespace radbias {
-
-// The status of one radar's estimate; the order is the wire's
-// (radbias::EstimateStatus of idl/radbias_types.idl).
-enum class BiasStatus {
-  kConverging,    // fewer than min_observations, or no honest covariance yet
-  kValid,         // enough observations, Deg >= min_deg, cluster-jackknife covariance
-  kUnobservable,  // enough observations, but Deg < min_deg or the normal matrix singular
-  kStale,         // silent for stale_after_s of measurement time, or the feed is silent
-};
-std::string to_string(BiasStatus status);
 
 struct OnlineEstimatorOptions {
   // method ml or wls (iterated needs every plot again at every step);
@@ -205,7 +198,7 @@ class OnlineEstimator {
   void flush_silent();
 
   const OnlineEstimate& estimate() const { return estimate_; }
-  const OnlineCounters& counters() const;
+  const OnlineCounters& counters() const { return counters_; }
   const std::vector<Radar>& radars() const { return radars_; }
   // Observations held (wls) or plots held (ml).
   int observations_held() const;
@@ -216,17 +209,8 @@ class OnlineEstimator {
   const OnlineEstimatorOptions& options() const { return options_; }
 
  private:
-  struct BufferedPlot {
-    Plot plot;
-    int radar_index = 0;
-    std::int64_t arrival = 0;  // breaks ties: equal keys keep arrival order
-  };
-  struct LaterFirst {
-    bool operator()(const BufferedPlot& a, const BufferedPlot& b) const;
-  };
-
   // Moves plots not newer than `until_s` from the reorder buffer to the
-  // synchroniser, in time order.
+  // synchroniser (ml: the window), in time order.
   void release(double until_s);
   void feed(const BufferedPlot& buffered);
   // A new synchroniser over radars_; re-feeds the recent plots so that the
@@ -250,9 +234,7 @@ class OnlineEstimator {
   std::vector<Radar> radars_;
   BiasLayout layout_;
   std::optional<Synchroniser> synchroniser_;
-  SyncCounters sync_base_;    // counted by the synchronisers before the current one
-  SyncCounters sync_refeed_;  // counted by the current one while it was re-fed
-  std::priority_queue<BufferedPlot, std::vector<BufferedPlot>, LaterFirst> reorder_;
+  ReorderBuffer reorder_;
   std::deque<BufferedPlot> recent_;  // released plots of the last few scans
   // In release order: time order to within a scan (the synchroniser holds an
   // observation until its track's next plot). The first `evicted_` have left
@@ -261,34 +243,29 @@ class OnlineEstimator {
   // of the whole window per solve, for at most half a window more memory.
   std::vector<Observation> observations_;
   std::size_t evicted_ = 0;
-  // ml: the plots of the window, per segment, with their stored systems,
-  // and what the synchroniser would have counted of the plots it took.
+  // ml: the plots of the window, per segment, with their stored systems.
   std::optional<MlWindow> ml_window_;
-  SyncCounters window_counts_;
   std::vector<RadarModel> models_;  // of radars_
   // The observations held: observations_ without the evicted ones.
   std::span<const Observation> held() const {
     return std::span<const Observation>(observations_).subspan(evicted_);
   }
   void erase_evicted();
-  std::int64_t arrivals_ = 0;
   bool clock_started_ = false;
-  double clock_s_ = 0.0;     // newest accepted plot
-  double released_s_ = 0.0;  // newest plot released to the synchroniser
-  bool released_any_ = false;
-  double next_solve_s_ = 0.0;
-  int observations_since_solve_ = 0;
+  double clock_s_ = 0.0;  // newest accepted plot
+  SolveSchedule schedule_;
   bool observations_changed_ = false;
   bool silent_ = false;
   std::vector<double> last_heard_s_;  // per radar index
   // Per radar index: in the last solution with at least min_observations.
   std::vector<bool> full_set_;
   double max_scan_period_s_ = 0.0;
-  double next_forget_s_ = 0.0;  // released_s_ at which forget_tracks runs next
+  double next_forget_s_ = 0.0;  // released time at which forget_tracks runs next
   // The checks of each radar's own feed (time backwards, duplicates).
   FeedAdmission admission_;
   OnlineEstimate estimate_;
-  mutable OnlineCounters counters_;  // the synchroniser's part is summed on reading
+  // Counted where they happen; the synchroniser's part plot by plot in feed.
+  OnlineCounters counters_;
 
   // ---- Snapshot and restore; per-radar silence -------------------------------
  public:
@@ -296,7 +273,9 @@ class OnlineEstimator {
   // (service/README.md, "Restart without loss"). The tracks of the
   // synchroniser are not in it as filter states: they are formed again from
   // the released plots of the last few scans, as after a change of site, and
-  // the plots still in the reorder buffer go back into it.
+  // the plots still in the reorder buffer go back into it. Its field list,
+  // which the snapshot file writes and reads, is in online_state.h: a field
+  // added here is added there, once.
   struct State {
     std::vector<Radar> radars;
     std::vector<Observation> observations;  // wls: the window, in release order
