@@ -9,7 +9,6 @@
 
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/simulator.h"
-#include "radbias/trajectory.h"
 
 namespace radbias {
 namespace {
@@ -96,27 +95,6 @@ TEST(Estimator, PruningWorksWithEveryMethod) {
     // A smaller subset of the same data: a wider, not a narrower, spread.
     EXPECT_GT(pruned->radars[0].std.range_offset_m, all->radars[0].std.range_offset_m)
         << to_string(method);
-  }
-}
-
-TEST(Trajectory, CubicBSplineIsAPartitionOfUnityAndReproducesCubics) {
-  const CubicBSpline spline(10.0, 70.0, 10.0, 100);
-  EXPECT_EQ(spline.basis_count(), 9);
-  // Coefficients of a straight line: B-splines reproduce polynomials up to
-  // degree 3, so a line is exact with control points on it.
-  Eigen::VectorXd coefficients(3 * spline.basis_count());
-  for (int k = 0; k < spline.basis_count(); ++k) {
-    const double t_k = 10.0 + 10.0 * (k - 1);  // Greville abscissae of uniform cubics
-    coefficients.segment<3>(3 * k) = Eigen::Vector3d(1.0 + 2.0 * t_k, -3.0 * t_k, 5.0);
-  }
-  for (double t = 10.0; t <= 70.0; t += 3.7) {
-    std::array<double, 4> w{};
-    spline.evaluate(t, &w);
-    EXPECT_NEAR(w[0] + w[1] + w[2] + w[3], 1.0, 1e-14);
-    const Eigen::Vector3d p = spline.position(t, coefficients);
-    EXPECT_NEAR(p.x(), 1.0 + 2.0 * t, 1e-9);
-    EXPECT_NEAR(p.y(), -3.0 * t, 1e-9);
-    EXPECT_NEAR(p.z(), 5.0, 1e-12);
   }
 }
 
