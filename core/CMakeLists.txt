@@ -17,6 +17,7 @@ add_library(radbias_core
   src/ml_estimator.cpp
   src/ml_window.cpp
   src/bound.cpp
+  src/monte_carlo.cpp
   src/adsb.cpp
 )
 find_package(Threads REQUIRED)  # the offline estimator streams observations on two threads
