@@ -42,6 +42,12 @@ max_queued_samples: 1000000
 max_future_s: 10               # a plot stamped this far after the wall clock: rejected ("future")
 log_interval_s: 10             # at most one warning per radar and rejection reason this often
 
-persistence:                   # restart without loss (service/README.md)
-  file: /var/lib/radbias/radbias-1.snapshot   # empty or absent: no snapshots
-  period_s: 10                 # wall clock, between snapshots (and one at shutdown)
+# Restart without loss (service/README.md): a snapshot of the estimator's
+# state, restored at start. Off here, so that the README's quick start runs
+# the same twice in a row: a restored state would take the second replay's
+# plots, which start again at time 0, as late. Under the systemd unit
+# (deploy/radbias-service.service, whose StateDirectory keeps
+# /var/lib/radbias), uncomment:
+# persistence:
+#   file: /var/lib/radbias/radbias-1.snapshot   # empty or absent: no snapshots
+#   period_s: 10               # wall clock, between snapshots (and one at shutdown)
