@@ -32,7 +32,12 @@ class ConfigParser {
   explicit ConfigParser(std::string path) : path_(std::move(path)) {}
 
   ServiceConfig parse(const YAML::Node& root) const {
-    if (!root.IsMap()) fail(root, "expected a mapping (service/README.md)");
+    // An empty file has no mark: its first line is where the mapping should be.
+    if (!root.IsMap()) {
+      if (root.Mark().is_null())
+        throw InvalidConfig{path_ + ":1: expected a mapping (service/README.md)"};
+      fail(root, "expected a mapping (service/README.md)");
+    }
     reject_unknown_keys(
         root,
         {"estimator_id", "domain_id", "qos_file", "participant_profile", "log_level", "sites",
@@ -49,7 +54,13 @@ class ConfigParser {
     if (root["domain_id"]) {
       config.domain_id = static_cast<int>(integer(root["domain_id"], "domain_id", 0, 232));
     }
-    if (root["qos_file"]) config.qos_file = relative_path(text(root["qos_file"], "qos_file"));
+    if (root["qos_file"]) {
+      config.qos_file = relative_path(text(root["qos_file"], "qos_file"));
+      std::error_code error;
+      if (!fs::is_regular_file(config.qos_file, error)) {
+        fail(root["qos_file"], "qos_file: " + config.qos_file + ": no such file");
+      }
+    }
     if (root["participant_profile"]) {
       config.participant_profile = text(root["participant_profile"], "participant_profile");
     }

@@ -53,6 +53,8 @@ TEST_F(ServiceConfigTest, EveryKeyIsRead) {
   - {id: 1, lat_deg: 45.0, lon_deg: 16.0, height_m: 100.0, sigma_range_m: 100.0,
      sigma_elevation_rad: 0.0087, sigma_azimuth_rad: 0.0087, scan_period_s: 2.0}
 )");
+  fs::create_directories(dir_ / "qos");  // the profiles file must exist
+  write("qos/profiles.xml", "<profiles/>\n");
   const std::string path = write("c.yaml", R"(estimator_id: centre-7
 domain_id: 17
 qos_file: qos/profiles.xml
@@ -183,6 +185,9 @@ TEST_F(ServiceConfigTest, BadFilesNameTheFileTheLineAndTheReason) {
                "end of sequence flow not found");
   expect_error(read_service_config(write("i.yaml", "estimator:\n  prune: yes please\n")),
                "i.yaml:2", "prune must be true or false");
+  expect_error(read_service_config(write("q.yaml", "domain_id: 0\nqos_file: nowhere.xml\n")),
+               "q.yaml:2", "nowhere.xml: no such file");
+  expect_error(read_service_config(write("z.yaml", "")), "z.yaml:1:", "expected a mapping");
 }
 
 }  // namespace
