@@ -32,6 +32,7 @@ add_library(radbias_io
   io/src/sites_yaml.cpp
   io/src/scenario_yaml.cpp
   io/src/json_output.cpp
+  io/src/dataset.cpp
   io/src/estimate_json.cpp
   io/src/snapshot.cpp
 )

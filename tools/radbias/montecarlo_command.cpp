@@ -28,11 +28,13 @@
 #include <thread>
 #include <vector>
 
+#include "../common/seed.h"
 #include "commands.h"
 #include "radbias/bound.h"
 #include "radbias/estimator.h"
 #include "radbias/io/json_output.h"
 #include "radbias/io/scenario_yaml.h"
+#include "radbias/monte_carlo.h"
 #include "radbias/online_estimator.h"
 #include "radbias/simulator.h"
 
@@ -254,41 +256,6 @@ RunRecord run_one(const Scenario& scenario, const std::vector<Radar>& radars, st
   return record;
 }
 
-// Mean and sample standard deviation; NaN where undefined.
-struct Moments {
-  double mean = kNaN;
-  double std = kNaN;
-  double min = kNaN;
-  double max = kNaN;
-};
-
-Moments moments_of(const std::vector<double>& values) {
-  Moments m;
-  if (values.empty()) return m;
-  double sum = 0.0;
-  for (double v : values) sum += v;
-  m.mean = sum / static_cast<double>(values.size());
-  if (values.size() > 1) {
-    double squares = 0.0;
-    for (double v : values) squares += (v - m.mean) * (v - m.mean);
-    m.std = std::sqrt(squares / static_cast<double>(values.size() - 1));
-  }
-  m.min = *std::min_element(values.begin(), values.end());
-  m.max = *std::max_element(values.begin(), values.end());
-  return m;
-}
-
-struct ParameterStats {
-  double truth = 0.0;
-  Moments estimate;
-  double rmse = kNaN;               // sqrt(mean((x - truth)^2))
-  double reported_std_mean = kNaN;  // mean of the reported standard deviations
-  double reported_over_spread = kNaN;
-  double crlb_std = kNaN;
-  double spread_over_crlb = kNaN;
-  double coverage_2sigma = kNaN;  // share of runs with |x - truth| <= 2 reported std
-};
-
 struct VariantStats {
   int ok = 0;
   int failures = 0;
@@ -337,26 +304,7 @@ VariantStats aggregate(const std::vector<RunRecord>& records, std::size_t varian
   stats.observations_total_mean = moments_of(total).mean;
   stats.iterations_mean = moments_of(iterations).mean;
   for (std::size_t k = 0; k < parameters; ++k) {
-    ParameterStats p;
-    p.truth = truth[k];
-    p.crlb_std = crlb_std[k];
-    p.estimate = moments_of(values[k]);
-    p.reported_std_mean = moments_of(stds[k]).mean;
-    if (!values[k].empty()) {
-      double squares = 0.0;
-      double covered = 0.0;
-      for (std::size_t r = 0; r < values[k].size(); ++r) {
-        const double error = values[k][r] - truth[k];
-        squares += error * error;
-        if (std::abs(error) <= 2.0 * stds[k][r]) covered += 1.0;
-      }
-      const auto n = static_cast<double>(values[k].size());
-      p.rmse = std::sqrt(squares / n);
-      p.coverage_2sigma = covered / n;
-    }
-    p.reported_over_spread = p.reported_std_mean / p.estimate.std;
-    p.spread_over_crlb = p.estimate.std / p.crlb_std;
-    stats.parameters.push_back(p);
+    stats.parameters.push_back(parameter_stats(values[k], stds[k], truth[k], crlb_std[k]));
   }
   return stats;
 }
@@ -706,15 +654,9 @@ int run_montecarlo(const MonteCarloArgs& given) {
   }
   const Result<Scenario> scenario = io::read_scenario_yaml(args.scenario_path);
   if (!scenario) return fail(scenario.error());
-  std::uint64_t seed0 = scenario->seed;
-  if (!args.seed0_text.empty()) {
-    // Parsed here, not by CLI11, which wraps "-4" and saturates 2^64 silently.
-    const std::string& text = args.seed0_text;
-    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed0);
-    if (error != std::errc() || end != text.data() + text.size()) {
-      return fail("--seed0 must be an integer in 0..2^64-1 (got '" + text + "')");
-    }
-  }
+  const Result<std::uint64_t> seed0_parsed = parse_seed("--seed0", args.seed0_text, scenario->seed);
+  if (!seed0_parsed) return fail(seed0_parsed.error());
+  const std::uint64_t seed0 = *seed0_parsed;
   const auto methods = parse_methods(args.methods_text);
   if (!methods) return fail(methods.error());
   args.use_adsb = !args.no_adsb && std::any_of(scenario->targets.begin(), scenario->targets.end(),

@@ -5,7 +5,6 @@
 // network would send it (CAT048 reports, a CAT034 north marker per radar and
 // scan, CAT021 ADS-B reports, in a pcap).
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -15,18 +14,16 @@
 #include <set>
 #include <sstream>
 #include <string>
-#include <system_error>
 #include <vector>
 
+#include "../common/seed.h"
 #include "commands.h"
 #include "radbias/asterix/encoder.h"
 #include "radbias/asterix/pcap_writer.h"
 #include "radbias/asterix/time_of_day.h"
 #include "radbias/io/adsb_csv.h"
-#include "radbias/io/json_output.h"
-#include "radbias/io/plots_csv.h"
+#include "radbias/io/dataset.h"
 #include "radbias/io/scenario_yaml.h"
-#include "radbias/io/sites_yaml.h"
 #include "radbias/simulator.h"
 
 namespace radbias::tools {
@@ -73,25 +70,13 @@ int run_simulate(const SimulateOptions& options) {
   }
   const Result<Scenario> scenario = io::read_scenario_yaml(options.scenario_path);
   if (!scenario) return fail(scenario.error());
-  std::uint64_t seed = scenario->seed;
-  if (!options.seed_text.empty()) {
-    // Parsed here, not by CLI11, which wraps "-4" and saturates 2^64 silently.
-    const std::string& text = options.seed_text;
-    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
-    if (error != std::errc() || end != text.data() + text.size()) {
-      return fail("--seed must be an integer in 0..2^64-1 (got '" + text + "')");
-    }
-  }
-  const std::vector<SimulatedPlot> simulated = simulate(*scenario, seed);
-  std::vector<AdsbReport> adsb = simulate_adsb(*scenario, seed);
+  const Result<std::uint64_t> seed = parse_seed("--seed", options.seed_text, scenario->seed);
+  if (!seed) return fail(seed.error());
+  const std::vector<SimulatedPlot> simulated = simulate(*scenario, *seed);
+  std::vector<AdsbReport> adsb = simulate_adsb(*scenario, *seed);
   for (AdsbReport& report : adsb) report.time_s += options.time_origin_s;
   const bool equipped = std::any_of(scenario->targets.begin(), scenario->targets.end(),
                                     [](const SimulatedTarget& t) { return t.adsb.has_value(); });
-
-  std::error_code error;
-  std::filesystem::create_directories(options.out_dir, error);
-  if (error) return fail(options.out_dir + ": cannot create directory: " + error.message());
-  const std::filesystem::path out(options.out_dir);
 
   std::vector<Plot> plots;
   plots.reserve(simulated.size());
@@ -99,19 +84,11 @@ int run_simulate(const SimulateOptions& options) {
     plots.push_back(plot.plot);
     plots.back().time_s += options.time_origin_s;
   }
-  if (auto written = io::write_plots_csv((out / "plots.csv").string(), plots); !written) {
+  const std::vector<Radar> radars = scenario_radars(*scenario);
+  if (auto written = io::write_dataset(options.out_dir, radars, plots, &*scenario); !written) {
     return fail(written.error());
   }
-  if (auto written =
-          io::write_sites_yaml((out / "sites.yaml").string(), scenario_radars(*scenario));
-      !written) {
-    return fail(written.error());
-  }
-  if (auto written = io::write_text_file((out / "truth.json").string(),
-                                         io::truth_json(*scenario).dump(2) + "\n");
-      !written) {
-    return fail(written.error());
-  }
+  const std::filesystem::path out(options.out_dir);
 
   // Written even when no equipped target flew inside the run: the scenario
   // asked for ADS-B, and an empty file says none came.
@@ -144,7 +121,7 @@ int run_simulate(const SimulateOptions& options) {
   for (const SimulatedRadar& radar : scenario->radars) plots_per_radar[radar.radar.id] = 0;
   for (const Plot& plot : plots) ++plots_per_radar[plot.radar_id];
   std::ostringstream summary;
-  summary << "radbias simulate: " << scenario->name << " seed " << seed << ": " << plots.size()
+  summary << "radbias simulate: " << scenario->name << " seed " << *seed << ": " << plots.size()
           << " plots (";
   const char* separator = "";
   for (const auto& [radar_id, count] : plots_per_radar) {

@@ -7,24 +7,22 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
-#include <charconv>
 #include <chrono>
 #include <cstdint>
-#include <filesystem>
 #include <iostream>
 #include <map>
 #include <optional>
 #include <string>
-#include <system_error>
 #include <thread>
 #include <vector>
 
 #include "../common/bus_options.h"
 #include "../common/plot_batcher.h"
 #include "../common/plot_publisher.h"
+#include "../common/seed.h"
 #include "radbias/idl/bus.h"
 #include "radbias/idl/wire.h"
-#include "radbias/io/json_output.h"
+#include "radbias/io/dataset.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/io/sites_yaml.h"
@@ -79,15 +77,9 @@ radbias::Result<Traffic> load(const ReplayArgs& args) {
   if (!args.scenario_path.empty()) {
     auto scenario = radbias::io::read_scenario_yaml(args.scenario_path);
     if (!scenario) return R::failure(scenario.error());
-    std::uint64_t seed = scenario->seed;
-    if (!args.seed_text.empty()) {
-      const std::string& text = args.seed_text;
-      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
-      if (error != std::errc() || end != text.data() + text.size()) {
-        return R::failure("--seed must be an integer in 0..2^64-1 (got '" + text + "')");
-      }
-    }
-    for (const radbias::SimulatedPlot& simulated : radbias::simulate(*scenario, seed)) {
+    const auto seed = radbias::tools::parse_seed("--seed", args.seed_text, scenario->seed);
+    if (!seed) return R::failure(seed.error());
+    for (const radbias::SimulatedPlot& simulated : radbias::simulate(*scenario, *seed)) {
       traffic.plots.push_back(simulated.plot);
     }
     traffic.radars = radbias::scenario_radars(*scenario);
@@ -106,19 +98,8 @@ radbias::Result<Traffic> load(const ReplayArgs& args) {
 
 radbias::Result<bool> record(const std::string& dir, const Traffic& traffic,
                              const std::vector<Plot>& sent) {
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error) return radbias::Result<bool>::failure(dir + ": cannot create directory");
-  const std::filesystem::path out(dir);
-  if (auto w = radbias::io::write_plots_csv((out / "plots.csv").string(), sent); !w) return w;
-  if (auto w = radbias::io::write_sites_yaml((out / "sites.yaml").string(), traffic.radars); !w) {
-    return w;
-  }
-  if (traffic.scenario) {
-    return radbias::io::write_text_file((out / "truth.json").string(),
-                                        radbias::io::truth_json(*traffic.scenario).dump(2) + "\n");
-  }
-  return true;
+  return radbias::io::write_dataset(dir, traffic.radars, sent,
+                                    traffic.scenario ? &*traffic.scenario : nullptr);
 }
 
 int run(const ReplayArgs& args) {
