@@ -3,6 +3,8 @@
 function(radbias_service_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE radbias_service_lib GTest::gtest_main)
+  # tools/common/child_process.h: the child processes, as radbias-throughput runs them.
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tools)
   target_compile_definitions(${name} PRIVATE
     RADBIAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RADBIAS_SERVICE="$<TARGET_FILE:radbias-service>"

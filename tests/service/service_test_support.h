@@ -4,12 +4,7 @@
 // in the test's own process.
 #pragma once
 
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <condition_variable>
@@ -25,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/child_process.h"
 #include "radbias/estimator.h"
 #include "radbias/idl/bus.h"
 #include "radbias/idl/radbias_typesPubSubTypes.h"
@@ -99,72 +95,11 @@ inline std::string read_text(const std::string& path) {
   return text.str();
 }
 
-// A child process with stdout and stderr in a log file. The destructor
-// kills it if it is still running, so that no test leaves one behind.
-class Process {
- public:
-  Process(const std::string& name, std::vector<std::string> args, std::string log_path)
-      : name_(name), log_path_(std::move(log_path)) {
-    std::vector<char*> argv;
-    for (std::string& arg : args) argv.push_back(arg.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                     0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    const int error = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (error != 0) pid_ = -1;
-  }
-  ~Process() {
-    if (running()) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-  Process(const Process&) = delete;
-  Process& operator=(const Process&) = delete;
+// A child process with stdout and stderr in a log file (tools/common/,
+// shared with radbias-throughput). The destructor kills it if it is still
+// running, so that no test leaves one behind.
+using Process = tools::ChildProcess;
 
-  bool started() const { return pid_ > 0; }
-  bool running() {
-    if (pid_ <= 0 || status_) return false;
-    int status = 0;
-    if (waitpid(pid_, &status, WNOHANG) == pid_) {
-      status_ = status;
-      return false;
-    }
-    return true;
-  }
-  // The exit code, or nothing if it did not exit (or died by a signal)
-  // within the timeout.
-  std::optional<int> wait_exit(std::chrono::milliseconds timeout) {
-    const Clock::time_point deadline = Clock::now() + timeout;
-    while (running() && Clock::now() < deadline) std::this_thread::sleep_for(20ms);
-    if (running() || !status_ || !WIFEXITED(*status_)) return std::nullopt;
-    return WEXITSTATUS(*status_);
-  }
-  // SIGKILL: no clean shutdown, as when the host loses power. True once it is reaped.
-  bool kill_now(std::chrono::milliseconds timeout) {
-    if (running()) kill(pid_, SIGKILL);
-    const Clock::time_point deadline = Clock::now() + timeout;
-    while (running() && Clock::now() < deadline) std::this_thread::sleep_for(5ms);
-    return !running();
-  }
-  // SIGTERM, and the exit code if it then exits within the timeout.
-  std::optional<int> terminate(std::chrono::milliseconds timeout) {
-    if (running()) kill(pid_, SIGTERM);
-    return wait_exit(timeout);
-  }
-  std::string output() const { return read_text(log_path_); }
-  std::string describe() const { return name_ + " said:\n" + output(); }
-
- private:
-  std::string name_;
-  std::string log_path_;
-  pid_t pid_ = -1;
-  std::optional<int> status_;
-};
 // Every BiasEstimate a subscriber took, per radar, in arrival order.
 using History = std::map<std::uint16_t, std::vector<BiasEstimate>>;
 

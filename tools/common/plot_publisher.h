@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "matched_readers.h"
 #include "plot_batcher.h"
 #include "radbias/idl/bus.h"
 #include "radbias/idl/wire.h"
@@ -99,9 +100,9 @@ class PlotPublisher {
         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
     for (auto* writer : {static_cast<eprosima::fastdds::dds::DataWriter*>(plot_writer_),
                          site_writer_}) {
-      while (bus::matched_readers(writer) < readers) {
-        if (interrupted || Clock::now() >= deadline) return false;
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (!wait_for_matched_readers(writer, readers, deadline,
+                                    [&interrupted] { return interrupted.load(); })) {
+        return false;
       }
     }
     site_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));

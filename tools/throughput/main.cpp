@@ -7,9 +7,7 @@
 // BiasEstimate of its radar whose time_ns is at or after the plot's, and the
 // service's CPU time and resident memory (docs/performance.md).
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -35,6 +33,9 @@
 #include <thread>
 #include <vector>
 
+#include "../common/bus_options.h"
+#include "../common/child_process.h"
+#include "../common/matched_readers.h"
 #include "../common/plot_batcher.h"
 #include "radbias/idl/bus.h"
 #include "radbias/idl/wire.h"
@@ -52,12 +53,17 @@ void on_signal(int) { g_interrupted = true; }
 
 struct Args {
   std::string service_path = RADBIAS_DEFAULT_SERVICE;
-  int domain_id = 77;
-  std::string qos_file;
-  // DDS Security: make-credentials.sh's output with a --bench identity; the
-  // service runs as `service`, this driver as `bench_identity`.
+  // Domain 77, loopback; with --security-dir, make-credentials.sh's output
+  // with a --bench identity: the service runs as `service`, this driver as
+  // --identity (default bench).
+  radbias::bus::BusOptions bus = [] {
+    radbias::bus::BusOptions options;
+    options.domain_id = 77;
+    options.participant_profile = "radbias_participant_loopback";
+    options.participant_name = "radbias-throughput";
+    return options;
+  }();
   std::string security_dir;
-  std::string bench_identity = "bench";
   std::string rates_text = "10000,20000,50000,100000,200000";
   double step_s = 3.0;
   int radars = 8;
@@ -112,65 +118,7 @@ std::optional<std::vector<double>> parse_rates(const std::string& text) {
   return rates;
 }
 
-// ---------------------------------------------------------------- the child
-
-// radbias-service as a child process, output in a log file. It dies with us
-// (PR_SET_PDEATHSIG) and the destructor stops it: SIGTERM, then SIGKILL.
-class Child {
- public:
-  Child(const std::string& path, const std::string& config, const std::string& log_path) {
-    pid_ = fork();
-    if (pid_ == 0) {
-      prctl(PR_SET_PDEATHSIG, SIGKILL);
-      std::FILE* log = std::fopen(log_path.c_str(), "w");
-      if (log != nullptr) {
-        dup2(fileno(log), 1);
-        dup2(fileno(log), 2);
-      }
-      execl(path.c_str(), path.c_str(), "--config", config.c_str(), static_cast<char*>(nullptr));
-      std::perror(("exec " + path).c_str());
-      _exit(127);
-    }
-  }
-  ~Child() { stop(3s); }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-
-  pid_t pid() const { return pid_; }
-  bool running() {
-    if (pid_ <= 0 || exited_) return false;
-    int status = 0;
-    if (waitpid(pid_, &status, WNOHANG) == pid_) {
-      exited_ = true;
-      status_ = status;
-      return false;
-    }
-    return true;
-  }
-  std::string describe_exit() const {
-    if (!exited_) return "still running";
-    if (WIFEXITED(status_)) return "exited with status " + std::to_string(WEXITSTATUS(status_));
-    if (WIFSIGNALED(status_)) return "killed by signal " + std::to_string(WTERMSIG(status_));
-    return "ended";
-  }
-  // SIGTERM, then SIGKILL after the timeout. True if it exited on SIGTERM.
-  bool stop(std::chrono::milliseconds timeout) {
-    if (!running()) return true;
-    kill(pid_, SIGTERM);
-    const Clock::time_point deadline = Clock::now() + timeout;
-    while (running() && Clock::now() < deadline) std::this_thread::sleep_for(20ms);
-    if (!running()) return true;
-    kill(pid_, SIGKILL);
-    waitpid(pid_, nullptr, 0);
-    exited_ = true;
-    return false;
-  }
-
- private:
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  int status_ = 0;
-};
+// ------------------------------------------------------------ the service
 
 struct ProcessUsage {
   double cpu_s = 0.0;  // utime + stime
@@ -536,7 +484,7 @@ std::string write_config(const Args& args, const fs::path& dir, const std::strin
                          const std::string& qos_file) {
   const std::string path = (dir / "service.yaml").string();
   std::ofstream(path) << "estimator_id: " << estimator_id << "\n"
-                      << "domain_id: " << args.domain_id << "\n"
+                      << "domain_id: " << args.bus.domain_id << "\n"
                       << "qos_file: " << qos_file << "\n"
                       << "participant_profile: radbias_participant_loopback\n"
                       << "log_level: warn\n"
@@ -555,11 +503,325 @@ std::string write_config(const Args& args, const fs::path& dir, const std::strin
   return path;
 }
 
-bool wait_matched(dds::DataWriter* writer, Child& child, Clock::time_point deadline) {
-  while (radbias::bus::matched_readers(writer) < 1) {
-    if (g_interrupted || !child.running() || Clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(20ms);
+Clock::duration seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+// The base simulation that PlotSource plays in loops; the traffic is made
+// before the service starts, which should not wait for it.
+std::optional<PlotSource> simulate_traffic(const Args& args, const radbias::Scenario& scenario) {
+  const Clock::time_point start = Clock::now();
+  std::vector<radbias::Plot> base;
+  for (const radbias::SimulatedPlot& p : radbias::simulate(scenario, args.seed)) {
+    base.push_back(p.plot);
   }
+  if (base.empty()) return std::nullopt;
+  std::cerr << "radbias-throughput: simulated " << base.size() << " plots of " << args.radars
+            << " radars and " << args.targets << " targets over " << args.base_duration_s << " s ("
+            << std::lround(static_cast<double>(base.size()) / args.base_duration_s)
+            << " plots per measurement second) in "
+            << std::chrono::duration<double>(Clock::now() - start).count() << " s\n";
+  return PlotSource(std::move(base), args.base_duration_s);
+}
+
+// A scratch directory for the service's configuration and log, removed at
+// the end unless kept (--keep-log).
+class ScratchDir {
+ public:
+  explicit ScratchDir(bool keep) : keep_(keep) {
+    std::string pattern = (fs::temp_directory_path() / "radbias_throughput_XXXXXX").string();
+    if (mkdtemp(pattern.data()) != nullptr) path_ = pattern;
+  }
+  ~ScratchDir() {
+    std::error_code ignored;
+    if (!keep_ && !path_.empty()) fs::remove_all(path_, ignored);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  bool made() const { return !path_.empty(); }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+  bool keep_;
+};
+
+// The service under test and this driver's side of the bus. The members go
+// in reverse order: the bus before the service stops, the listeners last.
+struct Bench {
+  explicit Bench(const std::string& estimator_id) : status(estimator_id) {}
+
+  // `what` failed, with how the service ended and the end of its output.
+  std::string service_failure(const std::string& what) {
+    std::string message = what + "; radbias-service " + service->describe_exit();
+    const std::string log = service->output();
+    if (!log.empty()) message += ", its output:\n" + tail_of(log, 2000);
+    return message;
+  }
+
+  StatusListener status;
+  LatencyMeter latency;
+  std::unique_ptr<radbias::tools::ChildProcess> service;
+  std::unique_ptr<radbias::bus::Bus> bus;
+  dds::DataWriter* site_writer = nullptr;
+  dds::DataWriter* plot_writer = nullptr;  // radbias/plots, or radbias/plot_batches with --batch
+  std::unique_ptr<radbias::tools::PlotBatcher> batcher;
+  bool batched = false;  // --batch N: plots go in batches
+};
+
+// Starts the service, joins the bus, waits for the service to match this
+// driver's writers and publish a status, and publishes the sites.
+radbias::Result<bool> start_bench(const Args& args, const radbias::Scenario& scenario,
+                                  const std::string& config, const fs::path& dir, Bench* bench) {
+  using R = radbias::Result<bool>;
+  bench->service = std::make_unique<radbias::tools::ChildProcess>(
+      "radbias-service", std::vector<std::string>{args.service_path, "--config", config},
+      (dir / "service.log").string());
+  bench->service->set_stop_grace(3s);
+  if (!bench->service->started()) return R::failure("cannot start " + args.service_path);
+
+  auto bus = radbias::bus::Bus::join(args.bus);
+  if (!bus) return R::failure(bus.error());
+  bench->bus = std::move(bus.value());
+  auto status_reader = bench->bus->create_reader(radbias::bus::Topic::kStatus, &bench->status);
+  if (!status_reader) return R::failure(status_reader.error());
+  auto bias_reader = bench->bus->create_reader(radbias::bus::Topic::kBiases, &bench->latency);
+  if (!bias_reader) return R::failure(bias_reader.error());
+  auto site_writer = bench->bus->create_writer(radbias::bus::Topic::kSites);
+  if (!site_writer) return R::failure(site_writer.error());
+  bench->site_writer = *site_writer;
+  auto plot_writer = bench->bus->create_writer(args.batch > 0 ? radbias::bus::Topic::kPlotBatches
+                                                              : radbias::bus::Topic::kPlots);
+  if (!plot_writer) return R::failure(plot_writer.error());
+  bench->plot_writer = *plot_writer;
+  bench->batcher =
+      std::make_unique<radbias::tools::PlotBatcher>(*plot_writer, args.batch, args.batch_span_s);
+  bench->batched = args.batch > 0;
+
+  const Clock::time_point deadline = Clock::now() + seconds(args.start_timeout_s);
+  auto give_up = [bench] { return g_interrupted || !bench->service->running(); };
+  if (!radbias::tools::wait_for_matched_readers(bench->plot_writer, 1, deadline, give_up) ||
+      !radbias::tools::wait_for_matched_readers(bench->site_writer, 1, deadline, give_up) ||
+      !bench->status.wait(deadline, [](const auto&) { return true; })) {
+    if (g_interrupted) return R::failure("interrupted");
+    return R::failure(bench->service_failure("the service did not join DDS domain " +
+                                             std::to_string(args.bus.domain_id) + " within " +
+                                             std::to_string(args.start_timeout_s) + " s"));
+  }
+  for (const radbias::Radar& radar : radbias::scenario_radars(scenario)) {
+    radbias::RadarSite site = radbias::wire::site_from_radar(radar);
+    if (!bench->site_writer->write(&site)) return R::failure("cannot write a site");
+  }
+  if (bench->site_writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0)) !=
+      ReturnCode_t::RETCODE_OK) {
+    return R::failure(
+        bench->service_failure("the service did not acknowledge the sites within 5 s"));
+  }
+  return true;
+}
+
+// Sends `rate_per_s` plots/s for args.step_s (at most twice that long, when
+// the rate cannot be reached): r->sent, send_s, achieved rate, ack timeouts.
+radbias::Result<bool> send_step(const Args& args, double rate_per_s, int ack_every,
+                                PlotSource* source, Bench* bench, StepResult* r) {
+  using R = radbias::Result<bool>;
+  const bool batched = bench->batched;
+  const auto count = static_cast<std::uint64_t>(std::llround(rate_per_s * args.step_s));
+  const Clock::time_point send_deadline = Clock::now() + seconds(2.0 * args.step_s + 1.0);
+  const Clock::time_point step_start = Clock::now();
+  int since_ack = 0;
+  for (std::uint64_t i = 0; i < count && !g_interrupted; ++i) {
+    const Clock::time_point due = step_start + seconds(static_cast<double>(i) / rate_per_s);
+    const Clock::time_point now = Clock::now();
+    // Batches are paced in steps of 2 ms (what a gateway gathers between
+    // two writes), single plots in steps of 0.2 ms.
+    if (due > now + (batched ? 2000us : 200us)) {
+      // What is due goes before the pause: batching adds no delay of its own.
+      if (batched) {
+        if (auto flushed = bench->batcher->flush(); !flushed) return flushed;
+      }
+      std::this_thread::sleep_until(due);
+    }
+    if ((i & 255) == 0 && now > send_deadline) break;
+    // Batches need no explicit wait: their writer is KEEP_ALL and waits in write().
+    if (!batched && ++since_ack >= ack_every) {
+      if (bench->plot_writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0)) !=
+          ReturnCode_t::RETCODE_OK) {
+        ++r->ack_timeouts;
+      }
+      since_ack = 0;
+    }
+    radbias::RadarPlot plot = source->next();
+    if (i % static_cast<std::uint64_t>(args.sample_every) == 0) {
+      bench->latency.add(plot.radar_id(), plot.time_ns(), Clock::now());
+    }
+    if (batched) {
+      if (auto added = bench->batcher->add(plot, 1e-9 * static_cast<double>(plot.time_ns()));
+          !added) {
+        return R::failure(bench->service_failure(added.error()));
+      }
+    } else if (!bench->plot_writer->write(&plot)) {
+      return R::failure("cannot write a plot");
+    }
+    ++r->sent;
+  }
+  if (batched) {
+    if (auto flushed = bench->batcher->flush(); !flushed) {
+      return R::failure(bench->service_failure(flushed.error()));
+    }
+  }
+  r->send_s = std::chrono::duration<double>(Clock::now() - step_start).count();
+  r->achieved_rate_per_s = static_cast<double>(r->sent) / r->send_s;
+  r->rate_reached = r->achieved_rate_per_s >= 0.95 * r->target_rate_per_s;
+  return true;
+}
+
+// After the sending: waits until the service has put every plot sent
+// through its estimator (not only taken it from DDS into its queue), or the
+// drain timeout, and fills in what it counted over the step and its latency.
+radbias::Result<bool> drain_step(const Args& args, Bench* bench, Counters* before, StepResult* r) {
+  const Clock::time_point send_end = Clock::now();
+  bench->plot_writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+  const std::uint64_t expected = before->processed + r->sent;
+  bench->status.wait(Clock::now() + seconds(args.drain_timeout_s),
+                     [&](const auto& s) { return counters_of(s).processed >= expected; });
+  r->drain_s = std::chrono::duration<double>(Clock::now() - send_end).count();
+  if (!bench->service->running()) {
+    return radbias::Result<bool>::failure(
+        bench->service_failure("the service died during the step"));
+  }
+  std::this_thread::sleep_for(300ms);  // one more status period: its last solve
+  const Counters after = counters_of(bench->status.latest());
+  r->drained = after.processed >= expected;
+  if (!r->drained) r->drain_s = std::nan("");
+  r->kept_up = r->drained && r->drain_s <= args.max_drain_s;
+  r->delta = {after.received - before->received,   after.processed - before->processed,
+              after.rejected - before->rejected,   after.queue_full - before->queue_full,
+              after.gaps - before->gaps,           after.missing - before->missing,
+              after.estimates - before->estimates, after.observations_held};
+  // Plots still queued at the end of the drain are not lost, only late:
+  // that step did not keep up.
+  r->lossless = r->delta.received == r->sent && r->delta.rejected == 0 && r->delta.gaps == 0 &&
+                r->delta.missing == 0;
+  *before = after;
+
+  LatencyMeter::Harvest harvest = bench->latency.harvest();
+  std::sort(harvest.latencies_s.begin(), harvest.latencies_s.end());
+  r->latency_samples = harvest.latencies_s.size();
+  r->latency_unmatched = harvest.still_waiting;
+  r->estimates_seen = harvest.estimates;
+  r->latency_p50_ms = 1e3 * percentile(harvest.latencies_s, 0.50);
+  r->latency_p90_ms = 1e3 * percentile(harvest.latencies_s, 0.90);
+  r->latency_p99_ms = 1e3 * percentile(harvest.latencies_s, 0.99);
+  r->latency_max_ms = harvest.latencies_s.empty() ? std::nan("") : 1e3 * harvest.latencies_s.back();
+  return true;
+}
+
+// The CPU of this driver and of the service (and its busiest thread) over
+// the step, and the service's memory at its end.
+void measure_usage(double tool_cpu_before_s, const std::optional<ProcessUsage>& usage_before,
+                   const std::map<int, std::pair<std::string, double>>& threads_before,
+                   const std::optional<ProcessUsage>& usage_after,
+                   const std::map<int, std::pair<std::string, double>>& threads_after,
+                   StepResult* r) {
+  r->tool_cpu_percent = 100.0 * (own_cpu_s() - tool_cpu_before_s) / r->send_s;
+  if (usage_after && usage_before) {
+    r->service_cpu_s = usage_after->cpu_s - usage_before->cpu_s;
+    r->service_cpu_percent = 100.0 * r->service_cpu_s / r->step_wall_s;
+    r->service_rss_mib = usage_after->rss_mib;
+    r->service_peak_rss_mib = usage_after->peak_rss_mib;
+  }
+  for (const auto& [tid, name_cpu] : threads_after) {
+    const auto old = threads_before.find(tid);
+    const double cpu_s = name_cpu.second - (old == threads_before.end() ? 0.0 : old->second.second);
+    const double percent = 100.0 * cpu_s / r->step_wall_s;
+    if (percent > r->busiest_thread_cpu_percent) {
+      r->busiest_thread_cpu_percent = percent;
+      r->busiest_thread = name_cpu.first;
+    }
+  }
+}
+
+// Every rate in turn: one StepResult each, until all are done or interrupted.
+radbias::Result<std::vector<StepResult>> run_steps(const Args& args,
+                                                   const std::vector<double>& rates, int ack_every,
+                                                   PlotSource* source, Bench* bench) {
+  using R = radbias::Result<std::vector<StepResult>>;
+  std::vector<StepResult> results;
+  Counters before = counters_of(bench->status.latest());
+  std::optional<ProcessUsage> usage_before = usage_of(bench->service->pid());
+  bench->latency.harvest();
+  for (const double rate_per_s : rates) {
+    if (g_interrupted) break;
+    StepResult r;
+    r.target_rate_per_s = rate_per_s;
+    const double tool_cpu_before_s = own_cpu_s();
+    const auto threads_before = thread_cpu_of(bench->service->pid());
+    const Clock::time_point step_start = Clock::now();
+    if (auto sent = send_step(args, rate_per_s, ack_every, source, bench, &r); !sent) {
+      return R::failure(sent.error());
+    }
+    if (auto drained = drain_step(args, bench, &before, &r); !drained) {
+      return R::failure(drained.error());
+    }
+    r.step_wall_s = std::chrono::duration<double>(Clock::now() - step_start).count();
+    const std::optional<ProcessUsage> usage_after = usage_of(bench->service->pid());
+    measure_usage(tool_cpu_before_s, usage_before, threads_before, usage_after,
+                  thread_cpu_of(bench->service->pid()), &r);
+    usage_before = usage_after;
+    std::cerr << "radbias-throughput: " << rate_per_s << " plots/s: sent " << r.sent << " in "
+              << r.send_s << " s, service received " << r.delta.received
+              << (r.lossless ? ", no loss" : ", LOSS") << "\n";
+    results.push_back(r);
+  }
+  return results;
+}
+
+// The highest achieved rate of a step with no loss that the service kept up with.
+std::optional<double> sustained_rate(const std::vector<StepResult>& results) {
+  std::optional<double> sustained;
+  for (const StepResult& r : results) {
+    if (r.lossless && r.kept_up) {
+      sustained = std::max(sustained.value_or(0.0), r.achieved_rate_per_s);
+    }
+  }
+  return sustained;
+}
+
+void print_sustained(const Args& args, const std::optional<double>& sustained) {
+  if (sustained) {
+    std::printf(
+        "sustained: %.0f plots/s with no loss, kept up with (%d radars, %d targets; no*: "
+        "lossless but below 95 %% of its target rate; lag: lossless, but the service needed "
+        "more than %.1f s after the last plot to process them all)\n",
+        *sustained, args.radars, args.targets, args.max_drain_s);
+  } else {
+    std::printf("sustained: none (every step lost plots or fell behind)\n");
+  }
+}
+
+radbias::Result<bool> write_json(const Args& args, const std::vector<StepResult>& results,
+                                 const std::optional<double>& sustained, int ack_every,
+                                 const radbias::tools::PlotBatcher& batcher) {
+  nlohmann::json out = {
+      {"radars", args.radars},
+      {"targets", args.targets},
+      {"step_s", args.step_s},
+      {"domain_id", args.bus.domain_id},
+      {"solve_period_s", args.solve_period_s},
+      {"window_s", args.window_s},
+      {"ack_every", args.batch > 0 ? nlohmann::json(nullptr) : nlohmann::json(ack_every)},
+      {"batch", args.batch},
+      {"batch_span_s", args.batch_span_s},
+      {"batches_written", batcher.batches_written()},
+      {"batch_write_waits", batcher.write_waits()},
+      {"sample_every", args.sample_every},
+      {"sustained_plots_per_s", sustained ? nlohmann::json(*sustained) : nlohmann::json(nullptr)},
+      {"steps", nlohmann::json::array()}};
+  for (const StepResult& r : results) out["steps"].push_back(to_json(r));
+  std::ofstream file(args.json_path);
+  file << out.dump(2) << "\n";
+  if (!file) return radbias::Result<bool>::failure(args.json_path + ": cannot write");
   return true;
 }
 
@@ -570,262 +832,41 @@ int run(const Args& args) {
                 args.rates_text + "')");
   }
   if (!fs::exists(args.service_path)) return fail(args.service_path + ": no such service binary");
-
-  radbias::bus::BusOptions options;
-  options.domain_id = args.domain_id;
-  options.qos_file = args.qos_file;
-  options.participant_profile = "radbias_participant_loopback";
-  options.participant_name = "radbias-throughput";
-  if (!args.security_dir.empty()) {
-    options.security = radbias::bus::security_files_in(args.security_dir, args.bench_identity);
-  }
-  const std::string qos_file = radbias::bus::qos_file_of(options);
+  const std::string qos_file = radbias::bus::qos_file_of(args.bus);
   if (!fs::exists(qos_file)) return fail(qos_file + ": no such QoS profiles file");
 
-  // The traffic first: the service should not wait for the simulation.
-  const Clock::time_point simulate_start = Clock::now();
   const radbias::Scenario scenario = make_scenario(args);
-  std::vector<radbias::Plot> base;
-  for (const radbias::SimulatedPlot& p : radbias::simulate(scenario, args.seed)) {
-    base.push_back(p.plot);
-  }
-  if (base.empty()) return fail("the generated scenario has no plots");
-  std::cerr << "radbias-throughput: simulated " << base.size() << " plots of " << args.radars
-            << " radars and " << args.targets << " targets over " << args.base_duration_s << " s ("
-            << std::lround(static_cast<double>(base.size()) / args.base_duration_s)
-            << " plots per measurement second) in "
-            << std::chrono::duration<double>(Clock::now() - simulate_start).count() << " s\n";
-  PlotSource source(std::move(base), args.base_duration_s);
+  std::optional<PlotSource> source = simulate_traffic(args, scenario);
+  if (!source) return fail("the generated scenario has no plots");
 
-  std::string pattern = (fs::temp_directory_path() / "radbias_throughput_XXXXXX").string();
-  if (mkdtemp(pattern.data()) == nullptr) return fail("cannot create a scratch directory");
-  const fs::path dir = pattern;
-  const std::string estimator_id = "throughput-" + std::to_string(args.domain_id);
-  const std::string config = write_config(args, dir, estimator_id, qos_file);
-  const std::string log_path = (dir / "service.log").string();
-  struct Cleanup {
-    fs::path dir;
-    bool keep;
-    ~Cleanup() {
-      std::error_code ignored;
-      if (!keep) fs::remove_all(dir, ignored);
-    }
-  } cleanup{dir, args.keep_log};
-
-  // Listeners outlive the bus (declared first, destroyed last).
-  StatusListener status_listener(estimator_id);
-  LatencyMeter latency;
-  Child child(args.service_path, config, log_path);
-  if (child.pid() <= 0) return fail("cannot start " + args.service_path);
-  auto service_failed = [&](const std::string& what) {
-    std::string message = what + "; radbias-service " + child.describe_exit();
-    const std::string log = read_text(log_path);
-    if (!log.empty()) message += ", its output:\n" + tail_of(log, 2000);
-    return fail(message);
-  };
-
-  auto bus = radbias::bus::Bus::join(options);
-  if (!bus) return fail(bus.error());
-  auto status_reader = (*bus)->create_reader(radbias::bus::Topic::kStatus, &status_listener);
-  if (!status_reader) return fail(status_reader.error());
-  auto bias_reader = (*bus)->create_reader(radbias::bus::Topic::kBiases, &latency);
-  if (!bias_reader) return fail(bias_reader.error());
-  auto site_writer = (*bus)->create_writer(radbias::bus::Topic::kSites);
-  if (!site_writer) return fail(site_writer.error());
-  const bool batched = args.batch > 0;
-  auto plot_writer = (*bus)->create_writer(batched ? radbias::bus::Topic::kPlotBatches
-                                                   : radbias::bus::Topic::kPlots);
-  if (!plot_writer) return fail(plot_writer.error());
-  radbias::tools::PlotBatcher batcher(*plot_writer, args.batch, args.batch_span_s);
-
-  const Clock::time_point start_deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                         std::chrono::duration<double>(args.start_timeout_s));
-  if (!wait_matched(*plot_writer, child, start_deadline) ||
-      !wait_matched(*site_writer, child, start_deadline) ||
-      !status_listener.wait(start_deadline, [](const auto&) { return true; })) {
-    if (g_interrupted) return fail("interrupted");
-    return service_failed("the service did not join DDS domain " + std::to_string(args.domain_id) +
-                          " within " + std::to_string(args.start_timeout_s) + " s");
+  const ScratchDir dir(args.keep_log);  // outlives the service, which writes its log there
+  if (!dir.made()) return fail("cannot create a scratch directory");
+  const std::string estimator_id = "throughput-" + std::to_string(args.bus.domain_id);
+  const std::string config = write_config(args, dir.path(), estimator_id, qos_file);
+  Bench bench(estimator_id);
+  if (auto started = start_bench(args, scenario, config, dir.path(), &bench); !started) {
+    return fail(started.error());
   }
-  for (const radbias::Radar& radar : radbias::scenario_radars(scenario)) {
-    radbias::RadarSite site = radbias::wire::site_from_radar(radar);
-    if (!(*site_writer)->write(&site)) return fail("cannot write a site");
-  }
-  if ((*site_writer)->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0)) !=
-      ReturnCode_t::RETCODE_OK) {
-    return service_failed("the service did not acknowledge the sites within 5 s");
-  }
-  std::cerr << "radbias-throughput: radbias-service (pid " << child.pid() << ") on DDS domain "
-            << args.domain_id << ", " << rates->size() << " steps of " << args.step_s << " s\n";
+  std::cerr << "radbias-throughput: radbias-service (pid " << bench.service->pid()
+            << ") on DDS domain " << args.bus.domain_id << ", " << rates->size() << " steps of "
+            << args.step_s << " s\n";
 
   const int ack_every = args.ack_every > 0 ? args.ack_every : 900 * args.radars;
-  std::vector<StepResult> results;
-  std::uint64_t total_sent = 0;
-  Counters before = counters_of(status_listener.latest());
-  std::optional<ProcessUsage> usage_before = usage_of(child.pid());
-  latency.harvest();
-  for (const double rate_per_s : *rates) {
-    if (g_interrupted) break;
-    StepResult r;
-    r.target_rate_per_s = rate_per_s;
-    const std::uint64_t count = static_cast<std::uint64_t>(std::llround(rate_per_s * args.step_s));
-    const double tool_cpu_before_s = own_cpu_s();
-    const auto threads_before = thread_cpu_of(child.pid());
-    // A step that falls behind its rate stops after twice its time.
-    const Clock::time_point send_deadline =
-        Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                           std::chrono::duration<double>(2.0 * args.step_s + 1.0));
-    const Clock::time_point step_start = Clock::now();
-    int since_ack = 0;
-    for (std::uint64_t i = 0; i < count && !g_interrupted; ++i) {
-      const Clock::time_point due =
-          step_start + std::chrono::duration_cast<Clock::duration>(
-                           std::chrono::duration<double>(static_cast<double>(i) / rate_per_s));
-      const Clock::time_point now = Clock::now();
-      // Batches are paced in steps of 2 ms (what a gateway gathers between
-      // two writes), single plots in steps of 0.2 ms.
-      if (due > now + (batched ? 2000us : 200us)) {
-        // What is due goes before the pause: batching adds no delay of its own.
-        if (batched) {
-          if (auto flushed = batcher.flush(); !flushed) return fail(flushed.error());
-        }
-        std::this_thread::sleep_until(due);
-      }
-      if ((i & 255) == 0 && now > send_deadline) break;
-      // Batches need no explicit wait: their writer is KEEP_ALL and waits in write().
-      if (!batched && ++since_ack >= ack_every) {
-        if ((*plot_writer)->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0)) !=
-            ReturnCode_t::RETCODE_OK) {
-          ++r.ack_timeouts;
-        }
-        since_ack = 0;
-      }
-      radbias::RadarPlot plot = source.next();
-      if (i % static_cast<std::uint64_t>(args.sample_every) == 0) {
-        latency.add(plot.radar_id(), plot.time_ns(), Clock::now());
-      }
-      if (batched) {
-        if (auto added = batcher.add(plot, 1e-9 * static_cast<double>(plot.time_ns())); !added) {
-          return service_failed(added.error());
-        }
-      } else if (!(*plot_writer)->write(&plot)) {
-        return fail("cannot write a plot");
-      }
-      ++r.sent;
-    }
-    if (batched) {
-      if (auto flushed = batcher.flush(); !flushed) return service_failed(flushed.error());
-    }
-    r.send_s = std::chrono::duration<double>(Clock::now() - step_start).count();
-    r.achieved_rate_per_s = static_cast<double>(r.sent) / r.send_s;
-    r.rate_reached = r.achieved_rate_per_s >= 0.95 * rate_per_s;
-    total_sent += r.sent;
-    const Clock::time_point send_end = Clock::now();
-    (*plot_writer)->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
-    // Drain: until the service has put every plot sent through its estimator
-    // (not only taken it from DDS into its queue), or the timeout.
-    const Clock::time_point drain_deadline =
-        Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                           std::chrono::duration<double>(args.drain_timeout_s));
-    const std::uint64_t expected = before.processed + r.sent;
-    status_listener.wait(drain_deadline,
-                         [&](const auto& s) { return counters_of(s).processed >= expected; });
-    r.drain_s = std::chrono::duration<double>(Clock::now() - send_end).count();
-    if (!child.running()) return service_failed("the service died during the step");
-    std::this_thread::sleep_for(300ms);  // one more status period: its last solve
-    const Counters after = counters_of(status_listener.latest());
-    r.drained = after.processed >= expected;
-    if (!r.drained) r.drain_s = std::nan("");
-    r.kept_up = r.drained && r.drain_s <= args.max_drain_s;
-    r.delta = {after.received - before.received,   after.processed - before.processed,
-               after.rejected - before.rejected,   after.queue_full - before.queue_full,
-               after.gaps - before.gaps,           after.missing - before.missing,
-               after.estimates - before.estimates, after.observations_held};
-    // Plots still queued at the end of the drain are not lost, only late:
-    // that step did not keep up.
-    r.lossless = r.delta.received == r.sent && r.delta.rejected == 0 && r.delta.gaps == 0 &&
-                 r.delta.missing == 0;
-    before = after;
-
-    LatencyMeter::Harvest harvest = latency.harvest();
-    std::sort(harvest.latencies_s.begin(), harvest.latencies_s.end());
-    r.latency_samples = harvest.latencies_s.size();
-    r.latency_unmatched = harvest.still_waiting;
-    r.estimates_seen = harvest.estimates;
-    r.latency_p50_ms = 1e3 * percentile(harvest.latencies_s, 0.50);
-    r.latency_p90_ms = 1e3 * percentile(harvest.latencies_s, 0.90);
-    r.latency_p99_ms = 1e3 * percentile(harvest.latencies_s, 0.99);
-    r.latency_max_ms =
-        harvest.latencies_s.empty() ? std::nan("") : 1e3 * harvest.latencies_s.back();
-
-    r.step_wall_s = std::chrono::duration<double>(Clock::now() - step_start).count();
-    r.tool_cpu_percent = 100.0 * (own_cpu_s() - tool_cpu_before_s) / r.send_s;
-    const std::optional<ProcessUsage> usage_after = usage_of(child.pid());
-    if (usage_after && usage_before) {
-      r.service_cpu_s = usage_after->cpu_s - usage_before->cpu_s;
-      r.service_cpu_percent = 100.0 * r.service_cpu_s / r.step_wall_s;
-      r.service_rss_mib = usage_after->rss_mib;
-      r.service_peak_rss_mib = usage_after->peak_rss_mib;
-    }
-    usage_before = usage_after;
-    for (const auto& [tid, name_cpu] : thread_cpu_of(child.pid())) {
-      const auto old = threads_before.find(tid);
-      const double cpu_s =
-          name_cpu.second - (old == threads_before.end() ? 0.0 : old->second.second);
-      const double percent = 100.0 * cpu_s / r.step_wall_s;
-      if (percent > r.busiest_thread_cpu_percent) {
-        r.busiest_thread_cpu_percent = percent;
-        r.busiest_thread = name_cpu.first;
-      }
-    }
-    std::cerr << "radbias-throughput: " << rate_per_s << " plots/s: sent " << r.sent << " in "
-              << r.send_s << " s, service received " << r.delta.received
-              << (r.lossless ? ", no loss" : ", LOSS") << "\n";
-    results.push_back(r);
-  }
+  const auto results = run_steps(args, *rates, ack_every, &*source, &bench);
+  if (!results) return fail(results.error());
   if (g_interrupted) return fail("interrupted");
 
-  print_table(results);
-  std::optional<double> sustained;
-  for (const StepResult& r : results) {
-    if (r.lossless && r.kept_up) {
-      sustained = std::max(sustained.value_or(0.0), r.achieved_rate_per_s);
+  print_table(*results);
+  const std::optional<double> sustained = sustained_rate(*results);
+  print_sustained(args, sustained);
+  if (!args.json_path.empty()) {
+    if (auto written = write_json(args, *results, sustained, ack_every, *bench.batcher); !written) {
+      return fail(written.error());
     }
   }
-  const bool any_loss =
-      std::any_of(results.begin(), results.end(), [](const StepResult& r) { return !r.lossless; });
-  if (sustained) {
-    std::printf(
-        "sustained: %.0f plots/s with no loss, kept up with (%d radars, %d targets; no*: "
-        "lossless but below 95 %% of its target rate; lag: lossless, but the service needed "
-        "more than %.1f s after the last plot to process them all)\n",
-        *sustained, args.radars, args.targets, args.max_drain_s);
-  } else {
-    std::printf("sustained: none (every step lost plots or fell behind)\n");
-  }
-  if (!args.json_path.empty()) {
-    nlohmann::json out = {
-        {"radars", args.radars},
-        {"targets", args.targets},
-        {"step_s", args.step_s},
-        {"domain_id", args.domain_id},
-        {"solve_period_s", args.solve_period_s},
-        {"window_s", args.window_s},
-        {"ack_every", batched ? nlohmann::json(nullptr) : nlohmann::json(ack_every)},
-        {"batch", args.batch},
-        {"batch_span_s", args.batch_span_s},
-        {"batches_written", batcher.batches_written()},
-        {"batch_write_waits", batcher.write_waits()},
-        {"sample_every", args.sample_every},
-        {"sustained_plots_per_s", sustained ? nlohmann::json(*sustained) : nlohmann::json(nullptr)},
-        {"steps", nlohmann::json::array()}};
-    for (const StepResult& r : results) out["steps"].push_back(to_json(r));
-    std::ofstream file(args.json_path);
-    file << out.dump(2) << "\n";
-    if (!file) return fail(args.json_path + ": cannot write");
-  }
-  if (!child.stop(5s)) std::cerr << "radbias-throughput: the service had to be killed\n";
+  if (!bench.service->stop(5s)) std::cerr << "radbias-throughput: the service had to be killed\n";
+  const bool any_loss = std::any_of(results->begin(), results->end(),
+                                    [](const StepResult& r) { return !r.lossless; });
   if (args.fail_on_loss && any_loss) return 3;
   return 0;
 }
@@ -840,16 +881,9 @@ int main(int argc, char** argv) {
   Args args;
   app.add_option("--service", args.service_path, "the radbias-service binary")
       ->capture_default_str();
-  app.add_option("--domain", args.domain_id, "DDS domain id")
-      ->check(CLI::Range(0, 232))
-      ->capture_default_str();
-  app.add_option("--qos", args.qos_file,
-                 "Fast DDS profiles (default: $RADBIAS_QOS_FILE, else deploy/radbias-qos.xml)");
-  app.add_option("--security-dir", args.security_dir,
-                 "DDS Security: make-credentials.sh's output (with --bench NAME)");
-  app.add_option("--identity", args.bench_identity,
-                 "DDS Security: this driver's identity in --security-dir (a bench role)")
-      ->capture_default_str();
+  radbias::tools::add_bus_options(
+      app, &args.bus,
+      {.with_profile = false, .default_identity = "bench", .security_dir = &args.security_dir});
   app.add_option("--rates", args.rates_text, "target rates, plots/s, comma-separated")
       ->capture_default_str();
   app.add_option("--step-s", args.step_s, "seconds of sending per rate")
