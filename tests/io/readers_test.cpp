@@ -508,6 +508,21 @@ TEST_F(SitesYamlTest, HexIdsAndPlusSignsAreAccepted) {
   EXPECT_EQ((*read)[0].site.height_m, 7.0);
 }
 
+TEST_F(SitesYamlTest, AnUnknownKeyOfARadarFailsAtItsLine) {
+  // A misspelt sigma_elevation_rad would otherwise make the radar 2D.
+  const std::string typo = write("typo.yaml",
+                                 "radars:\n"
+                                 "  - id: 3\n"
+                                 "    lat_deg: 45.0\n"
+                                 "    lon_deg: 16.0\n"
+                                 "    height_m: 100.0\n"
+                                 "    sigma_range_m: 100.0\n"
+                                 "    sigma_elevaton_rad: 0.0087\n"
+                                 "    sigma_azimuth_rad: 0.0087\n"
+                                 "    scan_period_s: 2.0\n");
+  EXPECT_TRUE(fails_at(read_sites_yaml(typo), typo, 7, "radar 3: unknown key 'sigma_elevaton_rad'"));
+}
+
 TEST_F(SitesYamlTest, MissingFileIsNamed) {
   const std::string file_path = path("absent.yaml");
   const Result<std::vector<Radar>> read = read_sites_yaml(file_path);
@@ -592,7 +607,7 @@ INSTANTIATE_TEST_SUITE_P(
                                "radar: expected a mapping"}),
     [](const ::testing::TestParamInfo<BadSites>& info) { return info.param.name; });
 
-TEST(ParseRadarTest, IgnoresUnknownKeysOfTheScenarioSchema) {
+TEST(ParseRadarTest, TakesTheScenariosOwnKeysOnlyWhenToldThem) {
   const YAML::Node node = YAML::Load(
       "id: 7\n"
       "lat_deg: 10\n"
@@ -604,7 +619,12 @@ TEST(ParseRadarTest, IgnoresUnknownKeysOfTheScenarioSchema) {
       "scan_period_s: 5\n"
       "bias: {range_offset_m: 1000, range_gain: 0.005}\n"
       "scan_phase_s: 0.3\n");
-  const Result<Radar> radar = parse_radar(node, "scenario.yaml");
+  // As a sites-file radar, the scenario's keys are unknown.
+  const Result<Radar> as_site = parse_radar(node, "sites.yaml");
+  ASSERT_FALSE(as_site.ok());
+  EXPECT_NE(as_site.error().find("radar 7: unknown key 'bias'"), std::string::npos)
+      << as_site.error();
+  const Result<Radar> radar = parse_radar(node, "scenario.yaml", {"bias", "scan_phase_s"});
   ASSERT_TRUE(radar.ok()) << radar.error();
   EXPECT_EQ(radar->id, 7);
   EXPECT_EQ(radar->site.latitude_rad, deg_to_rad(10.0));

@@ -103,6 +103,8 @@ TEST(ScenarioReaderTest, BadScenariosFailNamingFileAndLine) {
        "start_tme_s"},
       {"missing_max_range", replace(kValidScenario, "    max_range_m: 250000\n", ""), 5,
        "max_range_m"},
+      {"unknown_radar_key", replace(kValidScenario, "sigma_range_m: 100.0", "sigma_rnge_m: 100.0"),
+       9, "unknown key 'sigma_rnge_m'"},
       {"zero_max_range", replace(kValidScenario, "max_range_m: 250000", "max_range_m: 0"), 14,
        "max_range_m"},
       {"infinite_bias", replace(kValidScenario, "range_offset_m: 10", "range_offset_m: .inf"), 16,

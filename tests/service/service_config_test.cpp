@@ -188,6 +188,9 @@ TEST_F(ServiceConfigTest, BadFilesNameTheFileTheLineAndTheReason) {
   expect_error(read_service_config(write("q.yaml", "domain_id: 0\nqos_file: nowhere.xml\n")),
                "q.yaml:2", "nowhere.xml: no such file");
   expect_error(read_service_config(write("z.yaml", "")), "z.yaml:1:", "expected a mapping");
+  expect_error(read_service_config(write("r.yaml", "sites:\n  radars:\n    - {id: 1, lat_deg: 45,\n"
+                                                   "       lon_dg: 16}\n")),
+               "r.yaml:4", "radar 1: unknown key 'lon_dg'");
 }
 
 }  // namespace

@@ -204,9 +204,10 @@ class ScenarioParser {
 
   SimulatedRadar radar(const YAML::Node& node) const {
     // Identity, site, noise and scan period: the same keys and checks as a
-    // sites file. parse_radar ignores keys it does not know, so the
-    // simulator's own keys below are all required: a typo cannot default one.
-    Result<Radar> parsed = parse_radar(node, path_);
+    // sites file, and the simulator's own keys below; any other is an error.
+    Result<Radar> parsed =
+        parse_radar(node, path_,
+                    {"scan_phase_s", "max_range_m", "min_elevation_deg", "bias", "drift_per_hour"});
     if (!parsed) throw InvalidScenario{parsed.error()};
     SimulatedRadar radar;
     radar.radar = std::move(parsed).value();

@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string_view>
 #include <system_error>
@@ -14,6 +15,7 @@
 #include "number_text.h"
 #include "radbias/geodesy.h"
 #include "radbias/io/json_output.h"
+#include "radbias/io/yaml_keys.h"
 
 namespace radbias::io {
 namespace {
@@ -111,7 +113,8 @@ std::optional<std::int64_t> parse_id(std::string_view text) {
   return value;
 }
 
-Result<Radar> parse_radar_unguarded(const YAML::Node& node, const std::string& where) {
+Result<Radar> parse_radar_unguarded(const YAML::Node& node, const std::string& where,
+                                    const std::set<std::string>& more_keys) {
   using R = Result<Radar>;
   if (!node.IsMap()) {
     return R::failure(location(where, node) + "radar: expected a mapping (got " + kind_of(node) +
@@ -128,6 +131,20 @@ Result<Radar> parse_radar_unguarded(const YAML::Node& node, const std::string& w
   }
   radar.id = static_cast<std::uint16_t>(*id);
   const std::string prefix = "radar " + std::to_string(radar.id) + ": ";
+  std::set<std::string> known = {"id",
+                                 "name",
+                                 "lat_deg",
+                                 "lon_deg",
+                                 "height_m",
+                                 "sigma_range_m",
+                                 "sigma_elevation_rad",
+                                 "sigma_azimuth_rad",
+                                 "sigma_altitude_m",
+                                 "scan_period_s"};
+  known.insert(more_keys.begin(), more_keys.end());
+  if (const auto problem = check_keys(node, known)) {
+    return R::failure(location(where, problem->key) + prefix + problem->message);
+  }
 
   const YAML::Node name_node = node["name"];
   if (name_node.IsDefined() && !name_node.IsNull()) {
@@ -248,10 +265,11 @@ std::string yaml_quoted(const std::string& text) {
 
 }  // namespace
 
-Result<Radar> parse_radar(const YAML::Node& node, const std::string& where) {
+Result<Radar> parse_radar(const YAML::Node& node, const std::string& where,
+                          const std::set<std::string>& more_keys) {
   // yaml-cpp throws on some malformed trees; a bad file must stay a value.
   try {
-    return parse_radar_unguarded(node, where);
+    return parse_radar_unguarded(node, where, more_keys);
   } catch (const YAML::Exception& e) {
     return Result<Radar>::failure(location(where, e.mark) + "radar: " + e.msg);
   } catch (const std::exception& e) {

@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -20,9 +21,13 @@ Result<std::vector<Radar>> read_sites_yaml(const std::string& path);
 // in messages.
 Result<std::vector<Radar>> parse_sites_yaml(const std::string& text, const std::string& name);
 
-// Parses one radar mapping (shared with the scenario reader). `where` prefixes
-// messages, e.g. "sites.yaml".
-Result<Radar> parse_radar(const YAML::Node& node, const std::string& where);
+// Parses one radar mapping (shared with the scenario reader and the
+// service's inline radars). `where` prefixes messages, e.g. "sites.yaml".
+// A key that is neither a sites-file key nor one of `more_keys` (the
+// scenario's own) is an error: a misspelt sigma_elevation_rad would
+// otherwise make a 3D radar 2D without a word.
+Result<Radar> parse_radar(const YAML::Node& node, const std::string& where,
+                          const std::set<std::string>& more_keys = {});
 
 // Writes a sites file that read_sites_yaml reads back to the same radars.
 Result<bool> write_sites_yaml(const std::string& path, const std::vector<Radar>& radars);
