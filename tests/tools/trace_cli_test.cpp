@@ -96,6 +96,12 @@ TEST_F(TraceCli, EstimatesGrowingPrefixesAndTracesDeg) {
   const nlohmann::json estimate = nlohmann::json::parse(e.out);
   EXPECT_DOUBLE_EQ(points.back()["all"]["radars"][1]["range_offset_m"].get<double>(),
                    estimate["radars"][1]["range_offset_m"].get<double>());
+  // And in the same JSON (io::estimate_json), with "ok" beside it.
+  nlohmann::json last = points.back()["all"];
+  last.erase("ok");
+  for (const auto& [key, value] : estimate.items()) EXPECT_TRUE(last.contains(key)) << key;
+  EXPECT_EQ(last.size(), estimate.size());
+  EXPECT_EQ(last["plots"], estimate["plots"]);
 }
 
 TEST_F(TraceCli, BadInputFailsWithAMessage) {

@@ -18,6 +18,7 @@
 
 #include "commands.h"
 #include "radbias/estimator.h"
+#include "radbias/io/estimate_json.h"
 #include "radbias/io/json_output.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/sites_yaml.h"
@@ -47,29 +48,14 @@ int fail(const std::string& message) {
   return 1;
 }
 
-// One estimate of a prefix as JSON, SI units; a failure (too few
-// observations early on, typically) is kept with its reason.
+// One estimate of a prefix as JSON: the estimate JSON of `radbias estimate`
+// (io::estimate_json) with "ok": true; a failure (too few observations early
+// on, typically) is kept with its reason.
 nlohmann::json estimate_entry(const Result<Estimate>& estimate) {
-  using nlohmann::json;
   if (!estimate) return {{"ok", false}, {"error", estimate.error()}};
-  json radars = json::array();
-  for (const RadarEstimate& radar : estimate->radars) {
-    radars.push_back({{"id", radar.id},
-                      {"range_offset_m", radar.bias.range_offset_m},
-                      {"range_gain", radar.bias.range_gain},
-                      {"azimuth_offset_rad", radar.bias.azimuth_offset_rad},
-                      {"std_range_offset_m", radar.std.range_offset_m},
-                      {"std_range_gain", radar.std.range_gain},
-                      {"std_azimuth_offset_rad", radar.std.azimuth_offset_rad}});
-  }
-  return {{"ok", true},
-          {"observations_total", estimate->observations_total},
-          {"observations_used", estimate->observations_used},
-          {"deg", estimate->deg},
-          {"deg_all_observations", estimate->deg_all},
-          {"covariance_kind", to_string(estimate->solution.covariance_kind)},
-          {"converged", estimate->converged},
-          {"radars", std::move(radars)}};
+  nlohmann::json entry = io::estimate_json(*estimate);
+  entry["ok"] = true;
+  return entry;
 }
 
 int run_trace(const TraceArgs& args) {
