@@ -1,6 +1,7 @@
 // `radbias montecarlo` as a user runs it: a small Monte-Carlo run of a
 // shipped scenario through the command, its table and JSON, and its errors.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -23,8 +24,9 @@ const std::string kScenarios = std::string(RADBIAS_SOURCE_DIR) + "/scenarios";
 class MonteCarloCli : public ::testing::Test {
  protected:
   void SetUp() override {
+    // Per process too: builds of other checkouts may run the same test at once.
     dir_ = fs::temp_directory_path() /
-           ("radbias_mc_" +
+           ("radbias_mc_" + std::to_string(::getpid()) + "_" +
             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
