@@ -7,8 +7,9 @@ add_library(radbias_service_lib
   src/service_config.cpp
   src/estimator_service.cpp)
 target_include_directories(radbias_service_lib PUBLIC src)
+# tinyxml2 (Fast DDS's own XML parser): the configuration checks its participant profile.
 target_link_libraries(radbias_service_lib PUBLIC radbias_idl radbias_io spdlog::spdlog
-                                                 Threads::Threads)
+                                                 Threads::Threads tinyxml2)
 
 add_executable(radbias-service src/main.cpp)
 target_link_libraries(radbias-service PRIVATE radbias_service_lib CLI11::CLI11)

@@ -1,5 +1,6 @@
 #include "service_config.h"
 
+#include <tinyxml2.h>
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
@@ -64,6 +65,7 @@ class ConfigParser {
     if (root["participant_profile"]) {
       config.participant_profile = text(root["participant_profile"], "participant_profile");
     }
+    check_participant_profile(root, config);
     if (root["log_level"]) {
       config.log_level = text(root["log_level"], "log_level");
       if (!is_log_level(config.log_level)) {
@@ -358,6 +360,33 @@ class ConfigParser {
       offline.wls.cluster_bucket_s =
           positive(node["cluster_bucket_s"], "estimator.cluster_bucket_s");
     }
+  }
+
+  // The participant profile must be in the profiles file: refused here, at
+  // its line, not later by the bus without the configuration's name. A file
+  // that is not XML is left to the bus, which says why.
+  void check_participant_profile(const YAML::Node& root, const ServiceConfig& config) const {
+    bus::BusOptions options;
+    options.qos_file = config.qos_file;
+    const std::string qos_file = bus::qos_file_of(options);
+    tinyxml2::XMLDocument profiles;
+    if (profiles.LoadFile(qos_file.c_str()) != tinyxml2::XML_SUCCESS) return;
+    if (names_participant(profiles.FirstChildElement(), config.participant_profile)) return;
+    fail(root["participant_profile"] ? root["participant_profile"] : root["qos_file"],
+         "participant_profile: no participant profile '" + config.participant_profile + "' in " +
+             qos_file);
+  }
+
+  static bool names_participant(const tinyxml2::XMLElement* element, const std::string& name) {
+    for (; element != nullptr; element = element->NextSiblingElement()) {
+      const char* profile_name = element->Attribute("profile_name");
+      if (std::string_view(element->Name()) == "participant" && profile_name != nullptr &&
+          name == profile_name) {
+        return true;
+      }
+      if (names_participant(element->FirstChildElement(), name)) return true;
+    }
+    return false;
   }
 
   std::string path_;

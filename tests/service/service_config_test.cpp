@@ -54,7 +54,8 @@ TEST_F(ServiceConfigTest, EveryKeyIsRead) {
      sigma_elevation_rad: 0.0087, sigma_azimuth_rad: 0.0087, scan_period_s: 2.0}
 )");
   fs::create_directories(dir_ / "qos");  // the profiles file must exist
-  write("qos/profiles.xml", "<profiles/>\n");
+  write("qos/profiles.xml",
+        "<profiles><participant profile_name=\"radbias_participant_loopback\"/></profiles>\n");
   const std::string path = write("c.yaml", R"(estimator_id: centre-7
 domain_id: 17
 qos_file: qos/profiles.xml
@@ -188,6 +189,8 @@ TEST_F(ServiceConfigTest, BadFilesNameTheFileTheLineAndTheReason) {
   expect_error(read_service_config(write("q.yaml", "domain_id: 0\nqos_file: nowhere.xml\n")),
                "q.yaml:2", "nowhere.xml: no such file");
   expect_error(read_service_config(write("z.yaml", "")), "z.yaml:1:", "expected a mapping");
+  expect_error(read_service_config(write("n.yaml", "domain_id: 0\nparticipant_profile: nobody\n")),
+               "n.yaml:2", "participant_profile: no participant profile 'nobody' in");
   expect_error(read_service_config(write("r.yaml", "sites:\n  radars:\n    - {id: 1, lat_deg: 45,\n"
                                                    "       lon_dg: 16}\n")),
                "r.yaml:4", "radar 1: unknown key 'lon_dg'");
