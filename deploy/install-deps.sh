@@ -7,6 +7,8 @@ packages=(
   libspdlog-dev libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib python3-numpy python3-yaml
   libfastrtps-dev fastddsgen fastdds-tools default-jre-headless
+  # tinyxml2 (Fast DDS's XML parser): the service checks its participant profile with it.
+  libtinyxml2-dev
   # clang with its sanitizer and libFuzzer runtimes builds tests/fuzz.
   clang libclang-rt-14-dev
   # openssl makes the DDS Security material (deploy/security/).
