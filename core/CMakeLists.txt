@@ -21,6 +21,7 @@ add_library(radbias_core
   src/ml_estimator.cpp
   src/ml_window.cpp
   src/bound.cpp
+  src/monte_carlo.cpp
   src/adsb.cpp
 )
 find_package(Threads REQUIRED)  # the offline estimator streams observations on two threads
@@ -38,6 +39,7 @@ add_library(radbias_io
   io/src/sites_yaml.cpp
   io/src/scenario_yaml.cpp
   io/src/json_output.cpp
+  io/src/dataset.cpp
   io/src/estimate_json.cpp
   io/src/snapshot.cpp
   io/src/memory_advice.cpp
