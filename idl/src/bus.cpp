@@ -283,7 +283,12 @@ Result<dds::DataWriter*> Bus::create_writer(Topic which, dds::DataWriterListener
 
 Result<dds::DataReader*> Bus::create_reader(Topic which, dds::DataReaderListener* listener,
                                             const dds::StatusMask& mask) {
-  const std::string profile = reader_profile(which);
+  return reader_of_profile(which, reader_profile(which), listener, mask);
+}
+
+Result<dds::DataReader*> Bus::reader_of_profile(Topic which, const std::string& profile,
+                                                dds::DataReaderListener* listener,
+                                                const dds::StatusMask& mask) {
   dds::DataReader* reader =
       subscriber_->create_datareader_with_profile(topic(which), profile, listener, mask);
   dds::DataReaderQos profile_qos;
@@ -327,18 +332,7 @@ Result<dds::DataWriter*> Bus::create_exclusive_writer(Topic which, std::uint32_t
 Result<dds::DataReader*> Bus::create_exclusive_reader(Topic which,
                                                       dds::DataReaderListener* listener,
                                                       const dds::StatusMask& mask) {
-  const std::string profile = exclusive_reader_profile(which);
-  dds::DataReader* reader =
-      subscriber_->create_datareader_with_profile(topic(which), profile, listener, mask);
-  if (reader == nullptr && secured()) {
-    return Result<dds::DataReader*>::failure(refused("subscribe", which));
-  }
-  if (reader == nullptr) {
-    return Result<dds::DataReader*>::failure("cannot create a reader of " +
-                                             std::string(topic_name(which)) + " with profile '" +
-                                             profile + "' (is it in the QoS file?)");
-  }
-  return reader;
+  return reader_of_profile(which, exclusive_reader_profile(which), listener, mask);
 }
 
 int matched_readers(dds::DataWriter* writer) {

@@ -97,7 +97,9 @@ endif()
 # Unless told, the programs load the QoS profiles found above their
 # executable: here the extracted usr/share/radbias. A profile that is not
 # there makes them fail, naming the file.
-set(expected "${root}/usr/share/radbias/radbias-qos.xml: no participant profile 'radbias_none'")
+# (The service checks the profile when it reads its configuration, replay
+# when it joins: both name the profile and the file.)
+set(expected "${root}/usr/share/radbias/radbias-qos.xml")
 file(WRITE ${SCRATCH}/service.yaml "domain_id: 231\nparticipant_profile: radbias_none\n")
 foreach(command
     "radbias-replay;--scenario;${SOURCE_DIR}/scenarios/paper-two-radar.yaml;--domain;231;--participant-profile;radbias_none"
@@ -107,7 +109,8 @@ foreach(command
       ${root}/usr/bin/${program} ${command}
     RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
   string(FIND "${out}${err}" "${expected}" at)
-  if(result EQUAL 0 OR at EQUAL -1)
+  string(FIND "${out}${err}" "no participant profile 'radbias_none'" named)
+  if(result EQUAL 0 OR at EQUAL -1 OR named EQUAL -1)
     message(FATAL_ERROR "${program} (${result}) did not name ${root}/usr/share/radbias's "
       "QoS file:\n${out}${err}")
   endif()

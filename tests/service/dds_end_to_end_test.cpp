@@ -82,16 +82,7 @@ std::unique_ptr<Process> start_replay(const ScratchDir& dir, int domain_id,
   return std::make_unique<Process>("radbias-replay", args, dir.file("replay.log"));
 }
 
-// The feed ended: the latest estimate of both radars is STALE and carries
-// the solution of everything held (not the STALE of a service that has
-// heard nothing yet).
-bool both_final(const Subscriber& s) {
-  for (const std::uint16_t radar : {1, 2}) {
-    const auto e = s.latest(radar);
-    if (!e || e->status() != STALE || e->observations_used() == 0) return false;
-  }
-  return true;
-}
+bool both_final(const Subscriber& s) { return all_final(s, {1, 2}); }
 
 std::vector<io::TruthEntry> scenario_truth() {
   const auto scenario = io::read_scenario_yaml(kScenario);
@@ -235,15 +226,8 @@ TEST(DdsEndToEnd, TimeOffsetsReachSubscribersOnV2BesideTheUnchangedBiases) {
                    {"--scenario", kSource + "/scenarios/three-radar-clocks.yaml", "--seed", "6",
                     "--rate", "300", "--wait-readers", "1", "--linger-s", "0.5"});
   ASSERT_EQ(replay->wait_exit(40s), 0) << replay->describe() << service.describe();
-  ASSERT_TRUE(subscriber.wait_until(
-      [&radars](const Subscriber& s) {
-        for (const std::uint16_t radar : radars) {
-          const auto e = s.latest(radar);
-          if (!e || e->status() != STALE || e->observations_used() == 0) return false;
-        }
-        return true;
-      },
-      30s))
+  ASSERT_TRUE(
+      subscriber.wait_until([](const Subscriber& s) { return all_final(s, {1, 2, 3}); }, 30s))
       << subscriber.summary() << service.describe();
   // The echo has had the last estimates when the subscriber has: give the
   // samples a moment in flight, then end it.

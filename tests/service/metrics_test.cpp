@@ -9,10 +9,12 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -112,12 +114,7 @@ TEST(Metrics, PrometheusTextMatchesWhatTheServicePublishes) {
   // The feed is silent and the final estimates are out.
   ASSERT_TRUE(subscriber.wait_until(
       [](const Subscriber& s) {
-        if (!s.status() || !s.status()->feed_silent()) return false;
-        for (const std::uint16_t radar : {1, 2}) {
-          const auto e = s.latest(radar);
-          if (!e || e->status() != STALE || e->observations_used() == 0) return false;
-        }
-        return true;
+        return s.status() && s.status()->feed_silent() && all_final(s, {1, 2});
       },
       20s))
       << subscriber.summary() << service.describe();
@@ -201,6 +198,53 @@ TEST(Metrics, ABadOrBusyPortIsRefusedByName) {
   ASSERT_FALSE(busy.ok());
   EXPECT_NE(busy.error().find("cannot listen on port " + std::to_string(port)), std::string::npos)
       << busy.error();
+}
+
+// deploy/grafana/radbias-dashboard.json asks only for what /metrics has.
+TEST(Metrics, TheGrafanaDashboardAsksOnlyForMetricsTheServiceExposes) {
+  EstimatorStatus status;
+  status.deg_kind("scaled");
+  RadarFeed feed;
+  feed.radar_id(513);
+  RejectionCount late;
+  late.reason("late");
+  late.count(2);
+  feed.rejections().push_back(late);
+  status.radars().push_back(feed);
+  status.rejections().push_back(late);
+  OnlineEstimate estimate;
+  RadarEstimateState radar;
+  radar.radar_id = 513;
+  radar.has_solution = true;
+  estimate.radars.push_back(radar);
+  service::MetricsExtras extras;
+  extras.last_solve_s = 0.1;
+  extras.snapshot_age_s = 3.0;
+  const Parsed exposed = parse(service::render_metrics(status, estimate, extras));
+  ASSERT_GT(exposed.types.size(), 20u);
+
+  std::ifstream file(kSource + "/deploy/grafana/radbias-dashboard.json");
+  ASSERT_TRUE(file.good());
+  const nlohmann::json dashboard = nlohmann::json::parse(file);
+  int queries = 0;
+  for (const nlohmann::json& panel : dashboard.at("panels")) {
+    for (const nlohmann::json& target : panel.at("targets")) {
+      const std::string expr = target.at("expr");
+      ++queries;
+      for (std::size_t at = expr.find("radbias_"); at != std::string::npos;
+           at = expr.find("radbias_", at + 1)) {
+        std::size_t end = at;
+        while (end < expr.size() &&
+               (std::isalnum(static_cast<unsigned char>(expr[end])) || expr[end] == '_')) {
+          ++end;
+        }
+        const std::string name = expr.substr(at, end - at);
+        EXPECT_EQ(exposed.types.count(name), 1u) << panel.at("title") << ": " << name;
+        at = end - 1;
+      }
+    }
+  }
+  EXPECT_GT(queries, 10);
 }
 
 TEST(Metrics, HealthzTurns503WhenTheLoopStopsBeating) {

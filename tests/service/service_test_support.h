@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -231,6 +232,17 @@ inline Estimate offline_estimate(const std::string& sites, const std::string& pl
   auto estimate = estimate_biases(*radars, *read, options);
   EXPECT_TRUE(estimate.ok()) << estimate.error();
   return *estimate;
+}
+
+// The feed ended: the latest estimate of each radar is STALE and carries the
+// solution of everything held (not the STALE of a service that has heard
+// nothing yet).
+inline bool all_final(const Subscriber& s, std::initializer_list<std::uint16_t> radars) {
+  for (const std::uint16_t radar : radars) {
+    const auto e = s.latest(radar);
+    if (!e || e->status() != STALE || e->observations_used() == 0) return false;
+  }
+  return true;
 }
 
 }  // namespace radbias::service_test
