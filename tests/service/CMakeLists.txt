@@ -14,11 +14,15 @@ function(radbias_service_test name)
   # Every wait inside is bounded; the timeout is the last line of defence
   # (national_test replays half a million plots and estimates them offline).
   set(timeout 120)
+  set(serial FALSE)
   if(name STREQUAL "national_test")
     set(timeout 600)
+    # Half a million plots at full speed with 24 radars: alone, so that a
+    # neighbour's load does not decide what it measures.
+    set(serial TRUE)
   endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT ${timeout})
+                       PROPERTIES TIMEOUT ${timeout} RUN_SERIAL ${serial})
 endfunction()
 
 file(GLOB service_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
