@@ -57,7 +57,9 @@ if(TARGET gateway_adsb_test)
   add_dependencies(gateway_adsb_test radbias-gateway)
 endif()
 
-# metrics_test reads /metrics with cpp-httplib's client.
-if(TARGET metrics_test)
-  target_link_libraries(metrics_test PRIVATE PkgConfig::HTTPLIB)
-endif()
+# metrics_test and national_test read /metrics with cpp-httplib's client.
+foreach(name metrics_test national_test)
+  if(TARGET ${name})
+    target_link_libraries(${name} PRIVATE PkgConfig::HTTPLIB)
+  endif()
+endforeach()
