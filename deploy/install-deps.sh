@@ -19,6 +19,9 @@ packages=(
   # lintian checks the Debian package (ctest Package.deb); help2man makes
   # the installed programs' manual pages.
   lintian help2man
+  # chromium renders the service's live view headless (ctest LiveView.*);
+  # iproute2 makes the network namespaces of the several-host tests.
+  chromium iproute2
 )
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
