@@ -39,6 +39,8 @@ install(FILES deploy/radbias-qos.xml deploy/radbias-service.yaml deploy/radbias-
   DESTINATION ${radbias_datadir})
 install(FILES deploy/standby/README.md deploy/standby/primary.yaml deploy/standby/standby.yaml
   DESTINATION ${radbias_datadir}/standby)
+install(FILES deploy/discovery/README.md deploy/discovery/radbias-discovery.service
+  DESTINATION ${radbias_datadir}/discovery)
 install(FILES deploy/grafana/README.md deploy/grafana/radbias-dashboard.json
   DESTINATION ${radbias_datadir}/grafana)
 install(PROGRAMS deploy/security/make-credentials.sh DESTINATION ${radbias_datadir}/security)

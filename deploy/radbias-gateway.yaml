@@ -10,6 +10,9 @@ sites: /etc/radbias/sites.yaml # the radars (interfaces.md section 2); plots of 
 domain_id: 0
 qos_file: radbias-qos.xml
 participant_profile: radbias_participant
+# Discovery through Fast DDS discovery servers instead of multicast
+# (deploy/discovery/README.md): ADDRESS:PORT, the Nth the server of id N.
+# discovery_servers: [10.0.0.1:11811]
 # batch: 64                    # up to 64 plots of a radar per radbias/plot_batches sample
 # batch_span_s: 0.5
 # wait_readers: 0              # live: publish whether or not a service listens

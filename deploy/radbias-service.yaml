@@ -5,6 +5,9 @@ domain_id: 0
 qos_file: radbias-qos.xml
 participant_profile: radbias_participant   # or radbias_participant_loopback: one machine only
 log_level: info
+# Discovery through Fast DDS discovery servers instead of multicast
+# (deploy/discovery/README.md): ADDRESS:PORT, the Nth the server of id N.
+# discovery_servers: [10.0.0.1:11811]
 # ownership_strength: 20       # hot standby (deploy/standby/README.md); absent: shared ownership
 # http: {port: 9464}           # /metrics (Prometheus) and /healthz (service/README.md, "Metrics")
 # DDS Security (deploy/security/README.md): the output of make-credentials.sh

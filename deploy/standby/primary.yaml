@@ -7,6 +7,9 @@ domain_id: 0
 # qos_file: absent, the nearest share/radbias/radbias-qos.xml above the executable
 participant_profile: radbias_participant   # or radbias_participant_loopback: one machine only
 log_level: info
+# Discovery through Fast DDS discovery servers instead of multicast
+# (deploy/discovery/README.md): ADDRESS:PORT, the Nth the server of id N.
+# discovery_servers: [10.0.0.1:11811]
 # Exclusive ownership of the bias topics: subscribers that ask for it take the
 # strongest live instance's corrections (primary: 20).
 ownership_strength: 20

@@ -5,6 +5,7 @@
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -173,6 +174,30 @@ std::string qos_file_of(const BusOptions& options) {
   return (directory.parent_path() / relative).string();
 }
 
+Result<std::string> discovery_server_list(const std::vector<std::string>& servers) {
+  std::string list;
+  for (std::size_t i = 0; i < servers.size(); ++i) {
+    const std::string& entry = servers[i];
+    if (i > 0) list += ';';
+    if (entry.empty()) continue;  // no server of this id
+    const auto bad = [&](const std::string& why) {
+      return Result<std::string>::failure("discovery server '" + entry + "': " + why +
+                                          " (expected ADDRESS:PORT, e.g. 10.0.0.1:11811)");
+    };
+    const std::size_t colon = entry.rfind(':');
+    if (colon == std::string::npos || colon == 0) return bad("no address and port");
+    if (entry.find_first_of("; \t") != std::string::npos) return bad("a separator in it");
+    const std::string port = entry.substr(colon + 1);
+    if (port.empty() || port.size() > 5 ||
+        port.find_first_not_of("0123456789") != std::string::npos || std::stoi(port) < 1 ||
+        std::stoi(port) > 65535) {
+      return bad("port '" + port + "' is not 1..65535");
+    }
+    list += entry;
+  }
+  return list;
+}
+
 Result<std::unique_ptr<Bus>> Bus::join(const BusOptions& options) {
   using Failure = Result<std::unique_ptr<Bus>>;
   if (options.domain_id < 0 || options.domain_id > kMaxDomainId) {
@@ -190,6 +215,21 @@ Result<std::unique_ptr<Bus>> Bus::join(const BusOptions& options) {
                             "'");
   }
   if (!options.participant_name.empty()) qos.name(options.participant_name);
+  if (!options.discovery_servers.empty()) {
+    const Result<std::string> list = discovery_server_list(options.discovery_servers);
+    if (!list) return Failure::failure(list.error());
+    auto& discovery = qos.wire_protocol().builtin.discovery_config;
+    eprosima::fastdds::rtps::RemoteServerList_t servers;
+    // Fast DDS's own reading: the Nth entry gets the GUID prefix of
+    // `fastdds discovery -i N`, and a name is resolved here.
+    if (!eprosima::fastdds::rtps::load_environment_server_info(*list, servers) ||
+        servers.empty()) {
+      return Failure::failure("discovery servers '" + *list +
+                              "': Fast DDS cannot read them (does every name resolve?)");
+    }
+    discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+    discovery.m_DiscoveryServers = servers;
+  }
   const SecurityFiles& security = options.security;
   if (security.enabled()) {
     if (auto checked = check_security_files(security); !checked) {

@@ -89,6 +89,7 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
   options.participant_profile = config.participant_profile;
   options.participant_name = "radbias-service " + config.estimator_id;
   options.security = config.security;
+  options.discovery_servers = config.discovery_servers;
   auto joined = bus::Bus::join(options);
   if (!joined) return Failure::failure(joined.error());
   service->bus_ = std::move(joined.value());

@@ -44,7 +44,7 @@ class ConfigParser {
         {"estimator_id", "domain_id", "qos_file", "participant_profile", "log_level", "sites",
          "estimator", "feed_silence_s", "status_period_s", "max_queued_samples", "security",
          "radar_silence_s", "persistence", "max_future_s", "log_interval_s", "ownership_strength",
-         "http"},
+         "http", "discovery_servers"},
         "");
     ServiceConfig config;
     if (root["estimator_id"]) {
@@ -107,6 +107,19 @@ class ConfigParser {
       // every vendor (the specification's long, Fast DDS's unsigned).
       config.ownership_strength = static_cast<std::uint32_t>(
           integer(root["ownership_strength"], "ownership_strength", 0, 2'147'483'647));
+    }
+    if (root["discovery_servers"]) {
+      const YAML::Node servers = root["discovery_servers"];
+      if (!servers.IsSequence() || servers.size() == 0) {
+        fail(servers, "discovery_servers must be a list of ADDRESS:PORT, e.g. [10.0.0.1:11811]");
+      }
+      for (const YAML::Node& server : servers) {
+        config.discovery_servers.push_back(text(server, "discovery_servers' entry"));
+        if (const auto list = bus::discovery_server_list({config.discovery_servers.back()});
+            !list) {
+          fail(server, list.error());
+        }
+      }
     }
     if (root["http"]) {
       const YAML::Node http = root["http"];

@@ -20,6 +20,10 @@ struct ServiceConfig {
   int domain_id = 0;
   std::string qos_file;  // empty: the default of bus::BusOptions
   std::string participant_profile = "radbias_participant";
+  // Fast DDS discovery servers, ADDRESS:PORT, the Nth of `fastdds discovery
+  // -i N` (bus::BusOptions::discovery_servers). Empty: the profile's
+  // discovery, by multicast.
+  std::vector<std::string> discovery_servers;
   // DDS Security (the security block; deploy/security/README.md). None set:
   // unsecured.
   bus::SecurityFiles security;

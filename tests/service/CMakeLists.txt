@@ -15,6 +15,10 @@ function(radbias_service_test name)
   # (national_test replays half a million plots and estimates them offline).
   set(timeout 120)
   set(serial FALSE)
+  if(name STREQUAL "hosts_test")
+    # A feed of 45 s with a cut, a heal and a kill in it.
+    set(timeout 240)
+  endif()
   if(name STREQUAL "national_test")
     set(timeout 600)
     # Half a million plots at full speed with 24 radars: alone, so that a
@@ -46,6 +50,15 @@ if(TARGET gateway_end_to_end_test)
     RADBIAS_CLI="$<TARGET_FILE:radbias>")
   target_link_libraries(gateway_end_to_end_test PRIVATE radbias_asterix)
   add_dependencies(gateway_end_to_end_test radbias-gateway radbias)
+endif()
+
+# hosts_test runs radbias-gateway on a capture of `radbias simulate
+# --asterix`, in network namespaces of its own.
+if(TARGET hosts_test)
+  target_compile_definitions(hosts_test PRIVATE
+    RADBIAS_GATEWAY="$<TARGET_FILE:radbias-gateway>"
+    RADBIAS_CLI="$<TARGET_FILE:radbias>")
+  add_dependencies(hosts_test radbias-gateway radbias)
 endif()
 
 # gateway_adsb_test runs radbias-gateway on a capture of CAT048 and CAT021

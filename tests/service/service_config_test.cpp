@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace radbias::service {
 namespace {
@@ -151,6 +153,32 @@ TEST_F(ServiceConfigTest, OwnershipStrengthTurnsOnTheHotStandbyAndIsAbsentByDefa
                                    "0..2147483647"),
               std::string::npos)
         << refused.error();
+  }
+}
+
+TEST_F(ServiceConfigTest, DiscoveryServersAreAListOfAddressesAndPortsCheckedAtTheirLine) {
+  const auto plain = read_service_config(write("plain.yaml", "{}\n"));
+  ASSERT_TRUE(plain.ok()) << plain.error();
+  EXPECT_TRUE(plain->discovery_servers.empty());
+  const auto two = read_service_config(
+      write("two.yaml", "discovery_servers: [10.0.0.1:11811, \"discovery.example:11812\"]\n"));
+  ASSERT_TRUE(two.ok()) << two.error();
+  EXPECT_EQ(two->discovery_servers,
+            (std::vector<std::string>{"10.0.0.1:11811", "discovery.example:11812"}));
+  EXPECT_EQ(bus::discovery_server_list(two->discovery_servers).value(),
+            "10.0.0.1:11811;discovery.example:11812");
+  const std::pair<const char*, const char*> bad[] = {
+      {"discovery_servers: 10.0.0.1:11811", "bad.yaml:2: discovery_servers must be a list"},
+      {"discovery_servers: []", "bad.yaml:2: discovery_servers must be a list"},
+      {"discovery_servers: [10.0.0.1]", "bad.yaml:2: discovery server '10.0.0.1': no address"},
+      {"discovery_servers: [\"10.0.0.1:0\"]", "port '0' is not 1..65535"},
+      {"discovery_servers: [\"10.0.0.1:70000\"]", "port '70000' is not 1..65535"},
+      {"discovery_servers: [\"a;b:1\"]", "a separator in it"},
+  };
+  for (const auto& [yaml, expected] : bad) {
+    const auto refused = read_service_config(write("bad.yaml", std::string("\n") + yaml + "\n"));
+    ASSERT_FALSE(refused.ok()) << yaml;
+    EXPECT_NE(refused.error().find(expected), std::string::npos) << yaml << ": " << refused.error();
   }
 }
 

@@ -81,6 +81,11 @@ TEST(ServiceCli, RefusesABadConfigurationOrLogLevel) {
 TEST(EchoCli, RefusesABadDomainOrProfilesFile) {
   expect_failure(run(kEcho + " --domain 999"), "--domain");
   expect_failure(run(kEcho + " --qos /nowhere.xml"), "/nowhere.xml: no such QoS profiles file");
+  expect_failure(run(kEcho + " --discovery-server 10.0.0.1"),
+                 "discovery server '10.0.0.1': no address and port (expected ADDRESS:PORT");
+  expect_failure(run(kReplay + " --scenario scenarios/paper-two-radar.yaml --discovery-server "
+                               "10.0.0.1:99999"),
+                 "port '99999' is not 1..65535");
 }
 
 TEST(EchoCli, ExitsCleanlyAfterItsTime) {

@@ -18,7 +18,8 @@ struct BusOptionsForm {
   std::string* security_dir = nullptr;  // if given, receives --security-dir's directory
 };
 
-// --domain, --qos, (with form.with_profile) --participant-profile, and
+// --domain, --qos, (with form.with_profile) --participant-profile,
+// --discovery-server (repeatable), and
 // --security-dir D --identity NAME (DDS Security with the files of NAME in D,
 // as deploy/security/make-credentials.sh lays them out), into `options`;
 // their defaults are options' values.
@@ -36,6 +37,13 @@ inline void add_bus_options(CLI::App& app, bus::BusOptions* options,
                    "radbias_participant or radbias_participant_loopback")
         ->capture_default_str();
   }
+  app.add_option("--discovery-server", options->discovery_servers,
+                 "a Fast DDS discovery server ADDRESS:PORT instead of multicast discovery; "
+                 "repeat for servers 0, 1, ... of `fastdds discovery -i N`")
+      ->check([](const std::string& value) {
+        const auto list = bus::discovery_server_list({value});
+        return list ? std::string() : list.error();
+      });
   // CLI11 runs the callbacks in the order the options were added: the
   // directory is known when --identity's callback runs, and a given
   // --identity overrides the default identity.

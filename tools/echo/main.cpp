@@ -29,8 +29,22 @@ namespace {
 
 namespace dds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
-using Sample =
+using Value =
     std::variant<radbias::BiasEstimate, radbias::v2::BiasEstimate, radbias::EstimatorStatus>;
+using eprosima::fastrtps::rtps::GuidPrefix_t;
+
+// A sample as it arrived: from which participant, when (wall clock, ns).
+struct Sample {
+  Value value;
+  GuidPrefix_t writer;
+  std::int64_t received_ns = 0;
+};
+
+std::int64_t wall_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
 
 std::atomic<bool> g_interrupted{false};
 void on_signal(int) { g_interrupted = true; }
@@ -76,7 +90,9 @@ class HandOver : public dds::DataReaderListener {
     T sample;
     dds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) inbox_->push(sample);
+      if (info.valid_data) {
+        inbox_->push({sample, info.sample_identity.writer_guid().guidPrefix, wall_now_ns()});
+      }
     }
   }
 
@@ -105,8 +121,11 @@ nlohmann::json number_or_null(double value) {
 }
 
 // Either version of the estimate; the v2 one prints its time offset too.
+// `source`: the estimator_id of the service that wrote it (from its
+// radbias/status), empty while unknown.
 template <typename Estimate>
-void print_bias(const Estimate& e, bool json) {
+void print_bias(const Estimate& e, const std::string& source, std::int64_t received_ns,
+                bool json) {
   constexpr bool kV2 = std::is_same_v<Estimate, radbias::v2::BiasEstimate>;
   if (json) {
     nlohmann::json line = {
@@ -125,6 +144,8 @@ void print_bias(const Estimate& e, bool json) {
         {"observability", number_or_null(e.observability())},
         {"observations_used", e.observations_used()},
         {"observations_pruned", e.observations_pruned()},
+        {"source", source.empty() ? nlohmann::json(nullptr) : nlohmann::json(source)},
+        {"received_ns", received_ns},
     };
     if constexpr (kV2) {
       line["time_offset_s"] = number_or_null(e.time_offset_s());
@@ -144,24 +165,37 @@ void print_bias(const Estimate& e, bool json) {
     }
     std::printf(
         "radar %-5u %-12s drb %8.1f +- %6.1f m  drg %7.4f +- %6.4f %%  da %7.3f +- %6.3f mrad%s  "
-        "Deg %.2e  obs %u  newest %s\n",
+        "Deg %.2e  obs %u  newest %s%s\n",
         static_cast<unsigned>(e.radar_id()), radbias::wire::status_name(e.status()).c_str(),
         e.range_offset_m(), e.std_range_offset_m(), 100.0 * e.range_gain(),
         100.0 * e.std_range_gain(), 1e3 * e.azimuth_offset_rad(), 1e3 * e.std_azimuth_offset_rad(),
-        clock.c_str(), e.observability(), e.observations_used(), utc_text(e.time_ns()).c_str());
+        clock.c_str(), e.observability(), e.observations_used(), utc_text(e.time_ns()).c_str(),
+        source.empty() ? "" : ("  from " + source).c_str());
   }
   std::fflush(stdout);
 }
 
-// Prints an estimate unless it repeats the radar's last one.
+// A radar's last estimate printed, and whose it was.
 template <typename Estimate>
-void print_if_changed(const Estimate& e, bool json, std::map<std::uint16_t, Estimate>* last) {
-  auto [it, inserted] = last->try_emplace(e.radar_id(), e);
-  if (inserted || !(it->second == e)) print_bias(e, json);
-  it->second = e;
+struct Printed {
+  Estimate estimate;
+  std::string source;
+};
+
+// Prints an estimate unless it repeats the radar's last one from the same
+// source: a hot-standby pair's takeover is printed even when the standby's
+// numbers are the primary's.
+template <typename Estimate>
+void print_if_changed(const Estimate& e, const std::string& source, std::int64_t received_ns,
+                      bool json, std::map<std::uint16_t, Printed<Estimate>>* last) {
+  auto [it, inserted] = last->try_emplace(e.radar_id(), Printed<Estimate>{e, source});
+  if (inserted || !(it->second.estimate == e) || it->second.source != source) {
+    print_bias(e, source, received_ns, json);
+  }
+  it->second = {e, source};
 }
 
-void print_status(const radbias::EstimatorStatus& s, bool json) {
+void print_status(const radbias::EstimatorStatus& s, std::int64_t received_ns, bool json) {
   if (json) {
     nlohmann::json rejections = nlohmann::json::object();
     for (const radbias::RejectionCount& r : s.rejections())
@@ -197,7 +231,8 @@ void print_status(const radbias::EstimatorStatus& s, bool json) {
                            {"deg_kind", s.deg_kind().to_string()},
                            {"feed_silent", s.feed_silent()},
                            {"message", s.message().to_string()},
-                           {"sites_rejected", s.sites_rejected()}};
+                           {"sites_rejected", s.sites_rejected()},
+                           {"received_ns", received_ns}};
     std::printf("%s\n", line.dump().c_str());
   } else {
     std::string rejected;
@@ -264,9 +299,15 @@ int run(const EchoArgs& args) {
                                                   : radbias::bus::Topic::kBiases)
               << (args.biases_only ? "" : ", radbias/status") << ")\n";
 
-    std::map<std::uint16_t, radbias::BiasEstimate> last_bias;
-    std::map<std::uint16_t, radbias::v2::BiasEstimate> last_bias_v2;
+    std::map<std::uint16_t, Printed<radbias::BiasEstimate>> last_bias;
+    std::map<std::uint16_t, Printed<radbias::v2::BiasEstimate>> last_bias_v2;
     std::map<std::string, radbias::EstimatorStatus> last_status;
+    // Which service each participant is: its radbias/status names it.
+    std::map<GuidPrefix_t, std::string> estimator_of;
+    const auto source_of = [&estimator_of](const GuidPrefix_t& writer) {
+      const auto it = estimator_of.find(writer);
+      return it == estimator_of.end() ? std::string() : it->second;
+    };
     const Clock::time_point start = Clock::now();
     while (!g_interrupted) {
       if (args.exit_after_s > 0.0 &&
@@ -274,14 +315,19 @@ int run(const EchoArgs& args) {
         break;
       }
       for (const Sample& sample : inbox.pop_all(std::chrono::milliseconds(100))) {
-        if (const auto* bias = std::get_if<radbias::BiasEstimate>(&sample)) {
-          print_if_changed(*bias, args.json, &last_bias);
-        } else if (const auto* bias_v2 = std::get_if<radbias::v2::BiasEstimate>(&sample)) {
-          print_if_changed(*bias_v2, args.json, &last_bias_v2);
+        if (const auto* bias = std::get_if<radbias::BiasEstimate>(&sample.value)) {
+          print_if_changed(*bias, source_of(sample.writer), sample.received_ns, args.json,
+                           &last_bias);
+        } else if (const auto* bias_v2 = std::get_if<radbias::v2::BiasEstimate>(&sample.value)) {
+          print_if_changed(*bias_v2, source_of(sample.writer), sample.received_ns, args.json,
+                           &last_bias_v2);
         } else {
-          const auto& status = std::get<radbias::EstimatorStatus>(sample);
+          const auto& status = std::get<radbias::EstimatorStatus>(sample.value);
+          estimator_of[sample.writer] = status.estimator_id().to_string();
           auto [it, inserted] = last_status.try_emplace(status.estimator_id().to_string(), status);
-          if (inserted || !same_status(it->second, status)) print_status(status, args.json);
+          if (inserted || !same_status(it->second, status)) {
+            print_status(status, sample.received_ns, args.json);
+          }
           it->second = status;
         }
       }

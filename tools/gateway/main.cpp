@@ -96,7 +96,8 @@ radbias::Result<bool> read_config(const std::string& path, GatewayArgs* args) {
   static const std::set<std::string> kKeys = {
       "udp",         "pcap",           "rate",     "sites",           "domain_id",
       "qos_file",    "participant_profile",        "security",        "batch",
-      "batch_span_s", "wait_readers",  "wait_timeout_s", "linger_s",  "stats_interval_s"};
+      "batch_span_s", "wait_readers",  "wait_timeout_s", "linger_s",  "stats_interval_s",
+      "discovery_servers"};
   try {
     for (const auto& entry : root) {
       const std::string key = entry.first.as<std::string>();
@@ -117,6 +118,17 @@ radbias::Result<bool> read_config(const std::string& path, GatewayArgs* args) {
     if (root["qos_file"]) args->bus.qos_file = relative(root["qos_file"].as<std::string>());
     if (root["participant_profile"]) {
       args->bus.participant_profile = root["participant_profile"].as<std::string>();
+    }
+    if (const YAML::Node servers = root["discovery_servers"]) {
+      if (!servers.IsSequence()) {
+        return R::failure(path + ": discovery_servers must be a list of ADDRESS:PORT");
+      }
+      args->bus.discovery_servers.clear();
+      for (const auto& e : servers) args->bus.discovery_servers.push_back(e.as<std::string>());
+      if (const auto list = radbias::bus::discovery_server_list(args->bus.discovery_servers);
+          !list) {
+        return R::failure(path + ": " + list.error());
+      }
     }
     if (const YAML::Node security = root["security"]) {
       if (!security["dir"] || !security["identity"]) {

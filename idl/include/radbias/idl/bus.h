@@ -86,7 +86,18 @@ struct BusOptions {
   std::string participant_profile = "radbias_participant";
   std::string participant_name;  // shown by DDS tools; empty keeps the profile's
   SecurityFiles security;        // none set: unsecured
+  // Fast DDS discovery servers, "ADDRESS:PORT" each, for networks without
+  // multicast: the participant is then a discovery CLIENT of them instead of
+  // discovering by multicast. The Nth entry is the server started with
+  // `fastdds discovery -i N` (Fast DDS's own convention, as in its
+  // ROS_DISCOVERY_SERVER variable); an empty entry skips an id. Empty: the
+  // profile's discovery. deploy/discovery/README.md.
+  std::vector<std::string> discovery_servers;
 };
+
+// The discovery-server list as Fast DDS takes it, or why an entry is not
+// ADDRESS:PORT (an IPv4 address or a host name, a port 1..65535).
+Result<std::string> discovery_server_list(const std::vector<std::string>& servers);
 
 // The profiles file BusOptions would load. When none is found above the
 // executable: <executable's directory>/../share/radbias/radbias-qos.xml,
