@@ -114,7 +114,8 @@ std::string render_metrics(const EstimatorStatus& status, const OnlineEstimate& 
   out.sample("radbias_sites_rejected_total", "", static_cast<double>(status.sites_rejected()));
 
   // The estimator.
-  out.family("radbias_queue_depth", "gauge", "Samples handed over by DDS, not yet processed.");
+  out.family("radbias_queue_depth", "gauge",
+             "Plots handed over by DDS, not yet processed (a batch counts its plots).");
   out.sample("radbias_queue_depth", "", static_cast<double>(extras.queue_depth));
   out.family("radbias_observations_formed_total", "counter", "Observations formed.");
   out.sample("radbias_observations_formed_total", "",

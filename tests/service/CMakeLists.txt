@@ -19,6 +19,10 @@ function(radbias_service_test name)
     # A feed of 45 s with a cut, a heal and a kill in it.
     set(timeout 240)
   endif()
+  if(name STREQUAL "throughput_cli_test")
+    # 100,000 plots/s for the metrics: measured alone too.
+    set(serial TRUE)
+  endif()
   if(name STREQUAL "national_test")
     set(timeout 600)
     # Half a million plots at full speed with 24 radars: alone, so that a

@@ -37,6 +37,7 @@
 #include "../common/child_process.h"
 #include "../common/matched_readers.h"
 #include "../common/plot_batcher.h"
+#include "metrics_scraper.h"
 #include "radbias/idl/bus.h"
 #include "radbias/idl/wire.h"
 #include "radbias/simulator.h"
@@ -97,6 +98,7 @@ struct Args {
   std::string json_path;
   bool fail_on_loss = false;
   bool keep_log = false;
+  int http_port = 0;  // 0: no /metrics; N: the service serves it there, each step scrapes it
 };
 
 int fail(const std::string& message) {
@@ -434,10 +436,32 @@ struct StepResult {
   double busiest_thread_cpu_percent = 0.0;  // of the service, over the step
   std::string busiest_thread;
   bool rate_reached = false;  // achieved at least 95 % of the target
+  // --http-port: the scrapes of /metrics during the step, and what it said
+  // once the step was drained; agree: every scrape answered, no counter
+  // went back, and the end's counters are the status's.
+  bool metrics_scraped = false;
+  radbias::tools::MetricsScraper::Tally metrics_tally;
+  std::optional<radbias::tools::MetricsTotals> metrics_end;
+  bool metrics_agree = false;
 };
 
 nlohmann::json number_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json metrics_json(const StepResult& r) {
+  if (!r.metrics_scraped) return nullptr;
+  nlohmann::json out = {{"scrapes", r.metrics_tally.scrapes},
+                        {"failed_scrapes", r.metrics_tally.failures},
+                        {"counter_regressions", r.metrics_tally.regressions},
+                        {"max_queue_depth", r.metrics_tally.max_queue_depth},
+                        {"agree", r.metrics_agree}};
+  if (r.metrics_end) {
+    out["plots_received_total"] = r.metrics_end->plots_received;
+    out["plots_rejected_total"] = r.metrics_end->plots_rejected;
+    out["radar_plots_received_total"] = r.metrics_end->plots_processed;
+  }
+  return out;
 }
 
 nlohmann::json to_json(const StepResult& r) {
@@ -472,7 +496,8 @@ nlohmann::json to_json(const StepResult& r) {
           {"step_wall_s", r.step_wall_s},
           {"rate_reached", r.rate_reached},
           {"service_busiest_thread", r.busiest_thread},
-          {"service_busiest_thread_cpu_percent", r.busiest_thread_cpu_percent}};
+          {"service_busiest_thread_cpu_percent", r.busiest_thread_cpu_percent},
+          {"metrics", metrics_json(r)}};
 }
 
 void print_table(const std::vector<StepResult>& results) {
@@ -509,6 +534,7 @@ std::string write_config(const Args& args, const fs::path& dir, const std::strin
                       << "  window_s: " << args.window_s << "\n"
                       << "feed_silence_s: 30\n"
                       << "status_period_s: 0.2\n";
+  if (args.http_port > 0) std::ofstream(path, std::ios::app) << "http:\n  port: " << args.http_port << "\n";
   if (!args.security_dir.empty()) {
     std::ofstream(path, std::ios::app)
         << "security:\n  dir: " << fs::absolute(args.security_dir).string()
@@ -764,6 +790,11 @@ radbias::Result<std::vector<StepResult>> run_steps(const Args& args,
   std::vector<StepResult> results;
   Counters before = counters_of(bench->status.latest());
   std::optional<ProcessUsage> usage_before = usage_of(bench->service->pid());
+  // As Prometheus would, ten times a second.
+  std::unique_ptr<radbias::tools::MetricsScraper> scraper;
+  if (args.http_port > 0) {
+    scraper = std::make_unique<radbias::tools::MetricsScraper>(args.http_port, 100);
+  }
   bench->latency.harvest();
   for (const double rate_per_s : rates) {
     if (g_interrupted) break;
@@ -772,11 +803,24 @@ radbias::Result<std::vector<StepResult>> run_steps(const Args& args,
     const double tool_cpu_before_s = own_cpu_s();
     const auto threads_before = thread_cpu_of(bench->service->pid());
     const Clock::time_point step_start = Clock::now();
+    if (scraper) scraper->start_step();
     if (auto sent = send_step(args, rate_per_s, ack_every, source, bench, &r); !sent) {
       return R::failure(sent.error());
     }
     if (auto drained = drain_step(args, bench, &before, &r); !drained) {
       return R::failure(drained.error());
+    }
+    if (scraper) {
+      r.metrics_scraped = true;
+      r.metrics_tally = scraper->end_step();
+      // Drained, no plot in flight: the exposition must say what the
+      // status says (both are made from one moment of the service).
+      r.metrics_end = scraper->scrape();
+      r.metrics_agree = r.metrics_end && r.metrics_tally.scrapes > 0 &&
+                        r.metrics_tally.failures == 0 && r.metrics_tally.regressions == 0 &&
+                        r.metrics_end->plots_received == before.received &&
+                        r.metrics_end->plots_rejected == before.rejected &&
+                        r.metrics_end->plots_processed == before.processed;
     }
     r.step_wall_s = std::chrono::duration<double>(Clock::now() - step_start).count();
     const std::optional<ProcessUsage> usage_after = usage_of(bench->service->pid());
@@ -785,7 +829,13 @@ radbias::Result<std::vector<StepResult>> run_steps(const Args& args,
     usage_before = usage_after;
     std::cerr << "radbias-throughput: " << rate_per_s << " plots/s: sent " << r.sent << " in "
               << r.send_s << " s, service received " << r.delta.received
-              << (r.lossless ? ", no loss" : ", LOSS") << "\n";
+              << (r.lossless ? ", no loss" : ", LOSS");
+    if (r.metrics_scraped) {
+      std::cerr << "; /metrics scraped " << r.metrics_tally.scrapes << " times ("
+                << r.metrics_tally.failures << " failed), "
+                << (r.metrics_agree ? "agrees with the status" : "DISAGREES with the status");
+    }
+    std::cerr << "\n";
     results.push_back(r);
   }
   return results;
@@ -952,6 +1002,11 @@ int main(int argc, char** argv) {
   app.add_option("--json", args.json_path, "also write the results as JSON to this file");
   app.add_flag("--fail-on-loss", args.fail_on_loss, "exit 3 if any step lost plots");
   app.add_flag("--keep-log", args.keep_log, "keep the scratch directory with the service's log");
+  app.add_option("--http-port", args.http_port,
+                 "the service serves /metrics on this TCP port; each step scrapes it ten times a "
+                 "second and checks its counters against the status (0: off)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   struct sigaction action = {};
   action.sa_handler = on_signal;
