@@ -16,6 +16,7 @@ add_library(radbias_core
   src/solve_schedule.cpp
   src/status_rules.cpp
   src/solved_radars.cpp
+  src/wls_window.cpp
   src/online_estimator.cpp
   src/trajectory.cpp
   src/ml_estimator.cpp

@@ -168,6 +168,18 @@ bool step_is_negligible(const Eigen::VectorXd& step, const Eigen::MatrixXd& cova
 
 }  // namespace
 
+BiasSolution bias_solution_of(const WlsSolution& wls) {
+  BiasSolution solution;
+  solution.x = wls.x;
+  solution.covariance = wls.covariance;
+  solution.covariance_kind = wls.covariance_kind;
+  solution.chi_square = wls.chi_square;
+  solution.chi_square_normalised = wls.chi_square_normalised;
+  solution.clusters = wls.clusters;
+  solution.cluster_bucket_s = wls.cluster_bucket_s;
+  return solution;
+}
+
 Result<BiasLayout> make_layout(const std::vector<Radar>& radars, const EstimatorOptions& options) {
   BiasLayout layout{static_cast<int>(radars.size()), options.estimate_elevation,
                     options.estimate_time, 0};
@@ -286,7 +298,6 @@ namespace {
 // time offsets against the reference asked for.
 void finish(const std::vector<Radar>& radars, const BiasLayout& layout,
             const EstimatorOptions& options, Estimate* estimate) {
-  estimate->observations_used = estimate->solution.observations;
   if (layout.estimate_time && estimate->time_reference != "adsb") {
     if (options.time_reference) {
       estimate->time_reference = std::to_string(*options.time_reference);
@@ -355,8 +366,8 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
     return Result<Estimate>::failure(
         "no observations: no two radars saw the same target within a scan period");
   }
-  WlsSolution& s = estimate.solution;
-  s.observations = summary.normal.count();
+  BiasSolution& s = estimate.solution;
+  estimate.observations_used = summary.normal.count();
   std::tie(s.cluster_bucket_s, s.clusters) =
       clusters_of(plots, summary.plot_observed, p, options.wls);
   Eigen::MatrixXd a0 = summary.normal.a();
@@ -369,7 +380,7 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
   }
   if (!x0) {
     return Result<Estimate>::failure(
-        "the normal matrix of " + std::to_string(s.observations) +
+        "the normal matrix of " + std::to_string(estimate.observations_used) +
         " observations is not positive definite: the biases are not observable");
   }
   // ADS-B is absolute: no time offset is held.
@@ -418,6 +429,8 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
   s.x = result->x;
   s.covariance = result->covariance;
   s.covariance_kind = CovarianceKind::kInverseFisher;
+  s.chi_square = result->chi_square;
+  s.chi_square_normalised = result->chi_square_normalised;
   s.chi_square = result->chi_square;
   s.chi_square_normalised = result->chi_square_normalised;
   return estimate;
@@ -510,7 +523,8 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
 
   auto solution = solve_wls(*observations, used, layout, options.wls);
   if (!solution) return Result<Estimate>::failure(solution.error());
-  estimate.solution = std::move(solution.value());
+  estimate.solution = bias_solution_of(*solution);
+  estimate.observations_used = solution->observations;
 
   if (options.method == EstimationMethod::kIterated) {
     // Gauss-Newton: correct the plots with the estimate, re-synchronise,
@@ -539,7 +553,8 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
       x += step->x;
       estimate.converged =
           step_is_negligible(step->x, step->covariance, options.iteration.step_tolerance_sigma);
-      estimate.solution = std::move(step.value());
+      estimate.solution = bias_solution_of(*step);
+      estimate.observations_used = step->observations;
       estimate.deg = deg_of(*relinearised, used_now, layout, options.deg_kind);
     }
     estimate.solution.x = x;

@@ -7,8 +7,8 @@
 #include <utility>
 
 #include "radbias/normal_equations.h"
-#include "radbias/pruning.h"
 #include "radbias/solved_radars.h"
+#include "radbias/wls_window.h"
 
 namespace radbias {
 namespace {
@@ -434,87 +434,23 @@ void OnlineEstimator::solve() {
     return;
   }
 
-  // Compact the solved radars into their own layout: a radar without common
-  // observations would make every other radar's system singular.
-  std::vector<int> compact(n, -1);
-  std::vector<int> original;
+  const WlsWindowSolve w = solve_wls_window(window, in, options_.estimator);
+  estimate_.deg = w.deg;
+  estimate_.message = w.message;
+  estimate_.covariance_kind = w.covariance_kind;
+  estimate_.clusters = w.clusters;
+  estimate_.observations_used = w.observations_used;
+  estimate_.observations_pruned = w.observations_pruned;
   for (int i = 0; i < n; ++i) {
-    if (in[i]) {
-      compact[i] = static_cast<int>(original.size());
-      original.push_back(i);
-    }
-  }
-  if (original.size() < 2) {
-    estimate_.message = "no two radars have common observations yet";
-    return;
-  }
-  const BiasLayout layout{static_cast<int>(original.size()), options_.estimator.estimate_elevation};
-  std::vector<Observation> compacted;
-  const bool all_in = static_cast<int>(original.size()) == n;
-  if (!all_in) {
-    for (const Observation& o : window) {
-      if (!in[o.radar_a] || !in[o.radar_b]) continue;
-      Observation c = o;
-      c.radar_a = compact[o.radar_a];
-      c.radar_b = compact[o.radar_b];
-      compacted.push_back(std::move(c));
-    }
-  }
-  const std::span<const Observation> solved =
-      all_in ? window : std::span<const Observation>(compacted);
-
-  std::vector<bool> used;
-  const DegKind kind = options_.estimator.deg_kind;
-  if (options_.estimator.prune) {
-    const PruneResult pruned = prune_observations(solved, layout, kind);
-    used = pruned.kept;
-    estimate_.deg = pruned.deg_after;
-    estimate_.observations_pruned = pruned.dropped;
-  }
-  const Result<WlsSolution> solution = solve_wls(solved, used, layout, options_.estimator.wls);
-  // Without pruning, Deg is that of the solve's own normal matrix: no second
-  // pass over the window (which costs as much as the solve's).
-  if (!options_.estimator.prune) {
-    if (solution) {
-      estimate_.deg = observability(solution->normal, kind);
-    } else {
-      NormalEquations normal(layout);
-      for (const Observation& o : solved) normal.add(o);
-      estimate_.deg = observability(normal.a(), kind);
-    }
-  }
-  if (!solution) {
-    estimate_.message = solution.error();
-    return;
-  }
-  estimate_.covariance_kind = solution->covariance_kind;
-  estimate_.clusters = solution->clusters;
-  estimate_.observations_used = solution->observations;
-
-  for (std::size_t k = 0; k < solved.size(); ++k) {
-    const Observation& o = solved[k];
-    const bool kept = used.empty() || used[k];
-    for (const int c : {o.radar_a, o.radar_b}) {
-      RadarEstimateState& state = estimate_.radars[original[c]];
-      if (kept) {
-        ++state.observations_used;
-        const double newest = state.newest_observation_time_s;
-        state.newest_observation_time_s =
-            std::isnan(newest) ? o.time_s : std::max(newest, o.time_s);
-      } else {
-        ++state.observations_pruned;
-      }
-    }
-  }
-  const Eigen::VectorXd& x = solution->x;
-  const Eigen::VectorXd sd = solution->covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
-  const bool elevation = options_.estimator.estimate_elevation;
-  for (int c = 0; c < layout.radar_count; ++c) {
-    RadarEstimateState& state = estimate_.radars[original[c]];
-    const int o = layout.offset(c);
+    const WlsWindowRadar& radar = w.radars[i];
+    RadarEstimateState& state = estimate_.radars[i];
+    state.observations_used = radar.observations_used;
+    state.observations_pruned = radar.observations_pruned;
+    state.newest_observation_time_s = radar.newest_observation_time_s;
+    if (!radar.has_solution) continue;
     state.has_solution = true;
-    state.bias = {x(o), x(o + 1), x(o + 2), elevation ? x(o + 3) : 0.0};
-    state.std = {sd(o), sd(o + 1), sd(o + 2), elevation ? sd(o + 3) : 0.0};
+    state.bias = radar.bias;
+    state.std = radar.std;
   }
 }
 

@@ -87,6 +87,28 @@ struct AdsbUse {
   std::vector<std::uint32_t> addresses_rejected;  // their ADS-B disagreed with the radars
 };
 
+// What a method solved, whatever the method: the biases, their covariance
+// and the fit. WLS's normal matrix and ml's information stay with their
+// solvers (WlsSolution, MlSolution).
+struct BiasSolution {
+  Eigen::VectorXd x;           // bias state, SI, layout of BiasLayout
+  Eigen::MatrixXd covariance;  // reported covariance of x (p x p)
+  CovarianceKind covariance_kind = CovarianceKind::kClusterJackknife;
+  // The method's own fit: wls and iterated sum r_k^T Q_k r_k over the pair
+  // observations and / (3 n - p); ml over the plots and / (3 plots - p -
+  // nuisance parameters).
+  double chi_square = 0.0;
+  double chi_square_normalised = 0.0;
+  // The clusters of the jackknife (targets in buckets of cluster_bucket_s)
+  // that the data fall into; the covariance's when covariance_kind is
+  // kClusterJackknife.
+  int clusters = 0;
+  double cluster_bucket_s = 0.0;
+};
+
+// The solution of one WLS solve, without its normal matrix.
+BiasSolution bias_solution_of(const WlsSolution& wls);
+
 struct RadarEstimate {
   std::uint16_t id = 0;
   RadarBias bias;  // estimate, SI
@@ -110,7 +132,7 @@ struct Estimate {
   int iterations = 1;             // Gauss-Newton iterations (1 for wls)
   std::optional<AdsbUse> adsb;    // when ADS-B reports were given
   bool converged = true;          // the iterated methods met the step tolerance
-  WlsSolution solution;
+  BiasSolution solution;
   std::vector<RadarEstimate> radars;  // in the order of the radar list
 };
 

@@ -4,7 +4,7 @@ namespace radbias::io {
 
 nlohmann::json estimate_json(const Estimate& estimate) {
   using nlohmann::json;
-  const WlsSolution& solution = estimate.solution;
+  const BiasSolution& solution = estimate.solution;
   json radars = json::array();
   for (const RadarEstimate& radar : estimate.radars) {
     json entry = {{"id", radar.id},
