@@ -30,9 +30,9 @@ if(RADBIAS_WITH_DDS)
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 endif()
 
-# share/radbias: the QoS profiles (where the programs look for them, bus.h),
-# the example configurations and systemd units, the security material
-# generator and its templates.
+# share/radbias: the QoS profiles and the live view's page (where the
+# programs look for them, bus.h), the example configurations and systemd
+# units, the security material generator and its templates.
 set(radbias_datadir ${CMAKE_INSTALL_DATADIR}/radbias)
 install(FILES deploy/radbias-qos.xml deploy/radbias-service.yaml deploy/radbias-gateway.yaml
   deploy/radbias-service.service deploy/radbias-gateway.service
@@ -41,6 +41,8 @@ install(FILES deploy/standby/README.md deploy/standby/primary.yaml deploy/standb
   DESTINATION ${radbias_datadir}/standby)
 install(FILES deploy/grafana/README.md deploy/grafana/radbias-dashboard.json
   DESTINATION ${radbias_datadir}/grafana)
+install(FILES service/web/index.html service/web/live-view.js service/web/live-view.css
+  DESTINATION ${radbias_datadir}/web)
 install(PROGRAMS deploy/security/make-credentials.sh DESTINATION ${radbias_datadir}/security)
 install(FILES deploy/security/README.md deploy/security/governance.xml.in
   deploy/security/permissions.xml.in DESTINATION ${radbias_datadir}/security)

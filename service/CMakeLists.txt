@@ -9,13 +9,24 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 add_library(radbias_service_lib
   src/service_config.cpp
   src/estimator_service.cpp
+  src/live_view.cpp
   src/metrics.cpp)
 target_include_directories(radbias_service_lib PUBLIC src)
 # tinyxml2 (Fast DDS's own XML parser): the configuration checks its participant profile.
 target_link_libraries(radbias_service_lib PUBLIC radbias_idl radbias_io spdlog::spdlog
                                                  Threads::Threads tinyxml2
+                                                 nlohmann_json::nlohmann_json
                                           PRIVATE PkgConfig::HTTPLIB)
 
 add_executable(radbias-service src/main.cpp)
 target_link_libraries(radbias-service PRIVATE radbias_service_lib CLI11::CLI11)
 # Installed by cmake/install.cmake.
+
+# The live view's page (service/web/), found as the QoS profiles are: in the
+# nearest share/radbias above the executable (bus.h, share_path). Installed
+# to <prefix>/share/radbias/web by cmake/install.cmake; in this build tree
+# this link makes <build>/share/radbias/web the source's files, so that an
+# edited page shows at the next reload.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/radbias)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/web ${PROJECT_BINARY_DIR}/share/radbias/web
+  COPY_ON_ERROR SYMBOLIC)

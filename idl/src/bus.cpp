@@ -156,21 +156,24 @@ std::filesystem::path executable_directory() {
   return executable.parent_path();
 }
 
+std::filesystem::path share_path(const std::filesystem::path& name) {
+  const std::filesystem::path relative = std::filesystem::path("share") / "radbias" / name;
+  const std::filesystem::path directory = executable_directory();
+  if (directory.empty()) return relative;
+  std::error_code error;
+  for (std::filesystem::path d = directory;; d = d.parent_path()) {
+    if (std::filesystem::exists(d / relative, error)) return d / relative;
+    if (d == d.parent_path()) break;
+  }
+  return directory.parent_path() / relative;
+}
+
 std::string qos_file_of(const BusOptions& options) {
   if (!options.qos_file.empty()) return options.qos_file;
   if (const char* env = std::getenv("RADBIAS_QOS_FILE"); env != nullptr && *env != '\0') {
     return env;
   }
-  const std::filesystem::path relative =
-      std::filesystem::path("share") / "radbias" / "radbias-qos.xml";
-  const std::filesystem::path directory = executable_directory();
-  if (directory.empty()) return relative.string();
-  std::error_code error;
-  for (std::filesystem::path d = directory;; d = d.parent_path()) {
-    if (std::filesystem::is_regular_file(d / relative, error)) return (d / relative).string();
-    if (d == d.parent_path()) break;
-  }
-  return (directory.parent_path() / relative).string();
+  return share_path("radbias-qos.xml").string();
 }
 
 Result<std::unique_ptr<Bus>> Bus::join(const BusOptions& options) {

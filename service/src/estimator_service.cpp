@@ -171,11 +171,28 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
   if (config.http_port) {
     // The loop beats at least every 100 ms (kIdleWait); a loop silent for
     // 10 s is stuck.
-    auto endpoint = MetricsEndpoint::start(*config.http_port, /*stall_s=*/10.0);
+    LiveViewOptions live;
+    live.history_points = config.http_history_points;
+    live.estimate_elevation = config.estimator.estimator.estimate_elevation;
+    const std::filesystem::path web_dir = config.http_web_dir.empty()
+                                              ? bus::share_path("web")
+                                              : std::filesystem::path(config.http_web_dir);
+    auto endpoint = MetricsEndpoint::start(*config.http_port, /*stall_s=*/10.0, live, web_dir);
     if (!endpoint) return Failure::failure(endpoint.error());
     service->metrics_ = std::move(endpoint.value());
     service->log_->info("metrics on http://0.0.0.0:{}/metrics, liveness on /healthz",
                         *config.http_port);
+    std::error_code error;
+    if (std::filesystem::is_regular_file(web_dir / "index.html", error)) {
+      service->log_->info("live view on http://0.0.0.0:{}/ (files {}), its data on /api/state",
+                          *config.http_port, web_dir.string());
+    } else {
+      // The estimates do not need the page: say what is missing and go on.
+      service->log_->warn(
+          "live view: no {} (install share/radbias/web, or set http.web_dir); / answers 404, "
+          "/metrics and /api/state are served",
+          (web_dir / "index.html").string());
+    }
   }
   service->thread_ = std::thread([raw = service.get()] { raw->run(); });
   if (service->liveliness_period_s_ > 0.0) {
@@ -508,6 +525,8 @@ void EstimatorService::publish_status() {
       extras.snapshot_age_s = seconds_between(*last_snapshot_taken_, Clock::now());
     }
     metrics_->publish(render_metrics(status, estimate, extras));
+    metrics_->publish_live(status, estimate, extras, epoch_ ? epoch.time_ns(estimate.clock_s) : 0,
+                           status.time_ns());
   }
 }
 

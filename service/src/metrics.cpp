@@ -2,11 +2,17 @@
 
 #include <sys/socket.h>
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <string_view>
+#include <system_error>
 
 #include "radbias/idl/wire.h"
 // Last: a macro of its system headers (resolv.h) would rename Eigen's code.
@@ -54,6 +60,36 @@ class Exposition {
  private:
   std::string text_;
 };
+
+// What the live view's files may be: their extension's type. Any other
+// request is no file of the page.
+const std::map<std::string, std::string> kWebContentTypes = {
+    {".html", "text/html; charset=utf-8"},
+    {".js", "text/javascript; charset=utf-8"},
+    {".css", "text/css; charset=utf-8"},
+    {".svg", "image/svg+xml"},
+    {".png", "image/png"},
+};
+
+// A file of the live view, read at each request: the page can be changed
+// without a restart, and a missing one is a 404 that says where it was
+// looked for.
+void serve_web_file(const std::filesystem::path& web_dir, const std::string& name,
+                    httplib::Response& response) {
+  const std::filesystem::path path = web_dir / name;
+  std::ifstream in(path, std::ios::binary);
+  if (web_dir.empty() || !in) {
+    response.status = 404;
+    response.set_content("the live view has no " + path.string() +
+                             " (service/README.md, \"Live view\"); /metrics and /api/state "
+                             "are served\n",
+                         "text/plain");
+    return;
+  }
+  std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  response.set_header("Cache-Control", "no-cache");
+  response.set_content(std::move(body), kWebContentTypes.at(path.extension().string()));
+}
 
 std::string radar_label(std::uint16_t radar_id) {
   return "radar=\"" + std::to_string(radar_id) + "\"";
@@ -192,12 +228,18 @@ std::string render_metrics(const EstimatorStatus& status, const OnlineEstimate& 
   return out.take();
 }
 
-MetricsEndpoint::MetricsEndpoint(double stall_s)
-    : stall_s_(stall_s), server_(std::make_unique<httplib::Server>()) {}
+MetricsEndpoint::MetricsEndpoint(double stall_s, LiveViewOptions live,
+                                 std::filesystem::path web_dir)
+    : stall_s_(stall_s),
+      web_dir_(std::move(web_dir)),
+      server_(std::make_unique<httplib::Server>()),
+      live_(live) {}
 
-Result<std::unique_ptr<MetricsEndpoint>> MetricsEndpoint::start(int port, double stall_s) {
+Result<std::unique_ptr<MetricsEndpoint>> MetricsEndpoint::start(int port, double stall_s,
+                                                                LiveViewOptions live,
+                                                                std::filesystem::path web_dir) {
   using Failure = Result<std::unique_ptr<MetricsEndpoint>>;
-  std::unique_ptr<MetricsEndpoint> endpoint(new MetricsEndpoint(stall_s));
+  std::unique_ptr<MetricsEndpoint> endpoint(new MetricsEndpoint(stall_s, live, std::move(web_dir)));
   MetricsEndpoint* raw = endpoint.get();
   endpoint->beat();
   endpoint->server_->Get("/metrics", [raw](const httplib::Request&, httplib::Response& response) {
@@ -214,6 +256,36 @@ Result<std::unique_ptr<MetricsEndpoint>> MetricsEndpoint::start(int port, double
                            "text/plain");
     }
   });
+  endpoint->server_->Get(
+      "/api/state", [raw](const httplib::Request& request, httplib::Response& response) {
+        std::uint64_t since = 0;
+        if (request.has_param("since")) {
+          const std::string text = request.get_param_value("since");
+          const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), since);
+          if (error != std::errc() || end != text.data() + text.size()) {
+            response.status = 400;
+            response.set_content("since must be a point index (a non-negative integer)\n",
+                                 "text/plain");
+            return;
+          }
+        }
+        nlohmann::json state;
+        {
+          const std::lock_guard<std::mutex> lock(raw->mutex_);
+          state = raw->live_.state(since);
+        }
+        // Written outside the lock: the service loop does not wait for it.
+        response.set_header("Cache-Control", "no-store");
+        response.set_content(state.dump(), "application/json");
+      });
+  endpoint->server_->Get("/", [raw](const httplib::Request&, httplib::Response& response) {
+    serve_web_file(raw->web_dir_, "index.html", response);
+  });
+  // A name without a slash or a leading dot: nothing outside web_dir.
+  endpoint->server_->Get(R"(/([A-Za-z0-9_-]+\.(html|js|css|svg|png)))",
+                         [raw](const httplib::Request& request, httplib::Response& response) {
+                           serve_web_file(raw->web_dir_, request.matches[1], response);
+                         });
   // SO_REUSEADDR only: a restart may take the port out of TIME_WAIT, but
   // cpp-httplib's default SO_REUSEPORT would let a second service bind the
   // same port without a word.
@@ -247,6 +319,13 @@ MetricsEndpoint::~MetricsEndpoint() {
 void MetricsEndpoint::publish(std::string text) {
   const std::lock_guard<std::mutex> lock(mutex_);
   text_ = std::move(text);
+}
+
+void MetricsEndpoint::publish_live(const EstimatorStatus& status, const OnlineEstimate& estimate,
+                                   const MetricsExtras& extras, std::int64_t clock_time_ns,
+                                   std::int64_t wall_ns) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  live_.update(status, estimate, extras, clock_time_ns, wall_ns);
 }
 
 void MetricsEndpoint::beat() { last_beat_ns_ = steady_now_ns(); }

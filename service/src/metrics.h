@@ -1,16 +1,20 @@
 // The service's state in Prometheus's text exposition format (version 0.0.4)
 // and the HTTP endpoint that serves it: /metrics and /healthz on the port of
-// the configuration's http block (service/README.md, "Metrics").
+// the configuration's http block (service/README.md, "Metrics"), with the
+// live view beside them: its page (service/web/) and GET /api/state
+// (live_view.h; service/README.md, "Live view").
 #pragma once
 
 #include <atomic>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
 
+#include "live_view.h"
 #include "radbias/idl/radbias_types.h"
 #include "radbias/online_estimator.h"
 #include "radbias/result.h"
@@ -41,25 +45,36 @@ std::string render_metrics(const EstimatorStatus& status, const OnlineEstimate& 
 
 // An HTTP server on its own thread: GET /metrics returns the last text given
 // to publish(), GET /healthz 200 "ok" while the service loop has beaten
-// within `stall_s`, else 503.
+// within `stall_s`, else 503. GET /api/state[?since=INDEX] the live view's
+// state (LiveView::state) as of the last publish_live(); GET / the page
+// index.html of `web_dir` and GET /NAME.{html,js,css,svg,png} its other
+// files, read at each request (a missing directory or file: 404 naming it;
+// the rest keeps working).
 class MetricsEndpoint {
  public:
   // Binds the port (0.0.0.0) or fails naming it.
-  static Result<std::unique_ptr<MetricsEndpoint>> start(int port, double stall_s);
+  static Result<std::unique_ptr<MetricsEndpoint>> start(int port, double stall_s,
+                                                        LiveViewOptions live = {},
+                                                        std::filesystem::path web_dir = {});
   ~MetricsEndpoint();
   MetricsEndpoint(const MetricsEndpoint&) = delete;
   MetricsEndpoint& operator=(const MetricsEndpoint&) = delete;
 
   void publish(std::string text);
+  // The moment of a radbias/status sample for the live view (LiveView::update).
+  void publish_live(const EstimatorStatus& status, const OnlineEstimate& estimate,
+                    const MetricsExtras& extras, std::int64_t clock_time_ns, std::int64_t wall_ns);
   void beat();  // the service loop is alive now
 
  private:
-  explicit MetricsEndpoint(double stall_s);
+  MetricsEndpoint(double stall_s, LiveViewOptions live, std::filesystem::path web_dir);
   double stall_s_;
+  std::filesystem::path web_dir_;
   std::unique_ptr<httplib::Server> server_;
   std::thread thread_;
   std::mutex mutex_;
   std::string text_;
+  LiveView live_;  // under mutex_
   std::atomic<std::int64_t> last_beat_ns_{0};
 };
 

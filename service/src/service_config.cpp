@@ -111,9 +111,18 @@ class ConfigParser {
     if (root["http"]) {
       const YAML::Node http = root["http"];
       if (!http.IsMap()) fail(http, "http must be a mapping: http: {port: N}");
-      reject_unknown_keys(http, {"port"}, "http: ");
+      reject_unknown_keys(http, {"port", "web_dir", "history_points"}, "http: ");
       if (!http["port"]) fail(http, "http: port is missing");
       config.http_port = static_cast<int>(integer(http["port"], "http.port", 1, 65535));
+      // Not checked here: without the live view's files the service still
+      // estimates, and says at start that the page is missing.
+      if (http["web_dir"]) {
+        config.http_web_dir = relative_path(text(http["web_dir"], "http.web_dir"));
+      }
+      if (http["history_points"]) {
+        config.http_history_points = static_cast<std::size_t>(
+            integer(http["history_points"], "http.history_points", 1, 100000));
+      }
     }
     if (const Result<bool> checked = check_options(config.estimator); !checked) {
       fail(root["estimator"], "estimator: " + checked.error());

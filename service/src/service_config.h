@@ -64,14 +64,20 @@ struct ServiceConfig {
   // ownership take the strongest live service's corrections only. Absent:
   // today's shared ownership, which every existing subscriber matches.
   std::optional<std::uint32_t> ownership_strength;
-  // http: {port: N}: /metrics (Prometheus text) and /healthz on this TCP
-  // port of every interface (service/README.md, "Metrics"). Absent: none.
+  // http: {port: N}: /metrics (Prometheus text), /healthz and the live view
+  // on this TCP port of every interface (service/README.md, "Metrics",
+  // "Live view"). Absent: none.
   std::optional<int> http_port;
+  // http.web_dir: the live view's files; empty: share/radbias/web above the
+  // executable (bus::share_path).
+  std::string http_web_dir;
+  // http.history_points: the points of each radar's history /api/state keeps.
+  std::size_t http_history_points = 720;
 };
 
 // Reads and checks a configuration. Relative paths in it (qos_file,
-// sites.file, the security files) are relative to the file's directory. Unknown keys are errors;
-// every error reads "FILE:LINE: reason".
+// sites.file, the security files, http.web_dir) are relative to the file's
+// directory. Unknown keys are errors; every error reads "FILE:LINE: reason".
 Result<ServiceConfig> read_service_config(const std::string& path);
 
 // Whether `level` is a log level name above.

@@ -82,6 +82,7 @@ if(NOT WITH_DDS)
 endif()
 foreach(file etc/radbias/radbias-service.yaml etc/radbias/radbias-qos.xml
     usr/lib/systemd/system/radbias-service.service usr/share/radbias/radbias-qos.xml
+    usr/share/radbias/web/index.html usr/share/radbias/web/live-view.js
     usr/share/doc/radbias/copyright usr/share/doc/radbias/changelog.Debian.gz)
   if(NOT EXISTS ${root}/${file})
     message(FATAL_ERROR "the package has no /${file}")

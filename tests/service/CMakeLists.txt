@@ -57,9 +57,19 @@ if(TARGET gateway_adsb_test)
   add_dependencies(gateway_adsb_test radbias-gateway)
 endif()
 
-# metrics_test and national_test read /metrics with cpp-httplib's client.
-foreach(name metrics_test national_test)
+# metrics_test, national_test and live_view_test read /metrics (and the live
+# view) with cpp-httplib's client.
+foreach(name metrics_test national_test live_view_test)
   if(TARGET ${name})
     target_link_libraries(${name} PRIVATE PkgConfig::HTTPLIB)
   endif()
 endforeach()
+
+# live_view_test writes its screenshot of the page into the build tree
+# (service/README.md, "Live view") and finds the page's files in its
+# share/radbias.
+if(TARGET live_view_test)
+  target_compile_definitions(live_view_test PRIVATE
+    RADBIAS_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+    RADBIAS_BUILD_DIR="${PROJECT_BINARY_DIR}")
+endif()

@@ -97,6 +97,13 @@ std::string qos_file_of(const BusOptions& options);
 // cannot be read.
 std::filesystem::path executable_directory();
 
+// share/radbias/NAME (a file or a directory) in the nearest directory above
+// the executable's that has one: <prefix>/share/radbias installed,
+// <build>/share/radbias in a build tree. None found: <executable's
+// directory>/../share/radbias/NAME, where an installed program expects it.
+// How qos_file_of finds the profiles and the service its live view's files.
+std::filesystem::path share_path(const std::filesystem::path& name);
+
 class Bus {
  public:
   // Loads the profiles (once per process and file) and joins the domain.
