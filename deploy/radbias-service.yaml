@@ -6,7 +6,7 @@ qos_file: radbias-qos.xml
 participant_profile: radbias_participant   # or radbias_participant_loopback: one machine only
 log_level: info
 # ownership_strength: 20       # hot standby (deploy/standby/README.md); absent: shared ownership
-# http: {port: 9464}           # /metrics (Prometheus) and /healthz (service/README.md, "Metrics")
+# http: {port: 9464}           # /metrics (Prometheus), /healthz and the live view on / (service/README.md, "Metrics", "Live view")
 # DDS Security (deploy/security/README.md): the output of make-credentials.sh
 # and the identity of this service in it; every participant of the domain
 # must then be secured too.
