@@ -9,7 +9,7 @@ log_level: info
 # (deploy/discovery/README.md): ADDRESS:PORT, the Nth the server of id N.
 # discovery_servers: [10.0.0.1:11811]
 # ownership_strength: 20       # hot standby (deploy/standby/README.md); absent: shared ownership
-# http: {port: 9464}           # /metrics (Prometheus) and /healthz (service/README.md, "Metrics")
+# http: {port: 9464}           # /metrics (Prometheus), /healthz and the live view on / (service/README.md, "Metrics", "Live view")
 # DDS Security (deploy/security/README.md): the output of make-credentials.sh
 # and the identity of this service in it; every participant of the domain
 # must then be secured too.
