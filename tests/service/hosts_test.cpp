@@ -12,7 +12,9 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -48,6 +50,8 @@ std::int64_t wall_now_ns() {
              std::chrono::system_clock::now().time_since_epoch())
       .count();
 }
+
+double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
 // `ip`, wherever this system keeps it.
 std::string ip_program() {
@@ -151,13 +155,16 @@ std::string source_of(const nlohmann::json& line) {
   return line["source"].is_string() ? line["source"].get<std::string>() : std::string();
 }
 
-// When every radar's corrections came from `source` after `since_ns`: the
-// latest of the radars' first such arrivals, or nothing yet.
+// When every radar's corrections came from `source` after `since_ns` (with
+// `status`, if given): the latest of the radars' first such arrivals, or
+// nothing yet.
 std::optional<std::int64_t> all_from(const std::vector<nlohmann::json>& lines,
-                                     const std::string& source, std::int64_t since_ns) {
+                                     const std::string& source, std::int64_t since_ns,
+                                     const std::string& status = "") {
   std::map<std::uint16_t, std::int64_t> first;
   for (const nlohmann::json& line : lines) {
     if (!is_bias(line) || source_of(line) != source) continue;
+    if (!status.empty() && line.value("status", "") != status) continue;
     const std::int64_t at = line["received_ns"].get<std::int64_t>();
     if (at >= since_ns) first.try_emplace(line["radar_id"].get<std::uint16_t>(), at);
   }
@@ -177,6 +184,35 @@ int count_from(const std::vector<nlohmann::json>& lines, const std::string& sour
     if (at >= from_ns && at < to_ns) ++n;
   }
   return n;
+}
+
+// What the subscriber saw across a takeover at `at_ns`: per radar the
+// last correction from `before` and the first from `after` (radbias-echo
+// prints a correction when it changes or its source does), and how far
+// apart their range offsets are in the earlier one's sigmas.
+void print_handover(const std::vector<nlohmann::json>& lines, const std::string& before,
+                    const std::string& after, std::int64_t at_ns, double* worst_sigmas) {
+  *worst_sigmas = 0.0;
+  for (const std::uint16_t radar : kRadars) {
+    const nlohmann::json* last = nullptr;
+    const nlohmann::json* first = nullptr;
+    for (const nlohmann::json& line : lines) {
+      if (!is_bias(line) || line["radar_id"].get<std::uint16_t>() != radar) continue;
+      const std::int64_t at = line["received_ns"].get<std::int64_t>();
+      if (at < at_ns && source_of(line) == before) last = &line;
+      if (at >= at_ns && source_of(line) == after && first == nullptr) first = &line;
+    }
+    if (last == nullptr || first == nullptr) continue;
+    const double sigma = (*last)["std_range_offset_m"].is_number()
+                             ? (*last)["std_range_offset_m"].get<double>()
+                             : 0.0;
+    const double drb_last = (*last)["range_offset_m"].get<double>();
+    const double drb_first = (*first)["range_offset_m"].get<double>();
+    std::printf("  radar %u: %s's last drb %.1f +- %.1f m (%s), then %s's %.1f m (%s)\n", radar,
+                before.c_str(), drb_last, sigma, (*last)["status"].get<std::string>().c_str(),
+                after.c_str(), drb_first, (*first)["status"].get<std::string>().c_str());
+    if (sigma > 0.0) *worst_sigmas = std::max(*worst_sigmas, std::abs(drb_first - drb_last) / sigma);
+  }
 }
 
 // The last status `estimator` published, as the subscriber printed it.
@@ -210,8 +246,6 @@ std::optional<T> wait_for(const Process& echo,
   }
   return done(lines_of(echo.output()));
 }
-
-double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
 TEST(Hosts, AStandbyOnAnotherHostTakesOverWhenThePrimarysLinkIsCutAndHandsBackAfterTheHeal) {
   if (::geteuid() != 0) GTEST_SKIP() << "network namespaces need root";
@@ -290,12 +324,16 @@ TEST(Hosts, AStandbyOnAnotherHostTakesOverWhenThePrimarysLinkIsCutAndHandsBackAf
                   dir.file("gateway.log"));
 
   using Lines = std::vector<nlohmann::json>;
-  // The primary's corrections reach the subscriber on its own host.
+  // The primary's corrections reach the subscriber on its own host, VALID.
   const auto first_primary = wait_for<std::int64_t>(
       echo, [](const Lines& l) { return all_from(l, kPrimary, 0); }, std::chrono::seconds(40));
   ASSERT_TRUE(first_primary.has_value()) << gateway.describe() << everyone();
+  const auto valid = wait_for<std::int64_t>(
+      echo, [](const Lines& l) { return all_from(l, kPrimary, 0, "VALID"); },
+      std::chrono::seconds(40));
+  ASSERT_TRUE(valid.has_value()) << everyone();
   ASSERT_TRUE(gateway.running()) << "the feed ended before the cut: " << gateway.describe();
-  std::this_thread::sleep_for(std::chrono::seconds(2));
+  std::this_thread::sleep_for(std::chrono::seconds(1));
 
   // The cut. (A radar's very first estimate may be the standby's, the only
   // writer of it then; once the primary has written every radar, nothing
@@ -314,6 +352,10 @@ TEST(Hosts, AStandbyOnAnotherHostTakesOverWhenThePrimarysLinkIsCutAndHandsBackAf
   // Within two leases of 1 s: the last assertion before the cut, the lease,
   // the standby's next write (every half lease).
   EXPECT_LT(takeover_cut_s, 2.0);
+  // The standby had the same plots: it carries on where the primary was.
+  double apart_sigmas = 0.0;
+  print_handover(lines_of(echo.output()), kPrimary, kStandby, cut_ns, &apart_sigmas);
+  EXPECT_LT(apart_sigmas, 1.0);
   EXPECT_GT(takeover_cut_s, 0.5) << "a takeover before the lease could end";
   std::this_thread::sleep_for(std::chrono::seconds(5));
   const std::int64_t heal_ns = wall_now_ns();
@@ -334,6 +376,15 @@ TEST(Hosts, AStandbyOnAnotherHostTakesOverWhenThePrimarysLinkIsCutAndHandsBackAf
   std::printf("link healed: every radar's corrections from the primary again %.3f s after the "
               "heal\n",
               seconds(*back - heal_ns));
+  print_handover(lines_of(echo.output()), kStandby, kPrimary, heal_ns, &apart_sigmas);
+  // The primary missed the cut's plots and was STALE meanwhile; with the
+  // feed back it solves again.
+  const auto valid_again = wait_for<std::int64_t>(
+      echo, [heal_ns](const Lines& l) { return all_from(l, kPrimary, heal_ns, "VALID"); },
+      std::chrono::seconds(30));
+  ASSERT_TRUE(valid_again.has_value()) << everyone();
+  std::printf("  the primary's corrections VALID again %.3f s after the heal\n",
+              seconds(*valid_again - heal_ns));
 
   // The feed's end: the standby, connected throughout, took every plot.
   ASSERT_EQ(gateway.wait_exit(std::chrono::seconds(90)), 0) << gateway.describe();
@@ -381,6 +432,7 @@ TEST(Hosts, AStandbyOnAnotherHostTakesOverWhenThePrimarysLinkIsCutAndHandsBackAf
   const double takeover_kill_s = seconds(*after_kill - kill_ns);
   std::printf("primary killed: every radar's corrections from the standby %.3f s after SIGKILL\n",
               takeover_kill_s);
+  print_handover(lines_of(echo.output()), kPrimary, kStandby, kill_ns, &apart_sigmas);
   EXPECT_LT(takeover_kill_s, 2.0);
 
   EXPECT_EQ(lines_of(multicast_echo.output()).size(), 0u)
