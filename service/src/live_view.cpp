@@ -159,6 +159,7 @@ void LiveView::update(const EstimatorStatus& status, const OnlineEstimate& estim
 json LiveView::state(std::uint64_t since) const {
   json out = current_;
   out["last_index"] = last_index_;
+  out["started_ns"] = started_ns_;
   if (!out.contains("radars")) out["radars"] = json::array();  // before the first update
   for (json& radar : out["radars"]) {
     json points = json::array();

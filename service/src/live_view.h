@@ -6,6 +6,7 @@
 // endpoint, metrics.h, serialises the service loop and the HTTP thread).
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -45,7 +46,11 @@ struct LivePoint {
 
 class LiveView {
  public:
-  explicit LiveView(LiveViewOptions options) : options_(options) {}
+  explicit LiveView(LiveViewOptions options)
+      : options_(options),
+        started_ns_(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                        std::chrono::system_clock::now().time_since_epoch())
+                        .count()) {}
 
   // Takes the moment of a radbias/status sample: `status` as published,
   // `estimate` the estimator's, `clock_time_ns` its measurement clock
@@ -66,6 +71,9 @@ class LiveView {
   nlohmann::json current_ = nlohmann::json::object();  // state() without the histories
   std::map<std::uint16_t, std::deque<LivePoint>> history_;
   std::uint64_t last_index_ = 0;
+  // When this view began (wall clock, UTC ns): a page that sees it change
+  // knows the service restarted and its indices began again.
+  std::int64_t started_ns_ = 0;
 };
 
 }  // namespace radbias::service

@@ -368,12 +368,19 @@ function showConnection(stateName, text) {
   connection.textContent = text;
 }
 
+// When the service's view began (/api/state's started_ns): another value is
+// another run of the service, whose history replaces the one held.
+let startedNs = null;
+
 async function poll() {
   try {
     const response = await fetch('api/state?since=' + lastIndex, {cache: 'no-store'});
     if (!response.ok) throw new Error('HTTP ' + response.status);
     const state = await response.json();
-    if ((state.last_index || 0) < lastIndex) {
+    const restarted = (startedNs !== null && state.started_ns !== startedNs) ||
+                      (state.last_index || 0) < lastIndex;
+    startedNs = state.started_ns;
+    if (restarted) {
       // The service restarted: its indices begin again.
       history.clear();
       lastIndex = 0;

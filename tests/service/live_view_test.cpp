@@ -133,6 +133,12 @@ TEST(LiveView, StateHoldsEachRadarsEstimateAndFeedAndABoundedHistory) {
   EXPECT_EQ(history.at(2).at("range_offset_m"), 1005.0);
   EXPECT_EQ(history.at(2).at("status"), "VALID");
   EXPECT_EQ(state.at("last_index"), 6);
+  // The run's start, by which a page tells a restarted service.
+  const std::int64_t now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                  std::chrono::system_clock::now().time_since_epoch())
+                                  .count();
+  EXPECT_GT(state.at("started_ns").get<std::int64_t>(), now_ns - 60'000'000'000);
+  EXPECT_LE(state.at("started_ns").get<std::int64_t>(), now_ns);
   EXPECT_EQ(history.at(2).at("index"), 6);
   // ?since= gives only the newer points: what a page that has the rest asks.
   const json newer = view.state(5).at("radars").at(0).at("history");
