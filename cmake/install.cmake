@@ -65,9 +65,17 @@ if(RADBIAS_WITH_DDS)
     else()
       set(radbias_sysconfdir \"\${CMAKE_INSTALL_PREFIX}/etc\")
     endif()
+    # The configurations name their neighbours in /etc/radbias (the
+    # gateway's sites file, the security material): installed, in the
+    # install's.
+    foreach(config radbias-service.yaml radbias-gateway.yaml)
+      file(READ \"${PROJECT_SOURCE_DIR}/deploy/\${config}\" text)
+      string(REPLACE \"/etc/radbias\" \"\${radbias_sysconfdir}/radbias\" text \"\${text}\")
+      file(WRITE \"${PROJECT_BINARY_DIR}/etc/\${config}\" \"\${text}\")
+    endforeach()
     file(INSTALL
-      \"${PROJECT_SOURCE_DIR}/deploy/radbias-service.yaml\"
-      \"${PROJECT_SOURCE_DIR}/deploy/radbias-gateway.yaml\"
+      \"${PROJECT_BINARY_DIR}/etc/radbias-service.yaml\"
+      \"${PROJECT_BINARY_DIR}/etc/radbias-gateway.yaml\"
       \"${PROJECT_SOURCE_DIR}/deploy/radbias-qos.xml\"
       DESTINATION \"\${radbias_sysconfdir}/radbias\")
     foreach(unit radbias-service.service radbias-gateway.service)

@@ -44,8 +44,9 @@ struct ServiceConfig {
   // (a stopped feed stops the measurement clock too).
   double feed_silence_s = 30.0;
   double status_period_s = 1.0;  // wall clock, between EstimatorStatus samples
-  // Samples handed over by DDS and not yet processed; beyond it plots are
-  // dropped and counted ("queue full").
+  // Plots handed over by DDS and not yet processed (a batch counts its
+  // plots; the key keeps its first name); beyond it plots are dropped and
+  // counted ("queue full").
   std::size_t max_queued_samples = 1'000'000;
   // Wall-clock seconds without a plot of one radar after which it alone is
   // STALE; the radars of a writer that left the bus (its participant's lease

@@ -35,6 +35,16 @@ foreach(file include/radbias/estimator.h include/radbias/io/plots_csv.h)
     message(FATAL_ERROR "the install has no ${file}")
   endif()
 endforeach()
+# With DDS, the configurations in PREFIX/etc/radbias name their
+# neighbours there, not in /etc/radbias.
+if(EXISTS ${prefix}/etc/radbias/radbias-gateway.yaml)
+  file(READ ${prefix}/etc/radbias/radbias-gateway.yaml gateway_yaml)
+  string(FIND "${gateway_yaml}" "sites: ${prefix}/etc/radbias/sites.yaml" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "the installed radbias-gateway.yaml does not name "
+                        "${prefix}/etc/radbias/sites.yaml:\n${gateway_yaml}")
+  endif()
+endif()
 
 set(configure_args -S ${SOURCE_DIR}/tests/downstream -B ${SCRATCH}/build -G ${GENERATOR}
   -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_PREFIX_PATH=${prefix}
