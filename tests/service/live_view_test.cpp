@@ -45,23 +45,6 @@ RadarEstimateState solved(std::uint16_t radar_id, BiasStatus status, double rang
   return radar;
 }
 
-EstimatorStatus status_with_feed(std::uint16_t radar_id, std::uint64_t plots) {
-  EstimatorStatus status;
-  status.estimator_id("unit");
-  status.deg_kind("scaled");
-  status.plots_received(plots);
-  RadarFeed feed;
-  feed.radar_id(radar_id);
-  feed.plots_received(plots);
-  RejectionCount late;
-  late.reason("late");
-  late.count(2);
-  feed.rejections().push_back(late);
-  status.radars().push_back(feed);
-  status.rejections().push_back(late);
-  return status;
-}
-
 TEST(LiveView, StateHoldsEachRadarsEstimateAndFeedAndABoundedHistory) {
   service::LiveView view({.history_points = 3, .estimate_elevation = true});
   EXPECT_EQ(view.state(0).at("radars").size(), 0u);  // before the first moment

@@ -156,16 +156,7 @@ TEST(Metrics, ABadOrBusyPortIsRefusedByName) {
 
 // deploy/grafana/radbias-dashboard.json asks only for what /metrics has.
 TEST(Metrics, TheGrafanaDashboardAsksOnlyForMetricsTheServiceExposes) {
-  EstimatorStatus status;
-  status.deg_kind("scaled");
-  RadarFeed feed;
-  feed.radar_id(513);
-  RejectionCount late;
-  late.reason("late");
-  late.count(2);
-  feed.rejections().push_back(late);
-  status.radars().push_back(feed);
-  status.rejections().push_back(late);
+  const EstimatorStatus status = status_with_feed(513, 10);
   OnlineEstimate estimate;
   RadarEstimateState radar;
   radar.radar_id = 513;

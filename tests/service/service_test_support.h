@@ -245,4 +245,23 @@ inline bool all_final(const Subscriber& s, std::initializer_list<std::uint16_t> 
   return true;
 }
 
+// A status of one radar's feed: `plots` received, 2 of them rejected as
+// late (the unit tests of what the http port renders).
+inline EstimatorStatus status_with_feed(std::uint16_t radar_id, std::uint64_t plots) {
+  EstimatorStatus status;
+  status.estimator_id("unit");
+  status.deg_kind("scaled");
+  status.plots_received(plots);
+  RadarFeed feed;
+  feed.radar_id(radar_id);
+  feed.plots_received(plots);
+  RejectionCount late;
+  late.reason("late");
+  late.count(2);
+  feed.rejections().push_back(late);
+  status.radars().push_back(feed);
+  status.rejections().push_back(late);
+  return status;
+}
+
 }  // namespace radbias::service_test
