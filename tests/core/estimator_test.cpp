@@ -95,6 +95,11 @@ TEST(Estimator, PruningWorksWithEveryMethod) {
     // A smaller subset of the same data: a wider, not a narrower, spread.
     EXPECT_GT(pruned->radars[0].std.range_offset_m, all->radars[0].std.range_offset_m)
         << to_string(method);
+    // Every method reports its own fit: the simulation's noise is the
+    // model's, so the normalised chi-square is near 1 (ml's over the plots,
+    // wls's over the pair observations, whose linearisation adds a little).
+    EXPECT_GT(all->solution.chi_square, 0.0) << to_string(method);
+    EXPECT_NEAR(all->solution.chi_square_normalised, 1.0, 0.2) << to_string(method);
   }
 }
 
