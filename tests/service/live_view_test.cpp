@@ -223,11 +223,7 @@ TEST(LiveView, MissingWebFilesAre404sNamingThemWhileMetricsAndStateServe) {
 
 TEST(LiveView, ConfigurationTakesTheWebDirectoryAndTheHistoryLength) {
   ScratchDir dir;
-  const auto write = [&dir](const std::string& text) {
-    const std::string path = dir.file("c.yaml");
-    std::ofstream(path) << text;
-    return path;
-  };
+  const auto write = [&dir](const std::string& text) { return dir.write("c.yaml", text); };
   const auto plain = service::read_service_config(write("http: {port: 9100}\n"));
   ASSERT_TRUE(plain.ok()) << plain.error();
   EXPECT_EQ(plain->http_web_dir, "");  // share/radbias/web above the executable

@@ -130,11 +130,7 @@ TEST(Metrics, PrometheusTextMatchesWhatTheServicePublishes) {
 
 TEST(Metrics, ABadOrBusyPortIsRefusedByName) {
   ScratchDir dir;
-  const auto write = [&dir](const std::string& text) {
-    const std::string path = dir.file("c.yaml");
-    std::ofstream(path) << text;
-    return path;
-  };
+  const auto write = [&dir](const std::string& text) { return dir.write("c.yaml", text); };
   for (const char* bad : {"http: {port: 0}\n", "http: {port: 70000}\n", "http: {prt: 80}\n",
                           "http: 8080\n", "http: {}\n"}) {
     const auto config = service::read_service_config(write(bad));
