@@ -22,6 +22,9 @@ packages=(
   # chromium renders the service's live view headless (ctest LiveView.*);
   # iproute2 makes the network namespaces of the several-host tests.
   chromium iproute2
+  # Cyclone DDS, a second vendor: its subscriber (tests/interop/) reads what
+  # radbias-service publishes (ctest Interop.*).
+  cyclonedds-dev cyclonedds-tools
 )
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi

@@ -34,6 +34,9 @@ function(radbias_service_test name)
 endfunction()
 
 file(GLOB service_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(NOT TARGET radbias_cyclone_subscriber)
+  list(FILTER service_tests EXCLUDE REGEX "/interop_test\\.cpp$")
+endif()
 foreach(src IN LISTS service_tests)
   get_filename_component(name ${src} NAME_WE)
   radbias_service_test(${name} ${src})
@@ -63,6 +66,14 @@ if(TARGET hosts_test)
     RADBIAS_GATEWAY="$<TARGET_FILE:radbias-gateway>"
     RADBIAS_CLI="$<TARGET_FILE:radbias>")
   add_dependencies(hosts_test radbias-gateway radbias)
+endif()
+
+# interop_test runs a Cyclone DDS subscriber (tests/interop/); without Cyclone
+# DDS there is no such test.
+if(TARGET interop_test)
+  target_compile_definitions(interop_test PRIVATE
+    RADBIAS_CYCLONE_SUBSCRIBER="$<TARGET_FILE:radbias_cyclone_subscriber>")
+  add_dependencies(interop_test radbias_cyclone_subscriber)
 endif()
 
 # gateway_adsb_test runs radbias-gateway on a capture of CAT048 and CAT021

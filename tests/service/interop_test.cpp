@@ -1,0 +1,248 @@
+// A second DDS vendor against radbias-service: a Cyclone DDS subscriber
+// (tests/interop/cyclone_subscriber.c, built from radbias's IDL by Cyclone's
+// idlc) reads the biases and the status a Fast DDS service publishes, and,
+// asking for exclusive ownership, follows a hot-standby pair as radbias's
+// own subscribers do. Loopback only; each test has its own domain.
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "service_test_support.h"
+
+namespace radbias {
+namespace {
+
+using namespace service_test;  // ScratchDir, Process, Subscriber, kQos, ...
+using Lines = std::vector<nlohmann::json>;
+
+const std::string kScenario = kSource + "/scenarios/paper-two-radar.yaml";
+
+// Cyclone DDS on loopback without multicast, finding Fast DDS's loopback
+// participants (radbias_participant_loopback: unicast discovery on
+// 127.0.0.1) at the standard ports of participant indices.
+constexpr const char* kCycloneLoopback =
+    "<CycloneDDS><Domain Id=\"any\"><General><Interfaces>"
+    "<NetworkInterface address=\"127.0.0.1\"/></Interfaces>"
+    "<AllowMulticast>false</AllowMulticast></General>"
+    "<Discovery><ParticipantIndex>auto</ParticipantIndex>"
+    "<MaxAutoParticipantIndex>32</MaxAutoParticipantIndex>"
+    "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>";
+
+std::unique_ptr<Process> cyclone_subscriber(const ScratchDir& dir, int domain, bool exclusive) {
+  ::setenv("CYCLONEDDS_URI", kCycloneLoopback, 1);
+  std::vector<std::string> args = {RADBIAS_CYCLONE_SUBSCRIBER, std::to_string(domain), "90"};
+  if (exclusive) args.push_back("--exclusive");
+  return std::make_unique<Process>("cyclone subscriber", args, dir.file("cyclone.log"));
+}
+
+std::unique_ptr<Process> start_service(const ScratchDir& dir, const std::string& id, int domain,
+                                       const std::string& extra_yaml = "") {
+  return std::make_unique<Process>(
+      id,
+      std::vector<std::string>{RADBIAS_SERVICE, "--config",
+                               write_service_config(dir, {.estimator_id = id,
+                                                          .domain_id = domain,
+                                                          .feed_silence_s = 3.0,
+                                                          .extra_yaml = extra_yaml})},
+      dir.file(id + ".log"));
+}
+
+std::unique_ptr<Process> start_replay(const ScratchDir& dir, int domain, int readers) {
+  return std::make_unique<Process>(
+      "radbias-replay",
+      std::vector<std::string>{RADBIAS_REPLAY, "--domain", std::to_string(domain), "--qos", kQos,
+                               "--participant-profile", kLoopback, "--scenario", kScenario,
+                               "--seed", "3", "--rate", "300", "--wait-readers",
+                               std::to_string(readers), "--linger-s", "0.5"},
+      dir.file("replay.log"));
+}
+
+Lines lines_of(const std::string& text) {
+  Lines lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line.front() != '{') continue;
+    nlohmann::json parsed = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
+    if (!parsed.is_discarded()) lines.push_back(std::move(parsed));
+  }
+  return lines;
+}
+
+bool is_bias(const nlohmann::json& line) { return line.value("topic", "") == "radbias/biases"; }
+std::string source_of(const nlohmann::json& line) {
+  return line["source"].is_string() ? line["source"].get<std::string>() : std::string();
+}
+
+template <typename T>
+std::optional<T> wait_for(const Process& process,
+                          const std::function<std::optional<T>(const Lines&)>& done,
+                          std::chrono::milliseconds timeout) {
+  const auto deadline = Clock::now() + timeout;
+  while (Clock::now() < deadline) {
+    if (auto value = done(lines_of(process.output()))) return value;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return done(lines_of(process.output()));
+}
+
+std::int64_t wall_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// The other vendor's reader receives what radbias's own does: each radar's
+// final estimate to the last bit, and the status with every plot counted.
+TEST(Interop, ACycloneDdsSubscriberReadsTheBiasesAndTheStatusOfTheService) {
+  constexpr int kDomain = 65;
+  ScratchDir dir;
+  Subscriber own(kDomain);
+  ASSERT_TRUE(own.error().empty()) << own.error();
+  auto cyclone = cyclone_subscriber(dir, kDomain, /*exclusive=*/false);
+  auto service = start_service(dir, "interop-65", kDomain);
+  ASSERT_TRUE(service->started() && cyclone->started());
+  auto replay = start_replay(dir, kDomain, 1);
+  ASSERT_EQ(replay->wait_exit(std::chrono::seconds(40)), 0) << replay->describe();
+  ASSERT_TRUE(own.wait_until([](const Subscriber& s) { return all_final(s, {1, 2}); },
+                             std::chrono::seconds(30)))
+      << own.summary() << service->describe();
+  std::uint64_t plots = 0;
+  ASSERT_TRUE(own.wait_until(
+      [&plots](const Subscriber& s) {
+        if (!s.status() || !s.status()->feed_silent()) return false;
+        plots = s.status()->plots_received();
+        return true;
+      },
+      std::chrono::seconds(10)));
+  ASSERT_GT(plots, 3000u);
+
+  // The last estimate of each radar Cyclone received: Fast DDS's final one.
+  const auto finals = wait_for<std::map<std::uint16_t, nlohmann::json>>(
+      *cyclone,
+      [&](const Lines& lines) -> std::optional<std::map<std::uint16_t, nlohmann::json>> {
+        std::map<std::uint16_t, nlohmann::json> last;
+        for (const nlohmann::json& line : lines) {
+          if (is_bias(line)) last[line["radar_id"].get<std::uint16_t>()] = line;
+        }
+        for (const std::uint16_t radar : {1, 2}) {
+          const auto it = last.find(radar);
+          const auto mine = own.latest(radar);
+          if (it == last.end() || !mine ||
+              it->second["range_offset_m"].get<double>() != mine->range_offset_m()) {
+            return std::nullopt;
+          }
+        }
+        return last;
+      },
+      std::chrono::seconds(10));
+  ASSERT_TRUE(finals.has_value()) << cyclone->describe() << own.summary();
+  for (const std::uint16_t radar : {1, 2}) {
+    const nlohmann::json& theirs = finals->at(radar);
+    const BiasEstimate mine = *own.latest(radar);
+    SCOPED_TRACE("radar " + std::to_string(radar));
+    EXPECT_EQ(theirs["status"], "STALE");
+    EXPECT_EQ(theirs["range_gain"].get<double>(), mine.range_gain());
+    EXPECT_EQ(theirs["azimuth_offset_rad"].get<double>(), mine.azimuth_offset_rad());
+    EXPECT_EQ(theirs["std_range_offset_m"].get<double>(), mine.std_range_offset_m());
+    EXPECT_EQ(theirs["observations_used"].get<std::uint32_t>(), mine.observations_used());
+    EXPECT_EQ(source_of(theirs), "interop-65");
+  }
+  const auto status = wait_for<nlohmann::json>(
+      *cyclone,
+      [plots](const Lines& lines) -> std::optional<nlohmann::json> {
+        for (auto it = lines.rbegin(); it != lines.rend(); ++it) {
+          if (it->value("topic", "") == "radbias/status" && (*it)["feed_silent"].get<bool>() &&
+              (*it)["plots_received"].get<std::uint64_t>() == plots) {
+            return *it;
+          }
+        }
+        return std::nullopt;
+      },
+      std::chrono::seconds(10));
+  ASSERT_TRUE(status.has_value()) << cyclone->describe();
+  EXPECT_EQ((*status)["estimator_id"], "interop-65");
+  EXPECT_EQ((*status)["plots_rejected"].get<std::uint64_t>(), 0u);
+  EXPECT_EQ(service->terminate(std::chrono::seconds(10)), 0) << service->describe();
+}
+
+// A hot-standby pair seen from Cyclone DDS with EXCLUSIVE ownership: the
+// primary's corrections only while it lives, the standby's within the
+// lease of its death.
+TEST(Interop, ACycloneDdsExclusiveSubscriberFollowsTheHotStandby) {
+  constexpr int kDomain = 66;
+  ScratchDir dir, primary_dir, standby_dir;
+  auto cyclone = cyclone_subscriber(dir, kDomain, /*exclusive=*/true);
+  auto primary = start_service(primary_dir, "primary", kDomain, "ownership_strength: 20\n");
+  auto standby = start_service(standby_dir, "standby", kDomain, "ownership_strength: 10\n");
+  ASSERT_TRUE(cyclone->started() && primary->started() && standby->started());
+  auto replay = start_replay(dir, kDomain, 2);
+  ASSERT_EQ(replay->wait_exit(std::chrono::seconds(40)), 0) << replay->describe();
+
+  // Both radars' estimates with a solution from the primary.
+  const auto owned = wait_for<std::int64_t>(
+      *cyclone,
+      [](const Lines& lines) -> std::optional<std::int64_t> {
+        std::map<std::uint16_t, std::int64_t> first;
+        for (const nlohmann::json& line : lines) {
+          if (is_bias(line) && source_of(line) == "primary" &&
+              line["observations_used"].get<std::uint32_t>() > 0) {
+            first.try_emplace(line["radar_id"].get<std::uint16_t>(),
+                              line["received_ns"].get<std::int64_t>());
+          }
+        }
+        if (first.size() != 2) return std::nullopt;
+        return std::max(first.at(1), first.at(2));
+      },
+      std::chrono::seconds(30));
+  ASSERT_TRUE(owned.has_value()) << cyclone->describe() << primary->describe();
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  const std::int64_t killed_ns = wall_now_ns();
+  int from_primary = 0, from_standby_before = 0;
+  for (const nlohmann::json& line : lines_of(cyclone->output())) {
+    if (!is_bias(line)) continue;
+    const std::int64_t at = line["received_ns"].get<std::int64_t>();
+    if (at < *owned) continue;
+    if (source_of(line) == "primary") ++from_primary;
+    if (source_of(line) == "standby") ++from_standby_before;
+  }
+  // Written again twice a lease: a few a second from the primary alone.
+  EXPECT_GT(from_primary, 4);
+  EXPECT_EQ(from_standby_before, 0) << cyclone->describe();
+
+  ASSERT_TRUE(primary->kill_now(std::chrono::seconds(5)));
+  const auto taken = wait_for<std::int64_t>(
+      *cyclone,
+      [killed_ns](const Lines& lines) -> std::optional<std::int64_t> {
+        std::map<std::uint16_t, std::int64_t> first;
+        for (const nlohmann::json& line : lines) {
+          const std::int64_t at = line.value("received_ns", std::int64_t{0});
+          if (is_bias(line) && source_of(line) == "standby" && at >= killed_ns) {
+            first.try_emplace(line["radar_id"].get<std::uint16_t>(), at);
+          }
+        }
+        if (first.size() != 2) return std::nullopt;
+        return std::max(first.at(1), first.at(2));
+      },
+      std::chrono::seconds(10));
+  ASSERT_TRUE(taken.has_value()) << cyclone->describe() << standby->describe();
+  const double takeover_s = static_cast<double>(*taken - killed_ns) * 1e-9;
+  std::printf("Cyclone DDS, exclusive: the standby's corrections %.3f s after SIGKILL of the "
+              "primary\n",
+              takeover_s);
+  EXPECT_LT(takeover_s, 3.0);
+  EXPECT_EQ(standby->terminate(std::chrono::seconds(10)), 0) << standby->describe();
+}
+
+}  // namespace
+}  // namespace radbias
