@@ -56,30 +56,12 @@ const std::string kScenario = kSource + "/scenarios/paper-two-radar.yaml";
 const std::string kSeed = "3";
 const std::string kSample = kSource + "/samples/paper-two-radar";
 
-// The service's configuration for a test: loopback, its domain, fast solves.
-std::string write_service_config(const ScratchDir& dir, int domain_id, double feed_silence_s) {
-  return service_test::write_service_config(dir,
-                                            {.estimator_id = "e2e-" + std::to_string(domain_id),
-                                             .domain_id = domain_id,
-                                             .feed_silence_s = feed_silence_s});
-}
-
+// The service for a test: loopback, its domain, fast solves.
 std::unique_ptr<Process> start_service(const ScratchDir& dir, int domain_id,
                                        double feed_silence_s) {
-  return std::make_unique<Process>(
-      "radbias-service",
-      std::vector<std::string>{RADBIAS_SERVICE, "--config",
-                               write_service_config(dir, domain_id, feed_silence_s)},
-      dir.file("service.log"));
-}
-
-std::unique_ptr<Process> start_replay(const ScratchDir& dir, int domain_id,
-                                      std::vector<std::string> extra) {
-  std::vector<std::string> args = {RADBIAS_REPLAY, "--domain", std::to_string(domain_id),
-                                   "--qos",        kQos,       "--participant-profile",
-                                   kLoopback};
-  args.insert(args.end(), extra.begin(), extra.end());
-  return std::make_unique<Process>("radbias-replay", args, dir.file("replay.log"));
+  return service_test::start_service(dir, {.estimator_id = "e2e-" + std::to_string(domain_id),
+                                           .domain_id = domain_id,
+                                           .feed_silence_s = feed_silence_s});
 }
 
 bool both_final(const Subscriber& s) { return all_final(s, {1, 2}); }

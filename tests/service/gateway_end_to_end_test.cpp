@@ -48,14 +48,9 @@ std::size_t simulate_capture(const ScratchDir& dir, std::int64_t time_origin_s) 
 }
 
 std::unique_ptr<Process> start_service(const ScratchDir& dir, int domain_id) {
-  return std::make_unique<Process>(
-      "radbias-service",
-      std::vector<std::string>{
-          RADBIAS_SERVICE, "--config",
-          write_service_config(dir, {.estimator_id = "gateway-" + std::to_string(domain_id),
-                                     .domain_id = domain_id,
-                                     .feed_silence_s = 3.0})},
-      dir.file("service.log"));
+  return service_test::start_service(dir, {.estimator_id = "gateway-" + std::to_string(domain_id),
+                                           .domain_id = domain_id,
+                                           .feed_silence_s = 3.0});
 }
 
 std::unique_ptr<Process> start_gateway(const ScratchDir& dir, int domain_id,

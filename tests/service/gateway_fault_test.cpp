@@ -36,15 +36,6 @@ std::string write_config(const ScratchDir& dir, int domain_id, double radar_sile
             .extra_yaml = "radar_silence_s: " + std::to_string(radar_silence_s) + "\n"});
 }
 
-std::unique_ptr<Process> start_replay(const ScratchDir& dir, int domain_id, const std::string& log,
-                                      std::vector<std::string> extra) {
-  std::vector<std::string> args = {RADBIAS_REPLAY, "--domain", std::to_string(domain_id),
-                                   "--qos",        kQos,       "--participant-profile",
-                                   kLoopback};
-  args.insert(args.end(), extra.begin(), extra.end());
-  return std::make_unique<Process>("radbias-replay", args, dir.file(log));
-}
-
 bool radar_has(const Subscriber& s, std::uint16_t radar, EstimateStatus status) {
   const auto e = s.latest(radar);
   return e && e->status() == status;

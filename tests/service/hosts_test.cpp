@@ -31,6 +31,7 @@
 
 #include "../command_runner.h"
 #include "service_test_support.h"
+#include "subscriber_lines.h"
 
 namespace radbias {
 namespace {
@@ -44,12 +45,6 @@ const std::string kScenario = kSource + "/scenarios/three-radar-2d.yaml";
 constexpr std::uint16_t kRadars[] = {1, 2, 3};
 const std::string kPrimary = "radbias-primary";
 const std::string kStandby = "radbias-standby";
-
-std::int64_t wall_now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
 
 double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
@@ -138,23 +133,6 @@ class Network {
   std::string error_;
 };
 
-// radbias-echo's JSON lines so far (a line still being written is left).
-std::vector<nlohmann::json> lines_of(const std::string& text) {
-  std::vector<nlohmann::json> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line.front() != '{') continue;
-    nlohmann::json parsed = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
-    if (!parsed.is_discarded()) lines.push_back(std::move(parsed));
-  }
-  return lines;
-}
-
-bool is_bias(const nlohmann::json& line) { return line.value("topic", "") == "radbias/biases"; }
-std::string source_of(const nlohmann::json& line) {
-  return line["source"].is_string() ? line["source"].get<std::string>() : std::string();
-}
-
 // When every radar's corrections came from `source` after `since_ns` (with
 // `status`, if given): the latest of the radars' first such arrivals, or
 // nothing yet.
@@ -234,19 +212,6 @@ std::uint64_t missing_of(const nlohmann::json& status) {
   return missing;
 }
 
-// Polls `done` on the subscriber's output until it holds or `timeout` ends.
-template <typename T>
-std::optional<T> wait_for(const Process& echo,
-                          const std::function<std::optional<T>(const std::vector<nlohmann::json>&)>& done,
-                          std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (auto value = done(lines_of(echo.output()))) return value;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return done(lines_of(echo.output()));
-}
-
 TEST(Hosts, AStandbyOnAnotherHostTakesOverWhenThePrimarysLinkIsCutAndHandsBackAfterTheHeal) {
   if (::geteuid() != 0) GTEST_SKIP() << "network namespaces need root";
   ScratchDir dir;
@@ -323,7 +288,6 @@ TEST(Hosts, AStandbyOnAnotherHostTakesOverWhenThePrimarysLinkIsCutAndHandsBackAf
                                     "2", "--wait-timeout-s", "30", "--linger-s", "1"}),
                   dir.file("gateway.log"));
 
-  using Lines = std::vector<nlohmann::json>;
   // The primary's corrections reach the subscriber on its own host, VALID.
   const auto first_primary = wait_for<std::int64_t>(
       echo, [](const Lines& l) { return all_from(l, kPrimary, 0); }, std::chrono::seconds(40));

@@ -19,12 +19,12 @@
 #include <vector>
 
 #include "service_test_support.h"
+#include "subscriber_lines.h"
 
 namespace radbias {
 namespace {
 
 using namespace service_test;  // ScratchDir, Process, Subscriber, kQos, ...
-using Lines = std::vector<nlohmann::json>;
 
 const std::string kScenario = kSource + "/scenarios/paper-two-radar.yaml";
 
@@ -48,58 +48,17 @@ std::unique_ptr<Process> cyclone_subscriber(const ScratchDir& dir, int domain, b
 
 std::unique_ptr<Process> start_service(const ScratchDir& dir, const std::string& id, int domain,
                                        const std::string& extra_yaml = "") {
-  return std::make_unique<Process>(
-      id,
-      std::vector<std::string>{RADBIAS_SERVICE, "--config",
-                               write_service_config(dir, {.estimator_id = id,
-                                                          .domain_id = domain,
-                                                          .feed_silence_s = 3.0,
-                                                          .extra_yaml = extra_yaml})},
-      dir.file(id + ".log"));
+  return service_test::start_service(dir, {.estimator_id = id,
+                                           .domain_id = domain,
+                                           .feed_silence_s = 3.0,
+                                           .extra_yaml = extra_yaml});
 }
 
-std::unique_ptr<Process> start_replay(const ScratchDir& dir, int domain, int readers) {
-  return std::make_unique<Process>(
-      "radbias-replay",
-      std::vector<std::string>{RADBIAS_REPLAY, "--domain", std::to_string(domain), "--qos", kQos,
-                               "--participant-profile", kLoopback, "--scenario", kScenario,
-                               "--seed", "3", "--rate", "300", "--wait-readers",
-                               std::to_string(readers), "--linger-s", "0.5"},
-      dir.file("replay.log"));
-}
-
-Lines lines_of(const std::string& text) {
-  Lines lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line.front() != '{') continue;
-    nlohmann::json parsed = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
-    if (!parsed.is_discarded()) lines.push_back(std::move(parsed));
-  }
-  return lines;
-}
-
-bool is_bias(const nlohmann::json& line) { return line.value("topic", "") == "radbias/biases"; }
-std::string source_of(const nlohmann::json& line) {
-  return line["source"].is_string() ? line["source"].get<std::string>() : std::string();
-}
-
-template <typename T>
-std::optional<T> wait_for(const Process& process,
-                          const std::function<std::optional<T>(const Lines&)>& done,
-                          std::chrono::milliseconds timeout) {
-  const auto deadline = Clock::now() + timeout;
-  while (Clock::now() < deadline) {
-    if (auto value = done(lines_of(process.output()))) return value;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return done(lines_of(process.output()));
-}
-
-std::int64_t wall_now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
+// The paper scenario at 300 times real time, once `readers` services listen.
+std::unique_ptr<Process> replay_to(const ScratchDir& dir, int domain, int readers) {
+  return start_replay(dir, domain,
+                      {"--scenario", kScenario, "--seed", "3", "--rate", "300", "--wait-readers",
+                       std::to_string(readers), "--linger-s", "0.5"});
 }
 
 // The other vendor's reader receives what radbias's own does: each radar's
@@ -112,7 +71,7 @@ TEST(Interop, ACycloneDdsSubscriberReadsTheBiasesAndTheStatusOfTheService) {
   auto cyclone = cyclone_subscriber(dir, kDomain, /*exclusive=*/false);
   auto service = start_service(dir, "interop-65", kDomain);
   ASSERT_TRUE(service->started() && cyclone->started());
-  auto replay = start_replay(dir, kDomain, 1);
+  auto replay = replay_to(dir, kDomain, 1);
   ASSERT_EQ(replay->wait_exit(std::chrono::seconds(40)), 0) << replay->describe();
   ASSERT_TRUE(own.wait_until([](const Subscriber& s) { return all_final(s, {1, 2}); },
                              std::chrono::seconds(30)))
@@ -186,7 +145,7 @@ TEST(Interop, ACycloneDdsExclusiveSubscriberFollowsTheHotStandby) {
   auto primary = start_service(primary_dir, "primary", kDomain, "ownership_strength: 20\n");
   auto standby = start_service(standby_dir, "standby", kDomain, "ownership_strength: 10\n");
   ASSERT_TRUE(cyclone->started() && primary->started() && standby->started());
-  auto replay = start_replay(dir, kDomain, 2);
+  auto replay = replay_to(dir, kDomain, 2);
   ASSERT_EQ(replay->wait_exit(std::chrono::seconds(40)), 0) << replay->describe();
 
   // Both radars' estimates with a solution from the primary.

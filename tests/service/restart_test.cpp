@@ -42,15 +42,6 @@ std::unique_ptr<Process> start_service(const ScratchDir& dir, const std::string&
                                    dir.file(log));
 }
 
-std::unique_ptr<Process> start_replay(const ScratchDir& dir, int domain_id,
-                                      std::vector<std::string> extra) {
-  std::vector<std::string> args = {RADBIAS_REPLAY, "--domain", std::to_string(domain_id),
-                                   "--qos",        kQos,       "--participant-profile",
-                                   kLoopback};
-  args.insert(args.end(), extra.begin(), extra.end());
-  return std::make_unique<Process>("radbias-replay", args, dir.file("replay.log"));
-}
-
 bool both_with_status(const Subscriber& s, EstimateStatus status) {
   for (const std::uint16_t radar : {1, 2}) {
     const auto e = s.latest(radar);

@@ -107,18 +107,12 @@ std::vector<std::string> join(std::vector<std::string> a, const std::vector<std:
 
 // A secured service on the domain: fast solves, 3 s to feed silence.
 std::unique_ptr<Process> start_service(const ScratchDir& dir, int domain) {
-  const std::string config =
-      write_service_config(dir, {.estimator_id = "secured-" + std::to_string(domain),
-                                 .domain_id = domain,
-                                 .feed_silence_s = 3.0,
-                                 .extra_yaml = "security:\n"
-                                               "  dir: " +
-                                               Credentials::get().ours() +
-                                               "\n"
-                                               "  identity: service\n"});
-  return std::make_unique<Process>("radbias-service",
-                                   std::vector<std::string>{RADBIAS_SERVICE, "--config", config},
-                                   dir.file("service.log"));
+  return service_test::start_service(
+      dir, {.estimator_id = "secured-" + std::to_string(domain),
+            .domain_id = domain,
+            .feed_silence_s = 3.0,
+            .extra_yaml = "security:\n  dir: " + Credentials::get().ours() +
+                          "\n  identity: service\n"});
 }
 
 // radbias-echo --json; `security` empty: unsecured.

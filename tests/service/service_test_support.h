@@ -109,6 +109,32 @@ inline std::string read_text(const std::string& path) {
 // running, so that no test leaves one behind.
 using Process = tools::ChildProcess;
 
+// radbias-service on `config`, written into `dir`; its output in
+// DIR/service.log.
+inline std::unique_ptr<Process> start_service(const ScratchDir& dir,
+                                              const TestServiceConfig& config) {
+  return std::make_unique<Process>(
+      config.estimator_id.empty() ? "radbias-service" : config.estimator_id,
+      std::vector<std::string>{RADBIAS_SERVICE, "--config", write_service_config(dir, config)},
+      dir.file("service.log"));
+}
+
+// radbias-replay on `domain_id` over loopback with the arguments `extra`;
+// its output in DIR/`log` (replay.log by default).
+inline std::unique_ptr<Process> start_replay(const ScratchDir& dir, int domain_id,
+                                             const std::string& log,
+                                             const std::vector<std::string>& extra) {
+  std::vector<std::string> args = {RADBIAS_REPLAY, "--domain", std::to_string(domain_id),
+                                   "--qos",        kQos,       "--participant-profile",
+                                   kLoopback};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return std::make_unique<Process>("radbias-replay", args, dir.file(log));
+}
+inline std::unique_ptr<Process> start_replay(const ScratchDir& dir, int domain_id,
+                                             const std::vector<std::string>& extra) {
+  return start_replay(dir, domain_id, "replay.log", extra);
+}
+
 // Every BiasEstimate a subscriber took, per radar, in arrival order.
 using History = std::map<std::uint16_t, std::vector<BiasEstimate>>;
 

@@ -132,13 +132,11 @@ class StandbySubscriber {
 // A service with its configuration and log in `dir` (one each).
 std::unique_ptr<Process> start_service(const ScratchDir& dir, const std::string& id, int domain,
                                        int strength) {
-  const std::string config = write_service_config(
+  return service_test::start_service(
       dir, {.estimator_id = id,
             .domain_id = domain,
             .feed_silence_s = 3.0,
             .extra_yaml = "ownership_strength: " + std::to_string(strength) + "\n"});
-  return std::make_unique<Process>(
-      id, std::vector<std::string>{RADBIAS_SERVICE, "--config", config}, dir.file(id + ".log"));
 }
 
 // Both radars' last estimate from `participant` is STALE with a solution.
