@@ -14,6 +14,7 @@
 #include "radbias/geodesy.h"
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/simulator.h"
+#include "../temp_file.h"
 
 namespace radbias {
 namespace {
@@ -307,12 +308,7 @@ TEST(AdsbShippedScenarioTest, ThreeRadarAdsbHasTheClocksScenariosPlotsAndItsOwnA
   }
 }
 
-// Writes `text` to a fresh file and returns its path.
-std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using radbias::testing::write_temp;
 
 // A valid scenario with ADS-B; line numbers matter to the tests below.
 const char* const kAdsbScenario =

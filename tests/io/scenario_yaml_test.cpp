@@ -10,15 +10,11 @@
 
 #include "radbias/geodesy.h"
 #include "radbias/simulator.h"
+#include "../temp_file.h"
 
 namespace radbias {
 namespace {
-// Writes `text` to a fresh file and returns its path.
-std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using radbias::testing::write_temp;
 
 // A valid scenario; line numbers matter to the tests below (1-based).
 const char* const kValidScenario =
