@@ -12,6 +12,7 @@ add_library(radbias_core
   src/estimator.cpp
   src/simulator.cpp
   src/plot_admission.cpp
+  src/plausibility.cpp
   src/reorder_buffer.cpp
   src/solve_schedule.cpp
   src/status_rules.cpp

@@ -302,6 +302,43 @@ void parallel_for(int count, int threads, const std::function<void(int)>& body) 
   for (std::thread& thread : pool) thread.join();
 }
 
+Result<DampedStep> damped_step(const Eigen::MatrixXd& information, const Eigen::VectorXd& score,
+                               double lambda, const BiasLayout& layout,
+                               const PlausibilityLimits& max_step) {
+  const int p = static_cast<int>(information.rows());
+  Eigen::MatrixXd rhs(p, p + 1);
+  rhs << score, Eigen::MatrixXd::Identity(p, p);
+  const auto solved = solve_normal_equations(information, rhs);
+  if (!solved) return Result<DampedStep>::failure(solved.error());
+  DampedStep step;
+  step.sd = solved->rightCols(p).diagonal().cwiseMax(0.0).cwiseSqrt();
+  step.inverse = solved->rightCols(p);
+  if (lambda > 0.0) {
+    Eigen::MatrixXd damped = information;
+    damped.diagonal() *= 1.0 + lambda;
+    const auto x = solve_normal_equations(damped, score);
+    if (!x) return Result<DampedStep>::failure(x.error());
+    step.x = x->col(0);
+  } else {
+    step.x = solved->col(0);
+  }
+  const double factor = bound_step(layout, max_step, &step.x);
+  step.full_gauss_newton = lambda == 0.0 && factor == 1.0;
+  return step;
+}
+
+bool lowers_cost(double trial_chi_square, double chi_square) {
+  return std::isfinite(trial_chi_square) &&
+         trial_chi_square <= chi_square + kCostTolerance * std::max(1.0, std::abs(chi_square));
+}
+
+void Damping::accepted() { lambda = lambda < kMinLambda ? 0.0 : lambda / 10.0; }
+
+bool Damping::rejected() {
+  lambda = lambda == 0.0 ? kMinLambda : 10.0 * lambda;
+  return lambda <= kMaxLambda;
+}
+
 }  // namespace ml
 
 namespace {
@@ -424,30 +461,49 @@ Result<MlSolution> solve_ml(const std::vector<RadarModel>& radars,
   if (!segments) return Result<MlSolution>::failure(segments.error());
   const int p = layout.size();
   Eigen::VectorXd x = x0;
+  auto system = accumulate(radars, layout, x, &*segments, options.threads);
+  if (!system) return Result<MlSolution>::failure(system.error());
+  // Levenberg-Marquardt on the joint chi-square of biases and trajectories:
+  // the first trial is the Gauss-Newton step (lambda 0), so a well-started
+  // solve takes exactly Gauss-Newton's steps.
+  ml::Damping damping;
   bool converged = false;
   int iteration = 0;
   while (iteration < options.max_iterations && !converged) {
     ++iteration;
-    const auto system = accumulate(radars, layout, x, &*segments, options.threads);
-    if (!system) return Result<MlSolution>::failure(system.error());
-    Eigen::MatrixXd rhs(p, p + 1);
-    rhs << system->score, Eigen::MatrixXd::Identity(p, p);
-    const auto solved = solve_normal_equations(system->information, rhs);
-    if (!solved) return Result<MlSolution>::failure(solved.error());
-    const Eigen::VectorXd step = solved->col(0);
-    const Eigen::VectorXd sd = solved->rightCols(p).diagonal().cwiseMax(0.0).cwiseSqrt();
-    for (ml::Segment& segment : *segments) {
+    const auto step = ml::damped_step(system->information, system->score, damping.lambda,
+                                      layout, options.max_step);
+    if (!step) return Result<MlSolution>::failure(step.error());
+    std::vector<Eigen::VectorXd> kept(segments->size());
+    for (std::size_t k = 0; k < segments->size(); ++k) {
+      ml::Segment& segment = (*segments)[k];
+      kept[k] = segment.coefficients;
       segment.coefficients +=
-          segment.y_vector - segment.y_matrix * ml::gather(step, layout, segment.radars);
+          segment.y_vector - segment.y_matrix * ml::gather(step->x, layout, segment.radars);
     }
-    x += step;
-    converged = (step.cwiseAbs().array() <= options.step_tolerance_sigma * sd.array()).all();
+    const Eigen::VectorXd trial_x = x + step->x;
+    auto trial = accumulate(radars, layout, trial_x, &*segments, options.threads);
+    if (trial && ml::lowers_cost(trial->chi_square, system->chi_square)) {
+      x = trial_x;
+      system = std::move(trial);
+      converged = step->full_gauss_newton &&
+                  (step->x.cwiseAbs().array() <= options.step_tolerance_sigma * step->sd.array())
+                      .all();
+      damping.accepted();
+      continue;
+    }
+    // Rejected: back to the last accepted point, more damping.
+    for (std::size_t k = 0; k < segments->size(); ++k) (*segments)[k].coefficients = kept[k];
+    if (!damping.rejected()) break;
+    // The back-substitution terms belong to the rejected trial: linearise
+    // at the accepted point again.
+    system = accumulate(radars, layout, x, &*segments, options.threads);
+    if (!system) return Result<MlSolution>::failure(system.error());
   }
   // The information and chi-square at the final estimate.
-  const auto system = accumulate(radars, layout, x, &*segments, options.threads);
-  if (!system) return Result<MlSolution>::failure(system.error());
   const auto inverse = solve_normal_equations(system->information, Eigen::MatrixXd::Identity(p, p));
   if (!inverse) return Result<MlSolution>::failure(inverse.error());
+  put_angles_in_range(layout, &x);
   MlSolution solution =
       make_solution(*system, x, *inverse, static_cast<int>(segments->size()), layout);
   solution.iterations = iteration;

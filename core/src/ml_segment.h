@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "radbias/ml_estimator.h"
+#include "radbias/plausibility.h"
+#include "radbias/result.h"
 #include "radbias/trajectory.h"
 
 namespace radbias::ml {
@@ -82,6 +84,32 @@ Eigen::VectorXd gather(const Eigen::VectorXd& x, const BiasLayout& layout,
 // Adds a compact system into the full one.
 void scatter_add(const SegmentSystem& system, const std::vector<int>& radars,
                  const BiasLayout& layout, Eigen::MatrixXd* information, Eigen::VectorXd* score);
+
+// The damped Gauss-Newton (Levenberg-Marquardt) of the offline solve and the
+// window: the step solves (S + lambda diag(S)) dx = r, bounded by max_step
+// (bound_step); lambda 0 is Gauss-Newton's step. A trial point is accepted
+// when its chi-square is not above the current one (to a relative
+// kCostTolerance: rounding, and the stored models' own error); each
+// rejection multiplies lambda by ten, each acceptance divides it.
+inline constexpr double kCostTolerance = 1e-7;
+inline constexpr double kMinLambda = 1e-4;
+inline constexpr double kMaxLambda = 1e8;
+struct DampedStep {
+  Eigen::VectorXd x;
+  Eigen::VectorXd sd;       // of the undamped information at the point
+  Eigen::MatrixXd inverse;  // S^-1 at the point
+  bool full_gauss_newton = false;  // lambda 0 and within max_step
+};
+Result<DampedStep> damped_step(const Eigen::MatrixXd& information, const Eigen::VectorXd& score,
+                               double lambda, const BiasLayout& layout,
+                               const PlausibilityLimits& max_step);
+bool lowers_cost(double trial_chi_square, double chi_square);
+struct Damping {
+  double lambda = 0.0;
+  void accepted();
+  // False once lambda is past kMaxLambda: no step lowers the cost.
+  bool rejected();
+};
 
 // Runs body(k) for k in [0, count) on up to `threads` threads (fewer for
 // small counts); each k is handled by exactly one call, so results written

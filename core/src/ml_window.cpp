@@ -6,6 +6,7 @@
 
 #include "ml_segment.h"
 #include "radbias/normal_equations.h"
+#include "radbias/plausibility.h"
 #include "radbias/solver.h"
 
 namespace radbias {
@@ -169,47 +170,49 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
   for (const int row : rows) {
     if (row < x_start.size() && std::isfinite(x_start(row))) x(row) = x_start(row);
   }
+  put_angles_in_range(layout, &x);
   Eigen::VectorXd sd = Eigen::VectorXd::Constant(p, std::numeric_limits<double>::infinity());
   MlWindowSolution solution;
   Eigen::MatrixXd information;
+  Eigen::VectorXd score;
   Eigen::MatrixXd inverse;
   double chi_square = 0.0;
   int plots = 0;
   int nuisance = 0;
   int segments = 0;
   int undetermined = 0;
-  const int max_steps = std::max(1, options_.ml.max_iterations);
-  for (solution.iterations = 0; solution.iterations < max_steps;) {
-    // Which segments the estimate has left (or that changed): those are
-    // linearised at x, in parallel.
+  // The segments whose stored linearisation the estimate at `at` has left
+  // (or that changed since they were linearised).
+  auto stale_at = [&](const Eigen::VectorXd& at) {
     std::vector<Segment*> due;
     for (auto& [key, segment] : segments_) {
       bool stale = !segment.linearised;
       for (std::size_t s = 0; !stale && s < segment.systems.size(); ++s) {
         const Linearised& stored = segment.systems[s];
-        const Eigen::VectorXd d = ml::gather(x, layout, stored.radars) - stored.x_lin;
+        const Eigen::VectorXd d = ml::gather(at, layout, stored.radars) - stored.x_lin;
         const Eigen::VectorXd band = ml::gather(sd, layout, stored.radars);
         stale = (d.cwiseAbs().array() > options_.relinearise_sigma * band.array()).any();
       }
       if (stale) due.push_back(&segment);
     }
-    if (due.empty() && solution.iterations > 0) {
-      solution.converged = true;
-      break;
-    }
+    return due;
+  };
+  auto linearise_at = [&](const std::vector<Segment*>& due, const Eigen::VectorXd& at) {
     ml::parallel_for(static_cast<int>(due.size()), options_.ml.threads,
-                     [&](int k) { linearise(radars, in, layout, x, due[k]); });
+                     [&](int k) { linearise(radars, in, layout, at, due[k]); });
     solution.linearised += static_cast<int>(due.size());
-
-    // Every segment's quadratic model at x: score r_c - S_c (x - x_lin).
+  };
+  // Every segment's quadratic model at `at`: score r_c - S_c (at - x_lin),
+  // and the profile chi-square the models predict there.
+  auto assemble = [&](const Eigen::VectorXd& at) {
     information = Eigen::MatrixXd::Zero(p, p);
-    Eigen::VectorXd score = Eigen::VectorXd::Zero(p);
+    score = Eigen::VectorXd::Zero(p);
     chi_square = 0.0;
     plots = nuisance = segments = undetermined = 0;
     for (const auto& [key, segment] : segments_) {
       undetermined += segment.undetermined;
       for (const Linearised& stored : segment.systems) {
-        const Eigen::VectorXd d = ml::gather(x, layout, stored.radars) - stored.x_lin;
+        const Eigen::VectorXd d = ml::gather(at, layout, stored.radars) - stored.x_lin;
         ml::SegmentSystem at_x;
         at_x.information = stored.information;
         at_x.score = stored.score - stored.information * d;
@@ -220,31 +223,100 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
         ++segments;
       }
     }
-    if (segments == 0)
-      return R::failure("no target is seen by two radars long enough to fit its trajectory");
+  };
+  // The compact system of the solved radars; the held time offset's row is
+  // zero (rows[] keeps the full layout's order, so the compact layout of the
+  // solved radars has it at the same place in their blocks).
+  const BiasLayout compact{m / q, estimate_elevation, estimate_time, 0};
+  auto step_from = [&](double lambda) -> Result<ml::DampedStep> {
     Eigen::MatrixXd s_in(m, m);
-    Eigen::MatrixXd rhs(m, m + 1);
+    Eigen::VectorXd r_in(m);
     for (int a = 0; a < m; ++a) {
       for (int b = 0; b < m; ++b)
         s_in(a, b) = 0.5 * (information(rows[a], rows[b]) + information(rows[b], rows[a]));
-      rhs(a, 0) = score(rows[a]);
+      r_in(a) = score(rows[a]);
     }
-    rhs.rightCols(m) = Eigen::MatrixXd::Identity(m, m);
-    // The held time offset: its row is zero; rows[] keeps the full layout's
-    // order, so the compact layout of the solved radars has it at the same
-    // place in their blocks.
-    const BiasLayout compact{m / q, estimate_elevation, estimate_time, 0};
     fix_time_gauge(compact, &s_in);
-    const auto solved = solve_normal_equations(s_in, rhs);
-    if (!solved) return R::failure(solved.error());
-    inverse = solved->rightCols(m);
+    return ml::damped_step(s_in, r_in, lambda, compact, options_.ml.max_step);
+  };
+  auto full = [&](const Eigen::VectorXd& compact_x) {
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(p);
+    for (int a = 0; a < m; ++a) v(rows[a]) = compact_x(a);
+    return v;
+  };
+
+  linearise_at(stale_at(x), x);
+  assemble(x);
+  if (segments == 0)
+    return R::failure("no target is seen by two radars long enough to fit its trajectory");
+  ml::Damping damping;
+  const int max_steps = std::max(1, options_.ml.max_iterations);
+  for (solution.iterations = 0; solution.iterations < max_steps;) {
+    auto step = step_from(damping.lambda);
+    if (!step) return R::failure(step.error());
+    inverse = step->inverse;
     clear_time_gauge(compact, &inverse);
-    for (int a = 0; a < m; ++a) {
-      x(rows[a]) += (*solved)(a, 0);
-      sd(rows[a]) = std::sqrt(std::max(0.0, inverse(a, a)));
+    for (int a = 0; a < m; ++a) sd(rows[a]) = std::sqrt(std::max(0.0, inverse(a, a)));
+    if (solution.iterations == 0 && options_.require_well_conditioned_start) {
+      // Information too weak to place some radar well inside the box: a
+      // step from here could go anywhere; the caller waits for more plots.
+      for (int a = 0; a < m && solution.well_conditioned; ++a) {
+        const int column = a % q;
+        const double limits[5] = {
+            options_.ml.max_step.range_offset_m, options_.ml.max_step.range_gain,
+            options_.ml.max_step.azimuth_offset_rad,
+            estimate_elevation ? options_.ml.max_step.elevation_offset_rad
+                               : options_.ml.max_step.time_offset_s,
+            options_.ml.max_step.time_offset_s};
+        if (!(sd(rows[a]) <= kWellConditionedFraction * limits[column])) {
+          solution.well_conditioned = false;
+        }
+      }
+      if (!solution.well_conditioned) break;
     }
     ++solution.iterations;
+    const Eigen::VectorXd trial_x = x + full(step->x);
+    const std::vector<Segment*> due = stale_at(trial_x);
+    if (due.empty()) {
+      // Every stored model holds at the trial point, and the step lowers
+      // them (any damped or shortened step lowers a convex quadratic).
+      x = trial_x;
+      assemble(x);
+      if (step->full_gauss_newton) {
+        solution.converged = true;  // the models' optimum
+        break;
+      }
+      damping.accepted();
+      continue;
+    }
+    const double cost = chi_square;
+    // The rejected trial's linearisations are undone; the plots stay.
+    struct Kept {
+      bool linearised;
+      std::vector<Linearised> systems;
+      int undetermined;
+    };
+    std::vector<Kept> kept;
+    kept.reserve(due.size());
+    for (const Segment* segment : due) {
+      kept.push_back({segment->linearised, segment->systems, segment->undetermined});
+    }
+    linearise_at(due, trial_x);
+    assemble(trial_x);
+    if (ml::lowers_cost(chi_square, cost)) {
+      x = trial_x;
+      damping.accepted();
+      continue;
+    }
+    for (std::size_t k = 0; k < due.size(); ++k) {
+      due[k]->linearised = kept[k].linearised;
+      due[k]->systems = std::move(kept[k].systems);
+      due[k]->undetermined = kept[k].undetermined;
+    }
+    assemble(x);
+    if (!damping.rejected()) break;
   }
+  put_angles_in_range(layout, &x);
 
   solution.x = x;
   solution.information = information;

@@ -107,6 +107,11 @@ Result<bool> check_options(const OnlineEstimatorOptions& options) {
     return fail("time_backwards_tolerance_s must be finite (< 0: reorder_window_s)");
   }
   if (options.duplicate_memory < 1) return fail("duplicate_memory must be >= 1");
+  if (auto limits = check_limits(options.limits); !limits) return fail(limits.error());
+  if (!(options.pending_site_s >= 0.0) || !std::isfinite(options.pending_site_s)) {
+    return fail("pending_site_s must be finite and >= 0 (0: plots before their site are rejected)");
+  }
+  if (options.pending_site_plots < 1) return fail("pending_site_plots must be >= 1");
   return true;
 }
 
@@ -128,6 +133,8 @@ OnlineEstimator::OnlineEstimator(const OnlineEstimatorOptions& options)
     window.ml.threads = options_.threads;
     window.segment_s = options_.ml_segment_s;
     window.relinearise_sigma = options_.ml_relinearise_sigma;
+    window.ml.max_step = options_.limits;
+    window.require_well_conditioned_start = true;
     ml_window_.emplace(window);
   }
   rebuild_synchroniser();
@@ -167,6 +174,12 @@ Result<OnlineEstimator::RadarChange> OnlineEstimator::set_radar(const Radar& rad
       ml_window_->drop_radar(index);
       ml_window_->reset_linearisations();  // every segment saw the old model through x
     }
+    // Its accepted estimate was of the old model: it has none now (a solve
+    // that is rejected must not leave it standing).
+    RadarEstimateState& state = estimate_.radars[index];
+    state.has_solution = false;
+    state.bias = {};
+    state.std = no_information();
     ++counters_.resets;
     change = RadarChange::kReplaced;
   } else {
@@ -184,6 +197,21 @@ Result<OnlineEstimator::RadarChange> OnlineEstimator::set_radar(const Radar& rad
   rebuild_synchroniser();
   observations_changed_ = true;
   update(/*scheduled=*/false);
+  siteless_.erase(radar.id);
+  if (const auto it = pending_.find(radar.id); it != pending_.end()) {
+    // Its plots that came first, in time order; those not admitted yet
+    // still hold the release back (oldest_pending_s), so none is late.
+    std::deque<Plot>& held = it->second;
+    std::stable_sort(held.begin(), held.end(),
+                     [](const Plot& a, const Plot& b) { return a.time_s < b.time_s; });
+    while (!held.empty()) {
+      const Plot plot = held.front();
+      held.pop_front();
+      --pending_count_;
+      admit(plot, kInfinity);
+    }
+    pending_.erase(radar.id);
+  }
   return change;
 }
 
@@ -213,18 +241,73 @@ int OnlineEstimator::duplicate_memory_size() const { return admission_.size(); }
 std::optional<PlotRejection> OnlineEstimator::add_plot(const Plot& plot,
                                                        double latest_plausible_s) {
   ++counters_.plots_received;
-  auto reject = [this, &plot](PlotRejection why) {
-    ++counters_.rejected[static_cast<int>(why)];
-    ++counters_.rejected_by_radar[plot.radar_id][static_cast<int>(why)];
-    return std::optional<PlotRejection>(why);
-  };
+  return admit(plot, latest_plausible_s);
+}
+
+std::optional<PlotRejection> OnlineEstimator::reject(const Plot& plot, PlotRejection why) {
+  ++counters_.rejected[static_cast<int>(why)];
+  ++counters_.rejected_by_radar[plot.radar_id][static_cast<int>(why)];
+  return why;
+}
+
+std::optional<PlotRejection> OnlineEstimator::hold_for_site(const Plot& plot,
+                                                            double latest_plausible_s) {
+  if (!(options_.pending_site_s > 0.0) || siteless_.contains(plot.radar_id) ||
+      !std::isfinite(plot.time_s)) {
+    return reject(plot, PlotRejection::kUnknownRadar);
+  }
+  if (plot.time_s > latest_plausible_s) return reject(plot, PlotRejection::kFuture);
+  std::deque<Plot>& held = pending_[plot.radar_id];
+  held.push_back(plot);
+  ++pending_count_;
+  double oldest_s = held.front().time_s;
+  double newest_s = oldest_s;
+  for (const Plot& p : held) {
+    oldest_s = std::min(oldest_s, p.time_s);
+    newest_s = std::max(newest_s, p.time_s);
+  }
+  if (newest_s - oldest_s > options_.pending_site_s) {
+    give_up_site(plot.radar_id);
+    return PlotRejection::kUnknownRadar;  // counted with the others held
+  }
+  while (pending_count_ > options_.pending_site_plots) {
+    // The radar that has waited longest gives way.
+    auto longest = pending_.begin();
+    for (auto it = pending_.begin(); it != pending_.end(); ++it) {
+      if (it->second.front().time_s < longest->second.front().time_s) longest = it;
+    }
+    const std::uint16_t id = longest->first;
+    give_up_site(id);
+    if (id == plot.radar_id) return PlotRejection::kUnknownRadar;
+  }
+  return std::nullopt;
+}
+
+void OnlineEstimator::give_up_site(std::uint16_t radar_id) {
+  const auto it = pending_.find(radar_id);
+  if (it == pending_.end()) return;
+  for (const Plot& p : it->second) reject(p, PlotRejection::kUnknownRadar);
+  pending_count_ -= static_cast<int>(it->second.size());
+  pending_.erase(it);
+  siteless_.insert(radar_id);
+}
+
+double OnlineEstimator::oldest_pending_s() const {
+  double oldest_s = kInfinity;
+  for (const auto& [id, held] : pending_) {
+    for (const Plot& p : held) oldest_s = std::min(oldest_s, p.time_s);
+  }
+  return oldest_s;
+}
+
+std::optional<PlotRejection> OnlineEstimator::admit(const Plot& plot, double latest_plausible_s) {
   const int index = radar_index(plot.radar_id);
-  if (index < 0) return reject(PlotRejection::kUnknownRadar);
+  if (index < 0) return hold_for_site(plot, latest_plausible_s);
   const bool radar_is_2d = radars_[index].is_2d();
-  if (const auto bad = check_plot(plot, radar_is_2d)) return reject(*bad);
-  if (plot.time_s > latest_plausible_s) return reject(PlotRejection::kFuture);
-  if (const auto bad = admission_.check(index, plot, radar_is_2d)) return reject(*bad);
-  if (reorder_.is_late(plot.time_s)) return reject(PlotRejection::kLate);
+  if (const auto bad = check_plot(plot, radar_is_2d)) return reject(plot, *bad);
+  if (plot.time_s > latest_plausible_s) return reject(plot, PlotRejection::kFuture);
+  if (const auto bad = admission_.check(index, plot, radar_is_2d)) return reject(plot, *bad);
+  if (reorder_.is_late(plot.time_s)) return reject(plot, PlotRejection::kLate);
   ++counters_.plots_accepted;
   admission_.accept(index, plot, radar_is_2d);
 
@@ -242,7 +325,9 @@ std::optional<PlotRejection> OnlineEstimator::add_plot(const Plot& plot,
   radar_silent_[index] = false;
   const int formed_before = schedule_.observations_since_solve();
   const bool had_released = reorder_.released_any();
-  release(clock_s_ - options_.reorder_window_s);
+  // Plots held for a site that may still come are older than this: the
+  // release waits for them.
+  release(std::min(clock_s_ - options_.reorder_window_s, oldest_pending_s()));
   const bool released_any = reorder_.released_any();
   const double released_s = reorder_.released_s();
   if (released_any && released_s >= next_forget_s_) forget_tracks();
@@ -386,8 +471,8 @@ void OnlineEstimator::update(bool scheduled) {
 void OnlineEstimator::solve() {
   const int n = static_cast<int>(radars_.size());
   ++estimate_.solves;
-  // ml warm-starts from the last solution: a solve then re-linearises only
-  // what changed.
+  // ml starts from the last accepted solution (never a rejected one): a
+  // solve then re-linearises only what changed.
   Eigen::VectorXd x_start = Eigen::VectorXd::Zero(layout_.size());
   for (int i = 0; i < n && is_ml(); ++i) {
     const RadarEstimateState& state = estimate_.radars[i];
@@ -416,6 +501,10 @@ void OnlineEstimator::solve() {
     // ml: and the other radars' plots in segments that i plots, so that the
     // count means what wls's does (the observations the radar takes part in).
     for (int j = 0; j < n && ml_window_; ++j) state.observations_held += pair_count[j][i];
+  }
+  // The solve writes a candidate; it replaces the estimate only if accepted.
+  OnlineEstimate candidate = estimate_;
+  for (RadarEstimateState& state : candidate.radars) {
     state.has_solution = false;
     state.bias = {};
     state.std = no_information();
@@ -423,48 +512,91 @@ void OnlineEstimator::solve() {
     state.observations_pruned = 0;
     state.newest_observation_time_s = kNaN;
   }
-  estimate_.deg = 0.0;
-  estimate_.clusters = 0;
-  estimate_.covariance_kind = CovarianceKind::kInverseNormal;
-  estimate_.observations_used = 0;
-  estimate_.observations_pruned = 0;
-  estimate_.message.clear();
-  if (ml_window_) {
-    solve_ml(in, x_start);
+  candidate.deg = 0.0;
+  candidate.clusters = 0;
+  candidate.covariance_kind = CovarianceKind::kInverseNormal;
+  candidate.observations_used = 0;
+  candidate.observations_pruned = 0;
+  candidate.message.clear();
+  std::optional<Rejected> rejected =
+      ml_window_ ? solve_ml(in, x_start, &candidate) : solve_wls(window, in, &candidate);
+  if (!rejected) rejected = implausible(candidate);
+  if (!rejected) {
+    estimate_ = std::move(candidate);
     return;
   }
+  ++counters_.solves_rejected[static_cast<int>(rejected->reason)];
+  estimate_.message = "solve rejected (" + to_string(rejected->reason) + "): " + rejected->detail +
+                      "; the last accepted estimate stands";
+  // A step that was taken went where the stored linearisations no longer
+  // describe the estimate that stands: the next solve forms them again.
+  if (ml_window_ && rejected->reason != SolveRejection::kIllConditioned) {
+    ml_window_->reset_linearisations();
+  }
+}
 
+std::optional<OnlineEstimator::Rejected> OnlineEstimator::implausible(
+    const OnlineEstimate& candidate) const {
+  const EstimatedComponents estimated{options_.estimator.estimate_elevation,
+                                      options_.estimator.estimate_time};
+  for (const RadarEstimateState& state : candidate.radars) {
+    if (!state.has_solution) continue;
+    const std::string id = "radar " + std::to_string(state.radar_id) + ": ";
+    if (const std::string bad = implausible_component(state.bias, options_.limits, estimated);
+        !bad.empty()) {
+      return Rejected{SolveRejection::kImplausible, id + bad};
+    }
+    if (const std::string weak = implausible_component(state.std, options_.limits, estimated,
+                                                       kWellConditionedFraction);
+        !weak.empty()) {
+      return Rejected{SolveRejection::kIllConditioned, id + "standard deviation of " + weak};
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<OnlineEstimator::Rejected> OnlineEstimator::solve_wls(
+    std::span<const Observation> window, const std::vector<bool>& in,
+    OnlineEstimate* candidate) const {
   const WlsWindowSolve w = solve_wls_window(window, in, options_.estimator);
-  estimate_.deg = w.deg;
-  estimate_.message = w.message;
-  estimate_.covariance_kind = w.covariance_kind;
-  estimate_.clusters = w.clusters;
-  estimate_.observations_used = w.observations_used;
-  estimate_.observations_pruned = w.observations_pruned;
-  for (int i = 0; i < n; ++i) {
+  candidate->deg = w.deg;
+  candidate->message = w.message;
+  candidate->covariance_kind = w.covariance_kind;
+  candidate->clusters = w.clusters;
+  candidate->observations_used = w.observations_used;
+  candidate->observations_pruned = w.observations_pruned;
+  for (std::size_t i = 0; i < candidate->radars.size(); ++i) {
     const WlsWindowRadar& radar = w.radars[i];
-    RadarEstimateState& state = estimate_.radars[i];
+    RadarEstimateState& state = candidate->radars[i];
     state.observations_used = radar.observations_used;
     state.observations_pruned = radar.observations_pruned;
     state.newest_observation_time_s = radar.newest_observation_time_s;
     if (!radar.has_solution) continue;
     state.has_solution = true;
-    state.bias = radar.bias;
+    state.bias = with_angles_in_range(radar.bias);
     state.std = radar.std;
   }
+  return std::nullopt;
 }
 
-void OnlineEstimator::solve_ml(const std::vector<bool>& in, const Eigen::VectorXd& x_start) {
+std::optional<OnlineEstimator::Rejected> OnlineEstimator::solve_ml(
+    const std::vector<bool>& in, const Eigen::VectorXd& x_start, OnlineEstimate* candidate) {
   const int n = static_cast<int>(radars_.size());
   if (std::count(in.begin(), in.end(), true) < 2) {
-    estimate_.message = "no two radars have common plots yet";
-    return;
+    candidate->message = "no two radars have common plots yet";
+    return std::nullopt;
   }
   auto solution = ml_window_->solve(models_, in, options_.estimator.estimate_elevation,
                                     options_.estimator.estimate_time, x_start);
-  if (!solution) {
-    estimate_.message = solution.error();
-    return;
+  if (!solution) return Rejected{SolveRejection::kFailed, solution.error()};
+  if (!solution->well_conditioned) {
+    return Rejected{SolveRejection::kIllConditioned,
+                    "the plots held do not yet place every solved radar's biases within a tenth "
+                    "of the plausibility limits"};
+  }
+  if (!solution->converged) {
+    return Rejected{SolveRejection::kNotConverged,
+                    "no convergence in " + std::to_string(solution->iterations) + " steps"};
   }
   const int q = layout_.per_radar();
   std::vector<int> rows;
@@ -479,10 +611,10 @@ void OnlineEstimator::solve_ml(const std::vector<bool>& in, const Eigen::VectorX
   // The first solved radar's time offset is held: Deg of the rest.
   fix_time_gauge(BiasLayout{m / q, layout_.estimate_elevation, layout_.estimate_time, 0},
                  &information);
-  estimate_.deg = observability(information, options_.estimator.deg_kind);
-  estimate_.covariance_kind = CovarianceKind::kInverseFisher;
-  estimate_.clusters = solution->segments;
-  estimate_.observations_used = solution->observations_used;
+  candidate->deg = observability(information, options_.estimator.deg_kind);
+  candidate->covariance_kind = CovarianceKind::kInverseFisher;
+  candidate->clusters = solution->segments;
+  candidate->observations_used = solution->observations_used;
   if (layout_.estimate_time) {
     // Against the mean of the solved radars' offsets (the window held the
     // first solved radar's): dt_i - mean, covariance L P L^T.
@@ -501,13 +633,14 @@ void OnlineEstimator::solve_ml(const std::vector<bool>& in, const Eigen::VectorX
   const Eigen::VectorXd sd = solution->covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
   for (int i = 0; i < n; ++i) {
     if (!in[i]) continue;
-    RadarEstimateState& state = estimate_.radars[i];
+    RadarEstimateState& state = candidate->radars[i];
     state.has_solution = true;
-    state.bias = layout_.bias(x, i);
+    state.bias = with_angles_in_range(layout_.bias(x, i));
     state.std = layout_.bias(sd, i);
     state.observations_used = solution->observations_used_by_radar[i];
     state.newest_observation_time_s = solution->newest_used_time_s[i];
   }
+  return std::nullopt;
 }
 
 void OnlineEstimator::refresh_statuses() {
@@ -607,6 +740,8 @@ Result<bool> OnlineEstimator::restore(const State& state) {
   observations_ = state.observations;
   evicted_ = 0;
   estimate_ = state.estimate;
+  // A snapshot of an older version may hold an angle 2 pi away.
+  for (RadarEstimateState& radar : estimate_.radars) radar.bias = with_angles_in_range(radar.bias);
   estimate_.deg_kind = options_.estimator.deg_kind;
   estimate_.time_reference = options_.estimator.estimate_time ? "mean" : "";
   clock_started_ = state.clock_started;

@@ -208,7 +208,7 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
 EstimatorService::EstimatorService(const ServiceConfig& config, std::shared_ptr<spdlog::logger> log)
     : config_(config),
       log_(std::move(log)),
-      estimator_(config.estimator),
+      estimator_(without_pending_sites_unless_learnt(config)),
       queue_(config.max_queued_samples),
       site_listener_(&queue_, &sites_taken_, &sites_dropped_),
       plot_listener_(&queue_, &plots_taken_, &plots_dropped_),
@@ -218,6 +218,15 @@ EstimatorService::EstimatorService(const ServiceConfig& config, std::shared_ptr<
 EstimatorService::~EstimatorService() {
   stop();
   bus_.reset();  // readers stop calling the listeners before these go
+}
+
+OnlineEstimatorOptions EstimatorService::without_pending_sites_unless_learnt(
+    const ServiceConfig& config) {
+  OnlineEstimatorOptions options = config.estimator;
+  // No site comes on radbias/sites that the service would take: a plot of
+  // an unknown radar is rejected at once, and holds no release back.
+  if (!config.learn_sites) options.pending_site_s = 0.0;
+  return options;
 }
 
 void EstimatorService::stop() {
@@ -308,6 +317,7 @@ void EstimatorService::run() {
     }
     if (estimator_.estimate().solves != solves_before) {
       last_solve_s_ = seconds_between(batch_start, Clock::now());
+      log_rejected_solves();
     }
     const bool changed = estimator_.estimate().sequence != published_sequence_;
     if (changed) {
@@ -437,6 +447,20 @@ void EstimatorService::write_estimates() {
   }
 }
 
+void EstimatorService::log_rejected_solves() {
+  const OnlineCounters& counters = estimator_.counters();
+  for (int i = 0; i < kSolveRejectionCount; ++i) {
+    std::int64_t& logged = logged_solves_rejected_[i];
+    if (counters.solves_rejected[i] == logged) continue;
+    // Once per cause: the first of each reason; the rest are counted
+    // (radbias_solves_rejected_total, radbias/status) and logged at debug.
+    const auto level = logged == 0 ? spdlog::level::warn : spdlog::level::debug;
+    logged = counters.solves_rejected[i];
+    log_->log(level, "{} ({} so far; later ones are counted in radbias/status and /metrics)",
+              estimator_.estimate().message, logged);
+  }
+}
+
 void EstimatorService::log_estimate() {
   const OnlineEstimate& estimate = estimator_.estimate();
   for (const RadarEstimateState& radar : estimate.radars) {
@@ -477,6 +501,14 @@ void EstimatorService::publish_status() {
   queue_full.reason("queue full");
   queue_full.count(static_cast<std::uint64_t>(dropped));
   status.rejections().push_back(queue_full);
+  // Rejected solves travel in the same list, each reason after
+  // kSolveRejectionPrefix: they are not plots (plots_rejected leaves them out).
+  for (int i = 0; i < kSolveRejectionCount; ++i) {
+    RejectionCount count;
+    count.reason(solve_rejection_label(static_cast<SolveRejection>(i)));
+    count.count(static_cast<std::uint64_t>(counters.solves_rejected[i]));
+    status.rejections().push_back(count);
+  }
   constexpr std::size_t kMaxFeeds = 1024;  // sequence<RadarFeed, 1024>
   for (const auto& [radar_id, feed] : feeds_) {
     if (status.radars().size() == kMaxFeeds) break;

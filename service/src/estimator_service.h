@@ -6,6 +6,7 @@
 
 #include <spdlog/logger.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -137,6 +138,10 @@ class EstimatorService {
   std::map<std::uint16_t, bool> site_conflict_logged_;
   // Warnings of rejected plots and refused sites, per (radar, reason).
   LogRateLimiter rejection_log_;
+  // Rejected solves already logged, per SolveRejection.
+  std::array<std::int64_t, kSolveRejectionCount> logged_solves_rejected_{};
+  void log_rejected_solves();
+  static OnlineEstimatorOptions without_pending_sites_unless_learnt(const ServiceConfig& config);
   std::uint64_t sites_rejected_ = 0;
   int published_sequence_ = -1;
   int published_solves_ = 0;

@@ -138,8 +138,18 @@ std::string render_metrics(const EstimatorStatus& status, const OnlineEstimate& 
              "Plots the service did not use, by reason, whatever their radar (queue full "
              "included).");
   for (const RejectionCount& r : status.rejections()) {
+    if (is_solve_rejection(r.reason().to_string())) continue;
     out.sample("radbias_service_plots_rejected_total",
                "reason=\"" + escaped(r.reason().to_string()) + "\"",
+               static_cast<double>(r.count()));
+  }
+  out.family("radbias_solves_rejected_total", "counter",
+             "Solves whose solution was not taken (the last accepted estimate stood), by reason.");
+  for (const RejectionCount& r : status.rejections()) {
+    const std::string reason = r.reason().to_string();
+    if (!is_solve_rejection(reason)) continue;
+    out.sample("radbias_solves_rejected_total",
+               "reason=\"" + escaped(reason.substr(kSolveRejectionPrefix.size())) + "\"",
                static_cast<double>(r.count()));
   }
   out.family("radbias_service_plots_received_total", "counter",

@@ -317,7 +317,10 @@ class ConfigParser {
                          "estimate_time",
                          "cluster_bucket_s",
                          "time_backwards_tolerance_s",
-                         "duplicate_memory"},
+                         "duplicate_memory",
+                         "pending_site_s",
+                         "pending_site_plots",
+                         "plausibility"},
                         "estimator: ");
     EstimatorOptions& offline = options->estimator;
     if (node["method"]) {
@@ -396,6 +399,33 @@ class ConfigParser {
       offline.wls.cluster_bucket_s =
           positive(node["cluster_bucket_s"], "estimator.cluster_bucket_s");
     }
+    if (node["plausibility"]) plausibility(node["plausibility"], &options->limits);
+    if (node["pending_site_s"]) {
+      options->pending_site_s = non_negative(node["pending_site_s"], "estimator.pending_site_s");
+    }
+    if (node["pending_site_plots"]) {
+      options->pending_site_plots = static_cast<int>(
+          integer(node["pending_site_plots"], "estimator.pending_site_plots", 1, 10'000'000));
+    }
+  }
+
+  void plausibility(const YAML::Node& node, PlausibilityLimits* limits) const {
+    if (!node.IsMap()) fail(node, "estimator.plausibility must be a mapping");
+    reject_unknown_keys(node,
+                        {"range_offset_m", "range_gain", "azimuth_offset_rad",
+                         "elevation_offset_rad", "time_offset_s"},
+                        "estimator.plausibility: ");
+    const std::pair<const char*, double*> keys[] = {
+        {"range_offset_m", &limits->range_offset_m},
+        {"range_gain", &limits->range_gain},
+        {"azimuth_offset_rad", &limits->azimuth_offset_rad},
+        {"elevation_offset_rad", &limits->elevation_offset_rad},
+        {"time_offset_s", &limits->time_offset_s},
+    };
+    for (const auto& [key, value] : keys) {
+      if (node[key]) *value = positive(node[key], std::string("estimator.plausibility.") + key);
+    }
+    if (const auto checked = check_limits(*limits); !checked) fail(node, checked.error());
   }
 
   // The participant profile must be in the profiles file: refused here, at

@@ -38,6 +38,8 @@ struct ServiceConfig {
   static OnlineEstimatorOptions ml_options() {
     OnlineEstimatorOptions options;
     options.estimator.method = EstimationMethod::kMl;
+    // A radar's plots may come before its site on radbias/sites.
+    options.pending_site_s = 60.0;
     return options;
   }
   // Wall-clock seconds without any plot after which every radar is STALE

@@ -13,6 +13,7 @@
 
 #include "radbias/measurement.h"
 #include "radbias/observation.h"
+#include "radbias/plausibility.h"
 #include "radbias/result.h"
 
 namespace radbias {
@@ -37,8 +38,13 @@ struct MlOptions {
   // A target's plots split into segments at gaps longer than this many knot
   // spacings: a spline cannot be fitted across a gap without data.
   double max_gap_knots = 2.0;
+  // Trial steps of the damped Gauss-Newton (Levenberg-Marquardt) at most.
   int max_iterations = 30;
   double step_tolerance_sigma = 1e-4;
+  // A step moves no bias component by more than this (the whole step is
+  // scaled down): a first step from a poor start cannot throw the estimate
+  // to where the model means nothing.
+  PlausibilityLimits max_step;
   // Threads that linearise the segments (0: one per core); the result is
   // the same for any number.
   int threads = 0;
@@ -59,7 +65,10 @@ struct MlSolution {
   bool converged = false;
 };
 
-// Gauss-Newton from the biases x0 (e.g. a WLS estimate); the trajectories
+// Damped Gauss-Newton (Levenberg-Marquardt: a step is accepted only when the
+// chi-square decreases, the damping grows until it does, and every step is
+// bounded by options.max_step) from the biases x0 (e.g. a WLS estimate);
+// the azimuth and elevation offsets of the result are in [-pi, pi). The trajectories
 // start from the plots corrected with x0. ADS-B measurements of a target
 // inside one of its segments' time spans enter that segment's likelihood:
 // with them, a segment that one radar sees carries bias information, and

@@ -33,6 +33,10 @@ struct MlWindowOptions {
   // linearisation point by more than this many standard deviations in any
   // component.
   double relinearise_sigma = 0.05;
+  // A solve takes no step unless the information at its start places every
+  // solved component within kWellConditionedFraction of ml.max_step
+  // (plausibility.h): MlWindowSolution::well_conditioned is then false.
+  bool require_well_conditioned_start = false;
 };
 
 // Why add() did not hold a plot.
@@ -58,6 +62,9 @@ struct MlWindowSolution {
   int iterations = 0;                      // Gauss-Newton steps of this solve
   int linearised = 0;                      // segments linearised by this solve
   bool converged = false;
+  // False when require_well_conditioned_start stopped the solve before its
+  // first step (x is then the start).
+  bool well_conditioned = true;
 };
 
 class MlWindow {

@@ -27,6 +27,7 @@
 #include "radbias/ml_window.h"
 #include "radbias/observability.h"
 #include "radbias/observation.h"
+#include "radbias/plausibility.h"
 #include "radbias/plot_admission.h"
 #include "radbias/reorder_buffer.h"
 #include "radbias/result.h"
@@ -94,6 +95,21 @@ struct OnlineEstimatorOptions {
   // remembered to recognise a duplicate, but at most this many (the oldest
   // are forgotten first), so that the memory stays bounded at any plot rate.
   int duplicate_memory = 4096;
+  // No estimate of any status leaves these (plausibility.h): a solve whose
+  // solution would is rejected, as is one whose information cannot yet
+  // place every solved radar within a tenth of them; ml's steps are bounded
+  // by them.
+  PlausibilityLimits limits;
+  // Plots of a radar whose site is not known yet are held (sites and plots
+  // travel apart and the plots may come first) for up to this much of their
+  // own measurement time, and at most pending_site_plots of them over all
+  // radars; set_radar admits them, in order. Those still without a site at
+  // a bound are rejected as "unknown radar", and so are the radar's later
+  // plots until its site comes. While plots are held the release to the
+  // estimate waits for them (at most pending_site_s, once per radar).
+  // 0 rejects such plots at once.
+  double pending_site_s = 0.0;
+  int pending_site_plots = 20000;
 };
 
 // Whether two descriptions of a radar are the same measurement model (site,
@@ -162,6 +178,9 @@ struct OnlineCounters {
   // Tracks of the synchroniser whose target fell silent, forgotten (their
   // held observations released first).
   std::int64_t tracks_forgotten = 0;
+  // Solves whose solution was not taken (the last accepted estimate stood),
+  // indexed by SolveRejection.
+  std::array<std::int64_t, kSolveRejectionCount> solves_rejected{};
 
   std::int64_t plots_rejected() const;
 };
@@ -202,6 +221,8 @@ class OnlineEstimator {
   const std::vector<Radar>& radars() const { return radars_; }
   // Observations held (wls) or plots held (ml).
   int observations_held() const;
+  // Plots held for a site that has not come (pending_site_s).
+  int plots_pending_site() const { return pending_count_; }
   // Tracks the synchroniser holds now, and plots remembered for the
   // duplicate check (every radar): both bounded (forget_tracks, duplicate_memory).
   int live_tracks() const { return synchroniser_->track_count(); }
@@ -212,6 +233,15 @@ class OnlineEstimator {
   // Moves plots not newer than `until_s` from the reorder buffer to the
   // synchroniser (ml: the window), in time order.
   void release(double until_s);
+  // add_plot without the count of plots received.
+  std::optional<PlotRejection> admit(const Plot& plot, double latest_plausible_s);
+  // Holds a plot of an unknown radar, or rejects it (pending_site_s).
+  std::optional<PlotRejection> hold_for_site(const Plot& plot, double latest_plausible_s);
+  std::optional<PlotRejection> reject(const Plot& plot, PlotRejection why);
+  // Rejects the held plots of a radar (a bound was reached).
+  void give_up_site(std::uint16_t radar_id);
+  // The oldest held plot of a radar that may still get its site, or +inf.
+  double oldest_pending_s() const;
   void feed(const BufferedPlot& buffered);
   // A new synchroniser over radars_; re-feeds the recent plots so that the
   // tracks survive (their observations exist already and are discarded).
@@ -224,8 +254,20 @@ class OnlineEstimator {
   // recomputes every status. `scheduled` updates (a period or a count came
   // due) also evict: when eviction happens depends on the plots alone.
   void update(bool scheduled);
+  // Solves into a candidate estimate, and takes it unless it is rejected
+  // (counted in solves_rejected; the last accepted estimate stays).
   void solve();
-  void solve_ml(const std::vector<bool>& in, const Eigen::VectorXd& x_start);
+  struct Rejected {
+    SolveRejection reason;
+    std::string detail;
+  };
+  std::optional<Rejected> solve_ml(const std::vector<bool>& in, const Eigen::VectorXd& x_start,
+                                   OnlineEstimate* candidate);
+  std::optional<Rejected> solve_wls(std::span<const Observation> window,
+                                    const std::vector<bool>& in, OnlineEstimate* candidate) const;
+  // A solved radar outside options_.limits, or whose standard deviation is
+  // beyond a tenth of them.
+  std::optional<Rejected> implausible(const OnlineEstimate& candidate) const;
   void refresh_statuses();
   bool is_ml() const { return options_.estimator.method == EstimationMethod::kMl; }
   int radar_index(std::uint16_t radar_id) const;
@@ -309,6 +351,11 @@ class OnlineEstimator {
 
  private:
   std::vector<bool> radar_silent_;  // per radar index, set by mark_radar_silent
+  // Plots waiting for their radar's site, per radar id, in arrival order.
+  std::map<std::uint16_t, std::deque<Plot>> pending_;
+  int pending_count_ = 0;
+  // Radars that reached a bound without their site: rejected at once.
+  std::set<std::uint16_t> siteless_;
 };
 
 }  // namespace radbias
