@@ -141,6 +141,51 @@ bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& lay
   return true;
 }
 
+PlotResidual plot_residual(const RadarModel& radar, const BiasLayout& layout, const RadarBias& bias,
+                           const Segment& segment, const IndexedPlot& plot) {
+  const int q = layout.per_radar();
+  PlotResidual residual;
+  std::array<double, 4> dw{};
+  // The plot shows the trajectory at its true time: reported less dt.
+  residual.first =
+      layout.estimate_time
+          ? segment.spline.evaluate(correct_time(plot.plot.time_s, bias), &residual.w, &dw)
+          : segment.spline.evaluate(plot.plot.time_s, &residual.w);
+  Eigen::Vector3d s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  for (int a = 0; a < 4; ++a) {
+    s += residual.w[a] * segment.coefficients.segment<3>(3 * (residual.first + a));
+    velocity += dw[a] * segment.coefficients.segment<3>(3 * (residual.first + a));
+  }
+  const Polar truth = radar.measure(s);
+  const Polar predicted = apply_bias(truth, bias);
+  const Polar& m = plot.plot.measurement;
+  // A 2D radar's middle component is the height: reported minus
+  // ellipsoidal minus the segment's altitude offset.
+  const double middle = radar.is_2d() ? m.altitude_m - predicted.altitude_m -
+                                            segment.coefficients(3 * segment.spline.basis_count())
+                                      : m.elevation_rad - predicted.elevation_rad;
+  residual.v = Eigen::Vector3d(m.range_m - predicted.range_m, middle,
+                               wrap_difference(m.azimuth_rad - predicted.azimuth_rad));
+  Eigen::Matrix3d j;
+  radar.position_ecef(truth, &j);
+  // d(predicted)/d(position): the inverse measurement Jacobian, the range
+  // row scaled by the range gain.
+  residual.d_position = j.inverse();
+  residual.d_position.row(0) *= 1.0 + bias.range_gain;
+  residual.d_bias.resize(3, q);
+  residual.d_bias.leftCols(std::min(q, 4)) = radar.bias_jacobian(truth).leftCols(std::min(q, 4));
+  if (layout.estimate_time) {
+    // A later true time moves the predicted measurement along the
+    // trajectory: d(predicted)/d(dt) = -d(predicted)/d(position) v. The
+    // held radar's column stays zero (BiasLayout).
+    residual.d_bias.col(layout.time_column()) =
+        plot.radar_index == layout.time_gauge ? Eigen::Vector3d::Zero()
+                                              : Eigen::Vector3d(-(residual.d_position * velocity));
+  }
+  return residual;
+}
+
 bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
                const Eigen::VectorXd& x, Segment* segment, SegmentSystem* system) {
   const int q = layout.per_radar();
@@ -165,45 +210,13 @@ bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
     const int i = plot->radar_index;
     const int oi = local(i);
     const RadarModel& radar = radars[i];
-    const RadarBias bias = layout.bias(x, i);
-    std::array<double, 4> w{};
-    std::array<double, 4> dw{};
-    // The plot shows the trajectory at its true time: reported less dt.
-    const int first = layout.estimate_time
-                          ? segment->spline.evaluate(correct_time(plot->plot.time_s, bias), &w, &dw)
-                          : segment->spline.evaluate(plot->plot.time_s, &w);
-    Eigen::Vector3d s = Eigen::Vector3d::Zero();
-    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
-    for (int a = 0; a < 4; ++a) {
-      s += w[a] * segment->coefficients.segment<3>(3 * (first + a));
-      velocity += dw[a] * segment->coefficients.segment<3>(3 * (first + a));
-    }
-    const Polar truth = radar.measure(s);
-    const Polar predicted = apply_bias(truth, bias);
-    const Polar& m = plot->plot.measurement;
-    // A 2D radar's middle component is the height: reported minus
-    // ellipsoidal minus the segment's altitude offset.
+    const PlotResidual residual = plot_residual(radar, layout, layout.bias(x, i), *segment, *plot);
+    const int first = residual.first;
+    const std::array<double, 4>& w = residual.w;
+    const Eigen::Vector3d& v = residual.v;
+    const Eigen::Matrix3d& d = residual.d_position;
+    const Eigen::Matrix<double, 3, Eigen::Dynamic>& g = residual.d_bias;
     const bool is_2d = radar.is_2d();
-    const double middle =
-        is_2d ? m.altitude_m - predicted.altitude_m - segment->coefficients(offset_index)
-              : m.elevation_rad - predicted.elevation_rad;
-    const Eigen::Vector3d v(m.range_m - predicted.range_m, middle,
-                            wrap_difference(m.azimuth_rad - predicted.azimuth_rad));
-    Eigen::Matrix3d j;
-    radar.position_ecef(truth, &j);
-    // d(predicted)/d(position): the inverse measurement Jacobian, the range
-    // row scaled by the range gain.
-    Eigen::Matrix3d d = j.inverse();
-    d.row(0) *= 1.0 + bias.range_gain;
-    Eigen::Matrix<double, 3, Eigen::Dynamic> g(3, q);
-    g.leftCols(std::min(q, 4)) = radar.bias_jacobian(truth).leftCols(std::min(q, 4));
-    if (layout.estimate_time) {
-      // A later true time moves the predicted measurement along the
-      // trajectory: d(predicted)/d(dt) = -d(predicted)/d(position) v. The
-      // held radar's column stays zero (BiasLayout).
-      g.col(layout.time_column()) =
-          i == layout.time_gauge ? Eigen::Vector3d::Zero() : Eigen::Vector3d(-(d * velocity));
-    }
     const Eigen::Vector3d weight = radar.noise_covariance().diagonal().cwiseInverse();
     const Eigen::Matrix3d dtw = d.transpose() * weight.asDiagonal();
     const Eigen::Matrix3d dtwd = dtw * d;

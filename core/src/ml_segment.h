@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -69,6 +70,37 @@ enum class FitSources { kAll, kPlotsOnly, kAdsbOnly };
 bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& layout,
                     const Eigen::VectorXd& x, Segment* segment,
                     FitSources sources = FitSources::kAll, Eigen::MatrixXd* normal = nullptr);
+
+// One plot's term of its segment's likelihood at (X_i, the segment's
+// coefficients). Its model is
+//   predicted = apply_bias(measure_i(s(t - dt_i)), X_i)
+// (m, rad, rad) in (r, e, a) order, for a 2D radar (m, m, rad) in (r, h, a)
+// order with the segment's altitude offset added to h; s is the spline, t
+// the plot's reported time (dt_i enters only when the layout estimates it).
+struct PlotResidual {
+  // The measurement minus predicted, azimuth wrapped to [-pi, pi).
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  // The four spline basis functions non-zero at the plot's true time: the
+  // first one's index and their values. The plot's 3 x 3K Jacobian in the
+  // spline coefficients is w[a] * d_position in columns 3 (first + a) ..
+  // 3 (first + a) + 2, a = 0..3, and zero elsewhere.
+  int first = 0;
+  std::array<double, 4> w{};
+  // d(predicted) / d(position), 3x3, per ECEF metre: J_i^-1 at s(t - dt_i)
+  // with its range row scaled by 1 + drg.
+  Eigen::Matrix3d d_position = Eigen::Matrix3d::Zero();
+  // d(predicted) / d(X_i), 3 x layout.per_radar(), columns in the layout's
+  // order (drb, drg, da, then de and dt as estimated); the held radar's dt
+  // column is zero (BiasLayout::time_gauge). A 2D radar's column of the
+  // altitude offset is not stored: it is e_h = (0, 1, 0), 1 m of height per
+  // metre of offset.
+  Eigen::Matrix<double, 3, Eigen::Dynamic> d_bias;
+};
+
+// The plot's residual and Jacobians (above) at biases `bias` (radar
+// plot.radar_index's, in the layout) and segment.coefficients.
+PlotResidual plot_residual(const RadarModel& radar, const BiasLayout& layout, const RadarBias& bias,
+                           const Segment& segment, const IndexedPlot& plot);
 
 // One Gauss-Newton linearisation of the segment at (x, its coefficients):
 // its reduced system, and its back-substitution terms kept in the segment.
