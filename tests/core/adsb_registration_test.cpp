@@ -12,15 +12,19 @@
 
 #include "clocks_scenario.h"
 #include "radbias/adsb.h"
+#include "radbias/bound.h"
 #include "radbias/estimator.h"
 #include "radbias/geodesy.h"
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/simulator.h"
+#include "sigma_bound.h"
 
 namespace radbias {
 namespace {
 
 using testing::clocks_scenario;
+using testing::expect_sigmas_near_bound;
+using testing::plots_from;
 using testing::plots_of;
 
 // One report a second of every target (GNSS time: true time), NACp 9 (95 %
@@ -61,8 +65,29 @@ EstimatorOptions ml_with_time() {
   return options;
 }
 
+// The Cramer-Rao bound of ml registered against the ADS-B of adsb_of: every
+// target equipped (the bound takes the reports of equipped, sound targets),
+// NACp 9 and the default 15 m of height noise, as adsb_of makes them.
+BiasBound bound_of(Scenario scenario, const std::vector<SimulatedPlot>& plots,
+                   const std::vector<AdsbReport>& adsb) {
+  for (SimulatedTarget& target : scenario.targets) {
+    target.adsb = SimulatedAdsb{};
+    target.adsb->nacp = 9;
+  }
+  const auto bound = cramer_rao_bound(scenario, plots, ml_with_time(), adsb);
+  if (!bound.ok()) {
+    ADD_FAILURE() << bound.error();
+    BiasBound none;  // a bound of 0: every sigma checked against it fails
+    none.radars.resize(scenario.radars.size());
+    return none;
+  }
+  return *bound;
+}
+
+// Within 3 sigma of the truth, and each sigma near the bound of the same
+// plots and ADS-B: ml attains it (measured 1.000-1.005 times it).
 void expect_within_three_sigma(const Scenario& scenario, const Estimate& estimate,
-                               bool absolute_time) {
+                               bool absolute_time, const BiasBound& bound) {
   for (std::size_t i = 0; i < scenario.radars.size(); ++i) {
     const RadarEstimate& r = estimate.radars[i];
     const RadarBias& truth = scenario.radars[i].bias;
@@ -74,13 +99,15 @@ void expect_within_three_sigma(const Scenario& scenario, const Estimate& estimat
     if (absolute_time) {
       EXPECT_NEAR(r.bias.time_offset_s, truth.time_offset_s, 3.0 * r.std.time_offset_s);
     }
+    expect_sigmas_near_bound(r.std, bound.radars[i].std, 0.9, 1.1, absolute_time);
   }
 }
 
 TEST(AdsbRegistration, MakesTheTimeOffsetsAbsoluteAndEverySigmaSmaller) {
   const Scenario scenario = clocks_scenario();
   const std::vector<Radar> radars = scenario_radars(scenario);
-  const std::vector<Plot> plots = plots_of(scenario, 11);
+  const std::vector<SimulatedPlot> simulated = simulate(scenario, 11);
+  const std::vector<Plot> plots = plots_from(simulated);
   const std::vector<AdsbReport> adsb = adsb_of(scenario, 11);
   const auto relative = estimate_biases(radars, plots, ml_with_time());
   const auto absolute = estimate_biases(radars, plots, ml_with_time(), adsb);
@@ -92,7 +119,8 @@ TEST(AdsbRegistration, MakesTheTimeOffsetsAbsoluteAndEverySigmaSmaller) {
   EXPECT_EQ(absolute->adsb->reports_offered, static_cast<int>(adsb.size()));
   EXPECT_GT(absolute->adsb->reports_used, static_cast<int>(adsb.size()) * 8 / 10);
   EXPECT_TRUE(absolute->adsb->addresses_rejected.empty());
-  expect_within_three_sigma(scenario, *absolute, /*absolute_time=*/true);
+  expect_within_three_sigma(scenario, *absolute, /*absolute_time=*/true,
+                            bound_of(scenario, simulated, adsb));
   for (std::size_t i = 0; i < radars.size(); ++i) {
     SCOPED_TRACE("radar " + std::to_string(radars[i].id));
     EXPECT_LT(absolute->radars[i].std.range_offset_m, relative->radars[i].std.range_offset_m);
@@ -109,10 +137,12 @@ TEST(AdsbRegistration, SeesAClockErrorCommonToEveryRadar) {
   Scenario scenario = clocks_scenario();
   for (SimulatedRadar& r : scenario.radars) r.bias.time_offset_s += 0.25;
   const std::vector<Radar> radars = scenario_radars(scenario);
-  const std::vector<Plot> plots = plots_of(scenario, 12);
-  const auto absolute = estimate_biases(radars, plots, ml_with_time(), adsb_of(scenario, 12));
+  const std::vector<SimulatedPlot> simulated = simulate(scenario, 12);
+  const std::vector<AdsbReport> adsb = adsb_of(scenario, 12);
+  const auto absolute = estimate_biases(radars, plots_from(simulated), ml_with_time(), adsb);
   ASSERT_TRUE(absolute.ok()) << absolute.error();
-  expect_within_three_sigma(scenario, *absolute, /*absolute_time=*/true);
+  expect_within_three_sigma(scenario, *absolute, /*absolute_time=*/true,
+                            bound_of(scenario, simulated, adsb));
   double mean = 0.0;
   for (const RadarEstimate& r : absolute->radars) mean += r.bias.time_offset_s / 3.0;
   EXPECT_NEAR(mean, 0.25 + 0.1 / 3.0, 0.03);
@@ -158,12 +188,15 @@ TEST(AdsbRegistration, ALoneRadarIsRegisteredAgainstAdsbAlone) {
   Scenario scenario = clocks_scenario();
   scenario.radars.resize(1);  // radar 1 only: no radar-to-radar difference at all
   const std::vector<Radar> radars = scenario_radars(scenario);
-  const std::vector<Plot> plots = plots_of(scenario, 14);
+  const std::vector<SimulatedPlot> simulated = simulate(scenario, 14);
+  const std::vector<Plot> plots = plots_from(simulated);
+  const std::vector<AdsbReport> adsb = adsb_of(scenario, 14);
   EXPECT_FALSE(estimate_biases(radars, plots, ml_with_time()).ok());
-  const auto alone = estimate_biases(radars, plots, ml_with_time(), adsb_of(scenario, 14));
+  const auto alone = estimate_biases(radars, plots, ml_with_time(), adsb);
   ASSERT_TRUE(alone.ok()) << alone.error();
   EXPECT_EQ(alone->time_reference, "adsb");
-  expect_within_three_sigma(scenario, *alone, /*absolute_time=*/true);
+  expect_within_three_sigma(scenario, *alone, /*absolute_time=*/true,
+                            bound_of(scenario, simulated, adsb));
 }
 
 TEST(AdsbRegistration, OnlyMlTakesAdsb) {

@@ -19,10 +19,15 @@ inline Scenario clocks_scenario() {
   return *scenario;
 }
 
-inline std::vector<Plot> plots_of(const Scenario& scenario, std::uint64_t seed) {
+// The plots of a simulation, without their truth.
+inline std::vector<Plot> plots_from(const std::vector<SimulatedPlot>& simulated) {
   std::vector<Plot> plots;
-  for (const SimulatedPlot& p : simulate(scenario, seed)) plots.push_back(p.plot);
+  for (const SimulatedPlot& p : simulated) plots.push_back(p.plot);
   return plots;
+}
+
+inline std::vector<Plot> plots_of(const Scenario& scenario, std::uint64_t seed) {
+  return plots_from(simulate(scenario, seed));
 }
 
 // The true time offsets at time 0 against the mean of all radars.

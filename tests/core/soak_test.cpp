@@ -9,14 +9,19 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <string>
 #include <vector>
 
+#include "radbias/bound.h"
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/online_estimator.h"
 #include "radbias/simulator.h"
+#include "sigma_bound.h"
 
 namespace radbias {
 namespace {
+
+using testing::expect_sigmas_near_bound;
 
 constexpr double kHour = 3600.0;
 constexpr double kDay = 24.0 * kHour;
@@ -97,10 +102,33 @@ TEST(Soak, TwentyFourHoursStayBoundedAndFollowADriftingBias) {
   int max_held_after_first_window = 0;
   auto check_estimate = [&](double t) {
     const OnlineEstimate& estimate = online.estimate();
+    // The plots of the solution's window: the hour before its newest
+    // observation.
+    double newest_s = 0.0;
+    for (const RadarEstimateState& r : estimate.radars) {
+      newest_s = std::max(newest_s, r.newest_observation_time_s);
+    }
+    std::vector<SimulatedPlot> window;
+    for (const SimulatedPlot& p : simulated) {
+      if (p.plot.time_s >= newest_s - options.window_s && p.plot.time_s <= newest_s) {
+        window.push_back(p);
+      }
+    }
+    const auto bound = cramer_rao_bound(scenario, window, options.estimator);
+    ASSERT_TRUE(bound.ok()) << bound.error();
     for (std::size_t i = 0; i < scenario.radars.size(); ++i) {
       const SimulatedRadar& truth = scenario.radars[i];
       const RadarEstimateState& radar = estimate.radars[i];
       ASSERT_EQ(radar.status, BiasStatus::kValid) << "hour " << t / kHour;
+      // The sigma near the bound of the window's plots: measured 1.02-1.18
+      // times it (wls loses a little to the pairing of plots; its cluster
+      // jackknife is itself an estimate).
+      {
+        SCOPED_TRACE("radar " + std::to_string(radar.radar_id) + " hour " +
+                     std::to_string(t / kHour));
+        expect_sigmas_near_bound(radar.std, bound->radars[i].std, 0.8, 1.5,
+                                 /*time_offset=*/false);
+      }
       // The window averages the drift over its observations: the solution is
       // the bias of about the middle of its window, newest observation minus
       // half a window, and the truth has moved on since by drift x that age.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -16,11 +17,14 @@
 #include "radbias/online_estimator.h"
 #include "radbias/simulator.h"
 #include "radbias/synchroniser.h"
+#include "sigma_bound.h"
 
 namespace radbias {
 namespace {
 
 using testing::clocks_scenario;
+using testing::expect_sigmas_near_bound;
+using testing::plots_from;
 using testing::plots_of;
 using testing::true_offsets_about_mean;
 
@@ -152,7 +156,12 @@ TEST(TimeOffset, TheReferenceRadarIsZeroAndTheMeanReferenceSumsToZero) {
 TEST(TimeOffset, EveryMethodRecoversTheClocksAndKeepsTheRangeOffsetsUnbiased) {
   const Scenario scenario = clocks_scenario();
   const std::vector<Radar> radars = scenario_radars(scenario);
-  const std::vector<Plot> plots = plots_of(scenario, 4);
+  const std::vector<SimulatedPlot> simulated = simulate(scenario, 4);
+  const std::vector<Plot> plots = plots_from(simulated);
+  EstimatorOptions bound_options;
+  bound_options.estimate_time = true;  // time offsets against the mean, as estimated
+  const auto bound = cramer_rao_bound(scenario, simulated, bound_options);
+  ASSERT_TRUE(bound.ok()) << bound.error();
   const std::vector<double> truth = true_offsets_about_mean(scenario);
   for (EstimationMethod method :
        {EstimationMethod::kWls, EstimationMethod::kIterated, EstimationMethod::kMl}) {
@@ -164,6 +173,16 @@ TEST(TimeOffset, EveryMethodRecoversTheClocksAndKeepsTheRangeOffsetsUnbiased) {
     for (std::size_t i = 0; i < radars.size(); ++i) {
       const RadarEstimate& r = estimate->radars[i];
       const RadarBias& true_bias = scenario.radars[i].bias;
+      // Within 3 sigma, and the sigma itself near the bound of these plots
+      // (measured: ml 0.99-1.00 times it; wls and iterated 1.3-2.2 times,
+      // what the pairing of plots into observations loses, seen through a
+      // cluster jackknife that is itself an estimate).
+      const bool ml = method == EstimationMethod::kMl;
+      {
+        SCOPED_TRACE(to_string(method) + " radar " + std::to_string(r.id));
+        expect_sigmas_near_bound(r.std, bound->radars[i].std, ml ? 0.9 : 0.8, ml ? 1.1 : 3.0,
+                                 /*time_offset=*/true);
+      }
       EXPECT_NEAR(r.bias.time_offset_s, truth[i], 3.0 * r.std.time_offset_s)
           << to_string(method) << " radar " << r.id;
       EXPECT_NEAR(r.bias.range_offset_m, true_bias.range_offset_m, 3.0 * r.std.range_offset_m)
@@ -205,8 +224,7 @@ TEST(TimeOffset, TheBoundHasTheTimeOffsetsAndMlIsNearIt) {
   options.estimate_time = true;
   const auto bound = cramer_rao_bound(scenario, simulated, options);
   ASSERT_TRUE(bound.ok()) << bound.error();
-  std::vector<Plot> plots;
-  for (const SimulatedPlot& p : simulated) plots.push_back(p.plot);
+  const std::vector<Plot> plots = plots_from(simulated);
   const auto estimate = estimate_biases(scenario_radars(scenario), plots, options);
   ASSERT_TRUE(estimate.ok()) << estimate.error();
   const std::vector<double> truth = true_offsets_about_mean(scenario);
@@ -226,7 +244,12 @@ TEST(TimeOffset, TheServicesEstimatorFindsTheClocksAsOfflineMlDoes) {
   // estimator.estimate_time: true, against radbias estimate --time-offset.
   const Scenario scenario = clocks_scenario();
   const std::vector<Radar> radars = scenario_radars(scenario);
-  const std::vector<Plot> plots = plots_of(scenario, 6);
+  const std::vector<SimulatedPlot> simulated = simulate(scenario, 6);
+  const std::vector<Plot> plots = plots_from(simulated);
+  EstimatorOptions bound_options;
+  bound_options.estimate_time = true;
+  const auto bound = cramer_rao_bound(scenario, simulated, bound_options);
+  ASSERT_TRUE(bound.ok()) << bound.error();
   OnlineEstimatorOptions options;
   options.estimator.method = EstimationMethod::kMl;
   options.estimator.estimate_time = true;
@@ -250,6 +273,9 @@ TEST(TimeOffset, TheServicesEstimatorFindsTheClocksAsOfflineMlDoes) {
     ASSERT_TRUE(state.has_solution) << online.estimate().message;
     const RadarEstimate& reference = offline->radars[i];
     EXPECT_NEAR(state.bias.time_offset_s, truth[i], 3.0 * state.std.time_offset_s);
+    // ml on the window's plots attains the bound (measured 0.99-1.01 times
+    // it); the offline sigmas follow from the comparison below.
+    expect_sigmas_near_bound(state.std, bound->radars[i].std, 0.9, 1.1, /*time_offset=*/true);
     EXPECT_NEAR(state.bias.time_offset_s, reference.bias.time_offset_s,
                 0.2 * reference.std.time_offset_s);
     EXPECT_NEAR(state.std.time_offset_s, reference.std.time_offset_s,
