@@ -526,6 +526,13 @@ void OnlineEstimator::solve() {
     return;
   }
   ++counters_.solves_rejected[static_cast<int>(rejected->reason)];
+  if (rejected->reason == SolveRejection::kIllConditioned) {
+    // Not yet enough information: a radar without an accepted estimate is
+    // still CONVERGING, not UNOBSERVABLE.
+    for (int i = 0; i < n; ++i) {
+      if (!estimate_.radars[i].has_solution) full_set_[i] = false;
+    }
+  }
   estimate_.message = "solve rejected (" + to_string(rejected->reason) + "): " + rejected->detail +
                       "; the last accepted estimate stands";
   // A step that was taken went where the stored linearisations no longer

@@ -454,7 +454,10 @@ void EstimatorService::log_rejected_solves() {
     if (counters.solves_rejected[i] == logged) continue;
     // Once per cause: the first of each reason; the rest are counted
     // (radbias_solves_rejected_total, radbias/status) and logged at debug.
-    const auto level = logged == 0 ? spdlog::level::warn : spdlog::level::debug;
+    // Waiting for information at a cold start is expected: info, not warn.
+    const bool waiting = static_cast<SolveRejection>(i) == SolveRejection::kIllConditioned;
+    const auto level =
+        logged != 0 ? spdlog::level::debug : (waiting ? spdlog::level::info : spdlog::level::warn);
     logged = counters.solves_rejected[i];
     log_->log(level, "{} ({} so far; later ones are counted in radbias/status and /metrics)",
               estimator_.estimate().message, logged);

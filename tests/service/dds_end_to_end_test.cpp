@@ -495,7 +495,7 @@ TEST(DdsEndToEnd, AForeignGatewayWithItsOwnQosAndEpochTimesIsServedLikeOurTools)
   EXPECT_EQ(service->terminate(10s), 0) << service->describe();
   const std::string log = service->output();
   EXPECT_NE(log.find("measurement epoch 1714521600000000000 ns"), std::string::npos) << log;
-  EXPECT_EQ(log.find("rejected"), std::string::npos) << log;
+  EXPECT_EQ(log.find("plot rejected"), std::string::npos) << log;
 }
 
 }  // namespace

@@ -70,7 +70,9 @@ TEST(ServiceValidation, BadPlotsAndSitesAreCountedPerReasonAndRadarAndTheService
                         << "log_level: info\n"
                         << "log_interval_s: 600\n"
                         << "sites:\n  file: " << kSample << "/sites.yaml\n"
-                        << "estimator:\n  solve_period_s: 30\n"
+                        // Radar 77's plots are rejected at once, not held
+                        // for a site (service/README.md, "Sites").
+                        << "estimator:\n  solve_period_s: 30\n  pending_site_s: 0\n"
                         << "feed_silence_s: 30\n"
                         << "status_period_s: 0.2\n";
   Subscriber subscriber(kDomain);
