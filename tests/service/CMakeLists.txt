@@ -23,6 +23,11 @@ function(radbias_service_test name)
     # 100,000 plots/s for the metrics: measured alone too.
     set(serial TRUE)
   endif()
+  if(name STREQUAL "cold_start_dds_test")
+    # Twelve cold starts of the service, one at a time on domain 84, the
+    # longest (150 plots/s) about 30 s, the twelve under 3 minutes.
+    set(serial TRUE)
+  endif()
   if(name STREQUAL "national_test")
     set(timeout 600)
     # Half a million plots at full speed with 24 radars: alone, so that a
@@ -35,7 +40,7 @@ endfunction()
 
 file(GLOB service_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(NOT TARGET radbias_cyclone_subscriber)
-  list(FILTER service_tests EXCLUDE REGEX "/interop_test\\.cpp$")
+  list(FILTER service_tests EXCLUDE REGEX "/(interop|cold_start_dds)_test\\.cpp$")
 endif()
 foreach(src IN LISTS service_tests)
   get_filename_component(name ${src} NAME_WE)
@@ -74,6 +79,16 @@ if(TARGET interop_test)
   target_compile_definitions(interop_test PRIVATE
     RADBIAS_CYCLONE_SUBSCRIBER="$<TARGET_FILE:radbias_cyclone_subscriber>")
   add_dependencies(interop_test radbias_cyclone_subscriber)
+endif()
+
+# cold_start_dds_test feeds the service with a Cyclone DDS gateway
+# (tests/interop/) from the plots of `radbias simulate`; without Cyclone DDS
+# there is no such test.
+if(TARGET cold_start_dds_test)
+  target_compile_definitions(cold_start_dds_test PRIVATE
+    RADBIAS_CYCLONE_GATEWAY="$<TARGET_FILE:radbias_cyclone_gateway>"
+    RADBIAS_CLI="$<TARGET_FILE:radbias>")
+  add_dependencies(cold_start_dds_test radbias_cyclone_gateway radbias)
 endif()
 
 # gateway_adsb_test runs radbias-gateway on a capture of CAT048 and CAT021

@@ -18,26 +18,16 @@
 #include <thread>
 #include <vector>
 
+#include "cyclone_loopback.h"
 #include "service_test_support.h"
 #include "subscriber_lines.h"
 
 namespace radbias {
 namespace {
 
-using namespace service_test;  // ScratchDir, Process, Subscriber, kQos, ...
+using namespace service_test;  // ScratchDir, Process, Subscriber, kQos, kCycloneLoopback, ...
 
 const std::string kScenario = kSource + "/scenarios/paper-two-radar.yaml";
-
-// Cyclone DDS on loopback without multicast, finding Fast DDS's loopback
-// participants (radbias_participant_loopback: unicast discovery on
-// 127.0.0.1) at the standard ports of participant indices.
-constexpr const char* kCycloneLoopback =
-    "<CycloneDDS><Domain Id=\"any\"><General><Interfaces>"
-    "<NetworkInterface address=\"127.0.0.1\"/></Interfaces>"
-    "<AllowMulticast>false</AllowMulticast></General>"
-    "<Discovery><ParticipantIndex>auto</ParticipantIndex>"
-    "<MaxAutoParticipantIndex>32</MaxAutoParticipantIndex>"
-    "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>";
 
 std::unique_ptr<Process> cyclone_subscriber(const ScratchDir& dir, int domain, bool exclusive) {
   ::setenv("CYCLONEDDS_URI", kCycloneLoopback, 1);
