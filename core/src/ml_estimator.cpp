@@ -98,7 +98,7 @@ std::vector<Segment> make_segments(const std::vector<RadarModel>& radars,
 
 bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& layout,
                     const Eigen::VectorXd& x, Segment* segment, FitSources sources,
-                    Eigen::MatrixXd* normal_out, double altitude_offset_m) {
+                    Eigen::MatrixXd* normal_out) {
   const int n = 3 * segment->spline.basis_count();
   Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
@@ -114,8 +114,7 @@ bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& lay
   for (const IndexedPlot* p :
        sources == FitSources::kAdsbOnly ? std::vector<const IndexedPlot*>{} : segment->plots) {
     const RadarModel& radar = radars[p->radar_index];
-    Polar corrected = remove_bias(p->plot.measurement, layout.bias(x, p->radar_index));
-    if (radar.is_2d()) corrected.altitude_m -= altitude_offset_m;
+    const Polar corrected = remove_bias(p->plot.measurement, layout.bias(x, p->radar_index));
     const Eigen::Vector3d position = radar.position_ecef(corrected);
     const Eigen::Matrix3d weight = radar.position_covariance(corrected).inverse();
     std::array<double, 4> w{};
@@ -137,8 +136,7 @@ bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& lay
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(normal);
   if (!positive_definite(ldlt)) return false;
   segment->coefficients = Eigen::VectorXd::Zero(segment->nuisance_count());
-  segment->coefficients.head(n) = ldlt.solve(rhs);
-  if (segment->altitude_offset) segment->coefficients(n) = altitude_offset_m;
+  segment->coefficients.head(n) = ldlt.solve(rhs);  // the altitude offset starts at 0
   if (normal_out != nullptr) *normal_out = std::move(normal);
   return true;
 }
@@ -189,8 +187,7 @@ PlotResidual plot_residual(const RadarModel& radar, const BiasLayout& layout, co
 }
 
 bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
-               const Eigen::VectorXd& x, Segment* segment, SegmentSystem* system,
-               bool offset_as_bias) {
+               const Eigen::VectorXd& x, Segment* segment, SegmentSystem* system) {
   const int q = layout.per_radar();
   const int k = static_cast<int>(segment->radars.size());
   const int p = q * k;
@@ -266,29 +263,6 @@ bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
     }
     system->chi_square += v.dot(wv);
     ++system->adsb;
-  }
-  if (offset_as_bias && segment->altitude_offset) {
-    // Only the spline is eliminated; the offset (the last nuisance) joins
-    // the biases: [x; u] with its own information, score and cross terms.
-    const int ns = n - 1;
-    Eigen::MatrixXd cross(ns, p + 1);
-    cross.leftCols(p) = ncx.topRows(ns);
-    cross.col(p) = ncc.block(0, ns, ns, 1);
-    Eigen::MatrixXd information(p + 1, p + 1);
-    information.topLeftCorner(p, p) = system->information;
-    information.block(0, p, p, 1) = ncx.row(ns).transpose();
-    information.block(p, 0, 1, p) = ncx.row(ns);
-    information(p, p) = ncc(ns, ns);
-    Eigen::VectorXd score(p + 1);
-    score << system->score, bc(ns);
-    const Eigen::LDLT<Eigen::MatrixXd> spline(ncc.topLeftCorner(ns, ns));
-    if (!positive_definite(spline)) return false;
-    segment->y_matrix = spline.solve(cross);
-    segment->y_vector = spline.solve(bc.head(ns));
-    system->nuisance_reduction = bc.head(ns).dot(segment->y_vector);
-    system->information = information - cross.transpose() * segment->y_matrix;
-    system->score = score - cross.transpose() * segment->y_vector;
-    return true;
   }
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(ncc);
   if (!positive_definite(ldlt)) return false;

@@ -69,12 +69,9 @@ enum class FitSources { kAll, kPlotsOnly, kAdsbOnly };
 // with the biases x (full layout) and its ADS-B; false if they leave it
 // undetermined. With *normal given, the fit's normal matrix (3K x 3K) is
 // written there.
-// A segment with an altitude offset has its plots' heights corrected by
-// altitude_offset_m (the offset coefficient is set to it, not to 0).
 bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& layout,
                     const Eigen::VectorXd& x, Segment* segment,
-                    FitSources sources = FitSources::kAll, Eigen::MatrixXd* normal = nullptr,
-                    double altitude_offset_m = 0.0);
+                    FitSources sources = FitSources::kAll, Eigen::MatrixXd* normal = nullptr);
 
 // One plot's term of its segment's likelihood at (X_i, the segment's
 // coefficients). Its model is
@@ -110,13 +107,8 @@ PlotResidual plot_residual(const RadarModel& radar, const BiasLayout& layout, co
 // One Gauss-Newton linearisation of the segment at (x, its coefficients):
 // its reduced system, and its back-substitution terms kept in the segment.
 // False if its trajectory is not determined by its plots.
-// With offset_as_bias, a segment's altitude offset is not eliminated with
-// its spline but kept as one more unknown after the biases: its system is
-// then (q k + 1) square, the offset last (the window shares one offset
-// across a target's segments, ml_window.h).
 bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
-               const Eigen::VectorXd& x, Segment* segment, SegmentSystem* system,
-               bool offset_as_bias = false);
+               const Eigen::VectorXd& x, Segment* segment, SegmentSystem* system);
 
 // The compact entries of a full-layout vector for the segment's radars.
 Eigen::VectorXd gather(const Eigen::VectorXd& x, const BiasLayout& layout,

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 
 #include "ml_segment.h"
 #include "radbias/normal_equations.h"
@@ -75,7 +74,6 @@ std::int64_t MlWindow::drop_radar(int radar_index) {
 
 void MlWindow::reset_linearisations() {
   for (auto& [key, segment] : segments_) segment.linearised = false;
-  altitude_offset_m_.clear();  // a start from zero
 }
 
 std::vector<std::vector<int>> MlWindow::pair_counts(int radar_count) const {
@@ -117,7 +115,7 @@ std::vector<IndexedPlot> MlWindow::plots() const {
 
 void MlWindow::linearise(const std::vector<RadarModel>& radars, const std::vector<bool>& in,
                          const BiasLayout& layout, const Eigen::VectorXd& x,
-                         double altitude_offset_m, Segment* segment) const {
+                         Segment* segment) const {
   std::vector<IndexedPlot> plots;
   plots.reserve(segment->plots.size());
   for (const IndexedPlot& p : segment->plots) {
@@ -127,9 +125,8 @@ void MlWindow::linearise(const std::vector<RadarModel>& radars, const std::vecto
   segment->undetermined = 0;
   for (ml::Segment& part : ml::make_segments(radars, plots, options_.ml)) {
     ml::SegmentSystem system;
-    if (!ml::fit_trajectory(radars, layout, x, &part, ml::FitSources::kAll, nullptr,
-                            altitude_offset_m) ||
-        !ml::linearise(radars, layout, x, &part, &system, /*offset_as_bias=*/true)) {
+    if (!ml::fit_trajectory(radars, layout, x, &part) ||
+        !ml::linearise(radars, layout, x, &part, &system)) {
       ++segment->undetermined;
       continue;
     }
@@ -138,11 +135,9 @@ void MlWindow::linearise(const std::vector<RadarModel>& radars, const std::vecto
     stored.information = std::move(system.information);
     stored.score = std::move(system.score);
     stored.x_lin = ml::gather(x, layout, part.radars);
-    stored.has_offset = part.altitude_offset;
-    stored.offset_lin_m = altitude_offset_m;
     stored.chi_square = system.chi_square - system.nuisance_reduction;
     stored.plots = system.plots;
-    stored.nuisance = 3 * part.spline.basis_count();  // the offset is the target's
+    stored.nuisance = part.nuisance_count();
     segment->systems.push_back(std::move(stored));
   }
   segment->linearised = true;
@@ -186,154 +181,48 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
   int nuisance = 0;
   int segments = 0;
   int undetermined = 0;
-  // A target's altitude offset (its Mode C heights against its true
-  // heights, metres) is one unknown over all its segments: each segment's
-  // system keeps it beside the biases, and it is eliminated per target
-  // when the segments are summed (assemble). Its current value per target,
-  // and what the last assembly says of it: the conditional standard
-  // deviation and how it follows a bias step (u += base - gain . dx).
-  using Offsets = std::map<std::uint32_t, double>;
-  Offsets u = altitude_offset_m_;
-  struct OffsetTerms {
-    std::vector<int> radars;
-    Eigen::VectorXd gain;
-    double base = 0.0;
-  };
-  std::map<std::uint32_t, OffsetTerms> offset_terms;
-  std::map<std::uint32_t, double> offset_sd;
-  auto offset_of = [](const Offsets& offsets, std::uint32_t target) {
-    const auto it = offsets.find(target);
-    return it == offsets.end() ? 0.0 : it->second;
-  };
   // The segments whose stored linearisation the estimate at `at` has left
   // (or that changed since they were linearised).
-  auto stale_at = [&](const Eigen::VectorXd& at, const Offsets& at_u) {
+  auto stale_at = [&](const Eigen::VectorXd& at) {
     std::vector<Segment*> due;
     for (auto& [key, segment] : segments_) {
       bool stale = !segment.linearised;
-      const double u_now = offset_of(at_u, key.second);
-      const auto sd_u = offset_sd.find(key.second);
-      const double band_u =
-          sd_u == offset_sd.end() ? std::numeric_limits<double>::infinity() : sd_u->second;
       for (std::size_t s = 0; !stale && s < segment.systems.size(); ++s) {
         const Linearised& stored = segment.systems[s];
         const Eigen::VectorXd d = ml::gather(at, layout, stored.radars) - stored.x_lin;
         const Eigen::VectorXd band = ml::gather(sd, layout, stored.radars);
-        stale = (d.cwiseAbs().array() > options_.relinearise_sigma * band.array()).any() ||
-                (stored.has_offset &&
-                 std::abs(u_now - stored.offset_lin_m) > options_.relinearise_sigma * band_u);
+        stale = (d.cwiseAbs().array() > options_.relinearise_sigma * band.array()).any();
       }
       if (stale) due.push_back(&segment);
     }
     return due;
   };
-  auto linearise_at = [&](const std::vector<Segment*>& due, const Eigen::VectorXd& at,
-                          const Offsets& at_u) {
-    std::unordered_map<const Segment*, std::size_t> slot;
-    for (std::size_t k = 0; k < due.size(); ++k) slot.emplace(due[k], k);
-    std::vector<double> offsets(due.size(), 0.0);
-    for (const auto& [key, segment] : segments_) {
-      if (const auto it = slot.find(&segment); it != slot.end()) {
-        offsets[it->second] = offset_of(at_u, key.second);
-      }
-    }
+  auto linearise_at = [&](const std::vector<Segment*>& due, const Eigen::VectorXd& at) {
     ml::parallel_for(static_cast<int>(due.size()), options_.ml.threads,
-                     [&](int k) { linearise(radars, in, layout, at, offsets[k], due[k]); });
+                     [&](int k) { linearise(radars, in, layout, at, due[k]); });
     solution.linearised += static_cast<int>(due.size());
   };
-  // Every segment's quadratic model at (at, at_u): score r_c - S_c d with d
-  // the move from its linearisation point, summed per target, the target's
-  // altitude offset eliminated (its profile), and the profile chi-square
-  // the models predict there.
-  auto assemble = [&](const Eigen::VectorXd& at, const Offsets& at_u) {
+  // Every segment's quadratic model at `at`: score r_c - S_c (at - x_lin),
+  // and the profile chi-square the models predict there.
+  auto assemble = [&](const Eigen::VectorXd& at) {
     information = Eigen::MatrixXd::Zero(p, p);
     score = Eigen::VectorXd::Zero(p);
     chi_square = 0.0;
     plots = nuisance = segments = undetermined = 0;
-    offset_terms.clear();
-    offset_sd.clear();
-    struct TargetSum {
-      std::vector<int> radars;  // ascending
-      bool has_offset = false;
-      Eigen::MatrixXd information;
-      Eigen::VectorXd score;
-    };
-    std::map<std::uint32_t, TargetSum> targets;
     for (const auto& [key, segment] : segments_) {
       undetermined += segment.undetermined;
-      TargetSum& target = targets[key.second];
       for (const Linearised& stored : segment.systems) {
-        target.radars.insert(target.radars.end(), stored.radars.begin(), stored.radars.end());
-        target.has_offset = target.has_offset || stored.has_offset;
-      }
-    }
-    for (auto& [id, target] : targets) {
-      std::sort(target.radars.begin(), target.radars.end());
-      target.radars.erase(std::unique(target.radars.begin(), target.radars.end()),
-                          target.radars.end());
-      const int size = q * static_cast<int>(target.radars.size()) + (target.has_offset ? 1 : 0);
-      target.information = Eigen::MatrixXd::Zero(size, size);
-      target.score = Eigen::VectorXd::Zero(size);
-    }
-    for (const auto& [key, segment] : segments_) {
-      TargetSum& target = targets[key.second];
-      const double u_now = offset_of(at_u, key.second);
-      for (const Linearised& stored : segment.systems) {
-        const int k = static_cast<int>(stored.radars.size());
-        const int size = q * k + (stored.has_offset ? 1 : 0);
-        Eigen::VectorXd d(size);
-        d.head(q * k) = ml::gather(at, layout, stored.radars) - stored.x_lin;
-        if (stored.has_offset) d(q * k) = u_now - stored.offset_lin_m;
-        const Eigen::VectorXd s_d = stored.information * d;
-        const Eigen::VectorXd score_at = stored.score - s_d;
-        chi_square += stored.chi_square - 2.0 * stored.score.dot(d) + d.dot(s_d);
-        // Where each of the stored system's entries goes in the target's.
-        std::vector<int> place(size);
-        for (int a = 0; a < k; ++a) {
-          const int at_radar = static_cast<int>(
-              std::lower_bound(target.radars.begin(), target.radars.end(), stored.radars[a]) -
-              target.radars.begin());
-          for (int c = 0; c < q; ++c) place[q * a + c] = q * at_radar + c;
-        }
-        if (stored.has_offset) place[q * k] = static_cast<int>(target.information.rows()) - 1;
-        for (int a = 0; a < size; ++a) {
-          target.score(place[a]) += score_at(a);
-          for (int b = 0; b < size; ++b) {
-            target.information(place[a], place[b]) += stored.information(a, b);
-          }
-        }
+        const Eigen::VectorXd d = ml::gather(at, layout, stored.radars) - stored.x_lin;
+        ml::SegmentSystem at_x;
+        at_x.information = stored.information;
+        at_x.score = stored.score - stored.information * d;
+        ml::scatter_add(at_x, stored.radars, layout, &information, &score);
+        chi_square += stored.chi_square - 2.0 * stored.score.dot(d) + d.dot(stored.information * d);
         plots += stored.plots;
         nuisance += stored.nuisance;
         ++segments;
       }
     }
-    for (auto& [id, target] : targets) {
-      const int kq = q * static_cast<int>(target.radars.size());
-      ml::SegmentSystem reduced;
-      reduced.information = target.information.topLeftCorner(kq, kq);
-      reduced.score = target.score.head(kq);
-      if (target.has_offset && target.information(kq, kq) > 0.0) {
-        const double s_uu = target.information(kq, kq);
-        const Eigen::VectorXd s_bu = target.information.block(0, kq, kq, 1);
-        const double r_u = target.score(kq);
-        reduced.information -= s_bu * s_bu.transpose() / s_uu;
-        reduced.score -= s_bu * (r_u / s_uu);
-        chi_square -= r_u * r_u / s_uu;
-        ++nuisance;
-        offset_terms[id] = OffsetTerms{target.radars, s_bu / s_uu, r_u / s_uu};
-        offset_sd[id] = 1.0 / std::sqrt(s_uu);
-      }
-      if (kq > 0) ml::scatter_add(reduced, target.radars, layout, &information, &score);
-    }
-  };
-  // The offsets that go with a bias step: each target's optimum given it.
-  auto offsets_after = [&](const Eigen::VectorXd& step) {
-    Offsets moved = u;
-    for (const auto& [id, terms] : offset_terms) {
-      moved[id] = offset_of(u, id) + terms.base -
-                  terms.gain.dot(ml::gather(step, layout, terms.radars));
-    }
-    return moved;
   };
   // The compact system of the solved radars; the held time offset's row is
   // zero (rows[] keeps the full layout's order, so the compact layout of the
@@ -356,8 +245,8 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
     return v;
   };
 
-  linearise_at(stale_at(x, u), x, u);
-  assemble(x, u);
+  linearise_at(stale_at(x), x);
+  assemble(x);
   if (segments == 0)
     return R::failure("no target is seen by two radars long enough to fit its trajectory");
   ml::Damping damping;
@@ -386,16 +275,13 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
       if (!solution.well_conditioned) break;
     }
     ++solution.iterations;
-    const Eigen::VectorXd full_step = full(step->x);
-    const Eigen::VectorXd trial_x = x + full_step;
-    const Offsets trial_u = offsets_after(full_step);
-    const std::vector<Segment*> due = stale_at(trial_x, trial_u);
+    const Eigen::VectorXd trial_x = x + full(step->x);
+    const std::vector<Segment*> due = stale_at(trial_x);
     if (due.empty()) {
       // Every stored model holds at the trial point, and the step lowers
       // them (any damped or shortened step lowers a convex quadratic).
       x = trial_x;
-      u = trial_u;
-      assemble(x, u);
+      assemble(x);
       if (step->full_gauss_newton) {
         solution.converged = true;  // the models' optimum
         break;
@@ -415,11 +301,10 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
     for (const Segment* segment : due) {
       kept.push_back({segment->linearised, segment->systems, segment->undetermined});
     }
-    linearise_at(due, trial_x, trial_u);
-    assemble(trial_x, trial_u);
+    linearise_at(due, trial_x);
+    assemble(trial_x);
     if (ml::lowers_cost(chi_square, cost)) {
       x = trial_x;
-      u = trial_u;
       damping.accepted();
       continue;
     }
@@ -428,13 +313,8 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
       due[k]->systems = std::move(kept[k].systems);
       due[k]->undetermined = kept[k].undetermined;
     }
-    assemble(x, u);
+    assemble(x);
     if (!damping.rejected()) break;
-  }
-  // The offsets of the targets still held, for the next solve's start.
-  altitude_offset_m_.clear();
-  for (const auto& [key, segment] : segments_) {
-    if (const auto it = u.find(key.second); it != u.end()) altitude_offset_m_[key.second] = it->second;
   }
   put_angles_in_range(layout, &x);
 

@@ -108,9 +108,6 @@ Result<bool> check_options(const OnlineEstimatorOptions& options) {
   }
   if (options.duplicate_memory < 1) return fail("duplicate_memory must be >= 1");
   if (auto limits = check_limits(options.limits); !limits) return fail(limits.error());
-  if (!(options.pending_site_s >= 0.0) || !std::isfinite(options.pending_site_s)) {
-    return fail("pending_site_s must be finite and >= 0 (0: plots before their site are rejected)");
-  }
   if (options.pending_site_plots < 1) return fail("pending_site_plots must be >= 1");
   return true;
 }
@@ -252,24 +249,13 @@ std::optional<PlotRejection> OnlineEstimator::reject(const Plot& plot, PlotRejec
 
 std::optional<PlotRejection> OnlineEstimator::hold_for_site(const Plot& plot,
                                                             double latest_plausible_s) {
-  if (!(options_.pending_site_s > 0.0) || siteless_.contains(plot.radar_id) ||
+  if (!options_.hold_plots_for_sites || siteless_.contains(plot.radar_id) ||
       !std::isfinite(plot.time_s)) {
     return reject(plot, PlotRejection::kUnknownRadar);
   }
   if (plot.time_s > latest_plausible_s) return reject(plot, PlotRejection::kFuture);
-  std::deque<Plot>& held = pending_[plot.radar_id];
-  held.push_back(plot);
+  pending_[plot.radar_id].push_back(plot);
   ++pending_count_;
-  double oldest_s = held.front().time_s;
-  double newest_s = oldest_s;
-  for (const Plot& p : held) {
-    oldest_s = std::min(oldest_s, p.time_s);
-    newest_s = std::max(newest_s, p.time_s);
-  }
-  if (newest_s - oldest_s > options_.pending_site_s) {
-    give_up_site(plot.radar_id);
-    return PlotRejection::kUnknownRadar;  // counted with the others held
-  }
   while (pending_count_ > options_.pending_site_plots) {
     // The radar that has waited longest gives way.
     auto longest = pending_.begin();
@@ -278,18 +264,27 @@ std::optional<PlotRejection> OnlineEstimator::hold_for_site(const Plot& plot,
     }
     const std::uint16_t id = longest->first;
     give_up_site(id);
-    if (id == plot.radar_id) return PlotRejection::kUnknownRadar;
+    if (id == plot.radar_id) return PlotRejection::kUnknownRadar;  // counted with the others
   }
   return std::nullopt;
 }
 
-void OnlineEstimator::give_up_site(std::uint16_t radar_id) {
-  const auto it = pending_.find(radar_id);
-  if (it == pending_.end()) return;
-  for (const Plot& p : it->second) reject(p, PlotRejection::kUnknownRadar);
-  pending_count_ -= static_cast<int>(it->second.size());
-  pending_.erase(it);
+std::vector<std::uint16_t> OnlineEstimator::radars_waiting_for_site() const {
+  std::vector<std::uint16_t> ids;
+  for (const auto& [id, held] : pending_) ids.push_back(id);
+  return ids;
+}
+
+int OnlineEstimator::give_up_site(std::uint16_t radar_id) {
+  if (radar_index(radar_id) >= 0) return 0;
   siteless_.insert(radar_id);
+  const auto it = pending_.find(radar_id);
+  if (it == pending_.end()) return 0;
+  const int count = static_cast<int>(it->second.size());
+  for (const Plot& p : it->second) reject(p, PlotRejection::kUnknownRadar);
+  pending_count_ -= count;
+  pending_.erase(it);
+  return count;
 }
 
 double OnlineEstimator::oldest_pending_s() const {

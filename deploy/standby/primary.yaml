@@ -39,7 +39,7 @@ estimator:
   window_s: 3600               # estimate on the last hour of plots (no cap: ~100 MB at 24 radars)
   time_backwards_tolerance_s: 2   # a radar's plot this much older than its newest: rejected
   duplicate_memory: 4096       # per radar, recent plots remembered for the duplicate check
-  pending_site_s: 60           # plots that come before their radar's site wait this long for it ...
+  pending_site_s: 60           # wall clock: plots that come before their radar's site wait for it ...
   pending_site_plots: 20000    # ... and at most this many of them in all
   plausibility:                # no estimate of any status is published beyond these
     range_offset_m: 10000

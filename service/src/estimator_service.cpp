@@ -223,9 +223,10 @@ EstimatorService::~EstimatorService() {
 OnlineEstimatorOptions EstimatorService::without_pending_sites_unless_learnt(
     const ServiceConfig& config) {
   OnlineEstimatorOptions options = config.estimator;
-  // No site comes on radbias/sites that the service would take: a plot of
-  // an unknown radar is rejected at once, and holds no release back.
-  if (!config.learn_sites) options.pending_site_s = 0.0;
+  // Without learn_from_dds no site comes on radbias/sites that the service
+  // would take: a plot of an unknown radar is rejected at once, and holds
+  // no release back.
+  options.hold_plots_for_sites = config.learn_sites && config.pending_site_s > 0.0;
   return options;
 }
 
@@ -295,6 +296,7 @@ void EstimatorService::run() {
     const Clock::time_point now = Clock::now();
     if (plots_arrived) last_plot_wall_ = now;
     check_radar_silence(now);
+    check_pending_sites(now);
     if (!config_.snapshot_file.empty() &&
         seconds_between(last_snapshot_wall_, now) >= config_.snapshot_period_s) {
       take_snapshot();
@@ -708,6 +710,28 @@ void EstimatorService::handle_writer_lost(const WriterLost& lost) {
     if (fed_elsewhere || !estimator_.mark_radar_silent(radar_id)) continue;
     radars_marked_silent_.insert(radar_id);
     log_->warn("radar {}: its writer left the bus; STALE until its next plot", radar_id);
+  }
+}
+
+void EstimatorService::check_pending_sites(Clock::time_point now) {
+  const std::vector<std::uint16_t> waiting = estimator_.radars_waiting_for_site();
+  std::erase_if(waiting_since_, [&](const auto& entry) {
+    return std::find(waiting.begin(), waiting.end(), entry.first) == waiting.end();
+  });
+  for (const std::uint16_t radar_id : waiting) {
+    const auto [it, first] = waiting_since_.try_emplace(radar_id, now);
+    if (first) {
+      log_->info("radar {}: plots before its site; they wait up to {:.0f} s for it on radbias/sites",
+                 radar_id, config_.pending_site_s);
+      continue;
+    }
+    if (seconds_between(it->second, now) < config_.pending_site_s) continue;
+    const int rejected = estimator_.give_up_site(radar_id);
+    log_->warn(
+        "radar {}: no site on radbias/sites within {:.0f} s of its first plot: its {} held plots "
+        "and its later ones are rejected (unknown radar) until its site comes",
+        radar_id, config_.pending_site_s, rejected);
+    waiting_since_.erase(it);
   }
 }
 

@@ -141,6 +141,9 @@ class EstimatorService {
   // Rejected solves already logged, per SolveRejection.
   std::array<std::int64_t, kSolveRejectionCount> logged_solves_rejected_{};
   void log_rejected_solves();
+  // Gives up the sites of radars whose plots have waited pending_site_s.
+  void check_pending_sites(std::chrono::steady_clock::time_point now);
+  std::map<std::uint16_t, std::chrono::steady_clock::time_point> waiting_since_;
   static OnlineEstimatorOptions without_pending_sites_unless_learnt(const ServiceConfig& config);
   std::uint64_t sites_rejected_ = 0;
   int published_sequence_ = -1;

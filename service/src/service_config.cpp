@@ -78,7 +78,7 @@ class ConfigParser {
     }
     if (root["security"]) security(root["security"], &config.security);
     if (root["sites"]) sites(root["sites"], &config);
-    if (root["estimator"]) estimator(root["estimator"], &config.estimator);
+    if (root["estimator"]) estimator(root["estimator"], &config.estimator, &config.pending_site_s);
     if (root["feed_silence_s"]) {
       config.feed_silence_s = positive(root["feed_silence_s"], "feed_silence_s");
     }
@@ -294,7 +294,8 @@ class ConfigParser {
     }
   }
 
-  void estimator(const YAML::Node& node, OnlineEstimatorOptions* options) const {
+  void estimator(const YAML::Node& node, OnlineEstimatorOptions* options,
+                 double* pending_site_s) const {
     if (!node.IsMap()) fail(node, "estimator must be a mapping");
     reject_unknown_keys(node,
                         {"method",
@@ -401,7 +402,7 @@ class ConfigParser {
     }
     if (node["plausibility"]) plausibility(node["plausibility"], &options->limits);
     if (node["pending_site_s"]) {
-      options->pending_site_s = non_negative(node["pending_site_s"], "estimator.pending_site_s");
+      *pending_site_s = non_negative(node["pending_site_s"], "estimator.pending_site_s");
     }
     if (node["pending_site_plots"]) {
       options->pending_site_plots = static_cast<int>(

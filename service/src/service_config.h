@@ -32,14 +32,15 @@ struct ServiceConfig {
   // a different site on radbias/sites, which is then logged.
   std::vector<Radar> radars;
   bool learn_sites = true;  // take radars that are not configured from radbias/sites
+  // Wall-clock seconds that the plots of a radar without a site wait for it
+  // on radbias/sites (estimator.pending_site_s); 0: rejected at once.
+  double pending_site_s = 60.0;
   // The service's estimator: ml on the window unless the file says
   // method: wls.
   OnlineEstimatorOptions estimator = ml_options();
   static OnlineEstimatorOptions ml_options() {
     OnlineEstimatorOptions options;
     options.estimator.method = EstimationMethod::kMl;
-    // A radar's plots may come before its site on radbias/sites.
-    options.pending_site_s = 60.0;
     return options;
   }
   // Wall-clock seconds without any plot after which every radar is STALE

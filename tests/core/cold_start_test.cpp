@@ -154,8 +154,9 @@ TEST(ColdStart, PlotsBeforeTheirSiteAreHeldAndAdmittedWhenItComes) {
   const std::vector<Radar> radars = scenario_radars(scenario);
   const std::vector<SimulatedPlot> plots = simulate(scenario, 1);
   OnlineEstimatorOptions options = shipped_options();
-  options.pending_site_s = 60.0;
-  auto run = [&](double late_s, double radar_3_late_s) {
+  options.hold_plots_for_sites = true;
+  // give_up_s: the caller's patience (its wall clock is measurement time here).
+  auto run = [&](double late_s, double radar_3_late_s, double give_up_s = 60.0) {
     OnlineEstimator estimator(options);
     std::vector<bool> added(radars.size(), false);
     const double first_s = plots.front().plot.time_s;
@@ -168,6 +169,11 @@ TEST(ColdStart, PlotsBeforeTheirSiteAreHeldAndAdmittedWhenItComes) {
         }
       }
       estimator.add_plot(p.plot);
+      if (p.plot.time_s >= first_s + give_up_s) {
+        for (const std::uint16_t id : estimator.radars_waiting_for_site()) {
+          estimator.give_up_site(id);
+        }
+      }
     }
     estimator.flush_silent();
     return std::make_pair(estimator.counters(), estimator.estimate());

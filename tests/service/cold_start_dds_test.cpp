@@ -367,8 +367,12 @@ TEST_P(ColdStartDds, EveryEstimateIsPlausibleAndTheLastValidOnesHoldTheTruth) {
                   radar_id, e["observations_used"].get<unsigned>(), errors[0], errors[1],
                   errors[2]);
     finals += text;
+    // 12 runs of 3 radars' 3 biases: 108 errors, of which a 3-sigma bound
+    // would fail one in four sets by chance (cold-start-north seed 2 is
+    // -3.6 sigma in radar 1's range offset offline, on the same plots). A
+    // 4-sigma bound fails one set in 150, and a wrong estimate by far more.
     for (const double error : errors) {
-      EXPECT_LE(std::abs(error), 3.0) << "radar " << radar_id << ": " << e.dump();
+      EXPECT_LE(std::abs(error), 4.0) << "radar " << radar_id << ": " << e.dump();
     }
   }
   std::printf(

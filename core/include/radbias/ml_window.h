@@ -107,10 +107,6 @@ class MlWindow {
     Eigen::MatrixXd information;
     Eigen::VectorXd score;
     Eigen::VectorXd x_lin;  // compact, over radars
-    // With a 2D radar's plots: the target's altitude offset is the last
-    // unknown of information and score, linearised at offset_lin_m.
-    bool has_offset = false;
-    double offset_lin_m = 0.0;
     double chi_square = 0.0;
     int plots = 0;
     int nuisance = 0;
@@ -124,16 +120,12 @@ class MlWindow {
   using Key = std::pair<std::int64_t, std::uint32_t>;  // (bucket, target)
 
   void linearise(const std::vector<RadarModel>& radars, const std::vector<bool>& in,
-                 const BiasLayout& layout, const Eigen::VectorXd& x, double altitude_offset_m,
-                 Segment* segment) const;
+                 const BiasLayout& layout, const Eigen::VectorXd& x, Segment* segment) const;
 
   MlWindowOptions options_;
   std::map<Key, Segment> segments_;
   std::int64_t plots_held_ = 0;
   std::vector<bool> linearised_for_;  // the solved set the stored systems are for
-  // Per target with 2D plots: its altitude offset (metres) at the last
-  // solve, shared by all its segments.
-  std::map<std::uint32_t, double> altitude_offset_m_;
 };
 
 }  // namespace radbias

@@ -101,14 +101,13 @@ struct OnlineEstimatorOptions {
   // by them.
   PlausibilityLimits limits;
   // Plots of a radar whose site is not known yet are held (sites and plots
-  // travel apart and the plots may come first) for up to this much of their
-  // own measurement time, and at most pending_site_plots of them over all
-  // radars; set_radar admits them, in order. Those still without a site at
-  // a bound are rejected as "unknown radar", and so are the radar's later
-  // plots until its site comes. While plots are held the release to the
-  // estimate waits for them (at most pending_site_s, once per radar).
-  // 0 rejects such plots at once.
-  double pending_site_s = 0.0;
+  // travel apart and the plots may come first), at most pending_site_plots
+  // of them over all radars, and set_radar admits them in time order. The
+  // caller, which has a wall clock, decides how long a radar may wait
+  // (give_up_site). While plots are held the release of every radar's
+  // plots to the estimate waits for them, so that none is late. false: such
+  // plots are rejected at once as "unknown radar".
+  bool hold_plots_for_sites = false;
   int pending_site_plots = 20000;
 };
 
@@ -221,8 +220,14 @@ class OnlineEstimator {
   const std::vector<Radar>& radars() const { return radars_; }
   // Observations held (wls) or plots held (ml).
   int observations_held() const;
-  // Plots held for a site that has not come (pending_site_s).
+  // Plots held for a site that has not come (hold_plots_for_sites), and
+  // the radars they are of.
   int plots_pending_site() const { return pending_count_; }
+  std::vector<std::uint16_t> radars_waiting_for_site() const;
+  // The radar's site is not coming (the caller waited long enough): its
+  // held plots are rejected as "unknown radar", and so are its later plots
+  // until set_radar gives it a site. Returns the plots rejected.
+  int give_up_site(std::uint16_t radar_id);
   // Tracks the synchroniser holds now, and plots remembered for the
   // duplicate check (every radar): both bounded (forget_tracks, duplicate_memory).
   int live_tracks() const { return synchroniser_->track_count(); }
@@ -235,11 +240,9 @@ class OnlineEstimator {
   void release(double until_s);
   // add_plot without the count of plots received.
   std::optional<PlotRejection> admit(const Plot& plot, double latest_plausible_s);
-  // Holds a plot of an unknown radar, or rejects it (pending_site_s).
+  // Holds a plot of an unknown radar, or rejects it (hold_plots_for_sites).
   std::optional<PlotRejection> hold_for_site(const Plot& plot, double latest_plausible_s);
   std::optional<PlotRejection> reject(const Plot& plot, PlotRejection why);
-  // Rejects the held plots of a radar (a bound was reached).
-  void give_up_site(std::uint16_t radar_id);
   // The oldest held plot of a radar that may still get its site, or +inf.
   double oldest_pending_s() const;
   void feed(const BufferedPlot& buffered);
