@@ -390,4 +390,21 @@ int matched_writers(dds::DataReader* reader) {
   return status.current_count;
 }
 
+Result<bool> set_ownership_strength(dds::DataWriter* writer, std::uint32_t strength) {
+  dds::DataWriterQos qos;
+  if (const ReturnCode_t got = writer->get_qos(qos); got != ReturnCode_t::RETCODE_OK) {
+    return Result<bool>::failure("cannot read the QoS of the writer of " +
+                                 writer->get_topic()->get_name() + " (return code " +
+                                 std::to_string(got()) + ")");
+  }
+  if (qos.ownership_strength().value == strength) return true;
+  qos.ownership_strength().value = strength;
+  if (const ReturnCode_t set = writer->set_qos(qos); set != ReturnCode_t::RETCODE_OK) {
+    return Result<bool>::failure("the writer of " + writer->get_topic()->get_name() +
+                                 " refused ownership strength " + std::to_string(strength) +
+                                 " (return code " + std::to_string(set()) + ")");
+  }
+  return true;
+}
+
 }  // namespace radbias::bus

@@ -94,20 +94,27 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
   if (!joined) return Failure::failure(joined.error());
   service->bus_ = std::move(joined.value());
 
-  // The bias topics: shared ownership, or exclusive at the configured
-  // strength for a hot standby.
+  // The bias topics: shared ownership, or exclusive for a hot standby, at
+  // the low strength until the estimate is VALID (ownership_gate.h), then
+  // at the configured one.
   const std::optional<std::uint32_t> strength = config.ownership_strength;
-  auto bias_writer = strength
-                         ? service->bus_->create_exclusive_writer(bus::Topic::kBiases, *strength)
-                         : service->bus_->create_writer(bus::Topic::kBiases);
+  if (strength) service->ownership_strength_ = *strength;
+  if (strength && *strength > OwnershipGate::kLowStrength) {
+    service->ownership_gate_.emplace(
+        accepted_solves(service->estimator_.estimate(), service->estimator_.counters()));
+    service->ownership_strength_ = OwnershipGate::kLowStrength;
+  }
+  auto bias_writer = strength ? service->bus_->create_exclusive_writer(bus::Topic::kBiases,
+                                                                       service->ownership_strength_)
+                              : service->bus_->create_writer(bus::Topic::kBiases);
   if (!bias_writer) return Failure::failure(bias_writer.error());
   service->bias_writer_ = *bias_writer;
   // radbias/v2/biases: the same estimates with the time offsets. Credentials
   // made before the topic existed do not grant it; the service then runs on
   // without it (today's topics are complete) and says so.
-  auto bias_v2_writer =
-      strength ? service->bus_->create_exclusive_writer(bus::Topic::kBiasesV2, *strength)
-               : service->bus_->create_writer(bus::Topic::kBiasesV2);
+  auto bias_v2_writer = strength ? service->bus_->create_exclusive_writer(
+                                       bus::Topic::kBiasesV2, service->ownership_strength_)
+                                 : service->bus_->create_writer(bus::Topic::kBiasesV2);
   if (bias_v2_writer) {
     service->bias_v2_writer_ = *bias_v2_writer;
   } else if (service->bus_->secured()) {
@@ -159,10 +166,14 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
       config.estimator_id, config.domain_id, config.participant_profile, bus::qos_file_of(options),
       config.radars.size(), config.learn_sites ? "on" : "off");
   if (strength) {
+    const std::string until = service->ownership_gate_
+                                  ? fmt::format("{} until every radar estimated is VALID, then {}",
+                                                service->ownership_strength_, *strength)
+                                  : std::to_string(*strength);
     service->log_->info(
         "hot standby: radbias/biases and radbias/v2/biases with EXCLUSIVE ownership, strength "
         "{}; their subscribers need the exclusive reader profiles (service/README.md)",
-        *strength);
+        until);
   }
   if (config.security.enabled()) {
     service->log_->info("DDS Security on: certificate {}, permissions {}, governance {}",
@@ -319,8 +330,9 @@ void EstimatorService::run() {
       last_solve_s_ = seconds_between(batch_start, Clock::now());
       log_rejected_solves();
     }
+    const bool raised = raise_ownership_strength_when_valid();
     const bool changed = estimator_.estimate().sequence != published_sequence_;
-    if (changed) {
+    if (changed || raised) {
       publish_estimate();
       last_estimate_write_wall_ = now;
     } else if (republish_period_s_ > 0.0 &&
@@ -328,7 +340,7 @@ void EstimatorService::run() {
       write_estimates();  // a hot standby's: see start()
       last_estimate_write_wall_ = now;
     }
-    if (changed || seconds_between(last_status_wall_, now) >= config_.status_period_s) {
+    if (changed || raised || seconds_between(last_status_wall_, now) >= config_.status_period_s) {
       publish_status();
       last_status_wall_ = now;
     }
@@ -418,6 +430,43 @@ void EstimatorService::handle_plot(const RadarPlot& wire_plot) {
                wire_plot.radar_id(), to_string(*rejected), wire_plot.time_ns(),
                suppressed_note(*suppressed, "rejected"));
   }
+}
+
+bool EstimatorService::raise_ownership_strength_when_valid() {
+  if (!ownership_gate_ || ownership_gate_->open()) return false;
+  if (!ownership_gate_->update(estimator_.estimate(),
+                               accepted_solves(estimator_.estimate(), estimator_.counters()))) {
+    return false;
+  }
+  const std::uint32_t from = ownership_strength_;
+  const std::uint32_t to = *config_.ownership_strength;
+  // Before the estimates that opened the gate are written: they go out at
+  // the new strength. A reader that gets a sample before the writer's new
+  // announcement arbitrates it by the old one; the next write, at most half
+  // a lease later, by the new.
+  bool refused = false;
+  for (dds::DataWriter* writer : {bias_writer_, bias_v2_writer_}) {
+    if (writer == nullptr) continue;
+    const auto set = bus::set_ownership_strength(writer, to);
+    if (!set) log_->error("{}; it stays at strength {}", set.error(), from);
+    refused |= !set;
+  }
+  // What radbias/biases has now (radbias_ownership_strength); set_qos either
+  // took the new strength or left the old.
+  dds::DataWriterQos qos;
+  bias_writer_->get_qos(qos);
+  ownership_strength_ = qos.ownership_strength().value;
+  if (refused) return true;
+  std::string radars;
+  for (const std::uint16_t id : ownership_gate_->valid_in_run()) {
+    radars += (radars.empty() ? "" : ", ") + std::to_string(id);
+  }
+  log_->info(
+      "ownership strength {} -> {} on radbias/biases and radbias/v2/biases: every radar "
+      "estimated is VALID (VALID in this run: radar {}); exclusive readers take these "
+      "corrections over a weaker live writer's from now on",
+      from, to, radars);
+  return true;
 }
 
 void EstimatorService::publish_estimate() {
@@ -554,6 +603,7 @@ void EstimatorService::publish_status() {
     MetricsExtras extras;
     extras.queue_depth = queue_.depth();
     extras.last_solve_s = last_solve_s_;
+    if (config_.ownership_strength) extras.ownership_strength = ownership_strength_;
     if (last_snapshot_taken_) {
       extras.snapshot_age_s = seconds_between(*last_snapshot_taken_, Clock::now());
     }

@@ -21,12 +21,13 @@
 
 #include "feed_state.h"
 #include "log_rate_limiter.h"
+#include "metrics.h"
+#include "ownership_gate.h"
 #include "radbias/idl/bus.h"
 #include "radbias/idl/wire.h"
 #include "radbias/io/snapshot.h"
 #include "radbias/online_estimator.h"
 #include "radbias/result.h"
-#include "metrics.h"
 #include "sample_queue.h"
 #include "service_config.h"
 
@@ -110,6 +111,9 @@ class EstimatorService {
   void check_radar_silence(std::chrono::steady_clock::time_point now);
   void handle_site(const RadarSite& site);
   void handle_plot(const RadarPlot& plot);
+  // Hot standby: raises the bias writers to the configured ownership
+  // strength once the gate opens (ownership_gate.h); true when it did now.
+  bool raise_ownership_strength_when_valid();
   void publish_estimate();  // writes the estimates and logs them
   void write_estimates();   // every radar's estimate on the bias topics
   void publish_status();
@@ -148,6 +152,10 @@ class EstimatorService {
   std::int64_t last_estimate_wall_ns_ = 0;
   std::chrono::steady_clock::time_point last_plot_wall_;
   std::chrono::steady_clock::time_point last_status_wall_;
+  // With ownership_strength: whether the estimate is VALID enough for the
+  // configured strength, and the bias writers' strength now.
+  std::optional<OwnershipGate> ownership_gate_;
+  std::uint32_t ownership_strength_ = 0;
   // With ownership_strength: the estimates are written again this often
   // (wall clock) while unchanged; 0 otherwise.
   double republish_period_s_ = 0.0;

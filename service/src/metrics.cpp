@@ -185,6 +185,12 @@ std::string render_metrics(const EstimatorStatus& status, const OnlineEstimate& 
     out.family("radbias_snapshot_age_seconds", "gauge", "Seconds since the last snapshot.");
     out.sample("radbias_snapshot_age_seconds", "", *extras.snapshot_age_s);
   }
+  if (extras.ownership_strength) {
+    out.family("radbias_ownership_strength", "gauge",
+               "Ownership strength of the bias writers now (hot standby): 0 until every radar "
+               "estimated is VALID, then ownership_strength.");
+    out.sample("radbias_ownership_strength", "", static_cast<double>(*extras.ownership_strength));
+  }
 
   // Each radar's estimate, as radbias/v2/biases carries it.
   struct BiasGauge {

@@ -34,6 +34,9 @@ struct MetricsExtras {
   // Wall-clock seconds since the last snapshot was written; absent without
   // snapshots or before the first.
   std::optional<double> snapshot_age_s;
+  // A hot standby's: the ownership strength its bias writers have now
+  // (ownership_gate.h); absent without ownership_strength.
+  std::optional<std::uint32_t> ownership_strength;
 };
 
 // The exposition of one moment: the counters of `status` (the EstimatorStatus

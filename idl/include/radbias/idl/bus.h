@@ -214,4 +214,12 @@ int take_in_writer_order(eprosima::fastdds::dds::DataReader* reader, Sink&& sink
 int matched_readers(eprosima::fastdds::dds::DataWriter* writer);
 int matched_writers(eprosima::fastdds::dds::DataReader* reader);
 
+// Changes an exclusive writer's ownership strength at run time (a hot
+// standby that has become VALID). The strength is changeable QoS: Fast DDS
+// announces the writer again with it, and every matched reader arbitrates
+// the writer's later samples by the new strength (Cyclone DDS's readers
+// too). Fails, naming the return code, when the writer refuses it.
+Result<bool> set_ownership_strength(eprosima::fastdds::dds::DataWriter* writer,
+                                    std::uint32_t strength);
+
 }  // namespace radbias::bus
