@@ -155,8 +155,9 @@ int main(int argc, char** argv) {
         dds_guid_t from;
         const char* source =
             participant_of(biases, info[0].publication_handle, &from) ? estimator_of(&from) : NULL;
-        printf("{\"topic\":\"radbias/biases\",\"radar_id\":%u,\"status\":\"%s\"", e->radar_id,
-               status_name(e->status));
+        printf(
+            "{\"topic\":\"radbias/biases\",\"radar_id\":%u,\"status\":\"%s\",\"time_ns\":%" PRId64,
+            e->radar_id, status_name(e->status), e->time_ns);
         print_number("range_offset_m", e->range_offset_m);
         print_number("range_gain", e->range_gain);
         print_number("azimuth_offset_rad", e->azimuth_offset_rad);

@@ -299,12 +299,14 @@ TEST(Hosts, AStandbyOnAnotherHostTakesOverWhenThePrimarysLinkIsCutAndHandsBackAf
   ASSERT_TRUE(gateway.running()) << "the feed ended before the cut: " << gateway.describe();
   std::this_thread::sleep_for(std::chrono::seconds(1));
 
-  // The cut. (A radar's very first estimate may be the standby's, the only
-  // writer of it then; once the primary has written every radar, nothing
-  // of the standby's reaches the subscriber while the primary is live.)
+  // The cut. (Until both are VALID both write at strength 0 and either's
+  // estimates may arrive, the standby's VALID ones too when it is VALID a
+  // moment before the primary; once the primary is VALID and has written
+  // again at its full strength, half a lease later, nothing of the
+  // standby's reaches the subscriber while the primary is live.)
   ASSERT_TRUE(network.cut("a")) << network.error();
   const std::int64_t cut_ns = wall_now_ns();
-  EXPECT_EQ(count_from(lines_of(echo.output()), kStandby, *first_primary, cut_ns), 0)
+  EXPECT_EQ(count_from(lines_of(echo.output()), kStandby, *valid + 1'000'000'000, cut_ns), 0)
       << "the standby's corrections while the primary is live";
   const auto taken = wait_for<std::int64_t>(
       echo, [cut_ns](const Lines& l) { return all_from(l, kStandby, cut_ns); },

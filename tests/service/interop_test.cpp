@@ -2,7 +2,8 @@
 // (tests/interop/cyclone_subscriber.c, built from radbias's IDL by Cyclone's
 // idlc) reads the biases and the status a Fast DDS service publishes, and,
 // asking for exclusive ownership, follows a hot-standby pair as radbias's
-// own subscribers do. Loopback only; each test has its own domain.
+// own subscribers do, a primary's cold return and its change of ownership
+// strength included. Loopback only; each test has its own domain.
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
@@ -10,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -20,6 +22,9 @@
 
 #include "service_test_support.h"
 #include "subscriber_lines.h"
+// Last: it includes cpp-httplib, whose system headers' macros would rename
+// Eigen's code.
+#include "standby_restart.h"
 
 namespace radbias {
 namespace {
@@ -136,7 +141,8 @@ TEST(Interop, ACycloneDdsSubscriberReadsTheBiasesAndTheStatusOfTheService) {
 }
 
 // A hot-standby pair seen from Cyclone DDS with EXCLUSIVE ownership: the
-// primary's corrections only while it lives, the standby's within the
+// primary's corrections only while it lives (once both are VALID and the
+// readers know the primary's full strength), the standby's within the
 // lease of its death.
 TEST(Interop, ACycloneDdsExclusiveSubscriberFollowsTheHotStandby) {
   constexpr int kDomain = 66;
@@ -167,11 +173,15 @@ TEST(Interop, ACycloneDdsExclusiveSubscriberFollowsTheHotStandby) {
   ASSERT_TRUE(owned.has_value()) << cyclone->describe() << primary->describe();
   std::this_thread::sleep_for(std::chrono::seconds(2));
   const std::int64_t killed_ns = wall_now_ns();
+  // Both wrote at strength 0 until VALID (ownership_gate.h); a standby VALID
+  // a moment before the primary may be heard until the primary's next write
+  // at its new strength, half a lease later.
+  const std::int64_t settled_ns = *owned + 1'000'000'000;
   int from_primary = 0, from_standby_before = 0;
   for (const nlohmann::json& line : lines_of(cyclone->output())) {
     if (!is_bias(line)) continue;
     const std::int64_t at = line["received_ns"].get<std::int64_t>();
-    if (at < *owned) continue;
+    if (at < settled_ns) continue;
     if (source_of(line) == "primary") ++from_primary;
     if (source_of(line) == "standby") ++from_standby_before;
   }
@@ -201,6 +211,46 @@ TEST(Interop, ACycloneDdsExclusiveSubscriberFollowsTheHotStandby) {
               takeover_s);
   EXPECT_LT(takeover_s, 3.0);
   EXPECT_EQ(standby->terminate(std::chrono::seconds(10)), 0) << standby->describe();
+}
+
+// The estimates a Cyclone DDS subscriber printed so far.
+std::vector<SeenEstimate> seen_by(const Process& subscriber) {
+  std::vector<SeenEstimate> seen;
+  for (const nlohmann::json& line : lines_of(subscriber.output())) {
+    if (!is_bias(line)) continue;
+    SeenEstimate e;
+    e.received_ns = line["received_ns"].get<std::int64_t>();
+    e.source = source_of(line);
+    e.radar_id = line["radar_id"].get<std::uint16_t>();
+    e.status = line["status"].get<std::string>();
+    e.time_ns = line["time_ns"].get<std::int64_t>();
+    e.observations_used = line["observations_used"].get<std::uint32_t>();
+    e.std_range_offset_m = line["std_range_offset_m"].is_number()
+                               ? line["std_range_offset_m"].get<double>()
+                               : std::numeric_limits<double>::infinity();
+    seen.push_back(e);
+  }
+  return seen;
+}
+
+// The primary killed while both are VALID, then started again cold: a
+// Cyclone DDS reader learns the returning primary's change of ownership
+// strength from its announcement as Fast DDS's readers do, and keeps the
+// standby's corrections until the primary's are VALID.
+TEST(Interop, ACycloneDdsExclusiveSubscriberKeepsTheStandbyUntilAColdPrimaryIsValid) {
+  constexpr int kDomain = 68;
+  ScratchDir dir;
+  auto cyclone = cyclone_subscriber(dir, kDomain, /*exclusive=*/true);
+  ASSERT_TRUE(cyclone->started());
+  ColdReturn measured;
+  run_cold_return(
+      kDomain, [&] { return seen_by(*cyclone); }, &measured);
+  if (HasFatalFailure()) return;
+  std::printf("Cyclone DDS: %d estimates checked from the restart to the feed's end\n",
+              measured.estimates_checked);
+  EXPECT_GT(measured.estimates_checked, 20) << cyclone->describe();
+  EXPECT_LT(measured.standby_after_kill_s, 3.0);
+  EXPECT_GT(measured.primary_after_restart_s, 4.0);
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 // Hot standby over real Fast DDS on loopback: two radbias-service processes
 // with ownership_strength take the same plots; a subscriber with the
 // exclusive reader profile receives the strongest live one's estimates only,
-// and the other's once the first is killed. Each test has its own domain.
+// and the other's once the first is killed; a primary that returns cold
+// takes them back only once its own estimate is VALID. Each test has its
+// own domain.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -19,7 +21,11 @@
 
 #include "radbias/idl/bus.h"
 #include "radbias/idl/radbias_typesPubSubTypes.h"
+#include "radbias/idl/wire.h"
 #include "service_test_support.h"
+// Last: it includes cpp-httplib, whose system headers' macros would rename
+// Eigen's code.
+#include "standby_restart.h"
 
 namespace radbias {
 namespace {
@@ -35,13 +41,15 @@ struct Received {
   Clock::time_point at;
   GuidPrefix_t participant;
   BiasEstimate estimate;
+  std::int64_t received_ns;  // UTC, as `at`
 };
 
-// Records radbias/biases through the exclusive reader profile, and which
-// participant each estimator's radbias/status comes from.
+// Records radbias/biases and radbias/v2/biases through the exclusive reader
+// profiles, and which participant each estimator's radbias/status comes
+// from.
 class StandbySubscriber {
  public:
-  explicit StandbySubscriber(int domain_id) : biases_(this), statuses_(this) {
+  explicit StandbySubscriber(int domain_id) : biases_(this), biases_v2_(this), statuses_(this) {
     bus::BusOptions options;
     options.domain_id = domain_id;
     options.qos_file = kQos;
@@ -54,9 +62,10 @@ class StandbySubscriber {
     }
     bus_ = std::move(joined.value());
     auto exclusive = bus_->create_exclusive_reader(bus::Topic::kBiases, &biases_);
+    auto exclusive_v2 = bus_->create_exclusive_reader(bus::Topic::kBiasesV2, &biases_v2_);
     auto shared = bus_->create_reader(bus::Topic::kBiases);  // today's profile
     auto status = bus_->create_reader(bus::Topic::kStatus, &statuses_);
-    if (!exclusive || !shared || !status) {
+    if (!exclusive || !exclusive_v2 || !shared || !status) {
       error_ = "cannot create the readers";
       return;
     }
@@ -83,6 +92,34 @@ class StandbySubscriber {
     if (it == statuses_seen_.end()) return std::nullopt;
     return it->second;
   }
+  // Every estimate of radbias/biases (v2: radbias/v2/biases) so far, its
+  // source the estimator_id of its participant's status (a restarted
+  // service is a new participant with the same id). Locks.
+  std::vector<service_test::SeenEstimate> seen(bool v2 = false) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<service_test::SeenEstimate> out;
+    const auto source = [this](const GuidPrefix_t& p) {
+      const auto it = estimator_of_.find(p);
+      return it == estimator_of_.end() ? std::string() : it->second;
+    };
+    const auto add = [&](const auto& r) {
+      service_test::SeenEstimate e;
+      e.received_ns = r.received_ns;
+      e.source = source(r.participant);
+      e.radar_id = r.estimate.radar_id();
+      e.status = wire::status_name(r.estimate.status());
+      e.time_ns = r.estimate.time_ns();
+      e.observations_used = r.estimate.observations_used();
+      e.std_range_offset_m = r.estimate.std_range_offset_m();
+      out.push_back(e);
+    };
+    if (v2) {
+      for (const auto& r : received_v2_) add(r);
+    } else {
+      for (const auto& r : received_) add(r);
+    }
+    return out;
+  }
 
  private:
   template <typename T, typename Sink>
@@ -107,17 +144,29 @@ class StandbySubscriber {
   };
   struct KeepBias {
     void operator()(StandbySubscriber* s, const BiasEstimate& e, const GuidPrefix_t& p) const {
-      s->received_.push_back({Clock::now(), p, e});
+      s->received_.push_back({Clock::now(), p, e, service_test::wall_now_ns()});
+    }
+  };
+  struct KeepBiasV2 {
+    void operator()(StandbySubscriber* s, const v2::BiasEstimate& e, const GuidPrefix_t& p) const {
+      s->received_v2_.push_back({p, e, service_test::wall_now_ns()});
     }
   };
   struct KeepStatus {
     void operator()(StandbySubscriber* s, const EstimatorStatus& e, const GuidPrefix_t& p) const {
       s->status_participant_[e.estimator_id().to_string()] = p;
       s->statuses_seen_[e.estimator_id().to_string()] = e;
+      s->estimator_of_[p] = e.estimator_id().to_string();
     }
+  };
+  struct ReceivedV2 {
+    GuidPrefix_t participant;
+    v2::BiasEstimate estimate;
+    std::int64_t received_ns;  // UTC
   };
 
   Listener<BiasEstimate, KeepBias> biases_;
+  Listener<v2::BiasEstimate, KeepBiasV2> biases_v2_;
   Listener<EstimatorStatus, KeepStatus> statuses_;
   std::unique_ptr<bus::Bus> bus_;
   dds::DataReader* shared_reader_ = nullptr;
@@ -125,7 +174,9 @@ class StandbySubscriber {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::vector<Received> received_;
+  std::vector<ReceivedV2> received_v2_;
   std::map<std::string, GuidPrefix_t> status_participant_;
+  std::map<GuidPrefix_t, std::string> estimator_of_;  // every participant's
   std::map<std::string, EstimatorStatus> statuses_seen_;
 };
 
@@ -193,11 +244,14 @@ TEST(HotStandby, TheStandbysCorrectionsFollowThePrimarysDeathWithinTwoLeases) {
       10s))
       << primary->describe() << standby->describe();
 
-  // Two sources never interleave: once the primary has written a radar's
-  // estimate, every one of that radar is the primary's. (Before, the first
-  // writer of a new radar owns it: two CONVERGING estimates without a
-  // solution, identical from both, when both learn the radar at once.) And
-  // today's shared-ownership reader does not match an exclusive writer.
+  // Two sources never interleave once the primary is VALID. Both started
+  // cold and write at strength 0 until VALID (ownership_gate.h): before,
+  // either one's estimates may arrive (the same numbers from the same
+  // plots; a reader takes the lower GUID's), and the standby's first VALID
+  // ones when it is VALID a moment before the primary. From the primary's
+  // first VALID estimate on, every one is the primary's, give or take one
+  // write again (half a lease) while the readers learn its new strength.
+  // And today's shared-ownership reader does not match an exclusive writer.
   std::vector<Received> before;
   subscriber.wait_until(
       [&] {
@@ -206,21 +260,26 @@ TEST(HotStandby, TheStandbysCorrectionsFollowThePrimarysDeathWithinTwoLeases) {
       },
       0ms);
   ASSERT_FALSE(before.empty());
-  std::set<std::uint16_t> owned;
+  std::map<std::uint16_t, Clock::time_point> primary_valid;
   int from_primary = 0;
   for (const Received& r : before) {
+    if (r.participant != primary_participant) continue;
+    ++from_primary;
+    if (r.estimate.status() == VALID) primary_valid.try_emplace(r.estimate.radar_id(), r.at);
+  }
+  EXPECT_EQ(primary_valid.size(), 2u);
+  EXPECT_GT(from_primary, 20);
+  for (const Received& r : before) {
+    if (r.participant == primary_participant) continue;
     const std::uint16_t radar = r.estimate.radar_id();
-    if (r.participant == primary_participant) {
-      owned.insert(radar);
-      ++from_primary;
-    } else {
-      EXPECT_EQ(owned.count(radar), 0u) << "radar " << radar << ": the standby's estimate after "
-                                        << "the primary's";
-      EXPECT_EQ(r.estimate.observations_used(), 0u);
+    SCOPED_TRACE("radar " + std::to_string(radar) + ", the standby's " +
+                 wire::status_name(r.estimate.status()));
+    EXPECT_TRUE(r.estimate.observations_used() == 0 || r.estimate.status() == VALID);
+    const auto valid = primary_valid.find(radar);
+    if (valid != primary_valid.end()) {
+      EXPECT_LT(r.at, valid->second + 1s) << "the standby's estimate after the primary's";
     }
   }
-  EXPECT_EQ(owned.size(), 2u);
-  EXPECT_GT(from_primary, 20);
   EXPECT_EQ(bus::matched_writers(subscriber.shared_reader()), 0);
   const BiasEstimate primary_last = before.back().estimate;
 
@@ -270,6 +329,33 @@ TEST(HotStandby, TheStandbysCorrectionsFollowThePrimarysDeathWithinTwoLeases) {
   EXPECT_NE(standby->output().find("hot standby: radbias/biases and radbias/v2/biases"),
             std::string::npos)
       << standby->describe();
+}
+
+// The primary dies while both are VALID and comes back cold (no snapshot):
+// the standby's corrections follow its death, and the primary's return
+// to the subscriber only once its own estimate is VALID again, none of
+// them CONVERGING or older than the standby's; on radbias/biases and
+// radbias/v2/biases alike.
+TEST(HotStandby, AColdPrimaryTakesTheCorrectionsBackOnlyOnceItsEstimateIsValid) {
+  constexpr int kDomain = 67;
+  StandbySubscriber subscriber(kDomain);
+  ASSERT_TRUE(subscriber.error().empty()) << subscriber.error();
+  ColdReturn measured;
+  run_cold_return(
+      kDomain, [&] { return subscriber.seen(); }, &measured);
+  if (HasFatalFailure()) return;
+  std::printf("radbias/biases: %d estimates checked from the restart to the feed's end\n",
+              measured.estimates_checked);
+  EXPECT_GT(measured.estimates_checked, 20);
+  // The standby after the kill: a lease, then its next write.
+  EXPECT_LT(measured.standby_after_kill_s, 3.0);
+  // Cold, the primary needs about 240 s of traffic (8 s here) to be VALID.
+  EXPECT_GT(measured.primary_after_restart_s, 4.0);
+  // radbias/v2/biases went the same way: its writer changed strength too.
+  std::printf("radbias/v2/biases:\n");
+  const int checked_v2 = expect_nothing_worse_from_the_returning_primary(
+      subscriber.seen(/*v2=*/true), measured.restart_ns, measured.zero_ns, measured.end_ns);
+  EXPECT_GT(checked_v2, 20);
 }
 
 }  // namespace
