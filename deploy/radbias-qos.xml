@@ -341,7 +341,8 @@
 
     <!-- A hot standby (service/README.md, "Hot standby"): the bias topics with
          EXCLUSIVE ownership, for services configured with ownership_strength
-         (the strength is set from that key) and the subscribers that follow
+         (the strength is set from that key: 0 until the service's estimate
+         is VALID, then the key's) and the subscribers that follow
          the strongest live one. Liveliness is MANUAL_BY_TOPIC: the service
          asserts it four times a lease and writes its estimates again every
          half lease; a writer not heard for 1 s (its process dead, its host

@@ -11,7 +11,8 @@ log_level: info
 # (deploy/discovery/README.md): ADDRESS:PORT, the Nth the server of id N.
 # discovery_servers: [10.0.0.1:11811]
 # Exclusive ownership of the bias topics: subscribers that ask for it take the
-# strongest live instance's corrections (primary: 20).
+# strongest live instance's corrections (primary: 20), at strength 0 until
+# this instance's estimate is VALID (deploy/standby/README.md).
 ownership_strength: 20
 # DDS Security (deploy/security/README.md): the output of make-credentials.sh
 # and the identity of this service in it; every participant of the domain
