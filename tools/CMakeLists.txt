@@ -7,6 +7,7 @@ add_executable(radbias
   radbias/montecarlo_command.cpp
   radbias/trace_command.cpp
   radbias/decode_command.cpp
+  radbias/coldstart_command.cpp
 )
 target_include_directories(radbias PRIVATE radbias)
 target_link_libraries(radbias PRIVATE radbias_io radbias_asterix CLI11::CLI11)

@@ -14,5 +14,6 @@ Command add_estimate_command(CLI::App& app);
 Command add_montecarlo_command(CLI::App& app);
 Command add_trace_command(CLI::App& app);
 Command add_decode_command(CLI::App& app);
+Command add_coldstart_command(CLI::App& app);
 
 }  // namespace radbias::tools

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   commands["montecarlo"] = radbias::tools::add_montecarlo_command(app);
   commands["trace"] = radbias::tools::add_trace_command(app);
   commands["decode"] = radbias::tools::add_decode_command(app);
+  commands["coldstart"] = radbias::tools::add_coldstart_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
