@@ -12,6 +12,7 @@
 
 #include "radbias/ml_estimator.h"
 #include "radbias/normal_equations.h"
+#include "radbias/plausibility.h"
 #include "radbias/pruning.h"
 
 namespace radbias {
@@ -431,8 +432,6 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
   s.covariance_kind = CovarianceKind::kInverseFisher;
   s.chi_square = result->chi_square;
   s.chi_square_normalised = result->chi_square_normalised;
-  s.chi_square = result->chi_square;
-  s.chi_square_normalised = result->chi_square_normalised;
   return estimate;
 }
 
@@ -557,6 +556,7 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
       estimate.observations_used = step->observations;
       estimate.deg = deg_of(*relinearised, used_now, layout, options.deg_kind);
     }
+    put_angles_in_range(layout, &x);
     estimate.solution.x = x;
   }
   finish(radars, layout, options, &estimate);

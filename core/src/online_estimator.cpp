@@ -55,6 +55,27 @@ bool same_radar_model(const Radar& a, const Radar& b) {
          close(a.scan_period_s, b.scan_period_s);
 }
 
+OnlineEstimatorOptions deployed_service_options() {
+  OnlineEstimatorOptions o;
+  o.estimator.method = EstimationMethod::kMl;
+  o.estimator.deg_kind = DegKind::kScaled;
+  o.estimator.wls.cluster_bucket_s = 120.0;
+  o.ml_segment_s = 300.0;
+  o.min_deg = 1e-3;
+  o.min_observations = 300;
+  o.require_cluster_covariance = true;
+  o.solve_period_s = 10.0;
+  o.solve_every_observations = 2000;
+  o.stale_after_s = 30.0;
+  o.reorder_window_s = 2.0;
+  o.window_s = 3600.0;
+  o.time_backwards_tolerance_s = 2.0;
+  o.duplicate_memory = 4096;
+  o.hold_plots_for_sites = true;  // sites.learn_from_dds: true
+  o.pending_site_plots = 20000;
+  return o;
+}
+
 Result<bool> check_options(const OnlineEstimatorOptions& options) {
   auto fail = [](const std::string& why) { return Result<bool>::failure(why); };
   if (options.estimator.method == EstimationMethod::kIterated) {

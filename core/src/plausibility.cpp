@@ -28,7 +28,8 @@ Result<bool> check_limits(const PlausibilityLimits& limits) {
                                    " must be finite and > 0");
     }
   }
-  if (limits.azimuth_offset_rad > std::numbers::pi || limits.elevation_offset_rad > std::numbers::pi) {
+  if (limits.azimuth_offset_rad > std::numbers::pi ||
+      limits.elevation_offset_rad > std::numbers::pi) {
     return Result<bool>::failure("plausibility: an angle limit must be at most pi");
   }
   return true;

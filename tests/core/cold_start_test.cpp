@@ -18,20 +18,9 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// deploy/radbias-service.yaml's estimator.
+// deploy/radbias-service.yaml's estimator, on one thread.
 OnlineEstimatorOptions shipped_options() {
-  OnlineEstimatorOptions o;
-  o.estimator.method = EstimationMethod::kMl;
-  o.estimator.deg_kind = DegKind::kScaled;
-  o.ml_segment_s = 300;
-  o.min_deg = 1e-3;
-  o.min_observations = 300;
-  o.solve_period_s = 10;
-  o.solve_every_observations = 2000;
-  o.stale_after_s = 30;
-  o.reorder_window_s = 2;
-  o.window_s = 3600;
-  o.time_backwards_tolerance_s = 2;
+  OnlineEstimatorOptions o = deployed_service_options();
   o.threads = 1;
   return o;
 }
@@ -53,8 +42,8 @@ bool within(const RadarBias& b, const PlausibilityLimits& limits) {
 }
 
 struct ColdStartRun {
-  int published = 0;   // radar estimates with a solution, over every update
-  int outside = 0;     // of those, outside the limits or with an angle out of range
+  int published = 0;  // radar estimates with a solution, over every update
+  int outside = 0;    // of those, outside the limits or with an angle out of range
   OnlineEstimate final_estimate;
   OnlineCounters counters;
 };
@@ -86,7 +75,9 @@ TEST(ColdStart, EveryEstimateOnTheWayIsWithinThePlausibilityLimits) {
   ASSERT_FALSE(scenario.radars.empty());
   for (int seed = 1; seed <= 6; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const ColdStartRun run = cold_start(scenario, seed, shipped_options());
+    OnlineEstimatorOptions options = shipped_options();
+    options.hold_plots_for_sites = false;  // every site is known from the start
+    const ColdStartRun run = cold_start(scenario, seed, options);
     EXPECT_GT(run.published, 300);
     EXPECT_EQ(run.outside, 0);
     // The first solves had too little to go on, and waited.
@@ -154,7 +145,6 @@ TEST(ColdStart, PlotsBeforeTheirSiteAreHeldAndAdmittedWhenItComes) {
   const std::vector<Radar> radars = scenario_radars(scenario);
   const std::vector<SimulatedPlot> plots = simulate(scenario, 1);
   OnlineEstimatorOptions options = shipped_options();
-  options.hold_plots_for_sites = true;
   // give_up_s: the caller's patience (its wall clock is measurement time here).
   auto run = [&](double late_s, double radar_3_late_s, double give_up_s = 60.0) {
     OnlineEstimator estimator(options);
@@ -196,8 +186,8 @@ TEST(ColdStart, PlotsBeforeTheirSiteAreHeldAndAdmittedWhenItComes) {
   const std::int64_t unknown =
       too_late_counters.rejected[static_cast<int>(PlotRejection::kUnknownRadar)];
   EXPECT_GT(unknown, 0);
-  EXPECT_EQ(unknown, too_late_counters.rejected_by_radar.at(3)[static_cast<int>(
-                         PlotRejection::kUnknownRadar)]);
+  EXPECT_EQ(unknown, too_late_counters.rejected_by_radar.at(
+                         3)[static_cast<int>(PlotRejection::kUnknownRadar)]);
   EXPECT_LT(unknown, 30);  // radar 3 plots about one aircraft every 5 s then
   EXPECT_EQ(too_late_counters.plots_accepted + unknown, on_time_counters.plots_accepted);
 }

@@ -50,6 +50,78 @@ TEST_F(ServiceConfigTest, TheShippedExampleReads) {
   EXPECT_EQ(config->estimator.max_observations, 0);
 }
 
+TEST_F(ServiceConfigTest, TheShippedExampleIsTheDeployedEstimator) {
+  // What the in-process campaigns run (deployed_service_options) is what
+  // the shipped file configures.
+  const auto config = read_service_config("deploy/radbias-service.yaml");
+  ASSERT_TRUE(config.ok()) << config.error();
+  const OnlineEstimatorOptions& file = config->estimator;
+  const OnlineEstimatorOptions code = deployed_service_options();
+  EXPECT_EQ(file.estimator.method, code.estimator.method);
+  EXPECT_EQ(file.estimator.deg_kind, code.estimator.deg_kind);
+  EXPECT_EQ(file.estimator.wls.cluster_bucket_s, code.estimator.wls.cluster_bucket_s);
+  EXPECT_EQ(file.estimator.estimate_elevation, code.estimator.estimate_elevation);
+  EXPECT_EQ(file.estimator.prune, code.estimator.prune);
+  EXPECT_EQ(file.ml_segment_s, code.ml_segment_s);
+  EXPECT_EQ(file.min_deg, code.min_deg);
+  EXPECT_EQ(file.min_observations, code.min_observations);
+  EXPECT_EQ(file.require_cluster_covariance, code.require_cluster_covariance);
+  EXPECT_EQ(file.solve_period_s, code.solve_period_s);
+  EXPECT_EQ(file.solve_every_observations, code.solve_every_observations);
+  EXPECT_EQ(file.stale_after_s, code.stale_after_s);
+  EXPECT_EQ(file.reorder_window_s, code.reorder_window_s);
+  EXPECT_EQ(file.window_s, code.window_s);
+  EXPECT_EQ(file.max_observations, code.max_observations);
+  EXPECT_EQ(file.time_backwards_tolerance_s, code.time_backwards_tolerance_s);
+  EXPECT_EQ(file.duplicate_memory, code.duplicate_memory);
+  EXPECT_EQ(file.pending_site_plots, code.pending_site_plots);
+  EXPECT_EQ(config->learn_sites, code.hold_plots_for_sites);
+  EXPECT_EQ(config->pending_site_s, 60.0);
+  EXPECT_EQ(file.limits.range_offset_m, code.limits.range_offset_m);
+  EXPECT_EQ(file.limits.range_gain, code.limits.range_gain);
+  EXPECT_EQ(file.limits.azimuth_offset_rad, code.limits.azimuth_offset_rad);
+  EXPECT_EQ(file.limits.elevation_offset_rad, code.limits.elevation_offset_rad);
+  EXPECT_EQ(file.limits.time_offset_s, code.limits.time_offset_s);
+}
+
+TEST_F(ServiceConfigTest, PlausibilityAndPendingSitesAreReadAndCheckedByName) {
+  fs::create_directories(dir_ / "qos");
+  write("qos/profiles.xml",
+        "<profiles><participant profile_name=\"radbias_participant\"/></profiles>\n");
+  const std::string good = write("good.yaml", R"(qos_file: qos/profiles.xml
+estimator:
+  pending_site_s: 5
+  pending_site_plots: 100
+  plausibility: {range_offset_m: 2000, range_gain: 0.01, azimuth_offset_rad: 0.05,
+                 elevation_offset_rad: 0.02, time_offset_s: 3}
+)");
+  const auto config = read_service_config(good);
+  ASSERT_TRUE(config.ok()) << config.error();
+  EXPECT_EQ(config->pending_site_s, 5.0);
+  EXPECT_EQ(config->estimator.pending_site_plots, 100);
+  EXPECT_EQ(config->estimator.limits.range_offset_m, 2000.0);
+  EXPECT_EQ(config->estimator.limits.range_gain, 0.01);
+  EXPECT_EQ(config->estimator.limits.azimuth_offset_rad, 0.05);
+  EXPECT_EQ(config->estimator.limits.elevation_offset_rad, 0.02);
+  EXPECT_EQ(config->estimator.limits.time_offset_s, 3.0);
+  const std::string bad = write("bad.yaml", R"(qos_file: qos/profiles.xml
+estimator:
+  plausibility: {range_gain: -0.01}
+)");
+  const auto refused = read_service_config(bad);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().find("bad.yaml:3"), std::string::npos) << refused.error();
+  EXPECT_NE(refused.error().find("estimator.plausibility.range_gain"), std::string::npos)
+      << refused.error();
+  const std::string unknown = write("unknown.yaml", R"(qos_file: qos/profiles.xml
+estimator:
+  plausibility: {range_offset: 100}
+)");
+  const auto refused_key = read_service_config(unknown);
+  ASSERT_FALSE(refused_key.ok());
+  EXPECT_NE(refused_key.error().find("range_offset"), std::string::npos) << refused_key.error();
+}
+
 TEST_F(ServiceConfigTest, EveryKeyIsRead) {
   const std::string sites = write("sites.yaml", R"(radars:
   - {id: 1, lat_deg: 45.0, lon_deg: 16.0, height_m: 100.0, sigma_range_m: 100.0,

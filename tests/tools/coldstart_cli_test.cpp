@@ -18,8 +18,8 @@ namespace fs = std::filesystem;
 using radbias::testing::run_radbias;
 
 TEST(ColdStartCli, FortyColdStartsPublishNothingOutsideTheLimitsAndEndAtTheTruth) {
-  const fs::path json = fs::temp_directory_path() /
-                        ("radbias_coldstart_" + std::to_string(::getpid()) + ".json");
+  const fs::path json =
+      fs::temp_directory_path() / ("radbias_coldstart_" + std::to_string(::getpid()) + ".json");
   const auto r = run_radbias("coldstart --runs 40 --json " + json.string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("cold-start-north"), std::string::npos) << r.out;

@@ -23,6 +23,7 @@
 
 #include "../common/bus_options.h"
 #include "radbias/idl/bus.h"
+#include "radbias/plausibility.h"
 #include "radbias/idl/wire.h"
 
 namespace {
@@ -235,23 +236,31 @@ void print_status(const radbias::EstimatorStatus& s, std::int64_t received_ns, b
                            {"received_ns", received_ns}};
     std::printf("%s\n", line.dump().c_str());
   } else {
+    // Plots rejected by reason; rejected solves apart (they are no plots).
     std::string rejected;
+    std::string solves;
     for (const radbias::RejectionCount& r : s.rejections()) {
       if (r.count() == 0) continue;
-      rejected += (rejected.empty() ? " (" : ", ") + r.reason().to_string() + " " +
+      const std::string reason = r.reason().to_string();
+      if (radbias::is_solve_rejection(reason)) {
+        solves += (solves.empty() ? "; solves rejected: " : ", ") +
+                  reason.substr(radbias::kSolveRejectionPrefix.size()) + " " +
                   std::to_string(r.count());
+        continue;
+      }
+      rejected += (rejected.empty() ? " (" : ", ") + reason + " " + std::to_string(r.count());
     }
     if (!rejected.empty()) rejected += ")";
     std::uint64_t missing = 0;
     for (const radbias::RadarFeed& f : s.radars()) missing += f.plots_missing();
     std::printf(
         "status %s: plots %llu, rejected %llu%s, missing %llu; observations %llu (held %u); "
-        "estimates %u; Deg(%s) %.2e%s%s%s\n",
+        "estimates %u%s; Deg(%s) %.2e%s%s%s\n",
         s.estimator_id().c_str(), static_cast<unsigned long long>(s.plots_received()),
         static_cast<unsigned long long>(s.plots_rejected()), rejected.c_str(),
         static_cast<unsigned long long>(missing),
         static_cast<unsigned long long>(s.observations_formed()), s.observations_held(),
-        s.estimates_computed(), s.deg_kind().c_str(), s.observability(),
+        s.estimates_computed(), solves.c_str(), s.deg_kind().c_str(), s.observability(),
         s.feed_silent() ? "; feed silent" : "", s.message().size() > 0 ? "; " : "",
         s.message().c_str());
   }

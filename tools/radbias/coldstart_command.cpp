@@ -32,22 +32,11 @@
 namespace radbias::tools {
 namespace {
 
-// The estimator of deploy/radbias-service.yaml.
+// The estimator of deploy/radbias-service.yaml, on one thread: the runs are
+// spread over the threads.
 OnlineEstimatorOptions shipped_options() {
-  OnlineEstimatorOptions o;
-  o.estimator.method = EstimationMethod::kMl;
-  o.estimator.deg_kind = DegKind::kScaled;
-  o.ml_segment_s = 300;
-  o.min_deg = 1e-3;
-  o.min_observations = 300;
-  o.solve_period_s = 10;
-  o.solve_every_observations = 2000;
-  o.stale_after_s = 30;
-  o.reorder_window_s = 2;
-  o.window_s = 3600;
-  o.time_backwards_tolerance_s = 2;
-  o.hold_plots_for_sites = true;  // sites.learn_from_dds: true
-  o.threads = 1;                  // the runs are spread over the threads
+  OnlineEstimatorOptions o = deployed_service_options();
+  o.threads = 1;
   return o;
 }
 
@@ -176,10 +165,10 @@ RunResult run_one(const Scenario& scenario, const std::string& name, std::uint64
     const RadarBias truth = bias_at(scenario.radars[i], last_valid[i].newest_observation_time_s);
     const RadarBias& b = last_valid[i].bias;
     const RadarBias& sd = last_valid[i].std;
-    const double errors[] = {(b.range_offset_m - truth.range_offset_m) / sd.range_offset_m,
-                             (b.range_gain - truth.range_gain) / sd.range_gain,
-                             (b.azimuth_offset_rad - truth.azimuth_offset_rad) /
-                                 sd.azimuth_offset_rad};
+    const double errors[] = {
+        (b.range_offset_m - truth.range_offset_m) / sd.range_offset_m,
+        (b.range_gain - truth.range_gain) / sd.range_gain,
+        (b.azimuth_offset_rad - truth.azimuth_offset_rad) / sd.azimuth_offset_rad};
     double worst = 0.0;
     for (const double e : errors) worst = std::max(worst, std::isfinite(e) ? std::abs(e) : 1e300);
     result.worst_sigma = std::max(result.worst_sigma, worst);
@@ -205,9 +194,9 @@ int run_campaign(const ColdStartArgs& args) {
   std::atomic<int> next{0};
   std::atomic<int> done{0};
   std::mutex progress;
-  const int threads =
-      args.threads > 0 ? args.threads
-                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = args.threads > 0
+                          ? args.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   auto work = [&] {
     for (int r = next++; r < args.runs; r = next++) {
       const std::size_t s = static_cast<std::size_t>(r) % scenarios.size();
@@ -228,7 +217,8 @@ int run_campaign(const ColdStartArgs& args) {
   nlohmann::json runs = nlohmann::json::array();
   bool failed = false;
   std::printf("%-18s %6s %10s %8s %12s %14s %14s %10s %12s\n", "scenario", "runs", "published",
-              "outside", "final VALID", "within 3 sigma", "runs all in 3", "unknown", "first est s");
+              "outside", "final VALID", "within 3 sigma", "runs all in 3", "unknown",
+              "first est s");
   for (const Scenario& scenario : scenarios) {
     int count = 0, published = 0, outside = 0, valid = 0, within = 0, runs_all = 0;
     std::int64_t unknown = 0;
@@ -263,9 +253,8 @@ int run_campaign(const ColdStartArgs& args) {
     }
     std::sort(first.begin(), first.end());
     const double median_first = first.empty() ? std::nan("") : first[first.size() / 2];
-    std::printf("%-18s %6d %10d %8d %12d %13.2f%% %13.2f%% %10lld %12.0f\n",
-                scenario.name.c_str(), count, published, outside, valid,
-                valid > 0 ? 100.0 * within / valid : 0.0,
+    std::printf("%-18s %6d %10d %8d %12d %13.2f%% %13.2f%% %10lld %12.0f\n", scenario.name.c_str(),
+                count, published, outside, valid, valid > 0 ? 100.0 * within / valid : 0.0,
                 count > 0 ? 100.0 * runs_all / count : 0.0, static_cast<long long>(unknown),
                 median_first);
     per_scenario[scenario.name] = {{"runs", count},

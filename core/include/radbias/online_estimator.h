@@ -111,6 +111,13 @@ struct OnlineEstimatorOptions {
   int pending_site_plots = 20000;
 };
 
+// The estimator of the shipped deployment, deploy/radbias-service.yaml (ml
+// on an hour, solved every 10 s and 2000 plots, Deg scaled at 1e-3, plots
+// held for their sites): what the in-process campaigns run
+// (`radbias coldstart`). ServiceConfig.TheShippedExampleIsTheDeployedEstimator
+// holds the file to it.
+OnlineEstimatorOptions deployed_service_options();
+
 // Whether two descriptions of a radar are the same measurement model (site,
 // noise, scan period; the name is a label). Sites travel in degrees on the
 // wire and in radians here, so a republished site can differ from the

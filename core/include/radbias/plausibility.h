@@ -8,11 +8,10 @@
 // azimuth offset, so an offset is reported in [-pi, pi).
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <string>
 #include <string_view>
-
-#include <Eigen/Core>
 
 #include "radbias/measurement.h"
 #include "radbias/observation.h"
