@@ -498,7 +498,7 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
   }
 
   auto observations = form_observations(radars, plots, layout, options.sync, &estimate.sync, {},
-                                          options.advise_buffer);
+                                        options.advise_buffer);
   if (!observations) return Result<Estimate>::failure(observations.error());
   estimate.observations_total = static_cast<int>(observations->size());
   if (observations->empty()) {

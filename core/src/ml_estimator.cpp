@@ -484,8 +484,8 @@ Result<MlSolution> solve_ml(const std::vector<RadarModel>& radars,
   int iteration = 0;
   while (iteration < options.max_iterations && !converged) {
     ++iteration;
-    const auto step = ml::damped_step(system->information, system->score, damping.lambda,
-                                      layout, options.max_step);
+    const auto step = ml::damped_step(system->information, system->score, damping.lambda, layout,
+                                      options.max_step);
     if (!step) return Result<MlSolution>::failure(step.error());
     std::vector<Eigen::VectorXd> kept(segments->size());
     for (std::size_t k = 0; k < segments->size(); ++k) {
@@ -499,9 +499,9 @@ Result<MlSolution> solve_ml(const std::vector<RadarModel>& radars,
     if (trial && ml::lowers_cost(trial->chi_square, system->chi_square)) {
       x = trial_x;
       system = std::move(trial);
-      converged = step->full_gauss_newton &&
-                  (step->x.cwiseAbs().array() <= options.step_tolerance_sigma * step->sd.array())
-                      .all();
+      converged =
+          step->full_gauss_newton &&
+          (step->x.cwiseAbs().array() <= options.step_tolerance_sigma * step->sd.array()).all();
       damping.accepted();
       continue;
     }

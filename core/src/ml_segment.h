@@ -128,8 +128,8 @@ inline constexpr double kMinLambda = 1e-4;
 inline constexpr double kMaxLambda = 1e8;
 struct DampedStep {
   Eigen::VectorXd x;
-  Eigen::VectorXd sd;       // of the undamped information at the point
-  Eigen::MatrixXd inverse;  // S^-1 at the point
+  Eigen::VectorXd sd;              // of the undamped information at the point
+  Eigen::MatrixXd inverse;         // S^-1 at the point
   bool full_gauss_newton = false;  // lambda 0 and within max_step
 };
 Result<DampedStep> damped_step(const Eigen::MatrixXd& information, const Eigen::VectorXd& score,

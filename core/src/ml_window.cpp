@@ -262,12 +262,12 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
       // step from here could go anywhere; the caller waits for more plots.
       for (int a = 0; a < m && solution.well_conditioned; ++a) {
         const int column = a % q;
-        const double limits[5] = {
-            options_.ml.max_step.range_offset_m, options_.ml.max_step.range_gain,
-            options_.ml.max_step.azimuth_offset_rad,
-            estimate_elevation ? options_.ml.max_step.elevation_offset_rad
-                               : options_.ml.max_step.time_offset_s,
-            options_.ml.max_step.time_offset_s};
+        const double limits[5] = {options_.ml.max_step.range_offset_m,
+                                  options_.ml.max_step.range_gain,
+                                  options_.ml.max_step.azimuth_offset_rad,
+                                  estimate_elevation ? options_.ml.max_step.elevation_offset_rad
+                                                     : options_.ml.max_step.time_offset_s,
+                                  options_.ml.max_step.time_offset_s};
         if (!(sd(rows[a]) <= kWellConditionedFraction * limits[column])) {
           solution.well_conditioned = false;
         }

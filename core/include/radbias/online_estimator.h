@@ -4,9 +4,9 @@
 // (ml_window.h) and re-solves the likelihood of the raw plots; with wls it
 // holds the synchroniser and the observations of the window and re-solves them
 // by WLS (and the pruning pass, if configured). Solves run on a period of
-// measurement time and every N new observations (plots held, with ml). It is pure: no DDS, no logging, no clock of its own —
-// time is the plots' measurement time, so the same plots give the same
-// estimates however fast they arrive.
+// measurement time and every N new observations (plots held, with ml). It is pure: no DDS, no
+// logging, no clock of its own — time is the plots' measurement time, so the same plots give the
+// same estimates however fast they arrive.
 #pragma once
 
 #include <array>
@@ -158,8 +158,8 @@ struct OnlineEstimate {
   int clusters = 0;
   int observations_used = 0;
   int observations_pruned = 0;
-  bool feed_silent = false;                // flush_silent() marked every radar STALE
-  std::string message;                     // why there is no solution (empty when there is one)
+  bool feed_silent = false;  // flush_silent() marked every radar STALE
+  std::string message;       // why there is no solution (empty when there is one)
   // What the radars' time offsets are against, with estimator.estimate_time:
   // "mean" (of the solved radars); empty when time offsets are not estimated.
   std::string time_reference;
