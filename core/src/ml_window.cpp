@@ -260,17 +260,12 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
     if (solution.iterations == 0 && options_.require_well_conditioned_start) {
       // Information too weak to place some radar well inside the box: a
       // step from here could go anywhere; the caller waits for more plots.
-      for (int a = 0; a < m && solution.well_conditioned; ++a) {
-        const int column = a % q;
-        const double limits[5] = {options_.ml.max_step.range_offset_m,
-                                  options_.ml.max_step.range_gain,
-                                  options_.ml.max_step.azimuth_offset_rad,
-                                  estimate_elevation ? options_.ml.max_step.elevation_offset_rad
-                                                     : options_.ml.max_step.time_offset_s,
-                                  options_.ml.max_step.time_offset_s};
-        if (!(sd(rows[a]) <= kWellConditionedFraction * limits[column])) {
-          solution.well_conditioned = false;
-        }
+      const EstimatedComponents estimated{estimate_elevation, estimate_time};
+      for (int i = 0; i < n && solution.well_conditioned; ++i) {
+        solution.well_conditioned =
+            !in[i] || implausible_component(layout.bias(sd, i), options_.ml.max_step, estimated,
+                                            kWellConditionedFraction)
+                          .empty();
       }
       if (!solution.well_conditioned) break;
     }

@@ -220,8 +220,6 @@ Result<OnlineEstimator::RadarChange> OnlineEstimator::set_radar(const Radar& rad
     // Its plots that came first, in time order; those not admitted yet
     // still hold the release back (oldest_pending_s), so none is late.
     std::deque<Plot>& held = it->second;
-    std::stable_sort(held.begin(), held.end(),
-                     [](const Plot& a, const Plot& b) { return a.time_s < b.time_s; });
     while (!held.empty()) {
       const Plot plot = held.front();
       held.pop_front();
@@ -275,7 +273,12 @@ std::optional<PlotRejection> OnlineEstimator::hold_for_site(const Plot& plot,
     return reject(plot, PlotRejection::kUnknownRadar);
   }
   if (plot.time_s > latest_plausible_s) return reject(plot, PlotRejection::kFuture);
-  pending_[plot.radar_id].push_back(plot);
+  // In time order (they come nearly so: the place is found from the back),
+  // so that a radar's oldest held plot is its first.
+  std::deque<Plot>& held = pending_[plot.radar_id];
+  const auto later = std::upper_bound(held.rbegin(), held.rend(), plot.time_s,
+                                      [](double t, const Plot& p) { return t >= p.time_s; });
+  held.insert(later.base(), plot);
   ++pending_count_;
   while (pending_count_ > options_.pending_site_plots) {
     // The radar that has waited longest gives way.
@@ -311,7 +314,7 @@ int OnlineEstimator::give_up_site(std::uint16_t radar_id) {
 double OnlineEstimator::oldest_pending_s() const {
   double oldest_s = kInfinity;
   for (const auto& [id, held] : pending_) {
-    for (const Plot& p : held) oldest_s = std::min(oldest_s, p.time_s);
+    if (!held.empty()) oldest_s = std::min(oldest_s, held.front().time_s);
   }
   return oldest_s;
 }
@@ -569,8 +572,8 @@ std::optional<OnlineEstimator::Rejected> OnlineEstimator::implausible(
         !bad.empty()) {
       return Rejected{SolveRejection::kImplausible, id + bad};
     }
-    if (const std::string weak = implausible_component(state.std, options_.limits, estimated,
-                                                       kWellConditionedFraction);
+    if (const std::string weak =
+            implausible_component(state.std, options_.limits, estimated, kWellConditionedFraction);
         !weak.empty()) {
       return Rejected{SolveRejection::kIllConditioned, id + "standard deviation of " + weak};
     }
@@ -602,8 +605,9 @@ std::optional<OnlineEstimator::Rejected> OnlineEstimator::solve_wls(
   return std::nullopt;
 }
 
-std::optional<OnlineEstimator::Rejected> OnlineEstimator::solve_ml(
-    const std::vector<bool>& in, const Eigen::VectorXd& x_start, OnlineEstimate* candidate) {
+std::optional<OnlineEstimator::Rejected> OnlineEstimator::solve_ml(const std::vector<bool>& in,
+                                                                   const Eigen::VectorXd& x_start,
+                                                                   OnlineEstimate* candidate) {
   const int n = static_cast<int>(radars_.size());
   if (std::count(in.begin(), in.end(), true) < 2) {
     candidate->message = "no two radars have common plots yet";

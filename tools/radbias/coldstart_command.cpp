@@ -134,7 +134,9 @@ RunResult run_one(const Scenario& scenario, const std::string& name, std::uint64
     estimator.add_plot(a.plot);
     // The service's wall-clock patience: pending_site_s of wall clock is
     // rate times as much measurement time.
-    for (const std::uint16_t id : estimator.radars_waiting_for_site()) {
+    for (const std::uint16_t id : estimator.plots_pending_site() > 0
+                                      ? estimator.radars_waiting_for_site()
+                                      : std::vector<std::uint16_t>{}) {
       int i = 0;
       while (i < n && radars[i].id != id) ++i;
       if (i == n) continue;

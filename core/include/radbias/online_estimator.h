@@ -361,7 +361,7 @@ class OnlineEstimator {
 
  private:
   std::vector<bool> radar_silent_;  // per radar index, set by mark_radar_silent
-  // Plots waiting for their radar's site, per radar id, in arrival order.
+  // Plots waiting for their radar's site, per radar id, in time order.
   std::map<std::uint16_t, std::deque<Plot>> pending_;
   int pending_count_ = 0;
   // Radars that reached a bound without their site: rejected at once.
