@@ -11,6 +11,9 @@ packages=(
   libtinyxml2-dev
   # clang with its sanitizer and libFuzzer runtimes builds tests/fuzz.
   clang libclang-rt-14-dev
+  # clang-format and clang-tidy keep every C/C++ file as .clang-format and
+  # .clang-tidy say (ctest Format.*, Lint.*).
+  clang-format clang-tidy
   # openssl makes the DDS Security material (deploy/security/).
   openssl
   # libpcap reads ASTERIX recordings (pcap, pcapng); tshark's ASTERIX dissector

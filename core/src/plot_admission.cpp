@@ -93,9 +93,8 @@ void FeedAdmission::accept(int radar_index, const Plot& plot, bool radar_is_2d) 
   // A plot older than newest - tolerance is refused as time backwards before
   // the duplicate check, so only the last tolerance needs remembering.
   const double forget_before_s = feed.newest_s - tolerance_s_;
-  while (!feed.accepted.empty() &&
-         (feed.accepted.begin()->time_s < forget_before_s ||
-          feed.accepted.size() > static_cast<std::size_t>(memory_))) {
+  while (!feed.accepted.empty() && (feed.accepted.begin()->time_s < forget_before_s ||
+                                    feed.accepted.size() > static_cast<std::size_t>(memory_))) {
     feed.accepted.erase(feed.accepted.begin());
   }
 }

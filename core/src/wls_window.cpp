@@ -12,8 +12,7 @@
 namespace radbias {
 
 WlsWindowSolve solve_wls_window(std::span<const Observation> window,
-                                const std::vector<bool>& solved,
-                                const EstimatorOptions& options) {
+                                const std::vector<bool>& solved, const EstimatorOptions& options) {
   const int n = static_cast<int>(solved.size());
   WlsWindowSolve out;
   out.radars.resize(n);

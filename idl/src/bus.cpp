@@ -1,11 +1,12 @@
 #include "radbias/idl/bus.h"
 
+#include <fastdds/rtps/attributes/ServerAttributes.h>
+
 #include <cstdlib>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -225,8 +226,7 @@ Result<std::unique_ptr<Bus>> Bus::join(const BusOptions& options) {
     eprosima::fastdds::rtps::RemoteServerList_t servers;
     // Fast DDS's own reading: the Nth entry gets the GUID prefix of
     // `fastdds discovery -i N`, and a name is resolved here.
-    if (!eprosima::fastdds::rtps::load_environment_server_info(*list, servers) ||
-        servers.empty()) {
+    if (!eprosima::fastdds::rtps::load_environment_server_info(*list, servers) || servers.empty()) {
       return Failure::failure("discovery servers '" + *list +
                               "': Fast DDS cannot read them (does every name resolve?)");
     }

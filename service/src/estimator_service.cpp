@@ -639,8 +639,8 @@ void EstimatorService::restore_snapshot() {
   auto snapshot = io::read_snapshot_file(path);
   auto feeds = snapshot ? decode_feeds(snapshot->service_state)
                         : Result<std::vector<FeedSnapshot>>::failure(snapshot.error());
-  Result<bool> restored = !feeds ? Result<bool>::failure(feeds.error())
-                                 : estimator_.restore(snapshot->estimator);
+  Result<bool> restored =
+      !feeds ? Result<bool>::failure(feeds.error()) : estimator_.restore(snapshot->estimator);
   if (!restored) {
     const std::string aside = path + ".corrupt";
     std::filesystem::rename(path, aside, error);
@@ -771,8 +771,9 @@ void EstimatorService::check_pending_sites(Clock::time_point now) {
   for (const std::uint16_t radar_id : waiting) {
     const auto [it, first] = waiting_since_.try_emplace(radar_id, now);
     if (first) {
-      log_->info("radar {}: plots before its site; they wait up to {:.0f} s for it on radbias/sites",
-                 radar_id, config_.pending_site_s);
+      log_->info(
+          "radar {}: plots before its site; they wait up to {:.0f} s for it on radbias/sites",
+          radar_id, config_.pending_site_s);
       continue;
     }
     if (seconds_between(it->second, now) < config_.pending_site_s) continue;

@@ -27,7 +27,8 @@ namespace radbias::service {
 
 // What the metrics say beyond the status the service publishes.
 struct MetricsExtras {
-  std::uint64_t queue_depth = 0;  // plots handed over by DDS, not yet processed (a batch: its plots)
+  std::uint64_t queue_depth =
+      0;  // plots handed over by DDS, not yet processed (a batch: its plots)
   // Wall-clock seconds of the service loop's batch in which the last solve
   // ran; absent before the first.
   std::optional<double> last_solve_s;

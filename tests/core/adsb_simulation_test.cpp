@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "../temp_file.h"
 #include "radbias/adsb.h"
 #include "radbias/geodesy.h"
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/simulator.h"
-#include "../temp_file.h"
 
 namespace radbias {
 namespace {

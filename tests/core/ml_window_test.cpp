@@ -1,6 +1,8 @@
 // The service's ml estimator: the window of plots with its stored segment
 // systems (ml_window.h) against the offline ml solve, and the online
 // estimator running it.
+#include "radbias/ml_window.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +12,6 @@
 #include "paper_sample.h"
 #include "radbias/estimator.h"
 #include "radbias/ml_estimator.h"
-#include "radbias/ml_window.h"
 #include "radbias/online_estimator.h"
 
 namespace radbias {
@@ -67,7 +68,8 @@ TEST(MlWindow, OneSegmentPerTrackIsTheOfflineMlSolve) {
   ASSERT_TRUE(online.ok()) << online.error();
   EXPECT_TRUE(online->converged);
   EXPECT_LT(largest_z(online->x, offline->x, offline->covariance), 1e-3);
-  EXPECT_NEAR(online->covariance(0, 0), offline->covariance(0, 0), 1e-3 * offline->covariance(0, 0));
+  EXPECT_NEAR(online->covariance(0, 0), offline->covariance(0, 0),
+              1e-3 * offline->covariance(0, 0));
   EXPECT_EQ(online->plots_used, offline->plots_used);
   EXPECT_NEAR(online->chi_square, offline->chi_square, 1e-3 * offline->chi_square);
 }

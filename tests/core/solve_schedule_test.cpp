@@ -8,7 +8,7 @@ namespace {
 TEST(SolveSchedule, OnAPeriodTheFirstReleaseStartsTheClockAndEachCrossingSolves) {
   SolveSchedule schedule(10.0, 0);
   EXPECT_FALSE(schedule.due(false, 0.0, false, false));  // nothing released yet
-  EXPECT_FALSE(schedule.due(true, 3.0, true, true));      // first release: the period starts
+  EXPECT_FALSE(schedule.due(true, 3.0, true, true));     // first release: the period starts
   EXPECT_EQ(schedule.next_solve_s(), 10.0);
   EXPECT_FALSE(schedule.due(true, 9.9, false, true));
   EXPECT_TRUE(schedule.due(true, 10.0, false, false));  // crossed 10 s

@@ -117,8 +117,8 @@ TEST(WlsWindow, PrunedObservationsAreCountedApartAndDegIsThePrunedSets) {
   options.prune = true;
   const WlsWindowSolve solve = solve_wls_window(w.observations, {true, true, true}, options);
   ASSERT_TRUE(solve.message.empty()) << solve.message;
-  const PruneResult pruned = prune_observations(w.observations, BiasLayout{3, false},
-                                                DegKind::kScaled);
+  const PruneResult pruned =
+      prune_observations(w.observations, BiasLayout{3, false}, DegKind::kScaled);
   ASSERT_GT(pruned.dropped, 0);
   EXPECT_EQ(solve.observations_pruned, pruned.dropped);
   EXPECT_DOUBLE_EQ(solve.deg, pruned.deg_after);

@@ -78,10 +78,14 @@ static void print_number(const char* key, double value) {
 
 static const char* status_name(radbias_EstimateStatus status) {
   switch (status) {
-    case radbias_CONVERGING: return "CONVERGING";
-    case radbias_VALID: return "VALID";
-    case radbias_UNOBSERVABLE: return "UNOBSERVABLE";
-    case radbias_STALE: return "STALE";
+    case radbias_CONVERGING:
+      return "CONVERGING";
+    case radbias_VALID:
+      return "VALID";
+    case radbias_UNOBSERVABLE:
+      return "UNOBSERVABLE";
+    case radbias_STALE:
+      return "STALE";
   }
   return "?";
 }

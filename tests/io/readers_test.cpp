@@ -520,7 +520,8 @@ TEST_F(SitesYamlTest, AnUnknownKeyOfARadarFailsAtItsLine) {
                                  "    sigma_elevaton_rad: 0.0087\n"
                                  "    sigma_azimuth_rad: 0.0087\n"
                                  "    scan_period_s: 2.0\n");
-  EXPECT_TRUE(fails_at(read_sites_yaml(typo), typo, 7, "radar 3: unknown key 'sigma_elevaton_rad'"));
+  EXPECT_TRUE(
+      fails_at(read_sites_yaml(typo), typo, 7, "radar 3: unknown key 'sigma_elevaton_rad'"));
 }
 
 TEST_F(SitesYamlTest, MissingFileIsNamed) {

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "../temp_file.h"
 #include "radbias/geodesy.h"
 #include "radbias/simulator.h"
-#include "../temp_file.h"
 
 namespace radbias {
 namespace {

@@ -168,8 +168,8 @@ TEST(Snapshot, TheFieldListsGiveTheSizes) {
                             small.estimator.buffered_plots.size() +
                             small.estimator.window_plots.size();
   EXPECT_GT(encode_snapshot(small).size(),
-            kSnapshotHeaderBytes + small.estimator.observations.size() *
-                                       smallest_bytes<Observation>() +
+            kSnapshotHeaderBytes +
+                small.estimator.observations.size() * smallest_bytes<Observation>() +
                 plots * smallest_bytes<Plot>());
 }
 

@@ -208,8 +208,11 @@ TEST(DdsEndToEnd, TimeOffsetsReachSubscribersOnV2BesideTheUnchangedBiases) {
                    {"--scenario", kSource + "/scenarios/three-radar-clocks.yaml", "--seed", "6",
                     "--rate", "300", "--wait-readers", "1", "--linger-s", "0.5"});
   ASSERT_EQ(replay->wait_exit(40s), 0) << replay->describe() << service.describe();
-  ASSERT_TRUE(
-      subscriber.wait_until([](const Subscriber& s) { return all_final(s, {1, 2, 3}); }, 30s))
+  ASSERT_TRUE(subscriber.wait_until(
+      [](const Subscriber& s) {
+        return all_final(s, {1, 2, 3});
+      },
+      30s))
       << subscriber.summary() << service.describe();
   // The echo has had the last estimates when the subscriber has: give the
   // samples a moment in flight, then end it.

@@ -36,10 +36,10 @@ constexpr std::uint16_t kRadars[] = {1, 2, 3};
 // Simulates the 2D network into dir/sim (plots.csv, sites.yaml, truth.json)
 // and dir/sim/plots.pcap, times starting at time_origin_s; the number of plots.
 std::size_t simulate_capture(const ScratchDir& dir, std::int64_t time_origin_s) {
-  const CommandResult r = run_command(std::string(RADBIAS_CLI) + " simulate --scenario " +
-                                      kScenario + " --out " + dir.file("sim") + " --asterix " +
-                                      dir.file("sim/plots.pcap") + " --time-origin " +
-                                      std::to_string(time_origin_s));
+  const CommandResult r =
+      run_command(std::string(RADBIAS_CLI) + " simulate --scenario " + kScenario + " --out " +
+                  dir.file("sim") + " --asterix " + dir.file("sim/plots.pcap") + " --time-origin " +
+                  std::to_string(time_origin_s));
   EXPECT_EQ(r.status, 0) << r.out;
   std::ifstream csv(dir.file("sim/plots.csv"));
   std::size_t rows = 0;
@@ -55,10 +55,9 @@ std::unique_ptr<Process> start_service(const ScratchDir& dir, int domain_id) {
 
 std::unique_ptr<Process> start_gateway(const ScratchDir& dir, int domain_id,
                                        std::vector<std::string> extra) {
-  std::vector<std::string> args = {kGateway,   "--sites", dir.file("sim/sites.yaml"),
-                                   "--domain", std::to_string(domain_id),
-                                   "--qos",    kQos,      "--participant-profile",
-                                   kLoopback};
+  std::vector<std::string> args = {
+      kGateway, "--sites", dir.file("sim/sites.yaml"), "--domain", std::to_string(domain_id),
+      "--qos",  kQos,      "--participant-profile",    kLoopback};
   args.insert(args.end(), extra.begin(), extra.end());
   return std::make_unique<Process>("radbias-gateway", args, dir.file("gateway.log"));
 }
@@ -88,12 +87,13 @@ void expect_within_three_sigma_of_truth(const History& seen) {
     const auto e = latest_of(seen, radar.radar.id);
     ASSERT_TRUE(e.has_value()) << "radar " << radar.radar.id;
     const RadarBias& t = radar.bias;
-    std::printf("service wls radar %u: drb %.1f +- %.1f m (truth %.1f), drg %.5f +- %.5f (%.5f), "
-                "da %.5f +- %.5f rad (%.5f), obs %u\n",
-                e->radar_id(), e->range_offset_m(), e->std_range_offset_m(), t.range_offset_m,
-                e->range_gain(), e->std_range_gain(), t.range_gain, e->azimuth_offset_rad(),
-                e->std_azimuth_offset_rad(), t.azimuth_offset_rad,
-                static_cast<unsigned>(e->observations_used()));
+    std::printf(
+        "service wls radar %u: drb %.1f +- %.1f m (truth %.1f), drg %.5f +- %.5f (%.5f), "
+        "da %.5f +- %.5f rad (%.5f), obs %u\n",
+        e->radar_id(), e->range_offset_m(), e->std_range_offset_m(), t.range_offset_m,
+        e->range_gain(), e->std_range_gain(), t.range_gain, e->azimuth_offset_rad(),
+        e->std_azimuth_offset_rad(), t.azimuth_offset_rad,
+        static_cast<unsigned>(e->observations_used()));
     SCOPED_TRACE("radar " + std::to_string(e->radar_id()));
     EXPECT_GT(e->std_range_offset_m(), 0.0);
     EXPECT_LT(std::abs(e->range_offset_m() - t.range_offset_m), 3.0 * e->std_range_offset_m());
@@ -118,8 +118,7 @@ TEST(GatewayEndToEnd, A2dNetworkCaptureThroughTheGatewayFindsTheTruth) {
       dir, kDomain, {"--pcap", dir.file("sim/plots.pcap"), "--rate", "max", "--linger-s", "0.5"});
   ASSERT_EQ(gateway->wait_exit(60s), 0) << gateway->describe() << service->describe();
   const std::string said = gateway->output();
-  EXPECT_NE(said.find("published " + std::to_string(plots) + " plots"), std::string::npos)
-      << said;
+  EXPECT_NE(said.find("published " + std::to_string(plots) + " plots"), std::string::npos) << said;
   EXPECT_NE(said.find("skipped plots: none"), std::string::npos) << said;
   std::smatch throughput;
   if (std::regex_search(said, throughput, std::regex(R"(\(([0-9.e+]+) plots/s\))"))) {
@@ -128,8 +127,8 @@ TEST(GatewayEndToEnd, A2dNetworkCaptureThroughTheGatewayFindsTheTruth) {
   }
 
   ASSERT_TRUE(subscriber.wait_until(all_final, 30s)) << subscriber.summary() << service->describe();
-  ASSERT_TRUE(subscriber.wait_until([plots](const Subscriber& s) { return received_all(s, plots); },
-                                    10s))
+  ASSERT_TRUE(
+      subscriber.wait_until([plots](const Subscriber& s) { return received_all(s, plots); }, 10s))
       << subscriber.summary();
   expect_within_three_sigma_of_truth(subscriber.snapshot());
   EXPECT_EQ(service->terminate(10s), 0) << service->describe();
@@ -178,8 +177,8 @@ TEST(GatewayEndToEnd, LiveMulticastOnLoopbackReachesTheService) {
     // Paced well below what a socket buffer holds.
     if (i % 20 == 19) std::this_thread::sleep_for(2ms);
   }
-  ASSERT_TRUE(subscriber.wait_until([plots](const Subscriber& s) { return received_all(s, plots); },
-                                    30s))
+  ASSERT_TRUE(
+      subscriber.wait_until([plots](const Subscriber& s) { return received_all(s, plots); }, 30s))
       << subscriber.summary() << gateway->describe() << service->describe();
 
   // SIGTERM ends the gateway cleanly, with its counters.

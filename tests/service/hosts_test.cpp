@@ -1,13 +1,12 @@
 // Several hosts on one machine: the gateway, a hot-standby pair of services,
 // a subscriber and a Fast DDS discovery server each in a network namespace of
 // its own, joined by veth pairs to a bridge (the switch) on a network
-// without multicast, discovering each other through the discovery server. The test makes and removes the
-// namespaces; their addresses (10.77.0.0/24) exist inside them only. A
-// primary's link is cut (`ip link set ... down` on its switch port) and
-// healed, then the primary is killed: the subscriber's corrections come from
-// the standby within the liveliness lease each time, from the primary again
-// after the heal, and the standby, which stayed connected, loses no plot.
-// Needs root (network namespaces); skipped otherwise.
+// without multicast, discovering each other through the discovery server. The test makes and
+// removes the namespaces; their addresses (10.77.0.0/24) exist inside them only. A primary's link
+// is cut (`ip link set ... down` on its switch port) and healed, then the primary is killed: the
+// subscriber's corrections come from the standby within the liveliness lease each time, from the
+// primary again after the heal, and the standby, which stayed connected, loses no plot. Needs root
+// (network namespaces); skipped otherwise.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -104,8 +103,12 @@ class Network {
     return full;
   }
   // The host's cable, pulled out of the switch and put back.
-  bool cut(const std::string& host) { return run("-n " + switch_ + " link set p-" + host + " down"); }
-  bool heal(const std::string& host) { return run("-n " + switch_ + " link set p-" + host + " up"); }
+  bool cut(const std::string& host) {
+    return run("-n " + switch_ + " link set p-" + host + " down");
+  }
+  bool heal(const std::string& host) {
+    return run("-n " + switch_ + " link set p-" + host + " up");
+  }
 
  private:
   bool run(const std::string& arguments) {
@@ -189,7 +192,8 @@ void print_handover(const std::vector<nlohmann::json>& lines, const std::string&
     std::printf("  radar %u: %s's last drb %.1f +- %.1f m (%s), then %s's %.1f m (%s)\n", radar,
                 before.c_str(), drb_last, sigma, (*last)["status"].get<std::string>().c_str(),
                 after.c_str(), drb_first, (*first)["status"].get<std::string>().c_str());
-    if (sigma > 0.0) *worst_sigmas = std::max(*worst_sigmas, std::abs(drb_first - drb_last) / sigma);
+    if (sigma > 0.0)
+      *worst_sigmas = std::max(*worst_sigmas, std::abs(drb_first - drb_last) / sigma);
   }
 }
 
@@ -208,7 +212,8 @@ std::optional<nlohmann::json> last_status(const std::vector<nlohmann::json>& lin
 
 std::uint64_t missing_of(const nlohmann::json& status) {
   std::uint64_t missing = 0;
-  for (const nlohmann::json& radar : status["radars"]) missing += radar["plots_missing"].get<std::uint64_t>();
+  for (const nlohmann::json& radar : status["radars"])
+    missing += radar["plots_missing"].get<std::uint64_t>();
   return missing;
 }
 
@@ -217,9 +222,9 @@ TEST(Hosts, AStandbyOnAnotherHostTakesOverWhenThePrimarysLinkIsCutAndHandsBackAf
   ScratchDir dir;
   // The 2D network's 900 s as ASTERIX, at 20 times real time: 45 s of feed,
   // long enough for a cut, a heal and the primary's return inside it.
-  const CommandResult simulated = run_command(
-      std::string(RADBIAS_CLI) + " simulate --scenario " + kScenario + " --out " +
-      dir.file("sim") + " --asterix " + dir.file("sim/plots.pcap"));
+  const CommandResult simulated =
+      run_command(std::string(RADBIAS_CLI) + " simulate --scenario " + kScenario + " --out " +
+                  dir.file("sim") + " --asterix " + dir.file("sim/plots.pcap"));
   ASSERT_EQ(simulated.status, 0) << simulated.out;
   std::size_t plots = 0;
   {
@@ -260,8 +265,8 @@ TEST(Hosts, AStandbyOnAnotherHostTakesOverWhenThePrimarysLinkIsCutAndHandsBackAf
                           << "  solve_period_s: 30\n"
                           << "feed_silence_s: 3\n"
                           << "status_period_s: 0.5\n";
-    return std::make_unique<Process>(
-        id, network.on(host, {RADBIAS_SERVICE, "--config", config}), (sub / "service.log").string());
+    return std::make_unique<Process>(id, network.on(host, {RADBIAS_SERVICE, "--config", config}),
+                                     (sub / "service.log").string());
   };
   auto primary = service_on("a", kPrimary, 20);
   auto standby = service_on("b", kStandby, 10);
@@ -271,22 +276,21 @@ TEST(Hosts, AStandbyOnAnotherHostTakesOverWhenThePrimarysLinkIsCutAndHandsBackAf
                dir.file("echo.log"));
   // Beside it, a subscriber that discovers the usual way, by multicast: on
   // this network it finds nobody.
-  Process multicast_echo(
-      "radbias-echo by multicast",
-      network.on("sub", {RADBIAS_ECHO, "--domain", std::to_string(kDomain), "--qos", kQos,
-                         "--exclusive", "--json"}),
-      dir.file("multicast-echo.log"));
+  Process multicast_echo("radbias-echo by multicast",
+                         network.on("sub", {RADBIAS_ECHO, "--domain", std::to_string(kDomain),
+                                            "--qos", kQos, "--exclusive", "--json"}),
+                         dir.file("multicast-echo.log"));
   const auto everyone = [&] {
     return primary->describe() + standby->describe() + echo.describe() + discovery.describe();
   };
 
-  Process gateway("radbias-gateway",
-                  network.on("gw", {RADBIAS_GATEWAY, "--sites", dir.file("sim/sites.yaml"),
-                                    "--domain", std::to_string(kDomain), "--qos", kQos,
-                                    "--discovery-server", server, "--pcap",
-                                    dir.file("sim/plots.pcap"), "--rate", "20", "--wait-readers",
-                                    "2", "--wait-timeout-s", "30", "--linger-s", "1"}),
-                  dir.file("gateway.log"));
+  Process gateway(
+      "radbias-gateway",
+      network.on("gw", {RADBIAS_GATEWAY, "--sites", dir.file("sim/sites.yaml"), "--domain",
+                        std::to_string(kDomain), "--qos", kQos, "--discovery-server", server,
+                        "--pcap", dir.file("sim/plots.pcap"), "--rate", "20", "--wait-readers", "2",
+                        "--wait-timeout-s", "30", "--linger-s", "1"}),
+      dir.file("gateway.log"));
 
   // The primary's corrections reach the subscriber on its own host, VALID.
   const auto first_primary = wait_for<std::int64_t>(
@@ -339,9 +343,10 @@ TEST(Hosts, AStandbyOnAnotherHostTakesOverWhenThePrimarysLinkIsCutAndHandsBackAf
       echo, [heal_ns](const Lines& l) { return all_from(l, kPrimary, heal_ns); },
       std::chrono::seconds(30));
   ASSERT_TRUE(back.has_value()) << everyone();
-  std::printf("link healed: every radar's corrections from the primary again %.3f s after the "
-              "heal\n",
-              seconds(*back - heal_ns));
+  std::printf(
+      "link healed: every radar's corrections from the primary again %.3f s after the "
+      "heal\n",
+      seconds(*back - heal_ns));
   print_handover(lines_of(echo.output()), kStandby, kPrimary, heal_ns, &apart_sigmas);
   // The primary missed the cut's plots and was STALE meanwhile; with the
   // feed back it solves again.
@@ -379,11 +384,13 @@ TEST(Hosts, AStandbyOnAnotherHostTakesOverWhenThePrimarysLinkIsCutAndHandsBackAf
   const auto primary_final = last_status(lines_of(echo.output()), kPrimary);
   ASSERT_TRUE(primary_final.has_value());
   const std::uint64_t primary_received = (*primary_final)["plots_received"].get<std::uint64_t>();
-  std::printf("plots: %zu sent; the standby received %llu, missing 0; the primary %llu, missing "
-              "%llu\n",
-              plots, static_cast<unsigned long long>((*standby_final)["plots_received"].get<std::uint64_t>()),
-              static_cast<unsigned long long>(primary_received),
-              static_cast<unsigned long long>(missing_of(*primary_final)));
+  std::printf(
+      "plots: %zu sent; the standby received %llu, missing 0; the primary %llu, missing "
+      "%llu\n",
+      plots,
+      static_cast<unsigned long long>((*standby_final)["plots_received"].get<std::uint64_t>()),
+      static_cast<unsigned long long>(primary_received),
+      static_cast<unsigned long long>(missing_of(*primary_final)));
   EXPECT_LT(primary_received, plots) << "the cut did not cut the primary off";
   EXPECT_GT(missing_of(*primary_final), 0u);
 

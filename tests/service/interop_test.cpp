@@ -43,10 +43,9 @@ std::unique_ptr<Process> cyclone_subscriber(const ScratchDir& dir, int domain, b
 
 std::unique_ptr<Process> start_service(const ScratchDir& dir, const std::string& id, int domain,
                                        const std::string& extra_yaml = "") {
-  return service_test::start_service(dir, {.estimator_id = id,
-                                           .domain_id = domain,
-                                           .feed_silence_s = 3.0,
-                                           .extra_yaml = extra_yaml});
+  return service_test::start_service(
+      dir,
+      {.estimator_id = id, .domain_id = domain, .feed_silence_s = 3.0, .extra_yaml = extra_yaml});
 }
 
 // The paper scenario at 300 times real time, once `readers` services listen.
@@ -68,8 +67,11 @@ TEST(Interop, ACycloneDdsSubscriberReadsTheBiasesAndTheStatusOfTheService) {
   ASSERT_TRUE(service->started() && cyclone->started());
   auto replay = replay_to(dir, kDomain, 1);
   ASSERT_EQ(replay->wait_exit(std::chrono::seconds(40)), 0) << replay->describe();
-  ASSERT_TRUE(own.wait_until([](const Subscriber& s) { return all_final(s, {1, 2}); },
-                             std::chrono::seconds(30)))
+  ASSERT_TRUE(own.wait_until(
+      [](const Subscriber& s) {
+        return all_final(s, {1, 2});
+      },
+      std::chrono::seconds(30)))
       << own.summary() << service->describe();
   std::uint64_t plots = 0;
   ASSERT_TRUE(own.wait_until(
@@ -196,9 +198,10 @@ TEST(Interop, ACycloneDdsExclusiveSubscriberFollowsTheHotStandby) {
       std::chrono::seconds(10));
   ASSERT_TRUE(taken.has_value()) << cyclone->describe() << standby->describe();
   const double takeover_s = static_cast<double>(*taken - killed_ns) * 1e-9;
-  std::printf("Cyclone DDS, exclusive: the standby's corrections %.3f s after SIGKILL of the "
-              "primary\n",
-              takeover_s);
+  std::printf(
+      "Cyclone DDS, exclusive: the standby's corrections %.3f s after SIGKILL of the "
+      "primary\n",
+      takeover_s);
   EXPECT_LT(takeover_s, 3.0);
   EXPECT_EQ(standby->terminate(std::chrono::seconds(10)), 0) << standby->describe();
 }

@@ -26,13 +26,13 @@ const std::string kScenario = kSource + "/scenarios/paper-two-radar.yaml";
 const std::string kSeed = "3";  // see dds_end_to_end_test.cpp: within 1.3 sigma of the truth
 
 std::string write_config(const ScratchDir& dir, int domain_id, double feed_silence_s) {
-  return write_service_config(dir, {.estimator_id = "restart-" + std::to_string(domain_id),
-                                    .domain_id = domain_id,
-                                    .feed_silence_s = feed_silence_s,
-                                    .extra_yaml =
-                                        "persistence:\n"
-                                        "  file: state.snapshot\n"  // relative to the configuration
-                                        "  period_s: 0.5\n"});
+  return write_service_config(
+      dir, {.estimator_id = "restart-" + std::to_string(domain_id),
+            .domain_id = domain_id,
+            .feed_silence_s = feed_silence_s,
+            .extra_yaml = "persistence:\n"
+                          "  file: state.snapshot\n"  // relative to the configuration
+                          "  period_s: 0.5\n"});
 }
 
 std::unique_ptr<Process> start_service(const ScratchDir& dir, const std::string& config,
@@ -104,7 +104,8 @@ TEST(Restart, KilledMidRunAndRestartedItEndsWithinHalfASigmaOfAnUninterruptedRun
     EXPECT_GT(first.time_ns(), before_kill.time_ns() - 60'000'000'000);
   }
   const std::string log = restarted->output();
-  EXPECT_NE(log.find("restored " + dir.file("state.snapshot")), std::string::npos) << log << service->describe();
+  EXPECT_NE(log.find("restored " + dir.file("state.snapshot")), std::string::npos)
+      << log << service->describe();
   EXPECT_NE(log.find("s ago"), std::string::npos) << log;
 
   // The replay kept sending; what the dead service missed is lost.
@@ -165,8 +166,8 @@ TEST(Restart, KilledMidRunAndRestartedItEndsWithinHalfASigmaOfAnUninterruptedRun
               << 1e3 * reference.bias.azimuth_offset_rad << ", every plot "
               << 1e3 * every.radars[i].bias.azimuth_offset_rad << "); largest difference " << z
               << " sigma from the same plots, " << z_every << " from every plot; " << used
-              << " observations, " << same.plots_used << " of the same plots, "
-              << every.plots_used << " of every plot (" << missing << " of " << sent->size()
+              << " observations, " << same.plots_used << " of the same plots, " << every.plots_used
+              << " of every plot (" << missing << " of " << sent->size()
               << " plots lost); restored estimate " << restored_after_s << " s after the kill\n";
     EXPECT_LT(z, 0.5);
     EXPECT_LT(z_every, 1.0);

@@ -108,11 +108,11 @@ std::vector<std::string> join(std::vector<std::string> a, const std::vector<std:
 // A secured service on the domain: fast solves, 3 s to feed silence.
 std::unique_ptr<Process> start_service(const ScratchDir& dir, int domain) {
   return service_test::start_service(
-      dir, {.estimator_id = "secured-" + std::to_string(domain),
-            .domain_id = domain,
-            .feed_silence_s = 3.0,
-            .extra_yaml = "security:\n  dir: " + Credentials::get().ours() +
-                          "\n  identity: service\n"});
+      dir,
+      {.estimator_id = "secured-" + std::to_string(domain),
+       .domain_id = domain,
+       .feed_silence_s = 3.0,
+       .extra_yaml = "security:\n  dir: " + Credentials::get().ours() + "\n  identity: service\n"});
 }
 
 // radbias-echo --json; `security` empty: unsecured.

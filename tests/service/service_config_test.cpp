@@ -261,12 +261,11 @@ TEST_F(ServiceConfigTest, TimeOffsetsAreMlsAndOffByDefault) {
   const auto timed = read_service_config(write("t.yaml", "estimator:\n  estimate_time: true\n"));
   ASSERT_TRUE(timed.ok()) << timed.error();
   EXPECT_TRUE(timed->estimator.estimator.estimate_time);
-  const auto wls = read_service_config(
-      write("w.yaml", "estimator:\n  method: wls\n  estimate_time: true\n"));
+  const auto wls =
+      read_service_config(write("w.yaml", "estimator:\n  method: wls\n  estimate_time: true\n"));
   ASSERT_FALSE(wls.ok());
   EXPECT_NE(wls.error().find("w.yaml"), std::string::npos) << wls.error();
-  EXPECT_NE(wls.error().find("time offsets with method ml only"), std::string::npos)
-      << wls.error();
+  EXPECT_NE(wls.error().find("time offsets with method ml only"), std::string::npos) << wls.error();
 }
 
 void expect_error(const Result<ServiceConfig>& config, const std::string& where,
@@ -287,10 +286,11 @@ TEST_F(ServiceConfigTest, BadFilesNameTheFileTheLineAndTheReason) {
                "min_deg must be a finite number");
   expect_error(read_service_config(write("d.yaml", "log_level: loud\n")), "d.yaml:1",
                "log_level must be one of");
-  expect_error(read_service_config(write("k.yaml", "domain_id: 1\nlog_level: info\ndomain_id: 2\n")),
-               "k.yaml:3", "key 'domain_id' given twice (first on line 1)");
-  expect_error(read_service_config(write("m.yaml", "estimator:\n  method: iterated\n")),
-               "m.yaml:2", "estimator.method must be ml or wls");
+  expect_error(
+      read_service_config(write("k.yaml", "domain_id: 1\nlog_level: info\ndomain_id: 2\n")),
+      "k.yaml:3", "key 'domain_id' given twice (first on line 1)");
+  expect_error(read_service_config(write("m.yaml", "estimator:\n  method: iterated\n")), "m.yaml:2",
+               "estimator.method must be ml or wls");
   expect_error(read_service_config(write("p.yaml", "estimator:\n  prune: true\n")), "p.yaml",
                "prune");
   expect_error(read_service_config(write("e.yaml", "estimator:\n  solve_period_s: 0\n")),
@@ -300,8 +300,8 @@ TEST_F(ServiceConfigTest, BadFilesNameTheFileTheLineAndTheReason) {
       "f.yaml:3", "lat_deg");
   expect_error(read_service_config(write("g.yaml", "sites:\n  file: nowhere.yaml\n")), "g.yaml:2",
                "nowhere.yaml");
-  expect_error(read_service_config(write("h.yaml", "estimator: [1, 2\n")), "h.yaml:",
-               "end of sequence flow not found");
+  expect_error(read_service_config(write("h.yaml", "estimator: [1, 2\n")),
+               "h.yaml:", "end of sequence flow not found");
   expect_error(read_service_config(write("i.yaml", "estimator:\n  prune: yes please\n")),
                "i.yaml:2", "prune must be true or false");
   expect_error(read_service_config(write("q.yaml", "domain_id: 0\nqos_file: nowhere.xml\n")),
@@ -309,8 +309,9 @@ TEST_F(ServiceConfigTest, BadFilesNameTheFileTheLineAndTheReason) {
   expect_error(read_service_config(write("z.yaml", "")), "z.yaml:1:", "expected a mapping");
   expect_error(read_service_config(write("n.yaml", "domain_id: 0\nparticipant_profile: nobody\n")),
                "n.yaml:2", "participant_profile: no participant profile 'nobody' in");
-  expect_error(read_service_config(write("r.yaml", "sites:\n  radars:\n    - {id: 1, lat_deg: 45,\n"
-                                                   "       lon_dg: 16}\n")),
+  expect_error(read_service_config(write("r.yaml",
+                                         "sites:\n  radars:\n    - {id: 1, lat_deg: 45,\n"
+                                         "       lon_dg: 16}\n")),
                "r.yaml:4", "radar 1: unknown key 'lon_dg'");
 }
 

@@ -88,12 +88,12 @@ TEST(ThroughputCli, TheMetricsStayRightAt100000PlotsPerSecond) {
   ASSERT_EQ(result["steps"].size(), 1u) << result.dump(2);
   const nlohmann::json& step = result["steps"][0];
   const nlohmann::json& metrics = step["metrics"];
-  std::printf("100,000 plots/s offered, %.0f sent; /metrics scraped %llu times, deepest queue "
-              "%llu plots, drained %.2f s after the last plot\n",
-              step["achieved_rate_plots_per_s"].get<double>(),
-              metrics["scrapes"].get<unsigned long long>(),
-              metrics["max_queue_depth"].get<unsigned long long>(),
-              step["drain_s"].is_number() ? step["drain_s"].get<double>() : -1.0);
+  std::printf(
+      "100,000 plots/s offered, %.0f sent; /metrics scraped %llu times, deepest queue "
+      "%llu plots, drained %.2f s after the last plot\n",
+      step["achieved_rate_plots_per_s"].get<double>(), metrics["scrapes"].get<unsigned long long>(),
+      metrics["max_queue_depth"].get<unsigned long long>(),
+      step["drain_s"].is_number() ? step["drain_s"].get<double>() : -1.0);
   // The sender offered the rate (a loaded machine may fall a little short).
   EXPECT_GT(step["achieved_rate_plots_per_s"].get<double>(), 90'000.0) << step.dump(2);
   EXPECT_TRUE(step["lossless"].get<bool>()) << step.dump(2);

@@ -69,7 +69,8 @@ TEST(ServiceValidation, BadPlotsAndSitesAreCountedPerReasonAndRadarAndTheService
                         << "participant_profile: " << kLoopback << "\n"
                         << "log_level: info\n"
                         << "log_interval_s: 600\n"
-                        << "sites:\n  file: " << kSample << "/sites.yaml\n"
+                        << "sites:\n  file: " << kSample
+                        << "/sites.yaml\n"
                         // Radar 77's plots are rejected at once, not held
                         // for a site (service/README.md, "Sites").
                         << "estimator:\n  solve_period_s: 30\n  pending_site_s: 0\n"

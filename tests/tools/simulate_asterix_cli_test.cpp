@@ -40,10 +40,10 @@ class SimulateAsterix : public ::testing::TestWithParam<const char*> {
     dir_ = new fs::path(fs::temp_directory_path() /
                         ("radbias_simulate_asterix_" + std::to_string(::getpid())));
     fs::remove_all(*dir_);
-    const CommandResult r = run_radbias(
-        "simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
-        "/scenarios/three-radar-2d.yaml --out " + dir_->string() + " --asterix " +
-        (*dir_ / "plots.pcap").string() + " --time-origin " + std::to_string(kTimeOrigin));
+    const CommandResult r = run_radbias("simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
+                                        "/scenarios/three-radar-2d.yaml --out " + dir_->string() +
+                                        " --asterix " + (*dir_ / "plots.pcap").string() +
+                                        " --time-origin " + std::to_string(kTimeOrigin));
     simulate_status_ = r.status;
     simulate_out_ = new std::string(r.out);
   }
@@ -100,9 +100,8 @@ TEST_P(SimulateAsterix, CaptureEstimateRecoversEveryBiasWithinThreeReportedSigma
                   t["id"].get<int>(), key.c_str(), true_value, e[key].get<double>(), error / sd,
                   c[key].get<double>(), csv_error / csv_sd);
       EXPECT_GT(sd, 0.0) << key;
-      EXPECT_LT(std::abs(error), 3.0 * sd)
-          << "radar " << t["id"] << " " << key << ": estimate " << e[key] << " truth " << t[key]
-          << " std " << sd;
+      EXPECT_LT(std::abs(error), 3.0 * sd) << "radar " << t["id"] << " " << key << ": estimate "
+                                           << e[key] << " truth " << t[key] << " std " << sd;
       // The LSB rounding is far below the noise: the capture's estimate is
       // the CSV's within a small part of its sigma.
       EXPECT_LT(std::abs(e[key].get<double>() - c[key].get<double>()), 0.25 * csv_sd)
@@ -116,10 +115,9 @@ INSTANTIATE_TEST_SUITE_P(EveryMethod, SimulateAsterix, ::testing::Values("wls", 
 TEST(SimulateAsterixOptions, RefusesAnUnwritableCapture) {
   const fs::path dir = fs::temp_directory_path() / "radbias_simulate_asterix_unwritable";
   fs::remove_all(dir);
-  const CommandResult r =
-      run_radbias("simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
-                  "/scenarios/three-radar-2d.yaml --out " + dir.string() +
-                  " --asterix /nonexistent-dir/plots.pcap");
+  const CommandResult r = run_radbias("simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
+                                      "/scenarios/three-radar-2d.yaml --out " + dir.string() +
+                                      " --asterix /nonexistent-dir/plots.pcap");
   fs::remove_all(dir);
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.out.rfind("radbias simulate: /nonexistent-dir/plots.pcap: ", 0), 0u) << r.out;

@@ -66,8 +66,8 @@ class PlotPublisher {
     if (!joined) return R::failure(joined.error());
     auto site_writer = (*joined)->create_writer(bus::Topic::kSites);
     if (!site_writer) return R::failure(site_writer.error());
-    auto plot_writer = (*joined)->create_writer(options.batch > 0 ? bus::Topic::kPlotBatches
-                                                                  : bus::Topic::kPlots);
+    auto plot_writer =
+        (*joined)->create_writer(options.batch > 0 ? bus::Topic::kPlotBatches : bus::Topic::kPlots);
     if (!plot_writer) return R::failure(plot_writer.error());
     return std::unique_ptr<PlotPublisher>(
         new PlotPublisher(options, std::move(joined.value()), *site_writer, *plot_writer));
@@ -95,11 +95,10 @@ class PlotPublisher {
   // acknowledgement: a plot of a radar whose site has not arrived is rejected.
   bool wait_for_readers(int readers, double timeout_s, const std::atomic<bool>& interrupted) {
     using Clock = std::chrono::steady_clock;
-    const Clock::time_point deadline =
-        Clock::now() +
-        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
-    for (auto* writer : {static_cast<eprosima::fastdds::dds::DataWriter*>(plot_writer_),
-                         site_writer_}) {
+    const Clock::time_point deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                          std::chrono::duration<double>(timeout_s));
+    for (auto* writer :
+         {static_cast<eprosima::fastdds::dds::DataWriter*>(plot_writer_), site_writer_}) {
       if (!wait_for_matched_readers(writer, readers, deadline,
                                     [&interrupted] { return interrupted.load(); })) {
         return false;
@@ -121,8 +120,7 @@ class PlotPublisher {
     if (batched()) {
       if (auto added = batcher_.add(wire, plot.time_s); !added) return added;
     } else if (!plot_writer_->write(&wire)) {
-      return Result<bool>::failure("cannot write a plot of radar " +
-                                   std::to_string(plot.radar_id));
+      return Result<bool>::failure("cannot write a plot of radar " + std::to_string(plot.radar_id));
     }
     ++plots_published_;
     return true;

@@ -23,8 +23,8 @@
 
 #include "../common/bus_options.h"
 #include "radbias/idl/bus.h"
-#include "radbias/plausibility.h"
 #include "radbias/idl/wire.h"
+#include "radbias/plausibility.h"
 
 namespace {
 
@@ -125,8 +125,7 @@ nlohmann::json number_or_null(double value) {
 // `source`: the estimator_id of the service that wrote it (from its
 // radbias/status), empty while unknown.
 template <typename Estimate>
-void print_bias(const Estimate& e, const std::string& source, std::int64_t received_ns,
-                bool json) {
+void print_bias(const Estimate& e, const std::string& source, std::int64_t received_ns, bool json) {
   constexpr bool kV2 = std::is_same_v<Estimate, radbias::v2::BiasEstimate>;
   if (json) {
     nlohmann::json line = {

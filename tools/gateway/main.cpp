@@ -93,11 +93,21 @@ radbias::Result<bool> read_config(const std::string& path, GatewayArgs* args) {
     const std::filesystem::path given(p);
     return given.is_absolute() || p.empty() ? p : (dir / given).string();
   };
-  static const std::set<std::string> kKeys = {
-      "udp",         "pcap",           "rate",     "sites",           "domain_id",
-      "qos_file",    "participant_profile",        "security",        "batch",
-      "batch_span_s", "wait_readers",  "wait_timeout_s", "linger_s",  "stats_interval_s",
-      "discovery_servers"};
+  static const std::set<std::string> kKeys = {"udp",
+                                              "pcap",
+                                              "rate",
+                                              "sites",
+                                              "domain_id",
+                                              "qos_file",
+                                              "participant_profile",
+                                              "security",
+                                              "batch",
+                                              "batch_span_s",
+                                              "wait_readers",
+                                              "wait_timeout_s",
+                                              "linger_s",
+                                              "stats_interval_s",
+                                              "discovery_servers"};
   try {
     for (const auto& entry : root) {
       const std::string key = entry.first.as<std::string>();
@@ -154,21 +164,22 @@ radbias::Result<bool> read_config(const std::string& path, GatewayArgs* args) {
   }
   if (!(args->batch_span_s > 0.0) || !(args->stats_interval_s > 0.0) ||
       !(args->wait_timeout_s > 0.0) || !(args->linger_s >= 0.0)) {
-    return R::failure(path + ": batch_span_s, stats_interval_s and wait_timeout_s must be "
-                             "positive, linger_s not negative");
+    return R::failure(path +
+                      ": batch_span_s, stats_interval_s and wait_timeout_s must be "
+                      "positive, linger_s not negative");
   }
   return true;
 }
 
 // What the gateway read, skipped and published, over its whole run.
 struct GatewayCounters {
-  asterix::CaptureCounters capture;  // --pcap only
+  asterix::CaptureCounters capture;      // --pcap only
   std::uint64_t datagrams_received = 0;  // --udp only
   asterix::DecodeCounters decode;
   asterix::PlotCounters plot;
-  std::uint64_t unknown_radar = 0;             // plots of radars not in the sites file
+  std::uint64_t unknown_radar = 0;  // plots of radars not in the sites file
   std::set<std::uint16_t> unknown_radar_ids;
-  std::uint64_t unpublishable = 0;             // plot times the wire cannot carry
+  std::uint64_t unpublishable = 0;  // plot times the wire cannot carry
   asterix::AdsbCounters adsb;
   std::uint64_t adsb_published = 0;
   std::uint64_t adsb_unpublishable = 0;  // ADS-B times the wire cannot carry
@@ -179,8 +190,7 @@ std::string describe(const GatewayCounters& c, const radbias::tools::PlotPublish
                      bool from_capture) {
   std::ostringstream text;
   if (from_capture) {
-    text << "read " << c.capture.packets << " packets, " << c.capture.datagrams
-         << " UDP datagrams";
+    text << "read " << c.capture.packets << " packets, " << c.capture.datagrams << " UDP datagrams";
   } else {
     text << "received " << c.datagrams_received << " UDP datagrams";
   }
@@ -191,7 +201,8 @@ std::string describe(const GatewayCounters& c, const radbias::tools::PlotPublish
        << c.plot.without_mode_c << "); published " << publisher.plots_published() << " plots";
   if (publisher.batched()) text << " in " << publisher.batches_written() << " batches";
   text << ", " << c.adsb_published << " ADS-B reports";
-  text << "\n" << radbias::tools::skipped_lines(from_capture ? &c.capture : nullptr, c.decode, c.plot);
+  text << "\n"
+       << radbias::tools::skipped_lines(from_capture ? &c.capture : nullptr, c.decode, c.plot);
   if (c.decode.cat021_records > 0) {
     text << radbias::tools::adsb_lines(c.adsb) << "  skipped ADS-B reports: "
          << radbias::tools::nonzero({{"bad time", c.adsb_unpublishable},
@@ -288,8 +299,8 @@ class DatagramPublisher {
 class PeriodicLog {
  public:
   explicit PeriodicLog(double interval_s)
-      : interval_(std::chrono::duration_cast<Clock::duration>(
-            std::chrono::duration<double>(interval_s))),
+      : interval_(
+            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(interval_s))),
         next_(Clock::now() + interval_) {}
   bool due() {
     const Clock::time_point now = Clock::now();
@@ -304,9 +315,10 @@ class PeriodicLog {
 };
 
 void linger(double linger_s) {
-  const Clock::time_point end =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(linger_s));
-  while (!g_interrupted && Clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const Clock::time_point end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                   std::chrono::duration<double>(linger_s));
+  while (!g_interrupted && Clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
 }
 
 // --pcap: the datagrams by packet time, real time, rate times faster, or
@@ -328,14 +340,15 @@ int run_pcap(const GatewayArgs& args, double rate, radbias::tools::PlotPublisher
             first_packet_s = packet_time_s;
             start = Clock::now();
           }
-          const auto due = start + std::chrono::duration_cast<Clock::duration>(
-                                       std::chrono::duration<double>(
-                                           (packet_time_s - *first_packet_s) / rate));
+          const auto due =
+              start + std::chrono::duration_cast<Clock::duration>(
+                          std::chrono::duration<double>((packet_time_s - *first_packet_s) / rate));
           // What is due goes out before the pause (batches included).
           if (due > Clock::now() + std::chrono::milliseconds(2)) {
             if (auto flushed = publisher.flush(); !flushed) failure = flushed.error();
             while (!g_interrupted && Clock::now() < due) {
-              std::this_thread::sleep_until(std::min(due, Clock::now() + std::chrono::milliseconds(100)));
+              std::this_thread::sleep_until(
+                  std::min(due, Clock::now() + std::chrono::milliseconds(100)));
             }
           }
         }
@@ -352,9 +365,9 @@ int run_pcap(const GatewayArgs& args, double rate, radbias::tools::PlotPublisher
   const double elapsed_s = std::chrono::duration<double>(Clock::now() - started).count();
   std::cerr << "radbias-gateway: " << args.pcap_path << (g_interrupted ? " (interrupted)" : "")
             << ": " << publisher.plots_published() << " plots in " << elapsed_s << " s ("
-            << (elapsed_s > 0.0 ? publisher.plots_published() / elapsed_s : 0.0)
-            << " plots/s)\n";
-  if (!damage.empty()) std::cerr << "radbias-gateway: capture damaged, read stopped: " << damage << "\n";
+            << (elapsed_s > 0.0 ? publisher.plots_published() / elapsed_s : 0.0) << " plots/s)\n";
+  if (!damage.empty())
+    std::cerr << "radbias-gateway: capture damaged, read stopped: " << damage << "\n";
   linger(args.linger_s);
   std::cerr << "radbias-gateway: " << describe(counters, publisher, true);
   return 0;
@@ -452,7 +465,8 @@ int run(const GatewayArgs& args) {
   }
   if (args.sites_path.empty()) return fail("--sites F.yaml is required");
   const std::optional<double> rate = radbias::tools::parse_rate(args.rate_text);
-  if (!rate) return fail("--rate must be a positive factor or 'max' (got '" + args.rate_text + "')");
+  if (!rate)
+    return fail("--rate must be a positive factor or 'max' (got '" + args.rate_text + "')");
   auto radars = radbias::io::read_sites_yaml(args.sites_path);
   if (!radars) return fail(radars.error());
   if (radars->empty()) return fail(args.sites_path + ": no radar");
@@ -462,8 +476,9 @@ int run(const GatewayArgs& args) {
     if (auto format = asterix::detect_format(args.pcap_path); !format) {
       return fail(args.pcap_path + ": " + format.error());
     } else if (*format == asterix::InputFormat::kRawAsterix) {
-      return fail(args.pcap_path + ": a raw ASTERIX stream has no packet times; --pcap takes "
-                                   "a pcap or pcapng capture");
+      return fail(args.pcap_path +
+                  ": a raw ASTERIX stream has no packet times; --pcap takes "
+                  "a pcap or pcapng capture");
     }
   } else {
     for (const std::string& text : args.udp) {
@@ -499,7 +514,8 @@ int run(const GatewayArgs& args) {
   if (wait_readers > 0 &&
       !(*publisher)->wait_for_readers(wait_readers, args.wait_timeout_s, g_interrupted)) {
     if (g_interrupted) return fail("interrupted");
-    return fail(std::string("no reader of ") + radbias::bus::topic_name((*publisher)->plot_topic()) +
+    return fail(std::string("no reader of ") +
+                radbias::bus::topic_name((*publisher)->plot_topic()) +
                 " and radbias/sites matched within " + std::to_string(args.wait_timeout_s) +
                 " s on DDS domain " + std::to_string(args.bus.domain_id) +
                 " (is radbias-service running there?); --wait-readers 0 sends regardless");

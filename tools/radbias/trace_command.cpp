@@ -79,9 +79,8 @@ int run_trace(const TraceArgs& args) {
 
   // Deg(n) of the first n observations, all kept.
   const BiasLayout layout{static_cast<int>(radars->size()), options.estimate_elevation};
-  const auto observations =
-      form_observations(*radars, *plots, layout, options.sync, /*counters=*/nullptr, {},
-                        options.advise_buffer);
+  const auto observations = form_observations(*radars, *plots, layout, options.sync,
+                                              /*counters=*/nullptr, {}, options.advise_buffer);
   if (!observations) return fail(args.plots_path + ": " + observations.error());
   if (observations->empty()) {
     return fail(args.plots_path +

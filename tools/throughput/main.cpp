@@ -534,7 +534,8 @@ std::string write_config(const Args& args, const fs::path& dir, const std::strin
                       << "  window_s: " << args.window_s << "\n"
                       << "feed_silence_s: 30\n"
                       << "status_period_s: 0.2\n";
-  if (args.http_port > 0) std::ofstream(path, std::ios::app) << "http:\n  port: " << args.http_port << "\n";
+  if (args.http_port > 0)
+    std::ofstream(path, std::ios::app) << "http:\n  port: " << args.http_port << "\n";
   if (!args.security_dir.empty()) {
     std::ofstream(path, std::ios::app)
         << "security:\n  dir: " << fs::absolute(args.security_dir).string()

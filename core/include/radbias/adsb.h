@@ -16,8 +16,8 @@ struct AdsbReport {
   // clock as the plots' time_s (UTC seconds since the Unix epoch for
   // decoded data).
   double time_s = 0.0;
-  std::uint32_t address = 0;     // 24-bit ICAO (Mode S) address of the aircraft
-  std::uint16_t source_id = 0;   // ground station: SAC << 8 | SIC
+  std::uint32_t address = 0;    // 24-bit ICAO (Mode S) address of the aircraft
+  std::uint16_t source_id = 0;  // ground station: SAC << 8 | SIC
   // WGS-84 latitude and longitude; height_m is the geometric height above
   // the ellipsoid (I021/140), NaN where the report has none.
   GeodeticPoint position;

@@ -151,13 +151,10 @@ void refer_time_offsets_to_mean(const BiasLayout& layout, Eigen::VectorXd* x,
 // `radars`), each plot first corrected with `correction` (one bias per radar,
 // in the order of `radars`) if it is not empty. `advise`, if not null, is
 // given the buffer of observations before it fills (EstimatorOptions::advise_buffer).
-Result<std::vector<Observation>> form_observations(const std::vector<Radar>& radars,
-                                                   const std::vector<Plot>& plots,
-                                                   const BiasLayout& layout,
-                                                   const SyncOptions& options,
-                                                   SyncCounters* counters,
-                                                   const std::vector<RadarBias>& correction = {},
-                                                   BufferAdvice advise = nullptr);
+Result<std::vector<Observation>> form_observations(
+    const std::vector<Radar>& radars, const std::vector<Plot>& plots, const BiasLayout& layout,
+    const SyncOptions& options, SyncCounters* counters,
+    const std::vector<RadarBias>& correction = {}, BufferAdvice advise = nullptr);
 
 // The ADS-B reports as measurements of their aircraft's trajectories with
 // the noise of the options (AdsbOptions); those without a geometric height,

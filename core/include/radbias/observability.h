@@ -52,5 +52,4 @@ struct DegSpectrum {
 // refines these after each small change instead: pruning.h.)
 DegSpectrum deg_spectrum(const Eigen::MatrixXd& m);
 
-
 }  // namespace radbias

@@ -21,9 +21,9 @@ enum class BiasStatus {
 std::string to_string(BiasStatus status);
 
 struct StatusRules {
-  double stale_after_s = 30.0;              // OnlineEstimatorOptions::stale_after_s
-  double min_deg = 0.0;                     // OnlineEstimatorOptions::min_deg
-  bool require_cluster_covariance = true;   // OnlineEstimatorOptions::require_cluster_covariance
+  double stale_after_s = 30.0;             // OnlineEstimatorOptions::stale_after_s
+  double min_deg = 0.0;                    // OnlineEstimatorOptions::min_deg
+  bool require_cluster_covariance = true;  // OnlineEstimatorOptions::require_cluster_covariance
 };
 
 struct RadarStatusFacts {

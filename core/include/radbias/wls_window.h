@@ -43,7 +43,6 @@ struct WlsWindowSolve {
 // out is left out with all its observations: without common observations
 // it would make every other radar's system singular.
 WlsWindowSolve solve_wls_window(std::span<const Observation> window,
-                                const std::vector<bool>& solved,
-                                const EstimatorOptions& options);
+                                const std::vector<bool>& solved, const EstimatorOptions& options);
 
 }  // namespace radbias

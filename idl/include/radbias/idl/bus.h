@@ -151,8 +151,7 @@ class Bus {
   Bus() = default;
   eprosima::fastdds::dds::Topic* topic(Topic topic) const;
   Result<eprosima::fastdds::dds::DataReader*> reader_of_profile(
-      Topic topic, const std::string& profile,
-      eprosima::fastdds::dds::DataReaderListener* listener,
+      Topic topic, const std::string& profile, eprosima::fastdds::dds::DataReaderListener* listener,
       const eprosima::fastdds::dds::StatusMask& mask);
   // Why an entity of a profile that exists was not created.
   std::string refused(const char* what, Topic topic) const;

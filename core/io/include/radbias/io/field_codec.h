@@ -47,7 +47,8 @@ template <class T>
 concept FixedMatrix = requires {
   T::RowsAtCompileTime;
   T::ColsAtCompileTime;
-} && (T::RowsAtCompileTime > 0) && (T::ColsAtCompileTime > 0);
+}
+&&(T::RowsAtCompileTime > 0) && (T::ColsAtCompileTime > 0);
 
 }  // namespace field_codec_detail
 
