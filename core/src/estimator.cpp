@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <set>
 #include <thread>
@@ -535,26 +536,58 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
     for (std::size_t k = 0; k < used.size(); ++k) {
       if (used[k]) kept.insert({(*observations)[k].plot_index, (*observations)[k].radar_b});
     }
+    // The step is bounded (options.iteration.max_step) and accepted only when the
+    // linearisation it leads to fits no worse than the last one: the
+    // normalised chi-square of the solve there may not grow by more than
+    // kIteratedCostTolerance (the re-synchronisation moves the set of
+    // observations a little, so the costs of two linearisations agree only
+    // to about that). A rejected step is halved, from the last accepted
+    // point, up to kIteratedHalvings times; then the iteration stops there,
+    // not converged. The start is the WLS estimate (its step from zero bounded
+    // too), never a rejected point.
+    constexpr double kIteratedCostTolerance = 1e-2;
+    constexpr int kIteratedHalvings = 8;
+    // The WLS solve is the first step, from zero, and the first point.
     Eigen::VectorXd x = estimate.solution.x;
+    bound_step(layout, options.iteration.max_step, &x);
+    Eigen::VectorXd accepted_x = x;
+    Eigen::VectorXd last_step = Eigen::VectorXd::Zero(x.size());
+    double accepted_cost = std::numeric_limits<double>::infinity();
+    int halvings = 0;
     estimate.converged = false;
     while (estimate.iterations < options.iteration.max_iterations && !estimate.converged) {
       ++estimate.iterations;
       auto relinearised = form_observations(radars, plots, layout, options.sync, &estimate.sync,
                                             biases_of(x, layout), options.advise_buffer);
       if (!relinearised) return Result<Estimate>::failure(relinearised.error());
-      estimate.observations_total = static_cast<int>(relinearised->size());
       std::vector<bool> used_now;
       for (const Observation& obs : *relinearised) {
         if (options.prune) used_now.push_back(kept.count({obs.plot_index, obs.radar_b}) > 0);
       }
       auto step = solve_wls(*relinearised, used_now, layout, options.wls);
       if (!step) return Result<Estimate>::failure(step.error());
-      x += step->x;
+      if (step->chi_square_normalised >
+          accepted_cost + kIteratedCostTolerance * std::max(1.0, accepted_cost)) {
+        if (++halvings > kIteratedHalvings) {
+          x = accepted_x;  // the last accepted point and its solve stand
+          break;
+        }
+        last_step *= 0.5;
+        x = accepted_x + last_step;
+        continue;
+      }
+      halvings = 0;
+      accepted_x = x;
+      accepted_cost = step->chi_square_normalised;
+      estimate.observations_total = static_cast<int>(relinearised->size());
       estimate.converged =
           step_is_negligible(step->x, step->covariance, options.iteration.step_tolerance_sigma);
       estimate.solution = bias_solution_of(*step);
       estimate.observations_used = step->observations;
       estimate.deg = deg_of(*relinearised, used_now, layout, options.deg_kind);
+      last_step = step->x;
+      bound_step(layout, options.iteration.max_step, &last_step);
+      x += last_step;
     }
     put_angles_in_range(layout, &x);
     estimate.solution.x = x;

@@ -187,7 +187,8 @@ PlotResidual plot_residual(const RadarModel& radar, const BiasLayout& layout, co
 }
 
 bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
-               const Eigen::VectorXd& x, Segment* segment, SegmentSystem* system) {
+               const Eigen::VectorXd& x, Segment* segment, SegmentSystem* system,
+               bool keep_altitude_offset) {
   const int q = layout.per_radar();
   const int k = static_cast<int>(segment->radars.size());
   const int p = q * k;
@@ -266,6 +267,28 @@ bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
   }
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(ncc);
   if (!positive_definite(ldlt)) return false;
+  if (keep_altitude_offset && segment->altitude_offset) {
+    // The offset joins the biases as one more parameter, and only the
+    // spline is eliminated.
+    const int ns = offset_index;
+    Eigen::MatrixXd kept(p + 1, p + 1);
+    kept.topLeftCorner(p, p) = system->information;
+    kept.topRightCorner(p, 1) = ncx.row(offset_index).transpose();
+    kept.bottomLeftCorner(1, p) = ncx.row(offset_index);
+    kept(p, p) = ncc(offset_index, offset_index);
+    Eigen::VectorXd kept_score(p + 1);
+    kept_score << system->score, bc(offset_index);
+    Eigen::MatrixXd cross(ns, p + 1);
+    cross << ncx.topRows(ns), ncc.block(0, offset_index, ns, 1);
+    const Eigen::LDLT<Eigen::MatrixXd> spline(ncc.topLeftCorner(ns, ns));
+    if (!positive_definite(spline)) return false;
+    segment->y_matrix = spline.solve(cross);
+    segment->y_vector = spline.solve(bc.head(ns));
+    system->nuisance_reduction = bc.head(ns).dot(segment->y_vector);
+    system->information = kept - cross.transpose() * segment->y_matrix;
+    system->score = kept_score - cross.transpose() * segment->y_vector;
+    return true;
+  }
   segment->y_matrix = ldlt.solve(ncx);
   segment->y_vector = ldlt.solve(bc);
   system->nuisance_reduction = bc.dot(segment->y_vector);

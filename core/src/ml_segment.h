@@ -68,7 +68,10 @@ enum class FitSources { kAll, kPlotsOnly, kAdsbOnly };
 // Weighted least-squares fit of the segment's spline to its plots corrected
 // with the biases x (full layout) and its ADS-B; false if they leave it
 // undetermined. With *normal given, the fit's normal matrix (3K x 3K) is
-// written there.
+// written there. The altitude offset starts at zero: a linearisation of
+// a segment's height offset is made at zero, where the offset is known to be
+// small (Mode C heights are within a few hundred metres of the truth),
+// never at a value of a solve that the spline's freedom left unplaced.
 bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& layout,
                     const Eigen::VectorXd& x, Segment* segment,
                     FitSources sources = FitSources::kAll, Eigen::MatrixXd* normal = nullptr);
@@ -106,9 +109,15 @@ PlotResidual plot_residual(const RadarModel& radar, const BiasLayout& layout, co
 
 // One Gauss-Newton linearisation of the segment at (x, its coefficients):
 // its reduced system, and its back-substitution terms kept in the segment.
-// False if its trajectory is not determined by its plots.
+// False if its trajectory is not determined by its plots. With
+// keep_altitude_offset, a segment's altitude offset is not eliminated: its
+// system is over segment.radars and then the offset (one more row and
+// column, last), so that a caller can share one offset between a target's
+// segments (the window, whose segments cut one trajectory into buckets);
+// nuisance_reduction then covers the spline alone.
 bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
-               const Eigen::VectorXd& x, Segment* segment, SegmentSystem* system);
+               const Eigen::VectorXd& x, Segment* segment, SegmentSystem* system,
+               bool keep_altitude_offset = false);
 
 // The compact entries of a full-layout vector for the segment's radars.
 Eigen::VectorXd gather(const Eigen::VectorXd& x, const BiasLayout& layout,

@@ -126,7 +126,7 @@ void MlWindow::linearise(const std::vector<RadarModel>& radars, const std::vecto
   for (ml::Segment& part : ml::make_segments(radars, plots, options_.ml)) {
     ml::SegmentSystem system;
     if (!ml::fit_trajectory(radars, layout, x, &part) ||
-        !ml::linearise(radars, layout, x, &part, &system)) {
+        !ml::linearise(radars, layout, x, &part, &system, true)) {
       ++segment->undetermined;
       continue;
     }
@@ -137,7 +137,8 @@ void MlWindow::linearise(const std::vector<RadarModel>& radars, const std::vecto
     stored.x_lin = ml::gather(x, layout, part.radars);
     stored.chi_square = system.chi_square - system.nuisance_reduction;
     stored.plots = system.plots;
-    stored.nuisance = part.nuisance_count();
+    stored.altitude = part.altitude_offset;
+    stored.nuisance = part.nuisance_count() - (part.altitude_offset ? 1 : 0);
     segment->systems.push_back(std::move(stored));
   }
   segment->linearised = true;
@@ -203,25 +204,66 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
     solution.linearised += static_cast<int>(due.size());
   };
   // Every segment's quadratic model at `at`: score r_c - S_c (at - x_lin),
-  // and the profile chi-square the models predict there.
+  // and the profile chi-square the models predict there. A target's
+  // altitude offset is eliminated from the sum of its systems (the models
+  // are evaluated at offset zero, their linearisation point; the profile
+  // does not depend on where in the offset they are evaluated).
+  struct OffsetTerms {
+    std::vector<int> radars;  // of the target's systems, ascending
+    Eigen::VectorXd cross;    // with the biases, full layout
+    double information = 0.0;
+    double score = 0.0;
+  };
+  std::map<std::uint32_t, OffsetTerms> offset_terms;
   auto assemble = [&](const Eigen::VectorXd& at) {
     information = Eigen::MatrixXd::Zero(p, p);
     score = Eigen::VectorXd::Zero(p);
     chi_square = 0.0;
     plots = nuisance = segments = undetermined = 0;
+    offset_terms.clear();
     for (const auto& [key, segment] : segments_) {
       undetermined += segment.undetermined;
       for (const Linearised& stored : segment.systems) {
-        const Eigen::VectorXd d = ml::gather(at, layout, stored.radars) - stored.x_lin;
+        const auto k = static_cast<int>(stored.x_lin.size());
+        Eigen::VectorXd d = Eigen::VectorXd::Zero(stored.score.size());
+        d.head(k) = ml::gather(at, layout, stored.radars) - stored.x_lin;
+        const Eigen::VectorXd at_score = stored.score - stored.information * d;
         ml::SegmentSystem at_x;
-        at_x.information = stored.information;
-        at_x.score = stored.score - stored.information * d;
+        at_x.information = stored.information.topLeftCorner(k, k);
+        at_x.score = at_score.head(k);
         ml::scatter_add(at_x, stored.radars, layout, &information, &score);
         chi_square += stored.chi_square - 2.0 * stored.score.dot(d) + d.dot(stored.information * d);
         plots += stored.plots;
         nuisance += stored.nuisance;
         ++segments;
+        if (!stored.altitude) continue;
+        OffsetTerms& terms = offset_terms[key.second];
+        if (terms.cross.size() == 0) terms.cross = Eigen::VectorXd::Zero(p);
+        for (std::size_t a = 0; a < stored.radars.size(); ++a) {
+          terms.radars.push_back(stored.radars[a]);
+          terms.cross.segment(layout.offset(stored.radars[a]), q) +=
+              stored.information.block(q * static_cast<int>(a), k, q, 1);
+        }
+        terms.information += stored.information(k, k);
+        terms.score += at_score(k);
       }
+    }
+    for (auto& [target, terms] : offset_terms) {
+      std::sort(terms.radars.begin(), terms.radars.end());
+      terms.radars.erase(std::unique(terms.radars.begin(), terms.radars.end()), terms.radars.end());
+      if (!(terms.information > 0.0)) continue;
+      const Eigen::VectorXd c = ml::gather(terms.cross, layout, terms.radars);
+      for (std::size_t a = 0; a < terms.radars.size(); ++a) {
+        const int ra = layout.offset(terms.radars[a]);
+        const Eigen::VectorXd ca = c.segment(q * static_cast<int>(a), q);
+        score.segment(ra, q) -= ca * (terms.score / terms.information);
+        for (std::size_t b = 0; b < terms.radars.size(); ++b) {
+          information.block(ra, layout.offset(terms.radars[b]), q, q) -=
+              ca * c.segment(q * static_cast<int>(b), q).transpose() / terms.information;
+        }
+      }
+      chi_square -= terms.score * terms.score / terms.information;
+      ++nuisance;
     }
   };
   // The compact system of the solved radars; the held time offset's row is

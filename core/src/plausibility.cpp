@@ -89,8 +89,10 @@ double bound_step(const BiasLayout& layout, const PlausibilityLimits& limits,
     if (layout.estimate_elevation) bound[c++] = limits.elevation_offset_rad;
     if (layout.estimate_time) bound[c++] = limits.time_offset_s;
     for (int k = 0; k < c; ++k) {
+      // The move once scaled by the factor so far: a component that the
+      // scaled step leaves within its bound does not change the factor.
       const double move = std::abs((*step)(o + k));
-      if (move > factor * bound[k]) factor = bound[k] / move;
+      if (factor * move > bound[k]) factor = bound[k] / move;
     }
   }
   if (factor < 1.0) *step *= factor;

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <vector>
 
+#include "radbias/estimator.h"
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/ml_estimator.h"
 #include "radbias/online_estimator.h"
@@ -190,6 +191,37 @@ TEST(ColdStart, PlotsBeforeTheirSiteAreHeldAndAdmittedWhenItComes) {
                          3)[static_cast<int>(PlotRejection::kUnknownRadar)]);
   EXPECT_LT(unknown, 30);  // radar 3 plots about one aircraft every 5 s then
   EXPECT_EQ(too_late_counters.plots_accepted + unknown, on_time_counters.plots_accepted);
+}
+
+// iterated on the first 40 s of a cold start, where the plots determine no
+// bias: its steps are bounded and accepted only when the fit does not get
+// worse, so it ends not converged but finite and within the steps it may
+// take (it took range offsets to 1e41 m before); on 120 s it converges.
+TEST(ColdStart, AnIteratedSolveOnTooFewPlotsStaysBounded) {
+  const std::vector<Radar> radars = scenario_radars(cold_start_north());
+  std::vector<Plot> early;
+  std::vector<Plot> later;
+  for (const SimulatedPlot& p : simulate(cold_start_north(), 2)) {
+    if (p.plot.time_s < 40.0) early.push_back(p.plot);
+    if (p.plot.time_s < 120.0) later.push_back(p.plot);
+  }
+  EstimatorOptions options;
+  options.method = EstimationMethod::kIterated;
+  const auto few = estimate_biases(radars, early, options);
+  ASSERT_TRUE(few.ok()) << few.error();
+  EXPECT_FALSE(few->converged);
+  const PlausibilityLimits& step = options.iteration.max_step;
+  const double reach = (options.iteration.max_iterations + 1) * step.range_offset_m;
+  for (const RadarEstimate& r : few->radars) {
+    EXPECT_TRUE(std::isfinite(r.bias.range_offset_m) && std::isfinite(r.bias.range_gain));
+    EXPECT_LE(std::abs(r.bias.range_offset_m), reach) << r.id;
+    EXPECT_GE(r.bias.azimuth_offset_rad, -kPi);
+    EXPECT_LT(r.bias.azimuth_offset_rad, kPi);
+  }
+  const auto enough = estimate_biases(radars, later, options);
+  ASSERT_TRUE(enough.ok()) << enough.error();
+  EXPECT_TRUE(enough->converged);
+  for (const RadarEstimate& r : enough->radars) EXPECT_TRUE(within(r.bias, PlausibilityLimits{}));
 }
 
 }  // namespace

@@ -11,8 +11,10 @@
 
 #include "paper_sample.h"
 #include "radbias/estimator.h"
+#include "radbias/io/scenario_yaml.h"
 #include "radbias/ml_estimator.h"
 #include "radbias/online_estimator.h"
+#include "radbias/simulator.h"
 
 namespace radbias {
 namespace {
@@ -174,6 +176,47 @@ TEST(OnlineEstimatorMl, EndsOnTheOfflineMlEstimateAndValid) {
     EXPECT_NEAR(state.observations_used, offline->plots_used, 0.02 * offline->plots_used);
   }
   EXPECT_EQ(online.observations_held(), static_cast<int>(online.counters().observations_formed));
+}
+
+// 2D radars (heights from Mode C): the service's estimator, with the
+// shipped settings (five-minute segments), ends on the offline ml estimate
+// with its sigmas. Each target has one altitude offset over all its
+// segments, as offline; with one per segment, the offsets took most of the
+// information on the range biases (drb1 of three-radar-2d: 20.5 m against
+// 11.3 m offline).
+TEST(OnlineEstimatorMl, On2dRadarsEndsOnTheOfflineEstimateWithItsSigmas) {
+  for (const char* file : {"scenarios/three-radar-2d.yaml", "scenarios/cold-start-north-2d.yaml"}) {
+    SCOPED_TRACE(file);
+    const auto scenario = io::read_scenario_yaml(file);
+    ASSERT_TRUE(scenario.ok()) << scenario.error();
+    const std::vector<Radar> radars = scenario_radars(*scenario);
+    ASSERT_TRUE(radars[0].is_2d());
+    std::vector<Plot> plots;
+    for (const SimulatedPlot& p : simulate(*scenario, 2)) plots.push_back(p.plot);
+    OnlineEstimator online(deployed_service_options());
+    for (const Radar& radar : radars) ASSERT_TRUE(online.set_radar(radar).ok());
+    for (const Plot& plot : plots) online.add_plot(plot);
+    online.flush_silent();
+    EstimatorOptions offline_options;
+    offline_options.method = EstimationMethod::kMl;
+    const auto offline = estimate_biases(radars, plots, offline_options);
+    ASSERT_TRUE(offline.ok()) << offline.error();
+    for (std::size_t i = 0; i < radars.size(); ++i) {
+      SCOPED_TRACE("radar " + std::to_string(radars[i].id));
+      const RadarEstimateState& state = online.estimate().radars[i];
+      const RadarEstimate& reference = offline->radars[i];
+      EXPECT_NEAR(state.bias.range_offset_m, reference.bias.range_offset_m,
+                  0.2 * reference.std.range_offset_m);
+      EXPECT_NEAR(state.bias.range_gain, reference.bias.range_gain, 0.2 * reference.std.range_gain);
+      EXPECT_NEAR(state.bias.azimuth_offset_rad, reference.bias.azimuth_offset_rad,
+                  0.2 * reference.std.azimuth_offset_rad);
+      EXPECT_NEAR(state.std.range_offset_m, reference.std.range_offset_m,
+                  0.05 * reference.std.range_offset_m);
+      EXPECT_NEAR(state.std.range_gain, reference.std.range_gain, 0.05 * reference.std.range_gain);
+      EXPECT_NEAR(state.std.azimuth_offset_rad, reference.std.azimuth_offset_rad,
+                  0.05 * reference.std.azimuth_offset_rad);
+    }
+  }
 }
 
 TEST(OnlineEstimatorMl, ARestoredStateSolvesToTheSameEstimate) {

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
 #include <thread>
@@ -88,7 +89,7 @@ void expect_within_three_sigma_of_truth(const History& seen) {
     ASSERT_TRUE(e.has_value()) << "radar " << radar.radar.id;
     const RadarBias& t = radar.bias;
     std::printf(
-        "service wls radar %u: drb %.1f +- %.1f m (truth %.1f), drg %.5f +- %.5f (%.5f), "
+        "service radar %u: drb %.1f +- %.1f m (truth %.1f), drg %.5f +- %.5f (%.5f), "
         "da %.5f +- %.5f rad (%.5f), obs %u\n",
         e->radar_id(), e->range_offset_m(), e->std_range_offset_m(), t.range_offset_m,
         e->range_gain(), e->std_range_gain(), t.range_gain, e->azimuth_offset_rad(),
@@ -103,9 +104,36 @@ void expect_within_three_sigma_of_truth(const History& seen) {
   }
 }
 
-// From a capture at full speed: the service's final WLS estimate finds the
+// The service's final sigmas against `radbias estimate` (offline ml) on the
+// same capture: 2D radars live at the offline precision, each sigma within
+// 1.15 times the offline one (docs/online.md, "2D radars").
+void expect_the_offline_sigmas(const History& seen, const ScratchDir& dir) {
+  const CommandResult offline =
+      run_command(std::string(RADBIAS_CLI) + " estimate --sites " + dir.file("sim/sites.yaml") +
+                      " --plots " + dir.file("sim/plots.pcap"),
+                  radbias::testing::Stderr::kDiscarded);
+  ASSERT_EQ(offline.status, 0) << offline.out;
+  const auto json = nlohmann::json::parse(offline.out);
+  for (const auto& radar : json.at("radars")) {
+    const auto id = radar.at("id").get<std::uint16_t>();
+    const auto e = latest_of(seen, id);
+    ASSERT_TRUE(e.has_value()) << "radar " << id;
+    const double ratios[] = {
+        e->std_range_offset_m() / radar.at("std_range_offset_m").get<double>(),
+        e->std_range_gain() / radar.at("std_range_gain").get<double>(),
+        e->std_azimuth_offset_rad() / radar.at("std_azimuth_offset_rad").get<double>()};
+    std::printf("radar %u: service sigma / offline ml sigma: drb %.3f, drg %.3f, da %.3f\n",
+                static_cast<unsigned>(id), ratios[0], ratios[1], ratios[2]);
+    for (const double ratio : ratios) {
+      EXPECT_LT(ratio, 1.15) << "radar " << id;
+      EXPECT_GT(ratio, 0.85) << "radar " << id;
+    }
+  }
+}
+
+// From a capture at full speed: the service's final estimate finds the
 // truth, its status counts every plot; the gateway's throughput is printed.
-TEST(GatewayEndToEnd, A2dNetworkCaptureThroughTheGatewayFindsTheTruth) {
+TEST(GatewayEndToEnd, A2dNetworkCaptureThroughTheGatewayFindsTheTruthWithTheOfflineSigmas) {
   constexpr int kDomain = 101;
   ScratchDir dir;
   const std::size_t plots = simulate_capture(dir, 0);
@@ -131,6 +159,7 @@ TEST(GatewayEndToEnd, A2dNetworkCaptureThroughTheGatewayFindsTheTruth) {
       subscriber.wait_until([plots](const Subscriber& s) { return received_all(s, plots); }, 10s))
       << subscriber.summary();
   expect_within_three_sigma_of_truth(subscriber.snapshot());
+  expect_the_offline_sigmas(subscriber.snapshot(), dir);
   EXPECT_EQ(service->terminate(10s), 0) << service->describe();
 }
 

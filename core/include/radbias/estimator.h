@@ -12,6 +12,7 @@
 #include "radbias/measurement.h"
 #include "radbias/ml_estimator.h"
 #include "radbias/observability.h"
+#include "radbias/plausibility.h"
 #include "radbias/result.h"
 #include "radbias/solver.h"
 #include "radbias/synchroniser.h"
@@ -33,6 +34,9 @@ struct IterationOptions {
   // Converged when every component of the step is below this fraction of its
   // reported standard deviation.
   double step_tolerance_sigma = 1e-4;
+  // iterated: no step moves any component by more than this (bound_step);
+  // the default is the plausibility limits, which no right step leaves.
+  PlausibilityLimits max_step;
 };
 
 // The trajectory nuisance of the ml method: per target a cubic B-spline in

@@ -109,7 +109,13 @@ class MlWindow {
     Eigen::VectorXd x_lin;  // compact, over radars
     double chi_square = 0.0;
     int plots = 0;
-    int nuisance = 0;
+    int nuisance = 0;  // the spline's coefficients
+    // The system's last row and column are its target's altitude offset,
+    // linearised at zero. A target that a 2D radar sees has one offset for
+    // all its segments, as offline, where one segment spans its trajectory:
+    // cut into buckets with an offset each, the offsets would take the
+    // information on the range biases that 2D plots carry in their heights.
+    bool altitude = false;
   };
   struct Segment {
     std::vector<IndexedPlot> plots;  // time order
