@@ -159,8 +159,9 @@ TEST(GatewayEndToEnd, A2dNetworkCaptureThroughTheGatewayFindsTheTruthWithTheOffl
       subscriber.wait_until([plots](const Subscriber& s) { return received_all(s, plots); }, 10s))
       << subscriber.summary();
   expect_within_three_sigma_of_truth(subscriber.snapshot());
+  const auto exit_code = service->terminate(10s);
+  EXPECT_EQ(exit_code, 0) << service->describe_exit() << "\n" << service->describe();
   expect_the_offline_sigmas(subscriber.snapshot(), dir);
-  EXPECT_EQ(service->terminate(10s), 0) << service->describe();
 }
 
 // Live: the capture's datagrams sent to a multicast group on loopback, the
