@@ -28,6 +28,14 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
+# Every program's --version and usage errors (tools/common/command_line.h),
+# with the version above generated into radbias/version.h.
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/radbias/version.h @ONLY)
+add_library(radbias_command_line INTERFACE)
+target_include_directories(radbias_command_line INTERFACE ${PROJECT_BINARY_DIR}/generated
+                                                          ${PROJECT_SOURCE_DIR}/tools/common)
+target_link_libraries(radbias_command_line INTERFACE CLI11::CLI11)
+
 add_subdirectory(core)
 add_subdirectory(asterix)
 if(RADBIAS_WITH_DDS)

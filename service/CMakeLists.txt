@@ -19,7 +19,7 @@ target_link_libraries(radbias_service_lib PUBLIC radbias_idl radbias_io spdlog::
                                           PRIVATE PkgConfig::HTTPLIB)
 
 add_executable(radbias-service src/main.cpp)
-target_link_libraries(radbias-service PRIVATE radbias_service_lib CLI11::CLI11)
+target_link_libraries(radbias-service PRIVATE radbias_service_lib radbias_command_line)
 # Installed by cmake/install.cmake.
 
 # The live view's page (service/web/), found as the QoS profiles are: in the

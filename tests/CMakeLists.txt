@@ -27,6 +27,8 @@ foreach(src IN LISTS asterix_tests)
   get_filename_component(name ${src} NAME_WE)
   target_link_libraries(${name} PRIVATE radbias_asterix)
 endforeach()
+# command_line_cli_test checks --version against the project's version.
+target_compile_definitions(command_line_cli_test PRIVATE RADBIAS_VERSION="${PROJECT_VERSION}")
 # decode_adsb_cli_test writes its capture with the asterix library.
 target_link_libraries(decode_adsb_cli_test PRIVATE radbias_asterix)
 # simulate_adsb_cli_test reads the capture back with it.

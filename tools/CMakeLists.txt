@@ -10,7 +10,7 @@ add_executable(radbias
   radbias/coldstart_command.cpp
 )
 target_include_directories(radbias PRIVATE radbias)
-target_link_libraries(radbias PRIVATE radbias_io radbias_asterix CLI11::CLI11)
+target_link_libraries(radbias PRIVATE radbias_io radbias_asterix radbias_command_line)
 target_link_libraries(radbias PRIVATE Threads::Threads)
 # The DDS tools (RADBIAS_WITH_DDS); the radbias command above needs no DDS.
 if(RADBIAS_WITH_DDS)

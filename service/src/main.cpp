@@ -9,6 +9,7 @@
 #include <iostream>
 #include <string>
 
+#include "command_line.h"
 #include "estimator_service.h"
 #include "service_config.h"
 
@@ -20,7 +21,10 @@ int main(int argc, char** argv) {
       ->required();
   app.add_option("--log-level", log_level,
                  "trace, debug, info, warn, error, critical or off; overrides the configuration");
-  CLI11_PARSE(app, argc, argv);
+  radbias::tools::add_version_flag(app, "radbias-service");
+  if (const auto done = radbias::tools::parse_command_line(app, "radbias-service", argc, argv)) {
+    return *done;
+  }
 
   // Blocked before any thread exists (spdlog's, Fast DDS's), so that every
   // thread inherits the mask and only sigwait below sees these signals.

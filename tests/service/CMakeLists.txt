@@ -54,6 +54,14 @@ if(TARGET throughput_cli_test)
   add_dependencies(throughput_cli_test radbias-throughput)
 endif()
 
+# tools_cli_test asks every program for --version and a usage error.
+target_compile_definitions(tools_cli_test PRIVATE
+  RADBIAS_GATEWAY="$<TARGET_FILE:radbias-gateway>"
+  RADBIAS_THROUGHPUT="$<TARGET_FILE:radbias-throughput>"
+  RADBIAS_CLI="$<TARGET_FILE:radbias>"
+  RADBIAS_VERSION="${PROJECT_VERSION}")
+add_dependencies(tools_cli_test radbias-gateway radbias-throughput radbias)
+
 # gateway_end_to_end_test runs radbias-gateway (tools/gateway/), makes its
 # capture with `radbias simulate --asterix` and sends it over multicast.
 if(TARGET gateway_end_to_end_test)

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include "../command_runner.h"
 
@@ -86,6 +87,34 @@ TEST(EchoCli, RefusesABadDomainOrProfilesFile) {
   expect_failure(run(kReplay + " --scenario scenarios/paper-two-radar.yaml --discovery-server "
                                "10.0.0.1:99999"),
                  "port '99999' is not 1..65535");
+}
+
+// Every installed program: --version is its name and the project's version
+// (CMake's), a usage error exits 2 naming the program (interfaces.md
+// section 3).
+TEST(EveryProgram, AnswersVersionAndExitsTwoNamingItselfOnAUsageError) {
+  const std::pair<std::string, std::string> programs[] = {
+      {"radbias", RADBIAS_CLI},
+      {"radbias-service", kService},
+      {"radbias-replay", kReplay},
+      {"radbias-echo", kEcho},
+      {"radbias-gateway", RADBIAS_GATEWAY},
+      {"radbias-throughput", RADBIAS_THROUGHPUT},
+  };
+  for (const auto& [name, path] : programs) {
+    SCOPED_TRACE(name);
+    const CommandResult version = run(path + " --version");
+    EXPECT_EQ(version.status, 0) << version.out;
+    EXPECT_EQ(version.out, name + " " + RADBIAS_VERSION + "\n");
+    const CommandResult usage = run(path + " --no-such-option");
+    EXPECT_EQ(usage.status, 2) << usage.out;
+    EXPECT_EQ(usage.out.rfind(name + ": ", 0), 0u) << usage.out;
+    EXPECT_NE(usage.out.find("--no-such-option"), std::string::npos) << usage.out;
+  }
+  // A missing required option is a usage error too.
+  const CommandResult missing = run(kService);
+  EXPECT_EQ(missing.status, 2) << missing.out;
+  EXPECT_EQ(missing.out.rfind("radbias-service: ", 0), 0u) << missing.out;
 }
 
 TEST(EchoCli, ExitsCleanlyAfterItsTime) {

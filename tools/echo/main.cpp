@@ -22,6 +22,7 @@
 #include <variant>
 
 #include "../common/bus_options.h"
+#include "../common/command_line.h"
 #include "radbias/idl/bus.h"
 #include "radbias/idl/wire.h"
 #include "radbias/plausibility.h"
@@ -360,7 +361,10 @@ int main(int argc, char** argv) {
                "(services with ownership_strength), which a shared reader does not match");
   app.add_option("--exit-after-s", args.exit_after_s, "exit after this many seconds (0: never)")
       ->check(CLI::NonNegativeNumber);
-  CLI11_PARSE(app, argc, argv);
+  radbias::tools::add_version_flag(app, "radbias-echo");
+  if (const auto done = radbias::tools::parse_command_line(app, "radbias-echo", argc, argv)) {
+    return *done;
+  }
   struct sigaction action = {};
   action.sa_handler = on_signal;
   sigaction(SIGINT, &action, nullptr);

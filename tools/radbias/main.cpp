@@ -3,6 +3,7 @@
 #include <iostream>
 #include <map>
 
+#include "../common/command_line.h"
 #include "commands.h"
 
 int main(int argc, char** argv) {
@@ -15,10 +16,9 @@ int main(int argc, char** argv) {
   commands["trace"] = radbias::tools::add_trace_command(app);
   commands["decode"] = radbias::tools::add_decode_command(app);
   commands["coldstart"] = radbias::tools::add_coldstart_command(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+  radbias::tools::add_version_flag(app, "radbias");
+  if (const auto done = radbias::tools::parse_command_line(app, "radbias", argc, argv)) {
+    return *done;
   }
   for (const auto* sub : app.get_subcommands()) {
     return commands.at(sub->get_name())();

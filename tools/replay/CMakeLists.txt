@@ -1,2 +1,2 @@
 add_executable(radbias-replay main.cpp)
-target_link_libraries(radbias-replay PRIVATE radbias_idl radbias_io CLI11::CLI11)
+target_link_libraries(radbias-replay PRIVATE radbias_idl radbias_io radbias_command_line)

@@ -2,7 +2,7 @@
 add_executable(radbias-throughput main.cpp metrics_scraper.cpp)
 # cpp-httplib (found by service/) reads the service's /metrics (--http-port).
 target_link_libraries(radbias-throughput PRIVATE radbias_idl nlohmann_json::nlohmann_json
-                                                 CLI11::CLI11 PkgConfig::HTTPLIB)
+                                                 radbias_command_line PkgConfig::HTTPLIB)
 # The service it starts by default is found beside it (main.cpp): no path is
 # compiled in; it must be built first for the build tree's layout.
 add_dependencies(radbias-throughput radbias-service)

@@ -35,6 +35,7 @@
 
 #include "../common/bus_options.h"
 #include "../common/child_process.h"
+#include "../common/command_line.h"
 #include "../common/matched_readers.h"
 #include "../common/plot_batcher.h"
 #include "metrics_scraper.h"
@@ -1008,7 +1009,10 @@ int main(int argc, char** argv) {
                  "second and checks its counters against the status (0: off)")
       ->check(CLI::Range(0, 65535))
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  radbias::tools::add_version_flag(app, "radbias-throughput");
+  if (const auto done = radbias::tools::parse_command_line(app, "radbias-throughput", argc, argv)) {
+    return *done;
+  }
   struct sigaction action = {};
   action.sa_handler = on_signal;
   sigaction(SIGINT, &action, nullptr);
