@@ -608,6 +608,7 @@ void EstimatorService::publish_status() {
     MetricsExtras extras;
     extras.queue_depth = queue_.depth();
     extras.last_solve_s = last_solve_s_;
+    extras.estimate_elevation = config_.estimator.estimator.estimate_elevation;
     if (config_.ownership_strength) extras.ownership_strength = ownership_strength_;
     if (last_snapshot_taken_) {
       extras.snapshot_age_s = seconds_between(*last_snapshot_taken_, Clock::now());

@@ -192,34 +192,49 @@ std::string render_metrics(const EstimatorStatus& status, const OnlineEstimate& 
     out.sample("radbias_ownership_strength", "", static_cast<double>(*extras.ownership_strength));
   }
 
-  // Each radar's estimate, as radbias/v2/biases carries it.
+  // Each radar's estimate, as radbias/v2/biases carries it, without what is
+  // not estimated: the elevation offset unless the estimator solves for it
+  // (and of a radar whose solution leaves it out: a 2D radar, standard
+  // deviation 0), the time offset unless it solves for time offsets.
+  enum class Shown { kAlways, kElevation, kTime };
   struct BiasGauge {
     const char* name;
     const char* help;
     double RadarBias::*field;
+    Shown shown;
   };
   const BiasGauge gauges[] = {
-      {"radbias_range_offset_meters", "Range offset drb.", &RadarBias::range_offset_m},
-      {"radbias_range_gain_ratio", "Range gain drg (0.005 = 0.5 %).", &RadarBias::range_gain},
-      {"radbias_azimuth_offset_radians", "Azimuth offset da.", &RadarBias::azimuth_offset_rad},
-      {"radbias_elevation_offset_radians", "Elevation offset de (0 where not estimated).",
-       &RadarBias::elevation_offset_rad},
-      {"radbias_time_offset_seconds",
-       "Time offset dt, reported minus true time (0 where not "
-       "estimated).",
-       &RadarBias::time_offset_s},
+      {"radbias_range_offset_meters", "Range offset drb.", &RadarBias::range_offset_m,
+       Shown::kAlways},
+      {"radbias_range_gain_ratio", "Range gain drg (0.005 = 0.5 %).", &RadarBias::range_gain,
+       Shown::kAlways},
+      {"radbias_azimuth_offset_radians", "Azimuth offset da.", &RadarBias::azimuth_offset_rad,
+       Shown::kAlways},
+      {"radbias_elevation_offset_radians", "Elevation offset de (where estimated).",
+       &RadarBias::elevation_offset_rad, Shown::kElevation},
+      {"radbias_time_offset_seconds", "Time offset dt, reported minus true time (where estimated).",
+       &RadarBias::time_offset_s, Shown::kTime},
   };
+  const bool timed = !estimate.time_reference.empty();
   for (const BiasGauge& gauge : gauges) {
+    if (gauge.shown == Shown::kElevation && !extras.estimate_elevation) continue;
+    if (gauge.shown == Shown::kTime && !timed) continue;
+    const auto shown = [&gauge](const RadarEstimateState& radar) {
+      return gauge.shown != Shown::kElevation ||
+             !(radar.has_solution && radar.std.elevation_offset_rad == 0.0);
+    };
     // radbias_range_offset_meters -> radbias_range_offset_sigma_meters
     std::string sigma = gauge.name;
     sigma.insert(sigma.rfind('_'), "_sigma");
     out.family(gauge.name, "gauge", gauge.help);
     for (const RadarEstimateState& radar : estimate.radars) {
+      if (!shown(radar)) continue;
       out.sample(gauge.name, radar_label(radar.radar_id),
                  radar.has_solution ? radar.bias.*gauge.field : 0.0);
     }
     out.family(sigma, "gauge", "Standard deviation of the above (+Inf: no solution).");
     for (const RadarEstimateState& radar : estimate.radars) {
+      if (!shown(radar)) continue;
       out.sample(
           sigma, radar_label(radar.radar_id),
           radar.has_solution ? radar.std.*gauge.field : std::numeric_limits<double>::infinity());

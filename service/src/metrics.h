@@ -38,6 +38,9 @@ struct MetricsExtras {
   // A hot standby's: the ownership strength its bias writers have now
   // (ownership_gate.h); absent without ownership_strength.
   std::optional<std::uint32_t> ownership_strength;
+  // The estimator solves for elevation offsets (estimator.estimate_elevation):
+  // without, /metrics has no elevation offset gauges.
+  bool estimate_elevation = false;
 };
 
 // The exposition of one moment: the counters of `status` (the EstimatorStatus

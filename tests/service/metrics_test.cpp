@@ -158,6 +158,9 @@ TEST(Metrics, TheGrafanaDashboardAsksOnlyForMetricsTheServiceExposes) {
   radar.radar_id = 513;
   radar.has_solution = true;
   estimate.radars.push_back(radar);
+  // A service that estimates time offsets (the dashboard has a panel for
+  // them, empty where they are not estimated).
+  estimate.time_reference = "mean";
   service::MetricsExtras extras;
   extras.last_solve_s = 0.1;
   extras.snapshot_age_s = 3.0;
@@ -186,6 +189,49 @@ TEST(Metrics, TheGrafanaDashboardAsksOnlyForMetricsTheServiceExposes) {
     }
   }
   EXPECT_GT(queries, 10);
+}
+
+TEST(Metrics, WhatIsNotEstimatedIsLeftOutNotPrintedAsZero) {
+  const EstimatorStatus status = status_with_feed(513, 10);
+  OnlineEstimate estimate;
+  RadarEstimateState radar_3d;
+  radar_3d.radar_id = 513;
+  radar_3d.has_solution = true;
+  radar_3d.bias.elevation_offset_rad = 0.002;
+  radar_3d.std.elevation_offset_rad = 0.0004;
+  radar_3d.bias.time_offset_s = 0.25;
+  radar_3d.std.time_offset_s = 0.01;
+  RadarEstimateState radar_2d = radar_3d;  // a 2D radar: no elevation in its solution
+  radar_2d.radar_id = 514;
+  radar_2d.bias.elevation_offset_rad = 0.0;
+  radar_2d.std.elevation_offset_rad = 0.0;
+  estimate.radars = {radar_3d, radar_2d};
+  service::MetricsExtras extras;
+
+  // Neither elevation nor time offsets estimated: no such gauges at all.
+  const Parsed plain = parse(service::render_metrics(status, estimate, extras));
+  EXPECT_EQ(plain.types.count("radbias_range_offset_meters"), 1u);
+  for (const char* name :
+       {"radbias_elevation_offset_radians", "radbias_elevation_offset_sigma_radians",
+        "radbias_time_offset_seconds", "radbias_time_offset_sigma_seconds"}) {
+    EXPECT_EQ(plain.types.count(name), 0u) << name;
+    for (const auto& [key, value] : plain.samples) EXPECT_NE(key.rfind(name, 0), 0u) << key;
+  }
+
+  // Both estimated: the time offset of every radar, the elevation offset of
+  // the 3D radar only.
+  extras.estimate_elevation = true;
+  estimate.time_reference = "mean";
+  const Parsed full = parse(service::render_metrics(status, estimate, extras));
+  EXPECT_EQ(sample(full, "radbias_elevation_offset_radians{radar=\"513\"}"), 0.002);
+  EXPECT_EQ(sample(full, "radbias_elevation_offset_sigma_radians{radar=\"513\"}"), 0.0004);
+  EXPECT_FALSE(sample(full, "radbias_elevation_offset_radians{radar=\"514\"}"));
+  EXPECT_FALSE(sample(full, "radbias_elevation_offset_sigma_radians{radar=\"514\"}"));
+  for (const char* radar : {"513", "514"}) {
+    const std::string label = std::string("{radar=\"") + radar + "\"}";
+    EXPECT_EQ(sample(full, "radbias_time_offset_seconds" + label), 0.25);
+    EXPECT_EQ(sample(full, "radbias_time_offset_sigma_seconds" + label), 0.01);
+  }
 }
 
 TEST(Metrics, HealthzTurns503WhenTheLoopStopsBeating) {
