@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <iostream>
 #include <map>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "../common/bus_options.h"
+#include "../common/command_line.h"
 #include "../common/plot_batcher.h"
 #include "../common/plot_publisher.h"
 #include "../common/seed.h"
@@ -71,6 +73,106 @@ int fail(const std::string& message) {
   return 1;
 }
 
+// The exit status when the services rejected most of the plots sent
+// (interfaces.md section 3).
+constexpr int kMostRejected = 3;
+
+// What each service on the bus made of the plots sent, from its
+// radbias/status (transient-local: the current one arrives on matching): the
+// first status of a service is the baseline, the newest one the outcome.
+class StatusWatch {
+ public:
+  explicit StatusWatch(eprosima::fastdds::dds::DataReader* reader) : reader_(reader) {}
+
+  // Takes every status that arrived.
+  void poll() {
+    radbias::EstimatorStatus status;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader_->take_next_sample(&status, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      auto [entry, added] = services_.try_emplace(status.estimator_id().to_string());
+      if (added) entry->second.baseline = status;
+      entry->second.newest = status;
+    }
+  }
+  bool any() const { return !services_.empty(); }
+  // Every service's newest status counts at least `sent` plots since its baseline.
+  bool accounted(std::uint64_t sent) const {
+    return std::all_of(services_.begin(), services_.end(),
+                       [sent](const auto& service) { return service.second.received() >= sent; });
+  }
+  // One line per service, with a hint when it rejected most of the plots;
+  // true if one did.
+  bool report(std::uint64_t sent, bool time_origin_now) const {
+    bool most_rejected = false;
+    for (const auto& [id, service] : services_) {
+      const std::uint64_t received = service.received();
+      const std::uint64_t rejected =
+          service.newest.plots_rejected() - service.baseline.plots_rejected();
+      std::map<std::string, std::uint64_t> reasons;
+      for (const radbias::RejectionCount& count : service.newest.rejections()) {
+        const std::string reason = count.reason().to_string();
+        if (reason.rfind("solve ", 0) == 0) continue;  // solves, not plots
+        std::uint64_t before = 0;
+        for (const radbias::RejectionCount& old : service.baseline.rejections()) {
+          if (old.reason().to_string() == reason) before = old.count();
+        }
+        if (count.count() > before) reasons[reason] = count.count() - before;
+      }
+      std::cerr << "radbias-replay: service " << id << " received " << received
+                << " plots, rejected " << rejected;
+      const char* separator = " (";
+      for (const auto& [reason, count] : reasons) {
+        std::cerr << separator << reason << ": " << count;
+        separator = ", ";
+      }
+      std::cerr << (reasons.empty() ? "" : ")") << "\n";
+      if (2 * rejected <= sent) continue;
+      most_rejected = true;
+      const auto most =
+          std::max_element(reasons.begin(), reasons.end(),
+                           [](const auto& a, const auto& b) { return a.second < b.second; });
+      const std::string reason = most == reasons.end() ? "" : most->first;
+      std::cerr << "radbias-replay: service " << id << " rejected most of the plots sent";
+      if (reason == "time backwards" || reason == "duplicate" || reason == "late") {
+        std::cerr << " as " << reason << ": it has already seen these measurement times"
+                  << (time_origin_now ? "" : " (a replay run before into it?)")
+                  << "; restart the service, or replay with --time-origin now\n";
+      } else if (reason == "future") {
+        std::cerr << " as future: their times are ahead of its clock (max_future_s); check "
+                     "the clocks, or replay with --time-origin now\n";
+      } else {
+        std::cerr << "; its log says why\n";
+      }
+    }
+    return most_rejected;
+  }
+
+ private:
+  struct Service {
+    radbias::EstimatorStatus baseline;
+    radbias::EstimatorStatus newest;
+    std::uint64_t received() const { return newest.plots_received() - baseline.plots_received(); }
+  };
+  eprosima::fastdds::dds::DataReader* reader_;
+  std::map<std::string, Service> services_;
+};
+
+// The shift of --time-origin now: the wire times are those of the traffic
+// moved so that no plot is sent before its time is past. At rate 1 (or
+// slower) the first plot is now; at rate R > 1 the traffic of span S is sent
+// in S / R, so the first plot is S (1 - 1/R) before now and the last one is
+// now when it is sent; at max, the last plot is now. A service rejects a
+// plot ahead of its clock ("future"), never one of the past.
+std::int64_t shift_to_now_ns(double rate, double first_s, double last_s, std::int64_t first_ns) {
+  const double span_s = last_s - first_s;
+  const double behind_s = rate == 0.0 ? span_s : std::max(0.0, span_s * (1.0 - 1.0 / rate));
+  const std::int64_t now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                  std::chrono::system_clock::now().time_since_epoch())
+                                  .count();
+  return now_ns - first_ns - static_cast<std::int64_t>(std::llround(behind_s * 1e9));
+}
+
 radbias::Result<Traffic> load(const ReplayArgs& args) {
   using R = radbias::Result<Traffic>;
   Traffic traffic;
@@ -116,15 +218,8 @@ int run(const ReplayArgs& args) {
   if (traffic->plots.empty()) {
     return fail("--from-s " + std::to_string(args.from_s) + " is past the last plot");
   }
-  std::int64_t shift_ns = 0;
   const auto first_ns = radbias::wire::file_seconds_to_ns(traffic->plots.front().time_s);
   if (!first_ns) return fail(first_ns.error());
-  if (args.time_origin == "now") {
-    shift_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                   std::chrono::system_clock::now().time_since_epoch())
-                   .count() -
-               *first_ns;
-  }
 
   radbias::tools::PlotPublisherOptions options;
   options.bus = args.bus;
@@ -135,6 +230,9 @@ int run(const ReplayArgs& args) {
   auto publisher = radbias::tools::PlotPublisher::open(options);
   if (!publisher) return fail(publisher.error());
   const bool batched = (*publisher)->batched();
+  auto status_reader = (*publisher)->bus().create_reader(radbias::bus::Topic::kStatus);
+  if (!status_reader) return fail(status_reader.error());
+  StatusWatch statuses(*status_reader);
   if (auto written = (*publisher)->write_sites(traffic->radars); !written) {
     return fail(written.error());
   }
@@ -147,6 +245,19 @@ int run(const ReplayArgs& args) {
                 " s on DDS domain " + std::to_string(args.bus.domain_id) +
                 " (is radbias-service running there?); --wait-readers 0 sends regardless");
   }
+
+  // The services' statuses before the plots: the baseline of what they make
+  // of them (each arrives on matching, transient-local).
+  if (args.wait_readers > 0) {
+    const Clock::time_point deadline = Clock::now() + std::chrono::seconds(2);
+    for (statuses.poll(); !statuses.any() && Clock::now() < deadline; statuses.poll()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  const std::int64_t shift_ns = args.time_origin == "now"
+                                    ? shift_to_now_ns(*rate, traffic->plots.front().time_s,
+                                                      traffic->plots.back().time_s, *first_ns)
+                                    : 0;
 
   std::cerr << "radbias-replay: " << traffic->plots.size() << " plots of " << traffic->radars.size()
             << " radars on DDS domain " << args.bus.domain_id << ", rate "
@@ -196,14 +307,23 @@ int run(const ReplayArgs& args) {
     std::cerr << "radbias-replay: recorded what was sent in " << args.record_dir << "\n";
   }
   // Late joiners of radbias/sites, and retransmissions, need the writers a
-  // little longer.
+  // little longer; the services' statuses that count every plot sent come
+  // meanwhile (a status at least every status_period_s), waited for up to 5 s.
   const Clock::time_point linger_end =
       Clock::now() +
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(args.linger_s));
-  while (!g_interrupted && Clock::now() < linger_end) {
+  const Clock::time_point status_end = Clock::now() + std::chrono::seconds(5);
+  for (;;) {
+    statuses.poll();
+    const Clock::time_point now = Clock::now();
+    const bool lingered = now >= linger_end;
+    const bool counted = !statuses.any() || statuses.accounted(sent.size()) || now >= status_end;
+    if (g_interrupted || (lingered && counted)) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  return g_interrupted ? 130 : 0;
+  if (g_interrupted) return 130;
+  const bool most_rejected = statuses.report(sent.size(), args.time_origin == "now");
+  return most_rejected ? kMostRejected : 0;
 }
 
 }  // namespace
@@ -237,7 +357,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--time-origin", args.time_origin,
-                 "file: wire times are the file's seconds; now: shifted so the first plot is now")
+                 "file: wire times are the file's seconds; now: shifted so that every plot's time "
+                 "is past when it is sent (at rate 1 the first plot is now, faster the last)")
       ->check(CLI::IsMember({"file", "now"}))
       ->capture_default_str();
   app.add_option("--linger-s", args.linger_s, "stay on the bus this long after the last plot")
@@ -251,7 +372,10 @@ int main(int argc, char** argv) {
   app.add_option("--first-sequence", args.first_sequence,
                  "sequence number of each radar's first plot sent")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  radbias::tools::add_version_flag(app, "radbias-replay");
+  if (const auto done = radbias::tools::parse_command_line(app, "radbias-replay", argc, argv)) {
+    return *done;
+  }
   if (args.scenario_path.empty() && args.plots_path.empty()) {
     return fail("give --scenario S.yaml, or --plots P.csv with --sites F.yaml");
   }
