@@ -7,6 +7,7 @@
 #include <array>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -130,14 +131,17 @@ std::optional<std::span<const std::uint8_t>> udp_payload(int link_type,
   }
 }
 
-Result<bool> read_pcap_datagrams(const std::string& path, const DatagramSink& on_datagram,
-                                 CaptureCounters& counters, std::string* truncated) {
+namespace {
+
+using PcapHandle = std::unique_ptr<pcap_t, decltype(&pcap_close)>;
+
+// A capture libpcap opens, of a link type udp_payload handles.
+Result<PcapHandle> open_capture(const std::string& path) {
   std::array<char, PCAP_ERRBUF_SIZE> error{};
-  std::unique_ptr<pcap_t, decltype(&pcap_close)> pcap(
-      pcap_open_offline_with_tstamp_precision(path.c_str(), PCAP_TSTAMP_PRECISION_NANO,
-                                              error.data()),
-      &pcap_close);
-  if (!pcap) return Result<bool>::failure(error.data());
+  PcapHandle pcap(pcap_open_offline_with_tstamp_precision(path.c_str(), PCAP_TSTAMP_PRECISION_NANO,
+                                                          error.data()),
+                  &pcap_close);
+  if (!pcap) return Result<PcapHandle>::failure(error.data());
   const int link_type = pcap_datalink(pcap.get());
   switch (link_type) {
     case kLinkEthernet:
@@ -146,22 +150,54 @@ Result<bool> read_pcap_datagrams(const std::string& path, const DatagramSink& on
     case kLinkRawIpv4:
     case kLinkLinuxSll:
     case kLinkLinuxSll2:
-      break;
+      return pcap;
     default: {
       const char* name = pcap_datalink_val_to_name(link_type);
-      return Result<bool>::failure("unsupported link type " + std::to_string(link_type) + " (" +
-                                   (name != nullptr ? name : "unknown") + ")");
+      return Result<PcapHandle>::failure("unsupported link type " + std::to_string(link_type) +
+                                         " (" + (name != nullptr ? name : "unknown") + ")");
     }
   }
+}
+
+}  // namespace
+
+Result<bool> check_pcap(const std::string& path) {
+  auto opened = open_capture(path);
+  if (!opened) return Result<bool>::failure(opened.error());
+  pcap_pkthdr* header = nullptr;
+  const std::uint8_t* data = nullptr;
+  const int status = pcap_next_ex(opened->get(), &header, &data);
+  if (status == 1) return true;
+  if (status == PCAP_ERROR_BREAK) return Result<bool>::failure("no packet in the capture");
+  return Result<bool>::failure(std::string("damaged at its first packet: ") +
+                               pcap_geterr(opened->get()));
+}
+
+Result<bool> read_pcap_datagrams(const std::string& path, const DatagramSink& on_datagram,
+                                 CaptureCounters& counters, std::string* truncated) {
+  auto opened = open_capture(path);
+  if (!opened) return Result<bool>::failure(opened.error());
+  PcapHandle pcap = std::move(opened.value());
+  const int link_type = pcap_datalink(pcap.get());
+  // The byte offset where the last whole record ended (libpcap reads the
+  // file a record at a time): where a damaged record begins.
+  std::FILE* file = pcap_file(pcap.get());
+  long whole_until = file != nullptr ? std::ftell(file) : -1;
   for (;;) {
     pcap_pkthdr* header = nullptr;
     const std::uint8_t* data = nullptr;
     const int status = pcap_next_ex(pcap.get(), &header, &data);
     if (status == PCAP_ERROR_BREAK) break;  // end of file
     if (status != 1) {
-      if (truncated != nullptr) *truncated = pcap_geterr(pcap.get());
+      if (truncated != nullptr) {
+        *truncated = (whole_until >= 0 ? "damaged at byte " + std::to_string(whole_until)
+                                       : std::string("damaged")) +
+                     " (after " + std::to_string(counters.packets) +
+                     " whole packets): " + pcap_geterr(pcap.get());
+      }
       break;
     }
+    if (file != nullptr) whole_until = std::ftell(file);
     ++counters.packets;
     const double time_s = static_cast<double>(header->ts.tv_sec) + header->ts.tv_usec * 1e-9;
     const auto payload = udp_payload(link_type, {data, header->caplen}, counters);

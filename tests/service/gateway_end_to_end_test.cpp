@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <string>
 #include <thread>
@@ -192,15 +193,25 @@ TEST(GatewayEndToEnd, LiveMulticastOnLoopbackReachesTheService) {
 }
 
 // Bad input: a clear message on stderr and exit status 1, before joining
-// any bus.
+// any bus (so at once, without the wait for readers); a usage error exits 2.
 TEST(GatewayCli, BadInputExitsOneWithAMessage) {
   ScratchDir dir;
   const std::string sites = kSource + "/samples/paper-two-radar/sites.yaml";
+  // A capture cut inside its file header (20 bytes), and one with a file
+  // header and no packet.
+  std::ifstream capture(kSource + "/tests/data/cat_034_048.pcap", std::ios::binary);
+  const std::string bytes(std::istreambuf_iterator<char>(capture), {});
+  std::ofstream(dir.file("cut.pcap"), std::ios::binary) << bytes.substr(0, 20);
+  std::ofstream(dir.file("empty.pcap"), std::ios::binary) << bytes.substr(0, 24);
   struct Case {
     std::string arguments;
     std::string message;
   };
   const std::vector<Case> cases = {
+      {"--sites " + sites + " --pcap " + dir.file("cut.pcap") + " --wait-timeout-s 60",
+       "radbias-gateway: " + dir.file("cut.pcap") + ": "},
+      {"--sites " + sites + " --pcap " + dir.file("empty.pcap") + " --wait-timeout-s 60",
+       "radbias-gateway: " + dir.file("empty.pcap") + ": no packet in the capture"},
       {"--sites " + sites + " --pcap " + dir.file("missing.pcap"),
        "radbias-gateway: " + dir.file("missing.pcap") + ": No such file or directory"},
       {"--sites " + sites + " --pcap " + sites, "radbias-gateway: " + sites + ": not ASTERIX"},
@@ -213,14 +224,20 @@ TEST(GatewayCli, BadInputExitsOneWithAMessage) {
       {"--sites " + sites + " --pcap x.pcap --udp 239.1.48.1:8600",
        "radbias-gateway: give either --udp"},
       {"--sites " + sites + " --pcap x.pcap --rate fast", "radbias-gateway: --rate must be"},
-      {"--no-such-option", "no-such-option"},
       {"--config " + dir.file("missing.yaml"), "radbias-gateway: " + dir.file("missing.yaml")},
   };
   for (const Case& c : cases) {
+    const auto started = std::chrono::steady_clock::now();
     const CommandResult r = run_command(kGateway + " " + c.arguments);
     EXPECT_EQ(r.status, 1) << c.arguments << "\n" << r.out;
     EXPECT_NE(r.out.find(c.message), std::string::npos) << c.arguments << "\n" << r.out;
+    EXPECT_EQ(r.out.find("no reader of"), std::string::npos) << c.arguments << "\n" << r.out;
+    EXPECT_LT(std::chrono::steady_clock::now() - started, 20s) << c.arguments;
   }
+  const CommandResult usage = run_command(kGateway + " --no-such-option");
+  EXPECT_EQ(usage.status, 2) << usage.out;
+  EXPECT_EQ(usage.out.rfind("radbias-gateway: ", 0), 0u) << usage.out;
+  EXPECT_NE(usage.out.find("--no-such-option"), std::string::npos) << usage.out;
 }
 
 // gateway.yaml: its settings as keys, paths relative to the file, the

@@ -82,15 +82,55 @@ TEST_F(DecodeCli, RefusesATruncatedCapture) {
   EXPECT_EQ(r.out.rfind("radbias decode: " + cut + ": ", 0), 0u) << r.out;
 }
 
-TEST_F(DecodeCli, EstimateReadsAnAsterixFileDirectly) {
-  // The capture's radars (SAC 25) are not among the sample's sites (1, 2):
-  // estimate reads the capture as ASTERIX, leaves them out and says so.
-  const CommandResult r = run_radbias("estimate --sites " + std::string(RADBIAS_SOURCE_DIR) +
-                                      "/samples/paper-two-radar/sites.yaml --plots " + kCapture);
-  EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.out.find(kCapture + ": 63 plots of radars not in the sites file left out"),
+// The offset where a pcap's last whole record ends at or before byte `cut`:
+// the 24-byte file header, then records of a 16-byte header and incl_len
+// bytes (little-endian, as the shared capture is written).
+std::size_t whole_records_end(const std::string& bytes, std::size_t cut) {
+  std::size_t at = 24;
+  for (;;) {
+    if (at + 16 > cut) return at;
+    const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(bytes[i]); };
+    const std::size_t length = byte(at + 8) | byte(at + 9) << 8 | byte(at + 10) << 16 |
+                               static_cast<std::size_t>(byte(at + 11)) << 24;
+    if (at + 16 + length > cut) return at;
+    at += 16 + length;
+  }
+}
+
+TEST_F(DecodeCli, ACaptureCutShortExitsThreeWithTheByteWhereItBreaks) {
+  std::ifstream in(kCapture, std::ios::binary);
+  const std::string bytes(std::istreambuf_iterator<char>(in), {});
+  const std::size_t cut_at = bytes.size() / 2;
+  const std::size_t breaks_at = whole_records_end(bytes, cut_at);
+  ASSERT_LT(breaks_at, cut_at);  // the cut is inside a record
+  const std::string cut = (dir_ / "cut.pcap").string();
+  std::ofstream(cut, std::ios::binary) << bytes.substr(0, cut_at);
+  const std::string csv = (dir_ / "p.csv").string();
+  const CommandResult r = run_radbias("decode " + cut + " --out " + csv);
+  EXPECT_EQ(r.status, 3) << r.out;
+  EXPECT_NE(r.out.find("radbias decode: " + cut + ": capture damaged at byte " +
+                       std::to_string(breaks_at) + " (after "),
             std::string::npos)
       << r.out;
+  // What precedes the damage is written.
+  std::ifstream written(csv);
+  std::size_t rows = 0;
+  for (std::string line; std::getline(written, line);) ++rows;
+  EXPECT_GT(rows, 1u);
+}
+
+TEST_F(DecodeCli, EstimateRefusesRadarsMissingFromTheSitesFileAsForACsv) {
+  // The capture's radars (SAC 25) are not among the sample's sites (1, 2):
+  // refused, each named with its plots, as a CSV row of such a radar is.
+  const std::string sites = std::string(RADBIAS_SOURCE_DIR) + "/samples/paper-two-radar/sites.yaml";
+  const CommandResult r = run_radbias("estimate --sites " + sites + " --plots " + kCapture);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("radbias estimate: " + kCapture + ": radars not in the sites file " + sites +
+                       ": 6411 (SAC 25 SIC 11: 4 plots), 6412 (SAC 25 SIC 12: "),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("; add their sites to it"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("left out"), std::string::npos) << r.out;
 }
 
 }  // namespace

@@ -230,10 +230,10 @@ TEST(SimulateCli, ClocksThatAreOffComeOutOfEstimateAgainstTheReferenceAsked) {
 TEST(SimulateCli, EstimateTakesAdsbFromACsvOrACaptureAndNamesTheFaultyTransponder) {
   const fs::path out = fs::temp_directory_path() / "radbias_simulate_adsb_estimate_cli";
   fs::remove_all(out);
-  const CommandResult sim =
-      run_radbias("simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
-                  "/scenarios/three-radar-adsb.yaml --seed 3 --out " + out.string() +
-                  " --asterix " + (out / "run.pcap").string() + " --time-origin 1700000000");
+  const CommandResult sim = run_radbias("simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
+                                        "/scenarios/three-radar-adsb.yaml --seed 3 --out " +
+                                        out.string() + " --asterix " + (out / "run.pcap").string() +
+                                        " --allow-3d --time-origin 1700000000");
   ASSERT_EQ(sim.status, 0) << sim.out;
   const std::string files =
       " --sites " + (out / "sites.yaml").string() + " --plots " + (out / "plots.csv").string();

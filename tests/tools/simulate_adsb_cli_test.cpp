@@ -94,9 +94,10 @@ TEST_F(SimulateAdsbCli, WritesTheAdsbCsvThatTheReaderReadsBack) {
 }
 
 TEST_F(SimulateAdsbCli, TheCaptureCarriesTheAdsbReportsAsCat021) {
-  const CommandResult r = run_radbias(
-      "simulate --scenario " + kScenarios + "three-radar-adsb.yaml --out " + dir_.string() +
-      " --asterix " + path("net.pcap") + " --time-origin " + std::to_string(kTimeOrigin));
+  const CommandResult r =
+      run_radbias("simulate --scenario " + kScenarios + "three-radar-adsb.yaml --out " +
+                  dir_.string() + " --asterix " + path("net.pcap") + " --allow-3d --time-origin " +
+                  std::to_string(kTimeOrigin));
   ASSERT_EQ(r.status, 0) << r.out;
   const auto csv = radbias::io::read_adsb_csv(path("adsb.csv"));
   ASSERT_TRUE(csv.ok()) << csv.error();

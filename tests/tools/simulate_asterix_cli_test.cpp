@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -121,6 +122,93 @@ TEST(SimulateAsterixOptions, RefusesAnUnwritableCapture) {
   fs::remove_all(dir);
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.out.rfind("radbias simulate: /nonexistent-dir/plots.pcap: ", 0), 0u) << r.out;
+}
+
+// Every scenario of scenarios/ with --asterix: a capture that `radbias
+// estimate` reads with the run's sites file, or a refusal that says why and
+// what to do, with nothing written.
+TEST(SimulateAsterixOptions, EveryScenarioGivesACaptureEstimateReadsOrWritesNothing) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("radbias_simulate_asterix_every_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  int written = 0;
+  for (const auto& entry : fs::directory_iterator(std::string(RADBIAS_SOURCE_DIR) + "/scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string name = entry.path().stem().string();
+    SCOPED_TRACE(name);
+    const fs::path out = dir / name;
+    const fs::path pcap = dir / (name + ".pcap");
+    const CommandResult r =
+        run_radbias("simulate --scenario " + entry.path().string() + " --out " + out.string() +
+                    " --asterix " + pcap.string() + " --time-origin 1700000000");
+    if (r.status == 0) {
+      ++written;
+      const CommandResult e = run_radbias("estimate --sites " + (out / "sites.yaml").string() +
+                                          " --plots " + pcap.string());
+      EXPECT_EQ(e.status, 0) << e.out;
+    } else {
+      EXPECT_EQ(r.status, 1) << r.out;
+      EXPECT_NE(r.out.find("CAT048 carries no elevation"), std::string::npos) << r.out;
+      EXPECT_NE(r.out.find("--allow-3d"), std::string::npos) << r.out;
+      EXPECT_FALSE(fs::exists(out)) << r.out;
+      EXPECT_FALSE(fs::exists(pcap)) << r.out;
+    }
+  }
+  EXPECT_GE(written, 1);  // three-radar-2d.yaml at least
+  fs::remove_all(dir);
+}
+
+TEST(SimulateAsterixOptions, AnEarlyClockWithoutTimeOriginIsRefusedBeforeAnyFile) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("radbias_simulate_asterix_early_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const CommandResult r =
+      run_radbias("simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
+                  "/scenarios/three-radar-clocks.yaml --out " + dir.string() + " --asterix " +
+                  (dir / "plots.pcap").string() + " --allow-3d");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("before the Unix epoch (its clock is early): give --time-origin"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(dir)) << r.out;  // no CSV written either
+  fs::remove_all(dir);
+}
+
+// A capture cut short: estimate refuses it naming the byte where it breaks,
+// unless --accept-damaged, which estimates on what precedes it and warns.
+TEST(SimulateAsterixOptions, EstimateRefusesACaptureCutShortUnlessAccepted) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("radbias_simulate_asterix_cut_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string pcap = (dir / "plots.pcap").string();
+  const CommandResult sim =
+      run_radbias("simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
+                  "/scenarios/three-radar-2d.yaml --out " + dir.string() + " --asterix " + pcap +
+                  " --time-origin " + std::to_string(kTimeOrigin));
+  ASSERT_EQ(sim.status, 0) << sim.out;
+  const std::string cut = (dir / "cut.pcap").string();
+  {
+    std::ifstream in(pcap, std::ios::binary);
+    const std::string bytes(std::istreambuf_iterator<char>(in), {});
+    std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() * 2 / 3 + 7);
+  }
+  const std::string sites = " --sites " + (dir / "sites.yaml").string();
+  const CommandResult refused = run_radbias("estimate" + sites + " --plots " + cut);
+  EXPECT_EQ(refused.status, 1) << refused.out;
+  EXPECT_EQ(refused.out.rfind("radbias estimate: " + cut + ": capture damaged at byte ", 0), 0u)
+      << refused.out;
+  EXPECT_NE(refused.out.find("--accept-damaged"), std::string::npos) << refused.out;
+  const CommandResult accepted =
+      run_radbias("estimate --accept-damaged" + sites + " --plots " + cut, false);
+  EXPECT_EQ(accepted.status, 0) << accepted.out;
+  EXPECT_NO_THROW(nlohmann::json::parse(accepted.out)) << accepted.out;
+  const CommandResult warned =
+      run_radbias("estimate --accept-damaged --table" + sites + " --plots " + cut);
+  EXPECT_NE(warned.out.find("radbias estimate: warning: " + cut + ": capture damaged at byte "),
+            std::string::npos)
+      << warned.out;
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -30,6 +30,7 @@
 
 #include "../common/asterix_counters.h"
 #include "../common/bus_options.h"
+#include "../common/command_line.h"
 #include "../common/plot_batcher.h"
 #include "../common/plot_publisher.h"
 #include "radbias/asterix/adsb_reports.h"
@@ -321,6 +322,9 @@ void linger(double linger_s) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
 }
 
+// The exit status of a capture damaged part way (interfaces.md section 3).
+constexpr int kDamagedCapture = 3;
+
 // --pcap: the datagrams by packet time, real time, rate times faster, or
 // (rate 0) as fast as the bus takes them.
 int run_pcap(const GatewayArgs& args, double rate, radbias::tools::PlotPublisher& publisher,
@@ -366,10 +370,14 @@ int run_pcap(const GatewayArgs& args, double rate, radbias::tools::PlotPublisher
   std::cerr << "radbias-gateway: " << args.pcap_path << (g_interrupted ? " (interrupted)" : "")
             << ": " << publisher.plots_published() << " plots in " << elapsed_s << " s ("
             << (elapsed_s > 0.0 ? publisher.plots_published() / elapsed_s : 0.0) << " plots/s)\n";
-  if (!damage.empty())
-    std::cerr << "radbias-gateway: capture damaged, read stopped: " << damage << "\n";
   linger(args.linger_s);
   std::cerr << "radbias-gateway: " << describe(counters, publisher, true);
+  if (!damage.empty()) {
+    // What preceded the damage was sent; the exit status says it is not all.
+    std::cerr << "radbias-gateway: " << args.pcap_path << ": capture " << damage
+              << "; sent what precedes it, exit " << kDamagedCapture << "\n";
+    return kDamagedCapture;
+  }
   return 0;
 }
 
@@ -479,6 +487,8 @@ int run(const GatewayArgs& args) {
       return fail(args.pcap_path +
                   ": a raw ASTERIX stream has no packet times; --pcap takes "
                   "a pcap or pcapng capture");
+    } else if (auto readable = asterix::check_pcap(args.pcap_path); !readable) {
+      return fail(args.pcap_path + ": " + readable.error());
     }
   } else {
     for (const std::string& text : args.udp) {
@@ -582,11 +592,9 @@ int main(int argc, char** argv) {
                  "log the counters this often (wall clock)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 1;
+  radbias::tools::add_version_flag(app, "radbias-gateway");
+  if (const auto done = radbias::tools::parse_command_line(app, "radbias-gateway", argc, argv)) {
+    return *done;
   }
   struct sigaction action = {};
   action.sa_handler = on_signal;

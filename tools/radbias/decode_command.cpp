@@ -42,10 +42,10 @@ void print_summary(const std::string& path, const asterix::AsterixPlots& r) {
             << r.duplicate_plots << "\n";
   if (d.cat021_records > 0) std::cerr << adsb_lines(r.adsb, r.duplicate_adsb_reports);
   std::cerr << skipped_lines(r.format != asterix::InputFormat::kRawAsterix ? &c : nullptr, d, p);
-  if (!r.capture_damage.empty()) {
-    std::cerr << "  capture damaged, read stopped there: " << r.capture_damage << "\n";
-  }
 }
+
+// The exit status of a capture damaged part way (interfaces.md section 3).
+constexpr int kDamagedCapture = 3;
 
 int run_decode(const DecodeArgs& args) {
   auto fail = [](const std::string& message) {
@@ -69,6 +69,12 @@ int run_decode(const DecodeArgs& args) {
   } else if (!read->adsb_reports.empty()) {
     std::cerr << read->adsb_reports.size()
               << " ADS-B reports (CAT021) not written: --adsb-out FILE writes them\n";
+  }
+  if (!read->capture_damage.empty()) {
+    // What preceded the damage is written; the exit status says it is not all.
+    std::cerr << "radbias decode: " << args.input_path << ": capture " << read->capture_damage
+              << "; wrote what precedes it, exit " << kDamagedCapture << "\n";
+    return kDamagedCapture;
   }
   return 0;
 }

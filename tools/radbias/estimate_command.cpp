@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -46,7 +47,8 @@ struct EstimateArgs {
   bool no_adsb = false;
   double adsb_sigma_vertical_m = 15.0;
   bool table = false;
-  double cluster_s = 0.0;  // automatic
+  bool accept_damaged = false;  // estimate on what precedes a capture's damage
+  double cluster_s = 0.0;       // automatic
   double knot_spacing_s = 10.0;
 };
 
@@ -87,42 +89,63 @@ void print_table(const Estimate& estimate) {
   }
 }
 
-// An ASTERIX recording's plots of the radars in the sites file, and its
-// ADS-B reports; a capture often carries more radars than one estimates, so
-// the others are dropped and counted on stderr rather than refused.
+// An ASTERIX recording's plots and ADS-B reports. Its plots must all be of
+// radars in the sites file, as a CSV's must (interfaces.md section 3: an
+// unknown radar is refused, never left out unseen).
 struct AsterixInput {
   std::vector<Plot> plots;
   std::vector<AdsbReport> adsb;
 };
 
-Result<AsterixInput> read_asterix_of_sites(const std::string& path,
-                                           const std::vector<Radar>& radars) {
+// A damaged capture (cut short, a bad record) is refused unless
+// accept_damaged: then its packets before the damage are used, with a warning.
+Result<bool> check_damage(const std::string& path, const asterix::AsterixPlots& read,
+                          bool accept_damaged) {
+  if (read.capture_damage.empty()) return true;
+  if (!accept_damaged) {
+    return Result<bool>::failure(path + ": capture " + read.capture_damage +
+                                 "; --accept-damaged estimates on the packets before it");
+  }
+  std::cerr << "radbias estimate: warning: " << path << ": capture " << read.capture_damage
+            << "; estimating on the " << read.capture.packets << " packets before it\n";
+  return true;
+}
+
+Result<AsterixInput> read_asterix_of_sites(const std::string& path, const std::string& sites_path,
+                                           const std::vector<Radar>& radars, bool accept_damaged) {
   const auto read = asterix::read_asterix_plots(path);
   if (!read) return Result<AsterixInput>::failure(path + ": " + read.error());
-  AsterixInput input;
-  input.adsb = read->adsb_reports;
-  std::size_t other_radars = 0;
+  if (auto intact = check_damage(path, *read, accept_damaged); !intact) {
+    return Result<AsterixInput>::failure(intact.error());
+  }
+  std::map<std::uint16_t, std::size_t> unknown;  // radar id -> its plots
   for (const Plot& plot : read->plots) {
     const bool known = std::any_of(radars.begin(), radars.end(),
                                    [&](const Radar& r) { return r.id == plot.radar_id; });
-    if (known) {
-      input.plots.push_back(plot);
-    } else {
-      ++other_radars;
+    if (!known) ++unknown[plot.radar_id];
+  }
+  if (!unknown.empty()) {
+    std::string listed;
+    for (const auto& [id, count] : unknown) {
+      listed += (listed.empty() ? "" : ", ") + std::to_string(id) + " (SAC " +
+                std::to_string(id >> 8) + " SIC " + std::to_string(id & 0xFF) + ": " +
+                std::to_string(count) + " plots)";
     }
+    return Result<AsterixInput>::failure(path + ": radars not in the sites file " + sites_path +
+                                         ": " + listed +
+                                         "; add their sites to it (interfaces.md section 2)");
   }
-  if (other_radars > 0) {
-    std::cerr << "radbias estimate: " << path << ": " << other_radars
-              << " plots of radars not in the sites file left out\n";
-  }
-  return input;
+  return AsterixInput{read->plots, read->adsb_reports};
 }
 
 // The ADS-B reports of --adsb: the ADS-B CSV, or the CAT021 of an ASTERIX file.
-Result<std::vector<AdsbReport>> read_adsb_file(const std::string& path) {
+Result<std::vector<AdsbReport>> read_adsb_file(const std::string& path, bool accept_damaged) {
   if (!asterix::looks_like_asterix(path)) return io::read_adsb_csv(path);
   const auto read = asterix::read_asterix_plots(path);
   if (!read) return Result<std::vector<AdsbReport>>::failure(path + ": " + read.error());
+  if (auto intact = check_damage(path, *read, accept_damaged); !intact) {
+    return Result<std::vector<AdsbReport>>::failure(intact.error());
+  }
   return read->adsb_reports;
 }
 
@@ -136,7 +159,8 @@ int run_estimate(const EstimateArgs& args) {
   std::vector<Plot> plots;
   std::vector<AdsbReport> adsb;
   if (asterix::looks_like_asterix(args.plots_path)) {
-    auto input = read_asterix_of_sites(args.plots_path, *radars);
+    auto input =
+        read_asterix_of_sites(args.plots_path, args.sites_path, *radars, args.accept_damaged);
     if (!input) return fail(input.error());
     plots = std::move(input->plots);
     adsb = std::move(input->adsb);
@@ -147,7 +171,7 @@ int run_estimate(const EstimateArgs& args) {
   }
   if (!args.adsb_path.empty()) {
     if (args.no_adsb) return fail("--adsb and --no-adsb contradict each other");
-    auto read = read_adsb_file(args.adsb_path);
+    auto read = read_adsb_file(args.adsb_path, args.accept_damaged);
     if (!read) return fail(read.error());
     adsb = std::move(read.value());
   }
@@ -224,6 +248,9 @@ Command add_estimate_command(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   sub->add_flag("--table", args->table, "print a table for people (drg in %, da in mrad)");
+  sub->add_flag("--accept-damaged", args->accept_damaged,
+                "a damaged capture (cut short): estimate on the packets before the damage, with "
+                "a warning, instead of refusing it");
   return [args] { return run_estimate(*args); };
 }
 

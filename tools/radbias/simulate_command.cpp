@@ -35,6 +35,7 @@ struct SimulateOptions {
   std::string out_dir;
   std::string asterix_path;    // empty: no ASTERIX capture
   double time_origin_s = 0.0;  // UTC epoch seconds of scenario time 0
+  bool allow_3d = false;       // --asterix of 3D radars, whose plots it cannot estimate
 };
 
 int fail(const std::string& message) {
@@ -64,6 +65,41 @@ std::vector<asterix::Cat034Message> north_markers(const Scenario& scenario, doub
   return markers;
 }
 
+// Whether `radbias estimate` can read the capture of this network: CAT048
+// carries no elevation, so the plots of a 3D radar (a site with
+// sigma_elevation_rad) decode without one, and the run's sites file refuses
+// them. Checked before the simulation, which the national scenarios make long.
+Result<bool> check_capture_radars(const SimulateOptions& options,
+                                  const std::vector<Radar>& radars) {
+  if (options.allow_3d) return true;
+  for (const Radar& radar : radars) {
+    if (!radar.is_2d()) {
+      return Result<bool>::failure(
+          options.asterix_path + ": radar " + std::to_string(radar.id) +
+          " is 3D (sigma_elevation_rad) and CAT048 carries no elevation: `radbias estimate` "
+          "could not use its plots from the capture. Simulate a 2D network (e.g. "
+          "scenarios/three-radar-2d.yaml), or give --allow-3d to write the capture anyway "
+          "(for its CAT021 ADS-B reports, or to feed a gateway)");
+    }
+  }
+  return true;
+}
+
+// A radar whose clock is early stamps plots before scenario time 0, which a
+// pcap cannot date before the Unix epoch.
+Result<bool> check_capture_times(const SimulateOptions& options, const std::vector<Plot>& plots) {
+  const auto earliest = std::min_element(
+      plots.begin(), plots.end(), [](const Plot& a, const Plot& b) { return a.time_s < b.time_s; });
+  if (earliest != plots.end() && earliest->time_s < 0.0) {
+    return Result<bool>::failure(
+        options.asterix_path + ": radar " + std::to_string(earliest->radar_id) + " stamps a plot " +
+        std::to_string(-earliest->time_s) +
+        " s before the Unix epoch (its clock is early): give --time-origin, e.g. "
+        "--time-origin 1700000000");
+  }
+  return true;
+}
+
 int run_simulate(const SimulateOptions& options) {
   if (!std::isfinite(options.time_origin_s) || options.time_origin_s < 0.0) {
     return fail("--time-origin must be UTC seconds since the Unix epoch, 0 or more");
@@ -72,6 +108,11 @@ int run_simulate(const SimulateOptions& options) {
   if (!scenario) return fail(scenario.error());
   const Result<std::uint64_t> seed = parse_seed("--seed", options.seed_text, scenario->seed);
   if (!seed) return fail(seed.error());
+  const std::vector<Radar> radars = scenario_radars(*scenario);
+  // What would make the capture unusable is refused before anything is written.
+  if (!options.asterix_path.empty()) {
+    if (auto usable = check_capture_radars(options, radars); !usable) return fail(usable.error());
+  }
   const std::vector<SimulatedPlot> simulated = simulate(*scenario, *seed);
   std::vector<AdsbReport> adsb = simulate_adsb(*scenario, *seed);
   for (AdsbReport& report : adsb) report.time_s += options.time_origin_s;
@@ -84,7 +125,9 @@ int run_simulate(const SimulateOptions& options) {
     plots.push_back(plot.plot);
     plots.back().time_s += options.time_origin_s;
   }
-  const std::vector<Radar> radars = scenario_radars(*scenario);
+  if (!options.asterix_path.empty()) {
+    if (auto usable = check_capture_times(options, plots); !usable) return fail(usable.error());
+  }
   if (auto written = io::write_dataset(options.out_dir, radars, plots, &*scenario); !written) {
     return fail(written.error());
   }
@@ -99,17 +142,6 @@ int run_simulate(const SimulateOptions& options) {
   }
 
   if (!options.asterix_path.empty()) {
-    // A radar whose clock is early stamps plots before scenario time 0: a
-    // pcap cannot date them before the Unix epoch.
-    const auto earliest =
-        std::min_element(plots.begin(), plots.end(),
-                         [](const Plot& a, const Plot& b) { return a.time_s < b.time_s; });
-    if (earliest != plots.end() && earliest->time_s < 0.0) {
-      return fail(options.asterix_path + ": radar " + std::to_string(earliest->radar_id) +
-                  " stamps a plot " + std::to_string(-earliest->time_s) +
-                  " s before the Unix epoch (its clock is early): give --time-origin, e.g. " +
-                  "--time-origin 1700000000");
-    }
     if (auto written = asterix::write_asterix_pcap(
             options.asterix_path, plots, north_markers(*scenario, options.time_origin_s), adsb);
         !written) {
@@ -156,6 +188,9 @@ Command add_simulate_command(CLI::App& app) {
                    "UTC seconds since the Unix epoch added to every plot and ADS-B time (CSV "
                    "and ASTERIX): the date and time of day of scenario time 0")
       ->capture_default_str();
+  command->add_flag("--allow-3d", options->allow_3d,
+                    "--asterix of a scenario with 3D radars: write the capture although "
+                    "`radbias estimate` cannot use their plots from it (CAT048 has no elevation)");
   return [options] { return run_simulate(*options); };
 }
 

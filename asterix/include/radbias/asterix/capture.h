@@ -47,10 +47,17 @@ std::optional<std::span<const std::uint8_t>> udp_payload(int link_type,
 // Calls on_datagram(payload, packet_time_utc_s) for each UDP datagram of a
 // pcap or pcapng file, in file order. Fails on a file libpcap cannot open or
 // an unsupported link type; a damaged packet record ends the read with what
-// was read so far and says so in the message of *truncated (if given).
+// was read so far and says so in *truncated (if given): "damaged at byte N
+// (after K whole packets): libpcap's reason", N the offset in the file
+// where the last whole record ends.
 using DatagramSink = std::function<void(std::span<const std::uint8_t>, double packet_time_utc_s)>;
 Result<bool> read_pcap_datagrams(const std::string& path, const DatagramSink& on_datagram,
                                  CaptureCounters& counters, std::string* truncated = nullptr);
+
+// Whether read_pcap_datagrams would read a packet of the file: libpcap opens
+// it, its link type is handled, its first packet record is whole. Fails with
+// the reason ("no packet in the capture", ...); reads one record only.
+Result<bool> check_pcap(const std::string& path);
 
 enum class InputFormat { kPcap, kPcapng, kRawAsterix };
 const char* to_string(InputFormat format);
@@ -91,8 +98,8 @@ struct AsterixPlots {
   AdsbCounters adsb;
   std::uint64_t duplicate_plots = 0;         // dropped (AsterixReadOptions::keep_duplicates)
   std::uint64_t duplicate_adsb_reports = 0;  // likewise
-  // libpcap's message when a damaged packet record ended the read early
-  // (the packets before it are kept); empty otherwise.
+  // When a damaged packet record ended the read early (the packets before
+  // it are kept), where and why (read_pcap_datagrams); empty otherwise.
   std::string capture_damage;
 };
 
