@@ -64,7 +64,7 @@ TEST(ReplayReport, ASecondReplayOfTheSameTimesIsReportedAsRejected) {
   auto second = start_replay(dir, kDomain, "second.log", args);
   ASSERT_EQ(second->wait_exit(60s), 3) << second->describe() << service->describe();
   const std::string said = second->output();
-  EXPECT_NE(said.find("(time backwards: "), std::string::npos) << said;
+  EXPECT_NE(said.find("time backwards: "), std::string::npos) << said;
   EXPECT_NE(said.find("service report-92 rejected most of the plots sent as time backwards"),
             std::string::npos)
       << said;

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "radbias/version.h"
 
@@ -34,7 +35,14 @@ inline std::optional<int> parse_command_line(CLI::App& app, const std::string& p
     app.exit(success);
     return 0;
   } catch (const CLI::ParseError& error) {
-    std::cerr << program << ": " << error.what() << "\n"
+    // CLI11 checks the required options before the arguments it did not
+    // expect: those, if any, are the likelier mistake.
+    std::string reason = error.what();
+    if (const std::vector<std::string> extras = app.remaining(true); !extras.empty()) {
+      reason = "not expected:";
+      for (const std::string& extra : extras) reason += " " + extra;
+    }
+    std::cerr << program << ": " << reason << "\n"
               << program << ": run '" << program << " --help' for the usage\n";
     return kUsageError;
   }
