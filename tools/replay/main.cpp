@@ -82,24 +82,33 @@ constexpr int kMostRejected = 3;
 // first status of a service is the baseline, the newest one the outcome.
 class StatusWatch {
  public:
+  // No reader (nullptr): no status, no report.
   explicit StatusWatch(eprosima::fastdds::dds::DataReader* reader) : reader_(reader) {}
 
   // Takes every status that arrived.
   void poll() {
+    if (reader_ == nullptr) return;
     radbias::EstimatorStatus status;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&status, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       auto [entry, added] = services_.try_emplace(status.estimator_id().to_string());
       if (added) entry->second.baseline = status;
+      // A service that restarted counts from 0 again: its plots since then.
+      if (status.plots_received() < entry->second.baseline.plots_received()) {
+        entry->second.baseline = radbias::EstimatorStatus();
+      }
       entry->second.newest = status;
     }
   }
   bool any() const { return !services_.empty(); }
-  // Every service's newest status counts at least `sent` plots since its baseline.
-  bool accounted(std::uint64_t sent) const {
-    return std::all_of(services_.begin(), services_.end(),
-                       [sent](const auto& service) { return service.second.received() >= sent; });
+  // Every service's newest status counts the `sent` plots, or (a service
+  // that restarted meanwhile, or lost some) was written at or after
+  // `delivered_ns` (UTC), when every reader had acknowledged them.
+  bool accounted(std::uint64_t sent, std::int64_t delivered_ns) const {
+    return std::all_of(services_.begin(), services_.end(), [&](const auto& service) {
+      return service.second.received() >= sent || service.second.newest.time_ns() >= delivered_ns;
+    });
   }
   // One line per service, with a hint when it rejected most of the plots;
   // true if one did.
@@ -230,9 +239,15 @@ int run(const ReplayArgs& args) {
   auto publisher = radbias::tools::PlotPublisher::open(options);
   if (!publisher) return fail(publisher.error());
   const bool batched = (*publisher)->batched();
-  auto status_reader = (*publisher)->bus().create_reader(radbias::bus::Topic::kStatus);
-  if (!status_reader) return fail(status_reader.error());
-  StatusWatch statuses(*status_reader);
+  // A secured replay has a gateway's identity, whose permissions do not let
+  // it read radbias/status (deploy/security/README.md): it makes no report.
+  eprosima::fastdds::dds::DataReader* status_reader = nullptr;
+  if (!(*publisher)->bus().secured()) {
+    auto created = (*publisher)->bus().create_reader(radbias::bus::Topic::kStatus);
+    if (!created) return fail(created.error());
+    status_reader = *created;
+  }
+  StatusWatch statuses(status_reader);
   if (auto written = (*publisher)->write_sites(traffic->radars); !written) {
     return fail(written.error());
   }
@@ -295,6 +310,11 @@ int run(const ReplayArgs& args) {
     sent.push_back(as_sent);
   }
   if (auto finished = (*publisher)->finish(); !finished) return fail(finished.error());
+  // Every reader has acknowledged every plot (finish): a status written from
+  // now on has counted them.
+  const std::int64_t delivered_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count();
   const double elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
   std::cerr << "radbias-replay: sent " << sent.size() << " plots in " << elapsed_s << " s"
             << (batched ? " in " + std::to_string((*publisher)->batches_written()) + " batches"
@@ -308,16 +328,18 @@ int run(const ReplayArgs& args) {
   }
   // Late joiners of radbias/sites, and retransmissions, need the writers a
   // little longer; the services' statuses that count every plot sent come
-  // meanwhile (a status at least every status_period_s), waited for up to 5 s.
+  // meanwhile (a status at least every status_period_s), waited for at most
+  // 1 s past the linger.
   const Clock::time_point linger_end =
       Clock::now() +
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(args.linger_s));
-  const Clock::time_point status_end = Clock::now() + std::chrono::seconds(5);
+  const Clock::time_point status_end = linger_end + std::chrono::seconds(1);
   for (;;) {
     statuses.poll();
     const Clock::time_point now = Clock::now();
     const bool lingered = now >= linger_end;
-    const bool counted = !statuses.any() || statuses.accounted(sent.size()) || now >= status_end;
+    const bool counted =
+        !statuses.any() || statuses.accounted(sent.size(), delivered_ns) || now >= status_end;
     if (g_interrupted || (lingered && counted)) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
