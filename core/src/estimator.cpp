@@ -206,16 +206,19 @@ Result<BiasLayout> make_layout(const std::vector<Radar>& radars, const Estimator
 }
 
 void refer_time_offsets_to_mean(const BiasLayout& layout, Eigen::VectorXd* x,
-                                Eigen::MatrixXd* covariance) {
-  if (!layout.estimate_time || layout.radar_count == 0) return;
-  // L = I - (1/n) sum_i e_t(i) sum_j e_t(j)^T on the time components.
+                                Eigen::MatrixXd* covariance, const std::vector<bool>& among) {
+  if (!layout.estimate_time) return;
+  std::vector<int> time_rows;
+  for (int i = 0; i < layout.radar_count; ++i) {
+    if (among.empty() || among[i]) time_rows.push_back(layout.offset(i) + layout.time_column());
+  }
+  if (time_rows.empty()) return;
+  // L = I - (1/n) sum_i e_t(i) sum_j e_t(j)^T over the n time components taken.
   const int p = layout.size();
   Eigen::MatrixXd l = Eigen::MatrixXd::Identity(p, p);
-  const double share = 1.0 / layout.radar_count;
-  for (int i = 0; i < layout.radar_count; ++i) {
-    for (int j = 0; j < layout.radar_count; ++j) {
-      l(layout.offset(i) + layout.time_column(), layout.offset(j) + layout.time_column()) -= share;
-    }
+  const double share = 1.0 / static_cast<double>(time_rows.size());
+  for (const int a : time_rows) {
+    for (const int b : time_rows) l(a, b) -= share;
   }
   *x = l * *x;
   if (covariance != nullptr && covariance->rows() == p) {

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "ml_segment.h"
 #include "radbias/normal_equations.h"
+#include "radbias/observability.h"
 #include "radbias/plausibility.h"
 #include "radbias/solver.h"
 
@@ -352,6 +354,68 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
     }
   }
   return solution;
+}
+
+WindowSolve MlWindow::solve_window(const std::vector<RadarModel>& radars,
+                                   const std::vector<bool>& in, const EstimatorOptions& options,
+                                   const Eigen::VectorXd& x_start) {
+  const int n = static_cast<int>(radars.size());
+  WindowSolve out;
+  out.radars.resize(n);
+  if (std::count(in.begin(), in.end(), true) < 2) {
+    out.message = "no two radars have common plots yet";
+    return out;
+  }
+  auto solution = solve(radars, in, options.estimate_elevation, options.estimate_time, x_start);
+  if (!solution) {
+    out.rejection = SolveRejection::kFailed;
+    out.rejection_detail = solution.error();
+    return out;
+  }
+  if (!solution->well_conditioned) {
+    out.rejection = SolveRejection::kIllConditioned;
+    out.rejection_detail =
+        "the plots held do not yet place every solved radar's biases within a tenth of the "
+        "plausibility limits";
+    return out;
+  }
+  if (!solution->converged) {
+    out.rejection = SolveRejection::kNotConverged;
+    out.rejection_detail = "no convergence in " + std::to_string(solution->iterations) + " steps";
+    return out;
+  }
+  const BiasLayout layout{n, options.estimate_elevation, options.estimate_time, 0};
+  const int q = layout.per_radar();
+  std::vector<int> rows;
+  for (int i = 0; i < n; ++i) {
+    for (int c = 0; in[i] && c < q; ++c) rows.push_back(layout.offset(i) + c);
+  }
+  const int m = static_cast<int>(rows.size());
+  Eigen::MatrixXd information(m, m);
+  for (int a = 0; a < m; ++a) {
+    for (int b = 0; b < m; ++b) information(a, b) = solution->information(rows[a], rows[b]);
+  }
+  // The first solved radar's time offset is held: Deg of the rest.
+  fix_time_gauge(BiasLayout{m / q, layout.estimate_elevation, layout.estimate_time, 0},
+                 &information);
+  out.deg = observability(information, options.deg_kind);
+  out.covariance_kind = CovarianceKind::kInverseFisher;
+  out.clusters = solution->segments;
+  out.observations_used = solution->observations_used;
+  // The window held the first solved radar's offset.
+  refer_time_offsets_to_mean(layout, &solution->x, &solution->covariance, in);
+  const Eigen::VectorXd& x = solution->x;
+  const Eigen::VectorXd sd = solution->covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+  for (int i = 0; i < n; ++i) {
+    if (!in[i]) continue;
+    WindowRadarSolve& radar = out.radars[i];
+    radar.has_solution = true;
+    radar.bias = layout.bias(x, i);
+    radar.std = layout.bias(sd, i);
+    radar.observations_used = solution->observations_used_by_radar[i];
+    radar.newest_observation_time_s = solution->newest_used_time_s[i];
+  }
+  return out;
 }
 
 }  // namespace radbias

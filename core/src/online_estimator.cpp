@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <tuple>
 #include <utility>
 
 #include "radbias/normal_equations.h"
@@ -135,12 +134,12 @@ Result<bool> check_options(const OnlineEstimatorOptions& options) {
 
 OnlineEstimator::OnlineEstimator(const OnlineEstimatorOptions& options)
     : options_(options),
-      schedule_(options.solve_period_s, options.solve_every_observations),
       // A negative tolerance means the reorder window: what the reorder
       // buffer could still have put in order.
       admission_(options.time_backwards_tolerance_s < 0.0 ? options.reorder_window_s
                                                           : options.time_backwards_tolerance_s,
-                 options.duplicate_memory) {
+                 options.duplicate_memory),
+      schedule_(options.solve_period_s, options.solve_every_observations) {
   estimate_.deg_kind = options_.estimator.deg_kind;
   estimate_.time_reference = options_.estimator.estimate_time ? "mean" : "";
   if (is_ml()) {
@@ -154,18 +153,31 @@ OnlineEstimator::OnlineEstimator(const OnlineEstimatorOptions& options)
     window.ml.max_step = options_.limits;
     window.require_well_conditioned_start = true;
     ml_window_.emplace(window);
+  } else {
+    wls_window_.emplace(options_.estimator);
   }
-  rebuild_synchroniser();
+  radars_changed();
 }
 
-int OnlineEstimator::observations_held() const {
-  if (ml_window_) return static_cast<int>(ml_window_->plots_held());
-  return static_cast<int>(observations_.size() - evicted_);
+// ---- The radars ---------------------------------------------------------------
+
+std::vector<Radar> OnlineEstimator::radars() const {
+  std::vector<Radar> radars;
+  radars.reserve(radars_.size());
+  for (const RadarRecord& record : radars_) radars.push_back(record.radar);
+  return radars;
+}
+
+std::vector<RadarModel> OnlineEstimator::models() const {
+  std::vector<RadarModel> models;
+  models.reserve(radars_.size());
+  for (const RadarRecord& record : radars_) models.push_back(record.model);
+  return models;
 }
 
 int OnlineEstimator::radar_index(std::uint16_t radar_id) const {
   for (int i = 0; i < static_cast<int>(radars_.size()); ++i) {
-    if (radars_[i].id == radar_id) return i;
+    if (radars_[i].radar.id == radar_id) return i;
   }
   return -1;
 }
@@ -177,42 +189,39 @@ Result<OnlineEstimator::RadarChange> OnlineEstimator::set_radar(const Radar& rad
   const int index = radar_index(radar.id);
   RadarChange change = RadarChange::kAdded;
   if (index >= 0) {
-    const bool same = same_radar_model(radars_[index], radar);
-    radars_[index].name = radar.name;  // a name is a label, not part of the model
+    RadarRecord& record = radars_[index];
+    const bool same = same_radar_model(record.radar, radar);
+    record.radar.name = radar.name;  // a name is a label, not part of the model
     if (same) return RadarChange::kUnchanged;
     // Observations of this radar were formed with the old site or noise; the
     // others stay valid. Its buffered and recent plots are measurements, which
     // the new site places anew when they are (re-)fed.
-    radars_[index] = radar;
-    erase_evicted();
-    std::erase_if(observations_, [index](const Observation& o) {
-      return o.radar_a == index || o.radar_b == index;
-    });
+    record.radar = radar;
+    record.model = RadarModel(radar);
+    if (wls_window_) wls_window_->drop_radar(index);
     if (ml_window_) {
       ml_window_->drop_radar(index);
       ml_window_->reset_linearisations();  // every segment saw the old model through x
     }
     // Its accepted estimate was of the old model: it has none now (a solve
     // that is rejected must not leave it standing).
-    RadarEstimateState& state = estimate_.radars[index];
-    state.has_solution = false;
-    state.bias = {};
-    state.std = no_information();
+    record.estimate.has_solution = false;
+    record.estimate.bias = {};
+    record.estimate.std = no_information();
     ++counters_.resets;
     change = RadarChange::kReplaced;
   } else {
-    radars_.push_back(radar);
-    last_heard_s_.push_back(clock_started_ ? clock_s_ : kNaN);
-    full_set_.push_back(false);
-    radar_silent_.push_back(false);
-    RadarEstimateState state;
-    state.radar_id = radar.id;
-    state.bias = {};
-    state.std = no_information();
-    state.newest_observation_time_s = kNaN;
-    estimate_.radars.push_back(state);
+    RadarRecord record;
+    record.radar = radar;
+    record.model = RadarModel(radar);
+    record.last_heard_s = clock_started_ ? clock_s_ : kNaN;
+    record.estimate.radar_id = radar.id;
+    record.estimate.bias = {};
+    record.estimate.std = no_information();
+    record.estimate.newest_observation_time_s = kNaN;
+    radars_.push_back(std::move(record));
   }
-  rebuild_synchroniser();
+  radars_changed();
   observations_changed_ = true;
   update(/*scheduled=*/false);
   siteless_.erase(radar.id);
@@ -231,25 +240,33 @@ Result<OnlineEstimator::RadarChange> OnlineEstimator::set_radar(const Radar& rad
   return change;
 }
 
-void OnlineEstimator::rebuild_synchroniser() {
-  models_.clear();
-  models_.reserve(radars_.size());
+void OnlineEstimator::radars_changed() {
   max_scan_period_s_ = 0.0;
-  for (const Radar& radar : radars_) {
-    models_.emplace_back(radar);
-    max_scan_period_s_ = std::max(max_scan_period_s_, radar.scan_period_s);
+  for (const RadarRecord& record : radars_) {
+    max_scan_period_s_ = std::max(max_scan_period_s_, record.radar.scan_period_s);
   }
-  layout_ = BiasLayout{static_cast<int>(radars_.size()), options_.estimator.estimate_elevation,
-                       options_.estimator.estimate_time, 0};
-  synchroniser_.emplace(models_, layout_, options_.estimator.sync);
-  // The observations of the re-feed exist already (a new radar has no plots
-  // yet); only the tracks are wanted, and its plots were counted when they
-  // were fed first (feed counts, the re-feed does not).
-  std::vector<Observation> discarded;
-  for (const BufferedPlot& buffered : recent_) {
-    if (is_ml()) break;  // ml keeps no tracks
-    synchroniser_->add_plot(buffered.radar_index, buffered.plot, &discarded);
-  }
+  if (wls_window_) wls_window_->set_radars(models(), recent_);
+}
+
+bool OnlineEstimator::mark_radar_silent(std::uint16_t radar_id) {
+  const int index = radar_index(radar_id);
+  if (index < 0) return false;
+  RadarRecord& record = radars_[index];
+  if (record.marked_silent) return true;
+  record.marked_silent = true;
+  // Only the statuses change: a solve here would happen at a wall-clock
+  // moment and make the estimate depend on when the caller noticed.
+  const BiasStatus before = record.estimate.status;
+  refresh_statuses();
+  if (record.estimate.status != before) ++estimate_.sequence;
+  return true;
+}
+
+// ---- Plot intake ---------------------------------------------------------------
+
+int OnlineEstimator::observations_held() const {
+  if (ml_window_) return static_cast<int>(ml_window_->plots_held());
+  return static_cast<int>(wls_window_->observations().size());
 }
 
 int OnlineEstimator::duplicate_memory_size() const { return admission_.size(); }
@@ -322,7 +339,7 @@ double OnlineEstimator::oldest_pending_s() const {
 std::optional<PlotRejection> OnlineEstimator::admit(const Plot& plot, double latest_plausible_s) {
   const int index = radar_index(plot.radar_id);
   if (index < 0) return hold_for_site(plot, latest_plausible_s);
-  const bool radar_is_2d = radars_[index].is_2d();
+  const bool radar_is_2d = radars_[index].radar.is_2d();
   if (const auto bad = check_plot(plot, radar_is_2d)) return reject(plot, *bad);
   if (plot.time_s > latest_plausible_s) return reject(plot, PlotRejection::kFuture);
   if (const auto bad = admission_.check(index, plot, radar_is_2d)) return reject(plot, *bad);
@@ -333,15 +350,17 @@ std::optional<PlotRejection> OnlineEstimator::admit(const Plot& plot, double lat
   if (!clock_started_) {
     clock_started_ = true;
     clock_s_ = plot.time_s;
-    for (double& heard : last_heard_s_) heard = plot.time_s;  // known radars start listening now
+    // Known radars start listening now.
+    for (RadarRecord& record : radars_) record.last_heard_s = plot.time_s;
   }
   clock_s_ = std::max(clock_s_, plot.time_s);
-  last_heard_s_[index] = std::max(last_heard_s_[index], plot.time_s);
+  RadarRecord& record = radars_[index];
+  record.last_heard_s = std::max(record.last_heard_s, plot.time_s);
   reorder_.push(plot, index);
 
-  const bool resumed = silent_ || radar_silent_[index];
+  const bool resumed = silent_ || record.marked_silent;
   silent_ = false;
-  radar_silent_[index] = false;
+  record.marked_silent = false;
   const int formed_before = schedule_.observations_since_solve();
   const bool had_released = reorder_.released_any();
   // Plots held for a site that may still come are older than this: the
@@ -360,6 +379,21 @@ std::optional<PlotRejection> OnlineEstimator::admit(const Plot& plot, double lat
   return std::nullopt;
 }
 
+void OnlineEstimator::flush_silent() {
+  release(kInfinity);
+  // Observations held for their track's next plot (the manoeuvre gate):
+  // nothing will contradict them now.
+  if (wls_window_) {
+    const int released = wls_window_->flush();
+    counters_.observations_formed += released;
+    if (released > 0) observations_changed_ = true;
+  }
+  silent_ = true;
+  update(/*scheduled=*/false);
+}
+
+// ---- The window ----------------------------------------------------------------
+
 void OnlineEstimator::release(double until_s) {
   reorder_.release(until_s, [this](const BufferedPlot& buffered) { feed(buffered); });
 }
@@ -369,7 +403,8 @@ void OnlineEstimator::feed(const BufferedPlot& buffered) {
   if (ml_window_) {
     // ml takes the plots themselves: no tracks, no pairs. What the
     // synchroniser would count, the window counts.
-    switch (ml_window_->add(models_[buffered.radar_index], buffered.radar_index, buffered.plot)) {
+    switch (
+        ml_window_->add(radars_[buffered.radar_index].model, buffered.radar_index, buffered.plot)) {
       case MlWindowAdd::kHeld:
         formed = 1;
         ++counters_.plots_paired;
@@ -382,16 +417,13 @@ void OnlineEstimator::feed(const BufferedPlot& buffered) {
         break;
     }
   } else {
-    const std::size_t before = observations_.size();
-    const SyncCounters counted = synchroniser_->counters();
-    synchroniser_->add_plot(buffered.radar_index, buffered.plot, &observations_);
-    formed = static_cast<int>(observations_.size() - before);
-    // Counted here, plot by plot: a rebuilt synchroniser's re-feed is not.
-    const SyncCounters& now = synchroniser_->counters();
-    counters_.plots_paired += now.plots_paired - counted.plots_paired;
-    counters_.unknown_target += now.unknown_target - counted.unknown_target;
-    counters_.out_of_order += now.out_of_order - counted.out_of_order;
-    counters_.no_height += now.no_height - counted.no_height;
+    // Counted here, plot by plot: a re-fed synchroniser's plots are not.
+    SyncCounters counted;
+    formed = wls_window_->add(buffered, &counted);
+    counters_.plots_paired += counted.plots_paired;
+    counters_.unknown_target += counted.unknown_target;
+    counters_.out_of_order += counted.out_of_order;
+    counters_.no_height += counted.no_height;
   }
   counters_.observations_formed += formed;
   schedule_.count(formed);
@@ -404,72 +436,48 @@ void OnlineEstimator::feed(const BufferedPlot& buffered) {
 }
 
 void OnlineEstimator::forget_tracks() {
-  std::vector<double> oldest_s;
-  oldest_s.reserve(radars_.size());
-  for (const Radar& radar : radars_) {
-    const double scans = std::max(kForgetScans, options_.estimator.sync.max_prediction_scans + 1.0);
-    oldest_s.push_back(reorder_.released_s() - scans * radar.scan_period_s);
+  if (wls_window_) {
+    std::vector<double> oldest_s;
+    oldest_s.reserve(radars_.size());
+    for (const RadarRecord& record : radars_) {
+      const double scans =
+          std::max(kForgetScans, options_.estimator.sync.max_prediction_scans + 1.0);
+      oldest_s.push_back(reorder_.released_s() - scans * record.radar.scan_period_s);
+    }
+    const WlsWindow::Forgotten forgotten = wls_window_->forget_tracks(oldest_s);
+    counters_.tracks_forgotten += forgotten.tracks;
+    counters_.observations_formed += forgotten.observations;
+    if (forgotten.observations > 0) observations_changed_ = true;
   }
-  const std::size_t before = observations_.size();
-  counters_.tracks_forgotten += synchroniser_->forget_tracks(oldest_s, &observations_);
-  const std::size_t released = observations_.size() - before;
-  counters_.observations_formed += static_cast<std::int64_t>(released);
-  if (released > 0) observations_changed_ = true;
   // Once per scan of the slowest radar: a track outlives its horizon by at
   // most that, and the walk over the tracks stays rare.
   next_forget_s_ = reorder_.released_s() + max_scan_period_s_;
 }
 
-void OnlineEstimator::flush_silent() {
-  release(kInfinity);
-  // Observations held for their track's next plot (the manoeuvre gate):
-  // nothing will contradict them now.
-  const std::size_t before = observations_.size();
-  synchroniser_->flush(&observations_);
-  counters_.observations_formed += static_cast<std::int64_t>(observations_.size() - before);
-  if (observations_.size() > before) observations_changed_ = true;
-  silent_ = true;
-  update(/*scheduled=*/false);
-}
-
-void OnlineEstimator::erase_evicted() {
-  observations_.erase(observations_.begin(), observations_.begin() + static_cast<long>(evicted_));
-  evicted_ = 0;
-}
-
 void OnlineEstimator::evict() {
-  if (ml_window_) {
-    std::int64_t dropped = 0;
-    if (options_.window_s > 0.0 && reorder_.released_any()) {
-      dropped += ml_window_->evict_before(reorder_.released_s() - options_.window_s);
-    }
-    if (options_.max_observations > 0) dropped += ml_window_->evict_to(options_.max_observations);
-    counters_.observations_evicted += dropped;
-    if (dropped > 0) observations_changed_ = true;
-    return;
-  }
-  const std::span<const Observation> now = held();
-  std::size_t drop = 0;
+  std::int64_t dropped = 0;
   if (options_.window_s > 0.0 && reorder_.released_any()) {
     const double oldest_s = reorder_.released_s() - options_.window_s;
-    while (drop < now.size() && now[drop].time_s < oldest_s) ++drop;
+    dropped +=
+        ml_window_ ? ml_window_->evict_before(oldest_s) : wls_window_->evict_before(oldest_s);
   }
   if (options_.max_observations > 0) {
-    const std::size_t cap = static_cast<std::size_t>(options_.max_observations);
-    if (now.size() - drop > cap) drop = now.size() - cap;
+    dropped += ml_window_ ? ml_window_->evict_to(options_.max_observations)
+                          : wls_window_->evict_to(options_.max_observations);
   }
-  if (drop == 0) return;
-  evicted_ += drop;
-  if (2 * evicted_ >= observations_.size() - evicted_) erase_evicted();
-  counters_.observations_evicted += static_cast<std::int64_t>(drop);
-  observations_changed_ = true;
+  counters_.observations_evicted += dropped;
+  if (dropped > 0) observations_changed_ = true;
 }
+
+// ---- Solves and statuses -------------------------------------------------------
 
 void OnlineEstimator::update(bool scheduled) {
   // Evictions follow the schedule only, so that when they happen depends on
   // the plots alone, not on when the caller's wall clock flushed.
   if (scheduled) evict();
-  const std::vector<RadarEstimateState> before = estimate_.radars;
+  std::vector<BiasStatus> before;
+  before.reserve(radars_.size());
+  for (const RadarRecord& record : radars_) before.push_back(record.estimate.status);
   const bool silent_before = estimate_.feed_silent;
   bool solved = false;
   if (observations_changed_) {
@@ -479,10 +487,9 @@ void OnlineEstimator::update(bool scheduled) {
   }
   refresh_statuses();
   estimate_.clock_s = clock_s_;
-  bool changed =
-      solved || estimate_.feed_silent != silent_before || before.size() != estimate_.radars.size();
+  bool changed = solved || estimate_.feed_silent != silent_before;
   for (std::size_t i = 0; !changed && i < before.size(); ++i) {
-    changed = before[i].status != estimate_.radars[i].status;
+    changed = before[i] != radars_[i].estimate.status;
   }
   if (changed) ++estimate_.sequence;
 }
@@ -492,212 +499,184 @@ void OnlineEstimator::solve() {
   ++estimate_.solves;
   // ml starts from the last accepted solution (never a rejected one): a
   // solve then re-linearises only what changed.
-  Eigen::VectorXd x_start = Eigen::VectorXd::Zero(layout_.size());
+  const BiasLayout layout{n, options_.estimator.estimate_elevation,
+                          options_.estimator.estimate_time, 0};
+  Eigen::VectorXd x_start = Eigen::VectorXd::Zero(layout.size());
   for (int i = 0; i < n && is_ml(); ++i) {
-    const RadarEstimateState& state = estimate_.radars[i];
-    if (state.has_solution) layout_.set_bias(state.bias, i, &x_start);
+    const RadarEstimateState& state = radars_[i].estimate;
+    if (state.has_solution) layout.set_bias(state.bias, i, &x_start);
   }
-  std::vector<std::vector<int>> pair_count(n, std::vector<int>(n, 0));
-  const std::span<const Observation> window = held();
-  if (ml_window_) {
-    pair_count = ml_window_->pair_counts(n);
-  } else {
-    for (const Observation& o : window) {
-      ++pair_count[o.radar_a][o.radar_b];
-      ++pair_count[o.radar_b][o.radar_a];
-    }
-  }
+  const std::vector<std::vector<int>> pair_count =
+      ml_window_ ? ml_window_->pair_counts(n) : wls_window_->pair_counts(n);
   // ml: a radar needs min_observations of its own plots in segments that
   // another radar also plots (wls: observations it takes part in).
-  SolvedRadars chosen = choose_solved_radars(pair_count, options_.min_observations);
-  full_set_ = std::move(chosen.full);
-  const std::vector<bool> in = std::move(chosen.solved);
-
+  const SolvedRadars chosen = choose_solved_radars(pair_count, options_.min_observations);
   for (int i = 0; i < n; ++i) {
-    RadarEstimateState& state = estimate_.radars[i];
-    state.observations_held = 0;
-    for (int j = 0; j < n; ++j) state.observations_held += pair_count[i][j];
+    RadarRecord& record = radars_[i];
+    record.enough_observations = chosen.full[i];
+    record.estimate.observations_held = 0;
+    for (int j = 0; j < n; ++j) record.estimate.observations_held += pair_count[i][j];
     // ml: and the other radars' plots in segments that i plots, so that the
     // count means what wls's does (the observations the radar takes part in).
-    for (int j = 0; j < n && ml_window_; ++j) state.observations_held += pair_count[j][i];
-  }
-  // The solve writes a candidate; it replaces the estimate only if accepted.
-  OnlineEstimate candidate = estimate_;
-  for (RadarEstimateState& state : candidate.radars) {
-    state.has_solution = false;
-    state.bias = {};
-    state.std = no_information();
-    state.observations_used = 0;
-    state.observations_pruned = 0;
-    state.newest_observation_time_s = kNaN;
-  }
-  candidate.deg = 0.0;
-  candidate.clusters = 0;
-  candidate.covariance_kind = CovarianceKind::kInverseNormal;
-  candidate.observations_used = 0;
-  candidate.observations_pruned = 0;
-  candidate.message.clear();
-  std::optional<Rejected> rejected =
-      ml_window_ ? solve_ml(in, x_start, &candidate) : solve_wls(window, in, &candidate);
-  if (!rejected) rejected = implausible(candidate);
-  if (!rejected) {
-    estimate_ = std::move(candidate);
-    return;
-  }
-  ++counters_.solves_rejected[static_cast<int>(rejected->reason)];
-  if (rejected->reason == SolveRejection::kIllConditioned) {
-    // Not yet enough information: a radar without an accepted estimate is
-    // still CONVERGING, not UNOBSERVABLE.
-    for (int i = 0; i < n; ++i) {
-      if (!estimate_.radars[i].has_solution) full_set_[i] = false;
+    for (int j = 0; j < n && ml_window_; ++j) {
+      record.estimate.observations_held += pair_count[j][i];
     }
   }
-  estimate_.message = "solve rejected (" + to_string(rejected->reason) + "): " + rejected->detail +
+  // The solve writes a candidate; it replaces the estimate only if accepted.
+  WindowSolve candidate =
+      ml_window_ ? ml_window_->solve_window(models(), chosen.solved, options_.estimator, x_start)
+                 : wls_window_->solve(chosen.solved);
+  for (WindowRadarSolve& radar : candidate.radars) {
+    if (radar.has_solution) radar.bias = with_angles_in_range(radar.bias);
+  }
+  if (!candidate.rejection) reject_implausible(&candidate);
+  if (!candidate.rejection) {
+    for (int i = 0; i < n; ++i) {
+      const WindowRadarSolve& solved = candidate.radars[i];
+      RadarEstimateState& state = radars_[i].estimate;
+      state.has_solution = solved.has_solution;
+      state.bias = solved.has_solution ? solved.bias : RadarBias{};
+      state.std = solved.has_solution ? solved.std : no_information();
+      state.observations_used = solved.observations_used;
+      state.observations_pruned = solved.observations_pruned;
+      state.newest_observation_time_s = solved.newest_observation_time_s;
+    }
+    estimate_.deg = candidate.deg;
+    estimate_.clusters = candidate.clusters;
+    estimate_.covariance_kind = candidate.covariance_kind;
+    estimate_.observations_used = candidate.observations_used;
+    estimate_.observations_pruned = candidate.observations_pruned;
+    estimate_.message = std::move(candidate.message);
+    return;
+  }
+  const SolveRejection reason = *candidate.rejection;
+  ++counters_.solves_rejected[static_cast<int>(reason)];
+  if (reason == SolveRejection::kIllConditioned) {
+    // Not yet enough information: a radar without an accepted estimate is
+    // still CONVERGING, not UNOBSERVABLE.
+    for (RadarRecord& record : radars_) {
+      if (!record.estimate.has_solution) record.enough_observations = false;
+    }
+  }
+  estimate_.message = "solve rejected (" + to_string(reason) + "): " + candidate.rejection_detail +
                       "; the last accepted estimate stands";
   // A step that was taken went where the stored linearisations no longer
   // describe the estimate that stands: the next solve forms them again.
-  if (ml_window_ && rejected->reason != SolveRejection::kIllConditioned) {
+  if (ml_window_ && reason != SolveRejection::kIllConditioned) {
     ml_window_->reset_linearisations();
   }
 }
 
-std::optional<OnlineEstimator::Rejected> OnlineEstimator::implausible(
-    const OnlineEstimate& candidate) const {
+void OnlineEstimator::reject_implausible(WindowSolve* candidate) const {
   const EstimatedComponents estimated{options_.estimator.estimate_elevation,
                                       options_.estimator.estimate_time};
-  for (const RadarEstimateState& state : candidate.radars) {
-    if (!state.has_solution) continue;
-    const std::string id = "radar " + std::to_string(state.radar_id) + ": ";
-    if (const std::string bad = implausible_component(state.bias, options_.limits, estimated);
+  for (std::size_t i = 0; i < candidate->radars.size(); ++i) {
+    const WindowRadarSolve& radar = candidate->radars[i];
+    if (!radar.has_solution) continue;
+    const std::string id = "radar " + std::to_string(radars_[i].radar.id) + ": ";
+    if (const std::string bad = implausible_component(radar.bias, options_.limits, estimated);
         !bad.empty()) {
-      return Rejected{SolveRejection::kImplausible, id + bad};
+      candidate->rejection = SolveRejection::kImplausible;
+      candidate->rejection_detail = id + bad;
+      return;
     }
     if (const std::string weak =
-            implausible_component(state.std, options_.limits, estimated, kWellConditionedFraction);
+            implausible_component(radar.std, options_.limits, estimated, kWellConditionedFraction);
         !weak.empty()) {
-      return Rejected{SolveRejection::kIllConditioned, id + "standard deviation of " + weak};
+      candidate->rejection = SolveRejection::kIllConditioned;
+      candidate->rejection_detail = id + "standard deviation of " + weak;
+      return;
     }
   }
-  return std::nullopt;
-}
-
-std::optional<OnlineEstimator::Rejected> OnlineEstimator::solve_wls(
-    std::span<const Observation> window, const std::vector<bool>& in,
-    OnlineEstimate* candidate) const {
-  const WlsWindowSolve w = solve_wls_window(window, in, options_.estimator);
-  candidate->deg = w.deg;
-  candidate->message = w.message;
-  candidate->covariance_kind = w.covariance_kind;
-  candidate->clusters = w.clusters;
-  candidate->observations_used = w.observations_used;
-  candidate->observations_pruned = w.observations_pruned;
-  for (std::size_t i = 0; i < candidate->radars.size(); ++i) {
-    const WlsWindowRadar& radar = w.radars[i];
-    RadarEstimateState& state = candidate->radars[i];
-    state.observations_used = radar.observations_used;
-    state.observations_pruned = radar.observations_pruned;
-    state.newest_observation_time_s = radar.newest_observation_time_s;
-    if (!radar.has_solution) continue;
-    state.has_solution = true;
-    state.bias = with_angles_in_range(radar.bias);
-    state.std = radar.std;
-  }
-  return std::nullopt;
-}
-
-std::optional<OnlineEstimator::Rejected> OnlineEstimator::solve_ml(const std::vector<bool>& in,
-                                                                   const Eigen::VectorXd& x_start,
-                                                                   OnlineEstimate* candidate) {
-  const int n = static_cast<int>(radars_.size());
-  if (std::count(in.begin(), in.end(), true) < 2) {
-    candidate->message = "no two radars have common plots yet";
-    return std::nullopt;
-  }
-  auto solution = ml_window_->solve(models_, in, options_.estimator.estimate_elevation,
-                                    options_.estimator.estimate_time, x_start);
-  if (!solution) return Rejected{SolveRejection::kFailed, solution.error()};
-  if (!solution->well_conditioned) {
-    return Rejected{SolveRejection::kIllConditioned,
-                    "the plots held do not yet place every solved radar's biases within a tenth "
-                    "of the plausibility limits"};
-  }
-  if (!solution->converged) {
-    return Rejected{SolveRejection::kNotConverged,
-                    "no convergence in " + std::to_string(solution->iterations) + " steps"};
-  }
-  const int q = layout_.per_radar();
-  std::vector<int> rows;
-  for (int i = 0; i < n; ++i) {
-    for (int c = 0; in[i] && c < q; ++c) rows.push_back(layout_.offset(i) + c);
-  }
-  const int m = static_cast<int>(rows.size());
-  Eigen::MatrixXd information(m, m);
-  for (int a = 0; a < m; ++a) {
-    for (int b = 0; b < m; ++b) information(a, b) = solution->information(rows[a], rows[b]);
-  }
-  // The first solved radar's time offset is held: Deg of the rest.
-  fix_time_gauge(BiasLayout{m / q, layout_.estimate_elevation, layout_.estimate_time, 0},
-                 &information);
-  candidate->deg = observability(information, options_.estimator.deg_kind);
-  candidate->covariance_kind = CovarianceKind::kInverseFisher;
-  candidate->clusters = solution->segments;
-  candidate->observations_used = solution->observations_used;
-  if (layout_.estimate_time) {
-    // Against the mean of the solved radars' offsets (the window held the
-    // first solved radar's): dt_i - mean, covariance L P L^T.
-    std::vector<int> time_rows;
-    for (int i = 0; i < n; ++i) {
-      if (in[i]) time_rows.push_back(layout_.offset(i) + layout_.time_column());
-    }
-    Eigen::MatrixXd l = Eigen::MatrixXd::Identity(layout_.size(), layout_.size());
-    for (const int a : time_rows) {
-      for (const int b : time_rows) l(a, b) -= 1.0 / static_cast<double>(time_rows.size());
-    }
-    solution->x = l * solution->x;
-    solution->covariance = l * solution->covariance * l.transpose();
-  }
-  const Eigen::VectorXd& x = solution->x;
-  const Eigen::VectorXd sd = solution->covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
-  for (int i = 0; i < n; ++i) {
-    if (!in[i]) continue;
-    RadarEstimateState& state = candidate->radars[i];
-    state.has_solution = true;
-    state.bias = with_angles_in_range(layout_.bias(x, i));
-    state.std = layout_.bias(sd, i);
-    state.observations_used = solution->observations_used_by_radar[i];
-    state.newest_observation_time_s = solution->newest_used_time_s[i];
-  }
-  return std::nullopt;
 }
 
 void OnlineEstimator::refresh_statuses() {
   estimate_.feed_silent = silent_;
   const StatusRules rules{options_.stale_after_s, options_.min_deg,
                           options_.require_cluster_covariance};
-  for (std::size_t i = 0; i < radars_.size(); ++i) {
-    RadarEstimateState& state = estimate_.radars[i];
-    state.last_heard_time_s = last_heard_s_[i];
+  for (RadarRecord& record : radars_) {
+    RadarEstimateState& state = record.estimate;
+    state.last_heard_time_s = record.last_heard_s;
     RadarStatusFacts facts;
-    facts.marked_silent = silent_ || radar_silent_[i];
-    facts.heard_age_s = clock_started_ ? clock_s_ - last_heard_s_[i] : kNaN;
-    facts.enough_observations = full_set_[i];
+    facts.marked_silent = silent_ || record.marked_silent;
+    facts.heard_age_s = clock_started_ ? clock_s_ - record.last_heard_s : kNaN;
+    facts.enough_observations = record.enough_observations;
     facts.has_solution = state.has_solution;
     state.status = bias_status(facts, estimate_.covariance_kind, estimate_.deg, rules);
   }
+  publish();
 }
 
-// ---- Snapshot and restore; per-radar silence ---------------------------------
+void OnlineEstimator::publish() {
+  estimate_.radars.resize(radars_.size());
+  for (std::size_t i = 0; i < radars_.size(); ++i) estimate_.radars[i] = radars_[i].estimate;
+}
+
+// ---- Snapshot and restore ------------------------------------------------------
+
+Result<bool> OnlineEstimator::State::check() const {
+  auto fail = [](const std::string& why) { return Result<bool>::failure(why); };
+  const std::size_t n = radars.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (auto checked = check_radar(radars[i]); !checked) return fail(checked.error());
+    for (std::size_t j = 0; j < i; ++j) {
+      if (radars[j].id == radars[i].id) {
+        return fail("radar " + std::to_string(radars[i].id) + " appears twice");
+      }
+    }
+  }
+  if (last_heard_s.size() != n || full_set.size() != n || estimate.radars.size() != n) {
+    return fail("per-radar lists do not match the " + std::to_string(n) + " radars");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (estimate.radars[i].radar_id != radars[i].id) {
+      return fail("estimate of radar " + std::to_string(estimate.radars[i].radar_id) +
+                  " where radar " + std::to_string(radars[i].id) + " was expected");
+    }
+  }
+  const int count = static_cast<int>(n);
+  for (const Observation& o : observations) {
+    if (o.radar_a < 0 || o.radar_a >= count || o.radar_b < 0 || o.radar_b >= count ||
+        o.radar_a == o.radar_b) {
+      return fail("an observation names a radar index outside 0.." + std::to_string(count - 1));
+    }
+    if (!std::isfinite(o.time_s)) return fail("an observation has a non-finite time");
+  }
+  for (const double t : {clock_s, released_s, next_solve_s}) {
+    if (!std::isfinite(t)) return fail("a clock is not finite");
+  }
+  for (const auto* plots : {&recent_plots, &buffered_plots}) {
+    for (const Plot& plot : *plots) {
+      const auto radar = std::find_if(radars.begin(), radars.end(),
+                                      [&plot](const Radar& r) { return r.id == plot.radar_id; });
+      if (radar == radars.end() || check_plot(plot, radar->is_2d()) ||
+          (plots == &buffered_plots && released_any && plot.time_s < released_s)) {
+        return fail("a held plot of radar " + std::to_string(plot.radar_id) + " is not valid");
+      }
+    }
+  }
+  return true;
+}
 
 OnlineEstimator::State OnlineEstimator::export_state() const {
   State state;
-  state.radars = radars_;
-  state.observations.assign(held().begin(), held().end());
+  state.estimate = estimate_;
+  state.estimate.radars.clear();
+  for (const RadarRecord& record : radars_) {
+    state.radars.push_back(record.radar);
+    state.estimate.radars.push_back(record.estimate);
+    state.last_heard_s.push_back(record.last_heard_s);
+    state.full_set.push_back(record.enough_observations);
+  }
+  if (wls_window_) {
+    const std::span<const Observation> held = wls_window_->observations();
+    state.observations.assign(held.begin(), held.end());
+  }
   if (ml_window_) {
     for (const IndexedPlot& p : ml_window_->plots()) state.window_plots.push_back(p.plot);
   }
   for (const BufferedPlot& buffered : recent_) state.recent_plots.push_back(buffered.plot);
   state.buffered_plots = reorder_.plots();
-  state.estimate = estimate_;
   state.counters = counters_;
   state.clock_started = clock_started_;
   state.clock_s = clock_s_;
@@ -707,8 +686,6 @@ OnlineEstimator::State OnlineEstimator::export_state() const {
   state.observations_since_solve = schedule_.observations_since_solve();
   state.observations_changed = observations_changed_;
   state.silent = silent_;
-  state.last_heard_s = last_heard_s_;
-  state.full_set = full_set_;
   return state;
 }
 
@@ -717,58 +694,22 @@ Result<bool> OnlineEstimator::restore(const State& state) {
   if (!radars_.empty() || counters_.plots_received != 0) {
     return fail("restore needs an estimator that has seen no radar and no plot");
   }
+  if (auto checked = state.check(); !checked) return fail(checked.error());
+
   const std::size_t n = state.radars.size();
   for (std::size_t i = 0; i < n; ++i) {
-    if (auto checked = check_radar(state.radars[i]); !checked) return fail(checked.error());
-    for (std::size_t j = 0; j < i; ++j) {
-      if (state.radars[j].id == state.radars[i].id) {
-        return fail("radar " + std::to_string(state.radars[i].id) + " appears twice");
-      }
-    }
+    RadarRecord record;
+    record.radar = state.radars[i];
+    record.model = RadarModel(record.radar);
+    record.last_heard_s = state.last_heard_s[i];
+    record.enough_observations = state.full_set[i];
+    record.estimate = state.estimate.radars[i];
+    // A snapshot of an older version may hold an angle 2 pi away.
+    record.estimate.bias = with_angles_in_range(record.estimate.bias);
+    radars_.push_back(std::move(record));
   }
-  if (state.last_heard_s.size() != n || state.full_set.size() != n ||
-      state.estimate.radars.size() != n) {
-    return fail("per-radar lists do not match the " + std::to_string(n) + " radars");
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (state.estimate.radars[i].radar_id != state.radars[i].id) {
-      return fail("estimate of radar " + std::to_string(state.estimate.radars[i].radar_id) +
-                  " where radar " + std::to_string(state.radars[i].id) + " was expected");
-    }
-  }
-  const int count = static_cast<int>(n);
-  for (const Observation& o : state.observations) {
-    if (o.radar_a < 0 || o.radar_a >= count || o.radar_b < 0 || o.radar_b >= count ||
-        o.radar_a == o.radar_b) {
-      return fail("an observation names a radar index outside 0.." + std::to_string(count - 1));
-    }
-    if (!std::isfinite(o.time_s)) return fail("an observation has a non-finite time");
-  }
-  for (const double t : {state.clock_s, state.released_s, state.next_solve_s}) {
-    if (!std::isfinite(t)) return fail("a clock is not finite");
-  }
-  std::vector<BufferedPlot> recent;
-  for (const auto* plots : {&state.recent_plots, &state.buffered_plots}) {
-    for (const Plot& plot : *plots) {
-      int index = -1;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (state.radars[i].id == plot.radar_id) index = static_cast<int>(i);
-      }
-      if (index < 0 || check_plot(plot, state.radars[index].is_2d()) ||
-          (plots == &state.buffered_plots && state.released_any &&
-           plot.time_s < state.released_s)) {
-        return fail("a held plot of radar " + std::to_string(plot.radar_id) + " is not valid");
-      }
-      if (plots == &state.recent_plots) recent.push_back(BufferedPlot{plot, index, 0});
-    }
-  }
-
-  radars_ = state.radars;
-  observations_ = state.observations;
-  evicted_ = 0;
+  if (wls_window_) wls_window_->restore(state.observations);
   estimate_ = state.estimate;
-  // A snapshot of an older version may hold an angle 2 pi away.
-  for (RadarEstimateState& radar : estimate_.radars) radar.bias = with_angles_in_range(radar.bias);
   estimate_.deg_kind = options_.estimator.deg_kind;
   estimate_.time_reference = options_.estimator.estimate_time ? "mean" : "";
   clock_started_ = state.clock_started;
@@ -776,13 +717,13 @@ Result<bool> OnlineEstimator::restore(const State& state) {
   schedule_.restore(state.next_solve_s, state.observations_since_solve);
   observations_changed_ = state.observations_changed;
   silent_ = state.silent;
-  last_heard_s_ = state.last_heard_s;
-  full_set_ = state.full_set;
-  radar_silent_.assign(n, false);
   // A new synchroniser whose tracks are re-fed from the recent plots; what
   // the old ones counted becomes the base of the counters.
-  recent_.assign(recent.begin(), recent.end());
-  rebuild_synchroniser();
+  recent_.clear();
+  for (const Plot& plot : state.recent_plots) {
+    recent_.push_back(BufferedPlot{plot, radar_index(plot.radar_id), 0});
+  }
+  radars_changed();
   counters_ = state.counters;
   reorder_.restore(state.released_any, state.released_s, state.buffered_plots,
                    [this](const Plot& plot) { return radar_index(plot.radar_id); });
@@ -791,23 +732,11 @@ Result<bool> OnlineEstimator::restore(const State& state) {
   for (const Plot& plot : state.window_plots) {
     if (!ml_window_) break;
     const int index = radar_index(plot.radar_id);
-    if (index < 0 || check_plot(plot, radars_[index].is_2d())) continue;
-    ml_window_->add(models_[index], index, plot);
+    if (index < 0 || check_plot(plot, radars_[index].radar.is_2d())) continue;
+    ml_window_->add(radars_[index].model, index, plot);
   }
   next_forget_s_ = reorder_.released_s() + max_scan_period_s_;
-  return true;
-}
-
-bool OnlineEstimator::mark_radar_silent(std::uint16_t radar_id) {
-  const int index = radar_index(radar_id);
-  if (index < 0) return false;
-  if (radar_silent_[index]) return true;
-  radar_silent_[index] = true;
-  // Only the statuses change: a solve here would happen at a wall-clock
-  // moment and make the estimate depend on when the caller noticed.
-  const BiasStatus before = estimate_.radars[index].status;
-  refresh_statuses();
-  if (estimate_.radars[index].status != before) ++estimate_.sequence;
+  publish();
   return true;
 }
 

@@ -7,12 +7,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
+#include "clocks_scenario.h"
 #include "paper_sample.h"
 #include "radbias/estimator.h"
 #include "radbias/ml_estimator.h"
+#include "radbias/normal_equations.h"
+#include "radbias/observability.h"
 #include "radbias/online_estimator.h"
+#include "radbias/simulator.h"
 
 namespace radbias {
 namespace {
@@ -136,6 +141,89 @@ TEST(MlWindow, WholeSegmentsLeaveTheWindow) {
   EXPECT_GT(capped, 0);
   EXPECT_EQ(window.plots_held(), before - capped);
   EXPECT_LE(window.plots_held(), 100);
+}
+
+MlWindow clocks_window(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
+                       int max_iterations = MlOptions{}.max_iterations) {
+  const std::vector<RadarModel> models = models_of(radars);
+  MlWindowOptions options;
+  options.ml.threads = 1;  // the same sums in the same order, run after run
+  options.ml.max_iterations = max_iterations;
+  MlWindow window(options);
+  for (const Plot& plot : plots) {
+    const int i = index_of(radars, plot.radar_id);
+    window.add(models[i], i, plot);
+  }
+  return window;
+}
+
+// What the online estimator takes from a solve: the solved radars' rows,
+// Deg with the held time offset left out, and the time offsets against the
+// mean of the solved radars (refer_time_offsets_to_mean, as offline).
+TEST(MlWindow, SolveWindowGivesTheClocksAgainstTheMeanOfTheSolvedRadars) {
+  const Scenario scenario = testing::clocks_scenario();
+  const std::vector<Radar> radars = scenario_radars(scenario);
+  const std::vector<Plot> plots = testing::plots_of(scenario, 6);
+  const std::vector<RadarModel> models = models_of(radars);
+  ASSERT_EQ(radars.size(), 3u);
+  EstimatorOptions estimator;
+  estimator.estimate_time = true;
+  estimator.deg_kind = DegKind::kScaled;
+  const BiasLayout layout{3, false, true, 0};
+  const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(layout.size());
+  const std::vector<bool> in{true, true, true};
+
+  MlWindow plain = clocks_window(radars, plots);
+  auto solution = plain.solve(models, in, false, true, x0);
+  ASSERT_TRUE(solution.ok()) << solution.error();
+  ASSERT_TRUE(solution->converged);
+  MlWindow window = clocks_window(radars, plots);
+  const WindowSolve solved = window.solve_window(models, in, estimator, x0);
+  ASSERT_FALSE(solved.rejection) << solved.rejection_detail;
+  EXPECT_TRUE(solved.message.empty()) << solved.message;
+
+  // The held offset is the first radar's: 0 in the solution, not in the report.
+  EXPECT_EQ(solution->x(layout.offset(0) + layout.time_column()), 0.0);
+  Eigen::VectorXd x = solution->x;
+  Eigen::MatrixXd covariance = solution->covariance;
+  refer_time_offsets_to_mean(layout, &x, &covariance, in);
+  double sum_s = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    SCOPED_TRACE("radar " + std::to_string(radars[i].id));
+    const WindowRadarSolve& radar = solved.radars[i];
+    ASSERT_TRUE(radar.has_solution);
+    const RadarBias expected = layout.bias(x, i);
+    EXPECT_DOUBLE_EQ(radar.bias.time_offset_s, expected.time_offset_s);
+    EXPECT_DOUBLE_EQ(radar.bias.range_offset_m, expected.range_offset_m);
+    EXPECT_DOUBLE_EQ(radar.std.time_offset_s,
+                     std::sqrt(covariance(layout.offset(i) + layout.time_column(),
+                                          layout.offset(i) + layout.time_column())));
+    EXPECT_GT(radar.std.time_offset_s, 0.0);  // the held radar's too, against the mean
+    EXPECT_EQ(radar.observations_used, solution->observations_used_by_radar[i]);
+    sum_s += radar.bias.time_offset_s;
+  }
+  EXPECT_NEAR(sum_s, 0.0, 1e-12);
+  EXPECT_EQ(solved.covariance_kind, CovarianceKind::kInverseFisher);
+  EXPECT_EQ(solved.clusters, solution->segments);
+  EXPECT_EQ(solved.observations_used, solution->observations_used);
+  // Deg of the information with the held offset fixed: a well-placed
+  // solution, not the 0 that the free common time offset would give.
+  Eigen::MatrixXd information = solution->information;
+  fix_time_gauge(layout, &information);
+  EXPECT_DOUBLE_EQ(solved.deg, observability(information, DegKind::kScaled));
+  EXPECT_GT(solved.deg, 0.0);
+
+  // One radar solves nothing and says why; a solve that stops short of
+  // convergence is a rejection, not an estimate.
+  const WindowSolve alone = window.solve_window(models, {true, false, false}, estimator, x0);
+  EXPECT_FALSE(alone.rejection);
+  EXPECT_FALSE(alone.message.empty());
+  for (const WindowRadarSolve& radar : alone.radars) EXPECT_FALSE(radar.has_solution);
+  MlWindow short_of_steps = clocks_window(radars, plots, 1);
+  const WindowSolve stopped = short_of_steps.solve_window(models, in, estimator, x0);
+  ASSERT_TRUE(stopped.rejection);
+  EXPECT_EQ(*stopped.rejection, SolveRejection::kNotConverged);
+  EXPECT_NE(stopped.rejection_detail.find("no convergence"), std::string::npos);
 }
 
 OnlineEstimatorOptions ml_options() {

@@ -153,6 +153,52 @@ TEST(TimeOffset, TheReferenceRadarIsZeroAndTheMeanReferenceSumsToZero) {
   }
 }
 
+// The one re-referencing (refer_time_offsets_to_mean), over some radars of a
+// layout: theirs sum to zero and keep their differences, every other
+// component and every other radar's rows and columns stay as they were.
+TEST(TimeOffset, TheMeanOfSomeRadarsLeavesTheOthersAlone) {
+  const BiasLayout layout{3, false, true, 0};
+  const int p = layout.size();
+  const int t = layout.time_column();
+  Eigen::VectorXd x(p);
+  for (int k = 0; k < p; ++k) x(k) = 0.5 + 0.25 * k;
+  Eigen::MatrixXd root(p, p);
+  for (int r = 0; r < p; ++r) {
+    for (int c = 0; c < p; ++c) root(r, c) = std::sin(1.0 + r * 7.0 + c * 3.0);
+  }
+  const Eigen::MatrixXd covariance = root * root.transpose();
+  const std::vector<bool> among{true, false, true};
+  Eigen::VectorXd y = x;
+  Eigen::MatrixXd cy = covariance;
+  refer_time_offsets_to_mean(layout, &y, &cy, among);
+  const int t0 = layout.offset(0) + t;
+  const int t2 = layout.offset(2) + t;
+  EXPECT_NEAR(y(t0) + y(t2), 0.0, 1e-15);
+  EXPECT_NEAR(y(t0) - y(t2), x(t0) - x(t2), 1e-15);
+  for (int k = 0; k < p; ++k) {
+    if (k == t0 || k == t2) continue;
+    EXPECT_EQ(y(k), x(k)) << k;
+    for (int j = 0; j < p; ++j) {
+      if (j == t0 || j == t2) continue;
+      EXPECT_EQ(cy(k, j), covariance(k, j)) << k << "," << j;
+    }
+  }
+  // var(dt0 - (dt0 + dt2) / 2) = var(dt0 - dt2) / 4.
+  const double var_difference = covariance(t0, t0) + covariance(t2, t2) - 2.0 * covariance(t0, t2);
+  EXPECT_NEAR(cy(t0, t0), var_difference / 4.0, 1e-12);
+  EXPECT_NEAR(cy(t0, t2), -var_difference / 4.0, 1e-12);
+  // Every radar named is every radar: the offline call, bit for bit.
+  Eigen::VectorXd all = x;
+  Eigen::MatrixXd call = covariance;
+  refer_time_offsets_to_mean(layout, &all, &call);
+  Eigen::VectorXd named = x;
+  Eigen::MatrixXd cnamed = covariance;
+  refer_time_offsets_to_mean(layout, &named, &cnamed, {true, true, true});
+  EXPECT_EQ(all, named);
+  EXPECT_EQ(call, cnamed);
+  EXPECT_NEAR(all(t0) + all(layout.offset(1) + t) + all(t2), 0.0, 1e-14);
+}
+
 TEST(TimeOffset, EveryMethodRecoversTheClocksAndKeepsTheRangeOffsetsUnbiased) {
   const Scenario scenario = clocks_scenario();
   const std::vector<Radar> radars = scenario_radars(scenario);

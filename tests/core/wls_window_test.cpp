@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <deque>
 #include <vector>
 
 #include "radbias/estimator.h"
@@ -19,6 +21,7 @@ namespace {
 // The observations of three radars (scenarios/three-radar.yaml, seed 21).
 struct Window {
   std::vector<Radar> radars;
+  std::vector<Plot> plots;
   std::vector<Observation> observations;
 };
 
@@ -30,6 +33,7 @@ const Window& three_radar_window() {
     std::vector<Plot> plots;
     for (const SimulatedPlot& p : simulate(*scenario, 21)) plots.push_back(p.plot);
     w.radars = scenario_radars(*scenario);
+    w.plots = plots;
     const BiasLayout layout{static_cast<int>(w.radars.size()), false};
     auto observations = form_observations(w.radars, plots, layout, {}, nullptr);
     EXPECT_TRUE(observations.ok()) << observations.error();
@@ -51,7 +55,7 @@ TEST(WlsWindow, AllRadarsSolveAsTheWholeWindow) {
   const Window& w = three_radar_window();
   ASSERT_EQ(w.radars.size(), 3u);
   const EstimatorOptions options = scaled_wls();
-  const WlsWindowSolve solve = solve_wls_window(w.observations, {true, true, true}, options);
+  const WindowSolve solve = solve_wls_window(w.observations, {true, true, true}, options);
   ASSERT_TRUE(solve.message.empty()) << solve.message;
   const BiasLayout layout{3, false};
   const auto direct = solve_wls(w.observations, {}, layout, options.wls);
@@ -63,7 +67,7 @@ TEST(WlsWindow, AllRadarsSolveAsTheWholeWindow) {
   EXPECT_DOUBLE_EQ(solve.deg, observability(direct->normal, DegKind::kScaled));
   int used_twice = 0;
   for (int i = 0; i < 3; ++i) {
-    const WlsWindowRadar& radar = solve.radars[i];
+    const WindowRadarSolve& radar = solve.radars[i];
     ASSERT_TRUE(radar.has_solution) << "radar " << i;
     EXPECT_DOUBLE_EQ(radar.bias.range_offset_m, direct->x(layout.offset(i)));
     EXPECT_DOUBLE_EQ(radar.bias.azimuth_offset_rad, direct->x(layout.offset(i) + 2));
@@ -81,7 +85,7 @@ TEST(WlsWindow, AllRadarsSolveAsTheWholeWindow) {
 TEST(WlsWindow, ARadarLeftOutTakesItsObservationsWithIt) {
   const Window& w = three_radar_window();
   const EstimatorOptions options = scaled_wls();
-  const WlsWindowSolve solve = solve_wls_window(w.observations, {true, false, true}, options);
+  const WindowSolve solve = solve_wls_window(w.observations, {true, false, true}, options);
   ASSERT_TRUE(solve.message.empty()) << solve.message;
   std::vector<Observation> between_0_and_2;
   for (Observation o : w.observations) {
@@ -103,10 +107,10 @@ TEST(WlsWindow, ARadarLeftOutTakesItsObservationsWithIt) {
 
 TEST(WlsWindow, FewerThanTwoRadarsSolveNothingAndSayWhy) {
   const Window& w = three_radar_window();
-  const WlsWindowSolve solve = solve_wls_window(w.observations, {false, true, false}, scaled_wls());
+  const WindowSolve solve = solve_wls_window(w.observations, {false, true, false}, scaled_wls());
   EXPECT_EQ(solve.message, "no two radars have common observations yet");
   EXPECT_EQ(solve.deg, 0.0);
-  for (const WlsWindowRadar& radar : solve.radars) EXPECT_FALSE(radar.has_solution);
+  for (const WindowRadarSolve& radar : solve.radars) EXPECT_FALSE(radar.has_solution);
 }
 
 // With pruning: the pass's Deg and drops, and the pruned observations
@@ -115,7 +119,7 @@ TEST(WlsWindow, PrunedObservationsAreCountedApartAndDegIsThePrunedSets) {
   const Window& w = three_radar_window();
   EstimatorOptions options = scaled_wls();
   options.prune = true;
-  const WlsWindowSolve solve = solve_wls_window(w.observations, {true, true, true}, options);
+  const WindowSolve solve = solve_wls_window(w.observations, {true, true, true}, options);
   ASSERT_TRUE(solve.message.empty()) << solve.message;
   const PruneResult pruned =
       prune_observations(w.observations, BiasLayout{3, false}, DegKind::kScaled);
@@ -125,12 +129,68 @@ TEST(WlsWindow, PrunedObservationsAreCountedApartAndDegIsThePrunedSets) {
   EXPECT_EQ(solve.observations_used + solve.observations_pruned,
             static_cast<int>(w.observations.size()));
   int used = 0, dropped = 0;
-  for (const WlsWindowRadar& radar : solve.radars) {
+  for (const WindowRadarSolve& radar : solve.radars) {
     used += radar.observations_used;
     dropped += radar.observations_pruned;
   }
   EXPECT_EQ(used, 2 * solve.observations_used);
   EXPECT_EQ(dropped, 2 * solve.observations_pruned);
+}
+
+// The window as the online estimator drives it: the released plots through
+// its own synchroniser give the observations that form_observations gives
+// for the same plots, and eviction takes the oldest first.
+TEST(WlsWindow, HoldsWhatItsSynchroniserFormsAndEvictsTheOldestFirst) {
+  const Window& w = three_radar_window();
+  WlsWindow window(scaled_wls());
+  window.set_radars(std::vector<RadarModel>(w.radars.begin(), w.radars.end()), {});
+  std::deque<BufferedPlot> released;
+  int formed = 0;
+  SyncCounters counted;
+  for (const Plot& plot : w.plots) {
+    int index = 0;
+    while (w.radars[index].id != plot.radar_id) ++index;
+    released.push_back(BufferedPlot{plot, index, 0});
+    formed += window.add(released.back(), &counted);
+  }
+  formed += window.flush();
+  ASSERT_EQ(window.observations().size(), w.observations.size());
+  EXPECT_EQ(formed, static_cast<int>(w.observations.size()));
+  EXPECT_EQ(counted.plots, static_cast<int>(w.plots.size()));
+  for (std::size_t k = 0; k < w.observations.size(); ++k) {
+    ASSERT_EQ(window.observations()[k].time_s, w.observations[k].time_s) << k;
+  }
+  const auto pairs = window.pair_counts(3);
+  EXPECT_EQ(pairs[0][1] + pairs[0][2] + pairs[1][2], static_cast<int>(w.observations.size()));
+  EXPECT_EQ(pairs[1][0], pairs[0][1]);
+  const WindowSolve held = window.solve({true, true, true});
+  const WindowSolve direct = solve_wls_window(w.observations, {true, true, true}, scaled_wls());
+  EXPECT_EQ(held.radars[1].bias.range_offset_m, direct.radars[1].bias.range_offset_m);
+
+  // A new synchroniser re-formed from released plots: tracks, no observations.
+  const std::size_t before = window.observations().size();
+  window.set_radars(std::vector<RadarModel>(w.radars.begin(), w.radars.end()), released);
+  EXPECT_EQ(window.observations().size(), before);
+  EXPECT_GT(window.tracks(), 0);
+
+  const double middle_s = w.observations[before / 2].time_s;
+  std::size_t older = 0;
+  while (w.observations[older].time_s < middle_s) ++older;
+  EXPECT_EQ(window.evict_before(middle_s), static_cast<std::int64_t>(older));
+  // Release order is time order to within a scan: the leading run leaves.
+  EXPECT_EQ(window.observations().front().time_s, w.observations[older].time_s);
+  EXPECT_GE(window.observations().front().time_s, middle_s);
+  EXPECT_EQ(window.evict_to(100), static_cast<std::int64_t>(before - older - 100));
+  ASSERT_EQ(window.observations().size(), 100u);
+  EXPECT_EQ(window.observations().back().time_s, w.observations.back().time_s);
+  std::int64_t of_radar_1 = 0;
+  for (const Observation& o : window.observations()) {
+    if (o.radar_a == 1 || o.radar_b == 1) ++of_radar_1;
+  }
+  EXPECT_EQ(window.drop_radar(1), of_radar_1);
+  for (const Observation& o : window.observations()) {
+    EXPECT_TRUE(o.radar_a != 1 && o.radar_b != 1);
+  }
 }
 
 }  // namespace

@@ -142,10 +142,15 @@ struct Estimate {
 Result<BiasLayout> make_layout(const std::vector<Radar>& radars, const EstimatorOptions& options);
 
 // Expresses the time offsets of a solution (x, and its covariance if not
-// null) of `layout` against the mean of all radars' offsets instead of the
-// held one: dt_i - mean(dt). Exact, since a common offset is unobservable.
+// null) of `layout` against the mean of the radars' offsets instead of the
+// held one: dt_i - mean(dt), covariance L P L^T. The mean is over the radars
+// with among[i] (one entry per radar of the layout; empty: all), and only
+// their offsets change, so that a solution that leaves radars out (zero
+// there, the online estimator's) keeps them out. Exact, since a common
+// offset is unobservable. The one re-referencing of the project: offline
+// (estimate_biases) and online (MlWindow::solve_window) alike.
 void refer_time_offsets_to_mean(const BiasLayout& layout, Eigen::VectorXd* x,
-                                Eigen::MatrixXd* covariance);
+                                Eigen::MatrixXd* covariance, const std::vector<bool>& among = {});
 
 // Forms every observation of the plots (sorted by time; radar ids must be in
 // `radars`), each plot first corrected with `correction` (one bias per radar,

@@ -15,10 +15,12 @@
 #include <utility>
 #include <vector>
 
+#include "radbias/estimator.h"
 #include "radbias/measurement.h"
 #include "radbias/ml_estimator.h"
 #include "radbias/observation.h"
 #include "radbias/result.h"
+#include "radbias/window_solve.h"
 
 namespace radbias {
 
@@ -100,6 +102,18 @@ class MlWindow {
                                  const Eigen::VectorXd& x_start);
   // The radar models changed: every stored system is dropped.
   void reset_linearisations();
+
+  // solve() as the online estimator takes it (window_solve.h), with the
+  // options' estimate_elevation, estimate_time and deg_kind: with fewer than
+  // two radars in `in` nothing is solved (a message); a solve that fails,
+  // starts ill conditioned or does not converge is a rejection. Else Deg is
+  // that of the solved radars' rows of the information with the first one's
+  // time offset held (fix_time_gauge), the covariance is the inverse Fisher
+  // information, the clusters are the segments, and each solved radar's
+  // time offset is against the mean of the solved radars' offsets
+  // (refer_time_offsets_to_mean), not the held one.
+  WindowSolve solve_window(const std::vector<RadarModel>& radars, const std::vector<bool>& in,
+                           const EstimatorOptions& options, const Eigen::VectorXd& x_start);
 
  private:
   struct Linearised {

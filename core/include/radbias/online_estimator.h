@@ -35,6 +35,8 @@
 #include "radbias/solver.h"
 #include "radbias/status_rules.h"
 #include "radbias/synchroniser.h"
+#include "radbias/window_solve.h"
+#include "radbias/wls_window.h"
 
 namespace radbias {
 
@@ -222,9 +224,15 @@ class OnlineEstimator {
   // held, and marks every radar STALE until the next plot arrives.
   void flush_silent();
 
+  // The caller's wall clock says that this radar has gone quiet (its gateway
+  // left the bus, or it sent nothing for a while) although others still send:
+  // it is STALE until its next accepted plot. False for an unknown radar id.
+  bool mark_radar_silent(std::uint16_t radar_id);
+
   const OnlineEstimate& estimate() const { return estimate_; }
   const OnlineCounters& counters() const { return counters_; }
-  const std::vector<Radar>& radars() const { return radars_; }
+  // The known radars, in the order of estimate().radars.
+  std::vector<Radar> radars() const;
   // Observations held (wls) or plots held (ml).
   int observations_held() const;
   // Plots held for a site that has not come (hold_plots_for_sites), and
@@ -237,90 +245,10 @@ class OnlineEstimator {
   int give_up_site(std::uint16_t radar_id);
   // Tracks the synchroniser holds now, and plots remembered for the
   // duplicate check (every radar): both bounded (forget_tracks, duplicate_memory).
-  int live_tracks() const { return synchroniser_->track_count(); }
+  int live_tracks() const { return wls_window_ ? wls_window_->tracks() : 0; }
   int duplicate_memory_size() const;
   const OnlineEstimatorOptions& options() const { return options_; }
 
- private:
-  // Moves plots not newer than `until_s` from the reorder buffer to the
-  // synchroniser (ml: the window), in time order.
-  void release(double until_s);
-  // add_plot without the count of plots received.
-  std::optional<PlotRejection> admit(const Plot& plot, double latest_plausible_s);
-  // Holds a plot of an unknown radar, or rejects it (hold_plots_for_sites).
-  std::optional<PlotRejection> hold_for_site(const Plot& plot, double latest_plausible_s);
-  std::optional<PlotRejection> reject(const Plot& plot, PlotRejection why);
-  // The oldest held plot of a radar that may still get its site, or +inf.
-  double oldest_pending_s() const;
-  void feed(const BufferedPlot& buffered);
-  // A new synchroniser over radars_; re-feeds the recent plots so that the
-  // tracks survive (their observations exist already and are discarded).
-  void rebuild_synchroniser();
-  void evict();
-  // Forgets the tracks whose newest plot is older than kForgetScans of their
-  // radar's scans before released_s_; runs once per scan of the slowest radar.
-  void forget_tracks();
-  // Solves when the observations changed since the last solution, then
-  // recomputes every status. `scheduled` updates (a period or a count came
-  // due) also evict: when eviction happens depends on the plots alone.
-  void update(bool scheduled);
-  // Solves into a candidate estimate, and takes it unless it is rejected
-  // (counted in solves_rejected; the last accepted estimate stays).
-  void solve();
-  struct Rejected {
-    SolveRejection reason;
-    std::string detail;
-  };
-  std::optional<Rejected> solve_ml(const std::vector<bool>& in, const Eigen::VectorXd& x_start,
-                                   OnlineEstimate* candidate);
-  std::optional<Rejected> solve_wls(std::span<const Observation> window,
-                                    const std::vector<bool>& in, OnlineEstimate* candidate) const;
-  // A solved radar outside options_.limits, or whose standard deviation is
-  // beyond a tenth of them.
-  std::optional<Rejected> implausible(const OnlineEstimate& candidate) const;
-  void refresh_statuses();
-  bool is_ml() const { return options_.estimator.method == EstimationMethod::kMl; }
-  int radar_index(std::uint16_t radar_id) const;
-
-  OnlineEstimatorOptions options_;
-  std::vector<Radar> radars_;
-  BiasLayout layout_;
-  std::optional<Synchroniser> synchroniser_;
-  ReorderBuffer reorder_;
-  std::deque<BufferedPlot> recent_;  // released plots of the last few scans
-  // In release order: time order to within a scan (the synchroniser holds an
-  // observation until its track's next plot). The first `evicted_` have left
-  // the window; they are erased once they are half as many as those held, so
-  // that moving the window costs about two copies per observation, not a copy
-  // of the whole window per solve, for at most half a window more memory.
-  std::vector<Observation> observations_;
-  std::size_t evicted_ = 0;
-  // ml: the plots of the window, per segment, with their stored systems.
-  std::optional<MlWindow> ml_window_;
-  std::vector<RadarModel> models_;  // of radars_
-  // The observations held: observations_ without the evicted ones.
-  std::span<const Observation> held() const {
-    return std::span<const Observation>(observations_).subspan(evicted_);
-  }
-  void erase_evicted();
-  bool clock_started_ = false;
-  double clock_s_ = 0.0;  // newest accepted plot
-  SolveSchedule schedule_;
-  bool observations_changed_ = false;
-  bool silent_ = false;
-  std::vector<double> last_heard_s_;  // per radar index
-  // Per radar index: in the last solution with at least min_observations.
-  std::vector<bool> full_set_;
-  double max_scan_period_s_ = 0.0;
-  double next_forget_s_ = 0.0;  // released time at which forget_tracks runs next
-  // The checks of each radar's own feed (time backwards, duplicates).
-  FeedAdmission admission_;
-  OnlineEstimate estimate_;
-  // Counted where they happen; the synchroniser's part plot by plot in feed.
-  OnlineCounters counters_;
-
-  // ---- Snapshot and restore; per-radar silence -------------------------------
- public:
   // What a restarted estimator needs to continue where this one stopped
   // (service/README.md, "Restart without loss"). The tracks of the
   // synchroniser are not in it as filter states: they are formed again from
@@ -346,21 +274,92 @@ class OnlineEstimator {
     bool silent = false;
     std::vector<double> last_heard_s;  // per radar, in the order of radars
     std::vector<bool> full_set;        // per radar
+
+    // Fails, naming the inconsistency, if the state does not hold together:
+    // a radar invalid or twice, per-radar lists of another length, an
+    // observation or a held plot of no radar, a clock not finite.
+    Result<bool> check() const;
   };
   State export_state() const;
-  // Takes over `state` in an estimator that has seen nothing yet (no radar,
-  // no plot); the options are this estimator's own (a changed window applies
-  // at the next scheduled update). Fails, naming the inconsistency, if the
-  // state does not hold together; the estimator is then unchanged.
+  // Takes over `state` (which must pass State::check) in an estimator that
+  // has seen nothing yet (no radar, no plot); the options are this
+  // estimator's own (a changed window applies at the next scheduled
+  // update). Fails, naming the inconsistency, otherwise; the estimator is
+  // then unchanged.
   Result<bool> restore(const State& state);
 
-  // The caller's wall clock says that this radar has gone quiet (its gateway
-  // left the bus, or it sent nothing for a while) although others still send:
-  // it is STALE until its next accepted plot. False for an unknown radar id.
-  bool mark_radar_silent(std::uint16_t radar_id);
-
  private:
-  std::vector<bool> radar_silent_;  // per radar index, set by mark_radar_silent
+  // What the estimator knows of one radar, in the order radars came.
+  struct RadarRecord {
+    Radar radar;
+    RadarModel model;  // of radar
+    // Newest accepted plot, or the measurement time at which the radar
+    // became known; NaN while the clock has not started.
+    double last_heard_s = 0.0;
+    // In the last solution with at least min_observations.
+    bool enough_observations = false;
+    bool marked_silent = false;  // by mark_radar_silent, until its next plot
+    // The accepted estimate (status, solution, counts): estimate_.radars
+    // is its copy, made by publish().
+    RadarEstimateState estimate;
+  };
+
+  // add_plot without the count of plots received.
+  std::optional<PlotRejection> admit(const Plot& plot, double latest_plausible_s);
+  // Holds a plot of an unknown radar, or rejects it (hold_plots_for_sites).
+  std::optional<PlotRejection> hold_for_site(const Plot& plot, double latest_plausible_s);
+  std::optional<PlotRejection> reject(const Plot& plot, PlotRejection why);
+  // The oldest held plot of a radar that may still get its site, or +inf.
+  double oldest_pending_s() const;
+  // Moves plots not newer than `until_s` from the reorder buffer to the
+  // window, in time order.
+  void release(double until_s);
+  void feed(const BufferedPlot& buffered);
+  // The radars changed: the wls window's synchroniser is made anew over
+  // them, its tracks re-formed from the recent plots.
+  void radars_changed();
+  void evict();
+  // Forgets the tracks whose newest plot is older than kForgetScans of their
+  // radar's scans before the released time; runs once per scan of the
+  // slowest radar.
+  void forget_tracks();
+  // Solves when the observations changed since the last solution, then
+  // recomputes every status. `scheduled` updates (a period or a count came
+  // due) also evict: when eviction happens depends on the plots alone.
+  void update(bool scheduled);
+  // Solves into a candidate, and takes it unless it is rejected (counted in
+  // solves_rejected; the last accepted estimate stays).
+  void solve();
+  // Rejects the candidate if a solved radar is outside options_.limits, or
+  // its standard deviation beyond a tenth of them.
+  void reject_implausible(WindowSolve* candidate) const;
+  void refresh_statuses();
+  // estimate_.radars and its clock from the records.
+  void publish();
+  bool is_ml() const { return options_.estimator.method == EstimationMethod::kMl; }
+  int radar_index(std::uint16_t radar_id) const;
+  std::vector<RadarModel> models() const;
+
+  OnlineEstimatorOptions options_;
+  std::vector<RadarRecord> radars_;
+  double max_scan_period_s_ = 0.0;  // of radars_
+  // The checks of each radar's own feed (time backwards, duplicates).
+  FeedAdmission admission_;
+  ReorderBuffer reorder_;
+  std::deque<BufferedPlot> recent_;  // released plots of the last few scans
+  // Exactly one: the window of the method.
+  std::optional<MlWindow> ml_window_;
+  std::optional<WlsWindow> wls_window_;
+  SolveSchedule schedule_;
+  double next_forget_s_ = 0.0;  // released time at which forget_tracks runs next
+  bool clock_started_ = false;
+  double clock_s_ = 0.0;  // newest accepted plot
+  bool observations_changed_ = false;
+  bool silent_ = false;
+  // The last accepted estimate's global part; its radars are the records'.
+  OnlineEstimate estimate_;
+  // Counted where they happen; the window's part plot by plot in feed.
+  OnlineCounters counters_;
   // Plots waiting for their radar's site, per radar id, in time order.
   std::map<std::uint16_t, std::deque<Plot>> pending_;
   int pending_count_ = 0;
