@@ -31,6 +31,13 @@ target_include_directories(radbias_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(radbias_core PUBLIC Eigen3::Eigen GeographicLib::GeographicLib
                       PRIVATE Threads::Threads)
+# The internals (core/internal/radbias/: the online estimator's parts and the
+# test oracles) keep the include spelling of the public headers but are not
+# installed; radbias_core_internal lends them to the service and the tests.
+target_include_directories(radbias_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+add_library(radbias_core_internal INTERFACE)
+target_include_directories(radbias_core_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+target_link_libraries(radbias_core_internal INTERFACE radbias_core)
 set_target_properties(radbias_core PROPERTIES EXPORT_NAME core)
 add_library(radbias::core ALIAS radbias_core)
 
@@ -49,5 +56,7 @@ add_library(radbias_io
 target_include_directories(radbias_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(radbias_io PUBLIC radbias_core yaml-cpp nlohmann_json::nlohmann_json)
+# The snapshot writes the estimator's state through its field list (internal/radbias/online_state.h).
+target_include_directories(radbias_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
 set_target_properties(radbias_io PROPERTIES EXPORT_NAME io)
 add_library(radbias::io ALIAS radbias_io)

@@ -17,6 +17,9 @@ target_link_libraries(radbias_service_lib PUBLIC radbias_idl radbias_io spdlog::
                                                  Threads::Threads tinyxml2
                                                  nlohmann_json::nlohmann_json
                                           PRIVATE PkgConfig::HTTPLIB)
+# Its snapshot part (src/feed_state.h) uses the estimator's field list, an
+# internal of the core (core/internal/radbias/online_state.h).
+target_link_libraries(radbias_service_lib PUBLIC radbias_core_internal)
 
 add_executable(radbias-service src/main.cpp)
 target_link_libraries(radbias-service PRIVATE radbias_service_lib CLI11::CLI11)

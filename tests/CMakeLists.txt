@@ -4,7 +4,7 @@ include(GoogleTest)
 # find scenarios/ and samples/ by relative path.
 function(radbias_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE radbias_io GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE radbias_io radbias_core_internal GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     RADBIAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RADBIAS_CLI="$<TARGET_FILE:radbias>")

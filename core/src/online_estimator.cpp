@@ -2,11 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
+#include <map>
+#include <memory>
+#include <set>
+#include <span>
 #include <utility>
 
+#include "radbias/feed_admission.h"
+#include "radbias/ml_window.h"
 #include "radbias/normal_equations.h"
+#include "radbias/reorder_buffer.h"
+#include "radbias/solve_schedule.h"
 #include "radbias/solved_radars.h"
+#include "radbias/window_solve.h"
 #include "radbias/wls_window.h"
 
 namespace radbias {
@@ -30,6 +40,109 @@ constexpr double kForgetScans = 5.0;
 RadarBias no_information() { return {kInfinity, kInfinity, kInfinity, kInfinity}; }
 
 }  // namespace
+
+// The coordination behind OnlineEstimator's interface: the windows, the
+// reorder buffer, the schedule and each radar's feed admission are the
+// library's internals (core/internal/radbias/, docs/architecture.md).
+class OnlineEstimator::Coordinator {
+ public:
+  explicit Coordinator(const OnlineEstimatorOptions& options);
+
+  Result<RadarChange> set_radar(const Radar& radar);
+  std::optional<PlotRejection> add_plot(const Plot& plot, double latest_plausible_s);
+  void flush_silent();
+  bool mark_radar_silent(std::uint16_t radar_id);
+  const OnlineEstimate& estimate() const { return estimate_; }
+  const OnlineCounters& counters() const { return counters_; }
+  std::vector<Radar> radars() const;
+  int observations_held() const;
+  int plots_pending_site() const { return pending_count_; }
+  std::vector<std::uint16_t> radars_waiting_for_site() const;
+  int give_up_site(std::uint16_t radar_id);
+  int live_tracks() const { return wls_window_ ? wls_window_->tracks() : 0; }
+  int duplicate_memory_size() const;
+  const OnlineEstimatorOptions& options() const { return options_; }
+  State export_state() const;
+  Result<bool> restore(const State& state);
+
+ private:
+  // What the estimator knows of one radar, in the order radars came.
+  struct RadarRecord {
+    Radar radar;
+    RadarModel model;  // of radar
+    // Newest accepted plot, or the measurement time at which the radar
+    // became known; NaN while the clock has not started.
+    double last_heard_s = 0.0;
+    // In the last solution with at least min_observations.
+    bool enough_observations = false;
+    bool marked_silent = false;  // by mark_radar_silent, until its next plot
+    // The accepted estimate (status, solution, counts): estimate_.radars
+    // is its copy, made by publish().
+    RadarEstimateState estimate;
+  };
+
+  // add_plot without the count of plots received.
+  std::optional<PlotRejection> admit(const Plot& plot, double latest_plausible_s);
+  // Holds a plot of an unknown radar, or rejects it (hold_plots_for_sites).
+  std::optional<PlotRejection> hold_for_site(const Plot& plot, double latest_plausible_s);
+  std::optional<PlotRejection> reject(const Plot& plot, PlotRejection why);
+  // The oldest held plot of a radar that may still get its site, or +inf.
+  double oldest_pending_s() const;
+  // Moves plots not newer than `until_s` from the reorder buffer to the
+  // window, in time order.
+  void release(double until_s);
+  void feed(const BufferedPlot& buffered);
+  // The radars changed: the wls window's synchroniser is made anew over
+  // them, its tracks re-formed from the recent plots.
+  void radars_changed();
+  void evict();
+  // Forgets the tracks whose newest plot is older than kForgetScans of their
+  // radar's scans before the released time; runs once per scan of the
+  // slowest radar.
+  void forget_tracks();
+  // Solves when the observations changed since the last solution, then
+  // recomputes every status. `scheduled` updates (a period or a count came
+  // due) also evict: when eviction happens depends on the plots alone.
+  void update(bool scheduled);
+  // Solves into a candidate, and takes it unless it is rejected (counted in
+  // solves_rejected; the last accepted estimate stays).
+  void solve();
+  // Rejects the candidate if a solved radar is outside options_.limits, or
+  // its standard deviation beyond a tenth of them.
+  void reject_implausible(WindowSolve* candidate) const;
+  void refresh_statuses();
+  // estimate_.radars and its clock from the records.
+  void publish();
+  bool is_ml() const { return options_.estimator.method == EstimationMethod::kMl; }
+  int radar_index(std::uint16_t radar_id) const;
+  std::vector<RadarModel> models() const;
+
+  OnlineEstimatorOptions options_;
+  std::vector<RadarRecord> radars_;
+  double max_scan_period_s_ = 0.0;  // of radars_
+  // The checks of each radar's own feed (time backwards, duplicates).
+  FeedAdmission admission_;
+  ReorderBuffer reorder_;
+  std::deque<BufferedPlot> recent_;  // released plots of the last few scans
+  // Exactly one: the window of the method.
+  std::optional<MlWindow> ml_window_;
+  std::optional<WlsWindow> wls_window_;
+  SolveSchedule schedule_;
+  double next_forget_s_ = 0.0;  // released time at which forget_tracks runs next
+  bool clock_started_ = false;
+  double clock_s_ = 0.0;  // newest accepted plot
+  bool observations_changed_ = false;
+  bool silent_ = false;
+  // The last accepted estimate's global part; its radars are the records'.
+  OnlineEstimate estimate_;
+  // Counted where they happen; the window's part plot by plot in feed.
+  OnlineCounters counters_;
+  // Plots waiting for their radar's site, per radar id, in time order.
+  std::map<std::uint16_t, std::deque<Plot>> pending_;
+  int pending_count_ = 0;
+  // Radars that reached a bound without their site: rejected at once.
+  std::set<std::uint16_t> siteless_;
+};
 
 std::int64_t OnlineCounters::plots_rejected() const {
   std::int64_t total = 0;
@@ -132,7 +245,7 @@ Result<bool> check_options(const OnlineEstimatorOptions& options) {
   return true;
 }
 
-OnlineEstimator::OnlineEstimator(const OnlineEstimatorOptions& options)
+OnlineEstimator::Coordinator::Coordinator(const OnlineEstimatorOptions& options)
     : options_(options),
       // A negative tolerance means the reorder window: what the reorder
       // buffer could still have put in order.
@@ -161,28 +274,28 @@ OnlineEstimator::OnlineEstimator(const OnlineEstimatorOptions& options)
 
 // ---- The radars ---------------------------------------------------------------
 
-std::vector<Radar> OnlineEstimator::radars() const {
+std::vector<Radar> OnlineEstimator::Coordinator::radars() const {
   std::vector<Radar> radars;
   radars.reserve(radars_.size());
   for (const RadarRecord& record : radars_) radars.push_back(record.radar);
   return radars;
 }
 
-std::vector<RadarModel> OnlineEstimator::models() const {
+std::vector<RadarModel> OnlineEstimator::Coordinator::models() const {
   std::vector<RadarModel> models;
   models.reserve(radars_.size());
   for (const RadarRecord& record : radars_) models.push_back(record.model);
   return models;
 }
 
-int OnlineEstimator::radar_index(std::uint16_t radar_id) const {
+int OnlineEstimator::Coordinator::radar_index(std::uint16_t radar_id) const {
   for (int i = 0; i < static_cast<int>(radars_.size()); ++i) {
     if (radars_[i].radar.id == radar_id) return i;
   }
   return -1;
 }
 
-Result<OnlineEstimator::RadarChange> OnlineEstimator::set_radar(const Radar& radar) {
+Result<OnlineEstimator::RadarChange> OnlineEstimator::Coordinator::set_radar(const Radar& radar) {
   if (auto checked = check_radar(radar); !checked) {
     return Result<RadarChange>::failure(checked.error());
   }
@@ -240,7 +353,7 @@ Result<OnlineEstimator::RadarChange> OnlineEstimator::set_radar(const Radar& rad
   return change;
 }
 
-void OnlineEstimator::radars_changed() {
+void OnlineEstimator::Coordinator::radars_changed() {
   max_scan_period_s_ = 0.0;
   for (const RadarRecord& record : radars_) {
     max_scan_period_s_ = std::max(max_scan_period_s_, record.radar.scan_period_s);
@@ -248,7 +361,7 @@ void OnlineEstimator::radars_changed() {
   if (wls_window_) wls_window_->set_radars(models(), recent_);
 }
 
-bool OnlineEstimator::mark_radar_silent(std::uint16_t radar_id) {
+bool OnlineEstimator::Coordinator::mark_radar_silent(std::uint16_t radar_id) {
   const int index = radar_index(radar_id);
   if (index < 0) return false;
   RadarRecord& record = radars_[index];
@@ -264,27 +377,28 @@ bool OnlineEstimator::mark_radar_silent(std::uint16_t radar_id) {
 
 // ---- Plot intake ---------------------------------------------------------------
 
-int OnlineEstimator::observations_held() const {
+int OnlineEstimator::Coordinator::observations_held() const {
   if (ml_window_) return static_cast<int>(ml_window_->plots_held());
   return static_cast<int>(wls_window_->observations().size());
 }
 
-int OnlineEstimator::duplicate_memory_size() const { return admission_.size(); }
+int OnlineEstimator::Coordinator::duplicate_memory_size() const { return admission_.size(); }
 
-std::optional<PlotRejection> OnlineEstimator::add_plot(const Plot& plot,
-                                                       double latest_plausible_s) {
+std::optional<PlotRejection> OnlineEstimator::Coordinator::add_plot(const Plot& plot,
+                                                                    double latest_plausible_s) {
   ++counters_.plots_received;
   return admit(plot, latest_plausible_s);
 }
 
-std::optional<PlotRejection> OnlineEstimator::reject(const Plot& plot, PlotRejection why) {
+std::optional<PlotRejection> OnlineEstimator::Coordinator::reject(const Plot& plot,
+                                                                  PlotRejection why) {
   ++counters_.rejected[static_cast<int>(why)];
   ++counters_.rejected_by_radar[plot.radar_id][static_cast<int>(why)];
   return why;
 }
 
-std::optional<PlotRejection> OnlineEstimator::hold_for_site(const Plot& plot,
-                                                            double latest_plausible_s) {
+std::optional<PlotRejection> OnlineEstimator::Coordinator::hold_for_site(
+    const Plot& plot, double latest_plausible_s) {
   if (!options_.hold_plots_for_sites || siteless_.contains(plot.radar_id) ||
       !std::isfinite(plot.time_s)) {
     return reject(plot, PlotRejection::kUnknownRadar);
@@ -310,13 +424,13 @@ std::optional<PlotRejection> OnlineEstimator::hold_for_site(const Plot& plot,
   return std::nullopt;
 }
 
-std::vector<std::uint16_t> OnlineEstimator::radars_waiting_for_site() const {
+std::vector<std::uint16_t> OnlineEstimator::Coordinator::radars_waiting_for_site() const {
   std::vector<std::uint16_t> ids;
   for (const auto& [id, held] : pending_) ids.push_back(id);
   return ids;
 }
 
-int OnlineEstimator::give_up_site(std::uint16_t radar_id) {
+int OnlineEstimator::Coordinator::give_up_site(std::uint16_t radar_id) {
   if (radar_index(radar_id) >= 0) return 0;
   siteless_.insert(radar_id);
   const auto it = pending_.find(radar_id);
@@ -328,7 +442,7 @@ int OnlineEstimator::give_up_site(std::uint16_t radar_id) {
   return count;
 }
 
-double OnlineEstimator::oldest_pending_s() const {
+double OnlineEstimator::Coordinator::oldest_pending_s() const {
   double oldest_s = kInfinity;
   for (const auto& [id, held] : pending_) {
     if (!held.empty()) oldest_s = std::min(oldest_s, held.front().time_s);
@@ -336,7 +450,8 @@ double OnlineEstimator::oldest_pending_s() const {
   return oldest_s;
 }
 
-std::optional<PlotRejection> OnlineEstimator::admit(const Plot& plot, double latest_plausible_s) {
+std::optional<PlotRejection> OnlineEstimator::Coordinator::admit(const Plot& plot,
+                                                                 double latest_plausible_s) {
   const int index = radar_index(plot.radar_id);
   if (index < 0) return hold_for_site(plot, latest_plausible_s);
   const bool radar_is_2d = radars_[index].radar.is_2d();
@@ -379,7 +494,7 @@ std::optional<PlotRejection> OnlineEstimator::admit(const Plot& plot, double lat
   return std::nullopt;
 }
 
-void OnlineEstimator::flush_silent() {
+void OnlineEstimator::Coordinator::flush_silent() {
   release(kInfinity);
   // Observations held for their track's next plot (the manoeuvre gate):
   // nothing will contradict them now.
@@ -394,11 +509,11 @@ void OnlineEstimator::flush_silent() {
 
 // ---- The window ----------------------------------------------------------------
 
-void OnlineEstimator::release(double until_s) {
+void OnlineEstimator::Coordinator::release(double until_s) {
   reorder_.release(until_s, [this](const BufferedPlot& buffered) { feed(buffered); });
 }
 
-void OnlineEstimator::feed(const BufferedPlot& buffered) {
+void OnlineEstimator::Coordinator::feed(const BufferedPlot& buffered) {
   int formed = 0;
   if (ml_window_) {
     // ml takes the plots themselves: no tracks, no pairs. What the
@@ -435,7 +550,7 @@ void OnlineEstimator::feed(const BufferedPlot& buffered) {
   }
 }
 
-void OnlineEstimator::forget_tracks() {
+void OnlineEstimator::Coordinator::forget_tracks() {
   if (wls_window_) {
     std::vector<double> oldest_s;
     oldest_s.reserve(radars_.size());
@@ -454,7 +569,7 @@ void OnlineEstimator::forget_tracks() {
   next_forget_s_ = reorder_.released_s() + max_scan_period_s_;
 }
 
-void OnlineEstimator::evict() {
+void OnlineEstimator::Coordinator::evict() {
   std::int64_t dropped = 0;
   if (options_.window_s > 0.0 && reorder_.released_any()) {
     const double oldest_s = reorder_.released_s() - options_.window_s;
@@ -471,7 +586,7 @@ void OnlineEstimator::evict() {
 
 // ---- Solves and statuses -------------------------------------------------------
 
-void OnlineEstimator::update(bool scheduled) {
+void OnlineEstimator::Coordinator::update(bool scheduled) {
   // Evictions follow the schedule only, so that when they happen depends on
   // the plots alone, not on when the caller's wall clock flushed.
   if (scheduled) evict();
@@ -494,7 +609,7 @@ void OnlineEstimator::update(bool scheduled) {
   if (changed) ++estimate_.sequence;
 }
 
-void OnlineEstimator::solve() {
+void OnlineEstimator::Coordinator::solve() {
   const int n = static_cast<int>(radars_.size());
   ++estimate_.solves;
   // ml starts from the last accepted solution (never a rejected one): a
@@ -567,7 +682,7 @@ void OnlineEstimator::solve() {
   }
 }
 
-void OnlineEstimator::reject_implausible(WindowSolve* candidate) const {
+void OnlineEstimator::Coordinator::reject_implausible(WindowSolve* candidate) const {
   const EstimatedComponents estimated{options_.estimator.estimate_elevation,
                                       options_.estimator.estimate_time};
   for (std::size_t i = 0; i < candidate->radars.size(); ++i) {
@@ -590,7 +705,7 @@ void OnlineEstimator::reject_implausible(WindowSolve* candidate) const {
   }
 }
 
-void OnlineEstimator::refresh_statuses() {
+void OnlineEstimator::Coordinator::refresh_statuses() {
   estimate_.feed_silent = silent_;
   const StatusRules rules{options_.stale_after_s, options_.min_deg,
                           options_.require_cluster_covariance};
@@ -607,7 +722,7 @@ void OnlineEstimator::refresh_statuses() {
   publish();
 }
 
-void OnlineEstimator::publish() {
+void OnlineEstimator::Coordinator::publish() {
   estimate_.radars.resize(radars_.size());
   for (std::size_t i = 0; i < radars_.size(); ++i) estimate_.radars[i] = radars_[i].estimate;
 }
@@ -658,7 +773,7 @@ Result<bool> OnlineEstimator::State::check() const {
   return true;
 }
 
-OnlineEstimator::State OnlineEstimator::export_state() const {
+OnlineEstimator::State OnlineEstimator::Coordinator::export_state() const {
   State state;
   state.estimate = estimate_;
   state.estimate.radars.clear();
@@ -689,7 +804,7 @@ OnlineEstimator::State OnlineEstimator::export_state() const {
   return state;
 }
 
-Result<bool> OnlineEstimator::restore(const State& state) {
+Result<bool> OnlineEstimator::Coordinator::restore(const State& state) {
   auto fail = [](const std::string& why) { return Result<bool>::failure("snapshot: " + why); };
   if (!radars_.empty() || counters_.plots_received != 0) {
     return fail("restore needs an estimator that has seen no radar and no plot");
@@ -739,5 +854,49 @@ Result<bool> OnlineEstimator::restore(const State& state) {
   publish();
   return true;
 }
+
+// ---- The interface -------------------------------------------------------------
+
+OnlineEstimator::OnlineEstimator(const OnlineEstimatorOptions& options)
+    : coordinator_(std::make_unique<Coordinator>(options)) {}
+OnlineEstimator::~OnlineEstimator() = default;
+OnlineEstimator::OnlineEstimator(const OnlineEstimator& other)
+    : coordinator_(std::make_unique<Coordinator>(*other.coordinator_)) {}
+OnlineEstimator& OnlineEstimator::operator=(const OnlineEstimator& other) {
+  if (this != &other) coordinator_ = std::make_unique<Coordinator>(*other.coordinator_);
+  return *this;
+}
+OnlineEstimator::OnlineEstimator(OnlineEstimator&& other) noexcept = default;
+OnlineEstimator& OnlineEstimator::operator=(OnlineEstimator&& other) noexcept = default;
+
+Result<OnlineEstimator::RadarChange> OnlineEstimator::set_radar(const Radar& radar) {
+  return coordinator_->set_radar(radar);
+}
+std::optional<PlotRejection> OnlineEstimator::add_plot(const Plot& plot,
+                                                       double latest_plausible_s) {
+  return coordinator_->add_plot(plot, latest_plausible_s);
+}
+void OnlineEstimator::flush_silent() { coordinator_->flush_silent(); }
+bool OnlineEstimator::mark_radar_silent(std::uint16_t radar_id) {
+  return coordinator_->mark_radar_silent(radar_id);
+}
+const OnlineEstimate& OnlineEstimator::estimate() const { return coordinator_->estimate(); }
+const OnlineCounters& OnlineEstimator::counters() const { return coordinator_->counters(); }
+std::vector<Radar> OnlineEstimator::radars() const { return coordinator_->radars(); }
+int OnlineEstimator::observations_held() const { return coordinator_->observations_held(); }
+int OnlineEstimator::plots_pending_site() const { return coordinator_->plots_pending_site(); }
+std::vector<std::uint16_t> OnlineEstimator::radars_waiting_for_site() const {
+  return coordinator_->radars_waiting_for_site();
+}
+int OnlineEstimator::give_up_site(std::uint16_t radar_id) {
+  return coordinator_->give_up_site(radar_id);
+}
+int OnlineEstimator::live_tracks() const { return coordinator_->live_tracks(); }
+int OnlineEstimator::duplicate_memory_size() const { return coordinator_->duplicate_memory_size(); }
+const OnlineEstimatorOptions& OnlineEstimator::options() const { return coordinator_->options(); }
+OnlineEstimator::State OnlineEstimator::export_state() const {
+  return coordinator_->export_state();
+}
+Result<bool> OnlineEstimator::restore(const State& state) { return coordinator_->restore(state); }
 
 }  // namespace radbias

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "radbias/feed_admission.h"
+
 namespace radbias {
 
 std::string to_string(PlotRejection rejection) {

@@ -8,6 +8,7 @@
 
 #include "extreme_eigen.h"
 #include "radbias/normal_equations.h"
+#include "radbias/pruning_oracle.h"
 
 namespace radbias {
 namespace {

@@ -8,6 +8,7 @@ if(NOT benchmark_FOUND)
   return()
 endif()
 add_executable(core_benchmark core_benchmark.cpp)
-target_link_libraries(core_benchmark PRIVATE radbias_core radbias_io benchmark::benchmark)
+target_link_libraries(core_benchmark PRIVATE radbias_core radbias_core_internal radbias_io
+                      benchmark::benchmark)
 # The national cases read scenarios/ from the source tree.
 target_compile_definitions(core_benchmark PRIVATE RADBIAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -17,6 +17,7 @@
 #include "radbias/normal_equations.h"
 #include "radbias/online_estimator.h"
 #include "radbias/pruning.h"
+#include "radbias/pruning_oracle.h"
 #include "radbias/simulator.h"
 #include "radbias/solver.h"
 #include "radbias/synchroniser.h"
@@ -230,6 +231,7 @@ const io::ServiceSnapshot& snapshot_of(int observations) {
   if (slot) return *slot;
   const Scenario scenario = make_scenario(2, observations);
   OnlineEstimatorOptions options;
+  options.estimator.method = EstimationMethod::kWls;  // observations_held counts observations
   options.solve_period_s = 0.0;
   options.solve_every_observations = 1 << 30;
   OnlineEstimator estimator(options);

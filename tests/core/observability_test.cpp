@@ -11,6 +11,7 @@
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/normal_equations.h"
 #include "radbias/pruning.h"
+#include "radbias/pruning_oracle.h"
 #include "radbias/simulator.h"
 #include "test_geometry.h"
 

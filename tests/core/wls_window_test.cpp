@@ -45,6 +45,7 @@ const Window& three_radar_window() {
 
 EstimatorOptions scaled_wls() {
   EstimatorOptions options;
+  options.method = EstimationMethod::kWls;
   options.deg_kind = DegKind::kScaled;
   return options;
 }

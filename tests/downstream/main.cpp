@@ -2,12 +2,16 @@
 // library alone (radbias::io reads, radbias::core estimates, ml as `radbias
 // estimate` does by default), one line per radar in SI units:
 //   radar ID range_offset_m R range_gain G azimuth_offset_rad A
+// then the same plots through the service's estimator (online_estimator.h,
+// whose parts are not installed), one line:
+//   online plots_accepted N solves S
 #include <cstdio>
 #include <iostream>
 
 #include "radbias/estimator.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/sites_yaml.h"
+#include "radbias/online_estimator.h"
 
 int main(int argc, char** argv) {
   if (argc != 3) {
@@ -24,8 +28,7 @@ int main(int argc, char** argv) {
     std::cerr << plots.error() << "\n";
     return 1;
   }
-  radbias::EstimatorOptions options;
-  options.method = radbias::EstimationMethod::kMl;
+  const radbias::EstimatorOptions options{};  // ml, as radbias estimate
   const auto estimate = radbias::estimate_biases(*radars, *plots, options);
   if (!estimate) {
     std::cerr << estimate.error() << "\n";
@@ -36,5 +39,13 @@ int main(int argc, char** argv) {
                 static_cast<unsigned>(radar.id), radar.bias.range_offset_m, radar.bias.range_gain,
                 radar.bias.azimuth_offset_rad);
   }
-  return 0;
+  radbias::OnlineEstimator online(radbias::deployed_service_options());
+  for (const radbias::Radar& radar : *radars) {
+    if (!online.set_radar(radar)) return 1;
+  }
+  for (const radbias::Plot& plot : *plots) online.add_plot(plot);
+  online.flush_silent();
+  std::printf("online plots_accepted %lld solves %d\n",
+              static_cast<long long>(online.counters().plots_accepted), online.estimate().solves);
+  return online.estimate().solves > 0 ? 0 : 1;
 }

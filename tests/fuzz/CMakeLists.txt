@@ -45,7 +45,8 @@ foreach(source IN LISTS code_under_test)
   endif()
 endforeach()
 target_include_directories(radbias_fuzzed PUBLIC
-  ${RADBIAS_ROOT}/core/include ${RADBIAS_ROOT}/core/io/include ${GEOGRAPHICLIB_INCLUDE_DIR})
+  ${RADBIAS_ROOT}/core/include ${RADBIAS_ROOT}/core/internal ${RADBIAS_ROOT}/core/io/include
+  ${GEOGRAPHICLIB_INCLUDE_DIR})
 target_link_libraries(radbias_fuzzed PUBLIC
   Eigen3::Eigen ${GEOGRAPHICLIB_LIBRARY} yaml-cpp nlohmann_json::nlohmann_json)
 

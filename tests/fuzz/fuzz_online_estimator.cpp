@@ -109,6 +109,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FuzzedDataProvider in(data, size);
 
   OnlineEstimatorOptions options;
+  options.estimator.method = EstimationMethod::kWls;  // the synchroniser's paths, and prune
   options.min_observations = in.ConsumeIntegralInRange(1, 40);
   options.solve_every_observations = in.ConsumeIntegralInRange(1, 8);
   options.solve_period_s = in.PickValueInArray({0.0, 1.0, 10.0});

@@ -30,6 +30,7 @@ ServiceSnapshot sample_snapshot() {
   auto plots = read_plots_csv("samples/paper-two-radar/plots.csv", *radars);
   EXPECT_TRUE(plots.ok()) << plots.error();
   OnlineEstimatorOptions options;
+  options.estimator.method = EstimationMethod::kWls;  // a window of observations
   options.estimator.deg_kind = DegKind::kScaled;
   options.solve_period_s = 30.0;
   OnlineEstimator estimator(options);
@@ -94,7 +95,9 @@ TEST(Snapshot, ARoundTripIsExact) {
   EXPECT_EQ(a.buffered_plots.back().measurement.azimuth_rad,
             b.buffered_plots.back().measurement.azimuth_rad);
   // And it restores.
-  OnlineEstimator restored(OnlineEstimatorOptions{});
+  OnlineEstimatorOptions wls;
+  wls.estimator.method = EstimationMethod::kWls;
+  OnlineEstimator restored(wls);
   EXPECT_TRUE(restored.restore(a).ok());
 
   // An empty state (a service that has heard nothing) round-trips too.

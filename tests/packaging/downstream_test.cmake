@@ -30,9 +30,17 @@ set(plots ${SOURCE_DIR}/samples/paper-two-radar/plots.csv)
 file(REMOVE_RECURSE ${SCRATCH})
 
 run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-foreach(file include/radbias/estimator.h include/radbias/io/plots_csv.h)
+foreach(file include/radbias/estimator.h include/radbias/online_estimator.h
+             include/radbias/io/plots_csv.h)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "the install has no ${file}")
+  endif()
+endforeach()
+# The internals (core/internal/radbias/) stay out of the public surface.
+file(GLOB internal_headers RELATIVE ${SOURCE_DIR}/core/internal ${SOURCE_DIR}/core/internal/radbias/*.h)
+foreach(file IN LISTS internal_headers)
+  if(EXISTS ${prefix}/include/${file})
+    message(FATAL_ERROR "the install has the internal header include/${file}")
   endif()
 endforeach()
 # With DDS, the configurations in PREFIX/etc/radbias name their

@@ -57,7 +57,9 @@ struct AdsbOptions {
 using BufferAdvice = void (*)(void* data, std::size_t bytes);
 
 struct EstimatorOptions {
-  EstimationMethod method = EstimationMethod::kWls;
+  // The method of `radbias estimate` and of the service unless told
+  // otherwise: ml, the best estimate (method.md section 7).
+  EstimationMethod method = EstimationMethod::kMl;
   bool estimate_elevation = false;
   // Time offsets (RadarBias::time_offset_s) as unknowns. Radar-to-radar
   // differences see only their differences: they are reported against

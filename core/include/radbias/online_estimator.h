@@ -10,38 +10,26 @@
 #pragma once
 
 #include <array>
-#include <compare>
 #include <cstdint>
-#include <deque>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
-#include <queue>
-#include <set>
-#include <span>
 #include <string>
 #include <vector>
 
 #include "radbias/estimator.h"
 #include "radbias/measurement.h"
-#include "radbias/ml_window.h"
-#include "radbias/observability.h"
 #include "radbias/observation.h"
 #include "radbias/plausibility.h"
 #include "radbias/plot_admission.h"
-#include "radbias/reorder_buffer.h"
 #include "radbias/result.h"
-#include "radbias/solve_schedule.h"
-#include "radbias/solver.h"
 #include "radbias/status_rules.h"
-#include "radbias/synchroniser.h"
-#include "radbias/window_solve.h"
-#include "radbias/wls_window.h"
 
 namespace radbias {
 
 struct OnlineEstimatorOptions {
-  // method ml or wls (iterated needs every plot again at every step);
+  // method ml (the default) or wls (iterated needs every plot again at every step);
   // estimate_elevation, deg_kind, trajectory, iteration and wls are used as
   // offline; sync and prune only by wls.
   EstimatorOptions estimator;
@@ -197,6 +185,11 @@ class OnlineEstimator {
  public:
   // Options must pass check_options.
   explicit OnlineEstimator(const OnlineEstimatorOptions& options);
+  ~OnlineEstimator();
+  OnlineEstimator(const OnlineEstimator& other);
+  OnlineEstimator& operator=(const OnlineEstimator& other);
+  OnlineEstimator(OnlineEstimator&& other) noexcept;
+  OnlineEstimator& operator=(OnlineEstimator&& other) noexcept;
 
   enum class RadarChange { kUnchanged, kAdded, kReplaced };
 
@@ -229,15 +222,15 @@ class OnlineEstimator {
   // it is STALE until its next accepted plot. False for an unknown radar id.
   bool mark_radar_silent(std::uint16_t radar_id);
 
-  const OnlineEstimate& estimate() const { return estimate_; }
-  const OnlineCounters& counters() const { return counters_; }
+  const OnlineEstimate& estimate() const;
+  const OnlineCounters& counters() const;
   // The known radars, in the order of estimate().radars.
   std::vector<Radar> radars() const;
   // Observations held (wls) or plots held (ml).
   int observations_held() const;
   // Plots held for a site that has not come (hold_plots_for_sites), and
   // the radars they are of.
-  int plots_pending_site() const { return pending_count_; }
+  int plots_pending_site() const;
   std::vector<std::uint16_t> radars_waiting_for_site() const;
   // The radar's site is not coming (the caller waited long enough): its
   // held plots are rejected as "unknown radar", and so are its later plots
@@ -245,9 +238,9 @@ class OnlineEstimator {
   int give_up_site(std::uint16_t radar_id);
   // Tracks the synchroniser holds now, and plots remembered for the
   // duplicate check (every radar): both bounded (forget_tracks, duplicate_memory).
-  int live_tracks() const { return wls_window_ ? wls_window_->tracks() : 0; }
+  int live_tracks() const;
   int duplicate_memory_size() const;
-  const OnlineEstimatorOptions& options() const { return options_; }
+  const OnlineEstimatorOptions& options() const;
 
   // What a restarted estimator needs to continue where this one stopped
   // (service/README.md, "Restart without loss"). The tracks of the
@@ -289,82 +282,10 @@ class OnlineEstimator {
   Result<bool> restore(const State& state);
 
  private:
-  // What the estimator knows of one radar, in the order radars came.
-  struct RadarRecord {
-    Radar radar;
-    RadarModel model;  // of radar
-    // Newest accepted plot, or the measurement time at which the radar
-    // became known; NaN while the clock has not started.
-    double last_heard_s = 0.0;
-    // In the last solution with at least min_observations.
-    bool enough_observations = false;
-    bool marked_silent = false;  // by mark_radar_silent, until its next plot
-    // The accepted estimate (status, solution, counts): estimate_.radars
-    // is its copy, made by publish().
-    RadarEstimateState estimate;
-  };
-
-  // add_plot without the count of plots received.
-  std::optional<PlotRejection> admit(const Plot& plot, double latest_plausible_s);
-  // Holds a plot of an unknown radar, or rejects it (hold_plots_for_sites).
-  std::optional<PlotRejection> hold_for_site(const Plot& plot, double latest_plausible_s);
-  std::optional<PlotRejection> reject(const Plot& plot, PlotRejection why);
-  // The oldest held plot of a radar that may still get its site, or +inf.
-  double oldest_pending_s() const;
-  // Moves plots not newer than `until_s` from the reorder buffer to the
-  // window, in time order.
-  void release(double until_s);
-  void feed(const BufferedPlot& buffered);
-  // The radars changed: the wls window's synchroniser is made anew over
-  // them, its tracks re-formed from the recent plots.
-  void radars_changed();
-  void evict();
-  // Forgets the tracks whose newest plot is older than kForgetScans of their
-  // radar's scans before the released time; runs once per scan of the
-  // slowest radar.
-  void forget_tracks();
-  // Solves when the observations changed since the last solution, then
-  // recomputes every status. `scheduled` updates (a period or a count came
-  // due) also evict: when eviction happens depends on the plots alone.
-  void update(bool scheduled);
-  // Solves into a candidate, and takes it unless it is rejected (counted in
-  // solves_rejected; the last accepted estimate stays).
-  void solve();
-  // Rejects the candidate if a solved radar is outside options_.limits, or
-  // its standard deviation beyond a tenth of them.
-  void reject_implausible(WindowSolve* candidate) const;
-  void refresh_statuses();
-  // estimate_.radars and its clock from the records.
-  void publish();
-  bool is_ml() const { return options_.estimator.method == EstimationMethod::kMl; }
-  int radar_index(std::uint16_t radar_id) const;
-  std::vector<RadarModel> models() const;
-
-  OnlineEstimatorOptions options_;
-  std::vector<RadarRecord> radars_;
-  double max_scan_period_s_ = 0.0;  // of radars_
-  // The checks of each radar's own feed (time backwards, duplicates).
-  FeedAdmission admission_;
-  ReorderBuffer reorder_;
-  std::deque<BufferedPlot> recent_;  // released plots of the last few scans
-  // Exactly one: the window of the method.
-  std::optional<MlWindow> ml_window_;
-  std::optional<WlsWindow> wls_window_;
-  SolveSchedule schedule_;
-  double next_forget_s_ = 0.0;  // released time at which forget_tracks runs next
-  bool clock_started_ = false;
-  double clock_s_ = 0.0;  // newest accepted plot
-  bool observations_changed_ = false;
-  bool silent_ = false;
-  // The last accepted estimate's global part; its radars are the records'.
-  OnlineEstimate estimate_;
-  // Counted where they happen; the window's part plot by plot in feed.
-  OnlineCounters counters_;
-  // Plots waiting for their radar's site, per radar id, in time order.
-  std::map<std::uint16_t, std::deque<Plot>> pending_;
-  int pending_count_ = 0;
-  // Radars that reached a bound without their site: rejected at once.
-  std::set<std::uint16_t> siteless_;
+  // The parts and their coordination, in core/src/online_estimator.cpp: a
+  // library user sees this interface only (docs/architecture.md).
+  class Coordinator;
+  std::unique_ptr<Coordinator> coordinator_;
 };
 
 }  // namespace radbias

@@ -74,9 +74,4 @@ PruneResult prune_observations_first_order(std::span<const Observation> observat
                                            const BiasLayout& layout, DegKind kind,
                                            int refresh_drops = 0);
 
-// The plain pass: Deg(A - C_m) from a full decomposition for every m. The
-// reference that the fast pass is tested and benchmarked against.
-PruneResult prune_observations_plain(std::span<const Observation> observations,
-                                     const BiasLayout& layout, DegKind kind);
-
 }  // namespace radbias

@@ -1,5 +1,5 @@
 // The snapshot file's encoding of a field list (snapshot.h): a type says its
-// fields once, in order, as `fields(visitor, value)` (core/include/radbias/
+// fields once, in order, as `fields(visitor, value)` (core/internal/radbias/
 // online_state.h for the estimator's, service/src/feed_state.h for the
 // service's), and the same list drives the writer, the reader and the
 // smallest size of an item that the reader checks a count against. Adding a

@@ -10,7 +10,7 @@
 //   bytes 32..    the payload, in the encoding of field_codec.h: the wall
 //                 time, the epoch, the service's own part (bytes this
 //                 library does not read), then the estimator's State through
-//                 its field list (core/include/radbias/online_state.h)
+//                 its field list (core/internal/radbias/online_state.h)
 // A file whose length, magic, version or checksum does not match is refused
 // whole: a snapshot is either exactly what was written or nothing.
 #pragma once
