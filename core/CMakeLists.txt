@@ -45,6 +45,7 @@ add_library(radbias_io
   io/src/estimate_json.cpp
   io/src/snapshot.cpp
   io/src/memory_advice.cpp
+  io/src/yaml_reader.cpp
 )
 target_include_directories(radbias_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -19,8 +19,6 @@ namespace {
 
 namespace dds = eprosima::fastdds::dds;
 
-constexpr int kMaxDomainId = 232;
-
 // Fast DDS keeps loaded profiles per process and refuses a second load of
 // the same names; several Bus objects in one process (tests) share one load.
 Result<bool> load_profiles_once(const std::string& path) {

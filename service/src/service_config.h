@@ -85,7 +85,9 @@ struct ServiceConfig {
 
 // Reads and checks a configuration. Relative paths in it (qos_file,
 // sites.file, the security files, http.web_dir) are relative to the file's
-// directory. Unknown keys are errors; every error reads "FILE:LINE: reason".
+// directory. Read through radbias/io/yaml_reader.h: unknown keys, keys given
+// twice, numbers that are not finite and integers out of range are errors;
+// every error reads "FILE:LINE: reason".
 Result<ServiceConfig> read_service_config(const std::string& path);
 
 // Whether `level` is a log level name above.

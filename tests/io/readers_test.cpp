@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "radbias/geodesy.h"
-#include "radbias/io/json_output.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/io/sites_yaml.h"
+#include "radbias/io/json_output.h"
 
 namespace radbias::io {
 namespace {
@@ -495,7 +495,7 @@ TEST_F(SitesYamlTest, ARadarWithoutSigmaElevationIs2dAndRoundTrips) {
                                 "     sigma_altitude_m: -1, scan_period_s: 4.8}\n");
   const Result<std::vector<Radar>> refused = read_sites_yaml(bad);
   ASSERT_FALSE(refused.ok());
-  EXPECT_NE(refused.error().find("sigma_altitude_m must be positive"), std::string::npos)
+  EXPECT_NE(refused.error().find("sigma_altitude_m must be > 0"), std::string::npos)
       << refused.error();
 }
 
@@ -565,47 +565,62 @@ TEST_P(SitesYamlBadInputTest, FailsWithFileLineAndReason) {
 
 INSTANTIATE_TEST_SUITE_P(
     Sites, SitesYamlBadInputTest,
-    ::testing::Values(BadSites{"MissingKey", "    sigma_azimuth_rad: 0.0087\n", "", 2,
-                               "radar 1: missing key 'sigma_azimuth_rad'"},
-                      BadSites{"MissingKeyOfSecondRadar", "    scan_period_s: 4.8\n", "", 11,
-                               "radar 2: missing key 'scan_period_s'"},
-                      BadSites{"MissingId", "  - id: 1\n    name: north\n", "  - name: north\n", 2,
-                               "radar: missing key 'id'"},
-                      BadSites{"NegativeSigma", "sigma_range_m: 100.0", "sigma_range_m: -1", 7,
-                               "radar 1: sigma_range_m must be positive (got -1)"},
-                      BadSites{"ZeroSigma", "sigma_azimuth_rad: 0.002", "sigma_azimuth_rad: 0", 17,
-                               "radar 2: sigma_azimuth_rad must be positive (got 0)"},
-                      BadSites{"NanSigma", "sigma_elevation_rad: 0.0087",
-                               "sigma_elevation_rad: .nan", 8,
-                               "radar 1: sigma_elevation_rad must be a finite number (got .nan)"},
-                      BadSites{"ZeroScanPeriod", "scan_period_s: 2.0", "scan_period_s: 0.0", 10,
-                               "radar 1: scan_period_s must be positive (got 0.0)"},
-                      BadSites{"InfiniteHeight", "height_m: 100.0", "height_m: .inf", 6,
-                               "radar 1: height_m must be a finite number (got .inf)"},
-                      BadSites{"NotANumber", "lat_deg: 45.0", "lat_deg: 45.0 N", 4,
-                               "radar 1: lat_deg must be a number (got 45.0 N)"},
-                      BadSites{"ListInsteadOfNumber", "lon_deg: 16.0", "lon_deg: [16.0]", 5,
-                               "radar 1: lon_deg must be a number (got a list)"},
-                      BadSites{"DuplicateId", "  - id: 2\n", "  - id: 1\n", 11,
-                               "radar 1: duplicate id (first at line 2)"},
-                      BadSites{"Latitude95", "lat_deg: 45.0", "lat_deg: 95", 4,
-                               "radar 1: lat_deg must be in [-90, 90] (got 95)"},
-                      BadSites{"Longitude360", "lon_deg: 200.25", "lon_deg: 360", 13,
-                               "radar 2: lon_deg must be in [-180, 360) (got 360)"},
-                      BadSites{"LongitudeBelowMinus180", "lon_deg: 16.0", "lon_deg: -180.5", 5,
-                               "radar 1: lon_deg must be in [-180, 360) (got -180.5)"},
-                      BadSites{"IdZero", "  - id: 1\n", "  - id: 0\n", 2,
-                               "radar: id must be an integer in 1..65535 (got '0')"},
-                      BadSites{"Id70000", "  - id: 2\n", "  - id: 70000\n", 11,
-                               "radar: id must be an integer in 1..65535 (got '70000')"},
-                      BadSites{"IdFraction", "  - id: 2\n", "  - id: 2.5\n", 11,
-                               "radar: id must be an integer in 1..65535 (got '2.5')"},
-                      BadSites{"NameTooLong", "name: north", "name: " + std::string(65, 'n'), 3,
-                               "radar 1: name must be at most 64 characters (got 65)"},
-                      BadSites{"YamlSyntaxError", "lat_deg: 45.0", "lat_deg: 45.0: 3", 4,
-                               "invalid YAML: illegal map value"},
-                      BadSites{"RadarNotAMapping", "  - id: 2\n", "  - just text\n  - id: 2\n", 11,
-                               "radar: expected a mapping"}),
+    ::testing::Values(
+        BadSites{"MissingKey", "    sigma_azimuth_rad: 0.0087\n", "", 2,
+                 "radar 1: missing key 'sigma_azimuth_rad'"},
+        BadSites{"MissingKeyOfSecondRadar", "    scan_period_s: 4.8\n", "", 11,
+                 "radar 2: missing key 'scan_period_s'"},
+        BadSites{"MissingId", "  - id: 1\n    name: north\n", "  - name: north\n", 2,
+                 "radar: missing key 'id'"},
+        BadSites{"NegativeSigma", "sigma_range_m: 100.0", "sigma_range_m: -1", 7,
+                 "radar 1: sigma_range_m must be > 0 (got '-1')"},
+        BadSites{"ZeroSigma", "sigma_azimuth_rad: 0.002", "sigma_azimuth_rad: 0", 17,
+                 "radar 2: sigma_azimuth_rad must be > 0 (got '0')"},
+        BadSites{"NanSigma", "sigma_elevation_rad: 0.0087", "sigma_elevation_rad: .nan", 8,
+                 "radar 1: sigma_elevation_rad must be a finite number (got '.nan')"},
+        BadSites{"ZeroScanPeriod", "scan_period_s: 2.0", "scan_period_s: 0.0", 10,
+                 "radar 1: scan_period_s must be > 0 (got '0.0')"},
+        BadSites{"InfiniteHeight", "height_m: 100.0", "height_m: .inf", 6,
+                 "radar 1: height_m must be a finite number (got '.inf')"},
+        BadSites{"NotANumber", "lat_deg: 45.0", "lat_deg: 45.0 N", 4,
+                 "radar 1: lat_deg must be a number (got '45.0 N')"},
+        BadSites{"ListInsteadOfNumber", "lon_deg: 16.0", "lon_deg: [16.0]", 5,
+                 "radar 1: lon_deg must be a number (got a list)"},
+        BadSites{"DuplicateId", "  - id: 2\n", "  - id: 1\n", 11,
+                 "radar 1: duplicate id (first at line 2)"},
+        BadSites{"Latitude95", "lat_deg: 45.0", "lat_deg: 95", 4,
+                 "radar 1: lat_deg must be in [-90, 90] (got 95)"},
+        BadSites{"Longitude360", "lon_deg: 200.25", "lon_deg: 360", 13,
+                 "radar 2: lon_deg must be in [-180, 360) (got 360)"},
+        BadSites{"LongitudeBelowMinus180", "lon_deg: 16.0", "lon_deg: -180.5", 5,
+                 "radar 1: lon_deg must be in [-180, 360) (got -180.5)"},
+        BadSites{"IdZero", "  - id: 1\n", "  - id: 0\n", 2,
+                 "radar: id must be an integer in 1..65535 (decimal, or hexadecimal after 0x) "
+                 "(got '0')"},
+        BadSites{"Id70000", "  - id: 2\n", "  - id: 70000\n", 11,
+                 "radar: id must be an integer in 1..65535 (decimal, or hexadecimal after 0x) "
+                 "(got '70000')"},
+        BadSites{"IdFraction", "  - id: 2\n", "  - id: 2.5\n", 11,
+                 "radar: id must be an integer in 1..65535 (decimal, or hexadecimal after 0x) "
+                 "(got '2.5')"},
+        BadSites{"NameTooLong", "name: north", "name: " + std::string(65, 'n'), 3,
+                 "radar 1: name must be at most 64 characters (got 65)"},
+        BadSites{"YamlSyntaxError", "lat_deg: 45.0", "lat_deg: 45.0: 3", 4,
+                 "invalid YAML: illegal map value"},
+        BadSites{"DuplicatedKey", "    height_m: 100.0\n",
+                 "    height_m: 100.0\n    lat_deg: 46.0\n", 7,
+                 "key 'lat_deg' given twice (first on line 4)"},
+        BadSites{"DuplicatedRadarsList", "", "radars: []\n", 2,
+                 "key 'radars' given twice (first on line 1)"},
+        BadSites{"UnknownTopLevelKey", "", "stations: []\n", 1, "unknown key 'stations'"},
+        BadSites{"NegativeInfiniteLongitude", "lon_deg: 16.0", "lon_deg: -.Inf", 5,
+                 "radar 1: lon_deg must be a finite number (got '-.Inf')"},
+        BadSites{"HugeNumber", "height_m: 100.0", "height_m: 1e999", 6,
+                 "radar 1: height_m is out of range (got '1e999')"},
+        BadSites{"IdBeyond64Bits", "  - id: 2\n", "  - id: 99999999999999999999\n", 11,
+                 "radar: id must be an integer in 1..65535"},
+        BadSites{"RadarNotAMapping", "  - id: 2\n", "  - just text\n  - id: 2\n", 11,
+                 "radar: expected a mapping"}),
     [](const ::testing::TestParamInfo<BadSites>& info) { return info.param.name; });
 
 TEST(ParseRadarTest, TakesTheScenariosOwnKeysOnlyWhenToldThem) {

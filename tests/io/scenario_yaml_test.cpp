@@ -76,6 +76,38 @@ TEST(ScenarioReaderTest, ReadsEveryField) {
   EXPECT_DOUBLE_EQ(target.waypoints[1].longitude_rad, deg_to_rad(17.5));
 }
 
+// The exact messages of the YAML layer (core/io/include/radbias/io/yaml_reader.h).
+TEST(ScenarioReaderTest, RefusesAKeyGivenTwiceANonFiniteNumberAndAnIntegerOutOfRange) {
+  struct Case {
+    std::string name;
+    std::string text;
+    std::string message;  // after "PATH:"
+  };
+  const std::vector<Case> cases = {
+      {"duplicate_top", replace(kValidScenario, "seed: 3\n", "seed: 3\nduration_s: 5\n"),
+       "4: key 'duration_s' given twice (first on line 2)"},
+      {"duplicate_bias",
+       replace(kValidScenario, "range_gain: 0.001,", "range_gain: 0.001, range_offset_m: 3,"),
+       "16: key 'range_offset_m' given twice (first on line 16)"},
+      {"nan_speed", replace(kValidScenario, "speed_mps: 250", "speed_mps: .nan"),
+       "19: target 101: speed_mps must be a finite number (got '.nan')"},
+      {"inf_waypoint", replace(kValidScenario, "[44.5, 17.5]", "[44.5, -.inf]"),
+       "22: target 101: waypoint lon_deg must be a finite number (got '-.inf')"},
+      {"huge_seed", replace(kValidScenario, "seed: 3", "seed: 18446744073709551616"),
+       "3: seed must be an integer in 0..2^64-1 (got '18446744073709551616')"},
+      {"radar_id_70000", replace(kValidScenario, "  - id: 1\n", "  - id: 70000\n"),
+       "5: radar: id must be an integer in 1..65535 (decimal, or hexadecimal after 0x) (got "
+       "'70000')"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::string path = write_temp(c.name + ".yaml", c.text);
+    const Result<Scenario> scenario = io::read_scenario_yaml(path);
+    ASSERT_FALSE(scenario.ok());
+    EXPECT_EQ(scenario.error(), path + ":" + c.message);
+  }
+}
+
 TEST(ScenarioReaderTest, BadScenariosFailNamingFileAndLine) {
   struct Case {
     std::string name;

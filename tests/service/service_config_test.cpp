@@ -309,6 +309,18 @@ TEST_F(ServiceConfigTest, BadFilesNameTheFileTheLineAndTheReason) {
   expect_error(read_service_config(write("z.yaml", "")), "z.yaml:1:", "expected a mapping");
   expect_error(read_service_config(write("n.yaml", "domain_id: 0\nparticipant_profile: nobody\n")),
                "n.yaml:2", "participant_profile: no participant profile 'nobody' in");
+  expect_error(read_service_config(write("s.yaml",
+                                         "estimator:\n  window_s: 60\n  min_deg: 1\n"
+                                         "  window_s: 30\n")),
+               "s.yaml:4", "key 'window_s' given twice (first on line 2)");
+  expect_error(read_service_config(write("t.yaml", "\nfeed_silence_s: .inf\n")), "t.yaml:2",
+               "feed_silence_s must be a finite number (got '.inf')");
+  expect_error(read_service_config(write("u.yaml", "estimator:\n  window_s: .NaN\n")), "u.yaml:2",
+               "estimator.window_s must be a finite number (got '.NaN')");
+  expect_error(read_service_config(write("v.yaml", "http:\n  port: 65536\n")), "v.yaml:2",
+               "http.port must be an integer in 1..65535 (got '65536')");
+  expect_error(read_service_config(write("w.yaml", "domain_id: 233\n")), "w.yaml:1",
+               "domain_id must be an integer in 0..232 (got '233')");
   expect_error(read_service_config(write("r.yaml",
                                          "sites:\n  radars:\n    - {id: 1, lat_deg: 45,\n"
                                          "       lon_dg: 16}\n")),

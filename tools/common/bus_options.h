@@ -26,7 +26,7 @@ struct BusOptionsForm {
 inline void add_bus_options(CLI::App& app, bus::BusOptions* options,
                             const BusOptionsForm& form = {}) {
   app.add_option("--domain", options->domain_id, "DDS domain id")
-      ->check(CLI::Range(0, 232))
+      ->check(CLI::Range(0, bus::kMaxDomainId))
       ->capture_default_str();
   app.add_option(
       "--qos", options->qos_file,

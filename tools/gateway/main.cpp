@@ -5,7 +5,6 @@
 // ADS-B reports on radbias/adsb (interfaces.md sections 1 and 4;
 // tools/gateway/README.md).
 #include <signal.h>
-#include <yaml-cpp/yaml.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -15,7 +14,6 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
-#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -32,6 +30,7 @@
 #include "../common/bus_options.h"
 #include "../common/plot_batcher.h"
 #include "../common/plot_publisher.h"
+#include "gateway_config.h"
 #include "radbias/asterix/adsb_reports.h"
 #include "radbias/asterix/capture.h"
 #include "radbias/asterix/decoder.h"
@@ -50,125 +49,12 @@ namespace asterix = radbias::asterix;
 std::atomic<bool> g_interrupted{false};
 void on_signal(int) { g_interrupted = true; }
 
-// -1 for wait_readers: 1 with --pcap (a replay that starts before the
-// service would be lost), 0 live (the feed does not wait).
-constexpr int kWaitReadersAuto = -1;
-
-struct GatewayArgs {
-  std::vector<std::string> udp;  // GROUP:PORT[@IFACE]
-  std::string pcap_path;
-  std::string rate_text = "1";
-  std::string sites_path;
-  std::string config_path;
-  radbias::bus::BusOptions bus;
-  int batch = 0;
-  double batch_span_s = 0.5;
-  int wait_readers = kWaitReadersAuto;
-  double wait_timeout_s = 10.0;
-  double linger_s = 1.0;
-  double stats_interval_s = 5.0;
-};
+using radbias::tools::GatewayArgs;
+using radbias::tools::kWaitReadersAuto;
 
 int fail(const std::string& message) {
   std::cerr << "radbias-gateway: " << message << "\n";
   return 1;
-}
-
-// The settings of a gateway.yaml (deploy/radbias-gateway.yaml): the same as
-// the options, relative paths relative to the file's directory. Read into
-// *args before the command line, which wins.
-radbias::Result<bool> read_config(const std::string& path, GatewayArgs* args) {
-  using R = radbias::Result<bool>;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    return R::failure(path + ": cannot read the file");
-  } catch (const YAML::Exception& e) {
-    return R::failure(path + ": " + e.what());
-  }
-  if (!root.IsMap()) return R::failure(path + ": not a mapping of settings");
-  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  auto relative = [&dir](const std::string& p) {
-    const std::filesystem::path given(p);
-    return given.is_absolute() || p.empty() ? p : (dir / given).string();
-  };
-  static const std::set<std::string> kKeys = {"udp",
-                                              "pcap",
-                                              "rate",
-                                              "sites",
-                                              "domain_id",
-                                              "qos_file",
-                                              "participant_profile",
-                                              "security",
-                                              "batch",
-                                              "batch_span_s",
-                                              "wait_readers",
-                                              "wait_timeout_s",
-                                              "linger_s",
-                                              "stats_interval_s",
-                                              "discovery_servers"};
-  try {
-    for (const auto& entry : root) {
-      const std::string key = entry.first.as<std::string>();
-      if (!kKeys.count(key)) return R::failure(path + ": unknown key '" + key + "'");
-    }
-    if (root["udp"]) {
-      args->udp.clear();
-      if (root["udp"].IsSequence()) {
-        for (const auto& e : root["udp"]) args->udp.push_back(e.as<std::string>());
-      } else {
-        args->udp.push_back(root["udp"].as<std::string>());
-      }
-    }
-    if (root["pcap"]) args->pcap_path = relative(root["pcap"].as<std::string>());
-    if (root["rate"]) args->rate_text = root["rate"].as<std::string>();
-    if (root["sites"]) args->sites_path = relative(root["sites"].as<std::string>());
-    if (root["domain_id"]) args->bus.domain_id = root["domain_id"].as<int>();
-    if (root["qos_file"]) args->bus.qos_file = relative(root["qos_file"].as<std::string>());
-    if (root["participant_profile"]) {
-      args->bus.participant_profile = root["participant_profile"].as<std::string>();
-    }
-    if (const YAML::Node servers = root["discovery_servers"]) {
-      if (!servers.IsSequence()) {
-        return R::failure(path + ": discovery_servers must be a list of ADDRESS:PORT");
-      }
-      args->bus.discovery_servers.clear();
-      for (const auto& e : servers) args->bus.discovery_servers.push_back(e.as<std::string>());
-      if (const auto list = radbias::bus::discovery_server_list(args->bus.discovery_servers);
-          !list) {
-        return R::failure(path + ": " + list.error());
-      }
-    }
-    if (const YAML::Node security = root["security"]) {
-      if (!security["dir"] || !security["identity"]) {
-        return R::failure(path + ": security needs dir and identity");
-      }
-      args->bus.security = radbias::bus::security_files_in(
-          relative(security["dir"].as<std::string>()), security["identity"].as<std::string>());
-    }
-    if (root["batch"]) args->batch = root["batch"].as<int>();
-    if (root["batch_span_s"]) args->batch_span_s = root["batch_span_s"].as<double>();
-    if (root["wait_readers"]) args->wait_readers = root["wait_readers"].as<int>();
-    if (root["wait_timeout_s"]) args->wait_timeout_s = root["wait_timeout_s"].as<double>();
-    if (root["linger_s"]) args->linger_s = root["linger_s"].as<double>();
-    if (root["stats_interval_s"]) args->stats_interval_s = root["stats_interval_s"].as<double>();
-  } catch (const YAML::Exception& e) {
-    return R::failure(path + ": " + e.what());
-  }
-  if (args->bus.domain_id < 0 || args->bus.domain_id > 232) {
-    return R::failure(path + ": domain_id must be in 0..232");
-  }
-  if (args->batch < 0 || args->batch > radbias::tools::kMaxBatchPlots) {
-    return R::failure(path + ": batch must be in 0..512");
-  }
-  if (!(args->batch_span_s > 0.0) || !(args->stats_interval_s > 0.0) ||
-      !(args->wait_timeout_s > 0.0) || !(args->linger_s >= 0.0)) {
-    return R::failure(path +
-                      ": batch_span_s, stats_interval_s and wait_timeout_s must be "
-                      "positive, linger_s not negative");
-  }
-  return true;
 }
 
 // What the gateway read, skipped and published, over its whole run.
@@ -552,7 +438,9 @@ int main(int argc, char** argv) {
       "(radbias/sites, radbias/plots, radbias/adsb)"};
   GatewayArgs args;
   if (const auto config = config_argument(argc, argv)) {
-    if (auto read = read_config(*config, &args); !read) return fail(read.error());
+    if (auto read = radbias::tools::read_gateway_config(*config, &args); !read) {
+      return fail(read.error());
+    }
   }
   app.add_option("--config", args.config_path,
                  "gateway.yaml: the same settings as keys (deploy/radbias-gateway.yaml); the "

@@ -6,11 +6,9 @@
 
 #include <GeographicLib/Geodesic.hpp>
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <exception>
 #include <limits>
 #include <set>
 #include <string>
@@ -19,23 +17,16 @@
 
 #include "radbias/geodesy.h"
 #include "radbias/io/sites_yaml.h"
-#include "radbias/io/yaml_keys.h"
+#include "radbias/io/yaml_reader.h"
 
 namespace radbias::io {
 namespace {
-
-// The first problem found in a scenario, already formatted "PATH:LINE: reason".
-// It unwinds the nested parse to read_scenario_yaml, the single place that
-// turns it into a Result; it never leaves this file.
-struct InvalidScenario {
-  std::string message;
-};
 
 // Every helper takes `context`, the object a message is about ("target 101: ",
 // "radar 1: bias: ", or "" at the top level).
 class ScenarioParser {
  public:
-  explicit ScenarioParser(std::string path) : path_(std::move(path)) {}
+  explicit ScenarioParser(const YamlReader& reader) : reader_(reader) {}
 
   Scenario parse(const YAML::Node& root) const {
     if (!root.IsMap()) fail(root, "expected a mapping with name, duration_s, radars, targets");
@@ -52,7 +43,7 @@ class ScenarioParser {
       fail(root["duration_s"],
            "duration_s must be at most " + fixed(kMaxScenarioDuration_s, 0) + " (about 32 years)");
     }
-    if (root["seed"]) scenario.seed = unsigned_integer(root, "seed", "");
+    if (root["seed"]) scenario.seed = reader_.unsigned_integer(root["seed"], "seed");
     // Every target's Mode C offset unless the target gives its own.
     double altitude_offset_m = 0.0;
     if (root["altitude_offset_m"]) {
@@ -106,91 +97,39 @@ class ScenarioParser {
   }
 
  private:
-  // "PATH:LINE" of a node (lines from 1), or "PATH" for a node without a mark.
-  std::string at(const YAML::Node& node) const {
-    if (!node.IsDefined()) return path_;
-    const YAML::Mark mark = node.Mark();
-    if (mark.is_null()) return path_;
-    return path_ + ":" + std::to_string(mark.line + 1);
-  }
-
   [[noreturn]] void fail(const YAML::Node& node, const std::string& reason) const {
-    throw InvalidScenario{at(node) + ": " + reason};
+    reader_.fail(node, reason);
   }
 
-  // The value of a required key; a missing key is reported at the line of the
-  // mapping that lacks it.
   YAML::Node required(const YAML::Node& map, const std::string& key,
                       const std::string& context) const {
-    const YAML::Node value = map[key];
-    if (!value.IsDefined() || value.IsNull()) fail(map, context + "missing key '" + key + "'");
-    return value;
+    return reader_.required(map, key, context);
   }
 
   // A typo in an optional key (start_tme_s) would otherwise silently take the
   // default.
   void reject_unknown_keys(const YAML::Node& map, const std::set<std::string>& known,
                            const std::string& context) const {
-    if (const auto problem = check_keys(map, known)) fail(problem->key, context + problem->message);
+    reader_.check_keys(map, known, context);
   }
 
-  // A finite number; `what` names it in messages ("target 101: speed_mps").
-  double scalar_number(const YAML::Node& value, const std::string& what) const {
-    double number = 0.0;
-    if (!value.IsScalar() || !YAML::convert<double>::decode(value, number)) {
-      fail(value, what + " must be a number");
-    }
-    if (!std::isfinite(number)) fail(value, what + " must be finite (got " + value.Scalar() + ")");
-    return number;
-  }
-
+  // A finite number, map[key]; the message names it "CONTEXTKEY".
   double number(const YAML::Node& map, const std::string& key, const std::string& context) const {
-    return scalar_number(required(map, key, context), context + key);
+    return reader_.number(required(map, key, context), context + key);
   }
 
-  // An unsigned integer written in decimal: "1.5", "-1" and "0x10" are errors,
-  // not silently converted.
-  std::uint64_t unsigned_integer(const YAML::Node& map, const std::string& key,
-                                 const std::string& context) const {
-    const YAML::Node value = required(map, key, context);
-    const std::string digits = value.IsScalar() ? value.Scalar() : std::string();
-    std::uint64_t number = 0;
-    const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), number);
-    if (digits.empty() || error != std::errc() || end != digits.data() + digits.size()) {
-      fail(value, context + key + " must be an integer in 0..2^64-1 (got '" + digits + "')");
-    }
-    return number;
-  }
-
-  // An integer in [min, max], written in decimal (or, with `hex`, also as
-  // 0x followed by hexadecimal digits).
   std::int64_t bounded_integer(const YAML::Node& map, const std::string& key,
                                const std::string& context, std::int64_t min, std::int64_t max,
-                               bool hex = false) const {
-    const YAML::Node value = required(map, key, context);
-    const std::string digits = value.IsScalar() ? value.Scalar() : std::string();
-    const bool is_hex =
-        hex && digits.size() > 2 && digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X');
-    const char* begin = digits.data() + (is_hex ? 2 : 0);
-    const char* end_of_text = digits.data() + digits.size();
-    std::int64_t number = 0;
-    const auto [end, error] = std::from_chars(begin, end_of_text, number, is_hex ? 16 : 10);
-    if (digits.empty() || error != std::errc() || end != end_of_text || number < min ||
-        number > max) {
-      fail(value, context + key + " must be an integer in " + std::to_string(min) + ".." +
-                      std::to_string(max) + (hex ? " (decimal, or hexadecimal after 0x)" : "") +
-                      " (got '" + digits + "')");
-    }
-    return number;
+                               bool hexadecimal = false) const {
+    return reader_.integer(required(map, key, context), context + key, min, max, hexadecimal);
   }
 
   std::string text(const YAML::Node& map, const std::string& key,
                    const std::string& context) const {
     const YAML::Node value = required(map, key, context);
-    if (!value.IsScalar() || value.Scalar().empty()) {
-      fail(value, context + key + " must be a non-empty string");
-    }
-    return value.Scalar();
+    const std::string text = reader_.text(value, context + key);
+    if (text.empty()) fail(value, context + key + " must be a non-empty string");
+    return text;
   }
 
   YAML::Node sequence(const YAML::Node& map, const std::string& key,
@@ -206,9 +145,9 @@ class ScenarioParser {
     // Identity, site, noise and scan period: the same keys and checks as a
     // sites file, and the simulator's own keys below; any other is an error.
     Result<Radar> parsed =
-        parse_radar(node, path_,
+        parse_radar(node, reader_.path(),
                     {"scan_phase_s", "max_range_m", "min_elevation_deg", "bias", "drift_per_hour"});
-    if (!parsed) throw InvalidScenario{parsed.error()};
+    if (!parsed) throw YamlError{parsed.error()};
     SimulatedRadar radar;
     radar.radar = std::move(parsed).value();
     const std::string context = "radar " + std::to_string(radar.radar.id) + ": ";
@@ -309,11 +248,9 @@ class ScenarioParser {
                         "target: ");
     SimulatedTarget target;
     target.altitude_offset_m = default_altitude_offset_m;
-    const std::uint64_t id = unsigned_integer(node, "id", "target: ");
-    if (id < 1 || id > std::numeric_limits<std::uint32_t>::max()) {
-      fail(node["id"], "target: id must be in 1..4294967295 (0 means unknown)");
-    }
-    target.id = static_cast<std::uint32_t>(id);
+    // 0 means unknown.
+    target.id = static_cast<std::uint32_t>(
+        bounded_integer(node, "id", "target: ", 1, std::numeric_limits<std::uint32_t>::max()));
     const std::string context = "target " + std::to_string(target.id) + ": ";
 
     target.speed_mps = number(node, "speed_mps", context);
@@ -342,8 +279,8 @@ class ScenarioParser {
       if (!point.IsSequence() || point.size() != 2) {
         fail(point, context + "a waypoint must be [lat_deg, lon_deg]");
       }
-      const double latitude_deg = scalar_number(point[0], context + "waypoint lat_deg");
-      const double longitude_deg = scalar_number(point[1], context + "waypoint lon_deg");
+      const double latitude_deg = reader_.number(point[0], context + "waypoint lat_deg");
+      const double longitude_deg = reader_.number(point[1], context + "waypoint lon_deg");
       if (std::abs(latitude_deg) > 90.0) {
         fail(point, context + "waypoint lat_deg must be in [-90, 90]");
       }
@@ -480,7 +417,7 @@ class ScenarioParser {
     return text;
   }
 
-  std::string path_;
+  const YamlReader& reader_;
 };
 
 }  // namespace
@@ -520,21 +457,9 @@ double scenario_adsb_report_bound(const Scenario& scenario) {
 }
 
 Result<Scenario> read_scenario_yaml(const std::string& path) {
-  try {
-    const YAML::Node root = YAML::LoadFile(path);
-    return ScenarioParser(path).parse(root);
-  } catch (const InvalidScenario& error) {
-    return Result<Scenario>::failure(error.message);
-  } catch (const YAML::BadFile&) {
-    return Result<Scenario>::failure(path + ": cannot open file");
-  } catch (const YAML::Exception& error) {
-    // Parser errors carry the position of the bad text.
-    if (error.mark.is_null()) return Result<Scenario>::failure(path + ": " + error.msg);
-    return Result<Scenario>::failure(path + ":" + std::to_string(error.mark.line + 1) +
-                                     ": invalid YAML: " + error.msg);
-  } catch (const std::exception& error) {
-    return Result<Scenario>::failure(path + ": " + error.what());
-  }
+  return read_yaml_file<Scenario>(path, [](const YamlReader& reader, const YAML::Node& root) {
+    return ScenarioParser(reader).parse(root);
+  });
 }
 
 }  // namespace radbias::io

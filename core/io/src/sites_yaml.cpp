@@ -1,21 +1,15 @@
 #include "radbias/io/sites_yaml.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <limits>
 #include <map>
-#include <optional>
 #include <set>
-#include <sstream>
-#include <string_view>
-#include <system_error>
 
 #include "number_text.h"
 #include "radbias/geodesy.h"
 #include "radbias/io/json_output.h"
-#include "radbias/io/yaml_keys.h"
+#include "radbias/io/yaml_reader.h"
 
 namespace radbias::io {
 namespace {
@@ -27,109 +21,16 @@ constexpr std::size_t kMaxNameChars = 64;
 bool latitude_in_range(double lat_deg) { return lat_deg >= -90.0 && lat_deg <= 90.0; }
 bool longitude_in_range(double lon_deg) { return lon_deg >= -180.0 && lon_deg < 360.0; }
 
-// "WHERE:LINE: " where the node has a position, "WHERE: " otherwise.
-std::string location(const std::string& where, const YAML::Mark& mark) {
-  if (mark.is_null()) return where + ": ";
-  return where + ":" + std::to_string(mark.line + 1) + ": ";
-}
-
-std::string location(const std::string& where, const YAML::Node& node) {
-  return location(where, node.Mark());
-}
-
-std::string kind_of(const YAML::Node& node) {
-  if (node.IsNull()) return "nothing";
-  if (node.IsSequence()) return "a list";
-  if (node.IsMap()) return "a mapping";
-  // A long scalar is a file of something else (a CSV passed as sites): its
-  // beginning says which, the rest would bury the message.
-  constexpr std::size_t kMaxShown = 60;
-  const std::string& text = node.Scalar();
-  if (text.size() > kMaxShown) return "'" + text.substr(0, kMaxShown) + "...'";
-  return "'" + text + "'";
-}
-
-// A number read from a scalar, or the reason it is not one. from_chars keeps
-// the reading locale-independent and exact for what write_sites_yaml writes.
-struct ParsedNumber {
-  std::optional<double> value;
-  std::string reason;  // set when value is empty
-};
-
-ParsedNumber parse_yaml_number(std::string_view text) {
-  // YAML's own spellings of the non-finite values, refused like "nan" and "inf".
-  static constexpr std::string_view kNonFinite[] = {".nan",  ".NaN",  ".NAN",  ".inf",
-                                                    ".Inf",  ".INF",  "+.inf", "+.Inf",
-                                                    "+.INF", "-.inf", "-.Inf", "-.INF"};
-  for (std::string_view spelling : kNonFinite) {
-    if (text == spelling) return {std::nullopt, "must be a finite number"};
-  }
-  // YAML allows an explicit plus sign; from_chars does not.
-  if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
-  double value = 0.0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec == std::errc::result_out_of_range && ptr == end) return {std::nullopt, "is out of range"};
-  if (ec != std::errc() || ptr != end) return {std::nullopt, "must be a number"};
-  if (!std::isfinite(value)) return {std::nullopt, "must be a finite number"};
-  return {value, ""};
-}
-
-// Reads map[key] as a finite number. On failure returns false and sets *error
-// to a full message with the line of the offending value (or of the mapping,
-// when the key is missing).
-bool read_number(const YAML::Node& map, const char* key, const std::string& where,
-                 const std::string& prefix, double* value, std::string* error) {
-  const YAML::Node node = map[key];
-  if (!node.IsDefined()) {
-    *error = location(where, map) + prefix + "missing key '" + key + "'";
-    return false;
-  }
-  if (!node.IsScalar()) {
-    *error = location(where, node) + prefix + key + " must be a number (got " + kind_of(node) + ")";
-    return false;
-  }
-  const ParsedNumber parsed = parse_yaml_number(node.Scalar());
-  if (!parsed.value) {
-    *error =
-        location(where, node) + prefix + key + " " + parsed.reason + " (got " + node.Scalar() + ")";
-    return false;
-  }
-  *value = *parsed.value;
-  return true;
-}
-
-// Radar ids are SAC << 8 | SIC, so operators may write them in hex (0x0102).
-std::optional<std::int64_t> parse_id(std::string_view text) {
-  int base = 10;
-  if (text.size() > 2 && text[0] == '0' && (text[1] == 'x' || text[1] == 'X')) {
-    text.remove_prefix(2);
-    base = 16;
-  }
-  std::int64_t value = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value, base);
-  if (ec != std::errc() || ptr != end) return std::nullopt;
-  return value;
-}
-
-Result<Radar> parse_radar_unguarded(const YAML::Node& node, const std::string& where,
-                                    const std::set<std::string>& more_keys) {
-  using R = Result<Radar>;
+// Throws YamlError at the first problem of the radar mapping `node`.
+Radar read_radar(const YamlReader& reader, const YAML::Node& node,
+                 const std::set<std::string>& more_keys) {
   if (!node.IsMap()) {
-    return R::failure(location(where, node) + "radar: expected a mapping (got " + kind_of(node) +
-                      ")");
+    reader.fail(node, "radar: expected a mapping (got " + YamlReader::kind_of(node) + ")");
   }
   Radar radar;
-  const YAML::Node id_node = node["id"];
-  if (!id_node.IsDefined()) return R::failure(location(where, node) + "radar: missing key 'id'");
-  const std::optional<std::int64_t> id =
-      id_node.IsScalar() ? parse_id(id_node.Scalar()) : std::nullopt;
-  if (!id || *id < 1 || *id > 65535) {
-    return R::failure(location(where, id_node) + "radar: id must be an integer in 1..65535 (got " +
-                      kind_of(id_node) + ")");
-  }
-  radar.id = static_cast<std::uint16_t>(*id);
+  // Radar ids are SAC << 8 | SIC, so operators may write them in hex (0x0102).
+  radar.id = static_cast<std::uint16_t>(
+      reader.integer(reader.required(node, "id", "radar: "), "radar: id", 1, 65535, true));
   const std::string prefix = "radar " + std::to_string(radar.id) + ": ";
   std::set<std::string> known = {"id",
                                  "name",
@@ -142,42 +43,33 @@ Result<Radar> parse_radar_unguarded(const YAML::Node& node, const std::string& w
                                  "sigma_altitude_m",
                                  "scan_period_s"};
   known.insert(more_keys.begin(), more_keys.end());
-  if (const auto problem = check_keys(node, known)) {
-    return R::failure(location(where, problem->key) + prefix + problem->message);
-  }
+  reader.check_keys(node, known, prefix);
 
   const YAML::Node name_node = node["name"];
   if (name_node.IsDefined() && !name_node.IsNull()) {
-    if (!name_node.IsScalar()) {
-      return R::failure(location(where, name_node) + prefix + "name must be a string (got " +
-                        kind_of(name_node) + ")");
-    }
-    radar.name = name_node.Scalar();
+    radar.name = reader.text(name_node, prefix + "name");
     if (radar.name.size() > kMaxNameChars) {
-      return R::failure(location(where, name_node) + prefix + "name must be at most " +
-                        std::to_string(kMaxNameChars) + " characters (got " +
-                        std::to_string(radar.name.size()) + ")");
+      reader.fail(name_node, prefix + "name must be at most " + std::to_string(kMaxNameChars) +
+                                 " characters (got " + std::to_string(radar.name.size()) + ")");
     }
   }
 
-  std::string error;
-  double lat_deg = 0.0;
-  double lon_deg = 0.0;
-  if (!read_number(node, "lat_deg", where, prefix, &lat_deg, &error)) return R::failure(error);
+  const auto number = [&](const char* key) {
+    return reader.number(reader.required(node, key, prefix), prefix + key);
+  };
+  const double lat_deg = number("lat_deg");
   if (!latitude_in_range(lat_deg)) {
-    return R::failure(location(where, node["lat_deg"]) + prefix +
-                      "lat_deg must be in [-90, 90] (got " + node["lat_deg"].Scalar() + ")");
+    reader.fail(node["lat_deg"],
+                prefix + "lat_deg must be in [-90, 90] (got " + node["lat_deg"].Scalar() + ")");
   }
-  if (!read_number(node, "lon_deg", where, prefix, &lon_deg, &error)) return R::failure(error);
+  const double lon_deg = number("lon_deg");
   if (!longitude_in_range(lon_deg)) {
-    return R::failure(location(where, node["lon_deg"]) + prefix +
-                      "lon_deg must be in [-180, 360) (got " + node["lon_deg"].Scalar() + ")");
+    reader.fail(node["lon_deg"],
+                prefix + "lon_deg must be in [-180, 360) (got " + node["lon_deg"].Scalar() + ")");
   }
   radar.site.latitude_rad = deg_to_rad(lat_deg);
   radar.site.longitude_rad = deg_to_rad(lon_deg);
-  if (!read_number(node, "height_m", where, prefix, &radar.site.height_m, &error)) {
-    return R::failure(error);
-  }
+  radar.site.height_m = number("height_m");
 
   struct PositiveKey {
     const char* key;
@@ -197,15 +89,38 @@ Result<Radar> parse_radar_unguarded(const YAML::Node& node, const std::string& w
   };
   for (const PositiveKey& entry : positive_keys) {
     if (!entry.required && !node[entry.key].IsDefined()) continue;
-    if (!read_number(node, entry.key, where, prefix, entry.value, &error)) {
-      return R::failure(error);
-    }
-    if (!(*entry.value > 0.0)) {
-      return R::failure(location(where, node[entry.key]) + prefix + entry.key +
-                        " must be positive (got " + node[entry.key].Scalar() + ")");
-    }
+    *entry.value = reader.positive(reader.required(node, entry.key, prefix), prefix + entry.key);
   }
   return radar;
+}
+
+std::vector<Radar> read_sites(const YamlReader& reader, const YAML::Node& root) {
+  if (!root.IsMap()) {
+    reader.fail(root,
+                "expected a mapping with a 'radars' list (got " + YamlReader::kind_of(root) + ")");
+  }
+  const YAML::Node list = root["radars"];
+  if (!list.IsDefined()) reader.fail(root, "missing key 'radars'");
+  reader.check_keys(root, {"radars"}, "");
+  if (!list.IsSequence()) {
+    reader.fail(list, "radars must be a list (got " + YamlReader::kind_of(list) + ")");
+  }
+  if (list.size() == 0) reader.fail(list, "radars is empty");
+
+  std::vector<Radar> radars;
+  std::map<std::uint16_t, int> first_line_of_id;
+  for (const YAML::Node& item : list) {
+    Radar radar = read_radar(reader, item, {});
+    const int line = item.Mark().line + 1;
+    const auto [it, inserted] = first_line_of_id.emplace(radar.id, line);
+    if (!inserted) {
+      reader.fail(item["id"], "radar " + std::to_string(radar.id) +
+                                  ": duplicate id (first at line " + std::to_string(it->second) +
+                                  ")");
+    }
+    radars.push_back(std::move(radar));
+  }
+  return radars;
 }
 
 // Shortest round-trip text, written so that YAML readers see a float, not an
@@ -267,65 +182,18 @@ std::string yaml_quoted(const std::string& text) {
 
 Result<Radar> parse_radar(const YAML::Node& node, const std::string& where,
                           const std::set<std::string>& more_keys) {
-  // yaml-cpp throws on some malformed trees; a bad file must stay a value.
-  try {
-    return parse_radar_unguarded(node, where, more_keys);
-  } catch (const YAML::Exception& e) {
-    return Result<Radar>::failure(location(where, e.mark) + "radar: " + e.msg);
-  } catch (const std::exception& e) {
-    return Result<Radar>::failure(where + ": radar: " + e.what());
-  }
+  return parse_yaml<Radar>(YamlReader(where), node,
+                           [&more_keys](const YamlReader& reader, const YAML::Node& radar) {
+                             return read_radar(reader, radar, more_keys);
+                           });
 }
 
 Result<std::vector<Radar>> read_sites_yaml(const std::string& path) {
-  using R = Result<std::vector<Radar>>;
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return R::failure(path + ": cannot open file");
-  std::ostringstream contents;
-  contents << file.rdbuf();
-  if (file.bad()) return R::failure(path + ": cannot read file");
-  return parse_sites_yaml(contents.str(), path);
+  return read_yaml_file<std::vector<Radar>>(path, read_sites);
 }
 
 Result<std::vector<Radar>> parse_sites_yaml(const std::string& text, const std::string& path) {
-  using R = Result<std::vector<Radar>>;
-  try {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      return R::failure(location(path, e.mark) + "invalid YAML: " + e.msg);
-    }
-    if (!root.IsMap()) {
-      return R::failure(location(path, root) + "expected a mapping with a 'radars' list (got " +
-                        kind_of(root) + ")");
-    }
-    const YAML::Node list = root["radars"];
-    if (!list.IsDefined()) return R::failure(location(path, root) + "missing key 'radars'");
-    if (!list.IsSequence()) {
-      return R::failure(location(path, list) + "radars must be a list (got " + kind_of(list) + ")");
-    }
-    if (list.size() == 0) return R::failure(location(path, list) + "radars is empty");
-
-    std::vector<Radar> radars;
-    std::map<std::uint16_t, int> first_line_of_id;
-    for (const YAML::Node& item : list) {
-      Result<Radar> radar = parse_radar(item, path);
-      if (!radar) return R::failure(radar.error());
-      const int line = item.Mark().line + 1;
-      const auto [it, inserted] = first_line_of_id.emplace(radar->id, line);
-      if (!inserted) {
-        return R::failure(location(path, item["id"]) + "radar " + std::to_string(radar->id) +
-                          ": duplicate id (first at line " + std::to_string(it->second) + ")");
-      }
-      radars.push_back(std::move(radar).value());
-    }
-    return radars;
-  } catch (const YAML::Exception& e) {
-    return R::failure(location(path, e.mark) + e.msg);
-  } catch (const std::exception& e) {
-    return R::failure(path + ": " + e.what());
-  }
+  return read_yaml_text<std::vector<Radar>>(text, path, read_sites);
 }
 
 Result<bool> write_sites_yaml(const std::string& path, const std::vector<Radar>& radars) {

@@ -71,8 +71,12 @@ SecurityFiles security_files_in(const std::string& dir, const std::string& ident
 // message names the first one that is not.
 Result<bool> check_security_files(const SecurityFiles& files);
 
+// The highest DDS domain id: Fast DDS's port mapping (7400 + 250 * domain
+// + ...) leaves the 16-bit port range beyond it.
+inline constexpr int kMaxDomainId = 232;
+
 struct BusOptions {
-  int domain_id = 0;  // 0..232 (Fast DDS's port mapping)
+  int domain_id = 0;  // 0..kMaxDomainId
   // The profiles file. Empty: $RADBIAS_QOS_FILE if set, else the nearest
   // share/radbias/radbias-qos.xml at or above the running executable's
   // directory: <prefix>/share/radbias for an installed program, and

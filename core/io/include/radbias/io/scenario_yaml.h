@@ -8,6 +8,8 @@
 
 namespace radbias::io {
 
+// Reads a scenario through yaml_reader.h; every error reads
+// "FILE:LINE: reason" (scenarios/README.md).
 Result<Scenario> read_scenario_yaml(const std::string& path);
 
 // An upper bound of the number of plots simulate() makes of a scenario: per

@@ -12,9 +12,11 @@
 
 namespace radbias::io {
 
-// Reads a sites file. Checks: a non-empty `radars` list; each radar has id
-// (1..65535, unique), lat_deg in [-90, 90], lon_deg in [-180, 360), finite
-// height_m, positive finite sigmas and scan period. Errors name file and line.
+// Reads a sites file (through yaml_reader.h: no key given twice, no unknown
+// key). Checks: a non-empty `radars` list; each radar has id (1..65535, in
+// decimal or 0x hexadecimal, unique), lat_deg in [-90, 90], lon_deg in
+// [-180, 360), finite height_m, positive finite sigmas and scan period.
+// Errors read "FILE:LINE: reason".
 Result<std::vector<Radar>> read_sites_yaml(const std::string& path);
 
 // The same checks on YAML text already in memory; `name` stands for the file
@@ -22,7 +24,9 @@ Result<std::vector<Radar>> read_sites_yaml(const std::string& path);
 Result<std::vector<Radar>> parse_sites_yaml(const std::string& text, const std::string& name);
 
 // Parses one radar mapping (shared with the scenario reader and the
-// service's inline radars). `where` prefixes messages, e.g. "sites.yaml".
+// service's inline radars), a node of a file that load_yaml_file or
+// load_yaml_text (yaml_reader.h) loaded, which refuse keys given twice.
+// `where` prefixes messages, e.g. "sites.yaml".
 // A key that is neither a sites-file key nor one of `more_keys` (the
 // scenario's own) is an error: a misspelt sigma_elevation_rad would
 // otherwise make a 3D radar 2D without a word.

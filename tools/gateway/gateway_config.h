@@ -1,0 +1,39 @@
+// The settings of radbias-gateway and its configuration file, gateway.yaml
+// (deploy/radbias-gateway.yaml, tools/gateway/README.md): the same settings
+// as its options, read into them before the command line, which wins.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "radbias/idl/bus.h"
+#include "radbias/result.h"
+
+namespace radbias::tools {
+
+// wait_readers' default: 1 with a capture (a replay that starts before the
+// service would be lost), 0 live (the feed does not wait).
+inline constexpr int kWaitReadersAuto = -1;
+
+struct GatewayArgs {
+  std::vector<std::string> udp;  // GROUP:PORT[@IFACE]
+  std::string pcap_path;
+  std::string rate_text = "1";
+  std::string sites_path;
+  std::string config_path;
+  bus::BusOptions bus;
+  int batch = 0;  // plots per radbias/plot_batches sample, 0: radbias/plots
+  double batch_span_s = 0.5;
+  int wait_readers = kWaitReadersAuto;
+  double wait_timeout_s = 10.0;
+  double linger_s = 1.0;
+  double stats_interval_s = 5.0;
+};
+
+// Reads the file at `path` into *args: the keys it has replace their
+// values. Relative paths in it are relative to the file's directory. An
+// unknown key, a key given twice, a value of the wrong kind or out of its
+// range fails with "PATH:LINE: reason", leaving *args partly read.
+Result<bool> read_gateway_config(const std::string& path, GatewayArgs* args);
+
+}  // namespace radbias::tools
