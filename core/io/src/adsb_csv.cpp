@@ -1,6 +1,5 @@
 #include "radbias/io/adsb_csv.h"
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -91,49 +90,8 @@ Result<std::vector<AdsbReport>> read_adsb_csv(const std::string& path) {
 }
 
 Result<std::vector<AdsbReport>> parse_adsb_csv(std::string_view contents, const std::string& path) {
-  using R = Result<std::vector<AdsbReport>>;
-  std::vector<AdsbReport> reports;
-  reports.reserve(static_cast<std::size_t>(std::count(contents.begin(), contents.end(), '\n')) + 1);
-  std::string_view rest = contents;
-  std::size_t line_number = 0;
-  bool have_header = false;
-  double previous_time_s = 0.0;
-  std::string_view previous_time_text;
-  while (!rest.empty()) {
-    const std::size_t newline = rest.find('\n');
-    std::string_view line = rest.substr(0, newline);
-    rest.remove_prefix(newline == std::string_view::npos ? rest.size() : newline + 1);
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    const auto where = [&] { return path + ":" + std::to_string(line_number) + ": "; };
-
-    if (!have_header) {
-      if (line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // a UTF-8 byte order mark
-      if (!csv::starts_with_header(line, kHeader)) {
-        return R::failure(where() + "expected the header '" + std::string(kHeader) +
-                          "': " + csv::first_difference(line, kHeader));
-      }
-      have_header = true;
-      continue;
-    }
-    if (line.empty()) continue;
-
-    AdsbReport report;
-    std::string_view time_text;
-    FieldError error;
-    if (!parse_row(line, &report, &time_text, &error)) return R::failure(where() + error.reason);
-    if (!reports.empty() && report.time_s < previous_time_s) {
-      return R::failure(where() + "time_s decreases (" + quoted(time_text) + " after " +
-                        quoted(previous_time_text) + ")");
-    }
-    previous_time_s = report.time_s;
-    previous_time_text = time_text;
-    reports.push_back(report);
-  }
-  if (!have_header) {
-    return R::failure(path + ": empty file, expected the header '" + std::string(kHeader) + "'");
-  }
-  return reports;
+  return csv::read_rows<AdsbReport>(
+      contents, path, kHeader, [](std::string_view) {}, parse_row);
 }
 
 Result<bool> write_adsb_csv(const std::string& path, const std::vector<AdsbReport>& reports) {
@@ -141,9 +99,6 @@ Result<bool> write_adsb_csv(const std::string& path, const std::vector<AdsbRepor
   text.reserve(kHeader.size() + 1 + reports.size() * 140);
   text += kHeader;
   text += '\n';
-  const auto optional_text = [](double value) {
-    return std::isnan(value) ? std::string() : shortest_text(value);
-  };
   const auto category_text = [](int value) {
     return value < 0 ? std::string() : std::to_string(value);
   };
@@ -158,19 +113,19 @@ Result<bool> write_adsb_csv(const std::string& path, const std::vector<AdsbRepor
     text += ',';
     text += shortest_text(rad_to_deg(r.position.longitude_rad));
     text += ',';
-    text += optional_text(r.position.height_m);
+    text += optional_number_text(r.position.height_m);
     text += ',';
-    text += optional_text(r.pressure_altitude_m);
+    text += optional_number_text(r.pressure_altitude_m);
     text += ',';
     text += category_text(r.nacp);
     text += ',';
     text += category_text(r.nic);
     text += ',';
-    text += optional_text(r.east_mps);
+    text += optional_number_text(r.east_mps);
     text += ',';
-    text += optional_text(r.north_mps);
+    text += optional_number_text(r.north_mps);
     text += ',';
-    text += optional_text(r.up_mps);
+    text += optional_number_text(r.up_mps);
     text += '\n';
   }
   return write_text_file(path, text);

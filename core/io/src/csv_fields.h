@@ -1,8 +1,10 @@
 // Internal to radbias_io: what the CSV readers share (plots_csv.cpp,
-// adsb_csv.cpp): the file read whole, rows split at commas, fields parsed
-// completely or refused with a reason, the header compared column by column.
+// adsb_csv.cpp): the file read whole, the loop over its rows, rows split at
+// commas, fields parsed completely or refused with a reason, the header
+// compared column by column.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -13,6 +15,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <vector>
 
 #include "radbias/result.h"
 
@@ -141,6 +144,64 @@ inline std::string first_difference(std::string_view line, std::string_view head
     expected.remove_prefix(e + 1);
     line = g == std::string_view::npos ? std::string_view() : line.substr(g + 1);
   }
+}
+
+// The rows of a CSV text whose first line is `header` (more columns may
+// follow it; a UTF-8 byte order mark, as spreadsheet exports write, is
+// skipped), one Row per non-empty line, time_s not decreasing. Lines may end
+// in \r\n. on_header(line) sees the header line; parse_row(line, &row,
+// &time_text, &error) reads one row, time_text its time_s field as written.
+// Fails with "PATH:LINE: reason", or "PATH: empty file, ..." without a header.
+template <typename Row, typename OnHeader, typename ParseRow>
+Result<std::vector<Row>> read_rows(std::string_view contents, const std::string& path,
+                                   std::string_view header, OnHeader&& on_header,
+                                   ParseRow&& parse_row) {
+  using R = Result<std::vector<Row>>;
+  std::vector<Row> rows;
+  // One row per line at most (after the header).
+  rows.reserve(static_cast<std::size_t>(std::count(contents.begin(), contents.end(), '\n')) + 1);
+  std::string_view rest = contents;
+  std::size_t line_number = 0;
+  bool have_header = false;
+  double previous_time_s = 0.0;
+  std::string_view previous_time_text;
+  while (!rest.empty()) {
+    const std::size_t newline = rest.find('\n');
+    std::string_view line = rest.substr(0, newline);
+    rest.remove_prefix(newline == std::string_view::npos ? rest.size() : newline + 1);
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    // Built only for a message: a string per row would cost more than its parse.
+    const auto where = [&] { return path + ":" + std::to_string(line_number) + ": "; };
+
+    if (!have_header) {
+      if (line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
+      if (!starts_with_header(line, header)) {
+        return R::failure(where() + "expected the header '" + std::string(header) +
+                          "': " + first_difference(line, header));
+      }
+      have_header = true;
+      on_header(line);
+      continue;
+    }
+    if (line.empty()) continue;
+
+    Row row;
+    std::string_view time_text;
+    FieldError error;
+    if (!parse_row(line, &row, &time_text, &error)) return R::failure(where() + error.reason);
+    if (!rows.empty() && row.time_s < previous_time_s) {
+      return R::failure(where() + "time_s decreases (" + quoted(time_text) + " after " +
+                        quoted(previous_time_text) + ")");
+    }
+    previous_time_s = row.time_s;
+    previous_time_text = time_text;
+    rows.push_back(row);
+  }
+  if (!have_header) {
+    return R::failure(path + ": empty file, expected the header '" + std::string(header) + "'");
+  }
+  return rows;
 }
 
 // The whole file, read at the size it has (no doubling of a string stream);

@@ -90,8 +90,6 @@ bool parse_row(std::string_view line, const KnownRadars& known, bool has_altitud
   return true;
 }
 
-bool is_header(std::string_view line) { return csv::starts_with_header(line, kHeader); }
-
 // Whether the column after the required ones is altitude_m (other columns
 // may follow the required ones and are not read).
 bool has_altitude_column(std::string_view header) {
@@ -112,62 +110,18 @@ Result<std::vector<Plot>> read_plots_csv(const std::string& path,
 
 Result<std::vector<Plot>> parse_plots_csv(std::string_view contents, const std::string& path,
                                           const std::vector<Radar>& known_radars) {
-  using R = Result<std::vector<Plot>>;
   KnownRadars known;
   for (const Radar& radar : known_radars) {
     known.ids.insert(radar.id);
     if (radar.is_2d()) known.ids_2d.insert(radar.id);
   }
   bool has_altitude = false;
-
-  std::vector<Plot> plots;
-  // One plot per line at most (after the header).
-  plots.reserve(static_cast<std::size_t>(std::count(contents.begin(), contents.end(), '\n')) + 1);
-  std::string_view rest = contents;
-  std::size_t line_number = 0;
-  bool have_header = false;
-  double previous_time_s = 0.0;
-  std::string_view previous_time_text;
-  while (!rest.empty()) {
-    const std::size_t newline = rest.find('\n');
-    std::string_view line = rest.substr(0, newline);
-    rest.remove_prefix(newline == std::string_view::npos ? rest.size() : newline + 1);
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    // Built only for a message: a string per row would cost more than its parse.
-    const auto where = [&] { return path + ":" + std::to_string(line_number) + ": "; };
-
-    if (!have_header) {
-      // Spreadsheet exports often start with a UTF-8 byte order mark.
-      if (line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
-      if (!is_header(line)) {
-        return R::failure(where() + "expected the header '" + std::string(kHeader) +
-                          "': " + csv::first_difference(line, kHeader));
-      }
-      have_header = true;
-      has_altitude = has_altitude_column(line);
-      continue;
-    }
-    if (line.empty()) continue;
-
-    Plot plot;
-    std::string_view time_text;
-    FieldError error;
-    if (!parse_row(line, known, has_altitude, &plot, &time_text, &error)) {
-      return R::failure(where() + error.reason);
-    }
-    if (!plots.empty() && plot.time_s < previous_time_s) {
-      return R::failure(where() + "time_s decreases (" + quoted(time_text) + " after " +
-                        quoted(previous_time_text) + ")");
-    }
-    previous_time_s = plot.time_s;
-    previous_time_text = time_text;
-    plots.push_back(plot);
-  }
-  if (!have_header) {
-    return R::failure(path + ": empty file, expected the header '" + std::string(kHeader) + "'");
-  }
-  return plots;
+  return csv::read_rows<Plot>(
+      contents, path, kHeader,
+      [&has_altitude](std::string_view header) { has_altitude = has_altitude_column(header); },
+      [&](std::string_view line, Plot* plot, std::string_view* time_text, FieldError* error) {
+        return parse_row(line, known, has_altitude, plot, time_text, error);
+      });
 }
 
 Result<bool> write_plots_csv(const std::string& path, const std::vector<Plot>& plots) {
@@ -185,10 +139,6 @@ Result<bool> write_plots_csv(const std::string& path, const std::vector<Plot>& p
     text += kAltitudeColumn;
   }
   text += '\n';
-  // NaN ("none") is an empty field.
-  const auto optional_text = [](double value) {
-    return std::isnan(value) ? std::string() : shortest_text(value);
-  };
   for (const Plot& plot : plots) {
     text += shortest_text(plot.time_s);
     text += ',';
@@ -198,12 +148,12 @@ Result<bool> write_plots_csv(const std::string& path, const std::vector<Plot>& p
     text += ',';
     text += shortest_text(plot.measurement.range_m);
     text += ',';
-    text += optional_text(plot.measurement.elevation_rad);
+    text += optional_number_text(plot.measurement.elevation_rad);
     text += ',';
     text += shortest_text(plot.measurement.azimuth_rad);
     if (with_altitude) {
       text += ',';
-      text += optional_text(plot.measurement.altitude_m);
+      text += optional_number_text(plot.measurement.altitude_m);
     }
     text += '\n';
   }
