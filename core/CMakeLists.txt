@@ -40,7 +40,8 @@ add_library(radbias_io
   io/src/adsb_csv.cpp
   io/src/sites_yaml.cpp
   io/src/scenario_yaml.cpp
-  io/src/json_output.cpp
+  io/src/truth_json.cpp
+  io/src/text_file.cpp
   io/src/dataset.cpp
   io/src/estimate_json.cpp
   io/src/snapshot.cpp

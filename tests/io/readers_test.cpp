@@ -17,7 +17,8 @@
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/io/sites_yaml.h"
-#include "radbias/io/json_output.h"
+#include "radbias/io/text_file.h"
+#include "radbias/io/truth_json.h"
 
 namespace radbias::io {
 namespace {

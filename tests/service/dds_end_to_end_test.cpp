@@ -35,10 +35,10 @@
 #include "radbias/idl/bus.h"
 #include "radbias/idl/radbias_typesPubSubTypes.h"
 #include "radbias/idl/wire.h"
-#include "radbias/io/json_output.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/io/sites_yaml.h"
+#include "radbias/io/truth_json.h"
 #include "service_test_support.h"
 
 namespace radbias {

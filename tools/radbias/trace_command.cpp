@@ -19,10 +19,10 @@
 #include "commands.h"
 #include "radbias/estimator.h"
 #include "radbias/io/estimate_json.h"
-#include "radbias/io/json_output.h"
 #include "radbias/io/memory_advice.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/sites_yaml.h"
+#include "radbias/io/text_file.h"
 #include "radbias/normal_equations.h"
 #include "radbias/observability.h"
 

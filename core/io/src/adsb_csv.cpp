@@ -8,7 +8,7 @@
 #include "csv_fields.h"
 #include "number_text.h"
 #include "radbias/geodesy.h"
-#include "radbias/io/json_output.h"
+#include "radbias/io/text_file.h"
 
 namespace radbias::io {
 namespace {

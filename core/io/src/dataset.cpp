@@ -3,9 +3,10 @@
 #include <filesystem>
 #include <system_error>
 
-#include "radbias/io/json_output.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/sites_yaml.h"
+#include "radbias/io/text_file.h"
+#include "radbias/io/truth_json.h"
 
 namespace radbias::io {
 

@@ -8,7 +8,7 @@
 
 #include "number_text.h"
 #include "radbias/geodesy.h"
-#include "radbias/io/json_output.h"
+#include "radbias/io/text_file.h"
 #include "radbias/io/yaml_reader.h"
 
 namespace radbias::io {

@@ -1,20 +1,12 @@
-#include "radbias/io/json_output.h"
+#include "radbias/io/truth_json.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <system_error>
 
 namespace radbias::io {
-
-// ---------------------------------------------------------------------------
-// truth.json and files
-// ---------------------------------------------------------------------------
 
 nlohmann::json truth_json(const Scenario& scenario) {
   nlohmann::json radars = nlohmann::json::array();
@@ -130,37 +122,5 @@ Result<std::vector<TruthEntry>> read_truth_json(const std::string& path) {
     return R::failure(path + ": " + e.what());
   }
 }
-
-Result<bool> write_text_file(const std::string& path, const std::string& text) {
-  // Readers of `path` (a replay, a script) see the old file or the whole new
-  // one, never a half-written one.
-  const std::string temporary_path = path + ".tmp";
-  {
-    std::ofstream file(temporary_path, std::ios::binary | std::ios::trunc);
-    if (!file) {
-      return Result<bool>::failure(path + ": cannot write file (" + std::strerror(errno) + ")");
-    }
-    file.write(text.data(), static_cast<std::streamsize>(text.size()));
-    file.close();
-    if (!file) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary_path, ignored);
-      return Result<bool>::failure(path + ": cannot write file (write failed)");
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary_path, path, error);
-  if (error) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary_path, ignored);
-    return Result<bool>::failure(path + ": cannot write file (" + error.message() + ")");
-  }
-  return true;
-}
-
-// ===========================================================================
-// Estimate JSON (`radbias estimate`, interfaces.md section 3).
-// Reserved: functions for the estimate output are added below this line.
-// ===========================================================================
 
 }  // namespace radbias::io
