@@ -1,15 +1,14 @@
 #include "radbias/asterix/adsb_reports.h"
 
 #include <cmath>
-#include <numbers>
 
 #include "radbias/asterix/plots.h"
 #include "radbias/asterix/time_of_day.h"
+#include "radbias/geodesy.h"
 
 namespace radbias::asterix {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr double kSecondsPerMinute = 60.0;
 
 }  // namespace
@@ -61,8 +60,8 @@ std::optional<AdsbReport> adsb_from_report(const Cat021Report& report, AdsbCount
   a.time_s = report.time_utc_s;
   a.address = *report.target_address & 0xFFFFFFu;
   a.source_id = report.source->radar_id();
-  a.position.latitude_rad = position->latitude_deg * kRadPerDeg;
-  a.position.longitude_rad = position->longitude_deg * kRadPerDeg;
+  a.position.latitude_rad = deg_to_rad(position->latitude_deg);
+  a.position.longitude_rad = deg_to_rad(position->longitude_deg);
   if (report.geometric_height_ft && *report.geometric_height_ft != kGeometricHeightAboveRangeFt) {
     a.position.height_m = *report.geometric_height_ft * kMetresPerFoot;
   } else {
@@ -78,7 +77,7 @@ std::optional<AdsbReport> adsb_from_report(const Cat021Report& report, AdsbCount
   if (a.nacp < 0) ++counters.without_nacp;
   if (report.ground_vector && !report.ground_vector->range_exceeded) {
     const double speed_mps = report.ground_vector->ground_speed_nm_s * kMetresPerNauticalMile;
-    const double track_rad = report.ground_vector->track_angle_deg * kRadPerDeg;
+    const double track_rad = deg_to_rad(report.ground_vector->track_angle_deg);
     a.east_mps = speed_mps * std::sin(track_rad);
     a.north_mps = speed_mps * std::cos(track_rad);
   }
@@ -97,7 +96,7 @@ Cat021Report report_from_adsb(const AdsbReport& a) {
   r.time_of_applicability_position_s = time_of_day_from_utc(a.time_s);
   r.time_utc_s = a.time_s;
   r.position_high_resolution =
-      Wgs84Position{a.position.latitude_rad / kRadPerDeg, a.position.longitude_rad / kRadPerDeg};
+      Wgs84Position{rad_to_deg(a.position.latitude_rad), rad_to_deg(a.position.longitude_rad)};
   r.target_address = a.address & 0xFFFFFFu;
   if (std::isfinite(a.position.height_m)) {
     r.geometric_height_ft = a.position.height_m / kMetresPerFoot;
@@ -117,7 +116,7 @@ Cat021Report report_from_adsb(const AdsbReport& a) {
     r.flight_level = a.pressure_altitude_m / kMetresPerFlightLevel;
   }
   if (std::isfinite(a.east_mps) && std::isfinite(a.north_mps)) {
-    double track_deg = std::atan2(a.east_mps, a.north_mps) / kRadPerDeg;
+    double track_deg = rad_to_deg(std::atan2(a.east_mps, a.north_mps));
     if (track_deg < 0.0) track_deg += 360.0;
     r.ground_vector = GroundVector{
         false, std::hypot(a.east_mps, a.north_mps) / kMetresPerNauticalMile, track_deg};

@@ -1,9 +1,9 @@
 #include "radbias/asterix/plots.h"
 
 #include <cmath>
-#include <numbers>
 
 #include "radbias/asterix/time_of_day.h"
+#include "radbias/geodesy.h"
 
 namespace radbias::asterix {
 
@@ -49,7 +49,7 @@ std::optional<Plot> plot_from_report(const Cat048Report& report, PlotCounters& c
   }
   plot.measurement.range_m = report.position->rho_nm * kMetresPerNauticalMile;
   // THETA < 360 deg on the wire, so this is already in [0, 2 pi).
-  plot.measurement.azimuth_rad = report.position->theta_deg * (std::numbers::pi / 180.0);
+  plot.measurement.azimuth_rad = deg_to_rad(report.position->theta_deg);
   plot.measurement.elevation_rad = kNaN;
   const auto& fl = report.flight_level;
   if (fl && !fl->not_validated && !fl->garbled) {
@@ -72,9 +72,8 @@ Cat048Report report_from_plot(const Plot& plot) {
   TargetReportDescriptor d;
   d.typ = has_address ? 5 : 2;  // single Mode S roll-call, or single SSR detection
   r.descriptor = d;
-  r.position =
-      MeasuredPolar{plot.measurement.range_m / kMetresPerNauticalMile,
-                    wrap_azimuth(plot.measurement.azimuth_rad) * (180.0 / std::numbers::pi)};
+  r.position = MeasuredPolar{plot.measurement.range_m / kMetresPerNauticalMile,
+                             rad_to_deg(wrap_azimuth(plot.measurement.azimuth_rad))};
   if (std::isfinite(plot.measurement.altitude_m)) {
     r.flight_level = FlightLevel{plot.measurement.altitude_m / kMetresPerFlightLevel, false, false};
   }

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <utility>
 
+#include "radbias/io/wall_clock.h"
+
 namespace radbias::service {
 namespace {
 
@@ -16,11 +18,7 @@ using Clock = std::chrono::steady_clock;
 // the wall-clock checks (feed silence, status period, stop).
 constexpr std::chrono::milliseconds kIdleWait(100);
 
-std::int64_t wall_now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
+using io::wall_now_ns;
 
 // What a rate-limited warning stands for besides itself (log_rate_limiter.h).
 std::string suppressed_note(std::uint64_t suppressed, const char* what) {

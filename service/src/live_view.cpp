@@ -8,6 +8,7 @@
 
 #include "metrics.h"
 #include "radbias/idl/wire.h"
+#include "radbias/io/json_number.h"
 
 namespace radbias::service {
 namespace {
@@ -17,9 +18,7 @@ using nlohmann::json;
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 const RadarBias kNoBias{kNan, kNan, kNan, kNan, kNan};
 
-// JSON has no infinity or NaN: null stands for "no value" (a standard
-// deviation without a solution is +inf on the wire).
-json number_or_null(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
+using io::number_or_null;
 
 std::string status_text(BiasStatus status) {
   return wire::status_name(wire::status_to_wire(status));

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "common/child_process.h"
+#include "radbias/io/wall_clock.h"
 
 namespace radbias::service_test {
 
@@ -57,10 +58,6 @@ std::optional<T> wait_for(const tools::ChildProcess& process,
 }
 
 // Now, as the lines' received_ns.
-inline std::int64_t wall_now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
+using io::wall_now_ns;
 
 }  // namespace radbias::service_test

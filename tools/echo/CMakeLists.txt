@@ -1,2 +1,2 @@
 add_executable(radbias-echo main.cpp)
-target_link_libraries(radbias-echo PRIVATE radbias_idl nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(radbias-echo PRIVATE radbias_idl radbias_io nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -24,6 +24,8 @@
 #include "../common/bus_options.h"
 #include "radbias/idl/bus.h"
 #include "radbias/idl/wire.h"
+#include "radbias/io/json_number.h"
+#include "radbias/io/wall_clock.h"
 #include "radbias/plausibility.h"
 
 namespace {
@@ -41,11 +43,7 @@ struct Sample {
   std::int64_t received_ns = 0;
 };
 
-std::int64_t wall_now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
+using radbias::io::wall_now_ns;
 
 std::atomic<bool> g_interrupted{false};
 void on_signal(int) { g_interrupted = true; }
@@ -116,10 +114,7 @@ std::string utc_text(std::int64_t time_ns) {
   return text;
 }
 
-// JSON has no infinity: null stands for "no information".
-nlohmann::json number_or_null(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
+using radbias::io::number_or_null;
 
 // Either version of the estimate; the v2 one prints its time offset too.
 // `source`: the estimator_id of the service that wrote it (from its
