@@ -17,9 +17,10 @@ NormalEquations::NormalEquations(const BiasLayout& layout)
       a_(Eigen::MatrixXd::Zero(layout.size(), layout.size())),
       b_(Eigen::VectorXd::Zero(layout.size())) {}
 
-void NormalEquations::accumulate(const Observation& observation, double sign) {
-  add_contribution(observation, layout_, sign, &a_, &b_);
-  count_ += sign > 0 ? 1 : -1;
+// (C_k, c_k) added in the four non-zero q x q blocks only.
+void NormalEquations::add(const Observation& observation) {
+  add_contribution(observation, layout_, 1.0, &a_, &b_);
+  ++count_;
 }
 
 void NormalEquations::add(const NormalEquations& other) {

@@ -1,6 +1,7 @@
 // The normal equations A = sum_k H_k^T Q_k H_k, b = sum_k H_k^T Q_k Z_k
-// (method.md section 4), kept so that any observation's contribution can be
-// removed again (pruning, a sliding window).
+// (method.md section 4), summed observation by observation. Pruning takes
+// one observation's share out of such sums (add_information below, with a
+// sign of -1).
 #pragma once
 
 #include <Eigen/Core>
@@ -14,8 +15,7 @@ class NormalEquations {
  public:
   explicit NormalEquations(const BiasLayout& layout);
 
-  void add(const Observation& observation) { accumulate(observation, 1.0); }
-  void remove(const Observation& observation) { accumulate(observation, -1.0); }
+  void add(const Observation& observation);
   // Adds the sums of another set of observations of the same layout: the
   // equations of the union of two disjoint sets.
   void add(const NormalEquations& other);
@@ -30,9 +30,6 @@ class NormalEquations {
                            Eigen::MatrixXd* information, Eigen::VectorXd* score);
 
  private:
-  // Adds sign * (C_k, c_k), touching only the four non-zero q x q blocks.
-  void accumulate(const Observation& observation, double sign);
-
   BiasLayout layout_;
   Eigen::MatrixXd a_;
   Eigen::VectorXd b_;
