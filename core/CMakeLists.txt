@@ -47,11 +47,13 @@ add_library(radbias_io
   io/src/adsb_csv.cpp
   io/src/sites_yaml.cpp
   io/src/scenario_yaml.cpp
-  io/src/json_output.cpp
+  io/src/truth_json.cpp
+  io/src/text_file.cpp
   io/src/dataset.cpp
   io/src/estimate_json.cpp
   io/src/snapshot.cpp
   io/src/memory_advice.cpp
+  io/src/yaml_reader.cpp
 )
 target_include_directories(radbias_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
