@@ -5,6 +5,8 @@ add_executable(radbias
   radbias/simulate_command.cpp
   radbias/estimate_command.cpp
   radbias/montecarlo_command.cpp
+  radbias/montecarlo_run.cpp
+  radbias/montecarlo_report.cpp
   radbias/trace_command.cpp
   radbias/decode_command.cpp
   radbias/coldstart_command.cpp
