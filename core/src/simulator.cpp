@@ -149,7 +149,7 @@ class FlightPath {
       double latitude_deg = 0.0;
       double longitude_deg = 0.0;
       leg.line.Position(leg.length_m, latitude_deg, longitude_deg, leg.end_azimuth_deg);
-      legs.push_back(std::move(leg));
+      legs.push_back(leg);
     }
 
     // Turn k joins leg k and leg k + 1 at waypoint k + 1: its signed heading
