@@ -199,7 +199,8 @@ Result<bool> read_pcap_datagrams(const std::string& path, const DatagramSink& on
     }
     if (file != nullptr) whole_until = std::ftell(file);
     ++counters.packets;
-    const double time_s = static_cast<double>(header->ts.tv_sec) + header->ts.tv_usec * 1e-9;
+    const double time_s = static_cast<double>(header->ts.tv_sec) +
+                          static_cast<double>(header->ts.tv_usec) * 1e-9;  // nanoseconds: opened so
     const auto payload = udp_payload(link_type, {data, header->caplen}, counters);
     if (!payload) continue;
     ++counters.datagrams;
@@ -278,7 +279,8 @@ Result<AsterixPlots> read_asterix_plots(const std::string& path,
       struct stat st {};
       if (::stat(path.c_str(), &st) != 0)
         return Result<AsterixPlots>::failure(std::strerror(errno));
-      reference_s = static_cast<double>(st.st_mtim.tv_sec) + st.st_mtim.tv_nsec * 1e-9;
+      reference_s =
+          static_cast<double>(st.st_mtim.tv_sec) + static_cast<double>(st.st_mtim.tv_nsec) * 1e-9;
     }
     decode_blocks(bytes, reference_s, records, result.decode);
   } else {

@@ -82,7 +82,7 @@ std::optional<PlotRejection> FeedAdmission::check(int radar_index, const Plot& p
   if (feed.any && plot.time_s < feed.newest_s - tolerance_s_) {
     return PlotRejection::kTimeBackwards;
   }
-  if (feed.accepted.count(key_of(plot, radar_is_2d)) != 0) return PlotRejection::kDuplicate;
+  if (feed.accepted.contains(key_of(plot, radar_is_2d))) return PlotRejection::kDuplicate;
   return std::nullopt;
 }
 

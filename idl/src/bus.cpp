@@ -27,7 +27,7 @@ Result<bool> load_profiles_once(const std::string& path) {
   const std::lock_guard<std::mutex> lock(mutex);
   std::error_code error;
   const std::string canonical = std::filesystem::weakly_canonical(path, error).string();
-  if (loaded.count(canonical) != 0) return true;
+  if (loaded.contains(canonical)) return true;
   if (!std::filesystem::is_regular_file(canonical, error)) {
     return Result<bool>::failure(path + ": no such QoS profiles file");
   }
@@ -157,7 +157,7 @@ std::filesystem::path executable_directory() {
 }
 
 std::filesystem::path share_path(const std::filesystem::path& name) {
-  const std::filesystem::path relative = std::filesystem::path("share") / "radbias" / name;
+  std::filesystem::path relative = std::filesystem::path("share") / "radbias" / name;
   const std::filesystem::path directory = executable_directory();
   if (directory.empty()) return relative;
   std::error_code error;
@@ -276,7 +276,7 @@ Result<std::unique_ptr<Bus>> Bus::join(const BusOptions& options) {
       dds::TypeSupport(new v2::BiasEstimatePubSubType()),
   };
   for (int i = 0; i < kTopicCount; ++i) {
-    const Topic which = static_cast<Topic>(i);
+    const auto which = static_cast<Topic>(i);
     if (types[i].register_type(bus->participant_) != ReturnCode_t::RETCODE_OK) {
       return Failure::failure("cannot register type " + types[i].get_type_name());
     }

@@ -22,7 +22,7 @@ using io::wall_now_ns;
 
 // What a rate-limited warning stands for besides itself (log_rate_limiter.h).
 std::string suppressed_note(std::uint64_t suppressed, const char* what) {
-  if (suppressed == 0) return std::string();
+  if (suppressed == 0) return {};
   return fmt::format("; {} more {} since the last such line", suppressed, what);
 }
 
@@ -755,7 +755,7 @@ void EstimatorService::handle_writer_lost(const WriterLost& lost) {
   for (const std::uint16_t radar_id : radars) {
     // Another live writer of the same radar keeps it going.
     bool fed_elsewhere = false;
-    for (const auto& [writer, ids] : writer_radars_) fed_elsewhere |= ids.count(radar_id) != 0;
+    for (const auto& [writer, ids] : writer_radars_) fed_elsewhere |= ids.contains(radar_id);
     if (fed_elsewhere || !estimator_.mark_radar_silent(radar_id)) continue;
     radars_marked_silent_.insert(radar_id);
     log_->warn("radar {}: its writer left the bus; STALE until its next plot", radar_id);
@@ -788,7 +788,7 @@ void EstimatorService::check_pending_sites(Clock::time_point now) {
 void EstimatorService::check_radar_silence(Clock::time_point now) {
   if (config_.radar_silence_s <= 0.0) return;
   for (const auto& [radar_id, last] : radar_last_wall_) {
-    if (radars_marked_silent_.count(radar_id) != 0) continue;
+    if (radars_marked_silent_.contains(radar_id)) continue;
     if (seconds_between(last, now) <= config_.radar_silence_s) continue;
     if (!estimator_.mark_radar_silent(radar_id)) continue;
     radars_marked_silent_.insert(radar_id);

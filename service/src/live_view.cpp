@@ -122,7 +122,7 @@ void LiveView::update(const EstimatorStatus& status, const OnlineEstimate& estim
   // Plots of radars the estimator does not know: their feed (the reason
   // "unknown radar" among its rejections) and no estimate.
   for (const auto& [radar_id, feed] : feeds) {
-    if (known.count(radar_id) != 0) continue;
+    if (known.contains(radar_id)) continue;
     radars.push_back({{"radar_id", radar_id},
                       {"known", false},
                       {"status", nullptr},

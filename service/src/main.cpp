@@ -1,10 +1,10 @@
 // radbias-service --config C.yaml [--log-level L]: the DDS estimator service
 // (interfaces.md section 3). Runs until SIGINT or SIGTERM.
-#include <signal.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -13,7 +13,9 @@
 #include "estimator_service.h"
 #include "service_config.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{"radbias-service: estimates radar biases from the plots on DDS"};
   std::string config_path;
   std::string log_level;
@@ -65,4 +67,19 @@ int main(int argc, char** argv) {
   service.value().reset();
   log->info("stopped");
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Whatever escapes (an allocation that fails, a library's exception) ends
+  // the process with a message and status 1, not std::terminate's abort.
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "radbias-service: unexpected error: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "radbias-service: unexpected error\n";
+  }
+  return 1;
 }

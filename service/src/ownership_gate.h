@@ -52,7 +52,7 @@ class OwnershipGate {
       }
       const bool estimated = radar.has_solution || radar.observations_held > 0;
       const bool stale_after_valid =
-          radar.status == BiasStatus::kStale && valid_in_run_.count(radar.radar_id) != 0;
+          radar.status == BiasStatus::kStale && valid_in_run_.contains(radar.radar_id);
       if (estimated && !stale_after_valid) held_back = true;
     }
     open_ = any_valid && !held_back;

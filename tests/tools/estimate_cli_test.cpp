@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -156,6 +157,39 @@ TEST_F(BadInput, UnknownOptionsAndMethodsAreRejected) {
   EXPECT_NE(run_radbias("estimate --sites a --plots b --deg kelvin").status, 0);
   EXPECT_NE(run_radbias("estimate --plots b").status, 0);
   EXPECT_NE(run_radbias("frobnicate").status, 0);
+}
+
+// A range offset of 15 km is beyond the service's plausibility limit of
+// 10 km: estimate still prints what it found, but says so and exits 3, so
+// that a script does not take such an estimate for a correction.
+TEST(EstimateCli, AnImplausibleEstimateIsPrintedWithAWarningAndExit3) {
+  const fs::path out = fs::temp_directory_path() / "radbias_estimate_implausible";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  std::ifstream in(std::string(RADBIAS_SOURCE_DIR) + "/scenarios/paper-two-radar.yaml");
+  std::string scenario((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string west = "bias: {range_offset_m: 1000.0, range_gain: 0.005";
+  const std::size_t at = scenario.find(west);
+  ASSERT_NE(at, std::string::npos);
+  scenario.replace(at, west.size(), "bias: {range_offset_m: 15000.0, range_gain: 0.005");
+  std::ofstream(out / "far.yaml") << scenario;
+  ASSERT_EQ(run_radbias("simulate --scenario " + (out / "far.yaml").string() + " --seed 2 --out " +
+                        out.string())
+                .status,
+            0);
+  const std::string files =
+      " --sites " + (out / "sites.yaml").string() + " --plots " + (out / "plots.csv").string();
+  const CommandResult printed = run_radbias("estimate" + files, false);
+  EXPECT_EQ(printed.status, 3) << printed.out;
+  const auto estimate = nlohmann::json::parse(printed.out);
+  ASSERT_EQ(estimate["radars"].size(), 2u);
+  EXPECT_NEAR(estimate["radars"][0]["range_offset_m"].get<double>(), 15000.0,
+              3.0 * estimate["radars"][0]["std_range_offset_m"].get<double>());
+  const CommandResult merged = run_radbias("estimate --table" + files);
+  EXPECT_EQ(merged.status, 3);
+  EXPECT_NE(merged.out.find("warning: radar 1: range offset"), std::string::npos) << merged.out;
+  EXPECT_EQ(merged.out.find("radar 2:"), std::string::npos) << merged.out;
+  fs::remove_all(out);
 }
 
 TEST(SimulateCli, WritesTheThreeFilesThatEstimateReads) {

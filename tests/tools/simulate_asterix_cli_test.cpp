@@ -119,6 +119,8 @@ TEST(SimulateAsterixOptions, RefusesAnUnwritableCapture) {
   const CommandResult r = run_radbias("simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
                                       "/scenarios/three-radar-2d.yaml --out " + dir.string() +
                                       " --asterix /nonexistent-dir/plots.pcap");
+  // Refused before the dataset is written: no plots.csv without its capture.
+  EXPECT_FALSE(fs::exists(dir / "plots.csv"));
   fs::remove_all(dir);
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.out.rfind("radbias simulate: /nonexistent-dir/plots.pcap: ", 0), 0u) << r.out;

@@ -4,13 +4,13 @@
 #pragma once
 
 #include <fcntl.h>
-#include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstring>
 #include <fstream>
 #include <optional>
@@ -33,6 +33,7 @@ class ChildProcess {
   ChildProcess(std::string name, std::vector<std::string> args, std::string log_path)
       : name_(std::move(name)), log_path_(std::move(log_path)) {
     std::vector<char*> argv;
+    argv.reserve(args.size() + 1);
     for (std::string& arg : args) argv.push_back(arg.data());
     argv.push_back(nullptr);
     // Everything the child needs is made before fork: between fork and exec

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "commands.h"
 #include "radbias/asterix/capture.h"
@@ -15,6 +16,7 @@
 #include "radbias/io/memory_advice.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/sites_yaml.h"
+#include "radbias/plausibility.h"
 
 namespace radbias::tools {
 namespace {
@@ -149,6 +151,29 @@ Result<std::vector<AdsbReport>> read_adsb_file(const std::string& path, bool acc
   return read->adsb_reports;
 }
 
+// What is wrong with an estimate that was computed but should not be taken as
+// it stands: the iteration stopped before its step tolerance, or a radar's
+// bias is beyond the plausibility limits the service publishes under
+// (interfaces.md section 3). One line each, empty when nothing is.
+std::vector<std::string> estimate_warnings(const Estimate& estimate) {
+  std::vector<std::string> warnings;
+  if (!estimate.converged) {
+    warnings.push_back(to_string(estimate.method) + " did not converge in " +
+                       std::to_string(estimate.iterations) +
+                       " iterations: the estimate is its last accepted point");
+  }
+  const PlausibilityLimits limits;
+  const EstimatedComponents estimated{estimate.estimate_elevation, estimate.estimate_time};
+  for (const RadarEstimate& r : estimate.radars) {
+    const std::string why = implausible_component(r.bias, limits, estimated);
+    if (!why.empty()) {
+      warnings.push_back("radar " + std::to_string(r.id) + ": " + why +
+                         " (implausible: check its site and the plots' radar ids)");
+    }
+  }
+  return warnings;
+}
+
 int run_estimate(const EstimateArgs& args) {
   auto fail = [](const std::string& message) {
     std::cerr << "radbias estimate: " << message << "\n";
@@ -202,7 +227,11 @@ int run_estimate(const EstimateArgs& args) {
   } else {
     std::cout << io::estimate_json(*estimate).dump(2) << "\n";
   }
-  return 0;
+  const std::vector<std::string> warnings = estimate_warnings(*estimate);
+  for (const std::string& warning : warnings) {
+    std::cerr << "radbias estimate: warning: " << warning << "\n";
+  }
+  return warnings.empty() ? 0 : 3;
 }
 
 }  // namespace

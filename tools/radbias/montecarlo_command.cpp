@@ -162,6 +162,7 @@ int run_montecarlo(const MonteCarloArgs& given) {
     }
   };
   std::vector<std::thread> workers;
+  workers.reserve(static_cast<std::size_t>(report.threads));
   for (int t = 0; t < report.threads; ++t) workers.emplace_back(worker);
 
   // The bound of the first run's plot times and geometry (they are the same

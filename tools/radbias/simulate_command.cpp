@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "../common/seed.h"
@@ -128,8 +129,24 @@ int run_simulate(const SimulateOptions& options) {
   if (!options.asterix_path.empty()) {
     if (auto usable = check_capture_times(options, plots); !usable) return fail(usable.error());
   }
+  // The capture first, so that a path it cannot be written to leaves no
+  // dataset behind; and removed again when the dataset cannot be written.
+  if (!options.asterix_path.empty()) {
+    if (auto written = asterix::write_asterix_pcap(
+            options.asterix_path, plots, north_markers(*scenario, options.time_origin_s), adsb);
+        !written) {
+      return fail(options.asterix_path + ": " + written.error());
+    }
+  }
+  auto fail_without_capture = [&](const std::string& message) {
+    if (!options.asterix_path.empty()) {
+      std::error_code ignored;
+      std::filesystem::remove(options.asterix_path, ignored);
+    }
+    return fail(message);
+  };
   if (auto written = io::write_dataset(options.out_dir, radars, plots, &*scenario); !written) {
-    return fail(written.error());
+    return fail_without_capture(written.error());
   }
   const std::filesystem::path out(options.out_dir);
 
@@ -137,15 +154,7 @@ int run_simulate(const SimulateOptions& options) {
   // asked for ADS-B, and an empty file says none came.
   if (equipped) {
     if (auto written = io::write_adsb_csv((out / "adsb.csv").string(), adsb); !written) {
-      return fail(written.error());
-    }
-  }
-
-  if (!options.asterix_path.empty()) {
-    if (auto written = asterix::write_asterix_pcap(
-            options.asterix_path, plots, north_markers(*scenario, options.time_origin_s), adsb);
-        !written) {
-      return fail(options.asterix_path + ": " + written.error());
+      return fail_without_capture(written.error());
     }
   }
 

@@ -6,13 +6,13 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "radbias/io/json_number.h"
+
 namespace radbias::tools::throughput {
 
 namespace {
 
-nlohmann::json number_or_null(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
+using io::number_or_null;
 
 nlohmann::json metrics_json(const StepResult& r) {
   if (!r.metrics_scraped) return nullptr;

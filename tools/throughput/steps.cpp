@@ -21,8 +21,10 @@ using namespace std::chrono_literals;
 
 double percentile(std::vector<double>& sorted, double p) {
   if (sorted.empty()) return std::nan("");
-  const std::size_t i = std::min(
-      sorted.size() - 1, static_cast<std::size_t>(std::ceil(p * sorted.size())) - (p > 0 ? 1 : 0));
+  const std::size_t i =
+      std::min(sorted.size() - 1,
+               static_cast<std::size_t>(std::ceil(p * static_cast<double>(sorted.size()))) -
+                   (p > 0 ? 1 : 0));
   return sorted[i];
 }
 

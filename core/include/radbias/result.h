@@ -12,9 +12,9 @@ template <typename T>
 class Result {
  public:
   Result(T value) : value_(std::move(value)) {}  // NOLINT: implicit on purpose
-  static Result failure(std::string message) {
+  static Result failure(const std::string& message) {
     Result r;
-    r.error_ = std::move(message);
+    r.error_ = message;
     return r;
   }
 

@@ -67,8 +67,8 @@ bool parse_row(std::string_view line, const KnownRadars& known, bool has_altitud
     return false;
   }
   const std::uint16_t id = plot->radar_id;
-  if (std::isnan(m.elevation_rad) && !known.ids.empty() && known.ids_2d.count(id) == 0 &&
-      known.ids.count(id) != 0) {
+  if (std::isnan(m.elevation_rad) && !known.ids.empty() && !known.ids_2d.contains(id) &&
+      known.ids.contains(id)) {
     error->reason = "elevation_rad is empty, but radar " + std::to_string(id) +
                     " is 3D (its site has sigma_elevation_rad)";
     return false;
@@ -83,7 +83,7 @@ bool parse_row(std::string_view line, const KnownRadars& known, bool has_altitud
     error->reason = "azimuth_rad is outside [0, 2 pi) (" + quoted(fields[5]) + ")";
     return false;
   }
-  if (!known.ids.empty() && known.ids.count(plot->radar_id) == 0) {
+  if (!known.ids.empty() && !known.ids.contains(plot->radar_id)) {
     error->reason = "radar_id is not a known radar (" + quoted(fields[1]) + ")";
     return false;
   }

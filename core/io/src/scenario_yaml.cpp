@@ -117,7 +117,7 @@ class ScenarioParser {
   std::string text(const YAML::Node& map, const std::string& key,
                    const std::string& context) const {
     const YAML::Node value = reader_.required(map, key, context);
-    const std::string text = reader_.text(value, context + key);
+    std::string text = reader_.text(value, context + key);
     if (text.empty()) reader_.fail(value, context + key + " must be a non-empty string");
     return text;
   }

@@ -53,6 +53,6 @@ std::optional<AdsbReport> adsb_from_report(const Cat021Report& report, AdsbCount
 // -1 goes out as 0 with a NACp), 210 (DO-260B, 1090 ES), 145 (pressure
 // altitude finite), 160 (east and north finite), 157 (up finite). Values
 // are rounded to the items' LSBs on encoding.
-Cat021Report report_from_adsb(const AdsbReport& report);
+Cat021Report report_from_adsb(const AdsbReport& a);
 
 }  // namespace radbias::asterix

@@ -131,19 +131,19 @@ class Bus {
   // A writer (reader) of the topic with its profile. The listener, if any,
   // gets only the statuses of `mask`; it must outlive the entity.
   Result<eprosima::fastdds::dds::DataWriter*> create_writer(
-      Topic topic, eprosima::fastdds::dds::DataWriterListener* listener = nullptr,
+      Topic which, eprosima::fastdds::dds::DataWriterListener* listener = nullptr,
       const eprosima::fastdds::dds::StatusMask& mask = eprosima::fastdds::dds::StatusMask::none());
   Result<eprosima::fastdds::dds::DataReader*> create_reader(
-      Topic topic, eprosima::fastdds::dds::DataReaderListener* listener = nullptr,
+      Topic which, eprosima::fastdds::dds::DataReaderListener* listener = nullptr,
       const eprosima::fastdds::dds::StatusMask& mask =
           eprosima::fastdds::dds::StatusMask::data_available());
   // A writer with the topic's exclusive profile at ownership `strength`: of
   // the live writers of an instance, its readers take the strongest's samples
   // only. And a reader that follows the strongest live writer.
-  Result<eprosima::fastdds::dds::DataWriter*> create_exclusive_writer(Topic topic,
+  Result<eprosima::fastdds::dds::DataWriter*> create_exclusive_writer(Topic which,
                                                                       std::uint32_t strength);
   Result<eprosima::fastdds::dds::DataReader*> create_exclusive_reader(
-      Topic topic, eprosima::fastdds::dds::DataReaderListener* listener = nullptr,
+      Topic which, eprosima::fastdds::dds::DataReaderListener* listener = nullptr,
       const eprosima::fastdds::dds::StatusMask& mask =
           eprosima::fastdds::dds::StatusMask::data_available());
 
@@ -153,12 +153,12 @@ class Bus {
 
  private:
   Bus() = default;
-  eprosima::fastdds::dds::Topic* topic(Topic topic) const;
+  eprosima::fastdds::dds::Topic* topic(Topic which) const;
   Result<eprosima::fastdds::dds::DataReader*> reader_of_profile(
-      Topic topic, const std::string& profile, eprosima::fastdds::dds::DataReaderListener* listener,
+      Topic which, const std::string& profile, eprosima::fastdds::dds::DataReaderListener* listener,
       const eprosima::fastdds::dds::StatusMask& mask);
   // Why an entity of a profile that exists was not created.
-  std::string refused(const char* what, Topic topic) const;
+  std::string refused(const char* what, Topic which) const;
 
   int domain_id_ = 0;
   SecurityFiles security_;

@@ -21,9 +21,9 @@ namespace radbias::io {
 // row fails the whole read with "FILE:LINE: reason".
 Result<std::vector<AdsbReport>> read_adsb_csv(const std::string& path);
 
-// The same checks on CSV text already in memory; `name` stands for the file
-// in messages ("NAME:LINE: reason").
-Result<std::vector<AdsbReport>> parse_adsb_csv(std::string_view text, const std::string& name);
+// The same checks on CSV text already in memory; `path` stands for the file
+// in messages ("PATH:LINE: reason").
+Result<std::vector<AdsbReport>> parse_adsb_csv(std::string_view contents, const std::string& path);
 
 // Writes ADS-B reports with the exact header, numbers in shortest
 // round-trip form (latitude and longitude in degrees).

@@ -21,9 +21,9 @@ namespace radbias::io {
 Result<std::vector<Plot>> read_plots_csv(const std::string& path,
                                          const std::vector<Radar>& known_radars);
 
-// The same checks on CSV text already in memory; `name` stands for the file
-// in messages ("NAME:LINE: reason").
-Result<std::vector<Plot>> parse_plots_csv(std::string_view text, const std::string& name,
+// The same checks on CSV text already in memory; `path` stands for the file
+// in messages ("PATH:LINE: reason").
+Result<std::vector<Plot>> parse_plots_csv(std::string_view contents, const std::string& path,
                                           const std::vector<Radar>& known_radars);
 
 // Writes plots with the exact header, numbers in shortest round-trip form.
