@@ -127,7 +127,7 @@ Eigen::Vector3d RadarModel::position_ecef(const Polar& m, Eigen::Matrix3d* jacob
   if (is_2d()) full.elevation_rad = elevation_at_height(m);
   Eigen::Matrix3d d_rho;
   const Eigen::Vector3d rho = polar_to_enu(full, &d_rho);
-  const Eigen::Vector3d p = frame_.ecef_from_enu(rho);
+  Eigen::Vector3d p = frame_.ecef_from_enu(rho);
   if (jacobian != nullptr) {
     *jacobian = frame_.enu_to_ecef() * d_rho;
     if (is_2d()) *jacobian = held_at_height(*jacobian, p);

@@ -72,14 +72,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Whatever escapes (an allocation that fails, a library's exception) ends
-  // the process with a message and status 1, not std::terminate's abort.
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "radbias-service: unexpected error: " << e.what() << "\n";
-  } catch (...) {
-    std::cerr << "radbias-service: unexpected error\n";
-  }
-  return 1;
+  return radbias::tools::guarded_main("radbias-service", [&] { return run(argc, argv); });
 }

@@ -88,7 +88,7 @@ void serve_web_file(const std::filesystem::path& web_dir, const std::string& nam
   }
   std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   response.set_header("Cache-Control", "no-cache");
-  response.set_content(std::move(body), kWebContentTypes.at(path.extension().string()));
+  response.set_content(body, kWebContentTypes.at(path.extension().string()));
 }
 
 std::string radar_label(std::uint16_t radar_id) {

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -47,6 +49,24 @@ inline std::optional<int> parse_command_line(CLI::App& app, const std::string& p
     return kUsageError;
   }
   return std::nullopt;
+}
+
+// main's body, run so that whatever escapes it (an allocation that fails, a
+// library's exception) ends the process with the program's name, the reason
+// and status 1 instead of std::terminate's abort:
+//   int main(int argc, char** argv) {
+//     return guarded_main("radbias-x", [&] { return run(argc, argv); });
+//   }
+template <typename Body>
+int guarded_main(const char* program, Body&& body) noexcept {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: unexpected error: %s\n", program, e.what());
+  } catch (...) {
+    std::fprintf(stderr, "%s: unexpected error\n", program);
+  }
+  return 1;
 }
 
 }  // namespace radbias::tools

@@ -1,13 +1,13 @@
 // radbias-echo: subscribes to radbias/biases (or, with --v2, to
 // radbias/v2/biases, which adds the time offsets) and radbias/status and
 // prints them as they change — what a user starts to see what the service says.
-#include <signal.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <ctime>
@@ -106,7 +106,7 @@ std::string utc_text(std::int64_t time_ns) {
   const std::int64_t seconds =
       time_ns >= 0 ? time_ns / 1'000'000'000 : -((-time_ns + 999'999'999) / 1'000'000'000);
   const int millis = static_cast<int>((time_ns - seconds * 1'000'000'000) / 1'000'000);
-  const std::time_t t = static_cast<std::time_t>(seconds);
+  const auto t = static_cast<std::time_t>(seconds);
   std::tm utc{};
   gmtime_r(&t, &utc);
   char text[64];
@@ -340,9 +340,7 @@ int run(const EchoArgs& args) {
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app{"radbias-echo: prints the biases and the status radbias-service publishes"};
   EchoArgs args;
   radbias::tools::add_bus_options(app, &args.bus);
@@ -365,4 +363,10 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
   return run(args);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return radbias::tools::guarded_main("radbias-echo", [&] { return run(argc, argv); });
 }

@@ -6,7 +6,9 @@
 #include "../common/command_line.h"
 #include "commands.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{"radbias: radar bias estimation from multi-radar plots"};
   app.require_subcommand(1);
   std::map<std::string, radbias::tools::Command> commands;
@@ -24,4 +26,10 @@ int main(int argc, char** argv) {
     return commands.at(sub->get_name())();
   }
   return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return radbias::tools::guarded_main("radbias", [&] { return run(argc, argv); });
 }

@@ -2,13 +2,13 @@
 // scenario simulated on the fly, on radbias/sites and radbias/plots — in real
 // time, N times faster, or as fast as the bus takes them — and can record what
 // it sends (interfaces.md sections 1-3).
-#include <signal.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
 #include <iostream>
 #include <map>
@@ -348,9 +348,7 @@ int run(const ReplayArgs& args) {
   return most_rejected ? kMostRejected : 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app{
       "radbias-replay: publishes radar sites and plots (recorded or simulated) on DDS "
       "(radbias/sites, radbias/plots)"};
@@ -406,4 +404,10 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
   return run(args);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return radbias::tools::guarded_main("radbias-replay", [&] { return run(argc, argv); });
 }

@@ -1,9 +1,8 @@
 // The service under test and the driver's side of the bus (bench.h).
 #include "bench.h"
 
-#include <stdlib.h>
-
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <system_error>
 #include <vector>
@@ -44,7 +43,7 @@ std::string Bench::service_failure(const std::string& what) {
 
 std::string write_config(const Args& args, const fs::path& dir, const std::string& estimator_id,
                          const std::string& qos_file) {
-  const std::string path = (dir / "service.yaml").string();
+  std::string path = (dir / "service.yaml").string();
   std::ofstream(path) << "estimator_id: " << estimator_id << "\n"
                       << "domain_id: " << args.bus.domain_id << "\n"
                       << "qos_file: " << qos_file << "\n"

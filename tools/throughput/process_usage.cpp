@@ -37,7 +37,7 @@ std::optional<ProcessUsage> usage_of(pid_t pid) {
   std::vector<std::string> values;
   while (fields >> field) values.push_back(field);
   if (values.size() < 13) return std::nullopt;
-  const double ticks_per_s = static_cast<double>(sysconf(_SC_CLK_TCK));
+  const auto ticks_per_s = static_cast<double>(sysconf(_SC_CLK_TCK));
   usage.cpu_s = (std::stod(values[11]) + std::stod(values[12])) / ticks_per_s;
   std::ifstream status("/proc/" + std::to_string(pid) + "/status");
   std::string line;
@@ -55,7 +55,7 @@ std::optional<ProcessUsage> usage_of(pid_t pid) {
 std::map<int, std::pair<std::string, double>> thread_cpu_of(pid_t pid) {
   std::map<int, std::pair<std::string, double>> threads;
   std::error_code error;
-  const double ticks_per_s = static_cast<double>(sysconf(_SC_CLK_TCK));
+  const auto ticks_per_s = static_cast<double>(sysconf(_SC_CLK_TCK));
   for (const auto& entry :
        fs::directory_iterator("/proc/" + std::to_string(pid) + "/task", error)) {
     const std::string stat = read_text(entry.path().string() + "/stat");

@@ -55,7 +55,7 @@ RadarPlot plot_to_wire(const Plot& plot, std::uint64_t sequence_number, std::int
 // for the core's radians, the same NaN and -1 unknowns; and back, its time
 // in seconds since `epoch`.
 AdsbTargetReport adsb_to_wire(const AdsbReport& report, std::int64_t time_ns);
-AdsbReport adsb_from_wire(const AdsbTargetReport& report, const MeasurementEpoch& epoch);
+AdsbReport adsb_from_wire(const AdsbTargetReport& wire, const MeasurementEpoch& epoch);
 
 EstimateStatus status_to_wire(BiasStatus status);
 std::string status_name(EstimateStatus status);  // "CONVERGING", ...
