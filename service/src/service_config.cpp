@@ -396,7 +396,7 @@ class ConfigParser {
 bool is_log_level(const std::string& level) {
   static const std::set<std::string> kLevels = {"trace", "debug",    "info", "warn",
                                                 "error", "critical", "off"};
-  return kLevels.count(level) != 0;
+  return kLevels.contains(level);
 }
 
 Result<ServiceConfig> read_service_config(const std::string& path) {

@@ -11,11 +11,11 @@
 // are args.h (the options), traffic.h (the plots sent), bench.h (the service
 // and the bus), listeners.h (what comes back), steps.h (a step at one rate),
 // process_usage.h (CPU and memory), report.h (the table and the JSON).
-#include <signal.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -91,9 +91,7 @@ int run(const Args& args) {
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run_program(int argc, char** argv) {
   CLI::App app{
       "radbias-throughput: starts radbias-service on a private DDS domain (loopback), drives it "
       "with the plots of N simulated radars at rising rates and reports the sustained plots/s, "
@@ -172,4 +170,11 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
   return run(args);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return radbias::tools::guarded_main("radbias-throughput",
+                                      [&] { return run_program(argc, argv); });
 }

@@ -19,9 +19,9 @@ namespace radbias::io {
 // Errors read "FILE:LINE: reason".
 Result<std::vector<Radar>> read_sites_yaml(const std::string& path);
 
-// The same checks on YAML text already in memory; `name` stands for the file
+// The same checks on YAML text already in memory; `path` stands for the file
 // in messages.
-Result<std::vector<Radar>> parse_sites_yaml(const std::string& text, const std::string& name);
+Result<std::vector<Radar>> parse_sites_yaml(const std::string& text, const std::string& path);
 
 // Parses one radar mapping (shared with the scenario reader and the
 // service's inline radars), a node of a file that load_yaml_file or
