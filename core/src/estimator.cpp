@@ -475,10 +475,6 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
   const auto made = make_layout(radars, options);
   if (!made) return Result<Estimate>::failure(made.error());
   const BiasLayout layout = *made;
-  if (options.estimate_time && options.prune) {
-    return Result<Estimate>::failure(
-        "pruning does not take time offsets yet: estimate time offsets without --prune");
-  }
   Estimate estimate;
   estimate.method = options.method;
   estimate.deg_kind = options.deg_kind;

@@ -29,11 +29,27 @@ using StackMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen:
 using StackVector =
     Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxStackParameters, 1>;
 
+// The information of the observations, the held time offset given its
+// decoupled diagonal entry (fix_time_gauge): the matrix whose Deg the pass
+// compares, that of the determinable unknowns.
 Eigen::MatrixXd information_of(std::span<const Observation> observations,
                                const BiasLayout& layout) {
   NormalEquations normal(layout);
   for (const Observation& obs : observations) normal.add(obs);
-  return normal.a();
+  Eigen::MatrixXd a = normal.a();
+  fix_time_gauge(layout, &a);
+  return a;
+}
+
+// A - C_m of a gauge-fixed A, gauge-fixed again. C_m has a zero row and
+// column at the held time offset (set_time_columns), but the entry there,
+// the largest other diagonal entry, may have been C_m's: it is taken again
+// from A - C_m, as the plain pass takes it, so that it stays inside the
+// spectrum of the rest.
+template <typename Matrix>
+void remove_information(const Observation& obs, const BiasLayout& layout, Matrix* a) {
+  add_information(obs, layout, -1.0, a);
+  fix_time_gauge(layout, a);
 }
 
 // v^T C_m v = (H_m v)^T Q_m (H_m v), from the two non-zero blocks of H_m.
@@ -99,6 +115,7 @@ PruneResult fast_pass(std::span<const Observation> observations, const BiasLayou
   result.kept.assign(observations.size(), true);
   Matrix a = Matrix::Zero(layout.size(), layout.size());
   for (const Observation& obs : observations) add_information(obs, layout, 1.0, &a);
+  fix_time_gauge(layout, &a);
   const DegSpectrum initial = deg_spectrum(deg_matrix(Eigen::MatrixXd(a), kind));
   // The blocks of the extreme Ritz vectors (extreme_eigen.h), column 0 the
   // extreme one, and those columns as vectors for the bound.
@@ -127,7 +144,7 @@ PruneResult fast_pass(std::span<const Observation> observations, const BiasLayou
     }
     ++result.exact_checks;
     a_without = a;
-    add_information(obs, layout, -1.0, &a_without);
+    remove_information(obs, layout, &a_without);
     // In SI units the Deg matrix is A itself: no copy.
     if (kind == DegKind::kScaled) {
       m_without = a_without;
@@ -244,6 +261,7 @@ PruneResult prune_observations_first_order(std::span<const Observation> observat
   // undone: a single drop is then kept for good, a longer batch replayed
   // from its start at half the interval. Returns where to go on.
   auto refresh = [&](std::size_t next) {
+    fix_time_gauge(layout, &a);  // its entry went stale with the drops
     spectrum = deg_spectrum(deg_matrix(a, kind));
     ++result.refreshes;
     if (spectrum.positive_definite && spectrum.deg() > refreshed.deg()) {
@@ -301,7 +319,7 @@ PruneResult prune_observations_plain(std::span<const Observation> observations,
   Eigen::MatrixXd a_without(a.rows(), a.cols());
   for (std::size_t m = 0; m < observations.size(); ++m) {
     a_without = a;
-    add_information(observations[m], layout, -1.0, &a_without);
+    remove_information(observations[m], layout, &a_without);
     ++result.exact_checks;
     const double deg_without = observability(a_without, kind);
     if (deg_without > deg) {

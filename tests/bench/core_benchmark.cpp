@@ -222,6 +222,36 @@ void BM_National(benchmark::State& state, EstimationMethod method, bool prune) {
   state.counters["gauss_newton"] = estimate.iterations;
 }
 
+// The pruning pass alone (prune_observations, raw Deg) over all the
+// observations of a national network, without or with the time-offset
+// columns (one per radar, the first radar's held: the gauge carried through
+// the pass). Beyond kMaxExactPruningParameters unknowns (24 radars: 72, or
+// 96 with time offsets) it is the first-order pass.
+void BM_NationalPrune(benchmark::State& state, bool estimate_time) {
+  const NationalNetwork* network = national(static_cast<int>(state.range(0)));
+  if (network == nullptr) {
+    state.SkipWithError("scenarios/national-N.yaml not readable");
+    return;
+  }
+  const BiasLayout layout{static_cast<int>(network->radars.size()), false, estimate_time};
+  const auto observations = form_observations(network->radars, network->plots, layout, {}, nullptr);
+  if (!observations) {
+    state.SkipWithError(observations.error().c_str());
+    return;
+  }
+  PruneResult result;
+  for (auto _ : state) {
+    result = prune_observations(*observations, layout, DegKind::kRaw);
+    benchmark::DoNotOptimize(result.dropped);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(observations->size()));
+  state.counters["observations"] = static_cast<double>(observations->size());
+  state.counters["dropped"] = result.dropped;
+  state.counters["refreshes"] = result.refreshes;
+  state.counters["deg_before"] = result.deg_before;
+  state.counters["deg_after"] = result.deg_after;
+}
+
 // The service's snapshot (core/io/snapshot.h) of an OnlineEstimator holding
 // about `observations` observations of two radars (never solved: only the
 // state's size matters here).
@@ -340,6 +370,16 @@ BENCHMARK_CAPTURE(BM_National, ml, EstimationMethod::kMl, false)
 BENCHMARK_CAPTURE(BM_National, wls_pruned, EstimationMethod::kWls, true)
     ->Arg(24)
     ->Arg(48)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_NationalPrune, without_time, false)
+    ->Arg(24)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_NationalPrune, time, true)
+    ->Arg(24)
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();

@@ -262,6 +262,82 @@ TEST(FastPruning, HandBuiltAndRandomSetsMatchThePlainPass) {
             prune_observations_plain(observations, layout, DegKind::kRaw).kept);
 }
 
+// Time offsets: the held radar's dt has a zero row and column in every
+// normal matrix, which is singular (Deg 0, nothing could ever be dropped);
+// each pass carries the gauge (fix_time_gauge) and compares Deg of the
+// gauge-fixed matrix, equal to Deg of the determinable unknowns alone. On
+// the clocks scenario, held radar first or last, the fast pass and the
+// first-order one refreshed after every drop take the plain pass's decisions.
+class TimePruning : public ::testing::TestWithParam<std::tuple<int, DegKind>> {};
+
+TEST_P(TimePruning, CarriesTheGaugeAndTakesThePlainPassDecisions) {
+  const auto [gauge, kind] = GetParam();
+  const auto scenario = io::read_scenario_yaml("scenarios/three-radar-clocks.yaml");
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  std::vector<Plot> plots;
+  for (const SimulatedPlot& p : simulate(*scenario, 21)) plots.push_back(p.plot);
+  const std::vector<Radar> radars = scenario_radars(*scenario);
+  BiasLayout layout{static_cast<int>(radars.size()), false, true};
+  layout.time_gauge = gauge;
+  const auto observations = form_observations(radars, plots, layout, {}, nullptr);
+  ASSERT_TRUE(observations.ok()) << observations.error();
+  const PruneResult fast = prune_observations(*observations, layout, kind);
+  const PruneResult plain = prune_observations_plain(*observations, layout, kind);
+  const PruneResult first = prune_observations_first_order(*observations, layout, kind, 1);
+  std::printf(
+      "clocks gauge %d %s: %zu observations, %d dropped, %d exact checks, Deg %.6g -> %.6g\n",
+      gauge, to_string(kind).c_str(), observations->size(), fast.dropped, fast.exact_checks,
+      fast.deg_before, fast.deg_after);
+  EXPECT_GT(plain.deg_before, 0.0);
+  EXPECT_GT(fast.dropped, 0);
+  EXPECT_EQ(fast.kept, plain.kept);
+  EXPECT_EQ(first.kept, plain.kept);
+  EXPECT_NEAR(fast.deg_after, plain.deg_after, 3e-9 * plain.deg_after);
+  EXPECT_LT(fast.exact_checks - fast.dropped, static_cast<int>(observations->size()) / 10);
+  // Deg of the kept set is that of the determinable unknowns: the normal
+  // matrix without the held offset's row and column.
+  NormalEquations kept(layout);
+  for (std::size_t k = 0; k < observations->size(); ++k) {
+    if (fast.kept[k]) kept.add((*observations)[k]);
+  }
+  const int g = layout.gauge_index();
+  ASSERT_GE(g, 0);
+  EXPECT_TRUE(kept.a().row(g).isZero(0.0));
+  const int p = layout.size();
+  std::vector<int> free;
+  for (int k = 0; k < p; ++k) {
+    if (k != g) free.push_back(k);
+  }
+  const Eigen::MatrixXd reduced = kept.a()(free, free);
+  EXPECT_NEAR(observability(reduced, kind), fast.deg_after, 1e-6 * fast.deg_after);
+}
+
+INSTANTIATE_TEST_SUITE_P(Gauges, TimePruning,
+                         ::testing::Combine(::testing::Values(0, 2),
+                                            ::testing::Values(DegKind::kRaw, DegKind::kScaled)));
+
+// Random observations with time columns, the held radar's zero: every size
+// of the fast pass (the fixed 8 and 12, the stack matrix beyond).
+TEST(TimePruning, RandomSetsMatchThePlainPass) {
+  std::mt19937_64 rng(29);
+  for (int trial = 0; trial < 12; ++trial) {
+    BiasLayout layout{2 + trial % 4, trial % 3 == 2, true};
+    layout.time_gauge = trial % layout.radar_count;
+    std::vector<Observation> observations = random_observations(layout, 300, rng);
+    std::normal_distribution<double> n01;
+    for (Observation& obs : observations) {
+      const Eigen::Vector3d velocity_mps = 200.0 * Eigen::Vector3d(n01(rng), n01(rng), n01(rng));
+      set_time_columns(layout, velocity_mps, &obs);
+    }
+    for (DegKind kind : {DegKind::kRaw, DegKind::kScaled}) {
+      const PruneResult fast = prune_observations(observations, layout, kind);
+      const PruneResult plain = prune_observations_plain(observations, layout, kind);
+      EXPECT_GT(plain.deg_before, 0.0) << "trial " << trial;
+      EXPECT_EQ(fast.kept, plain.kept) << "trial " << trial << " " << to_string(kind);
+    }
+  }
+}
+
 class FirstOrderPruning : public ::testing::TestWithParam<DegKind> {};
 
 // On the three-radar scenario, where the exact pass runs in a blink: the

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -350,11 +351,49 @@ TEST(TimeOffset, RefusesWhatItCannotDo) {
   EXPECT_NE(estimate.error().find("time reference radar 9 is not among the sites"),
             std::string::npos)
       << estimate.error();
-  options.time_reference.reset();
-  options.prune = true;
-  estimate = estimate_biases(radars, plots, options);
-  ASSERT_FALSE(estimate.ok());
-  EXPECT_NE(estimate.error().find("--prune"), std::string::npos) << estimate.error();
+}
+
+// Pruning with time offsets: the held radar's gauge is carried through the
+// pass (Deg of the gauge-fixed matrix, not 0 for a singular one), so the
+// pass drops observations and every method that prunes still finds the
+// clocks, against the mean and against a radar held at 0.
+TEST(TimeOffset, EveryMethodPrunesAndStillRecoversTheClocks) {
+  const Scenario scenario = clocks_scenario();
+  const std::vector<Radar> radars = scenario_radars(scenario);
+  const std::vector<Plot> plots = plots_of(scenario, 4);
+  const std::vector<double> truth = true_offsets_about_mean(scenario);
+  for (EstimationMethod method :
+       {EstimationMethod::kWls, EstimationMethod::kIterated, EstimationMethod::kMl}) {
+    for (const std::optional<std::uint16_t> reference :
+         {std::optional<std::uint16_t>(), std::optional<std::uint16_t>(radars[1].id)}) {
+      EstimatorOptions options;
+      options.method = method;
+      options.estimate_time = true;
+      options.prune = true;
+      options.time_reference = reference;
+      const auto estimate = estimate_biases(radars, plots, options);
+      ASSERT_TRUE(estimate.ok()) << estimate.error();
+      const std::string what = to_string(method) + (reference ? " held radar" : " mean");
+      EXPECT_TRUE(estimate->pruned) << what;
+      EXPECT_GT(estimate->deg_all, 0.0) << what;
+      EXPECT_GT(estimate->deg, estimate->deg_all) << what;
+      EXPECT_LT(estimate->observations_used, estimate->observations_total) << what;
+      const double held = reference ? truth[1] : 0.0;
+      for (std::size_t i = 0; i < radars.size(); ++i) {
+        const RadarEstimate& r = estimate->radars[i];
+        if (reference && i == 1) {
+          EXPECT_EQ(r.bias.time_offset_s, 0.0) << what;
+          continue;
+        }
+        EXPECT_GT(r.std.time_offset_s, 0.0) << what << " radar " << r.id;
+        EXPECT_NEAR(r.bias.time_offset_s, truth[i] - held, 4.0 * r.std.time_offset_s)
+            << what << " radar " << r.id;
+        EXPECT_NEAR(r.bias.range_offset_m, scenario.radars[i].bias.range_offset_m,
+                    4.0 * r.std.range_offset_m)
+            << what << " radar " << r.id;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -51,6 +51,12 @@ constexpr int kFirstOrderRefreshDrops = 1000;
 // decomposition when those do not converge or the call is closer than 1e-8.
 // With more than kMaxExactPruningParameters unknowns it is
 // prune_observations_first_order.
+//
+// With time offsets in the layout every normal matrix is singular (the
+// held radar's dt has a zero row and column); each pass here and the plain
+// one compare Deg of the gauge-fixed matrix instead (fix_time_gauge, its
+// entry taken again from each A - C_m), which is Deg of the determinable
+// unknowns alone.
 PruneResult prune_observations(std::span<const Observation> observations, const BiasLayout& layout,
                                DegKind kind);
 
