@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "radbias/estimate_stages.h"
 #include "radbias/ml_estimator.h"
 #include "radbias/normal_equations.h"
 #include "radbias/plausibility.h"
@@ -18,6 +19,15 @@
 
 namespace radbias {
 namespace {
+
+// The caller's stage marks (estimate_stages.h); nothing without a function.
+struct Marks {
+  StageMark mark = nullptr;
+  void* context = nullptr;
+  void operator()(const char* stage) const {
+    if (mark != nullptr) mark(context, stage);
+  }
+};
 
 // 2^20 observations are about 330 MB of address space.
 constexpr std::size_t kMaxReservedObservations = std::size_t{1} << 20;
@@ -327,7 +337,8 @@ void finish(const std::vector<Radar>& radars, const BiasLayout& layout,
 // (only the starting point lacks them).
 Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
                              const BiasLayout& layout, const EstimatorOptions& options,
-                             Estimate estimate, const std::vector<AdsbMeasurement>& adsb) {
+                             Estimate estimate, const std::vector<AdsbMeasurement>& adsb,
+                             const Marks& marks) {
   const bool referenced = !adsb.empty();
   const int p = layout.size();
   std::unordered_map<std::uint16_t, int> index_of;
@@ -351,11 +362,13 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
       estimate.deg_all = deg_of(summary.normal, options.deg_kind);
       estimate.deg = estimate.deg_all;
     }
+    marks("synchronise");
   } else {
     auto observations = form_observations(radars, plots, layout, options.sync, &estimate.sync, {},
                                           options.advise_buffer);
     if (!observations) return Result<Estimate>::failure(observations.error());
     estimate.observations_total = static_cast<int>(observations->size());
+    marks("synchronise");
     if (!observations->empty()) {
       const PruneResult pruned = prune_observations(*observations, layout, options.deg_kind);
       estimate.deg_all = pruned.deg_before;
@@ -366,6 +379,7 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
       // The likelihood takes the plots of the kept observations.
       plot_used = summary.plot_observed;
     }
+    marks("prune");
   }
   if (estimate.observations_total == 0 && !referenced) {
     return Result<Estimate>::failure(
@@ -436,6 +450,7 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
   s.covariance_kind = CovarianceKind::kInverseFisher;
   s.chi_square = result->chi_square;
   s.chi_square_normalised = result->chi_square_normalised;
+  marks("ml");
   return estimate;
 }
 
@@ -472,6 +487,15 @@ std::vector<AdsbMeasurement> adsb_measurements(std::span<const AdsbReport> repor
 Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
                                  const EstimatorOptions& options,
                                  std::span<const AdsbReport> adsb) {
+  return estimate_biases_marked(radars, plots, options, adsb, nullptr, nullptr);
+}
+
+Result<Estimate> estimate_biases_marked(const std::vector<Radar>& radars,
+                                        const std::vector<Plot>& plots,
+                                        const EstimatorOptions& options,
+                                        std::span<const AdsbReport> adsb, StageMark mark,
+                                        void* context) {
+  const Marks marks{mark, context};
   const auto made = make_layout(radars, options);
   if (!made) return Result<Estimate>::failure(made.error());
   const BiasLayout layout = *made;
@@ -492,7 +516,7 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
     measurements = adsb_measurements(adsb, options.adsb, &*estimate.adsb);
   }
   if (options.method == EstimationMethod::kMl) {
-    auto ml = estimate_ml(radars, plots, layout, options, std::move(estimate), measurements);
+    auto ml = estimate_ml(radars, plots, layout, options, std::move(estimate), measurements, marks);
     if (ml) finish(radars, layout, options, &*ml);
     return ml;
   }
@@ -501,6 +525,7 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
                                         options.advise_buffer);
   if (!observations) return Result<Estimate>::failure(observations.error());
   estimate.observations_total = static_cast<int>(observations->size());
+  marks("synchronise");
   if (observations->empty()) {
     return Result<Estimate>::failure(
         "no observations: no two radars saw the same target within a scan period");
@@ -515,6 +540,7 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
     used = pruned.kept;
     estimate.deg_all = pruned.deg_before;
     estimate.deg = pruned.deg_after;
+    marks("prune");
   } else {
     estimate.deg_all = deg_of(*observations, used, layout, options.deg_kind);
     estimate.deg = estimate.deg_all;
@@ -524,6 +550,7 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
   if (!solution) return Result<Estimate>::failure(solution.error());
   estimate.solution = bias_solution_of(*solution);
   estimate.observations_used = solution->observations;
+  marks("solve");
 
   if (options.method == EstimationMethod::kIterated) {
     // Gauss-Newton: correct the plots with the estimate, re-synchronise,
@@ -590,6 +617,7 @@ Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::ve
     }
     put_angles_in_range(layout, &x);
     estimate.solution.x = x;
+    marks("iterate");
   }
   finish(radars, layout, options, &estimate);
   return estimate;

@@ -7,7 +7,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "../command_runner.h"
 
@@ -224,6 +227,71 @@ TEST(SimulateCli, ClocksThatAreOffComeOutOfEstimateAgainstTheReferenceAsked) {
   const CommandResult junk = run_radbias("estimate --time-offset --time-reference first" + files);
   EXPECT_NE(junk.status, 0);
   EXPECT_NE(junk.out.find("--time-reference"), std::string::npos) << junk.out;
+  fs::remove_all(out);
+}
+
+// Pruning with time offsets, by every method, and --phases: one line per
+// phase on stderr, in the order they run, the ones the method does not run
+// left out.
+TEST(SimulateCli, EstimatePrunesWithTimeOffsetsAndTimesItsPhases) {
+  const fs::path out = fs::temp_directory_path() / "radbias_estimate_prune_time_cli";
+  fs::remove_all(out);
+  const CommandResult sim =
+      run_radbias("simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
+                  "/scenarios/three-radar-clocks.yaml --seed 2 --out " + out.string());
+  ASSERT_EQ(sim.status, 0) << sim.out;
+  const std::string files =
+      " --sites " + (out / "sites.yaml").string() + " --plots " + (out / "plots.csv").string();
+  const double truth_about_mean[3] = {0.3 - 0.1 / 3.0, -0.1 / 3.0, -0.2 - 0.1 / 3.0};
+  const std::vector<std::pair<std::string, std::vector<std::string>>> methods = {
+      {"wls", {"start", "read", "synchronise", "prune", "solve", "write"}},
+      {"iterated", {"start", "read", "synchronise", "prune", "solve", "iterate", "write"}},
+      {"ml", {"start", "read", "synchronise", "prune", "ml", "write"}}};
+  for (const auto& [method, expected_phases] : methods) {
+    SCOPED_TRACE(method);
+    // stderr merged: the phase lines, and the JSON on stdout between them.
+    const CommandResult r =
+        run_radbias("estimate --method " + method + " --prune --time-offset --phases" + files);
+    ASSERT_EQ(r.status, 0) << r.out;
+    std::istringstream lines(r.out);
+    std::string line;
+    std::string json;
+    std::vector<std::string> phases;
+    while (std::getline(lines, line)) {
+      if (line.rfind("phase ", 0) != 0) {
+        json += line + "\n";
+        continue;
+      }
+      std::istringstream fields(line.substr(6));
+      std::string name;
+      std::string cpu_s;
+      std::string wall_s;
+      ASSERT_TRUE(fields >> name >> cpu_s >> wall_s) << line;
+      phases.push_back(name);
+      EXPECT_GE(std::stod(cpu_s), 0.0) << line;
+      if (name == "start") {
+        EXPECT_EQ(wall_s, "nan") << line;
+        EXPECT_GT(std::stod(cpu_s), 0.0) << line;  // the process ran before the command
+      } else {
+        EXPECT_GE(std::stod(wall_s), 0.0) << line;
+      }
+    }
+    EXPECT_EQ(phases, expected_phases);
+    const auto e = nlohmann::json::parse(json);
+    EXPECT_TRUE(e["pruned"].get<bool>());
+    EXPECT_EQ(e["time_reference"], "mean");
+    EXPECT_LT(e["observations_used"].get<int>(), e["observations_total"].get<int>());
+    for (int i = 0; i < 3; ++i) {
+      const auto& radar = e["radars"][i];
+      EXPECT_NEAR(radar["time_offset_s"].get<double>(), truth_about_mean[i],
+                  4.0 * radar["std_time_offset_s"].get<double>())
+          << radar.dump();
+    }
+  }
+  // Without --phases nothing on stderr.
+  const CommandResult quiet = run_radbias("estimate --method wls --prune --time-offset" + files);
+  ASSERT_EQ(quiet.status, 0) << quiet.out;
+  EXPECT_EQ(quiet.out.find("phase "), std::string::npos) << quiet.out;
   fs::remove_all(out);
 }
 

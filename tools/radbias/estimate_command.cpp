@@ -1,5 +1,8 @@
 // radbias estimate: CSV + YAML readers -> the core chain -> JSON on stdout.
+#include <time.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -9,6 +12,7 @@
 
 #include "commands.h"
 #include "radbias/asterix/capture.h"
+#include "radbias/estimate_stages.h"
 #include "radbias/estimator.h"
 #include "radbias/io/adsb_csv.h"
 #include "radbias/io/estimate_json.h"
@@ -32,6 +36,48 @@ std::optional<std::uint16_t> parse_radar_id(const std::string& text) {
   return static_cast<std::uint16_t>(value);
 }
 
+// The CPU and wall seconds of each phase of the command, on stderr with
+// --phases, one line each: `phase NAME CPU_S WALL_S`. First "start", the
+// process up to the command (the loader, static initialisation, the
+// command line; CPU only: the process cannot know when it was started, its
+// wall time is nan), then "read", the estimator's stages
+// (estimate_stages.h) and "write" as each ends.
+class PhaseClock {
+ public:
+  explicit PhaseClock(bool enabled) : enabled_(enabled) {
+    if (!enabled_) return;
+    cpu_s_ = cpu_seconds();
+    wall_s_ = wall_seconds();
+    std::fprintf(stderr, "phase start %.6f nan\n", cpu_s_);
+  }
+  void mark(const char* phase) {
+    if (!enabled_) return;
+    const double cpu_s = cpu_seconds();
+    const double wall_s = wall_seconds();
+    std::fprintf(stderr, "phase %s %.6f %.6f\n", phase, cpu_s - cpu_s_, wall_s - wall_s_);
+    cpu_s_ = cpu_s;
+    wall_s_ = wall_s;
+  }
+  // A StageMark for estimate_biases_marked, the clock as its context.
+  static void mark_stage(void* clock, const char* stage) {
+    static_cast<PhaseClock*>(clock)->mark(stage);
+  }
+
+ private:
+  static double cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+  static double wall_seconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  }
+  bool enabled_ = false;
+  double cpu_s_ = 0.0;
+  double wall_s_ = 0.0;
+};
+
 struct EstimateArgs {
   std::string sites_path;
   std::string plots_path;
@@ -50,6 +96,7 @@ struct EstimateArgs {
   bool accept_damaged = false;  // estimate on what precedes a capture's damage
   double cluster_s = 0.0;       // automatic
   double knot_spacing_s = 10.0;
+  bool phases = false;  // the time of each phase on stderr
 };
 
 void print_table(const Estimate& estimate) {
@@ -154,6 +201,7 @@ int run_estimate(const EstimateArgs& args) {
     std::cerr << "radbias estimate: " << message << "\n";
     return 1;
   };
+  PhaseClock clock(args.phases);
   const auto radars = io::read_sites_yaml(args.sites_path);
   if (!radars) return fail(radars.error());
   std::vector<Plot> plots;
@@ -176,6 +224,7 @@ int run_estimate(const EstimateArgs& args) {
     adsb = std::move(read.value());
   }
   if (args.no_adsb) adsb.clear();
+  clock.mark("read");
 
   EstimatorOptions options;
   options.advise_buffer = io::advise_huge_pages;
@@ -195,13 +244,16 @@ int run_estimate(const EstimateArgs& args) {
   options.method = *estimation_method_from_string(args.method);  // CLI11 checked the name
   options.trajectory.knot_spacing_s = args.knot_spacing_s;
   options.adsb.sigma_vertical_m = args.adsb_sigma_vertical_m;
-  const auto estimate = estimate_biases(*radars, plots, options, adsb);
+  const auto estimate =
+      estimate_biases_marked(*radars, plots, options, adsb, &PhaseClock::mark_stage, &clock);
   if (!estimate) return fail(args.plots_path + ": " + estimate.error());
   if (args.table) {
     print_table(*estimate);
   } else {
     std::cout << io::estimate_json(*estimate).dump(2) << "\n";
   }
+  std::cout.flush();
+  clock.mark("write");
   return 0;
 }
 
@@ -251,6 +303,8 @@ Command add_estimate_command(CLI::App& app) {
   sub->add_flag("--accept-damaged", args->accept_damaged,
                 "a damaged capture (cut short): estimate on the packets before the damage, with "
                 "a warning, instead of refusing it");
+  sub->add_flag("--phases", args->phases,
+                "print the CPU and wall seconds of each phase on stderr (phase NAME CPU_S WALL_S)");
   return [args] { return run_estimate(*args); };
 }
 
