@@ -236,6 +236,34 @@ TEST_F(PlotsCsvTest, EqualTimesAreAccepted) {
   EXPECT_EQ(read->size(), 2u);
 }
 
+// Files of a MiB and more are read into huge pages (core/io/src/csv_fields.h):
+// the same rows as the parse of the same text, at sizes either side of that
+// threshold (4 KB, 1.05 MB) and past one 2 MiB page (2.1 MB).
+TEST_F(PlotsCsvTest, LargeFilesReadAsTheirText) {
+  for (const int rows : {100, 30000, 60000}) {
+    SCOPED_TRACE(std::to_string(rows) + " rows");
+    std::string text = std::string(kHeader) + "\n";
+    for (int k = 0; k < rows; ++k) {
+      text += std::to_string(k) + ".25," + std::to_string(1 + k % 3) + "," +
+              std::to_string(k % 17) + "," + std::to_string(10000 + k) + ".5,0.01," +
+              std::to_string((k % 600) / 100.0) + "\n";
+    }
+    const Result<std::vector<Plot>> read = read_plots_csv(write("plots.csv", text), {});
+    const Result<std::vector<Plot>> parsed = parse_plots_csv(text, "plots.csv", {});
+    ASSERT_TRUE(read.ok()) << read.error();
+    ASSERT_TRUE(parsed.ok()) << parsed.error();
+    ASSERT_EQ(read->size(), static_cast<std::size_t>(rows));
+    ASSERT_EQ(parsed->size(), read->size());
+    for (std::size_t i = 0; i < read->size(); ++i) {
+      ASSERT_TRUE(same_bits((*read)[i].time_s, (*parsed)[i].time_s)) << i;
+      ASSERT_TRUE(same_bits((*read)[i].measurement.range_m, (*parsed)[i].measurement.range_m));
+      ASSERT_TRUE(
+          same_bits((*read)[i].measurement.azimuth_rad, (*parsed)[i].measurement.azimuth_rad));
+    }
+    EXPECT_EQ(read->back().time_s, rows - 1 + 0.25);
+  }
+}
+
 TEST_F(PlotsCsvTest, MissingFileIsNamed) {
   const std::string file_path = path("absent.csv");
   const Result<std::vector<Plot>> read = read_plots_csv(file_path, {});

@@ -86,7 +86,7 @@ bool parse_row(std::string_view line, AdsbReport* report, std::string_view* time
 Result<std::vector<AdsbReport>> read_adsb_csv(const std::string& path) {
   const auto contents = csv::read_whole_file(path);
   if (!contents) return Result<std::vector<AdsbReport>>::failure(contents.error());
-  return parse_adsb_csv(*contents, path);
+  return parse_adsb_csv(contents->view(), path);
 }
 
 Result<std::vector<AdsbReport>> parse_adsb_csv(std::string_view contents, const std::string& path) {

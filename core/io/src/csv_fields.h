@@ -9,14 +9,18 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <memory>
+#include <new>
 #include <sstream>
 #include <string>
 #include <string_view>
 #include <system_error>
 #include <vector>
 
+#include "radbias/io/memory_advice.h"
 #include "radbias/result.h"
 
 namespace radbias::io::csv {
@@ -204,27 +208,80 @@ Result<std::vector<Row>> read_rows(std::string_view contents, const std::string&
   return rows;
 }
 
+// A file's text. A large one (kHugeTextBytes and more) sits in whole
+// 2 MiB pages advised huge (io::advise_huge_pages): one page fault per
+// 2 MiB instead of one per 4 KiB, which on virtual machines costs several
+// microseconds each (over 3 ms for the 1.6 MB of the yardstick's plots,
+// docs/performance.md); a small one in a string.
+class FileText {
+ public:
+  // Files from this size on are read into huge pages (half a huge page: a
+  // single fault of it is cheaper than the 256 small ones it replaces).
+  static constexpr std::size_t kHugeTextBytes = std::size_t{1} << 20;
+  static constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
+
+  std::string_view view() const {
+    return pages_ ? std::string_view(pages_.get(), size_) : std::string_view(text_);
+  }
+  // Room for `bytes` characters, uninitialised; size() then says how many
+  // were written.
+  char* allocate(std::size_t bytes) {
+    if (bytes < kHugeTextBytes) {
+      text_.resize(bytes);
+      return text_.data();
+    }
+    const std::size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+    pages_.reset(static_cast<char*>(std::aligned_alloc(kHugePageBytes, rounded)));
+    if (!pages_) throw std::bad_alloc();
+    advise_huge_pages(pages_.get(), rounded);
+    return pages_.get();
+  }
+  void set_size(std::size_t bytes) {
+    if (pages_) {
+      size_ = bytes;
+    } else {
+      text_.resize(bytes);
+    }
+  }
+  // Appends what a stream without a size gave (or what was appended to the
+  // file since its size was taken): rare, so copied into a string.
+  void append(std::string_view more) {
+    if (pages_) {
+      text_.assign(pages_.get(), size_);
+      pages_.reset();
+    }
+    text_ += more;
+  }
+
+ private:
+  struct Free {
+    void operator()(char* p) const { std::free(p); }
+  };
+  std::unique_ptr<char, Free> pages_;
+  std::size_t size_ = 0;
+  std::string text_;
+};
+
 // The whole file, read at the size it has (no doubling of a string stream);
 // a stream without a size (a pipe), or what was appended since, is read on.
 // Fails with "PATH: cannot open file" or "PATH: cannot read file".
-inline Result<std::string> read_whole_file(const std::string& path) {
-  using R = Result<std::string>;
+inline Result<FileText> read_whole_file(const std::string& path) {
+  using R = Result<FileText>;
   std::ifstream file(path, std::ios::binary);
   if (!file) return R::failure(path + ": cannot open file");
-  std::string contents;
+  FileText contents;
   file.seekg(0, std::ios::end);
   const std::streamoff size = file.tellg();
   file.seekg(0, std::ios::beg);
   if (size > 0 && file) {
-    contents.resize(static_cast<std::size_t>(size));
-    file.read(contents.data(), size);
-    contents.resize(static_cast<std::size_t>(file.gcount()));
+    file.read(contents.allocate(static_cast<std::size_t>(size)), size);
+    contents.set_size(static_cast<std::size_t>(file.gcount()));
   }
   file.clear(file.rdstate() & std::ios::badbit);
   if (!file.bad() && file.peek() != std::char_traits<char>::eof()) {
     std::ostringstream rest;
     rest << file.rdbuf();
-    contents += rest.view();
+    contents.append(rest.view());
   }
   if (file.bad()) return R::failure(path + ": cannot read file");
   return contents;

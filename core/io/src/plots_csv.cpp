@@ -105,7 +105,7 @@ Result<std::vector<Plot>> read_plots_csv(const std::string& path,
                                          const std::vector<Radar>& known_radars) {
   const auto contents = csv::read_whole_file(path);
   if (!contents) return Result<std::vector<Plot>>::failure(contents.error());
-  return parse_plots_csv(*contents, path, known_radars);
+  return parse_plots_csv(contents->view(), path, known_radars);
 }
 
 Result<std::vector<Plot>> parse_plots_csv(std::string_view contents, const std::string& path,
