@@ -12,6 +12,8 @@ add_library(radbias_asterix
   src/encoder.cpp
   src/pcap_writer.cpp
   src/udp_receiver.cpp
+  src/sensor_status.cpp
+  src/radar_sites.cpp
 )
 target_include_directories(radbias_asterix PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -17,6 +17,13 @@ participant_profile: radbias_participant
 # batch_span_s: 0.5
 # wait_readers: 0              # live: publish whether or not a service listens
 stats_interval_s: 10           # log the counters this often
+# CAT063 out (tools/gateway/README.md, "CAT063 out"): the corrections of
+# radbias/biases as sensor status messages to the trackers, ADDRESS:PORT[@IFACE]
+# (multicast or unicast), from radbias's own SAC/SIC.
+# cat063_out: [232.1.63.1:8600@eth0]
+# cat063_sac: 25
+# cat063_sic: 200
+# cat063_service_id: 1
 # DDS Security (deploy/security/README.md): the gateway's identity.
 # security:
 #   dir: /etc/radbias/security

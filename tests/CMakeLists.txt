@@ -31,6 +31,8 @@ endforeach()
 target_compile_definitions(command_line_cli_test PRIVATE RADBIAS_VERSION="${PROJECT_VERSION}")
 # decode_adsb_cli_test writes its capture with the asterix library.
 target_link_libraries(decode_adsb_cli_test PRIVATE radbias_asterix)
+# decode_cat063_cli_test writes its capture of CAT063 with the asterix library.
+target_link_libraries(decode_cat063_cli_test PRIVATE radbias_asterix)
 # simulate_adsb_cli_test reads the capture back with it.
 target_link_libraries(simulate_adsb_cli_test PRIVATE radbias_asterix)
 # ml_segment_test checks the ml internals of core/src/ml_segment.h.
@@ -47,6 +49,9 @@ if(RADBIAS_WITH_DDS)
   # tools/gateway/: the reading of gateway.yaml.
   radbias_test(gateway_config_test ${CMAKE_CURRENT_SOURCE_DIR}/tools/gateway/gateway_config_test.cpp)
   target_link_libraries(gateway_config_test PRIVATE radbias_gateway_config)
+  # tools/gateway/: when and what the CAT063 output sends.
+  radbias_test(cat063_pacing_test ${CMAKE_CURRENT_SOURCE_DIR}/tools/gateway/cat063_pacing_test.cpp)
+  target_link_libraries(cat063_pacing_test PRIVATE radbias_gateway_cat063)
   add_subdirectory(interop)
   add_subdirectory(service)
 endif()

@@ -337,6 +337,7 @@ Result<AsterixPlots> read_asterix_plots(const std::string& path,
     result.plots = std::move(unique);
   }
   result.service_messages = std::move(records.cat034);
+  result.sensor_status = std::move(records.cat063);
 
   result.adsb_reports.reserve(records.cat021.size());
   for (const Cat021Report& report : records.cat021) {

@@ -92,6 +92,15 @@ constexpr std::array<ItemSpec, 14> kCat034Uap{
     fixed(90, 2),      explicit_length(902), explicit_length(901),  // 8-14
 };
 
+// CAT063 UAP, edition 1.6, FRN 1..14 (12 spare, 13 RE, 14 SP).
+constexpr std::array<ItemSpec, 14> kCat063Uap{
+    fixed(10, 2),         fixed(15, 1), fixed(30, 3), fixed(50, 2), extended(60),
+    fixed(70, 2),         fixed(80, 4),  // FRN 1-7
+    fixed(81, 2),         fixed(90, 4), fixed(91, 2), fixed(92, 2), spare(),
+    explicit_length(902),
+    explicit_length(901),  // 8-14
+};
+
 // CAT021 UAP, edition 2.1 and later (2.6: FRN 1..49; 43-47 spare).
 // clang-format off
 constexpr std::array<ItemSpec, 49> kCat021Uap{
@@ -388,8 +397,81 @@ void decode_cat034_item(int item, std::span<const std::uint8_t> b, const Subfiel
       m.processing_mode = p;
       break;
     }
+    case 120:
+      m.position = SourcePosition{static_cast<double>(signed_bits(be(b, 2), 16)),
+                                  signed_bits(be(b.subspan(2), 3), 24) * (180.0 / 8388608.0),
+                                  signed_bits(be(b.subspan(5), 3), 24) * (180.0 / 8388608.0)};
+      break;
     default:
       break;
+  }
+}
+
+// A two's complement angle of 360/2^16 degrees (I063/081, 091, 092).
+double signed_circle_deg(std::span<const std::uint8_t> b) {
+  return static_cast<double>(signed_bits(be(b, 2), 16)) * (360.0 / 65536.0);
+}
+
+RangeGainBias range_gain_bias(std::span<const std::uint8_t> b) {
+  return RangeGainBias{static_cast<double>(signed_bits(be(b, 2), 16)) * 1e-5,
+                       static_cast<double>(signed_bits(be(b.subspan(2), 2), 16)) / 128.0};
+}
+
+void decode_cat063_item(int item, std::span<const std::uint8_t> b, Cat063Message& m,
+                        DecodeCounters& counters) {
+  switch (item) {
+    case 10:
+      m.source = DataSource{b[0], b[1]};
+      break;
+    case 15:
+      m.service_id = b[0];
+      break;
+    case 30:
+      m.time_of_day_s = time_of_day(b, counters);
+      break;
+    case 50:
+      m.sensor = DataSource{b[0], b[1]};
+      break;
+    case 60: {
+      SensorStatus s;
+      s.connection = b[0] >> 6;
+      s.psr_nogo = (b[0] & 0x20) != 0;
+      s.ssr_nogo = (b[0] & 0x10) != 0;
+      s.mds_nogo = (b[0] & 0x08) != 0;
+      s.ads_nogo = (b[0] & 0x04) != 0;
+      s.mlt_nogo = (b[0] & 0x02) != 0;
+      if (b.size() > 1) {
+        s.has_first_extent = true;
+        s.operational_release = (b[1] & 0x80) != 0;
+        s.processor_overload = (b[1] & 0x40) != 0;
+        s.transmission_overload = (b[1] & 0x20) != 0;
+        s.monitoring_disconnected = (b[1] & 0x10) != 0;
+        s.time_source_invalid = (b[1] & 0x08) != 0;
+        s.no_plot_warning = (b[1] & 0x04) != 0;
+      }
+      m.status = s;
+      break;
+    }
+    case 70:
+      m.time_stamping_bias_ms = static_cast<double>(signed_bits(be(b, 2), 16));
+      break;
+    case 80:
+      m.ssr_range = range_gain_bias(b);
+      break;
+    case 81:
+      m.ssr_azimuth_bias_deg = signed_circle_deg(b);
+      break;
+    case 90:
+      m.psr_range = range_gain_bias(b);
+      break;
+    case 91:
+      m.psr_azimuth_bias_deg = signed_circle_deg(b);
+      break;
+    case 92:
+      m.psr_elevation_bias_deg = signed_circle_deg(b);
+      break;
+    default:
+      break;  // RE, SP: skipped by their length
   }
 }
 
@@ -559,12 +641,18 @@ RecordError decode_record(int category, const Uap& uap, std::span<const std::uin
       decode_cat048_item(l.item, item, l.sub, record, counters);
     } else if constexpr (std::is_same_v<Record, Cat021Report>) {
       decode_cat021_item(l.item, item, record, counters);
+    } else if constexpr (std::is_same_v<Record, Cat063Message>) {
+      decode_cat063_item(l.item, item, record, counters);
     } else {
       decode_cat034_item(l.item, item, l.sub, record, counters);
     }
   }
   length = pos;
   return RecordError::kNone;
+}
+
+bool decoded_category(int category) {
+  return category == 48 || category == 34 || category == 21 || category == 63;
 }
 
 }  // namespace
@@ -574,6 +662,7 @@ DecodeCounters& DecodeCounters::operator+=(const DecodeCounters& o) {
   cat048_records += o.cat048_records;
   cat034_records += o.cat034_records;
   cat021_records += o.cat021_records;
+  cat063_records += o.cat063_records;
   empty_blocks += o.empty_blocks;
   truncated_block += o.truncated_block;
   bad_block_length += o.bad_block_length;
@@ -614,7 +703,7 @@ void decode_blocks(std::span<const std::uint8_t> bytes, double reference_utc_s, 
       ++counters.empty_blocks;
       continue;
     }
-    if (category != 48 && category != 34 && category != 21) {
+    if (!decoded_category(category)) {
       ++counters.unknown_category;
       continue;
     }
@@ -632,6 +721,16 @@ void decode_blocks(std::span<const std::uint8_t> bytes, double reference_utc_s, 
           }
           out.cat048.push_back(std::move(report));
           ++counters.cat048_records;
+        }
+      } else if (category == 63) {
+        Cat063Message message;
+        error = decode_record(63, kCat063Uap, rest, message, length, counters);
+        if (error == RecordError::kNone) {
+          if (message.time_of_day_s) {
+            message.time_utc_s = utc_from_time_of_day(*message.time_of_day_s, reference_utc_s);
+          }
+          out.cat063.push_back(std::move(message));
+          ++counters.cat063_records;
         }
       } else if (category == 21) {
         Cat021Report report;
@@ -668,14 +767,16 @@ bool starts_with_asterix_block(std::span<const std::uint8_t> bytes) {
   if (bytes.size() < 3) return false;
   const int category = bytes[0];
   const std::size_t len = static_cast<std::size_t>(bytes[1]) << 8 | bytes[2];
-  if ((category != 48 && category != 34 && category != 21) || len < 4 || len > bytes.size()) {
+  if (!decoded_category(category) || len < 4 || len > bytes.size()) {
     return false;
   }
   DecodedRecords records;
   DecodeCounters counters;
   decode_blocks(bytes.first(len), 0.0, records, counters);
   return counters.malformed_blocks() == 0 && counters.malformed_records() == 0 &&
-         records.cat048.size() + records.cat034.size() + records.cat021.size() > 0;
+         records.cat048.size() + records.cat034.size() + records.cat021.size() +
+                 records.cat063.size() >
+             0;
 }
 
 }  // namespace radbias::asterix

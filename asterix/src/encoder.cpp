@@ -109,6 +109,20 @@ std::vector<std::uint8_t> vertical_rate_item(const VerticalRate& v) {
   return u16((v.range_exceeded ? 0x8000u : 0u) | twos(q, 15));
 }
 
+// I063/080, I063/090: gain (1e-5) and bias (1/128 NM), two's complement.
+std::vector<std::uint8_t> range_gain_bias_item(const RangeGainBias& r) {
+  std::vector<std::uint8_t> item = u16(twos(quantise(r.gain, 1e-5, -32768, 32767), 16));
+  const auto bias = u16(twos(quantise(r.bias_nm, 1.0 / 128.0, -32768, 32767), 16));
+  item.insert(item.end(), bias.begin(), bias.end());
+  return item;
+}
+
+// I063/081, 091, 092: an angle in degrees, wrapped to [-180, 180), as 16
+// bits of two's complement of 360/2^16 degrees.
+std::vector<std::uint8_t> signed_circle_item(double deg) {
+  return u16(circle(deg, 16));  // the same bits as the unsigned fraction of the circle
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> encode_cat048_record(const Cat048Report& r) {
@@ -246,6 +260,46 @@ std::vector<std::uint8_t> encode_cat034_record(const Cat034Message& m) {
     }
     if (item[0] != 0) w.item(7, item);
   }
+  if (m.position) {
+    std::vector<std::uint8_t> item =
+        u16(twos(quantise(m.position->height_m, 1.0, -32768, 32767), 16));
+    const auto lat = u24(wgs84_angle(m.position->latitude_deg, 24, 23, false));
+    const auto lon = u24(wgs84_angle(m.position->longitude_deg, 24, 23, true));
+    item.insert(item.end(), lat.begin(), lat.end());
+    item.insert(item.end(), lon.begin(), lon.end());
+    w.item(11, item);
+  }
+  return w.finish();
+}
+
+std::vector<std::uint8_t> encode_cat063_record(const Cat063Message& m) {
+  RecordWriter w;
+  if (m.source) w.item(1, {m.source->sac, m.source->sic});
+  if (m.service_id) w.item(2, {*m.service_id});
+  if (m.time_of_day_s) w.item(3, time_of_day_item(*m.time_of_day_s));
+  if (m.sensor) w.item(4, {m.sensor->sac, m.sensor->sic});
+  if (m.status) {
+    const auto& s = *m.status;
+    const std::uint8_t first = static_cast<std::uint8_t>(
+        (s.connection & 3) << 6 | s.psr_nogo << 5 | s.ssr_nogo << 4 | s.mds_nogo << 3 |
+        s.ads_nogo << 2 | s.mlt_nogo << 1 | (s.has_first_extent ? 1 : 0));
+    if (s.has_first_extent) {
+      w.item(5, {first, static_cast<std::uint8_t>(
+                            s.operational_release << 7 | s.processor_overload << 6 |
+                            s.transmission_overload << 5 | s.monitoring_disconnected << 4 |
+                            s.time_source_invalid << 3 | s.no_plot_warning << 2)});
+    } else {
+      w.item(5, {first});
+    }
+  }
+  if (m.time_stamping_bias_ms) {
+    w.item(6, u16(twos(quantise(*m.time_stamping_bias_ms, 1.0, -32768, 32767), 16)));
+  }
+  if (m.ssr_range) w.item(7, range_gain_bias_item(*m.ssr_range));
+  if (m.ssr_azimuth_bias_deg) w.item(8, signed_circle_item(*m.ssr_azimuth_bias_deg));
+  if (m.psr_range) w.item(9, range_gain_bias_item(*m.psr_range));
+  if (m.psr_azimuth_bias_deg) w.item(10, signed_circle_item(*m.psr_azimuth_bias_deg));
+  if (m.psr_elevation_bias_deg) w.item(11, signed_circle_item(*m.psr_elevation_bias_deg));
   return w.finish();
 }
 

@@ -130,4 +130,71 @@ Result<std::optional<ReceivedDatagram>> UdpMulticastReceiver::receive(int timeou
   return std::optional<ReceivedDatagram>(std::move(datagram));
 }
 
+UdpSender::UdpSender(int socket_fd, UdpEndpoint endpoint)
+    : socket_fd_(socket_fd), endpoint_(std::move(endpoint)) {}
+
+UdpSender::~UdpSender() {
+  if (socket_fd_ >= 0) ::close(socket_fd_);
+}
+
+Result<std::unique_ptr<UdpSender>> UdpSender::open(const UdpEndpoint& endpoint, int multicast_ttl) {
+  using R = Result<std::unique_ptr<UdpSender>>;
+  in_addr to{};
+  if (inet_pton(AF_INET, endpoint.group.c_str(), &to) != 1) {
+    return R::failure("'" + endpoint.group + "' is not an IPv4 address");
+  }
+  const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) return R::failure(system_error("socket"));
+  std::unique_ptr<UdpSender> sender(new UdpSender(fd, endpoint));
+  if (IN_MULTICAST(ntohl(to.s_addr))) {
+    ip_mreqn request{};
+    if (!endpoint.interface_name.empty()) {
+      in_addr interface_address{};
+      if (inet_pton(AF_INET, endpoint.interface_name.c_str(), &interface_address) == 1) {
+        request.imr_address = interface_address;
+      } else {
+        const unsigned index = if_nametoindex(endpoint.interface_name.c_str());
+        if (index == 0)
+          return R::failure(system_error("interface '" + endpoint.interface_name + "'"));
+        request.imr_ifindex = static_cast<int>(index);
+      }
+      if (::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_IF, &request, sizeof request) != 0) {
+        return R::failure(system_error("sending out of " + endpoint.interface_name));
+      }
+    }
+    const int ttl = multicast_ttl;
+    if (::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof ttl) != 0) {
+      return R::failure(system_error("IP_MULTICAST_TTL"));
+    }
+    const unsigned char loop = 1;
+    ::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_LOOP, &loop, sizeof loop);
+  }
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(endpoint.port);
+  address.sin_addr = to;
+  // Connected: send() needs no address, and the kernel picks the route once.
+  if (::connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0) {
+    return R::failure(
+        system_error("connect " + endpoint.group + ":" + std::to_string(endpoint.port)));
+  }
+  return sender;
+}
+
+Result<bool> UdpSender::send(std::span<const std::uint8_t> payload) {
+  ssize_t n = ::send(socket_fd_, payload.data(), payload.size(), MSG_NOSIGNAL);
+  // A unicast peer that was not listening answered an earlier datagram with
+  // ICMP port unreachable, reported (once) on this send, which it stopped:
+  // not a failure of this one, sent again.
+  if (n < 0 && errno == ECONNREFUSED) {
+    n = ::send(socket_fd_, payload.data(), payload.size(), MSG_NOSIGNAL);
+    if (n < 0 && errno == ECONNREFUSED) return true;
+  }
+  if (n < 0) {
+    return Result<bool>::failure(
+        system_error("send to " + endpoint_.group + ":" + std::to_string(endpoint_.port)));
+  }
+  return true;
+}
+
 }  // namespace radbias::asterix

@@ -1,6 +1,6 @@
 // Fuzzes the ASTERIX decoder (asterix/src/decoder.cpp) and the capture
 // frame parser (udp_payload). The first byte chooses the input: even, the
-// rest is a UDP payload of data blocks (CAT048, CAT034 and CAT021 decoded);
+// rest is a UDP payload of data blocks (CAT048, CAT034, CAT021 and CAT063 decoded);
 // odd, a captured frame of one of the handled link types. Any input must
 // decode without a crash, every counted outcome must add up, every decoded
 // value must be inside its item's range, and a decoded report re-encoded
@@ -86,6 +86,7 @@ void decode_and_check(std::span<const std::uint8_t> payload) {
   check(records.cat048.size() == counters.cat048_records);
   check(records.cat034.size() == counters.cat034_records);
   check(records.cat021.size() == counters.cat021_records);
+  check(records.cat063.size() == counters.cat063_records);
   // A datagram stops at its first bad block header, so at most one of these.
   check(counters.truncated_block + counters.bad_block_length <= 1);
   check(counters.blocks <= payload.size() / 3);

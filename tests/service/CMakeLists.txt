@@ -108,6 +108,15 @@ if(TARGET gateway_adsb_test)
   add_dependencies(gateway_adsb_test radbias-gateway)
 endif()
 
+# gateway_cat063_test runs radbias-gateway with --cat063-out and reads its
+# CAT063 with the asterix library.
+if(TARGET gateway_cat063_test)
+  target_compile_definitions(gateway_cat063_test PRIVATE
+    RADBIAS_GATEWAY="$<TARGET_FILE:radbias-gateway>")
+  target_link_libraries(gateway_cat063_test PRIVATE radbias_asterix)
+  add_dependencies(gateway_cat063_test radbias-gateway)
+endif()
+
 # metrics_test, national_test and live_view_test read /metrics (and the live
 # view) with cpp-httplib's client.
 foreach(name metrics_test national_test live_view_test)

@@ -254,6 +254,12 @@ TEST(GatewayCli, BadInputExitsOneWithAMessage) {
       {"--sites " + sites + " --pcap x.pcap --udp 239.1.48.1:8600",
        "radbias-gateway: give either --udp"},
       {"--sites " + sites + " --pcap x.pcap --rate fast", "radbias-gateway: --rate must be"},
+      {"--cat063-out 239.1.63.1:8600",
+       "radbias-gateway: --cat063-out needs radbias's own data source"},
+      {"--cat063-out 239.1.63.1 --cat063-sac 1 --cat063-sic 2",
+       "radbias-gateway: --cat063-out 239.1.63.1: "},
+      {"--cat063-out 239.1.63.1:8600@no-such-iface --cat063-sac 1 --cat063-sic 2",
+       "radbias-gateway: --cat063-out 239.1.63.1:8600@no-such-iface: "},
       {"--config " + dir.file("missing.yaml"), "radbias-gateway: " + dir.file("missing.yaml")},
   };
   for (const Case& c : cases) {

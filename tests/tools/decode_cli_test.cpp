@@ -121,15 +121,21 @@ TEST_F(DecodeCli, ACaptureCutShortExitsThreeWithTheByteWhereItBreaks) {
 
 TEST_F(DecodeCli, EstimateRefusesRadarsMissingFromTheSitesFileAsForACsv) {
   // The capture's radars (SAC 25) are not among the sample's sites (1, 2):
-  // refused, each named with its plots, as a CSV row of such a radar is.
+  // refused, each named with its plots, as a CSV row of such a radar is;
+  // but for 6412, which sends its position (I034/120): its site is taken
+  // from there, with a warning (tests/tools/site_position_cli_test.cpp).
   const std::string sites = std::string(RADBIAS_SOURCE_DIR) + "/samples/paper-two-radar/sites.yaml";
   const CommandResult r = run_radbias("estimate --sites " + sites + " --plots " + kCapture);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("radbias estimate: " + kCapture + ": radars not in the sites file " + sites +
-                       ": 6411 (SAC 25 SIC 11: 4 plots), 6412 (SAC 25 SIC 12: "),
+                       ": 6411 (SAC 25 SIC 11: 4 plots), 6413 (SAC 25 SIC 13: "),
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("; add their sites to it"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("radar 6412 (SAC 25 SIC 12) is not in the sites file: its site is taken "
+                       "from I034/120"),
+            std::string::npos)
+      << r.out;
   EXPECT_EQ(r.out.find("left out"), std::string::npos) << r.out;
 }
 

@@ -4,7 +4,14 @@ find_package(Threads REQUIRED)
 add_library(radbias_gateway_config STATIC gateway_config.cpp)
 target_include_directories(radbias_gateway_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radbias_gateway_config PUBLIC radbias_idl radbias_io CLI11::CLI11)
+# The CAT063 output, apart so that its tests link it
+# (tests/tools/gateway/cat063_pacing_test.cpp).
+add_library(radbias_gateway_cat063 STATIC cat063_forwarder.cpp)
+target_include_directories(radbias_gateway_cat063 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(radbias_gateway_cat063 PUBLIC radbias_idl radbias_io radbias_asterix
+                                                    Threads::Threads)
 add_executable(radbias-gateway main.cpp)
-target_link_libraries(radbias-gateway PRIVATE radbias_gateway_config radbias_idl radbias_io
+target_link_libraries(radbias-gateway PRIVATE radbias_gateway_config radbias_gateway_cat063
+                                              radbias_idl radbias_io
                                               radbias_asterix yaml-cpp radbias_command_line
                                               Threads::Threads)

@@ -27,9 +27,26 @@ bool read(const io::YamlReader& reader, const YAML::Node& root, GatewayArgs* arg
     reader.fail(root, "expected a mapping of settings (got " + io::YamlReader::kind_of(root) + ")");
   }
   reader.check_keys(root,
-                    {"udp", "pcap", "rate", "sites", "domain_id", "qos_file", "participant_profile",
-                     "security", "batch", "batch_span_s", "wait_readers", "wait_timeout_s",
-                     "linger_s", "stats_interval_s", "discovery_servers"},
+                    {"udp",
+                     "pcap",
+                     "rate",
+                     "sites",
+                     "domain_id",
+                     "qos_file",
+                     "participant_profile",
+                     "security",
+                     "batch",
+                     "batch_span_s",
+                     "wait_readers",
+                     "wait_timeout_s",
+                     "linger_s",
+                     "stats_interval_s",
+                     "discovery_servers",
+                     "cat063_out",
+                     "site_mismatch_m",
+                     "cat063_sac",
+                     "cat063_sic",
+                     "cat063_service_id"},
                     "");
   const std::filesystem::path dir = std::filesystem::path(reader.path()).parent_path();
   const auto path = [&](const YAML::Node& node, const std::string& what) {
@@ -85,6 +102,20 @@ bool read(const io::YamlReader& reader, const YAML::Node& root, GatewayArgs* arg
     args->wait_timeout_s = reader.positive(root["wait_timeout_s"], "wait_timeout_s");
   }
   if (root["linger_s"]) args->linger_s = reader.non_negative(root["linger_s"], "linger_s");
+  if (root["site_mismatch_m"]) {
+    args->site_mismatch_m = reader.non_negative(root["site_mismatch_m"], "site_mismatch_m");
+  }
+  if (root["cat063_out"]) args->cat063_out = strings(reader, root["cat063_out"], "cat063_out");
+  if (root["cat063_sac"]) {
+    args->cat063_sac = static_cast<int>(reader.integer(root["cat063_sac"], "cat063_sac", 0, 255));
+  }
+  if (root["cat063_sic"]) {
+    args->cat063_sic = static_cast<int>(reader.integer(root["cat063_sic"], "cat063_sic", 0, 255));
+  }
+  if (root["cat063_service_id"]) {
+    args->cat063_service_id =
+        static_cast<int>(reader.integer(root["cat063_service_id"], "cat063_service_id", 0, 255));
+  }
   if (root["stats_interval_s"]) {
     args->stats_interval_s = reader.positive(root["stats_interval_s"], "stats_interval_s");
   }

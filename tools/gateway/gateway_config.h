@@ -28,6 +28,16 @@ struct GatewayArgs {
   double wait_timeout_s = 10.0;
   double linger_s = 1.0;
   double stats_interval_s = 5.0;
+  // A sites-file position further than this from the radar's own I034/120
+  // is warned of (radbias/asterix/radar_sites.h).
+  double site_mismatch_m = 50.0;
+  // CAT063 out (tools/gateway/README.md, "CAT063 out"): destinations
+  // ADDRESS:PORT[@IFACE]; radbias's own SAC and SIC (I063/010), -1 unset,
+  // required with a destination; the service identification (I063/015).
+  std::vector<std::string> cat063_out;
+  int cat063_sac = -1;
+  int cat063_sic = -1;
+  int cat063_service_id = 1;
 };
 
 // Reads the file at `path` into *args: the keys it has replace their

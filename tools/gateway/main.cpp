@@ -3,7 +3,9 @@
 // of a sites file on radbias/sites and their plots on radbias/plots (or
 // radbias/plot_batches), numbered per radar, as radbias-replay does, and the
 // ADS-B reports on radbias/adsb (interfaces.md sections 1 and 4;
-// tools/gateway/README.md).
+// tools/gateway/README.md). With --cat063-out it also sends the corrections
+// of radbias/biases to trackers as ASTERIX CAT063, with or without plot
+// input (interfaces.md section 5).
 #include <signal.h>
 
 #include <CLI/CLI.hpp>
@@ -31,11 +33,13 @@
 #include "../common/command_line.h"
 #include "../common/plot_batcher.h"
 #include "../common/plot_publisher.h"
+#include "cat063_forwarder.h"
 #include "gateway_config.h"
 #include "radbias/asterix/adsb_reports.h"
 #include "radbias/asterix/capture.h"
 #include "radbias/asterix/decoder.h"
 #include "radbias/asterix/plots.h"
+#include "radbias/asterix/radar_sites.h"
 #include "radbias/asterix/udp_receiver.h"
 #include "radbias/idl/wire.h"
 #include "radbias/io/sites_yaml.h"
@@ -69,8 +73,9 @@ struct GatewayCounters {
   std::uint64_t unpublishable = 0;  // plot times the wire cannot carry
   asterix::AdsbCounters adsb;
   std::uint64_t adsb_published = 0;
-  std::uint64_t adsb_unpublishable = 0;  // ADS-B times the wire cannot carry
-  std::uint64_t adsb_not_allowed = 0;    // no radbias/adsb writer (permissions without it)
+  std::uint64_t adsb_unpublishable = 0;       // ADS-B times the wire cannot carry
+  std::uint64_t adsb_not_allowed = 0;         // no radbias/adsb writer (permissions without it)
+  std::set<std::uint16_t> sites_from_cat034;  // radars published with the site of I034/120
 };
 
 std::string describe(const GatewayCounters& c, const radbias::tools::PlotPublisher& publisher,
@@ -96,6 +101,11 @@ std::string describe(const GatewayCounters& c, const radbias::tools::PlotPublish
                                      {"radbias/adsb not allowed", c.adsb_not_allowed}})
          << "\n";
   }
+  if (!c.sites_from_cat034.empty()) {
+    text << "  sites from I034/120:";
+    for (std::uint16_t id : c.sites_from_cat034) text << " " << id;
+    text << "\n";
+  }
   text << "  skipped plots: "
        << radbias::tools::nonzero(
               {{"radar not in the sites file", c.unknown_radar}, {"bad time", c.unpublishable}});
@@ -110,21 +120,35 @@ std::string describe(const GatewayCounters& c, const radbias::tools::PlotPublish
 
 // Decodes one datagram, dated by reference_utc_s, and publishes its plots of
 // known radars, and its ADS-B reports (of any ground station) on adsb_writer
-// (none: counted as not allowed).
+// (none: counted as not allowed). A radar the sites file lacks that sends
+// its position (I034/120) is published with that site and known from then
+// on; a sites-file position further than site_mismatch_m from it is warned
+// of (interfaces.md section 2).
 class DatagramPublisher {
  public:
   DatagramPublisher(radbias::tools::PlotPublisher* publisher,
                     eprosima::fastdds::dds::DataWriter* adsb_writer,
-                    const std::vector<Radar>& radars, GatewayCounters* counters)
-      : publisher_(publisher), adsb_writer_(adsb_writer), counters_(counters) {
-    for (const Radar& radar : radars) known_.insert(radar.id);
+                    const std::vector<Radar>& radars, double site_mismatch_m,
+                    GatewayCounters* counters)
+      : publisher_(publisher),
+        adsb_writer_(adsb_writer),
+        site_mismatch_m_(site_mismatch_m),
+        counters_(counters) {
+    for (const Radar& radar : radars) {
+      known_.insert(radar.id);
+      sites_.emplace(radar.id, radar);
+    }
   }
 
   radbias::Result<bool> publish(std::span<const std::uint8_t> payload, double reference_utc_s) {
     records_.cat048.clear();
     records_.cat034.clear();
     records_.cat021.clear();
+    records_.cat063.clear();
     asterix::decode_blocks(payload, reference_utc_s, records_, counters_->decode);
+    for (const asterix::Cat034Message& message : records_.cat034) {
+      if (auto taken = take_site(message); !taken) return taken;
+    }
     for (const asterix::Cat021Report& report : records_.cat021) {
       const std::optional<radbias::AdsbReport> adsb =
           asterix::adsb_from_report(report, counters_->adsb);
@@ -175,10 +199,39 @@ class DatagramPublisher {
   }
 
  private:
+  // A new or moved I034/120 of a radar: published if the sites file lacks
+  // the radar, compared with the sites file's position if not.
+  radbias::Result<bool> take_site(const asterix::Cat034Message& message) {
+    if (!asterix::update_reported_site(message, reported_)) return true;
+    const asterix::ReportedSite& site = reported_.at(message.source->radar_id());
+    const auto listed = sites_.find(site.radar_id);
+    if (listed != sites_.end()) {
+      const double distance_m = asterix::site_distance_m(listed->second.site, site.position);
+      if (distance_m > site_mismatch_m_) {
+        std::cerr << "radbias-gateway: warning: "
+                  << asterix::mismatch_warning(listed->second, site, distance_m, site_mismatch_m_)
+                  << "\n";
+      }
+      return true;
+    }
+    if (auto written = publisher_->write_sites({asterix::radar_from_reported_site(site)});
+        !written) {
+      return written;
+    }
+    std::cerr << "radbias-gateway: warning: " << asterix::added_site_warning(site)
+              << "; published on radbias/sites\n";
+    known_.insert(site.radar_id);
+    counters_->sites_from_cat034.insert(site.radar_id);
+    return true;
+  }
+
   radbias::tools::PlotPublisher* publisher_;
   eprosima::fastdds::dds::DataWriter* adsb_writer_;
+  double site_mismatch_m_;
   GatewayCounters* counters_;
   std::set<std::uint16_t> known_;
+  std::map<std::uint16_t, Radar> sites_;  // the sites file's
+  std::map<std::uint16_t, asterix::ReportedSite> reported_;
   asterix::DecodedRecords records_;
 };
 
@@ -352,10 +405,59 @@ int run_udp(const GatewayArgs& args,
   return failure.empty() ? 0 : fail(failure);
 }
 
+// --cat063-out alone: the corrections to the trackers until SIGINT or SIGTERM.
+int run_cat063_only(const GatewayArgs& args, radbias::tools::Cat063Forwarder& forwarder) {
+  radbias::bus::BusOptions options = args.bus;
+  options.participant_name = "radbias-gateway";
+  auto bus = radbias::bus::Bus::join(options);
+  if (!bus) return fail(bus.error());
+  if (auto attached = forwarder.attach(**bus); !attached) return fail(attached.error());
+  std::cerr << "radbias-gateway: radbias/biases on DDS domain " << args.bus.domain_id
+            << " to CAT063 (" << args.cat063_out.size() << " destination(s)), no plot input\n";
+  PeriodicLog log(args.stats_interval_s);
+  while (!g_interrupted) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (log.due()) std::cerr << "radbias-gateway: " << forwarder.describe() << "\n";
+  }
+  std::cerr << "radbias-gateway: " << forwarder.describe() << "\n";
+  return 0;
+}
+
+// The CAT063 settings of the arguments, or why they do not make a whole.
+radbias::Result<radbias::tools::Cat063Settings> cat063_settings(const GatewayArgs& args) {
+  using R = radbias::Result<radbias::tools::Cat063Settings>;
+  radbias::tools::Cat063Settings settings;
+  settings.out = args.cat063_out;
+  if (args.cat063_sac < 0 || args.cat063_sic < 0) {
+    return R::failure(
+        "--cat063-out needs radbias's own data source, --cat063-sac and --cat063-sic (0..255)");
+  }
+  settings.own = asterix::DataSource{static_cast<std::uint8_t>(args.cat063_sac),
+                                     static_cast<std::uint8_t>(args.cat063_sic)};
+  settings.service_id = static_cast<std::uint8_t>(args.cat063_service_id);
+  return settings;
+}
+
 int run(const GatewayArgs& args) {
   const bool from_capture = !args.pcap_path.empty();
-  if (from_capture == !args.udp.empty()) {
-    return fail("give either --udp GROUP:PORT[@IFACE] (repeatable) or --pcap FILE");
+  const bool cat063 = !args.cat063_out.empty();
+  if (from_capture && !args.udp.empty()) {
+    return fail("give either --udp GROUP:PORT[@IFACE] (repeatable) or --pcap FILE, not both");
+  }
+  if (!from_capture && args.udp.empty() && !cat063) {
+    return fail(
+        "give either --udp GROUP:PORT[@IFACE] (repeatable) or --pcap FILE (or --cat063-out "
+        "ADDRESS:PORT[@IFACE] alone)");
+  }
+  // Made before the bus, which it must outlive (its readers call it).
+  std::unique_ptr<radbias::tools::Cat063Forwarder> forwarder;
+  if (cat063) {
+    auto settings = cat063_settings(args);
+    if (!settings) return fail(settings.error());
+    auto opened = radbias::tools::Cat063Forwarder::open(*settings);
+    if (!opened) return fail(opened.error());
+    forwarder = std::move(opened.value());
+    if (!from_capture && args.udp.empty()) return run_cat063_only(args, *forwarder);
   }
   if (args.sites_path.empty()) return fail("--sites F.yaml is required");
   const std::optional<double> rate = radbias::tools::parse_rate(args.rate_text);
@@ -423,10 +525,18 @@ int run(const GatewayArgs& args) {
                              : std::to_string(receivers.size()) + " UDP group(s)")
             << "\n";
 
+  if (forwarder) {
+    if (auto attached = forwarder->attach((*publisher)->bus()); !attached) {
+      return fail(attached.error());
+    }
+  }
   GatewayCounters counters;
-  DatagramPublisher datagrams(publisher->get(), adsb_writer, *radars, &counters);
-  return from_capture ? run_pcap(args, *rate, **publisher, datagrams, counters)
-                      : run_udp(args, receivers, **publisher, datagrams, counters);
+  DatagramPublisher datagrams(publisher->get(), adsb_writer, *radars, args.site_mismatch_m,
+                              &counters);
+  const int status = from_capture ? run_pcap(args, *rate, **publisher, datagrams, counters)
+                                  : run_udp(args, receivers, **publisher, datagrams, counters);
+  if (forwarder) std::cerr << "radbias-gateway: " << forwarder->describe() << "\n";
+  return status;
 }
 
 // The value of --config in argv, if given: read before the command line is
@@ -445,7 +555,7 @@ std::optional<std::string> config_argument(int argc, char** argv) {
 int main(int argc, char** argv) {
   CLI::App app{
       "radbias-gateway: ASTERIX CAT048/CAT034/CAT021 (live UDP multicast or a capture) to DDS "
-      "(radbias/sites, radbias/plots, radbias/adsb)"};
+      "(radbias/sites, radbias/plots, radbias/adsb), and radbias/biases to ASTERIX CAT063"};
   GatewayArgs args;
   if (const auto config = config_argument(argc, argv)) {
     if (auto read = radbias::tools::read_gateway_config(*config, &args); !read) {
@@ -479,6 +589,23 @@ int main(int argc, char** argv) {
   app.add_option("--stats-interval-s", args.stats_interval_s,
                  "log the counters this often (wall clock)")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--site-mismatch-m", args.site_mismatch_m,
+                 "warn when a radar's I034/120 is further than this from its sites-file "
+                 "position (a radar missing from the sites file takes its site from I034/120)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--cat063-out", args.cat063_out,
+                 "send the corrections of radbias/biases as ASTERIX CAT063 to this "
+                 "ADDRESS:PORT[@IFACE], multicast or unicast (repeatable); alone, without "
+                 "--udp or --pcap, until SIGTERM");
+  app.add_option("--cat063-sac", args.cat063_sac, "CAT063: radbias's own SAC (I063/010)")
+      ->check(CLI::Range(0, 255));
+  app.add_option("--cat063-sic", args.cat063_sic, "CAT063: radbias's own SIC (I063/010)")
+      ->check(CLI::Range(0, 255));
+  app.add_option("--cat063-service-id", args.cat063_service_id,
+                 "CAT063: the service identification (I063/015)")
+      ->check(CLI::Range(0, 255))
       ->capture_default_str();
   radbias::tools::add_version_flag(app, "radbias-gateway");
   if (const auto done = radbias::tools::parse_command_line(app, "radbias-gateway", argc, argv)) {

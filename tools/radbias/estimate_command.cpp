@@ -5,10 +5,12 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "commands.h"
 #include "radbias/asterix/capture.h"
+#include "radbias/asterix/radar_sites.h"
 #include "radbias/estimator.h"
 #include "radbias/io/adsb_csv.h"
 #include "radbias/io/estimate_json.h"
@@ -34,6 +36,7 @@ std::optional<std::uint16_t> parse_radar_id(const std::string& text) {
 
 struct EstimateArgs {
   std::string sites_path;
+  double site_mismatch_m = asterix::kDefaultSiteMismatchM;
   std::string plots_path;
   // ml by default: it attains the Cramer-Rao bound, its covariance is
   // honest, and it does not depend on track synchronisation through turns.
@@ -89,12 +92,15 @@ void print_table(const Estimate& estimate) {
   }
 }
 
-// An ASTERIX recording's plots and ADS-B reports. Its plots must all be of
-// radars in the sites file, as a CSV's must (interfaces.md section 3: an
-// unknown radar is refused, never left out unseen).
+// An ASTERIX recording's plots and ADS-B reports, and the radars: those of
+// the sites file, with the radars it lacks that sent their position
+// (I034/120). Its plots must all be of these radars, as a CSV's must of the
+// sites file's (interfaces.md section 3: an unknown radar is refused, never
+// left out unseen).
 struct AsterixInput {
   std::vector<Plot> plots;
   std::vector<AdsbReport> adsb;
+  std::vector<Radar> radars;
 };
 
 // A damaged capture (cut short, a bad record) is refused unless
@@ -112,12 +118,21 @@ Result<bool> check_damage(const std::string& path, const asterix::AsterixPlots& 
 }
 
 Result<AsterixInput> read_asterix_of_sites(const std::string& path, const std::string& sites_path,
-                                           const std::vector<Radar>& radars, bool accept_damaged) {
+                                           const std::vector<Radar>& sites, bool accept_damaged,
+                                           double site_mismatch_m) {
   const auto read = asterix::read_asterix_plots(path);
   if (!read) return Result<AsterixInput>::failure(path + ": " + read.error());
   if (auto intact = check_damage(path, *read, accept_damaged); !intact) {
     return Result<AsterixInput>::failure(intact.error());
   }
+  std::set<std::uint16_t> with_plots;
+  for (const Plot& plot : read->plots) with_plots.insert(plot.radar_id);
+  asterix::CompletedSites completed = asterix::complete_sites(
+      sites, asterix::reported_sites(read->service_messages), with_plots, site_mismatch_m);
+  for (const std::string& warning : completed.warnings) {
+    std::cerr << "radbias estimate: warning: " << path << ": " << warning << "\n";
+  }
+  const std::vector<Radar>& radars = completed.radars;
   std::map<std::uint16_t, std::size_t> unknown;  // radar id -> its plots
   for (const Plot& plot : read->plots) {
     const bool known = std::any_of(radars.begin(), radars.end(),
@@ -135,7 +150,7 @@ Result<AsterixInput> read_asterix_of_sites(const std::string& path, const std::s
                                          ": " + listed +
                                          "; add their sites to it (interfaces.md section 2)");
   }
-  return AsterixInput{read->plots, read->adsb_reports};
+  return AsterixInput{read->plots, read->adsb_reports, std::move(completed.radars)};
 }
 
 // The ADS-B reports of --adsb: the ADS-B CSV, or the CAT021 of an ASTERIX file.
@@ -154,14 +169,15 @@ int run_estimate(const EstimateArgs& args) {
     std::cerr << "radbias estimate: " << message << "\n";
     return 1;
   };
-  const auto radars = io::read_sites_yaml(args.sites_path);
+  auto radars = io::read_sites_yaml(args.sites_path);
   if (!radars) return fail(radars.error());
   std::vector<Plot> plots;
   std::vector<AdsbReport> adsb;
   if (asterix::looks_like_asterix(args.plots_path)) {
-    auto input =
-        read_asterix_of_sites(args.plots_path, args.sites_path, *radars, args.accept_damaged);
+    auto input = read_asterix_of_sites(args.plots_path, args.sites_path, *radars,
+                                       args.accept_damaged, args.site_mismatch_m);
     if (!input) return fail(input.error());
+    *radars = std::move(input->radars);
     plots = std::move(input->plots);
     adsb = std::move(input->adsb);
   } else {
@@ -215,6 +231,11 @@ Command add_estimate_command(CLI::App& app) {
   sub->add_option("--plots", args->plots_path,
                   "plots CSV, or an ASTERIX recording (pcap, pcapng, raw)")
       ->required();
+  sub->add_option("--site-mismatch-m", args->site_mismatch_m,
+                  "ASTERIX: warn when a sites-file position is further than this from the "
+                  "radar's own I034/120")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   sub->add_flag("--prune", args->prune, "run the paper's greedy pruning pass before solving");
   sub->add_option("--method", args->method,
                   "wls: single-pass weighted least squares; iterated: Gauss-Newton with "

@@ -31,7 +31,12 @@ TEST(GatewayConfigTest, ReadsEverySettingWithPathsRelativeToTheFile) {
                                       "wait_readers: 2\n"
                                       "wait_timeout_s: 3\n"
                                       "linger_s: 0\n"
-                                      "stats_interval_s: 10\n");
+                                      "stats_interval_s: 10\n"
+                                      "cat063_out: [232.9.63.1:8600@lo, 10.0.0.7:8601]\n"
+                                      "cat063_sac: 25\n"
+                                      "cat063_sic: 200\n"
+                                      "cat063_service_id: 3\n"
+                                      "site_mismatch_m: 120\n");
   GatewayArgs args;
   const Result<bool> read = read_gateway_config(path, &args);
   ASSERT_TRUE(read.ok()) << read.error();
@@ -51,6 +56,11 @@ TEST(GatewayConfigTest, ReadsEverySettingWithPathsRelativeToTheFile) {
   EXPECT_EQ(args.wait_timeout_s, 3.0);
   EXPECT_EQ(args.linger_s, 0.0);
   EXPECT_EQ(args.stats_interval_s, 10.0);
+  EXPECT_EQ(args.cat063_out, (std::vector<std::string>{"232.9.63.1:8600@lo", "10.0.0.7:8601"}));
+  EXPECT_EQ(args.cat063_sac, 25);
+  EXPECT_EQ(args.cat063_sic, 200);
+  EXPECT_EQ(args.cat063_service_id, 3);
+  EXPECT_EQ(args.site_mismatch_m, 120.0);
 }
 
 TEST(GatewayConfigTest, OneGroupMayBeGivenWithoutAList) {
@@ -98,6 +108,8 @@ TEST(GatewayConfigTest, BadFilesFailWithFileLineAndReason) {
        "1: security: unknown key 'ca'"},
       {"servers_not_a_list", "discovery_servers: 10.0.0.1:11811\n",
        "1: discovery_servers must be a list of ADDRESS:PORT, e.g. [10.0.0.1:11811]"},
+      {"cat063_sac_256", "cat063_sac: 256\n",
+       "1: cat063_sac must be an integer in 0..255 (got '256')"},
       {"sites_a_list", "sites: [a.yaml]\n", "1: sites must be a string (got a list)"},
       {"not_a_mapping", "- udp\n", "1: expected a mapping of settings (got a list)"},
   };

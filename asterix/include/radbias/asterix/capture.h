@@ -64,7 +64,7 @@ const char* to_string(InputFormat format);
 
 // The format of a file by its content: the pcap magics (a1b2c3d4, d4c3b2a1,
 // a1b23c4d, 4d3cb2a1), the pcapng section header (0a0d0d0a), else raw
-// ASTERIX if the first block (CAT048, CAT034 or CAT021) parses; a failure
+// ASTERIX if the first block (CAT048, CAT034, CAT021 or CAT063) parses; a failure
 // says why neither.
 Result<InputFormat> detect_format(const std::string& path);
 
@@ -88,7 +88,8 @@ struct AsterixReadOptions {
 struct AsterixPlots {
   InputFormat format = InputFormat::kRawAsterix;
   std::vector<Plot> plots;  // sorted by time_s (stable: file order within a time)
-  std::vector<Cat034Message> service_messages;
+  std::vector<Cat034Message> service_messages;  // in file order
+  std::vector<Cat063Message> sensor_status;     // CAT063, in file order
   // The CAT021 reports (adsb_from_report), sorted by time_s (stable: file
   // order within a time), without duplicates.
   std::vector<AdsbReport> adsb_reports;

@@ -1,8 +1,8 @@
 // Decoding ASTERIX data blocks: CAT (1 octet), LEN (2 octets, the block's
 // whole length), then records, each an FSPEC and the items it announces in
 // the order of the category's UAP. Several records per block and several
-// blocks per datagram. CAT048, CAT034 and CAT021 are decoded; a block of
-// another category is skipped by its LEN.
+// blocks per datagram. CAT048, CAT034, CAT021 and CAT063 are decoded; a
+// block of another category is skipped by its LEN.
 //
 // A malformed block or record is counted by reason and skipped, never
 // trusted: records carry no length, so after a bad record the rest of its
@@ -25,12 +25,13 @@ struct DecodeCounters {
   std::uint64_t cat048_records = 0;  // records decoded
   std::uint64_t cat034_records = 0;
   std::uint64_t cat021_records = 0;
+  std::uint64_t cat063_records = 0;
   std::uint64_t empty_blocks = 0;  // LEN = 3: a header and nothing else
   // Malformed blocks (the rest of the datagram is skipped, except for
   // unknown_category, which is skipped by LEN):
   std::uint64_t truncated_block = 0;   // fewer than 3 octets left, or LEN beyond the datagram
   std::uint64_t bad_block_length = 0;  // LEN < 3
-  std::uint64_t unknown_category = 0;  // a category other than 048, 034 and 021
+  std::uint64_t unknown_category = 0;  // a category other than 048, 034, 021 and 063
   // Malformed records (the rest of the block is skipped):
   std::uint64_t fspec_overrun = 0;        // the FSPEC's FX chain runs past the block
   std::uint64_t empty_fspec = 0;          // an FSPEC announcing no item (e.g. zero padding)
@@ -56,6 +57,7 @@ struct DecodedRecords {
   std::vector<Cat048Report> cat048;
   std::vector<Cat034Message> cat034;
   std::vector<Cat021Report> cat021;
+  std::vector<Cat063Message> cat063;
 };
 
 // Decodes every data block in `bytes` (one UDP datagram, or a whole raw
@@ -65,7 +67,7 @@ struct DecodedRecords {
 void decode_blocks(std::span<const std::uint8_t> bytes, double reference_utc_s, DecodedRecords& out,
                    DecodeCounters& counters);
 
-// True if `bytes` starts with a well-formed CAT048, CAT034 or CAT021 block whose
+// True if `bytes` starts with a well-formed CAT048, CAT034, CAT021 or CAT063 block whose
 // records all decode: the content test for a raw ASTERIX stream.
 bool starts_with_asterix_block(std::span<const std::uint8_t> bytes);
 

@@ -1,5 +1,6 @@
-// Writing ASTERIX: CAT048 target reports, CAT034 service messages and CAT021
-// ADS-B target reports as records, records as data blocks. Values are rounded to each item's LSB
+// Writing ASTERIX: CAT048 target reports, CAT034 service messages, CAT021
+// ADS-B target reports and CAT063 sensor status messages as records, records
+// as data blocks. Values are rounded to each item's LSB
 // (and clamped to its range); the decoder reads back the same within LSB/2.
 #pragma once
 
@@ -16,8 +17,8 @@ namespace radbias::asterix {
 // octets), 200, 220, 240 (FSPEC in UAP order).
 std::vector<std::uint8_t> encode_cat048_record(const Cat048Report& report);
 
-// One CAT034 record with the items present of 010, 000, 030, 020, 041, 050
-// and 060.
+// One CAT034 record with the items present of 010, 000, 030, 020, 041, 050,
+// 060 and 120.
 std::vector<std::uint8_t> encode_cat034_record(const Cat034Message& message);
 
 // One CAT021 record (edition 2.x UAP) with the items present of 010, 040
@@ -25,6 +26,13 @@ std::vector<std::uint8_t> encode_cat034_record(const Cat034Message& message);
 // 131, 072, 150, 151, 080, 073, 075, 140, 090 (the extents up to the last
 // one with a value), 210, 145, 152, 155, 157, 160, 077 and 170.
 std::vector<std::uint8_t> encode_cat021_record(const Cat021Report& report);
+
+// One CAT063 record (edition 1.6) with the items present of 010, 015, 030,
+// 050, 060 (first octet, and the first extent when has_first_extent), 070,
+// 080, 081, 090, 091 and 092. Angles are wrapped to [-180, 180) deg; the
+// other values are clamped to their items' ranges (+-32.767 s, +-0.32767,
+// +-256 NM).
+std::vector<std::uint8_t> encode_cat063_record(const Cat063Message& message);
 
 // A north marker: I034/010, 000 (type 1), 030, 041.
 Cat034Message north_marker(DataSource source, double time_of_day_s,

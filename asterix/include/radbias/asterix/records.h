@@ -1,10 +1,10 @@
 // The decoded content of ASTERIX records: CAT048 monoradar target reports,
-// CAT034 monoradar service messages and CAT021 ADS-B target reports
-// (EUROCONTROL UAPs, CAT048 edition 1.2x, CAT034 edition 1.2x, CAT021
-// edition 2.x). Values are in the units of the standard, named in each
-// field; every LSB is a power of two or a small multiple of one (6.25 ft,
-// 25 ft, 1 kt), so these doubles hold the transmitted values exactly (Mach
-// in I021/150, LSB 0.001, excepted).
+// CAT034 monoradar service messages, CAT021 ADS-B target reports and CAT063
+// sensor status messages (EUROCONTROL UAPs, CAT048 edition 1.2x, CAT034
+// edition 1.2x, CAT021 edition 2.x, CAT063 edition 1.6). Values are in the units of the standard,
+// named in each field; every LSB is a power of two or a small multiple of one (6.25 ft, 25 ft, 1
+// kt), so these doubles hold the transmitted values exactly (Mach in I021/150, LSB 0.001,
+// excepted).
 #pragma once
 
 #include <cstdint>
@@ -136,6 +136,13 @@ struct ProcessingMode {
   std::optional<std::uint8_t> mds;
 };
 
+// I034/120: the radar's 3D position, WGS-84.
+struct SourcePosition {
+  double height_m = 0.0;       // HGT, above the WGS-84 ellipsoid, LSB 1 m, two's complement
+  double latitude_deg = 0.0;   // LAT, LSB 180/2^23, two's complement
+  double longitude_deg = 0.0;  // LON, LSB 180/2^23, two's complement
+};
+
 // One CAT034 service message.
 struct Cat034Message {
   std::optional<DataSource> source;                  // I034/010
@@ -145,6 +152,7 @@ struct Cat034Message {
   std::optional<double> antenna_rotation_period_s;   // I034/041, LSB 1/128 s
   std::optional<SystemConfiguration> configuration;  // I034/050
   std::optional<ProcessingMode> processing_mode;     // I034/060
+  std::optional<SourcePosition> position;            // I034/120
   double time_utc_s = kNaN;                          // as Cat048Report::time_utc_s
 };
 
@@ -252,6 +260,54 @@ struct Cat021Report {
   // seconds since the Unix epoch of I021/071, else of I021/073; NaN without
   // either.
   double time_utc_s = kNaN;
+};
+
+// I063/060 CON: the sensor's connection status.
+enum class SensorConnection : std::uint8_t {
+  kOperational = 0,
+  kDegraded = 1,
+  kInitialization = 2,
+  kNotConnected = 3,
+};
+
+// I063/060: sensor configuration and status. The first octet always, the
+// first extent when has_first_extent; NOGO bits set mean "not going".
+struct SensorStatus {
+  std::uint8_t connection = 0;  // CON (SensorConnection), 2 bits
+  bool psr_nogo = false;        // PSR
+  bool ssr_nogo = false;        // SSR
+  bool mds_nogo = false;        // MDS
+  bool ads_nogo = false;        // ADS
+  bool mlt_nogo = false;        // MLT
+  bool has_first_extent = false;
+  bool operational_release = false;      // OPS: 1 inoperable or unknown
+  bool processor_overload = false;       // ODP
+  bool transmission_overload = false;    // OXT
+  bool monitoring_disconnected = false;  // MSC
+  bool time_source_invalid = false;      // TSV
+  bool no_plot_warning = false;          // NPW
+};
+
+// I063/080 and I063/090: range gain and bias of one channel.
+struct RangeGainBias {
+  double gain = 0.0;     // SRG / PRG, LSB 1e-5, two's complement
+  double bias_nm = 0.0;  // SRB / PRB, LSB 1/128 NM, two's complement
+};
+
+// One CAT063 sensor status message: what a tracker says of one sensor.
+struct Cat063Message {
+  std::optional<DataSource> source;              // I063/010: the tracker (SDPS) sending it
+  std::optional<std::uint8_t> service_id;        // I063/015
+  std::optional<double> time_of_day_s;           // I063/030, time of message, LSB 1/128 s
+  std::optional<DataSource> sensor;              // I063/050: the sensor it is about
+  std::optional<SensorStatus> status;            // I063/060
+  std::optional<double> time_stamping_bias_ms;   // I063/070, LSB 1 ms, two's complement
+  std::optional<RangeGainBias> ssr_range;        // I063/080: SSR / Mode S
+  std::optional<double> ssr_azimuth_bias_deg;    // I063/081, LSB 360/2^16, two's complement
+  std::optional<RangeGainBias> psr_range;        // I063/090
+  std::optional<double> psr_azimuth_bias_deg;    // I063/091, LSB 360/2^16, two's complement
+  std::optional<double> psr_elevation_bias_deg;  // I063/092, LSB 360/2^16, two's complement
+  double time_utc_s = kNaN;                      // as Cat048Report::time_utc_s, of I063/030
 };
 
 }  // namespace radbias::asterix

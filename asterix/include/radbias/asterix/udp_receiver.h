@@ -1,12 +1,14 @@
 // Live ASTERIX: UDP datagrams of an IPv4 multicast group, as a radar
 // network sends them. The receiver joins GROUP:PORT (on a given interface or
 // the system's choice) and hands over one datagram at a time, waiting at
-// most a timeout so that its caller can stop.
+// most a timeout so that its caller can stop. The sender sends datagrams to
+// a group (out of a given interface) or a unicast address.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -48,6 +50,30 @@ class UdpMulticastReceiver {
 
  private:
   UdpMulticastReceiver(int socket_fd, UdpEndpoint endpoint);
+  int socket_fd_ = -1;
+  UdpEndpoint endpoint_;
+};
+
+// Sends datagrams to ADDRESS:PORT: an IPv4 multicast group (out of the
+// interface of @IFACE, by name or address, else the kernel's choice; TTL 1
+// unless set, looped back to the sending host's own receivers) or a unicast
+// address.
+class UdpSender {
+ public:
+  // Fails with the system's reason (an unknown interface, no socket).
+  static Result<std::unique_ptr<UdpSender>> open(const UdpEndpoint& endpoint,
+                                                 int multicast_ttl = 1);
+  ~UdpSender();
+  UdpSender(const UdpSender&) = delete;
+  UdpSender& operator=(const UdpSender&) = delete;
+
+  // One datagram (at most 65507 octets); a failure is the system's reason.
+  Result<bool> send(std::span<const std::uint8_t> payload);
+
+  const UdpEndpoint& endpoint() const { return endpoint_; }
+
+ private:
+  UdpSender(int socket_fd, UdpEndpoint endpoint);
   int socket_fd_ = -1;
   UdpEndpoint endpoint_;
 };

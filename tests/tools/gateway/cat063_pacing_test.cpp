@@ -1,0 +1,79 @@
+// When radbias-gateway sends a radar's CAT063 record (Cat063Pacing): its
+// first estimate and every change of status at once, otherwise at most
+// once a second with the newest estimate; and how a BiasEstimate becomes
+// the record's status and items (tools/gateway/cat063_forwarder.h).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <vector>
+
+#include "cat063_forwarder.h"
+
+namespace radbias::tools {
+namespace {
+
+using asterix::SensorConnection;
+using Clock = Cat063Pacing::Clock;
+using std::chrono::milliseconds;
+
+TEST(Cat063Pacing, AtMostOnceASecondExceptOnAChangeOfStatus) {
+  Cat063Pacing pacing(1.0);
+  const Clock::time_point t0 = Clock::now();
+  // The first estimate goes at once.
+  ASSERT_TRUE(pacing.offer(1, SensorConnection::kOperational, t0));
+  pacing.sent(1, SensorConnection::kOperational, t0);
+  // Within the second: pending, not due until the second has passed.
+  EXPECT_FALSE(pacing.offer(1, SensorConnection::kOperational, t0 + milliseconds(100)));
+  EXPECT_FALSE(pacing.offer(1, SensorConnection::kOperational, t0 + milliseconds(400)));
+  EXPECT_TRUE(pacing.due(t0 + milliseconds(999)).empty());
+  EXPECT_EQ(pacing.due(t0 + milliseconds(1000)), std::vector<std::uint16_t>{1});
+  pacing.sent(1, SensorConnection::kOperational, t0 + milliseconds(1000));
+  EXPECT_TRUE(pacing.due(t0 + milliseconds(3000)).empty());  // nothing new: nothing again
+  // A change of status goes at once, however soon.
+  EXPECT_TRUE(pacing.offer(1, SensorConnection::kDegraded, t0 + milliseconds(1010)));
+  pacing.sent(1, SensorConnection::kDegraded, t0 + milliseconds(1010));
+  // Radars are paced apart.
+  EXPECT_TRUE(pacing.offer(2, SensorConnection::kOperational, t0 + milliseconds(1020)));
+  pacing.sent(2, SensorConnection::kOperational, t0 + milliseconds(1020));
+  EXPECT_FALSE(pacing.offer(1, SensorConnection::kDegraded, t0 + milliseconds(1500)));
+  EXPECT_FALSE(pacing.offer(2, SensorConnection::kOperational, t0 + milliseconds(1500)));
+  EXPECT_EQ(pacing.due(t0 + milliseconds(2015)), std::vector<std::uint16_t>{1});
+  EXPECT_EQ(pacing.due(t0 + milliseconds(2020)), (std::vector<std::uint16_t>{1, 2}));
+  // After a quiet second an estimate goes at once.
+  EXPECT_TRUE(pacing.offer(2, SensorConnection::kOperational, t0 + milliseconds(5000)));
+}
+
+TEST(Cat063Biases, StatusElevationAndTimeOffsetOfAnEstimate) {
+  EXPECT_EQ(connection_of(EstimateStatus::VALID), SensorConnection::kOperational);
+  EXPECT_EQ(connection_of(EstimateStatus::STALE), SensorConnection::kDegraded);
+  EXPECT_EQ(connection_of(EstimateStatus::UNOBSERVABLE), SensorConnection::kDegraded);
+  EXPECT_EQ(connection_of(EstimateStatus::CONVERGING), SensorConnection::kInitialization);
+
+  BiasEstimate e;
+  e.radar_id(0x190C);
+  e.range_offset_m(250.0);
+  e.range_gain(-0.001);
+  e.azimuth_offset_rad(0.002);
+  e.status(EstimateStatus::VALID);
+  asterix::SensorBiases b = sensor_biases_of(e);
+  EXPECT_EQ(b.radar_id, 0x190C);
+  EXPECT_EQ(b.bias.range_offset_m, 250.0);
+  EXPECT_EQ(b.bias.range_gain, -0.001);
+  EXPECT_EQ(b.bias.azimuth_offset_rad, 0.002);
+  EXPECT_FALSE(b.elevation_estimated);  // 0 with standard deviation 0: a 2D radar's
+  EXPECT_FALSE(b.time_offset_estimated);
+  e.std_elevation_offset_rad(1e-4);
+  EXPECT_TRUE(sensor_biases_of(e).elevation_estimated);
+
+  v2::BiasEstimate v;
+  v.radar_id(0x190C);
+  v.time_offset_s(0.25);
+  EXPECT_FALSE(sensor_biases_of(v).time_offset_estimated);  // no time_reference
+  v.time_reference("6412");
+  b = sensor_biases_of(v);
+  EXPECT_TRUE(b.time_offset_estimated);
+  EXPECT_EQ(b.bias.time_offset_s, 0.25);
+}
+
+}  // namespace
+}  // namespace radbias::tools
