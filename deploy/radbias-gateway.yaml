@@ -24,6 +24,7 @@ stats_interval_s: 10           # log the counters this often
 # cat063_sac: 25
 # cat063_sic: 200
 # cat063_service_id: 1
+# cat063_exclusive: true       # with a hot-standby pair of services (ownership_strength)
 # DDS Security (deploy/security/README.md): the gateway's identity.
 # security:
 #   dir: /etc/radbias/security

@@ -1,6 +1,7 @@
 // Live UDP multicast on loopback: datagrams sent to a group through
 // 127.0.0.1 (IP_MULTICAST_IF) come back to a receiver that joined the group
-// on "lo" (no root, no route added); and the endpoint syntax.
+// on "lo" (no root, no route added); the sender's datagrams to a group out
+// of "lo" and to a unicast address; and the endpoint syntax.
 #include "radbias/asterix/udp_receiver.h"
 
 #include <arpa/inet.h>
@@ -10,6 +11,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <string>
 #include <vector>
 
 #include "loopback_sender.h"
@@ -69,6 +71,32 @@ TEST(AsterixUdp, ReceivesMulticastOnLoopback) {
   const auto none = (*other)->receive(0);
   ASSERT_TRUE(none.ok());
   EXPECT_FALSE(none->has_value());
+}
+
+TEST(AsterixUdp, SenderReachesAGroupOutOfAnInterfaceAndAUnicastAddress) {
+  const std::uint16_t port = static_cast<std::uint16_t>(test_port() + 1);
+  for (const std::string address : {"239.255.48.5", "127.0.0.1"}) {
+    SCOPED_TRACE(address);
+    const std::string at = address + ":" + std::to_string(port);
+    auto receiver = UdpMulticastReceiver::open(*parse_udp_endpoint(at + "@lo"));
+    ASSERT_TRUE(receiver.ok()) << receiver.error();
+    auto sender = UdpSender::open(*parse_udp_endpoint(at + "@lo"));
+    ASSERT_TRUE(sender.ok()) << sender.error();
+    for (int n = 0; n < 3; ++n) {
+      ASSERT_TRUE((*sender)->send(datagram_of(n)).ok());
+      const auto got = (*receiver)->receive(2000);
+      ASSERT_TRUE(got.ok()) << got.error();
+      ASSERT_TRUE(got->has_value()) << "no datagram within 2 s";
+      EXPECT_EQ((*got)->payload, datagram_of(n));
+    }
+  }
+  // A unicast peer that does not listen is not a failure of the sender.
+  auto nobody = UdpSender::open(*parse_udp_endpoint("127.0.0.1:" + std::to_string(port)));
+  ASSERT_TRUE(nobody.ok()) << nobody.error();
+  for (int n = 0; n < 3; ++n) EXPECT_TRUE((*nobody)->send(datagram_of(n)).ok());
+  const auto no_interface = UdpSender::open(*parse_udp_endpoint("239.255.48.5:8600@no-such-if0"));
+  ASSERT_FALSE(no_interface.ok());
+  EXPECT_NE(no_interface.error().find("no-such-if0"), std::string::npos);
 }
 
 TEST(AsterixUdp, ReceiveTimesOutSoThatACallerCanStop) {

@@ -98,8 +98,12 @@ Cat063Forwarder::~Cat063Forwarder() {
 }
 
 Result<bool> Cat063Forwarder::attach(bus::Bus& bus) {
-  auto v1 = bus.create_reader(bus::Topic::kBiases, this);
-  auto v2 = bus.create_reader(bus::Topic::kBiasesV2, this);
+  const auto reader = [&](bus::Topic topic) {
+    return settings_.exclusive ? bus.create_exclusive_reader(topic, this)
+                               : bus.create_reader(topic, this);
+  };
+  auto v1 = reader(bus::Topic::kBiases);
+  auto v2 = reader(bus::Topic::kBiasesV2);
   if (!v1 && !v2) return Result<bool>::failure(v1.error() + "; " + v2.error());
   if (v1) v1_reader_ = *v1;
   if (v2) v2_reader_ = *v2;

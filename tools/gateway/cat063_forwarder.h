@@ -65,6 +65,9 @@ struct Cat063Settings {
   asterix::DataSource own;       // I063/010: radbias's own SAC/SIC
   std::uint8_t service_id = 1;   // I063/015
   double interval_s = 1.0;       // Cat063Pacing
+  // The exclusive reader profiles: the estimates of a hot-standby pair
+  // (service/README.md, "Hot standby"), which shared readers do not match.
+  bool exclusive = false;
 };
 
 struct Cat063Counters {

@@ -46,7 +46,8 @@ bool read(const io::YamlReader& reader, const YAML::Node& root, GatewayArgs* arg
                      "site_mismatch_m",
                      "cat063_sac",
                      "cat063_sic",
-                     "cat063_service_id"},
+                     "cat063_service_id",
+                     "cat063_exclusive"},
                     "");
   const std::filesystem::path dir = std::filesystem::path(reader.path()).parent_path();
   const auto path = [&](const YAML::Node& node, const std::string& what) {
@@ -115,6 +116,9 @@ bool read(const io::YamlReader& reader, const YAML::Node& root, GatewayArgs* arg
   if (root["cat063_service_id"]) {
     args->cat063_service_id =
         static_cast<int>(reader.integer(root["cat063_service_id"], "cat063_service_id", 0, 255));
+  }
+  if (root["cat063_exclusive"]) {
+    args->cat063_exclusive = reader.boolean(root["cat063_exclusive"], "cat063_exclusive");
   }
   if (root["stats_interval_s"]) {
     args->stats_interval_s = reader.positive(root["stats_interval_s"], "stats_interval_s");

@@ -38,6 +38,7 @@ struct GatewayArgs {
   int cat063_sac = -1;
   int cat063_sic = -1;
   int cat063_service_id = 1;
+  bool cat063_exclusive = false;  // read a hot-standby pair's exclusive topics
 };
 
 // Reads the file at `path` into *args: the keys it has replace their

@@ -435,6 +435,7 @@ radbias::Result<radbias::tools::Cat063Settings> cat063_settings(const GatewayArg
   settings.own = asterix::DataSource{static_cast<std::uint8_t>(args.cat063_sac),
                                      static_cast<std::uint8_t>(args.cat063_sic)};
   settings.service_id = static_cast<std::uint8_t>(args.cat063_service_id);
+  settings.exclusive = args.cat063_exclusive;
   return settings;
 }
 
@@ -607,6 +608,9 @@ int main(int argc, char** argv) {
                  "CAT063: the service identification (I063/015)")
       ->check(CLI::Range(0, 255))
       ->capture_default_str();
+  app.add_flag("--cat063-exclusive", args.cat063_exclusive,
+               "CAT063: read radbias/biases with the exclusive reader profiles (a hot-standby "
+               "pair's services, service/README.md)");
   radbias::tools::add_version_flag(app, "radbias-gateway");
   if (const auto done = radbias::tools::parse_command_line(app, "radbias-gateway", argc, argv)) {
     return *done;

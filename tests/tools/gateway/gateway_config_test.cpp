@@ -36,7 +36,8 @@ TEST(GatewayConfigTest, ReadsEverySettingWithPathsRelativeToTheFile) {
                                       "cat063_sac: 25\n"
                                       "cat063_sic: 200\n"
                                       "cat063_service_id: 3\n"
-                                      "site_mismatch_m: 120\n");
+                                      "site_mismatch_m: 120\n"
+                                      "cat063_exclusive: true\n");
   GatewayArgs args;
   const Result<bool> read = read_gateway_config(path, &args);
   ASSERT_TRUE(read.ok()) << read.error();
@@ -61,6 +62,7 @@ TEST(GatewayConfigTest, ReadsEverySettingWithPathsRelativeToTheFile) {
   EXPECT_EQ(args.cat063_sic, 200);
   EXPECT_EQ(args.cat063_service_id, 3);
   EXPECT_EQ(args.site_mismatch_m, 120.0);
+  EXPECT_TRUE(args.cat063_exclusive);
 }
 
 TEST(GatewayConfigTest, OneGroupMayBeGivenWithoutAList) {
