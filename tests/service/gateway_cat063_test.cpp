@@ -7,7 +7,8 @@
 // with --cat063-out alone until SIGTERM. And a radar the sites file lacks
 // that sends I034/120 (the shared capture's 6412) is published on
 // radbias/sites with that position, as tshark reads it (the issue's
-// 43.5710263 N, 16.4060640 E, 780 m). Their own DDS domains (140, 141).
+// 43.5710263 N, 16.4060640 E, 780 m); --cat063-exclusive reads a
+// hot-standby pair's EXCLUSIVE writers. Their own DDS domains (140-142).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -211,6 +212,43 @@ TEST(GatewayCat063, EstimatesGoOutAsCat063ToTheLsbPacedAndOnEveryStatusChange) {
   ASSERT_TRUE(status.has_value()) << gateway.output();
   EXPECT_EQ(*status, 0) << gateway.output();
   EXPECT_NE(gateway.output().find("CAT063: "), std::string::npos) << gateway.output();
+}
+
+// --cat063-exclusive: the corrections of a hot-standby pair's EXCLUSIVE
+// writers, which a shared reader does not match.
+TEST(GatewayCat063, ExclusiveReadsAHotStandbyPairsCorrections) {
+  constexpr int kExclusiveDomain = 142;
+  constexpr std::uint16_t kExclusivePort = kPort + 1;
+  ScratchDir dir;
+  auto receiver = asterix::UdpMulticastReceiver::open({kGroup, kExclusivePort, "lo"});
+  ASSERT_TRUE(receiver.ok()) << receiver.error();
+  bus::BusOptions options;
+  options.domain_id = kExclusiveDomain;
+  options.qos_file = kQos;
+  options.participant_profile = kLoopback;
+  auto joined = bus::Bus::join(options);
+  ASSERT_TRUE(joined.ok()) << joined.error();
+  auto writer = (*joined)->create_exclusive_writer(bus::Topic::kBiases, 7);
+  ASSERT_TRUE(writer.ok()) << writer.error();
+  Process gateway(
+      "radbias-gateway",
+      {kGateway, "--cat063-out", kGroup + ":" + std::to_string(kExclusivePort) + "@lo",
+       "--cat063-sac", "25", "--cat063-sic", "201", "--cat063-exclusive", "--domain",
+       std::to_string(kExclusiveDomain), "--qos", kQos, "--participant-profile", kLoopback},
+      dir.file("gateway.log"));
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  ASSERT_TRUE(tools::wait_for_matched_readers(*writer, 1, deadline, [&] {
+    return !gateway.running();
+  })) << gateway.output();
+  BiasEstimate e = estimate(0x1A01, EstimateStatus::VALID, 4);
+  ASSERT_TRUE((*writer)->write(&e));
+  std::vector<Received> got;
+  receive(**receiver, 3.0, got);
+  const std::vector<Received> records = of(got, 0x1A01);
+  ASSERT_EQ(records.size(), 1u) << gateway.output();
+  EXPECT_EQ(records[0].message.source->sic, 201);
+  expect_carries(records[0].message, e);
+  EXPECT_EQ(gateway.terminate(10s), std::optional<int>(0)) << gateway.output();
 }
 
 class SiteListener : public dds::DataReaderListener {
