@@ -123,7 +123,7 @@ std::string describe(const GatewayCounters& c, const radbias::tools::PlotPublish
 // (none: counted as not allowed). A radar the sites file lacks that sends
 // its position (I034/120) is published with that site and known from then
 // on; a sites-file position further than site_mismatch_m from it is warned
-// of (interfaces.md section 2).
+// of (interfaces.md section 5).
 class DatagramPublisher {
  public:
   DatagramPublisher(radbias::tools::PlotPublisher* publisher,
