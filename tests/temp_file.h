@@ -11,7 +11,7 @@ namespace radbias::testing {
 
 // Writes `text` to `name` in the temporary directory; its path.
 inline std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  std::string path = ::testing::TempDir() + name;
   std::ofstream(path) << text;
   return path;
 }

@@ -188,7 +188,7 @@ TEST(AsterixTime, MidnightWrapChoosesTheDayWithin12Hours) {
   EXPECT_EQ(utc_from_time_of_day(3600.0, midnight + 3000.0), midnight + 3600.0);
   EXPECT_EQ(time_of_day_from_utc(midnight - 1.0), 86399.0);
   // Through the decoder: 140 = 23:59:59.5 with a reference just after midnight.
-  const std::uint32_t tod = static_cast<std::uint32_t>(86399.5 * 128);
+  const auto tod = static_cast<std::uint32_t>(86399.5 * 128);
   const Decoded d =
       decode(block(48, {0xC0, 1, 2, static_cast<std::uint8_t>(tod >> 16),
                         static_cast<std::uint8_t>(tod >> 8), static_cast<std::uint8_t>(tod)}),

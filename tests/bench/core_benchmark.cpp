@@ -91,7 +91,7 @@ const Workload& workload(int radar_count, int observations) {
   for (const Radar& r : scenario_radars(scenario)) w.radars.emplace_back(r);
   w.layout = {radar_count, false};
   const std::vector<SimulatedPlot> simulated = simulate(scenario, 1);
-  for (const SimulatedPlot& p : simulated) w.plots.push_back({p.plot.radar_id - 1, p.plot});
+  for (const SimulatedPlot& p : simulated) w.plots.emplace_back(p.plot.radar_id - 1, p.plot);
   Synchroniser sync(w.radars, w.layout);
   for (const auto& [index, plot] : w.plots) sync.add_plot(index, plot, &w.observations);
   sync.flush(&w.observations);

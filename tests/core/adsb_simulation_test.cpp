@@ -116,7 +116,7 @@ TEST(AdsbSimulationTest, PositionsScatterAboutTheTruthWithTheConfiguredSigmas) {
     ASSERT_GT(reports.size(), 1000u);
     const Moments m = moments(enu_errors_m(s.targets[0], reports));
     const double sigma_m = nacp_epu_m(nacp) / 2.448;
-    const double n = static_cast<double>(reports.size());
+    const auto n = static_cast<double>(reports.size());
     for (int axis = 0; axis < 2; ++axis) {
       EXPECT_NEAR(m.std_m[axis], sigma_m, 0.1 * sigma_m) << "axis " << axis;
       EXPECT_NEAR(m.mean_m[axis], 0.0, 4.0 * sigma_m / std::sqrt(n)) << "axis " << axis;
@@ -139,7 +139,7 @@ TEST(AdsbSimulationTest, AFaultyTransponderIsOffByItsFault) {
   const std::vector<AdsbReport> reports = simulate_adsb(scenario, 3);
   const Moments m = moments(enu_errors_m(scenario.targets[0], reports));
   const double sigma_m = 30.0 / 2.448;
-  const double n = static_cast<double>(reports.size());
+  const auto n = static_cast<double>(reports.size());
   EXPECT_NEAR(m.mean_m.x(), -300.0, 4.0 * sigma_m / std::sqrt(n));
   EXPECT_NEAR(m.mean_m.y(), 2500.0, 4.0 * sigma_m / std::sqrt(n));
   EXPECT_NEAR(m.mean_m.z(), 100.0, 4.0 * 15.0 / std::sqrt(n));

@@ -22,6 +22,7 @@ inline Scenario clocks_scenario() {
 // The plots of a simulation, without their truth.
 inline std::vector<Plot> plots_from(const std::vector<SimulatedPlot>& simulated) {
   std::vector<Plot> plots;
+  plots.reserve(simulated.size());
   for (const SimulatedPlot& p : simulated) plots.push_back(p.plot);
   return plots;
 }

@@ -26,7 +26,7 @@ namespace {
 using test::paper_sample;
 
 std::vector<RadarModel> models_of(const std::vector<Radar>& radars) {
-  return std::vector<RadarModel>(radars.begin(), radars.end());
+  return {radars.begin(), radars.end()};
 }
 
 int index_of(const std::vector<Radar>& radars, std::uint16_t id) {

@@ -20,7 +20,7 @@ namespace {
 
 double singular_value_ratio(const Eigen::MatrixXd& m) {
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(m);
-  const Eigen::VectorXd s = svd.singularValues();  // descending
+  const Eigen::VectorXd& s = svd.singularValues();  // descending
   return s(s.size() - 1) / s(0);
 }
 
@@ -94,6 +94,7 @@ TEST(Pruning, HandBuiltSetDropsExactlyWhatStepsAtoDSay) {
   // Six unit observations make A = I; a seventh of weight 10 on parameter 0
   // makes A = diag(11, 1, 1, 1, 1, 1), Deg = 1/11.
   std::vector<Observation> observations;
+  observations.reserve(7);
   for (int c = 0; c < 6; ++c) observations.push_back(unit_observation(c, 1.0));
   observations.push_back(unit_observation(0, 10.0));
   // m = 1: A - C_1 = diag(10, 1, ...) has Deg 1/10 > 1/11: dropped.
@@ -114,6 +115,7 @@ TEST(Pruning, HandBuiltSetDropsExactlyWhatStepsAtoDSay) {
 
   // Equal Deg is not "greater": a duplicate of a balanced set stays.
   std::vector<Observation> balanced;
+  balanced.reserve(12);
   for (int c = 0; c < 6; ++c) balanced.push_back(unit_observation(c, 1.0));
   for (int c = 0; c < 6; ++c) balanced.push_back(unit_observation(c, 1.0));
   result = prune_observations(balanced, layout, DegKind::kRaw);
@@ -256,6 +258,7 @@ TEST(FastPruning, HandBuiltAndRandomSetsMatchThePlainPass) {
   // And the hand-built set of steps a-d.
   const BiasLayout layout{2, false};
   std::vector<Observation> observations;
+  observations.reserve(7);
   for (int c = 0; c < 6; ++c) observations.push_back(unit_observation(c, 1.0));
   observations.push_back(unit_observation(0, 10.0));
   EXPECT_EQ(prune_observations(observations, layout, DegKind::kRaw).kept,

@@ -8,12 +8,12 @@
 // primary again after the heal, and the standby, which stayed connected, loses no plot. Needs root
 // (network namespaces); skipped otherwise.
 #include <gtest/gtest.h>
-#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>

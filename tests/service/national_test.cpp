@@ -33,7 +33,7 @@ const std::string kScenario = kSource + "/scenarios/national-24.yaml";
 constexpr int kRadars = 24;
 
 std::string write_config(const ScratchDir& dir, int domain_id, int http_port) {
-  const std::string path = dir.file("service.yaml");
+  std::string path = dir.file("service.yaml");
   std::ofstream(path) << "estimator_id: national\n"
                       << "domain_id: " << domain_id << "\n"
                       << "qos_file: " << kQos << "\n"
@@ -153,7 +153,8 @@ TEST(National, TwentyFourRadarsEndHonestAndAsPreciseAsOffline) {
   // estimates of radbias/biases, for all 24 radars.
   const std::uint64_t sent = offline.sync.plots;
   std::cout << "metrics scraped " << scrapes << " times while " << sent << " plots arrived in "
-            << replay_s << " s (" << static_cast<int>(sent / replay_s) << " plots/s)\n";
+            << replay_s << " s (" << static_cast<int>(static_cast<double>(sent) / replay_s)
+            << " plots/s)\n";
   EXPECT_EQ(unanswered, 0);
   EXPECT_EQ(backwards, 0);
   EXPECT_GT(scrapes, 10);

@@ -16,6 +16,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <ranges>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -54,7 +55,7 @@ class ScratchDir {
   std::string file(const std::string& name) const { return (path_ / name).string(); }
   // Writes `text` to the file `name` in it; its path.
   std::string write(const std::string& name, const std::string& text) const {
-    const std::string path = file(name);
+    std::string path = file(name);
     std::ofstream(path) << text;
     return path;
   }
@@ -78,7 +79,7 @@ struct TestServiceConfig {
 
 // Writes `config` as DIR/service.yaml and returns its path.
 inline std::string write_service_config(const ScratchDir& dir, const TestServiceConfig& config) {
-  const std::string path = dir.file("service.yaml");
+  std::string path = dir.file("service.yaml");
   std::ofstream(path) << "estimator_id: " << config.estimator_id << "\n"
                       << "domain_id: " << config.domain_id << "\n"
                       << "qos_file: " << kQos << "\n"
@@ -148,8 +149,8 @@ inline std::optional<BiasEstimate> last_with(const History& history, std::uint16
                                              EstimateStatus status) {
   const auto it = history.find(radar_id);
   if (it == history.end()) return std::nullopt;
-  for (auto e = it->second.rbegin(); e != it->second.rend(); ++e) {
-    if (e->status() == status) return *e;
+  for (const BiasEstimate& e : std::views::reverse(it->second)) {
+    if (e.status() == status) return e;
   }
   return std::nullopt;
 }

@@ -160,7 +160,7 @@ TEST(ServiceValidation, BadPlotsAndSitesAreCountedPerReasonAndRadarAndTheService
       for (int k = 0; k < kUnknown; ++k) {
         RadarPlot unknown = last_of_radar_1;
         unknown.radar_id(77);
-        unknown.sequence_number(static_cast<std::uint64_t>(k + 1));
+        unknown.sequence_number(static_cast<std::uint64_t>(k) + 1);
         write(unknown);
       }
     }
