@@ -28,6 +28,13 @@ namespace radbias::io::csv {
 // Offending text is quoted in messages; a binary file must not flood them.
 inline constexpr std::size_t kMaxQuotedChars = 40;
 
+// From this size on a file's text sits in huge pages (FileText): half a
+// huge page, where a single fault of one is cheaper than the 256 small ones
+// it replaces.
+inline constexpr std::size_t kLargeBytes = std::size_t{1} << 20;
+// From this size on the rows read have their pages mapped ahead (read_rows).
+inline constexpr std::size_t kPrefaultBytes = std::size_t{256} << 10;
+
 inline std::string quoted(std::string_view text) {
   if (text.size() <= kMaxQuotedChars) return std::string(text);
   return std::string(text.substr(0, kMaxQuotedChars)) + "...";
@@ -164,6 +171,11 @@ Result<std::vector<Row>> read_rows(std::string_view contents, const std::string&
   std::vector<Row> rows;
   // One row per line at most (after the header).
   rows.reserve(static_cast<std::size_t>(std::count(contents.begin(), contents.end(), '\n')) + 1);
+  // Nearly every line is a row: the pages of a large recording's rows mapped
+  // in one call (io::prefault_pages) rather than a fault each.
+  if (rows.capacity() * sizeof(Row) >= kPrefaultBytes) {
+    prefault_pages(rows.data(), rows.capacity() * sizeof(Row));
+  }
   std::string_view rest = contents;
   std::size_t line_number = 0;
   bool have_header = false;
@@ -208,16 +220,13 @@ Result<std::vector<Row>> read_rows(std::string_view contents, const std::string&
   return rows;
 }
 
-// A file's text. A large one (kHugeTextBytes and more) sits in whole
+// A file's text. A large one (kLargeBytes and more) sits in whole
 // 2 MiB pages advised huge (io::advise_huge_pages): one page fault per
 // 2 MiB instead of one per 4 KiB, which on virtual machines costs several
 // microseconds each (over 3 ms for the 1.6 MB of the yardstick's plots,
 // docs/performance.md); a small one in a string.
 class FileText {
  public:
-  // Files from this size on are read into huge pages (half a huge page: a
-  // single fault of it is cheaper than the 256 small ones it replaces).
-  static constexpr std::size_t kHugeTextBytes = std::size_t{1} << 20;
   static constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
 
   std::string_view view() const {
@@ -226,7 +235,7 @@ class FileText {
   // Room for `bytes` characters, uninitialised; size() then says how many
   // were written.
   char* allocate(std::size_t bytes) {
-    if (bytes < kHugeTextBytes) {
+    if (bytes < kLargeBytes) {
       text_.resize(bytes);
       return text_.data();
     }

@@ -5,6 +5,31 @@
 #include <cstdint>
 
 namespace radbias::io {
+namespace {
+
+constexpr std::uintptr_t kPage = 4096;
+
+#if defined(__linux__)
+// Linux 5.14 and later; older kernels refuse it (EINVAL), which is harmless.
+#ifndef MADV_POPULATE_WRITE
+#define MADV_POPULATE_WRITE 23
+#endif
+#endif
+
+}  // namespace
+
+void prefault_pages(void* data, std::size_t bytes) {
+#if defined(__linux__)
+  const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(data) & ~(kPage - 1);
+  const std::uintptr_t end = reinterpret_cast<std::uintptr_t>(data) + bytes;
+  if (data != nullptr && end > begin) {
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
+  }
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
 
 void advise_huge_pages(void* data, std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
@@ -14,6 +39,9 @@ void advise_huge_pages(void* data, std::size_t bytes) {
   const std::uintptr_t last = (begin + bytes) & ~(kHugePage - 1);
   if (data != nullptr && last > first) {
     madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+    // The head before the first huge page fills first: its small pages in
+    // one call rather than a fault each.
+    prefault_pages(data, first - begin);
   }
 #else
   (void)data;
