@@ -37,6 +37,9 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 # The runtime libraries' packages, from the programs' shared libraries.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# libpcap is loaded on first use (asterix/src/pcap_library.h), where
+# shlibdeps cannot see it.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libpcap0.8")
 # make-credentials.sh makes the DDS Security material with openssl.
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS openssl)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)

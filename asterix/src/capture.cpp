@@ -1,6 +1,5 @@
 #include "radbias/asterix/capture.h"
 
-#include <pcap/pcap.h>
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -13,6 +12,8 @@
 #include <iterator>
 #include <memory>
 #include <unordered_set>
+
+#include "pcap_library.h"
 
 namespace radbias::asterix {
 namespace {
@@ -133,16 +134,16 @@ std::optional<std::span<const std::uint8_t>> udp_payload(int link_type,
 
 namespace {
 
-using PcapHandle = std::unique_ptr<pcap_t, decltype(&pcap_close)>;
+using PcapHandle = std::unique_ptr<pcap_t, decltype(&libpcap::pcap_close)>;
 
 // A capture libpcap opens, of a link type udp_payload handles.
 Result<PcapHandle> open_capture(const std::string& path) {
   std::array<char, PCAP_ERRBUF_SIZE> error{};
-  PcapHandle pcap(pcap_open_offline_with_tstamp_precision(path.c_str(), PCAP_TSTAMP_PRECISION_NANO,
-                                                          error.data()),
-                  &pcap_close);
+  PcapHandle pcap(libpcap::pcap_open_offline_with_tstamp_precision(
+                      path.c_str(), PCAP_TSTAMP_PRECISION_NANO, error.data()),
+                  &libpcap::pcap_close);
   if (!pcap) return Result<PcapHandle>::failure(error.data());
-  const int link_type = pcap_datalink(pcap.get());
+  const int link_type = libpcap::pcap_datalink(pcap.get());
   switch (link_type) {
     case kLinkEthernet:
     case kLinkRaw:
@@ -152,7 +153,7 @@ Result<PcapHandle> open_capture(const std::string& path) {
     case kLinkLinuxSll2:
       return pcap;
     default: {
-      const char* name = pcap_datalink_val_to_name(link_type);
+      const char* name = libpcap::pcap_datalink_val_to_name(link_type);
       return Result<PcapHandle>::failure("unsupported link type " + std::to_string(link_type) +
                                          " (" + (name != nullptr ? name : "unknown") + ")");
     }
@@ -166,11 +167,11 @@ Result<bool> check_pcap(const std::string& path) {
   if (!opened) return Result<bool>::failure(opened.error());
   pcap_pkthdr* header = nullptr;
   const std::uint8_t* data = nullptr;
-  const int status = pcap_next_ex(opened->get(), &header, &data);
+  const int status = libpcap::pcap_next_ex(opened->get(), &header, &data);
   if (status == 1) return true;
   if (status == PCAP_ERROR_BREAK) return Result<bool>::failure("no packet in the capture");
   return Result<bool>::failure(std::string("damaged at its first packet: ") +
-                               pcap_geterr(opened->get()));
+                               libpcap::pcap_geterr(opened->get()));
 }
 
 Result<bool> read_pcap_datagrams(const std::string& path, const DatagramSink& on_datagram,
@@ -178,22 +179,22 @@ Result<bool> read_pcap_datagrams(const std::string& path, const DatagramSink& on
   auto opened = open_capture(path);
   if (!opened) return Result<bool>::failure(opened.error());
   PcapHandle pcap = std::move(opened.value());
-  const int link_type = pcap_datalink(pcap.get());
+  const int link_type = libpcap::pcap_datalink(pcap.get());
   // The byte offset where the last whole record ended (libpcap reads the
   // file a record at a time): where a damaged record begins.
-  std::FILE* file = pcap_file(pcap.get());
+  std::FILE* file = libpcap::pcap_file(pcap.get());
   long whole_until = file != nullptr ? std::ftell(file) : -1;
   for (;;) {
     pcap_pkthdr* header = nullptr;
     const std::uint8_t* data = nullptr;
-    const int status = pcap_next_ex(pcap.get(), &header, &data);
+    const int status = libpcap::pcap_next_ex(pcap.get(), &header, &data);
     if (status == PCAP_ERROR_BREAK) break;  // end of file
     if (status != 1) {
       if (truncated != nullptr) {
         *truncated = (whole_until >= 0 ? "damaged at byte " + std::to_string(whole_until)
                                        : std::string("damaged")) +
                      " (after " + std::to_string(counters.packets) +
-                     " whole packets): " + pcap_geterr(pcap.get());
+                     " whole packets): " + libpcap::pcap_geterr(pcap.get());
       }
       break;
     }

@@ -1,11 +1,10 @@
 #include "radbias/asterix/pcap_writer.h"
 
-#include <pcap/pcap.h>
-
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
 
+#include "pcap_library.h"
 #include "radbias/asterix/adsb_reports.h"
 #include "radbias/asterix/encoder.h"
 #include "radbias/asterix/plots.h"
@@ -46,12 +45,12 @@ Result<std::unique_ptr<PcapWriter>> PcapWriter::open(const std::string& path) {
   using R = Result<std::unique_ptr<PcapWriter>>;
   auto handles = std::make_unique<Handles>();
   handles->pcap =
-      pcap_open_dead_with_tstamp_precision(DLT_EN10MB, 65535, PCAP_TSTAMP_PRECISION_MICRO);
+      libpcap::pcap_open_dead_with_tstamp_precision(DLT_EN10MB, 65535, PCAP_TSTAMP_PRECISION_MICRO);
   if (handles->pcap == nullptr) return R::failure("pcap_open_dead failed");
-  handles->dumper = pcap_dump_open(handles->pcap, path.c_str());
+  handles->dumper = libpcap::pcap_dump_open(handles->pcap, path.c_str());
   if (handles->dumper == nullptr) {
-    std::string message = pcap_geterr(handles->pcap);
-    pcap_close(handles->pcap);
+    std::string message = libpcap::pcap_geterr(handles->pcap);
+    libpcap::pcap_close(handles->pcap);
     return R::failure(message);
   }
   return std::unique_ptr<PcapWriter>(new PcapWriter(std::move(handles)));
@@ -99,7 +98,7 @@ Result<bool> PcapWriter::write_datagram(std::span<const std::uint8_t> payload, d
       static_cast<suseconds_t>(std::min(999999.0, std::round((time_utc_s - seconds) * 1e6)));
   header.caplen = static_cast<bpf_u_int32>(f.size());
   header.len = header.caplen;
-  pcap_dump(reinterpret_cast<u_char*>(handles_->dumper), &header, f.data());
+  libpcap::pcap_dump(reinterpret_cast<u_char*>(handles_->dumper), &header, f.data());
   return true;
 }
 
@@ -107,10 +106,10 @@ Result<bool> PcapWriter::close() {
   if (!handles_) return true;
   bool ok = true;
   if (handles_->dumper != nullptr) {
-    ok = pcap_dump_flush(handles_->dumper) == 0;
-    pcap_dump_close(handles_->dumper);
+    ok = libpcap::pcap_dump_flush(handles_->dumper) == 0;
+    libpcap::pcap_dump_close(handles_->dumper);
   }
-  if (handles_->pcap != nullptr) pcap_close(handles_->pcap);
+  if (handles_->pcap != nullptr) libpcap::pcap_close(handles_->pcap);
   handles_.reset();
   return ok ? Result<bool>(true) : Result<bool>::failure("write error");
 }

@@ -52,14 +52,14 @@ target_link_libraries(radbias_fuzzed PUBLIC
 
 # The ASTERIX decoder, frame parser, plot conversion and encoder (not the
 # pcap writer or the UDP receiver, which take no untrusted bytes).
-find_library(PCAP_LIBRARY NAMES pcap REQUIRED)
 add_library(radbias_asterix_fuzzed STATIC
   ${RADBIAS_ROOT}/asterix/src/decoder.cpp ${RADBIAS_ROOT}/asterix/src/time_of_day.cpp
   ${RADBIAS_ROOT}/asterix/src/plots.cpp ${RADBIAS_ROOT}/asterix/src/capture.cpp
-  ${RADBIAS_ROOT}/asterix/src/encoder.cpp ${RADBIAS_ROOT}/asterix/src/adsb_reports.cpp)
+  ${RADBIAS_ROOT}/asterix/src/encoder.cpp ${RADBIAS_ROOT}/asterix/src/adsb_reports.cpp
+  ${RADBIAS_ROOT}/asterix/src/pcap_library.cpp)
 target_compile_options(radbias_asterix_fuzzed PRIVATE -fsanitize=fuzzer-no-link,${sanitizers})
 target_include_directories(radbias_asterix_fuzzed PUBLIC ${RADBIAS_ROOT}/asterix/include)
-target_link_libraries(radbias_asterix_fuzzed PUBLIC radbias_fuzzed ${PCAP_LIBRARY})
+target_link_libraries(radbias_asterix_fuzzed PUBLIC radbias_fuzzed ${CMAKE_DL_LIBS})
 
 foreach(target fuzz_plots_csv fuzz_sites_yaml fuzz_scenario_yaml fuzz_online_estimator fuzz_asterix)
   add_executable(${target} ${target}.cpp)
