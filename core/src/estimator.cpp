@@ -31,6 +31,8 @@ struct Marks {
 
 // 2^20 observations are about 330 MB of address space.
 constexpr std::size_t kMaxReservedObservations = std::size_t{1} << 20;
+// The address space added to an advised buffer of observations (a huge page).
+constexpr std::size_t kAdviceSlackBytes = std::size_t{2} << 20;
 
 std::vector<RadarBias> biases_of(const Eigen::VectorXd& x, const BiasLayout& layout) {
   std::vector<RadarBias> biases;
@@ -276,7 +278,13 @@ Result<std::vector<Observation>> form_observations(
   // address space is reserved, pages are touched as they fill.
   const std::size_t bound =
       plots.size() * std::min<std::size_t>(2, radars.empty() ? 0 : radars.size() - 1);
-  observations.reserve(std::min(bound, kMaxReservedObservations));
+  // With advice, kAdviceSlackBytes more: a hint such as huge pages covers
+  // only the whole 2 MiB pages inside the buffer, and the slack puts the
+  // end of what fills inside the last of them, not in the small pages
+  // after it (address space only: the slack is not touched).
+  const std::size_t slack =
+      advise != nullptr && bound > 0 ? kAdviceSlackBytes / sizeof(Observation) : 0;
+  observations.reserve(std::min(bound + slack, kMaxReservedObservations));
   if (advise != nullptr) advise(observations.data(), observations.capacity() * sizeof(Observation));
   // Time offsets in the correction move each radar's plots apart in time:
   // they are fed in the order of their corrected times, as the synchroniser
