@@ -1,8 +1,8 @@
 // Internal to radbias_asterix: libpcap loaded on first use (dlopen) instead
 // of at the start of every program linked with the library. With the
 // libraries it pulls in (D-Bus, systemd, gcrypt, lz4, zstd, ...) it cost
-// about 3 ms of CPU at each start, a tenth of a small `radbias estimate`
-// that reads no capture (docs/performance.md). The functions used, under
+// CPU at each start: `radbias --version` took 8.8 ms with it, 4.4 ms without
+// (docs/performance.md). The functions used, under
 // their libpcap names and with their libpcap contract; when libpcap cannot
 // be loaded the two that open a handle fail as libpcap does (a null handle,
 // the reason in errbuf where there is one) and the others are never reached.

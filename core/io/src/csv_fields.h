@@ -223,7 +223,7 @@ Result<std::vector<Row>> read_rows(std::string_view contents, const std::string&
 // A file's text. A large one (kLargeBytes and more) sits in whole
 // 2 MiB pages advised huge (io::advise_huge_pages): one page fault per
 // 2 MiB instead of one per 4 KiB, which on virtual machines costs several
-// microseconds each (over 3 ms for the 1.6 MB of the yardstick's plots,
+// microseconds each (2.6 ms of CPU for the 1.6 MB of the yardstick's plots,
 // docs/performance.md); a small one in a string.
 class FileText {
  public:

@@ -17,8 +17,9 @@ void advise_huge_pages(void* data, std::size_t bytes);
 
 // Maps the pages of [data, data + bytes) writable now, in one call
 // (MADV_POPULATE_WRITE, Linux 5.14), for memory about to be written whole:
-// on virtual machines a page fault costs several microseconds, the
-// populating about half of it a page. A hint only; does nothing off Linux.
+// on virtual machines a page fault costs several microseconds, more than
+// the mapping of a page in that one call (docs/performance.md, "Page faults
+// and start-up"). A hint only; does nothing off Linux.
 void prefault_pages(void* data, std::size_t bytes);
 
 }  // namespace radbias::io
