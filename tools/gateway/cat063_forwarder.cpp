@@ -134,7 +134,7 @@ void Cat063Forwarder::offer(const asterix::SensorBiases& biases, bool from_v2) {
   // on radbias/v2/biases, its radbias/biases samples say nothing more.
   if (from_v2) {
     has_v2_[biases.radar_id] = true;
-  } else if (has_v2_.count(biases.radar_id)) {
+  } else if (has_v2_.contains(biases.radar_id)) {
     return;
   }
   latest_[biases.radar_id] = biases;

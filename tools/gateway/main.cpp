@@ -6,7 +6,6 @@
 // tools/gateway/README.md). With --cat063-out it also sends the corrections
 // of radbias/biases to trackers as ASTERIX CAT063, with or without plot
 // input (interfaces.md section 5).
-#include <signal.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -14,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <csignal>
 #include <cstdint>
 #include <deque>
 #include <iostream>
@@ -172,7 +172,7 @@ class DatagramPublisher {
     for (const asterix::Cat048Report& report : records_.cat048) {
       const std::optional<Plot> plot = asterix::plot_from_report(report, counters_->plot);
       if (!plot) continue;
-      if (!known_.count(plot->radar_id)) {
+      if (!known_.contains(plot->radar_id)) {
         ++counters_->unknown_radar;
         if (counters_->unknown_radar_ids.size() < 16) {
           counters_->unknown_radar_ids.insert(plot->radar_id);
@@ -308,7 +308,9 @@ int run_pcap(const GatewayArgs& args, double rate, radbias::tools::PlotPublisher
   const double elapsed_s = std::chrono::duration<double>(Clock::now() - started).count();
   std::cerr << "radbias-gateway: " << args.pcap_path << (g_interrupted ? " (interrupted)" : "")
             << ": " << publisher.plots_published() << " plots in " << elapsed_s << " s ("
-            << (elapsed_s > 0.0 ? publisher.plots_published() / elapsed_s : 0.0) << " plots/s)\n";
+            << (elapsed_s > 0.0 ? static_cast<double>(publisher.plots_published()) / elapsed_s
+                                : 0.0)
+            << " plots/s)\n";
   linger(args.linger_s);
   std::cerr << "radbias-gateway: " << describe(counters, publisher, true);
   if (!damage.empty()) {
@@ -363,6 +365,7 @@ int run_udp(const GatewayArgs& args,
   DatagramQueue queue;
   std::atomic<bool> stop{false};
   std::vector<std::thread> threads;
+  threads.reserve(receivers.size());
   for (auto& receiver : receivers) {
     threads.emplace_back([&queue, &stop, r = receiver.get()] {
       while (!stop) {
@@ -551,9 +554,7 @@ std::optional<std::string> config_argument(int argc, char** argv) {
   return std::nullopt;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app{
       "radbias-gateway: ASTERIX CAT048/CAT034/CAT021 (live UDP multicast or a capture) to DDS "
       "(radbias/sites, radbias/plots, radbias/adsb), and radbias/biases to ASTERIX CAT063"};
@@ -620,4 +621,10 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
   return run(args);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return radbias::tools::guarded_main("radbias-gateway", [&] { return run(argc, argv); });
 }

@@ -126,10 +126,11 @@ Result<bool> write_cat063_json_lines(const std::string& path,
 Result<bool> write_reported_sites(const std::string& path, const asterix::AsterixPlots& read) {
   const auto reported = asterix::reported_sites(read.service_messages);
   std::vector<Radar> radars;
+  radars.reserve(reported.size());
   for (const auto& [id, site] : reported) radars.push_back(asterix::radar_from_reported_site(site));
   std::set<std::uint16_t> without;
   for (const Plot& plot : read.plots) {
-    if (!reported.count(plot.radar_id)) without.insert(plot.radar_id);
+    if (!reported.contains(plot.radar_id)) without.insert(plot.radar_id);
   }
   if (radars.empty()) {
     return Result<bool>::failure(path + ": not written: no radar sent its position (I034/120)");

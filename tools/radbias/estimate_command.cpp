@@ -1,9 +1,8 @@
 // radbias estimate: CSV + YAML readers -> the core chain -> JSON on stdout.
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <map>
 #include <memory>
