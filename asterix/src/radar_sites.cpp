@@ -127,7 +127,7 @@ CompletedSites complete_sites(const std::vector<Radar>& radars,
     }
   }
   for (std::uint16_t id : needed) {
-    if (known.count(id)) continue;
+    if (known.contains(id)) continue;
     const auto site = reported.find(id);
     if (site == reported.end()) continue;
     out.radars.push_back(radar_from_reported_site(site->second));
