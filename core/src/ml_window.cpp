@@ -35,15 +35,35 @@ MlWindowAdd MlWindow::add(const RadarModel& radar, int radar_index, const Plot& 
   return MlWindowAdd::kHeld;
 }
 
+MlWindowAdsbAdd MlWindow::add_adsb(const AdsbMeasurement& measurement) {
+  const auto bucket =
+      static_cast<std::int64_t>(std::floor(measurement.time_s / options_.segment_s));
+  Segment& segment = segments_[Key{bucket, measurement.target_id}];
+  for (const AdsbMeasurement& held : segment.adsb) {
+    if (held.time_s == measurement.time_s) return MlWindowAdsbAdd::kDuplicate;
+  }
+  segment.adsb.push_back(measurement);
+  segment.linearised = false;
+  ++adsb_held_;
+  return MlWindowAdsbAdd::kHeld;
+}
+
+bool MlWindow::is_evicted(double time_s, double oldest_s) const {
+  const double bucket = std::floor(time_s / options_.segment_s);
+  return (bucket + 1.0) * options_.segment_s <= oldest_s;
+}
+
 std::int64_t MlWindow::evict_before(double oldest_s) {
   std::int64_t evicted = 0;
   for (auto it = segments_.begin(); it != segments_.end();) {
     const double end_s = static_cast<double>(it->first.first + 1) * options_.segment_s;
     if (end_s > oldest_s) break;  // keys are in bucket order
     evicted += static_cast<std::int64_t>(it->second.plots.size());
+    adsb_held_ -= static_cast<std::int64_t>(it->second.adsb.size());
     it = segments_.erase(it);
   }
   plots_held_ -= evicted;
+  adsb_left();
   return evicted;
 }
 
@@ -51,10 +71,40 @@ std::int64_t MlWindow::evict_to(std::int64_t max_plots) {
   std::int64_t evicted = 0;
   while (!segments_.empty() && plots_held_ - evicted > max_plots) {
     evicted += static_cast<std::int64_t>(segments_.begin()->second.plots.size());
+    adsb_held_ -= static_cast<std::int64_t>(segments_.begin()->second.adsb.size());
     segments_.erase(segments_.begin());
   }
   plots_held_ -= evicted;
+  adsb_left();
   return evicted;
+}
+
+void MlWindow::adsb_left() {
+  if (adsb_rejected_.empty()) return;
+  std::set<std::uint32_t> held;
+  for (const auto& [key, segment] : segments_) {
+    if (!segment.adsb.empty() && adsb_rejected_.contains(key.second)) held.insert(key.second);
+  }
+  adsb_rejected_ = std::move(held);
+}
+
+std::vector<AdsbMeasurement> MlWindow::adsb() const {
+  std::vector<AdsbMeasurement> all;
+  all.reserve(static_cast<std::size_t>(adsb_held_));
+  for (const auto& [key, segment] : segments_) {
+    all.insert(all.end(), segment.adsb.begin(), segment.adsb.end());
+  }
+  return all;
+}
+
+std::vector<std::uint32_t> MlWindow::adsb_rejected() const {
+  return {adsb_rejected_.begin(), adsb_rejected_.end()};
+}
+
+void MlWindow::set_adsb_rejected(const std::vector<std::uint32_t>& addresses) {
+  adsb_rejected_ = std::set<std::uint32_t>(addresses.begin(), addresses.end());
+  adsb_left();
+  reset_linearisations();
 }
 
 std::int64_t MlWindow::drop_radar(int radar_index) {
@@ -68,7 +118,7 @@ std::int64_t MlWindow::drop_radar(int radar_index) {
       dropped += static_cast<std::int64_t>(before - plots.size());
       it->second.linearised = false;
     }
-    it = plots.empty() ? segments_.erase(it) : std::next(it);
+    it = plots.empty() && it->second.adsb.empty() ? segments_.erase(it) : std::next(it);
   }
   plots_held_ -= dropped;
   return dropped;
@@ -115,17 +165,42 @@ std::vector<IndexedPlot> MlWindow::plots() const {
   return all;
 }
 
+std::vector<IndexedPlot> MlWindow::plots_of(const Segment& segment,
+                                            const std::vector<bool>& in) const {
+  std::vector<IndexedPlot> plots;
+  plots.reserve(segment.plots.size());
+  for (const IndexedPlot& p : segment.plots) {
+    if (p.radar_index < static_cast<int>(in.size()) && in[p.radar_index]) plots.push_back(p);
+  }
+  return plots;
+}
+
+std::vector<AdsbMeasurement> MlWindow::adsb_of(const Segment& segment) const {
+  if (segment.adsb.empty() || adsb_rejected_.contains(segment.adsb.front().target_id)) return {};
+  return segment.adsb;
+}
+
+bool MlWindow::references_adsb(const std::vector<RadarModel>& radars,
+                               const std::vector<bool>& in) const {
+  for (const auto& [key, segment] : segments_) {
+    const std::vector<AdsbMeasurement> adsb = adsb_of(segment);
+    if (adsb.empty() || segment.plots.empty()) continue;
+    const std::vector<IndexedPlot> plots = plots_of(segment, in);
+    for (const ml::Segment& part : ml::make_segments(radars, plots, options_.ml, adsb)) {
+      if (!part.adsb.empty()) return true;
+    }
+  }
+  return false;
+}
+
 void MlWindow::linearise(const std::vector<RadarModel>& radars, const std::vector<bool>& in,
                          const BiasLayout& layout, const Eigen::VectorXd& x,
                          Segment* segment) const {
-  std::vector<IndexedPlot> plots;
-  plots.reserve(segment->plots.size());
-  for (const IndexedPlot& p : segment->plots) {
-    if (p.radar_index < static_cast<int>(in.size()) && in[p.radar_index]) plots.push_back(p);
-  }
+  const std::vector<IndexedPlot> plots = plots_of(*segment, in);
+  const std::vector<AdsbMeasurement> adsb = adsb_of(*segment);
   segment->systems.clear();
   segment->undetermined = 0;
-  for (ml::Segment& part : ml::make_segments(radars, plots, options_.ml)) {
+  for (ml::Segment& part : ml::make_segments(radars, plots, options_.ml, adsb)) {
     ml::SegmentSystem system;
     if (!ml::fit_trajectory(radars, layout, x, &part) ||
         !ml::linearise(radars, layout, x, &part, &system, true)) {
@@ -139,9 +214,14 @@ void MlWindow::linearise(const std::vector<RadarModel>& radars, const std::vecto
     stored.x_lin = ml::gather(x, layout, part.radars);
     stored.chi_square = system.chi_square - system.nuisance_reduction;
     stored.plots = system.plots;
+    stored.adsb = system.adsb;
     stored.altitude = part.altitude_offset;
     stored.nuisance = part.nuisance_count() - (part.altitude_offset ? 1 : 0);
     segment->systems.push_back(std::move(stored));
+  }
+  segment->consistency.clear();
+  if (!adsb.empty()) {
+    segment->consistency = radbias::adsb_consistency(radars, plots, layout, x, options_.ml, adsb);
   }
   segment->linearised = true;
 }
@@ -152,14 +232,18 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
   using R = Result<MlWindowSolution>;
   const int n = static_cast<int>(radars.size());
   const int first_in = static_cast<int>(std::find(in.begin(), in.end(), true) - in.begin());
-  const BiasLayout layout{n, estimate_elevation, estimate_time, std::min(first_in, n - 1)};
-  const int q = layout.per_radar();
-  const int p = layout.size();
   if (static_cast<int>(in.size()) != n)
     return R::failure("the solved set does not match the radars");
-  if (in != linearised_for_) {
+  // ADS-B is absolute: no time offset is held (as offline).
+  const bool absolute = estimate_time && references_adsb(radars, in);
+  const BiasLayout layout{n, estimate_elevation, estimate_time,
+                          absolute ? -1 : std::min(first_in, n - 1)};
+  const int q = layout.per_radar();
+  const int p = layout.size();
+  if (in != linearised_for_ || absolute != linearised_absolute_) {
     reset_linearisations();
     linearised_for_ = in;
+    linearised_absolute_ = absolute;
   }
   std::vector<int> rows;  // full-layout rows of the solved radars
   for (int i = 0; i < n; ++i) {
@@ -181,6 +265,7 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
   Eigen::MatrixXd inverse;
   double chi_square = 0.0;
   int plots = 0;
+  int adsb = 0;
   int nuisance = 0;
   int segments = 0;
   int undetermined = 0;
@@ -221,7 +306,7 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
     information = Eigen::MatrixXd::Zero(p, p);
     score = Eigen::VectorXd::Zero(p);
     chi_square = 0.0;
-    plots = nuisance = segments = undetermined = 0;
+    plots = adsb = nuisance = segments = undetermined = 0;
     offset_terms.clear();
     for (const auto& [key, segment] : segments_) {
       undetermined += segment.undetermined;
@@ -236,6 +321,7 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
         ml::scatter_add(at_x, stored.radars, layout, &information, &score);
         chi_square += stored.chi_square - 2.0 * stored.score.dot(d) + d.dot(stored.information * d);
         plots += stored.plots;
+        adsb += stored.adsb;
         nuisance += stored.nuisance;
         ++segments;
         if (!stored.altitude) continue;
@@ -271,7 +357,7 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
   // The compact system of the solved radars; the held time offset's row is
   // zero (rows[] keeps the full layout's order, so the compact layout of the
   // solved radars has it at the same place in their blocks).
-  const BiasLayout compact{m / q, estimate_elevation, estimate_time, 0};
+  const BiasLayout compact{m / q, estimate_elevation, estimate_time, absolute ? -1 : 0};
   auto step_from = [&](double lambda) -> Result<ml::DampedStep> {
     Eigen::MatrixXd s_in(m, m);
     Eigen::VectorXd r_in(m);
@@ -334,11 +420,13 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
       bool linearised;
       std::vector<Linearised> systems;
       int undetermined;
+      std::vector<AdsbConsistency> consistency;
     };
     std::vector<Kept> kept;
     kept.reserve(due.size());
     for (const Segment* segment : due) {
-      kept.push_back({segment->linearised, segment->systems, segment->undetermined});
+      kept.push_back(
+          {segment->linearised, segment->systems, segment->undetermined, segment->consistency});
     }
     linearise_at(due, trial_x);
     assemble(trial_x);
@@ -351,6 +439,7 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
       due[k]->linearised = kept[k].linearised;
       due[k]->systems = std::move(kept[k].systems);
       due[k]->undetermined = kept[k].undetermined;
+      due[k]->consistency = std::move(kept[k].consistency);
     }
     assemble(x);
     if (!damping.rejected()) break;
@@ -361,7 +450,7 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
   solution.information = information;
   solution.solved = in;
   solution.chi_square = chi_square;
-  const int dof = 3 * plots - (m - (estimate_time ? 1 : 0)) - nuisance;
+  const int dof = 3 * (plots + adsb) - (m - (estimate_time && !absolute ? 1 : 0)) - nuisance;
   solution.chi_square_normalised = dof > 0 ? chi_square / dof : 0.0;
   solution.covariance = Eigen::MatrixXd::Zero(p, p);
   const double scale = std::max(1.0, solution.chi_square_normalised);
@@ -371,6 +460,8 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
   solution.segments = segments;
   solution.segments_undetermined = undetermined;
   solution.plots_used = plots;
+  solution.adsb_used = adsb;
+  solution.absolute = absolute;
   solution.plots_used_by_radar.assign(n, 0);
   solution.observations_used_by_radar.assign(n, 0);
   solution.newest_used_time_s.assign(n, kNaN);
@@ -398,6 +489,23 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
   return solution;
 }
 
+std::vector<AdsbConsistency> MlWindow::adsb_consistency() const {
+  std::map<std::uint32_t, AdsbConsistency> by_address;
+  for (const auto& [key, segment] : segments_) {
+    if (!segment.linearised || adsb_rejected_.contains(key.second)) continue;
+    for (const AdsbConsistency& c : segment.consistency) {
+      AdsbConsistency& sum = by_address[c.address];
+      sum.address = c.address;
+      sum.chi_square += c.chi_square;
+      sum.dof += c.dof;
+      sum.measurements += c.measurements;
+    }
+  }
+  std::vector<AdsbConsistency> all;
+  for (const auto& [address, c] : by_address) all.push_back(c);
+  return all;
+}
+
 WindowSolve MlWindow::solve_window(const std::vector<RadarModel>& radars,
                                    const std::vector<bool>& in, const EstimatorOptions& options,
                                    const Eigen::VectorXd& x_start) {
@@ -409,6 +517,21 @@ WindowSolve MlWindow::solve_window(const std::vector<RadarModel>& radars,
     return out;
   }
   auto solution = solve(radars, in, options.estimate_elevation, options.estimate_time, x_start);
+  // An aircraft whose ADS-B the radars contradict is left out, the worst
+  // first, until every one used agrees (estimator.cpp's rule, on the window).
+  while (solution && solution->converged && solution->well_conditioned && solution->adsb_used > 0) {
+    const std::vector<AdsbConsistency> consistency = adsb_consistency();
+    const auto worst = std::max_element(
+        consistency.begin(), consistency.end(),
+        [](const AdsbConsistency& a, const AdsbConsistency& b) { return a.z() < b.z(); });
+    if (worst == consistency.end() || !(worst->z() > options.adsb.reject_z)) break;
+    adsb_rejected_.insert(worst->address);
+    for (auto& [key, segment] : segments_) {
+      if (key.second == worst->address) segment.linearised = false;
+    }
+    solution = solve(radars, in, options.estimate_elevation, options.estimate_time, x_start);
+  }
+  out.adsb_rejected = adsb_rejected();
   if (!solution) {
     out.rejection = SolveRejection::kFailed;
     out.rejection_detail = solution.error();
@@ -437,15 +560,21 @@ WindowSolve MlWindow::solve_window(const std::vector<RadarModel>& radars,
   for (int a = 0; a < m; ++a) {
     for (int b = 0; b < m; ++b) information(a, b) = solution->information(rows[a], rows[b]);
   }
-  // The first solved radar's time offset is held: Deg of the rest.
-  fix_time_gauge(BiasLayout{m / q, layout.estimate_elevation, layout.estimate_time, 0},
+  // The first solved radar's time offset is held (unless ADS-B made them
+  // absolute): Deg of the rest.
+  fix_time_gauge(BiasLayout{m / q, layout.estimate_elevation, layout.estimate_time,
+                            solution->absolute ? -1 : 0},
                  &information);
   out.deg = observability(information, options.deg_kind);
   out.covariance_kind = CovarianceKind::kInverseFisher;
   out.clusters = solution->segments;
   out.observations_used = solution->observations_used;
-  // The window held the first solved radar's offset.
-  refer_time_offsets_to_mean(layout, &solution->x, &solution->covariance, in);
+  out.adsb_used = solution->adsb_used;
+  out.time_absolute = solution->absolute;
+  // The window held the first solved radar's offset, unless ADS-B held none.
+  if (!solution->absolute) {
+    refer_time_offsets_to_mean(layout, &solution->x, &solution->covariance, in);
+  }
   const Eigen::VectorXd& x = solution->x;
   const Eigen::VectorXd sd = solution->covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
   for (int i = 0; i < n; ++i) {

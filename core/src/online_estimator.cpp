@@ -50,12 +50,14 @@ class OnlineEstimator::Coordinator {
 
   Result<RadarChange> set_radar(const Radar& radar);
   std::optional<PlotRejection> add_plot(const Plot& plot, double latest_plausible_s);
+  std::optional<AdsbRejection> add_adsb(const AdsbReport& report, double latest_plausible_s);
   void flush_silent();
   bool mark_radar_silent(std::uint16_t radar_id);
   const OnlineEstimate& estimate() const { return estimate_; }
   const OnlineCounters& counters() const { return counters_; }
   std::vector<Radar> radars() const;
   int observations_held() const;
+  int adsb_held() const { return ml_window_ ? static_cast<int>(ml_window_->adsb_held()) : 0; }
   int plots_pending_site() const { return pending_count_; }
   std::vector<std::uint16_t> radars_waiting_for_site() const;
   int give_up_site(std::uint16_t radar_id);
@@ -150,6 +152,12 @@ std::int64_t OnlineCounters::plots_rejected() const {
   return total;
 }
 
+std::int64_t OnlineCounters::adsb_rejected_total() const {
+  std::int64_t total = 0;
+  for (const std::int64_t count : adsb_rejected) total += count;
+  return total;
+}
+
 bool same_radar_model(const Radar& a, const Radar& b) {
   constexpr double kAngleToleranceRad = 1e-10;  // 0.6 mm on the earth's surface
   constexpr double kHeightToleranceM = 1e-4;
@@ -241,6 +249,16 @@ Result<bool> check_options(const OnlineEstimatorOptions& options) {
   }
   if (options.duplicate_memory < 1) return fail("duplicate_memory must be >= 1");
   if (auto limits = check_limits(options.limits); !limits) return fail(limits.error());
+  const AdsbOptions& adsb = options.estimator.adsb;
+  if (!(adsb.reject_z > 0.0) || !std::isfinite(adsb.reject_z)) {
+    return fail("adsb.reject_z must be finite and > 0");
+  }
+  if (!(adsb.sigma_horizontal_m >= 0.0) || !std::isfinite(adsb.sigma_horizontal_m)) {
+    return fail("adsb.sigma_horizontal_m must be finite and >= 0 (0: from each report's NACp)");
+  }
+  if (!(adsb.sigma_vertical_m > 0.0) || !std::isfinite(adsb.sigma_vertical_m)) {
+    return fail("adsb.sigma_vertical_m must be finite and > 0");
+  }
   if (options.pending_site_plots < 1) return fail("pending_site_plots must be >= 1");
   return true;
 }
@@ -494,6 +512,35 @@ std::optional<PlotRejection> OnlineEstimator::Coordinator::admit(const Plot& plo
   return std::nullopt;
 }
 
+std::optional<AdsbRejection> OnlineEstimator::Coordinator::add_adsb(const AdsbReport& report,
+                                                                    double latest_plausible_s) {
+  ++counters_.adsb_received;
+  auto reject = [this](AdsbRejection why) {
+    ++counters_.adsb_rejected[static_cast<int>(why)];
+    return why;
+  };
+  if (!ml_window_) return reject(AdsbRejection::kMethodWls);
+  if (const auto bad = check_adsb(report)) return reject(*bad);
+  if (report.time_s > latest_plausible_s) return reject(AdsbRejection::kFuture);
+  // The conversion of the offline estimate: its noise, and its rule of
+  // what is unusable.
+  AdsbUse use;
+  const std::vector<AdsbMeasurement> measurement =
+      adsb_measurements(std::span<const AdsbReport>(&report, 1), options_.estimator.adsb, &use);
+  if (measurement.empty()) return reject(AdsbRejection::kUnusable);
+  if (options_.window_s > 0.0 && reorder_.released_any() &&
+      ml_window_->is_evicted(report.time_s, reorder_.released_s() - options_.window_s)) {
+    return reject(AdsbRejection::kLate);
+  }
+  if (ml_window_->add_adsb(measurement.front()) == MlWindowAdsbAdd::kDuplicate) {
+    return reject(AdsbRejection::kDuplicate);
+  }
+  ++counters_.adsb_accepted;
+  // The next scheduled solve takes it; a report alone does not make one due.
+  observations_changed_ = true;
+  return std::nullopt;
+}
+
 void OnlineEstimator::Coordinator::flush_silent() {
   release(kInfinity);
   // Observations held for their track's next plot (the manoeuvre gate):
@@ -644,6 +691,8 @@ void OnlineEstimator::Coordinator::solve() {
   for (WindowRadarSolve& radar : candidate.radars) {
     if (radar.has_solution) radar.bias = with_angles_in_range(radar.bias);
   }
+  // What the window refuses, whether or not this solve is taken.
+  if (ml_window_) estimate_.adsb_addresses_rejected = candidate.adsb_rejected;
   if (!candidate.rejection) reject_implausible(&candidate);
   if (!candidate.rejection) {
     for (int i = 0; i < n; ++i) {
@@ -661,6 +710,10 @@ void OnlineEstimator::Coordinator::solve() {
     estimate_.covariance_kind = candidate.covariance_kind;
     estimate_.observations_used = candidate.observations_used;
     estimate_.observations_pruned = candidate.observations_pruned;
+    estimate_.adsb_used = candidate.adsb_used;
+    if (options_.estimator.estimate_time) {
+      estimate_.time_reference = candidate.time_absolute ? "adsb" : "mean";
+    }
     estimate_.message = std::move(candidate.message);
     return;
   }
@@ -760,6 +813,12 @@ Result<bool> OnlineEstimator::State::check() const {
   for (const double t : {clock_s, released_s, next_solve_s}) {
     if (!std::isfinite(t)) return fail("a clock is not finite");
   }
+  for (const AdsbMeasurement& m : window_adsb) {
+    if (!std::isfinite(m.time_s) || !m.position_ecef_m.allFinite() || !m.weight.allFinite() ||
+        m.target_id == 0) {
+      return fail("a held ADS-B measurement is not valid");
+    }
+  }
   for (const auto* plots : {&recent_plots, &buffered_plots}) {
     for (const Plot& plot : *plots) {
       const auto radar = std::find_if(radars.begin(), radars.end(),
@@ -789,6 +848,8 @@ OnlineEstimator::State OnlineEstimator::Coordinator::export_state() const {
   }
   if (ml_window_) {
     for (const IndexedPlot& p : ml_window_->plots()) state.window_plots.push_back(p.plot);
+    state.window_adsb = ml_window_->adsb();
+    state.adsb_rejected = ml_window_->adsb_rejected();
   }
   for (const BufferedPlot& buffered : recent_) state.recent_plots.push_back(buffered.plot);
   state.buffered_plots = reorder_.plots();
@@ -826,7 +887,11 @@ Result<bool> OnlineEstimator::Coordinator::restore(const State& state) {
   if (wls_window_) wls_window_->restore(state.observations);
   estimate_ = state.estimate;
   estimate_.deg_kind = options_.estimator.deg_kind;
-  estimate_.time_reference = options_.estimator.estimate_time ? "mean" : "";
+  // The restored offsets keep what they were against: absolute if ADS-B
+  // made them so (its measurements are restored with the window).
+  estimate_.time_reference = !options_.estimator.estimate_time         ? ""
+                             : state.estimate.time_reference == "adsb" ? "adsb"
+                                                                       : "mean";
   clock_started_ = state.clock_started;
   clock_s_ = state.clock_s;
   schedule_.restore(state.next_solve_s, state.observations_since_solve);
@@ -849,6 +914,10 @@ Result<bool> OnlineEstimator::Coordinator::restore(const State& state) {
     const int index = radar_index(plot.radar_id);
     if (index < 0 || check_plot(plot, radars_[index].radar.is_2d())) continue;
     ml_window_->add(radars_[index].model, index, plot);
+  }
+  if (ml_window_) {
+    for (const AdsbMeasurement& m : state.window_adsb) ml_window_->add_adsb(m);
+    ml_window_->set_adsb_rejected(state.adsb_rejected);
   }
   next_forget_s_ = reorder_.released_s() + max_scan_period_s_;
   publish();
@@ -876,6 +945,10 @@ std::optional<PlotRejection> OnlineEstimator::add_plot(const Plot& plot,
                                                        double latest_plausible_s) {
   return coordinator_->add_plot(plot, latest_plausible_s);
 }
+std::optional<AdsbRejection> OnlineEstimator::add_adsb(const AdsbReport& report,
+                                                       double latest_plausible_s) {
+  return coordinator_->add_adsb(report, latest_plausible_s);
+}
 void OnlineEstimator::flush_silent() { coordinator_->flush_silent(); }
 bool OnlineEstimator::mark_radar_silent(std::uint16_t radar_id) {
   return coordinator_->mark_radar_silent(radar_id);
@@ -884,6 +957,7 @@ const OnlineEstimate& OnlineEstimator::estimate() const { return coordinator_->e
 const OnlineCounters& OnlineEstimator::counters() const { return coordinator_->counters(); }
 std::vector<Radar> OnlineEstimator::radars() const { return coordinator_->radars(); }
 int OnlineEstimator::observations_held() const { return coordinator_->observations_held(); }
+int OnlineEstimator::adsb_held() const { return coordinator_->adsb_held(); }
 int OnlineEstimator::plots_pending_site() const { return coordinator_->plots_pending_site(); }
 std::vector<std::uint16_t> OnlineEstimator::radars_waiting_for_site() const {
   return coordinator_->radars_waiting_for_site();

@@ -75,6 +75,42 @@ std::optional<PlotRejection> check_plot(const Plot& plot, bool radar_is_2d) {
   return std::nullopt;
 }
 
+std::string to_string(AdsbRejection rejection) {
+  switch (rejection) {
+    case AdsbRejection::kNotFinite:
+      return "not finite";
+    case AdsbRejection::kOutOfRange:
+      return "out of range";
+    case AdsbRejection::kNoAddress:
+      return "no address";
+    case AdsbRejection::kUnusable:
+      return "unusable";
+    case AdsbRejection::kLate:
+      return "late";
+    case AdsbRejection::kFuture:
+      return "future";
+    case AdsbRejection::kDuplicate:
+      return "duplicate";
+    case AdsbRejection::kMethodWls:
+      return "method wls";
+  }
+  return "unknown";
+}
+
+std::optional<AdsbRejection> check_adsb(const AdsbReport& report) {
+  const GeodeticPoint& p = report.position;
+  if (!std::isfinite(report.time_s) || !std::isfinite(p.latitude_rad) ||
+      !std::isfinite(p.longitude_rad) || std::isinf(p.height_m)) {
+    return AdsbRejection::kNotFinite;
+  }
+  if (std::abs(p.latitude_rad) > kPi / 2 || std::abs(p.longitude_rad) > kPi ||
+      p.height_m < kAdsbMinHeightM || p.height_m > kAdsbMaxHeightM) {
+    return AdsbRejection::kOutOfRange;
+  }
+  if (report.address == 0 || report.address >= (1u << 24)) return AdsbRejection::kNoAddress;
+  return std::nullopt;
+}
+
 std::optional<PlotRejection> FeedAdmission::check(int radar_index, const Plot& plot,
                                                   bool radar_is_2d) const {
   if (radar_index >= static_cast<int>(feeds_.size())) return std::nullopt;

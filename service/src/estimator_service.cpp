@@ -141,6 +141,21 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
   if (!status_writer) return Failure::failure(status_writer.error());
   service->status_writer_ = *status_writer;
   // Readers last: samples may arrive as soon as they exist.
+  // radbias/adsb: ml takes ADS-B as its absolute reference (docs/online.md,
+  // "ADS-B"); wls has no use for it. Before the plots' reader: a gateway
+  // that waits for that one to match (--wait-readers) has matched this one
+  // too when it starts sending, and loses no report to discovery.
+  if (config.use_adsb && config.estimator.estimator.method == EstimationMethod::kMl) {
+    auto adsb_reader = service->bus_->create_reader(bus::Topic::kAdsb, &service->adsb_listener_);
+    if (adsb_reader) {
+      service->adsb_subscribed_ = true;
+    } else if (config.security.enabled()) {
+      // Credentials made before the service read radbias/adsb do not grant it.
+      service->log_->warn("{}; the estimate goes on without ADS-B", adsb_reader.error());
+    } else {
+      return Failure::failure(adsb_reader.error());
+    }
+  }
   auto site_reader = service->bus_->create_reader(bus::Topic::kSites, &service->site_listener_);
   if (!site_reader) return Failure::failure(site_reader.error());
   auto plot_reader = service->bus_->create_reader(bus::Topic::kPlots, &service->plot_listener_,
@@ -222,6 +237,7 @@ EstimatorService::EstimatorService(const ServiceConfig& config, std::shared_ptr<
       site_listener_(&queue_, &sites_taken_, &sites_dropped_),
       plot_listener_(&queue_, &plots_taken_, &plots_dropped_),
       batch_listener_(&queue_, &plots_taken_, &plots_dropped_),
+      adsb_listener_(&queue_, &adsb_taken_, &adsb_dropped_),
       rejection_log_(config.log_interval_s) {}
 
 EstimatorService::~EstimatorService() {
@@ -298,6 +314,8 @@ void EstimatorService::run() {
           handle_plot(plot);
           plots_arrived = true;
         }
+      } else if (const auto* adsb = std::get_if<AdsbTargetReport>(&sample)) {
+        handle_adsb(*adsb);
       } else {
         handle_writer_lost(std::get<WriterLost>(sample));
       }
@@ -430,6 +448,47 @@ void EstimatorService::handle_plot(const RadarPlot& wire_plot) {
                wire_plot.radar_id(), to_string(*rejected), wire_plot.time_ns(),
                suppressed_note(*suppressed, "rejected"));
   }
+}
+
+void EstimatorService::handle_adsb(const AdsbTargetReport& wire_report) {
+  // The plots' rules: the latest plausible time, and the epoch set by the
+  // first sample within it, so that ADS-B and plots share one clock.
+  const std::int64_t latest_ns =
+      wall_now_ns() + static_cast<std::int64_t>(std::llround(config_.max_future_s * 1e9));
+  if (!epoch_ && wire_report.time_ns() <= latest_ns) {
+    epoch_ = wire::MeasurementEpoch::day_of(wire_report.time_ns());
+    log_->info("measurement epoch {} ns (midnight UTC before the first ADS-B report)",
+               epoch_->epoch_ns());
+  }
+  const wire::MeasurementEpoch epoch =
+      epoch_ ? *epoch_ : wire::MeasurementEpoch::day_of(wire_report.time_ns());
+  const std::optional<AdsbRejection> rejected =
+      estimator_.add_adsb(wire::adsb_from_wire(wire_report, epoch), epoch.seconds_since(latest_ns));
+  if (!rejected) return;
+  // Radar id 0 is no radar: the ADS-B reasons have keys of their own.
+  const int reason = kPlotRejectionCount + 1 + static_cast<int>(*rejected);
+  if (const auto suppressed = rejection_log_.admit({0, reason}, Clock::now())) {
+    log_->warn("ADS-B report of {:06X} rejected ({}, time {} ns){}; all are counted in /metrics",
+               wire_report.address(), to_string(*rejected), wire_report.time_ns(),
+               suppressed_note(*suppressed, "rejected"));
+  }
+}
+
+std::optional<AdsbExtras> EstimatorService::adsb_extras() const {
+  if (!adsb_subscribed_) return std::nullopt;
+  const OnlineCounters& counters = estimator_.counters();
+  AdsbExtras adsb;
+  adsb.received = static_cast<std::uint64_t>(adsb_taken_.load());
+  adsb.accepted = static_cast<std::uint64_t>(counters.adsb_accepted);
+  for (int i = 0; i < kAdsbRejectionCount; ++i) {
+    adsb.rejected.emplace_back(to_string(static_cast<AdsbRejection>(i)),
+                               static_cast<std::uint64_t>(counters.adsb_rejected[i]));
+  }
+  adsb.rejected.emplace_back("queue full", static_cast<std::uint64_t>(adsb_dropped_.load()));
+  adsb.held = static_cast<std::uint64_t>(estimator_.adsb_held());
+  adsb.used = static_cast<std::uint64_t>(estimator_.estimate().adsb_used);
+  adsb.addresses_rejected = estimator_.estimate().adsb_addresses_rejected;
+  return adsb;
 }
 
 bool EstimatorService::raise_ownership_strength_when_valid() {
@@ -608,6 +667,7 @@ void EstimatorService::publish_status() {
     extras.last_solve_s = last_solve_s_;
     extras.estimate_elevation = config_.estimator.estimator.estimate_elevation;
     if (config_.ownership_strength) extras.ownership_strength = ownership_strength_;
+    extras.adsb = adsb_extras();
     if (last_snapshot_taken_) {
       extras.snapshot_age_s = seconds_between(*last_snapshot_taken_, Clock::now());
     }

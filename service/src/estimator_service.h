@@ -111,6 +111,10 @@ class EstimatorService {
   void check_radar_silence(std::chrono::steady_clock::time_point now);
   void handle_site(const RadarSite& site);
   void handle_plot(const RadarPlot& plot);
+  // An ADS-B report of radbias/adsb to the estimator (OnlineEstimator::add_adsb).
+  void handle_adsb(const AdsbTargetReport& report);
+  // What /metrics and the live view say of ADS-B; empty when not read.
+  std::optional<AdsbExtras> adsb_extras() const;
   // Hot standby: raises the bias writers to the configured ownership
   // strength once the gate opens (ownership_gate.h); true when it did now.
   bool raise_ownership_strength_when_valid();
@@ -127,9 +131,13 @@ class EstimatorService {
   std::atomic<std::int64_t> plots_taken_{0};
   std::atomic<std::int64_t> sites_dropped_{0};
   std::atomic<std::int64_t> plots_dropped_{0};  // queue full
+  std::atomic<std::int64_t> adsb_taken_{0};
+  std::atomic<std::int64_t> adsb_dropped_{0};  // queue full
+  bool adsb_subscribed_ = false;               // radbias/adsb read
   HandOver<RadarSite> site_listener_;
   PlotHandOver<RadarPlot> plot_listener_;
   PlotHandOver<RadarPlotBatch> batch_listener_;
+  HandOver<AdsbTargetReport> adsb_listener_;
   // Declared after the listeners: the bus (and its readers) goes first.
   std::unique_ptr<bus::Bus> bus_;
   eprosima::fastdds::dds::DataWriter* bias_writer_ = nullptr;

@@ -130,6 +130,17 @@ void LiveView::update(const EstimatorStatus& status, const OnlineEstimate& estim
                       {"feed", feed_of(*feed)}});
   }
 
+  json adsb = nullptr;
+  if (extras.adsb) {
+    json rejections = json::object();
+    for (const auto& [reason, count] : extras.adsb->rejected) rejections[reason] = count;
+    adsb = {{"received", extras.adsb->received},
+            {"accepted", extras.adsb->accepted},
+            {"rejections", std::move(rejections)},
+            {"held", extras.adsb->held},
+            {"used", extras.adsb->used},
+            {"addresses_rejected", extras.adsb->addresses_rejected}};
+  }
   current_ = {
       {"estimator_id", status.estimator_id().to_string()},
       {"time_ns", status.time_ns()},
@@ -150,6 +161,7 @@ void LiveView::update(const EstimatorStatus& status, const OnlineEstimate& estim
         {"queue_depth", extras.queue_depth},
         {"sites_rejected", status.sites_rejected()},
         {"last_estimate_wall_ns", status.last_estimate_wall_ns()}}},
+      {"adsb", std::move(adsb)},
       {"history_points", options_.history_points},
       {"radars", std::move(radars)},
   };

@@ -192,6 +192,36 @@ std::string render_metrics(const EstimatorStatus& status, const OnlineEstimate& 
     out.sample("radbias_ownership_strength", "", static_cast<double>(*extras.ownership_strength));
   }
 
+  if (extras.adsb) {
+    const AdsbExtras& adsb = *extras.adsb;
+    out.family("radbias_adsb_received_total", "counter",
+               "ADS-B reports handed over by DDS (radbias/adsb).");
+    out.sample("radbias_adsb_received_total", "", static_cast<double>(adsb.received));
+    out.family("radbias_adsb_accepted_total", "counter", "ADS-B reports held by the window.");
+    out.sample("radbias_adsb_accepted_total", "", static_cast<double>(adsb.accepted));
+    out.family("radbias_adsb_rejected_total", "counter",
+               "ADS-B reports not held, by reason (queue full included).");
+    for (const auto& [reason, count] : adsb.rejected) {
+      out.sample("radbias_adsb_rejected_total", "reason=\"" + escaped(reason) + "\"",
+                 static_cast<double>(count));
+    }
+    out.family("radbias_adsb_held", "gauge", "ADS-B reports in the estimation window.");
+    out.sample("radbias_adsb_held", "", static_cast<double>(adsb.held));
+    out.family("radbias_adsb_used", "gauge",
+               "ADS-B reports in the likelihood of the accepted solution.");
+    out.sample("radbias_adsb_used", "", static_cast<double>(adsb.used));
+    out.family("radbias_adsb_addresses_rejected", "gauge",
+               "Aircraft whose ADS-B the radars contradict, left out.");
+    out.sample("radbias_adsb_addresses_rejected", "",
+               static_cast<double>(adsb.addresses_rejected.size()));
+    out.family("radbias_adsb_address_rejected", "gauge",
+               "1 for each aircraft (24-bit address, decimal) whose ADS-B is left out.");
+    for (const std::uint32_t address : adsb.addresses_rejected) {
+      out.sample("radbias_adsb_address_rejected", "address=\"" + std::to_string(address) + "\"",
+                 1.0);
+    }
+  }
+
   // Each radar's estimate, as radbias/v2/biases carries it, without what is
   // not estimated: the elevation offset unless the estimator solves for it
   // (and of a radar whose solution leaves it out: a 2D radar, standard

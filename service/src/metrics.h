@@ -13,6 +13,8 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "live_view.h"
 #include "radbias/idl/radbias_types.h"
@@ -24,6 +26,20 @@ class Server;
 }
 
 namespace radbias::service {
+
+// ADS-B as the service read it (radbias/adsb; docs/online.md, "ADS-B").
+// radbias/status is a @final type without room for it: /metrics and the
+// live view say it.
+struct AdsbExtras {
+  std::uint64_t received = 0;  // samples of radbias/adsb handed over by DDS
+  std::uint64_t accepted = 0;  // held by the estimator's window
+  // Not held, by reason (AdsbRejection's names, then "queue full").
+  std::vector<std::pair<std::string, std::uint64_t>> rejected;
+  std::uint64_t held = 0;  // in the window now
+  std::uint64_t used = 0;  // in the likelihood of the accepted solution
+  // Aircraft whose ADS-B the radars contradict (24-bit addresses, ascending).
+  std::vector<std::uint32_t> addresses_rejected;
+};
 
 // What the metrics say beyond the status the service publishes.
 struct MetricsExtras {
@@ -41,6 +57,8 @@ struct MetricsExtras {
   // The estimator solves for elevation offsets (estimator.estimate_elevation):
   // without, /metrics has no elevation offset gauges.
   bool estimate_elevation = false;
+  // With radbias/adsb read (estimator.adsb.use, method ml).
+  std::optional<AdsbExtras> adsb;
 };
 
 // The exposition of one moment: the counters of `status` (the EstimatorStatus

@@ -33,7 +33,7 @@ struct WriterLost {
   eprosima::fastrtps::rtps::GUID_t writer;
 };
 
-using Sample = std::variant<RadarSite, ReceivedPlot, ReceivedBatch, WriterLost>;
+using Sample = std::variant<RadarSite, ReceivedPlot, ReceivedBatch, WriterLost, AdsbTargetReport>;
 
 // What a sample counts against the capacity: a batch its plots, others one.
 inline std::size_t weight_of(const Sample& sample) {

@@ -68,7 +68,9 @@ class ConfigParser {
     }
     if (root["security"]) security(root["security"], &config.security);
     if (root["sites"]) sites(root["sites"], &config);
-    if (root["estimator"]) estimator(root["estimator"], &config.estimator, &config.pending_site_s);
+    if (root["estimator"]) {
+      estimator(root["estimator"], &config.estimator, &config.pending_site_s, &config.use_adsb);
+    }
     if (root["feed_silence_s"]) {
       config.feed_silence_s = reader_.positive(root["feed_silence_s"], "feed_silence_s");
     }
@@ -221,8 +223,8 @@ class ConfigParser {
     }
   }
 
-  void estimator(const YAML::Node& node, OnlineEstimatorOptions* options,
-                 double* pending_site_s) const {
+  void estimator(const YAML::Node& node, OnlineEstimatorOptions* options, double* pending_site_s,
+                 bool* use_adsb) const {
     if (!node.IsMap()) reader_.fail(node, "estimator must be a mapping");
     reader_.check_keys(node,
                        {"method",
@@ -248,7 +250,8 @@ class ConfigParser {
                         "duplicate_memory",
                         "pending_site_s",
                         "pending_site_plots",
-                        "plausibility"},
+                        "plausibility",
+                        "adsb"},
                        "estimator: ");
     EstimatorOptions& offline = options->estimator;
     if (node["method"]) {
@@ -332,12 +335,31 @@ class ConfigParser {
           reader_.positive(node["cluster_bucket_s"], "estimator.cluster_bucket_s");
     }
     if (node["plausibility"]) plausibility(node["plausibility"], &options->limits);
+    if (node["adsb"]) adsb(node["adsb"], &offline.adsb, use_adsb);
     if (node["pending_site_s"]) {
       *pending_site_s = reader_.non_negative(node["pending_site_s"], "estimator.pending_site_s");
     }
     if (node["pending_site_plots"]) {
       options->pending_site_plots = static_cast<int>(reader_.integer(
           node["pending_site_plots"], "estimator.pending_site_plots", 1, 10'000'000));
+    }
+  }
+
+  void adsb(const YAML::Node& node, AdsbOptions* options, bool* use) const {
+    if (!node.IsMap()) reader_.fail(node, "estimator.adsb must be a mapping");
+    reader_.check_keys(node, {"use", "reject_z", "sigma_horizontal_m", "sigma_vertical_m"},
+                       "estimator.adsb: ");
+    if (node["use"]) *use = reader_.boolean(node["use"], "estimator.adsb.use");
+    if (node["reject_z"]) {
+      options->reject_z = reader_.positive(node["reject_z"], "estimator.adsb.reject_z");
+    }
+    if (node["sigma_horizontal_m"]) {
+      options->sigma_horizontal_m =
+          reader_.non_negative(node["sigma_horizontal_m"], "estimator.adsb.sigma_horizontal_m");
+    }
+    if (node["sigma_vertical_m"]) {
+      options->sigma_vertical_m =
+          reader_.positive(node["sigma_vertical_m"], "estimator.adsb.sigma_vertical_m");
     }
   }
 

@@ -43,6 +43,9 @@ struct ServiceConfig {
     options.estimator.method = EstimationMethod::kMl;
     return options;
   }
+  // estimator.adsb.use: subscribe radbias/adsb and give its reports to the
+  // estimator (ml; OnlineEstimator::add_adsb). false: ADS-B is not read.
+  bool use_adsb = true;
   // Wall-clock seconds without any plot after which every radar is STALE
   // (a stopped feed stops the measurement clock too).
   double feed_silence_s = 30.0;

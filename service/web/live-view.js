@@ -320,6 +320,17 @@ function renderService(state) {
   setField(section, 'queue_depth', String(feed.queue_depth));
   setField(section, 'time_reference', state.time_reference || 'not estimated');
   setField(section, 'rejections', 'rejected by reason: ' + rejectionText(feed.rejections));
+  // ADS-B, where the service reads it: its counts and the aircraft refused.
+  const adsb = section.querySelector('[data-field="adsb"]');
+  if (state.adsb) {
+    const refused = state.adsb.addresses_rejected.map(
+        (a) => a.toString(16).toUpperCase().padStart(6, '0'));
+    adsb.textContent = 'ADS-B: ' + state.adsb.received + ' received, ' + state.adsb.accepted +
+        ' held in all, ' + state.adsb.used + ' used, rejected by reason: ' +
+        rejectionText(state.adsb.rejections) + '; aircraft refused: ' +
+        (refused.length ? refused.join(', ') : 'none');
+  }
+  adsb.hidden = !state.adsb;
   const notice = section.querySelector('[data-field="notice"]');
   const notes = [];
   if (state.feed_silent) notes.push('feed silent: no plot for feed_silence_s, every radar STALE');

@@ -166,6 +166,9 @@ TEST(Snapshot, AnOlderFormatIsRefusedByItsVersion) {
 TEST(Snapshot, TheFieldListsGiveTheSizes) {
   EXPECT_EQ(smallest_bytes<Plot>(), 8u + 2 + 4 + 4 * 8);
   EXPECT_EQ(smallest_bytes<Observation>(), 4u * 4 + 8 * (1 + 3 + 15 + 15 + 9 + 3));
+  // An ADS-B measurement of the ml window: its time, address, ECEF position
+  // and 3 x 3 weight.
+  EXPECT_EQ(smallest_bytes<AdsbMeasurement>(), 8u + 4 + 8 * (3 + 9));
   const ServiceSnapshot small = sample_snapshot();
   const std::size_t plots = small.estimator.recent_plots.size() +
                             small.estimator.buffered_plots.size() +

@@ -72,6 +72,15 @@ if(TARGET gateway_end_to_end_test)
   add_dependencies(gateway_end_to_end_test radbias-gateway radbias)
 endif()
 
+# service_adsb_test makes its capture with `radbias simulate --asterix` and
+# sends it through radbias-gateway --pcap.
+if(TARGET service_adsb_test)
+  target_compile_definitions(service_adsb_test PRIVATE
+    RADBIAS_GATEWAY="$<TARGET_FILE:radbias-gateway>"
+    RADBIAS_CLI="$<TARGET_FILE:radbias>")
+  add_dependencies(service_adsb_test radbias-gateway radbias)
+endif()
+
 # hosts_test runs radbias-gateway on a capture of `radbias simulate
 # --asterix`, in network namespaces of its own.
 if(TARGET hosts_test)

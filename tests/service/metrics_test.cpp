@@ -234,6 +234,46 @@ TEST(Metrics, WhatIsNotEstimatedIsLeftOutNotPrintedAsZero) {
   }
 }
 
+TEST(Metrics, AdsbCountsAndRefusedAddressesOnlyWhereAdsbIsRead) {
+  const EstimatorStatus status = status_with_feed(513, 10);
+  const OnlineEstimate estimate;
+  service::MetricsExtras extras;
+  const Parsed without = parse(service::render_metrics(status, estimate, extras));
+  for (const auto& [name, type] : without.types) EXPECT_NE(name.rfind("radbias_adsb_", 0), 0u);
+  service::AdsbExtras adsb;
+  adsb.received = 120;
+  adsb.accepted = 110;
+  adsb.rejected = {{"unusable", 9}, {"queue full", 1}};
+  adsb.held = 100;
+  adsb.used = 90;
+  adsb.addresses_rejected = {0x4840D6, 205};
+  extras.adsb = adsb;
+  const Parsed with = parse(service::render_metrics(status, estimate, extras));
+  EXPECT_EQ(with.types.at("radbias_adsb_received_total"), "counter");
+  EXPECT_EQ(with.types.at("radbias_adsb_held"), "gauge");
+  EXPECT_EQ(sample(with, "radbias_adsb_received_total"), 120.0);
+  EXPECT_EQ(sample(with, "radbias_adsb_accepted_total"), 110.0);
+  EXPECT_EQ(sample(with, "radbias_adsb_rejected_total{reason=\"unusable\"}"), 9.0);
+  EXPECT_EQ(sample(with, "radbias_adsb_rejected_total{reason=\"queue full\"}"), 1.0);
+  EXPECT_EQ(sample(with, "radbias_adsb_held"), 100.0);
+  EXPECT_EQ(sample(with, "radbias_adsb_used"), 90.0);
+  EXPECT_EQ(sample(with, "radbias_adsb_addresses_rejected"), 2.0);
+  EXPECT_EQ(sample(with, "radbias_adsb_address_rejected{address=\"4735190\"}"), 1.0);
+  EXPECT_EQ(sample(with, "radbias_adsb_address_rejected{address=\"205\"}"), 1.0);
+
+  // The live view says the same.
+  service::LiveView view({});
+  view.update(status, estimate, extras, 1, 1);
+  const nlohmann::json state = view.state(0).at("adsb");
+  EXPECT_EQ(state.at("received"), 120);
+  EXPECT_EQ(state.at("rejections").at("unusable"), 9);
+  EXPECT_EQ(state.at("used"), 90);
+  EXPECT_EQ(state.at("addresses_rejected"), nlohmann::json::array({0x4840D6, 205}));
+  extras.adsb.reset();
+  view.update(status, estimate, extras, 2, 2);
+  EXPECT_TRUE(view.state(0).at("adsb").is_null());
+}
+
 TEST(Metrics, HealthzTurns503WhenTheLoopStopsBeating) {
   const int port = free_port();
   auto endpoint = service::MetricsEndpoint::start(port, /*stall_s=*/0.3);

@@ -268,6 +268,28 @@ TEST_F(ServiceConfigTest, TimeOffsetsAreMlsAndOffByDefault) {
   EXPECT_NE(wls.error().find("time offsets with method ml only"), std::string::npos) << wls.error();
 }
 
+TEST_F(ServiceConfigTest, AdsbIsReadByDefaultAndItsOptionsAreCheckedByName) {
+  const auto plain = read_service_config(write("plain.yaml", "{}\n"));
+  ASSERT_TRUE(plain.ok()) << plain.error();
+  EXPECT_TRUE(plain->use_adsb);
+  EXPECT_EQ(plain->estimator.estimator.adsb.reject_z, 5.0);
+  const auto set = read_service_config(write("a.yaml", R"(estimator:
+  adsb: {use: false, reject_z: 7, sigma_horizontal_m: 20, sigma_vertical_m: 30}
+)"));
+  ASSERT_TRUE(set.ok()) << set.error();
+  EXPECT_FALSE(set->use_adsb);
+  EXPECT_EQ(set->estimator.estimator.adsb.reject_z, 7.0);
+  EXPECT_EQ(set->estimator.estimator.adsb.sigma_horizontal_m, 20.0);
+  EXPECT_EQ(set->estimator.estimator.adsb.sigma_vertical_m, 30.0);
+  for (const char* bad : {"  adsb: {reject_z: 0}\n", "  adsb: {sigma_vertical_m: -1}\n",
+                          "  adsb: {reject: 5}\n", "  adsb: 5\n"}) {
+    const auto refused = read_service_config(write("bad.yaml", std::string("estimator:\n") + bad));
+    ASSERT_FALSE(refused.ok()) << bad;
+    EXPECT_NE(refused.error().find("bad.yaml:2"), std::string::npos) << refused.error();
+    EXPECT_NE(refused.error().find("adsb"), std::string::npos) << refused.error();
+  }
+}
+
 void expect_error(const Result<ServiceConfig>& config, const std::string& where,
                   const std::string& what) {
   ASSERT_FALSE(config.ok());

@@ -18,8 +18,10 @@
 #include <string>
 #include <vector>
 
+#include "radbias/adsb.h"
 #include "radbias/estimator.h"
 #include "radbias/measurement.h"
+#include "radbias/ml_estimator.h"
 #include "radbias/observation.h"
 #include "radbias/plausibility.h"
 #include "radbias/plot_admission.h"
@@ -151,8 +153,15 @@ struct OnlineEstimate {
   bool feed_silent = false;  // flush_silent() marked every radar STALE
   std::string message;       // why there is no solution (empty when there is one)
   // What the radars' time offsets are against, with estimator.estimate_time:
-  // "mean" (of the solved radars); empty when time offsets are not estimated.
+  // "adsb" (absolute: ADS-B reports were in the solution's likelihood, as
+  // offline) or "mean" (of the solved radars); empty when time offsets are
+  // not estimated.
   std::string time_reference;
+  // ml: the ADS-B reports in the solution's likelihood (add_adsb), and the
+  // aircraft whose ADS-B the radars contradict, left out (24-bit addresses,
+  // ascending; as of the last solve, accepted or not).
+  int adsb_used = 0;
+  std::vector<std::uint32_t> adsb_addresses_rejected;
   std::vector<RadarEstimateState> radars;  // in the order of radars()
 };
 
@@ -177,8 +186,14 @@ struct OnlineCounters {
   // Solves whose solution was not taken (the last accepted estimate stood),
   // indexed by SolveRejection.
   std::array<std::int64_t, kSolveRejectionCount> solves_rejected{};
+  // ADS-B reports: every add_adsb call, those held by the window, and the
+  // others by reason (indexed by AdsbRejection).
+  std::int64_t adsb_received = 0;
+  std::int64_t adsb_accepted = 0;
+  std::array<std::int64_t, kAdsbRejectionCount> adsb_rejected{};
 
   std::int64_t plots_rejected() const;
+  std::int64_t adsb_rejected_total() const;
 };
 
 class OnlineEstimator {
@@ -210,6 +225,21 @@ class OnlineEstimator {
   std::optional<PlotRejection> add_plot(
       const Plot& plot, double latest_plausible_s = std::numeric_limits<double>::infinity());
 
+  // Validates one ADS-B report (time_s on the plots' epoch; check_adsb, a
+  // geometric height and a NACp or a configured sigma as offline's
+  // adsb_measurements) and holds it in the ml window beside the plots of
+  // its aircraft (address = the plots' target_id), in any order: it enters
+  // the likelihood of that aircraft's segments at the next solve, and
+  // leaves with them. Returns why it was not held: a report that the
+  // window would evict at once is late, one later than latest_plausible_s
+  // future, one with the address and time of a held one a duplicate; wls
+  // takes none. With ADS-B in the likelihood the time offsets are absolute
+  // (estimate().time_reference "adsb"), and an aircraft whose ADS-B the
+  // radars contradict is left out (estimator.adsb.reject_z).
+  std::optional<AdsbRejection> add_adsb(
+      const AdsbReport& report,
+      double latest_plausible_s = std::numeric_limits<double>::infinity());
+
   // The caller's wall clock says that no plot has arrived for a while: a
   // stopped feed stops the measurement clock too, so only the caller can
   // tell. Releases every buffered plot and the observations the
@@ -228,6 +258,8 @@ class OnlineEstimator {
   std::vector<Radar> radars() const;
   // Observations held (wls) or plots held (ml).
   int observations_held() const;
+  // ADS-B reports held (ml).
+  int adsb_held() const;
   // Plots held for a site that has not come (hold_plots_for_sites), and
   // the radars they are of.
   int plots_pending_site() const;
@@ -251,10 +283,12 @@ class OnlineEstimator {
   // added here is added there, once.
   struct State {
     std::vector<Radar> radars;
-    std::vector<Observation> observations;  // wls: the window, in release order
-    std::vector<Plot> window_plots;         // ml: the plots of the window
-    std::vector<Plot> recent_plots;         // released, of the last few scans, in release order
-    std::vector<Plot> buffered_plots;       // in the reorder buffer, in release order
+    std::vector<Observation> observations;     // wls: the window, in release order
+    std::vector<Plot> window_plots;            // ml: the plots of the window
+    std::vector<AdsbMeasurement> window_adsb;  // ml: its ADS-B, as measurements
+    std::vector<std::uint32_t> adsb_rejected;  // ml: addresses the window rejects
+    std::vector<Plot> recent_plots;            // released, of the last few scans, in release order
+    std::vector<Plot> buffered_plots;          // in the reorder buffer, in release order
     OnlineEstimate estimate;
     OnlineCounters counters;  // as counters() reads them
     bool clock_started = false;
@@ -270,7 +304,8 @@ class OnlineEstimator {
 
     // Fails, naming the inconsistency, if the state does not hold together:
     // a radar invalid or twice, per-radar lists of another length, an
-    // observation or a held plot of no radar, a clock not finite.
+    // observation or a held plot of no radar, a clock not finite, an ADS-B
+    // measurement not finite or of no address.
     Result<bool> check() const;
   };
   State export_state() const;

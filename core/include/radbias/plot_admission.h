@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "radbias/adsb.h"
 #include "radbias/measurement.h"
 #include "radbias/result.h"
 
@@ -45,5 +46,32 @@ Result<bool> check_radar(const Radar& radar);
 // read); everything finite, range >= 0, azimuth in [0, 2 pi), |elevation|
 // <= pi / 2.
 std::optional<PlotRejection> check_plot(const Plot& plot, bool radar_is_2d);
+
+// Why an ADS-B report was not held (OnlineEstimator::add_adsb). Every
+// report handed to add_adsb is either held or counted under exactly one of
+// these.
+enum class AdsbRejection {
+  kNotFinite,   // time, latitude or longitude not finite
+  kOutOfRange,  // latitude beyond +-90 deg, longitude beyond +-180 deg, height out of range
+  kNoAddress,   // address 0, or wider than 24 bits
+  kUnusable,    // no geometric height, or no NACp and no configured sigma (as offline)
+  kLate,        // older than the window (ml_window.h): it would leave at once
+  kFuture,      // later than the caller's latest plausible time
+  kDuplicate,   // the same address and time as a report held
+  kMethodWls,   // the estimator runs wls, which takes no ADS-B
+};
+inline constexpr int kAdsbRejectionCount = 8;
+// Short lowercase names ("not finite", "unusable", ...) for counters and logs.
+std::string to_string(AdsbRejection rejection);
+
+// A geometric height outside [-1 km, 30 km] is no aircraft's.
+inline constexpr double kAdsbMinHeightM = -1000.0;
+inline constexpr double kAdsbMaxHeightM = 30000.0;
+
+// The rules of one ADS-B report on its own: a finite time, position on the
+// globe, a 24-bit address other than 0, a geometric height (NaN: none,
+// which add_adsb counts as unusable) within [kAdsbMinHeightM,
+// kAdsbMaxHeightM].
+std::optional<AdsbRejection> check_adsb(const AdsbReport& report);
 
 }  // namespace radbias

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <map>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -43,6 +44,8 @@ struct MlWindowOptions {
 
 // Why add() did not hold a plot.
 enum class MlWindowAdd { kHeld, kUnknownTarget, kNoHeight };
+// What add_adsb() did with an ADS-B measurement.
+enum class MlWindowAdsbAdd { kHeld, kDuplicate };
 
 struct MlWindowSolution {
   Eigen::VectorXd x;            // full layout; zero for radars not solved
@@ -55,6 +58,10 @@ struct MlWindowSolution {
   int segments_undetermined = 0;  // left out: their plots do not fix the spline
   int plots_used = 0;
   std::vector<int> plots_used_by_radar;  // per radar index
+  // ADS-B measurements in the likelihood. With any, no time offset is held
+  // (absolute = true): the offsets of x are against ADS-B's true time.
+  int adsb_used = 0;
+  bool absolute = false;
   // The synchroniser's count, for comparison with wls: a plot and another
   // radar that plots the same segment are one observation. In all, and per
   // radar index of the observations it takes part in.
@@ -75,8 +82,17 @@ class MlWindow {
 
   // Holds a plot (released in time order; radar_index into the radar list).
   MlWindowAdd add(const RadarModel& radar, int radar_index, const Plot& plot);
-  // Segments whose bucket ended at or before oldest_s leave; returns the
-  // plots that left.
+  // Holds an ADS-B measurement (adsb_measurements, estimator.h) in the
+  // segment of its aircraft (target_id, the plots' target id) and time, in
+  // any order: it enters that segment's likelihood beside the plots, as
+  // offline (ml_estimator.h), and leaves with it. The same address and time
+  // as one held is a duplicate, not held.
+  MlWindowAdsbAdd add_adsb(const AdsbMeasurement& measurement);
+  // True when a measurement of time_s would leave at once: its bucket ended
+  // at or before oldest_s (evict_before's rule).
+  bool is_evicted(double time_s, double oldest_s) const;
+  // Segments whose bucket ended at or before oldest_s leave, with their
+  // ADS-B; returns the plots that left.
   std::int64_t evict_before(double oldest_s);
   // The oldest segments leave until at most max_plots are held.
   std::int64_t evict_to(std::int64_t max_plots);
@@ -87,6 +103,16 @@ class MlWindow {
   // Per radar pair (i, j): the plots of i in the segments that j also plots.
   std::vector<std::vector<int>> pair_counts(int radar_count) const;
   std::int64_t plots_held() const { return plots_held_; }
+  std::int64_t adsb_held() const { return adsb_held_; }
+  // The ADS-B measurements held, per segment in key order.
+  std::vector<AdsbMeasurement> adsb() const;
+  // Aircraft whose ADS-B the radars contradict (solve_window), ascending:
+  // their measurements are held but not used. An address leaves the list
+  // when none of its measurements is held any more.
+  std::vector<std::uint32_t> adsb_rejected() const;
+  // Restores the list (a snapshot's); addresses without measurements held
+  // are left out.
+  void set_adsb_rejected(const std::vector<std::uint32_t>& addresses);
   std::vector<int> plots_held_by_radar(int radar_count) const;
   int segment_count() const { return static_cast<int>(segments_.size()); }
   // The plots held, per segment in key order and time order within one.
@@ -96,22 +122,37 @@ class MlWindow {
   // from x_start (full layout of radars.size() radars). A change of the set
   // or of the radar models (reset()) re-linearises every segment. With time
   // offsets, the first radar in the set holds its offset (BiasLayout): the
-  // offsets of the solution are relative to it.
+  // offsets of the solution are relative to it; unless the window holds
+  // ADS-B (not rejected) that enters a segment of the solved radars
+  // (references_adsb): then no offset is held and they are absolute, as
+  // offline.
   Result<MlWindowSolution> solve(const std::vector<RadarModel>& radars, const std::vector<bool>& in,
                                  bool estimate_elevation, bool estimate_time,
                                  const Eigen::VectorXd& x_start);
   // The radar models changed: every stored system is dropped.
   void reset_linearisations();
 
+  // Per aircraft whose ADS-B the last solve used: the offline test of its
+  // ADS-B against what the radars see of it (adsb_consistency,
+  // ml_estimator.h), summed over its segments, each at the point where it
+  // was last linearised (within relinearise_sigma of the solution: what the
+  // test sees of a quarter sigma is nothing beside its threshold).
+  std::vector<AdsbConsistency> adsb_consistency() const;
+
   // solve() as the online estimator takes it (window_solve.h), with the
-  // options' estimate_elevation, estimate_time and deg_kind: with fewer than
-  // two radars in `in` nothing is solved (a message); a solve that fails,
-  // starts ill conditioned or does not converge is a rejection. Else Deg is
-  // that of the solved radars' rows of the information with the first one's
-  // time offset held (fix_time_gauge), the covariance is the inverse Fisher
+  // options' estimate_elevation, estimate_time, deg_kind and adsb.reject_z:
+  // with fewer than two radars in `in` nothing is solved (a message); a
+  // solve that fails, starts ill conditioned or does not converge is a
+  // rejection. A converged solve with ADS-B is tested as offline: the
+  // aircraft whose ADS-B is furthest above adsb.reject_z (AdsbConsistency::z)
+  // is rejected (adsb_rejected) and the window solved again, until every one
+  // used agrees. Then Deg is that of the solved radars' rows of the
+  // information, with the first one's time offset held (fix_time_gauge)
+  // unless ADS-B made them absolute; the covariance is the inverse Fisher
   // information, the clusters are the segments, and each solved radar's
-  // time offset is against the mean of the solved radars' offsets
-  // (refer_time_offsets_to_mean), not the held one.
+  // time offset is against ADS-B's time (absolute) or else against the mean
+  // of the solved radars' offsets (refer_time_offsets_to_mean), not the
+  // held one.
   WindowSolve solve_window(const std::vector<RadarModel>& radars, const std::vector<bool>& in,
                            const EstimatorOptions& options, const Eigen::VectorXd& x_start);
 
@@ -123,6 +164,7 @@ class MlWindow {
     Eigen::VectorXd x_lin;  // compact, over radars
     double chi_square = 0.0;
     int plots = 0;
+    int adsb = 0;      // ADS-B measurements in it
     int nuisance = 0;  // the spline's coefficients
     // The system's last row and column are its target's altitude offset,
     // linearised at zero. A target that a 2D radar sees has one offset for
@@ -132,20 +174,35 @@ class MlWindow {
     bool altitude = false;
   };
   struct Segment {
-    std::vector<IndexedPlot> plots;  // time order
-    bool linearised = false;         // systems below are valid for the current set
+    std::vector<IndexedPlot> plots;     // time order
+    std::vector<AdsbMeasurement> adsb;  // of its target, arrival order
+    bool linearised = false;            // systems below are valid for the current set
     std::vector<Linearised> systems;
     int undetermined = 0;
+    // Its aircraft's ADS-B test at the systems' linearisation point (empty
+    // without ADS-B used): made with them, so that a solve tests only the
+    // segments it linearised.
+    std::vector<AdsbConsistency> consistency;
   };
   using Key = std::pair<std::int64_t, std::uint32_t>;  // (bucket, target)
 
   void linearise(const std::vector<RadarModel>& radars, const std::vector<bool>& in,
                  const BiasLayout& layout, const Eigen::VectorXd& x, Segment* segment) const;
+  // The segment's plots of the radars in `in`, and its ADS-B unless rejected.
+  std::vector<IndexedPlot> plots_of(const Segment& segment, const std::vector<bool>& in) const;
+  std::vector<AdsbMeasurement> adsb_of(const Segment& segment) const;
+  // Whether some segment's ADS-B enters its likelihood with the plots of
+  // `in` (make_segments' rule: enough measurements within its plots' span).
+  bool references_adsb(const std::vector<RadarModel>& radars, const std::vector<bool>& in) const;
+  void adsb_left();  // forgets rejected addresses without measurements held
 
   MlWindowOptions options_;
   std::map<Key, Segment> segments_;
   std::int64_t plots_held_ = 0;
+  std::int64_t adsb_held_ = 0;
+  std::set<std::uint32_t> adsb_rejected_;
   std::vector<bool> linearised_for_;  // the solved set the stored systems are for
+  bool linearised_absolute_ = false;  // ... and whether no time offset was held
 };
 
 }  // namespace radbias

@@ -76,6 +76,14 @@ void fields(V& v, T& o) {
   v("altitude_column", o.altitude_column);
 }
 
+template <class V, FieldsOf<AdsbMeasurement> T>
+void fields(V& v, T& m) {
+  v("ADS-B time_s", m.time_s);
+  v("ADS-B address", m.target_id);
+  v("position_ecef_m", m.position_ecef_m);
+  v("ADS-B weight", m.weight);
+}
+
 template <class V, FieldsOf<RadarBias> T>
 void fields(V& v, T& b) {
   v("range_offset_m", b.range_offset_m);
@@ -113,6 +121,9 @@ void fields(V& v, T& e) {
   v("the feed-silent flag", e.feed_silent);
   v("message", e.message);
   v("radars", e.radars);
+  v("time_reference", e.time_reference);
+  v("adsb_used", e.adsb_used);
+  v("adsb_addresses_rejected", e.adsb_addresses_rejected);
 }
 
 template <class V, FieldsOf<OnlineCounters> T>
@@ -132,6 +143,10 @@ void fields(V& v, T& c) {
   v("observations_evicted", c.observations_evicted);
   v("resets", c.resets);
   v("tracks_forgotten", c.tracks_forgotten);
+  auto adsb_name_of = [](int i) { return to_string(static_cast<AdsbRejection>(i)); };
+  v("adsb_received", c.adsb_received);
+  v("adsb_accepted", c.adsb_accepted);
+  v.named_counts("adsb_rejected", c.adsb_rejected, adsb_name_of);
 }
 
 template <class V, FieldsOf<OnlineEstimator::State> T>
@@ -153,6 +168,8 @@ void fields(V& v, T& s) {
   v("recent_plots", s.recent_plots);
   v("buffered_plots", s.buffered_plots);
   v("window_plots", s.window_plots);
+  v("window_adsb", s.window_adsb);
+  v("adsb_rejected", s.adsb_rejected);
 }
 
 }  // namespace radbias

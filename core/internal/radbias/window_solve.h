@@ -3,6 +3,7 @@
 // one shape, so that the estimator takes either the same way.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
@@ -17,7 +18,7 @@ namespace radbias {
 // One radar of the window after the solve.
 struct WindowRadarSolve {
   bool has_solution = false;  // solved: bias and std are the estimate
-  RadarBias bias;             // SI; time offset against the mean of the solved radars'
+  RadarBias bias;             // SI; time offset absolute (time_absolute) or against the mean
   RadarBias std;              // reported standard deviations, SI
   int observations_used = 0;
   int observations_pruned = 0;
@@ -36,6 +37,12 @@ struct WindowSolve {
   int clusters = 0;  // wls: the jackknife's clusters; ml: the segments
   int observations_used = 0;
   int observations_pruned = 0;
+  // ml: the ADS-B measurements in the solution's likelihood; whether they
+  // made the time offsets absolute (no offset held: against ADS-B's time,
+  // not the mean); the aircraft whose ADS-B the window rejected, ascending.
+  int adsb_used = 0;
+  bool time_absolute = false;
+  std::vector<std::uint32_t> adsb_rejected;
   std::string message;  // why nothing was solved; empty when it was
   // Set when the solve ran but its solution is not to be taken (the last
   // accepted estimate stands): why, and what was found.

@@ -28,9 +28,10 @@ namespace radbias::io {
 
 // 2: 2D radars, Mode C altitude; 3: the ml window's plots; 4: the payload
 // follows the field lists (per-radar lists counted, the time offsets of the
-// estimate kept), the service's part opaque. An older file is refused by
-// its version, as any other.
-inline constexpr std::uint32_t kSnapshotVersion = 4;
+// estimate kept), the service's part opaque; 5: the ml window's ADS-B, its
+// rejected addresses, the ADS-B counters and the estimate's time reference.
+// An older file is refused by its version, as any other.
+inline constexpr std::uint32_t kSnapshotVersion = 5;
 inline constexpr std::size_t kSnapshotHeaderBytes = 32;
 
 struct ServiceSnapshot {
