@@ -18,8 +18,9 @@ namespace radbias {
 // One radar of the window after the solve.
 struct WindowRadarSolve {
   bool has_solution = false;  // solved: bias and std are the estimate
-  RadarBias bias;             // SI; time offset absolute (time_absolute) or against the mean
-  RadarBias std;              // reported standard deviations, SI
+  RadarBias bias;  // SI; time offset absolute (time_absolute), else against the mean of the solved
+                   // radars'
+  RadarBias std;   // reported standard deviations, SI
   int observations_used = 0;
   int observations_pruned = 0;
   // Newest observation used (ml: plot); NaN when none.
