@@ -144,6 +144,39 @@ TEST(MlWindow, WholeSegmentsLeaveTheWindow) {
   EXPECT_LE(window.plots_held(), 100);
 }
 
+// ADS-B measurements sit in the segment of their aircraft and bucket, leave
+// with it, and a refused address is forgotten once none of its reports is
+// held (docs/online.md, "ADS-B").
+TEST(MlWindow, AdsbLeavesWithItsSegmentAndARefusedAddressWithItsLastReport) {
+  MlWindowOptions options;
+  options.segment_s = 300.0;
+  MlWindow window(options);
+  AdsbMeasurement m;
+  m.target_id = 0x3C660C;
+  m.position_ecef_m = Eigen::Vector3d(4.5e6, 1.3e6, 4.5e6);
+  m.weight = Eigen::Matrix3d::Identity();
+  for (const double t : {10.0, 299.0, 310.0}) {
+    m.time_s = t;
+    EXPECT_EQ(window.add_adsb(m), MlWindowAdsbAdd::kHeld);
+  }
+  m.time_s = 299.0;
+  EXPECT_EQ(window.add_adsb(m), MlWindowAdsbAdd::kDuplicate);
+  EXPECT_EQ(window.adsb_held(), 3);
+  EXPECT_EQ(window.plots_held(), 0);
+  EXPECT_EQ(window.adsb().size(), 3u);
+  // A report of the first bucket would leave at once once it has ended.
+  EXPECT_FALSE(window.is_evicted(299.0, 299.9));
+  EXPECT_TRUE(window.is_evicted(299.0, 300.0));
+  window.set_adsb_rejected({0x3C660C, 0x400001});  // the second holds no report
+  EXPECT_EQ(window.adsb_rejected(), std::vector<std::uint32_t>{0x3C660C});
+  EXPECT_EQ(window.evict_before(300.0), 0);  // no plot left, two reports did
+  EXPECT_EQ(window.adsb_held(), 1);
+  EXPECT_EQ(window.adsb_rejected(), std::vector<std::uint32_t>{0x3C660C});
+  window.evict_before(600.0);
+  EXPECT_EQ(window.adsb_held(), 0);
+  EXPECT_TRUE(window.adsb_rejected().empty());
+}
+
 MlWindow clocks_window(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
                        int max_iterations = MlOptions{}.max_iterations) {
   const std::vector<RadarModel> models = models_of(radars);

@@ -18,9 +18,10 @@ namespace radbias {
 // One radar of the window after the solve.
 struct WindowRadarSolve {
   bool has_solution = false;  // solved: bias and std are the estimate
-  RadarBias bias;  // SI; time offset absolute (time_absolute), else against the mean of the solved
-                   // radars'
-  RadarBias std;   // reported standard deviations, SI
+  // SI; the time offset absolute (WindowSolve::time_absolute), else against
+  // the mean of the solved radars'
+  RadarBias bias;
+  RadarBias std;  // reported standard deviations, SI
   int observations_used = 0;
   int observations_pruned = 0;
   // Newest observation used (ml: plot); NaN when none.
