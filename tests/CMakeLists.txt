@@ -33,8 +33,10 @@ target_compile_definitions(command_line_cli_test PRIVATE RADBIAS_VERSION="${PROJ
 target_link_libraries(decode_adsb_cli_test PRIVATE radbias_asterix)
 # simulate_adsb_cli_test reads the capture back with it.
 target_link_libraries(simulate_adsb_cli_test PRIVATE radbias_asterix)
-# ml_segment_test checks the ml internals of core/src/ml_segment.h.
+# ml_segment_test and banded_cholesky_test check the ml internals of
+# core/src/ml_segment.h and core/src/banded_cholesky.h.
 target_include_directories(ml_segment_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+target_include_directories(banded_cholesky_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 add_subdirectory(bench)
 if(RADBIAS_WITH_DDS)
   # idl/: the wire conversions of the DDS types, without DDS traffic.

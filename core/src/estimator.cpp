@@ -400,6 +400,13 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
       indexed.push_back({index_of.at(plots[k].radar_id), plots[k]});
     }
   }
+  // Each target's plots side by side in memory, in their order: a
+  // segment's linearisation then reads them in sequence instead of one
+  // cache miss a plot. The segments (per target, time order, stable) are
+  // the same.
+  std::stable_sort(indexed.begin(), indexed.end(), [](const IndexedPlot& a, const IndexedPlot& b) {
+    return a.plot.target_id < b.plot.target_id;
+  });
   MlOptions ml;
   ml.knot_spacing_s = options.trajectory.knot_spacing_s;
   ml.max_iterations = options.iteration.max_iterations;

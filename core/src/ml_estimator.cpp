@@ -8,6 +8,7 @@
 #include <map>
 #include <thread>
 
+#include "banded_cholesky.h"
 #include "ml_segment.h"
 #include "radbias/normal_equations.h"
 #include "radbias/solver.h"
@@ -100,31 +101,33 @@ bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& lay
                     const Eigen::VectorXd& x, Segment* segment, FitSources sources,
                     Eigen::MatrixXd* normal_out) {
   const int n = 3 * segment->spline.basis_count();
-  Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
+  SplineCholesky normal;
+  normal.reset(n);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
   auto add = [&](int first, const std::array<double, 4>& w, const Eigen::Matrix3d& weight,
                  const Eigen::Vector3d& position) {
+    const Eigen::Vector3d weighted = weight * position;
     for (int a = 0; a < 4; ++a) {
-      rhs.segment<3>(3 * (first + a)) += w[a] * weight * position;
-      for (int b = 0; b < 4; ++b) {
-        normal.block<3, 3>(3 * (first + a), 3 * (first + b)) += w[a] * w[b] * weight;
+      rhs.segment<3>(3 * (first + a)) += w[a] * weighted;
+      for (int b = 0; b <= a; ++b) {
+        normal.add_block(3 * (first + a), 3 * (first + b), w[a] * w[b], weight);
       }
     }
   };
-  for (const IndexedPlot* p :
-       sources == FitSources::kAdsbOnly ? std::vector<const IndexedPlot*>{} : segment->plots) {
-    const RadarModel& radar = radars[p->radar_index];
-    const Polar corrected = remove_bias(p->plot.measurement, layout.bias(x, p->radar_index));
-    const Eigen::Vector3d position = radar.position_ecef(corrected);
-    const Eigen::Matrix3d weight = radar.position_covariance(corrected).inverse();
-    std::array<double, 4> w{};
-    std::array<double, 4> dw{};
-    const int first =
-        layout.estimate_time
-            ? segment->spline.evaluate(correct_time(p->plot.time_s, layout.bias(x, p->radar_index)),
-                                       &w, &dw)
-            : segment->spline.evaluate(p->plot.time_s, &w);
-    add(first, w, weight, position);
+  if (sources != FitSources::kAdsbOnly) {
+    for (const IndexedPlot* p : segment->plots) {
+      const RadarModel& radar = radars[p->radar_index];
+      const RadarBias bias = layout.bias(x, p->radar_index);
+      const Polar corrected = remove_bias(p->plot.measurement, bias);
+      const Eigen::Vector3d position = radar.position_ecef(corrected);
+      const Eigen::Matrix3d weight = radar.position_covariance(corrected).inverse();
+      std::array<double, 4> w{};
+      std::array<double, 4> dw{};
+      const int first = layout.estimate_time
+                            ? segment->spline.evaluate(correct_time(p->plot.time_s, bias), &w, &dw)
+                            : segment->spline.evaluate(p->plot.time_s, &w);
+      add(first, w, weight, position);
+    }
   }
   if (sources != FitSources::kPlotsOnly) {
     for (const AdsbMeasurement* m : segment->adsb) {
@@ -133,11 +136,19 @@ bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& lay
       add(first, w, m->weight, m->position_ecef_m);
     }
   }
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(normal);
-  if (!positive_definite(ldlt)) return false;
+  if (normal_out != nullptr) {
+    normal_out->setZero(n, n);
+    for (int i = 0; i < n; ++i) {
+      for (int j = std::max(0, i - SplineCholesky::kBandwidth); j <= i; ++j) {
+        (*normal_out)(i, j) = (*normal_out)(j, i) = normal.at(i, j);
+      }
+    }
+  }
+  if (!normal.factorise()) return false;
+  normal.solve_lower(rhs);
+  normal.solve_upper(rhs);
   segment->coefficients = Eigen::VectorXd::Zero(segment->nuisance_count());
-  segment->coefficients.head(n) = ldlt.solve(rhs);  // the altitude offset starts at 0
-  if (normal_out != nullptr) *normal_out = std::move(normal);
+  segment->coefficients.head(n) = rhs;  // the altitude offset starts at 0
   return true;
 }
 
@@ -198,11 +209,20 @@ bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
                    std::lower_bound(segment->radars.begin(), segment->radars.end(), radar_index) -
                    segment->radars.begin());
   };
-  const int n = segment->nuisance_count();
-  const int offset_index = 3 * segment->spline.basis_count();  // if altitude_offset
-  Eigen::MatrixXd ncc = Eigen::MatrixXd::Zero(n, n);
-  Eigen::MatrixXd ncx = Eigen::MatrixXd::Zero(n, p);
-  Eigen::VectorXd bc = Eigen::VectorXd::Zero(n);
+  // The nuisance's normal equations [N_ss n_so; n_so^T n_oo] (spline
+  // coefficients s, the altitude offset o if there is one), their cross
+  // terms with the biases [N_sx; n_ox] and right-hand side [b_s; b_o].
+  // N_ss is a band matrix (banded_cholesky.h), kept as such.
+  const int ns = 3 * segment->spline.basis_count();
+  const bool offset = segment->altitude_offset;
+  SplineCholesky nss;
+  nss.reset(ns);
+  Eigen::MatrixXd nsx = Eigen::MatrixXd::Zero(ns, p);
+  Eigen::VectorXd bs = Eigen::VectorXd::Zero(ns);
+  Eigen::VectorXd nso = Eigen::VectorXd::Zero(offset ? ns : 0);
+  Eigen::RowVectorXd nox = Eigen::RowVectorXd::Zero(p);
+  double noo = 0.0;
+  double bo = 0.0;
   system->information = Eigen::MatrixXd::Zero(p, p);
   system->score = Eigen::VectorXd::Zero(p);
   system->chi_square = 0.0;
@@ -216,33 +236,29 @@ bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
     const std::array<double, 4>& w = residual.w;
     const Eigen::Vector3d& v = residual.v;
     const Eigen::Matrix3d& d = residual.d_position;
-    const Eigen::Matrix<double, 3, Eigen::Dynamic>& g = residual.d_bias;
-    const bool is_2d = radar.is_2d();
+    const auto& g = residual.d_bias;
     const Eigen::Vector3d weight = radar.noise_covariance().diagonal().cwiseInverse();
     const Eigen::Matrix3d dtw = d.transpose() * weight.asDiagonal();
     const Eigen::Matrix3d dtwd = dtw * d;
-    const Eigen::MatrixXd dtwg = dtw * g;
+    const PlotResidual::BiasJacobian dtwg = dtw * g;
     const Eigen::Vector3d dtwv = dtw * v;
     for (int a = 0; a < 4; ++a) {
       const int ra = 3 * (first + a);
-      for (int b = 0; b < 4; ++b) ncc.block<3, 3>(ra, 3 * (first + b)) += w[a] * w[b] * dtwd;
-      ncx.block(ra, oi, 3, q) += w[a] * dtwg;
-      bc.segment<3>(ra) += w[a] * dtwv;
+      for (int b = 0; b <= a; ++b) nss.add_block(ra, 3 * (first + b), w[a] * w[b], dtwd);
+      nsx.block(ra, oi, 3, q) += w[a] * dtwg;
+      bs.segment<3>(ra) += w[a] * dtwv;
     }
-    if (is_2d) {
+    if (radar.is_2d()) {
       // The predicted height moves by 1 m per metre of offset: the
       // offset's column of d(predicted)/d(nuisance) is e_h.
       const double w_h = weight(1);
-      for (int a = 0; a < 4; ++a) {
-        const Eigen::Vector3d cross = w[a] * dtw.col(1);
-        ncc.block<3, 1>(3 * (first + a), offset_index) += cross;
-        ncc.block<1, 3>(offset_index, 3 * (first + a)) += cross.transpose();
-      }
-      ncc(offset_index, offset_index) += w_h;
-      ncx.block(offset_index, oi, 1, q) += w_h * g.row(1);
-      bc(offset_index) += w_h * v(1);
+      for (int a = 0; a < 4; ++a) nso.segment<3>(3 * (first + a)) += w[a] * dtw.col(1);
+      noo += w_h;
+      nox.segment(oi, q) += w_h * g.row(1);
+      bo += w_h * v(1);
     }
-    const Eigen::MatrixXd gtw = g.transpose() * weight.asDiagonal();
+    const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, PlotResidual::kMaxBiasColumns, 3> gtw =
+        g.transpose() * weight.asDiagonal();
     system->information.block(oi, oi, q, q) += gtw * g;
     system->score.segment(oi, q) += gtw * v;
     system->chi_square += v.dot(weight.asDiagonal() * v);
@@ -259,41 +275,79 @@ bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
     const Eigen::Vector3d wv = m->weight * v;
     for (int a = 0; a < 4; ++a) {
       const int ra = 3 * (first + a);
-      for (int b = 0; b < 4; ++b) ncc.block<3, 3>(ra, 3 * (first + b)) += w[a] * w[b] * m->weight;
-      bc.segment<3>(ra) += w[a] * wv;
+      for (int b = 0; b <= a; ++b) nss.add_block(ra, 3 * (first + b), w[a] * w[b], m->weight);
+      bs.segment<3>(ra) += w[a] * wv;
     }
     system->chi_square += v.dot(wv);
     ++system->adsb;
   }
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(ncc);
-  if (!positive_definite(ldlt)) return false;
-  if (keep_altitude_offset && segment->altitude_offset) {
+  // N_ss = L L^T. With W = L^-1 N_sx and u = L^-1 b_s, eliminating the
+  // spline takes N_sx^T N_ss^-1 N_sx = W^T W off the information, W^T u off
+  // the score and gives b_s^T N_ss^-1 b_s = u^T u; the back-substitution
+  // terms are L^-T W and L^-T u.
+  if (!nss.factorise()) return false;
+  nss.solve_lower(bs);               // u
+  if (offset) nss.solve_lower(nso);  // l = L^-1 n_so
+  // The offset's pivot in the Cholesky factor of the whole nuisance block:
+  // positive if and only if that block is positive definite.
+  const double offset_pivot = offset ? noo - nso.squaredNorm() : 1.0;
+  if (!(offset_pivot > 0.0)) return false;
+  if (keep_altitude_offset && offset) {
     // The offset joins the biases as one more parameter, and only the
-    // spline is eliminated.
-    const int ns = offset_index;
+    // spline is eliminated: W = L^-1 [N_sx n_so].
+    Eigen::MatrixXd cross(ns, p + 1);
+    cross.leftCols(p) = nsx;
+    nss.solve_lower(cross.leftCols(p));
+    cross.col(p) = nso;
     Eigen::MatrixXd kept(p + 1, p + 1);
     kept.topLeftCorner(p, p) = system->information;
-    kept.topRightCorner(p, 1) = ncx.row(offset_index).transpose();
-    kept.bottomLeftCorner(1, p) = ncx.row(offset_index);
-    kept(p, p) = ncc(offset_index, offset_index);
+    kept.topRightCorner(p, 1) = nox.transpose();
+    kept.bottomLeftCorner(1, p) = nox;
+    kept(p, p) = noo;
+    kept.noalias() -= cross.transpose() * cross;
     Eigen::VectorXd kept_score(p + 1);
-    kept_score << system->score, bc(offset_index);
-    Eigen::MatrixXd cross(ns, p + 1);
-    cross << ncx.topRows(ns), ncc.block(0, offset_index, ns, 1);
-    const Eigen::LDLT<Eigen::MatrixXd> spline(ncc.topLeftCorner(ns, ns));
-    if (!positive_definite(spline)) return false;
-    segment->y_matrix = spline.solve(cross);
-    segment->y_vector = spline.solve(bc.head(ns));
-    system->nuisance_reduction = bc.head(ns).dot(segment->y_vector);
-    system->information = kept - cross.transpose() * segment->y_matrix;
-    system->score = kept_score - cross.transpose() * segment->y_vector;
+    kept_score << system->score, bo;
+    kept_score.noalias() -= cross.transpose() * bs;
+    system->nuisance_reduction = bs.squaredNorm();
+    system->information = std::move(kept);
+    system->score = std::move(kept_score);
+    nss.solve_upper(cross);
+    nss.solve_upper(bs);
+    segment->y_matrix = std::move(cross);
+    segment->y_vector = std::move(bs);
     return true;
   }
-  segment->y_matrix = ldlt.solve(ncx);
-  segment->y_vector = ldlt.solve(bc);
-  system->nuisance_reduction = bc.dot(segment->y_vector);
-  system->information -= ncx.transpose() * segment->y_matrix;
-  system->score -= ncx.transpose() * segment->y_vector;
+  nss.solve_lower(nsx);  // W
+  system->information.noalias() -= nsx.transpose() * nsx;
+  system->score.noalias() -= nsx.transpose() * bs;
+  system->nuisance_reduction = bs.squaredNorm();
+  if (!offset) {
+    nss.solve_upper(nsx);
+    nss.solve_upper(bs);
+    segment->y_matrix = std::move(nsx);
+    segment->y_vector = std::move(bs);
+    return true;
+  }
+  // The offset, eliminated after the spline: its row of the factor of the
+  // whole block is [l^T, sqrt(offset_pivot)], so its row of W is
+  // (n_ox - l^T W) / sqrt(offset_pivot) and of u (b_o - l^T u) / sqrt(...).
+  const double pivot = std::sqrt(offset_pivot);
+  const Eigen::RowVectorXd wo = (nox - nso.transpose() * nsx) / pivot;
+  const double uo = (bo - nso.dot(bs)) / pivot;
+  system->information.noalias() -= wo.transpose() * wo;
+  system->score -= uo * wo.transpose();
+  system->nuisance_reduction += uo * uo;
+  // Back-substitution through [L 0; l^T pivot]^T: the offset's rows first.
+  segment->y_matrix.resize(ns + 1, p);
+  segment->y_vector.resize(ns + 1);
+  segment->y_matrix.row(ns) = wo / pivot;
+  segment->y_vector(ns) = uo / pivot;
+  nsx.noalias() -= nso * segment->y_matrix.row(ns);
+  bs -= nso * segment->y_vector(ns);
+  nss.solve_upper(nsx);
+  nss.solve_upper(bs);
+  segment->y_matrix.topRows(ns) = nsx;
+  segment->y_vector.head(ns) = bs;
   return true;
 }
 

@@ -98,8 +98,11 @@ struct PlotResidual {
   // order (drb, drg, da, then de and dt as estimated); the held radar's dt
   // column is zero (BiasLayout::time_gauge). A 2D radar's column of the
   // altitude offset is not stored: it is e_h = (0, 1, 0), 1 m of height per
-  // metre of offset.
-  Eigen::Matrix<double, 3, Eigen::Dynamic> d_bias;
+  // metre of offset. At most five columns, so held without a heap
+  // allocation per plot.
+  static constexpr int kMaxBiasColumns = 5;
+  using BiasJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxBiasColumns>;
+  BiasJacobian d_bias;
 };
 
 // The plot's residual and Jacobians (above) at biases `bias` (radar

@@ -1,5 +1,6 @@
 #include "radbias/synchroniser.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace radbias {
@@ -46,11 +47,11 @@ void Synchroniser::add_plot(int radar_index, const Plot& measured, std::vector<O
     return;
   }
   bool paired = false;
-  for (int other = 0; other < static_cast<int>(radars_.size()); ++other) {
+  std::vector<RadarTrack>& of_target = tracks_[plot.target_id];
+  for (RadarTrack& other_track : of_target) {
+    const int other = other_track.radar_index;
     if (other == radar_index) continue;
-    const auto it = tracks_.find({other, plot.target_id});
-    if (it == tracks_.end()) continue;
-    TrackState& track = it->second;
+    TrackState& track = other_track.state;
     const double horizon_s = options_.max_prediction_scans * radars_[other].radar().scan_period_s;
     const double age_s = t - track.filter.last_time_s();
     if (track.filter.plot_count() < options_.min_track_plots || age_s < 0.0 || age_s > horizon_s) {
@@ -67,20 +68,21 @@ void Synchroniser::add_plot(int radar_index, const Plot& measured, std::vector<O
   }
   if (paired) ++counters_.plots_paired;
 
-  // Looked up before emplacing: the state of a new track is built only when
-  // there is none yet.
-  auto it = tracks_.find({radar_index, plot.target_id});
-  const bool inserted = it == tracks_.end();
+  // The state of a new track is built only when there is none yet.
+  auto it = std::lower_bound(
+      of_target.begin(), of_target.end(), radar_index,
+      [](const RadarTrack& track, int radar) { return track.radar_index < radar; });
+  const bool inserted = it == of_target.end() || it->radar_index != radar_index;
   if (inserted) {
-    it = tracks_
-             .try_emplace({radar_index, plot.target_id},
-                          TrackState{ConstantVelocityTrack(options_.acceleration_psd_m2ps3,
-                                                           options_.initial_speed_sigma_mps),
-                                     {},
-                                     {}})
-             .first;
+    it = of_target.insert(
+        it,
+        RadarTrack{radar_index, TrackState{ConstantVelocityTrack(options_.acceleration_psd_m2ps3,
+                                                                 options_.initial_speed_sigma_mps),
+                                           {},
+                                           {}}});
+    ++track_count_;
   }
-  TrackState& track = it->second;
+  TrackState& track = it->state;
   if (!inserted && t < track.filter.last_time_s()) {
     ++counters_.out_of_order;
     return;
@@ -110,27 +112,52 @@ void Synchroniser::add_plot(int radar_index, const Plot& measured, std::vector<O
   track.filter.update(t, position, covariance, side.altitude_column);
 }
 
+namespace {
+
+// The tracks of (radar index, target) pairs, in that order.
+template <typename Tracks, typename Keep>
+std::vector<std::pair<int, std::uint32_t>> keys_in_order(const Tracks& tracks, Keep keep) {
+  std::vector<std::pair<int, std::uint32_t>> keys;
+  for (const auto& [target, of_target] : tracks) {
+    for (const auto& track : of_target) {
+      if (keep(track)) keys.emplace_back(track.radar_index, target);
+    }
+  }
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+}  // namespace
+
 void Synchroniser::flush(std::vector<Observation>* out) {
-  for (auto& [key, track] : tracks_) settle(&track, false, out);
+  for (const auto& [radar_index, target] : keys_in_order(
+           tracks_, [](const RadarTrack& track) { return !track.state.pending.empty(); })) {
+    for (RadarTrack& track : tracks_.at(target)) {
+      if (track.radar_index == radar_index) settle(&track.state, false, out);
+    }
+  }
 }
 
 int Synchroniser::forget_tracks(const std::vector<double>& oldest_s,
                                 std::vector<Observation>* out) {
-  int forgotten = 0;
-  for (auto it = tracks_.begin(); it != tracks_.end();) {
-    const int radar_index = it->first.first;
-    const bool old = radar_index < static_cast<int>(oldest_s.size()) &&
-                     it->second.filter.last_time_s() < oldest_s[radar_index];
-    if (!old) {
-      ++it;
-      continue;
-    }
-    settle(&it->second, false, out);
-    it = tracks_.erase(it);
-    ++forgotten;
+  auto old = [&](const RadarTrack& track) {
+    return track.radar_index < static_cast<int>(oldest_s.size()) &&
+           track.state.filter.last_time_s() < oldest_s[track.radar_index];
+  };
+  const auto forgotten = keys_in_order(tracks_, old);
+  for (const auto& [radar_index, target] : forgotten) {
+    std::vector<RadarTrack>& of_target = tracks_.at(target);
+    const auto it = std::find_if(of_target.begin(), of_target.end(), [&](const RadarTrack& track) {
+      return track.radar_index == radar_index;
+    });
+    settle(&it->state, false, out);
+    of_target.erase(it);
+    if (of_target.empty()) tracks_.erase(target);
   }
-  counters_.tracks_forgotten += forgotten;
-  return forgotten;
+  const int count = static_cast<int>(forgotten.size());
+  track_count_ -= count;
+  counters_.tracks_forgotten += count;
+  return count;
 }
 
 }  // namespace radbias

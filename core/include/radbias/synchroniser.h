@@ -4,7 +4,7 @@
 #pragma once
 
 #include <cstdint>
-#include <map>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -68,7 +68,7 @@ class Synchroniser {
   int forget_tracks(const std::vector<double>& oldest_s, std::vector<Observation>* out);
 
   // Tracks held now, of every radar.
-  int track_count() const { return static_cast<int>(tracks_.size()); }
+  int track_count() const { return track_count_; }
 
   // Corrects every plot fed from now on with these biases (one per radar
   // index) before tracking, and linearises the observations there: the
@@ -91,7 +91,15 @@ class Synchroniser {
   // Releases or discards a track's pending observations after its new plot.
   void settle(TrackState* track, bool manoeuvre, std::vector<Observation>* out);
 
-  std::map<std::pair<int, std::uint32_t>, TrackState> tracks_;  // (radar index, target)
+  struct RadarTrack {
+    int radar_index = 0;
+    TrackState state;
+  };
+  // Per target, its tracks by radar index, ascending: a plot visits the few
+  // radars that track its target, not every radar. What is released at the
+  // end or on forgetting goes in (radar index, target) order.
+  std::unordered_map<std::uint32_t, std::vector<RadarTrack>> tracks_;
+  int track_count_ = 0;
   SyncCounters counters_;
 };
 
