@@ -70,34 +70,53 @@ class BandCholesky {
     return true;
   }
 
-  // X = L^-1 X, each column of x (n rows).
-  // (x is an Eigen expression written in place: a matrix, a vector or a
-  // block of one, as Eigen's documentation writes such arguments.)
+  // X = L^-1 X, each column of x (n rows). x is an Eigen expression
+  // written in place: a matrix, a vector or a block of one, as Eigen's
+  // documentation writes such arguments. A row-major x is solved a row at a
+  // time, the updates vectorised along its rows: the way for many columns.
   template <typename Derived>
   void solve_lower(const Eigen::MatrixBase<Derived>& x_in) const {
     auto& x = const_cast<Eigen::MatrixBase<Derived>&>(x_in);
-    for (Eigen::Index c = 0; c < x.cols(); ++c) {
+    if constexpr (Derived::IsRowMajor) {
       for (int i = 0; i < n_; ++i) {
         const int first = std::max(0, i - kBandwidth);
         const double* row_i = &band_[index(i, first)];
-        double sum = x(i, c);
-        for (int k = first; k < i; ++k) sum -= row_i[k - first] * x(k, c);
-        x(i, c) = sum / row_i[i - first];
+        for (int k = first; k < i; ++k) x.row(i) -= row_i[k - first] * x.row(k);
+        x.row(i) /= row_i[i - first];
+      }
+    } else {
+      for (Eigen::Index c = 0; c < x.cols(); ++c) {
+        for (int i = 0; i < n_; ++i) {
+          const int first = std::max(0, i - kBandwidth);
+          const double* row_i = &band_[index(i, first)];
+          double sum = x(i, c);
+          for (int k = first; k < i; ++k) sum -= row_i[k - first] * x(k, c);
+          x(i, c) = sum / row_i[i - first];
+        }
       }
     }
   }
 
-  // X = L^-T X, each column of x (n rows).
+  // X = L^-T X, as solve_lower.
   template <typename Derived>
   void solve_upper(const Eigen::MatrixBase<Derived>& x_in) const {
     auto& x = const_cast<Eigen::MatrixBase<Derived>&>(x_in);
-    for (Eigen::Index c = 0; c < x.cols(); ++c) {
+    if constexpr (Derived::IsRowMajor) {
       for (int i = n_ - 1; i >= 0; --i) {
         const int first = std::max(0, i - kBandwidth);
         const double* row_i = &band_[index(i, first)];
-        x(i, c) /= row_i[i - first];
-        const double xi = x(i, c);
-        for (int k = first; k < i; ++k) x(k, c) -= row_i[k - first] * xi;
+        x.row(i) /= row_i[i - first];
+        for (int k = first; k < i; ++k) x.row(k) -= row_i[k - first] * x.row(i);
+      }
+    } else {
+      for (Eigen::Index c = 0; c < x.cols(); ++c) {
+        for (int i = n_ - 1; i >= 0; --i) {
+          const int first = std::max(0, i - kBandwidth);
+          const double* row_i = &band_[index(i, first)];
+          x(i, c) /= row_i[i - first];
+          const double xi = x(i, c);
+          for (int k = first; k < i; ++k) x(k, c) -= row_i[k - first] * xi;
+        }
       }
     }
   }

@@ -411,6 +411,8 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
   ml.knot_spacing_s = options.trajectory.knot_spacing_s;
   ml.max_iterations = options.iteration.max_iterations;
   ml.step_tolerance_sigma = options.iteration.step_tolerance_sigma;
+  ml.phase_done = options.phase_done;
+  if (options.phase_done) options.phase_done(EstimatePhase::kObservations);
   // An aircraft whose ADS-B the radars contradict is left out, the worst
   // first, until every one left agrees (a few rounds at most in practice).
   std::vector<AdsbMeasurement> used = adsb;

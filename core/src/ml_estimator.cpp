@@ -28,6 +28,8 @@ constexpr std::size_t kMinAdsbPerSegment = 4;
 // Below this many segments per thread, threads cost more than they save.
 constexpr int kMinSegmentsPerThread = 16;
 
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 bool positive_definite(const Eigen::LDLT<Eigen::MatrixXd>& ldlt) {
   return ldlt.info() == Eigen::Success && (ldlt.vectorD().array() > 0.0).all();
 }
@@ -178,11 +180,28 @@ PlotResidual plot_residual(const RadarModel& radar, const BiasLayout& layout, co
                                       : m.elevation_rad - predicted.elevation_rad;
   residual.v = Eigen::Vector3d(m.range_m - predicted.range_m, middle,
                                wrap_difference(m.azimuth_rad - predicted.azimuth_rad));
-  Eigen::Matrix3d j;
-  radar.position_ecef(truth, &j);
   // d(predicted)/d(position): the inverse measurement Jacobian, the range
-  // row scaled by the range gain.
-  residual.d_position = j.inverse();
+  // row scaled by the range gain. A 3D radar's is the gradient of (r, e, a)
+  // in ENU, from the ENU components alone (no angles), rotated to ECEF.
+  const Eigen::Vector3d enu = radar.frame().enu_from_ecef(s);
+  const double e = enu.x();
+  const double n = enu.y();
+  const double u = enu.z();
+  const double h2 = e * e + n * n;
+  if (!radar.is_2d() && h2 > 0.0) {
+    const double h = std::sqrt(h2);
+    const double r2 = h2 + u * u;
+    const double r = std::sqrt(r2);
+    Eigen::Matrix3d d_polar;                           // rows r, e, a; columns E, N, U
+    d_polar << e / r, n / r, u / r,                    //
+        -u * e / (r2 * h), -u * n / (r2 * h), h / r2,  //
+        n / h2, -e / h2, 0.0;
+    residual.d_position = d_polar * radar.frame().enu_to_ecef().transpose();
+  } else {
+    Eigen::Matrix3d j;
+    radar.position_ecef(truth, &j);
+    residual.d_position = j.inverse();
+  }
   residual.d_position.row(0) *= 1.0 + bias.range_gain;
   residual.d_bias.resize(3, q);
   residual.d_bias.leftCols(std::min(q, 4)) = radar.bias_jacobian(truth).leftCols(std::min(q, 4));
@@ -217,7 +236,8 @@ bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
   const bool offset = segment->altitude_offset;
   SplineCholesky nss;
   nss.reset(ns);
-  Eigen::MatrixXd nsx = Eigen::MatrixXd::Zero(ns, p);
+  // Row-major: the band solves below update whole rows (banded_cholesky.h).
+  RowMajorMatrix nsx = RowMajorMatrix::Zero(ns, p);
   Eigen::VectorXd bs = Eigen::VectorXd::Zero(ns);
   Eigen::VectorXd nso = Eigen::VectorXd::Zero(offset ? ns : 0);
   Eigen::RowVectorXd nox = Eigen::RowVectorXd::Zero(p);
@@ -295,7 +315,7 @@ bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
   if (keep_altitude_offset && offset) {
     // The offset joins the biases as one more parameter, and only the
     // spline is eliminated: W = L^-1 [N_sx n_so].
-    Eigen::MatrixXd cross(ns, p + 1);
+    RowMajorMatrix cross(ns, p + 1);
     cross.leftCols(p) = nsx;
     nss.solve_lower(cross.leftCols(p));
     cross.col(p) = nso;
@@ -313,7 +333,7 @@ bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
     system->score = std::move(kept_score);
     nss.solve_upper(cross);
     nss.solve_upper(bs);
-    segment->y_matrix = std::move(cross);
+    segment->y_matrix = cross;
     segment->y_vector = std::move(bs);
     return true;
   }
@@ -324,7 +344,7 @@ bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
   if (!offset) {
     nss.solve_upper(nsx);
     nss.solve_upper(bs);
-    segment->y_matrix = std::move(nsx);
+    segment->y_matrix = nsx;
     segment->y_vector = std::move(bs);
     return true;
   }
@@ -549,6 +569,10 @@ Result<MlSolution> solve_ml(const std::vector<RadarModel>& radars,
   int undetermined = 0;
   auto segments = prepared_segments(radars, plots, layout, x0, options, adsb, &undetermined);
   if (!segments) return Result<MlSolution>::failure(segments.error());
+  auto phase_done = [&](EstimatePhase phase) {
+    if (options.phase_done) options.phase_done(phase);
+  };
+  phase_done(EstimatePhase::kSegments);
   const int p = layout.size();
   Eigen::VectorXd x = x0;
   auto system = accumulate(radars, layout, x, &*segments, options.threads);
@@ -590,6 +614,7 @@ Result<MlSolution> solve_ml(const std::vector<RadarModel>& radars,
     system = accumulate(radars, layout, x, &*segments, options.threads);
     if (!system) return Result<MlSolution>::failure(system.error());
   }
+  phase_done(EstimatePhase::kSolve);
   // The information and chi-square at the final estimate.
   const auto inverse = solve_normal_equations(system->information, Eigen::MatrixXd::Identity(p, p));
   if (!inverse) return Result<MlSolution>::failure(inverse.error());
@@ -599,6 +624,7 @@ Result<MlSolution> solve_ml(const std::vector<RadarModel>& radars,
   solution.iterations = iteration;
   solution.converged = converged;
   solution.segments_undetermined = undetermined;
+  phase_done(EstimatePhase::kCovariance);
   return solution;
 }
 

@@ -1,10 +1,13 @@
 // Benchmarks of each stage of the core for 1e3 to 1e6 observations and 2 to
 // 16 radars, with the complexity fitted, and of the whole offline estimate on
-// the national networks of 24 and 48 radars (docs/performance.md).
+// the national networks of 24, 48 and 60 radars, by phase too
+// (docs/performance.md).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <string>
@@ -12,6 +15,7 @@
 
 #include "radbias/estimator.h"
 #include "radbias/io/memory_advice.h"
+#include "radbias/io/plots_csv.h"
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/io/snapshot.h"
 #include "radbias/normal_equations.h"
@@ -222,6 +226,74 @@ void BM_National(benchmark::State& state, EstimationMethod method, bool prune) {
   state.counters["gauss_newton"] = estimate.iterations;
 }
 
+// The process's CPU time, seconds (both threads of the estimate).
+double cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// `radbias estimate` (ml, the default) on a national network by phase: the
+// plots CSV read (written once beside the benchmark, /tmp), the pair
+// observations (synchronisation, Deg, the start), the segments (formed and
+// fitted), the damped Gauss-Newton and the covariance. Counters: per phase
+// its wall time and the process's CPU time in microseconds per plot
+// (<phase>_us, <phase>_cpu_us); the benchmark's own time is the whole.
+void BM_NationalPhases(benchmark::State& state) {
+  const NationalNetwork* network = national(static_cast<int>(state.range(0)));
+  if (network == nullptr) {
+    state.SkipWithError("scenarios/national-N.yaml not readable");
+    return;
+  }
+  const std::string csv =
+      "/tmp/radbias-benchmark-national-" + std::to_string(state.range(0)) + ".csv";
+  if (!io::write_plots_csv(csv, network->plots)) {
+    state.SkipWithError("cannot write the plots CSV to /tmp");
+    return;
+  }
+  constexpr int kPhases = 5;  // read, then EstimatePhase's four
+  const char* names[kPhases] = {"read", "observations", "segments", "solve", "covariance"};
+  double wall[kPhases] = {};
+  double cpu[kPhases] = {};
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point last_wall;
+  double last_cpu = 0.0;
+  auto lap = [&](int phase) {
+    const Clock::time_point now = Clock::now();
+    const double now_cpu = cpu_s();
+    wall[phase] += std::chrono::duration<double>(now - last_wall).count();
+    cpu[phase] += now_cpu - last_cpu;
+    last_wall = now;
+    last_cpu = now_cpu;
+  };
+  EstimatorOptions options;
+  options.advise_buffer = io::advise_huge_pages;  // as radbias estimate
+  options.phase_done = [&](EstimatePhase phase) { lap(1 + static_cast<int>(phase)); };
+  for (auto _ : state) {
+    last_wall = Clock::now();
+    last_cpu = cpu_s();
+    auto plots = io::read_plots_csv(csv, network->radars);
+    if (!plots) {
+      state.SkipWithError(plots.error().c_str());
+      break;
+    }
+    lap(0);
+    auto result = estimate_biases(network->radars, *plots, options);
+    if (!result) {
+      state.SkipWithError(result.error().c_str());
+      break;
+    }
+  }
+  std::remove(csv.c_str());
+  const double per_plot =
+      1e6 / (static_cast<double>(state.iterations()) * static_cast<double>(network->plots.size()));
+  for (int k = 0; k < kPhases; ++k) {
+    state.counters[std::string(names[k]) + "_us"] = wall[k] * per_plot;
+    state.counters[std::string(names[k]) + "_cpu_us"] = cpu[k] * per_plot;
+  }
+  state.counters["plots"] = static_cast<double>(network->plots.size());
+}
+
 // The service's snapshot (core/io/snapshot.h) of an OnlineEstimator holding
 // about `observations` observations of two radars (never solved: only the
 // state's size matters here).
@@ -334,7 +406,14 @@ BENCHMARK_CAPTURE(BM_National, wls, EstimationMethod::kWls, false)
 BENCHMARK_CAPTURE(BM_National, ml, EstimationMethod::kMl, false)
     ->Arg(24)
     ->Arg(48)
+    ->Arg(60)
     ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+BENCHMARK(BM_NationalPhases)
+    ->Arg(24)
+    ->Arg(60)
+    ->Iterations(3)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
 BENCHMARK_CAPTURE(BM_National, wls_pruned, EstimationMethod::kWls, true)

@@ -78,6 +78,14 @@ TEST(BandCholesky, FactorAndSolvesMatchEigensDenseCholesky) {
     band.solve_lower(z.leftCols(2));
     EXPECT_LT((z.leftCols(2) - x.leftCols(2)).norm(), 1e-14 * x.norm());
     EXPECT_EQ(z.rightCols(3), rhs.rightCols(3));
+    // Row-major, solved a row at a time: the same.
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = rhs;
+    band.solve_lower(rows);
+    EXPECT_LT((rows - x).norm(), 1e-12 * x.norm());
+    rows = rhs;
+    band.solve_upper(rows.leftCols(3));
+    EXPECT_LT((rows.leftCols(3) - y.leftCols(3)).norm(), 1e-12 * y.norm());
+    EXPECT_EQ(rows.rightCols(2), rhs.rightCols(2));
     Eigen::VectorXd v = rhs.col(4);
     band.solve_upper(v);
     EXPECT_LT((v - y.col(4)).norm(), 1e-14 * y.norm());

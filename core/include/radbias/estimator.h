@@ -83,6 +83,9 @@ struct EstimatorOptions {
   // system calls of its own: its callers pass io::advise_huge_pages
   // (core/io/include/radbias/io/memory_advice.h).
   BufferAdvice advise_buffer = nullptr;
+  // ml: called as each phase of the estimate ends (EstimatePhase,
+  // ml_estimator.h), for a caller that times them; empty: not called.
+  PhaseDone phase_done;
 };
 
 // What became of the ADS-B reports given to the estimate.
