@@ -5,6 +5,8 @@
         --out scenarios/national-24.yaml
     python3 scenarios/make-national.py --columns 8 --rows 6 --flights 600 \
         --out scenarios/national-48.yaml
+    python3 scenarios/make-national.py --columns 10 --rows 6 --flights 750 \
+        --out scenarios/national-60.yaml
 
 The grid's sites are --spacing-km apart (east-west and north-south), each
 moved by up to --jitter-km in both directions, so that neighbours are

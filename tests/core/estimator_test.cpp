@@ -69,6 +69,26 @@ TEST_P(NoiseFree, IteratedAndMlRecoverExactlyWhereWlsKeepsItsLinearisationError)
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, NoiseFree, ::testing::Values("scenarios/paper-two-radar.yaml"));
 
+TEST(Estimator, MlReportsEachPhaseOnceAsItEnds) {
+  const auto scenario = io::read_scenario_yaml("scenarios/paper-two-radar.yaml");
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  std::vector<Plot> plots;
+  for (const SimulatedPlot& p : simulate(*scenario, 3)) plots.push_back(p.plot);
+  EstimatorOptions options;
+  std::vector<EstimatePhase> phases;
+  options.phase_done = [&](EstimatePhase phase) { phases.push_back(phase); };
+  const auto timed = estimate_biases(scenario_radars(*scenario), plots, options);
+  ASSERT_TRUE(timed.ok()) << timed.error();
+  EXPECT_EQ(phases,
+            (std::vector<EstimatePhase>{EstimatePhase::kObservations, EstimatePhase::kSegments,
+                                        EstimatePhase::kSolve, EstimatePhase::kCovariance}));
+  // Being told changes nothing.
+  options.phase_done = nullptr;
+  const auto untimed = estimate_biases(scenario_radars(*scenario), plots, options);
+  ASSERT_TRUE(untimed.ok()) << untimed.error();
+  EXPECT_EQ(timed->solution.x, untimed->solution.x);
+}
+
 TEST(Estimator, PruningWorksWithEveryMethod) {
   const auto scenario = io::read_scenario_yaml("scenarios/paper-two-radar.yaml");
   ASSERT_TRUE(scenario.ok()) << scenario.error();

@@ -2,11 +2,13 @@
 // assembles) against central differences of the model recomputed here from
 // its definition (method.md section 7):
 //   predicted = apply_bias(measure_i(s(t - dt_i)), X_i), a 2D radar's height
-//   plus the segment's altitude offset.
+//   plus the segment's altitude offset;
+// and ml::linearise against the dense Schur complement of those terms.
 #include "ml_segment.h"
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -265,6 +267,121 @@ TEST(MlSegment, TheHeldRadarsTimeColumnIsZero) {
     EXPECT_GT(free.d_bias.col(layout.time_column()).norm(), 0.0);
     EXPECT_EQ(residual.d_bias.leftCols(3), free.d_bias.leftCols(3));
   }
+}
+
+// ml::linearise (the band factor of the spline, banded_cholesky.h) against
+// the dense Schur complement of the same likelihood, assembled here from
+// ml::plot_residual: N the nuisance's normal matrix (spline, then the
+// altitude offset), C its cross terms with the biases, S = G - C^T N^-1 C,
+// r = g - C^T N^-1 b, the back-substitution terms N^-1 C and N^-1 b.
+void check_linearise_against_dense(bool second_is_2d, bool keep_altitude_offset) {
+  SCOPED_TRACE(std::string(second_is_2d ? "3D and 2D" : "two 3D") +
+               (keep_altitude_offset ? ", offset kept" : ""));
+  std::vector<RadarModel> radars = {make_radar_model(false), make_radar_model(second_is_2d)};
+  Radar moved = testing::make_radar(3, 45.3, 16.5, 300.0);
+  moved.noise = radars[1].radar().noise;
+  radars[1] = RadarModel(moved);
+  const BiasLayout layout = make_layout(false, true);
+  const Eigen::VectorXd x = make_x(layout);
+  ml::Segment segment = make_segment(radars[0], second_is_2d);
+  segment.radars = {0, 1};
+  std::vector<IndexedPlot> plots;
+  for (int k = 0; k < 80; ++k) {
+    const int i = k % 2;
+    IndexedPlot plot;
+    plot.radar_index = i;
+    plot.plot.time_s = 0.5 + 1.23 * k;
+    plot.plot.radar_id = radars[i].radar().id;
+    plot.plot.target_id = 7;
+    const int position_count = 3 * segment.spline.basis_count();
+    const Eigen::Vector3d s =
+        segment.spline.position(plot.plot.time_s, segment.coefficients.head(position_count));
+    Polar m = apply_bias(radars[i].measure(s), layout.bias(x, i));
+    m.range_m += 40.0 * std::sin(k);
+    m.azimuth_rad = wrap_azimuth(m.azimuth_rad + 0.001 * std::cos(k));
+    if (radars[i].is_2d()) {
+      m.elevation_rad = kNaN;
+      m.altitude_m += 30.0;
+    } else {
+      m.elevation_rad += 0.001 * std::sin(3.0 * k);
+    }
+    plot.plot.measurement = m;
+    plots.push_back(plot);
+  }
+  for (const IndexedPlot& p : plots) segment.plots.push_back(&p);
+
+  const int q = layout.per_radar();
+  const int p = 2 * q;
+  const int ns = 3 * segment.spline.basis_count();
+  const int n = segment.nuisance_count();
+  Eigen::MatrixXd nn = Eigen::MatrixXd::Zero(n, n);
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n, p);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(p, p);
+  Eigen::VectorXd gv = Eigen::VectorXd::Zero(p);
+  for (const IndexedPlot& plot : plots) {
+    const RadarModel& radar = radars[plot.radar_index];
+    const ml::PlotResidual r =
+        ml::plot_residual(radar, layout, layout.bias(x, plot.radar_index), segment, plot);
+    Eigen::MatrixXd jn = Eigen::MatrixXd::Zero(3, n);  // d(predicted) / d(nuisance)
+    for (int a = 0; a < 4; ++a) jn.middleCols(3 * (r.first + a), 3) = r.w[a] * r.d_position;
+    if (radar.is_2d()) jn(1, ns) = 1.0;
+    Eigen::MatrixXd jx = Eigen::MatrixXd::Zero(3, p);
+    jx.middleCols(q * plot.radar_index, q) = r.d_bias;
+    const Eigen::Matrix3d w = radar.noise_covariance().diagonal().cwiseInverse().asDiagonal();
+    nn += jn.transpose() * w * jn;
+    c += jn.transpose() * w * jx;
+    b += jn.transpose() * w * r.v;
+    g += jx.transpose() * w * jx;
+    gv += jx.transpose() * w * r.v;
+  }
+  ml::SegmentSystem system;
+  ASSERT_TRUE(ml::linearise(radars, layout, x, &segment, &system, keep_altitude_offset));
+  Eigen::MatrixXd information;
+  Eigen::VectorXd score;
+  Eigen::MatrixXd y_matrix;
+  Eigen::VectorXd y_vector;
+  double reduction = 0.0;
+  if (keep_altitude_offset && second_is_2d) {
+    // Only the spline is eliminated; the offset is the last unknown.
+    Eigen::MatrixXd kept_g(p + 1, p + 1);
+    kept_g << g, c.row(ns).transpose(), c.row(ns), nn(ns, ns);
+    Eigen::VectorXd kept_gv(p + 1);
+    kept_gv << gv, b(ns);
+    Eigen::MatrixXd cross(ns, p + 1);
+    cross << c.topRows(ns), nn.col(ns).head(ns);
+    const Eigen::LDLT<Eigen::MatrixXd> spline(nn.topLeftCorner(ns, ns));
+    y_matrix = spline.solve(cross);
+    y_vector = spline.solve(b.head(ns));
+    reduction = b.head(ns).dot(y_vector);
+    information = kept_g - cross.transpose() * y_matrix;
+    score = kept_gv - cross.transpose() * y_vector;
+  } else {
+    const Eigen::LDLT<Eigen::MatrixXd> all(nn);
+    y_matrix = all.solve(c);
+    y_vector = all.solve(b);
+    reduction = b.dot(y_vector);
+    information = g - c.transpose() * y_matrix;
+    score = gv - c.transpose() * y_vector;
+  }
+  auto expect_close = [](const Eigen::MatrixXd& got, const Eigen::MatrixXd& want,
+                         const char* what) {
+    ASSERT_EQ(got.rows(), want.rows()) << what;
+    ASSERT_EQ(got.cols(), want.cols()) << what;
+    EXPECT_LE((got - want).norm(), 1e-8 * want.norm()) << what;
+  };
+  expect_close(system.information, information, "information");
+  expect_close(system.score, score, "score");
+  expect_close(segment.y_matrix, y_matrix, "y_matrix");
+  expect_close(segment.y_vector, y_vector, "y_vector");
+  EXPECT_NEAR(system.nuisance_reduction, reduction, 1e-9 * reduction);
+  EXPECT_EQ(system.plots, static_cast<int>(plots.size()));
+}
+
+TEST(MlSegment, LineariseIsTheDenseSchurComplement) {
+  check_linearise_against_dense(false, false);
+  check_linearise_against_dense(true, false);
+  check_linearise_against_dense(true, true);
 }
 
 }  // namespace
