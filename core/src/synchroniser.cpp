@@ -145,7 +145,9 @@ int Synchroniser::forget_tracks(const std::vector<double>& oldest_s,
            track.state.filter.last_time_s() < oldest_s[track.radar_index];
   };
   const auto forgotten = keys_in_order(tracks_, old);
-  for (const auto& [radar_index, target] : forgotten) {
+  for (const auto& key : forgotten) {
+    const int radar_index = key.first;
+    const std::uint32_t target = key.second;
     std::vector<RadarTrack>& of_target = tracks_.at(target);
     const auto it = std::find_if(of_target.begin(), of_target.end(), [&](const RadarTrack& track) {
       return track.radar_index == radar_index;
