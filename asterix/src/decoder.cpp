@@ -306,11 +306,11 @@ void decode_cat048_item(int item, std::span<const std::uint8_t> b, const Subfiel
                          (b[0] & 0x40) != 0, (b[0] & 0x20) != 0};
       break;
     case 90:
-      r.flight_level =
-          FlightLevel{signed_bits(be(b, 2), 14) / 4.0, (b[0] & 0x80) != 0, (b[0] & 0x40) != 0};
+      r.flight_level = FlightLevel{static_cast<double>(signed_bits(be(b, 2), 14)) / 4.0,
+                                   (b[0] & 0x80) != 0, (b[0] & 0x40) != 0};
       break;
     case 110:
-      r.height_3d_ft = signed_bits(be(b, 2), 14) * 25.0;
+      r.height_3d_ft = static_cast<double>(signed_bits(be(b, 2), 14)) * 25.0;
       break;
     case 130: {
       PlotCharacteristics c;
@@ -398,9 +398,10 @@ void decode_cat034_item(int item, std::span<const std::uint8_t> b, const Subfiel
       break;
     }
     case 120:
-      m.position = SourcePosition{static_cast<double>(signed_bits(be(b, 2), 16)),
-                                  signed_bits(be(b.subspan(2), 3), 24) * (180.0 / 8388608.0),
-                                  signed_bits(be(b.subspan(5), 3), 24) * (180.0 / 8388608.0)};
+      m.position = SourcePosition{
+          static_cast<double>(signed_bits(be(b, 2), 16)),
+          static_cast<double>(signed_bits(be(b.subspan(2), 3), 24)) * (180.0 / 8388608.0),
+          static_cast<double>(signed_bits(be(b.subspan(5), 3), 24)) * (180.0 / 8388608.0)};
       break;
     default:
       break;
@@ -522,13 +523,14 @@ void decode_cat021_item(int item, std::span<const std::uint8_t> b, Cat021Report&
       r.time_of_transmission_s = time_of_day(b, counters);
       break;
     case 130:
-      r.position = Wgs84Position{signed_bits(be(b, 3), 24) * (180.0 / 8388608.0),
-                                 signed_bits(be(b.subspan(3), 3), 24) * (180.0 / 8388608.0)};
+      r.position = Wgs84Position{
+          static_cast<double>(signed_bits(be(b, 3), 24)) * (180.0 / 8388608.0),
+          static_cast<double>(signed_bits(be(b.subspan(3), 3), 24)) * (180.0 / 8388608.0)};
       break;
     case 131:
-      r.position_high_resolution =
-          Wgs84Position{signed_bits(be(b, 4), 32) * (180.0 / 1073741824.0),
-                        signed_bits(be(b.subspan(4), 4), 32) * (180.0 / 1073741824.0)};
+      r.position_high_resolution = Wgs84Position{
+          static_cast<double>(signed_bits(be(b, 4), 32)) * (180.0 / 1073741824.0),
+          static_cast<double>(signed_bits(be(b.subspan(4), 4), 32)) * (180.0 / 1073741824.0)};
       break;
     case 150: {
       const bool mach = (b[0] & 0x80) != 0;
@@ -729,7 +731,7 @@ void decode_blocks(std::span<const std::uint8_t> bytes, double reference_utc_s, 
           if (message.time_of_day_s) {
             message.time_utc_s = utc_from_time_of_day(*message.time_of_day_s, reference_utc_s);
           }
-          out.cat063.push_back(std::move(message));
+          out.cat063.push_back(message);
           ++counters.cat063_records;
         }
       } else if (category == 21) {
@@ -750,7 +752,7 @@ void decode_blocks(std::span<const std::uint8_t> bytes, double reference_utc_s, 
           if (message.time_of_day_s) {
             message.time_utc_s = utc_from_time_of_day(*message.time_of_day_s, reference_utc_s);
           }
-          out.cat034.push_back(std::move(message));
+          out.cat034.push_back(message);
           ++counters.cat034_records;
         }
       }

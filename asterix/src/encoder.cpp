@@ -131,7 +131,7 @@ std::vector<std::uint8_t> encode_cat048_record(const Cat048Report& r) {
   if (r.time_of_day_s) w.item(2, time_of_day_item(*r.time_of_day_s));
   if (r.descriptor) {
     const auto& d = *r.descriptor;
-    const std::uint8_t first = static_cast<std::uint8_t>(
+    const auto first = static_cast<std::uint8_t>(
         (d.typ & 7) << 5 | d.simulated << 4 | d.rdp_chain_2 << 3 | d.spi << 2 |
         d.fixed_transponder << 1 | (d.has_first_extent ? 1 : 0));
     if (d.has_first_extent) {
@@ -188,7 +188,7 @@ std::vector<std::uint8_t> encode_cat048_record(const Cat048Report& r) {
   }
   if (r.track_status) {
     const auto& s = *r.track_status;
-    const std::uint8_t first = static_cast<std::uint8_t>(
+    const auto first = static_cast<std::uint8_t>(
         s.tentative << 7 | (s.rad & 3) << 5 | s.doubtful << 4 | s.manoeuvre << 3 |
         (s.climb_mode & 3) << 1 | (s.has_first_extent ? 1 : 0));
     if (s.has_first_extent) {
@@ -280,7 +280,7 @@ std::vector<std::uint8_t> encode_cat063_record(const Cat063Message& m) {
   if (m.sensor) w.item(4, {m.sensor->sac, m.sensor->sic});
   if (m.status) {
     const auto& s = *m.status;
-    const std::uint8_t first = static_cast<std::uint8_t>(
+    const auto first = static_cast<std::uint8_t>(
         (s.connection & 3) << 6 | s.psr_nogo << 5 | s.ssr_nogo << 4 | s.mds_nogo << 3 |
         s.ads_nogo << 2 | s.mlt_nogo << 1 | (s.has_first_extent ? 1 : 0));
     if (s.has_first_extent) {
@@ -308,7 +308,7 @@ std::vector<std::uint8_t> encode_cat021_record(const Cat021Report& r) {
   if (r.source) w.item(1, {r.source->sac, r.source->sic});
   if (r.descriptor) {
     const auto& d = *r.descriptor;
-    const std::uint8_t first = static_cast<std::uint8_t>(
+    const auto first = static_cast<std::uint8_t>(
         (d.address_type & 7) << 5 | (d.altitude_reporting & 3) << 3 | d.range_check << 2 |
         d.fixed_transponder << 1 | (d.has_first_extent ? 1 : 0));
     if (d.has_first_extent) {

@@ -36,6 +36,7 @@ constexpr std::size_t kAdviceSlackBytes = std::size_t{2} << 20;
 
 std::vector<RadarBias> biases_of(const Eigen::VectorXd& x, const BiasLayout& layout) {
   std::vector<RadarBias> biases;
+  biases.reserve(static_cast<std::size_t>(layout.radar_count));
   for (int i = 0; i < layout.radar_count; ++i) biases.push_back(layout.bias(x, i));
   return biases;
 }
@@ -294,7 +295,7 @@ Result<std::vector<Observation>> form_observations(
   const bool retimed = std::any_of(correction.begin(), correction.end(),
                                    [](const RadarBias& b) { return b.time_offset_s != 0.0; });
   for (const Plot& plot : plots) {
-    if (index_of.count(plot.radar_id) == 0) {
+    if (!index_of.contains(plot.radar_id)) {
       return Result<std::vector<Observation>>::failure("plot of unknown radar " +
                                                        std::to_string(plot.radar_id));
     }
@@ -422,10 +423,19 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
       indexed.push_back({index_of.at(plots[k].radar_id), plots[k]});
     }
   }
+  // Each target's plots side by side in memory, in their order: a
+  // segment's linearisation then reads them in sequence instead of one
+  // cache miss a plot. The segments (per target, time order, stable) are
+  // the same.
+  std::stable_sort(indexed.begin(), indexed.end(), [](const IndexedPlot& a, const IndexedPlot& b) {
+    return a.plot.target_id < b.plot.target_id;
+  });
   MlOptions ml;
   ml.knot_spacing_s = options.trajectory.knot_spacing_s;
   ml.max_iterations = options.iteration.max_iterations;
   ml.step_tolerance_sigma = options.iteration.step_tolerance_sigma;
+  ml.phase_done = options.phase_done;
+  if (options.phase_done) options.phase_done(EstimatePhase::kObservations);
   // An aircraft whose ADS-B the radars contradict is left out, the worst
   // first, until every one left agrees (a few rounds at most in practice).
   std::vector<AdsbMeasurement> used = adsb;
@@ -596,7 +606,7 @@ Result<Estimate> estimate_biases_marked(const std::vector<Radar>& radars,
       if (!relinearised) return Result<Estimate>::failure(relinearised.error());
       std::vector<bool> used_now;
       for (const Observation& obs : *relinearised) {
-        if (options.prune) used_now.push_back(kept.count({obs.plot_index, obs.radar_b}) > 0);
+        if (options.prune) used_now.push_back(kept.contains({obs.plot_index, obs.radar_b}));
       }
       auto step = solve_wls(*relinearised, used_now, layout, options.wls);
       if (!step) return Result<Estimate>::failure(step.error());

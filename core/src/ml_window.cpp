@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "ml_segment.h"
 #include "radbias/normal_equations.h"
@@ -18,7 +19,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
-MlWindow::MlWindow(const MlWindowOptions& options) : options_(options) {}
+MlWindow::MlWindow(MlWindowOptions options) : options_(std::move(options)) {}
 
 MlWindowAdd MlWindow::add(const RadarModel& radar, int radar_index, const Plot& plot) {
   if (plot.target_id == 0) return MlWindowAdd::kUnknownTarget;
@@ -502,6 +503,7 @@ std::vector<AdsbConsistency> MlWindow::adsb_consistency() const {
     }
   }
   std::vector<AdsbConsistency> all;
+  all.reserve(by_address.size());
   for (const auto& [address, c] : by_address) all.push_back(c);
   return all;
 }

@@ -101,7 +101,7 @@ WindowSolve solve_wls_window(std::span<const Observation> window, const std::vec
   return out;
 }
 
-WlsWindow::WlsWindow(const EstimatorOptions& options) : options_(options) {}
+WlsWindow::WlsWindow(EstimatorOptions options) : options_(std::move(options)) {}
 
 void WlsWindow::set_radars(std::vector<RadarModel> radars, const std::deque<BufferedPlot>& recent) {
   const BiasLayout layout{static_cast<int>(radars.size()), options_.estimate_elevation,

@@ -78,7 +78,7 @@ struct MlWindowSolution {
 
 class MlWindow {
  public:
-  explicit MlWindow(const MlWindowOptions& options);
+  explicit MlWindow(MlWindowOptions options);
 
   // Holds a plot (released in time order; radar_index into the radar list).
   MlWindowAdd add(const RadarModel& radar, int radar_index, const Plot& plot);

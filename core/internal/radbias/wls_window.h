@@ -35,7 +35,7 @@ class WlsWindow {
  public:
   // The options' sync, estimate_elevation, prune, deg_kind and wls settings
   // are used (time offsets are ml's only: check_options).
-  explicit WlsWindow(const EstimatorOptions& options);
+  explicit WlsWindow(EstimatorOptions options);
 
   // A new synchroniser over these radars (a radar came, or a site changed);
   // its tracks are formed again from `recent` (released plots, in release
