@@ -128,6 +128,7 @@ TEST_F(AsterixFiles, RawStreamDatedByMtimeOrReference) {
   auto plots = simulated_plots();
   plots.resize(20);  // 20 s before midnight, all on one day
   std::vector<std::vector<std::uint8_t>> records;
+  records.reserve(plots.size());
   for (const auto& p : plots) records.push_back(encode_cat048_record(report_from_plot(p)));
   Bytes stream;
   append_data_blocks(48, records, stream, 120);  // several blocks
@@ -173,7 +174,7 @@ TEST_F(AsterixFiles, NotAsterixIsRefusedWithAReason) {
   EXPECT_FALSE(looks_like_asterix(csv));
   EXPECT_NE(read_asterix_plots(csv).error().find("not ASTERIX"), std::string::npos);
   EXPECT_EQ(read_asterix_plots(path("none")).error(), "No such file or directory");
-  std::ofstream(path("empty"));
+  { std::ofstream empty(path("empty")); }  // an empty file
   EXPECT_EQ(read_asterix_plots(path("empty")).error(), "empty file");
   // A pcap magic and nothing else.
   std::ofstream(path("magic.pcap"), std::ios::binary) << "\xd4\xc3\xb2\xa1";

@@ -601,6 +601,7 @@ TEST_F(AsterixAdsbFiles, RepeatedAdsbReportsAreDroppedUnlessKept) {
 
 TEST_F(AsterixAdsbFiles, RawCat021StreamIsRead) {
   std::vector<std::vector<std::uint8_t>> records;
+  records.reserve(5);
   for (int k = 0; k < 5; ++k) {
     records.push_back(
         encode_cat021_record(report_from_adsb(sample_adsb(kMidnight + 50.0 + k, 77))));

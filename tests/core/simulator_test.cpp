@@ -47,7 +47,7 @@ SimulatedRadar make_radar(std::uint16_t id, double lat_deg, double lon_deg, doub
 }
 
 SimulatedTarget make_target(std::uint32_t id, double speed_mps, double altitude_m,
-                            std::vector<std::pair<double, double>> waypoints_deg,
+                            const std::vector<std::pair<double, double>>& waypoints_deg,
                             double start_time_s = 0.0) {
   SimulatedTarget target;
   target.id = id;
@@ -147,7 +147,7 @@ void expect_normal_sample(const std::vector<double>& values, double sigma,
   SCOPED_TRACE(what);
   ASSERT_GT(values.size(), 2000u);
   const Moments m = moments(values);
-  const double n = static_cast<double>(m.count);
+  const auto n = static_cast<double>(m.count);
   EXPECT_NEAR(m.mean, 0.0, 5.0 * sigma / std::sqrt(n));
   EXPECT_NEAR(m.std, sigma, 5.0 * sigma / std::sqrt(2.0 * n));
   double within = 0.0;
@@ -209,7 +209,7 @@ TEST(SimulatorTest, NoiseIsWhiteAlongATrackAndAcrossPairs) {
   std::vector<double> second;
   for (auto a = range_noise_m.begin(); a != range_noise_m.end(); ++a) {
     for (auto b = std::next(a); b != range_noise_m.end(); ++b) {
-      const std::size_t n = std::min(a->second.size(), b->second.size());
+      const auto n = static_cast<std::ptrdiff_t>(std::min(a->second.size(), b->second.size()));
       first.insert(first.end(), a->second.begin(), a->second.begin() + n);
       second.insert(second.end(), b->second.begin(), b->second.begin() + n);
     }
@@ -259,7 +259,7 @@ TEST(SimulatorTest, BiasesAreApplied) {
     covariance /= static_cast<double>(range_m.size() - 1);
     const double slope = covariance / (r.std * r.std);
     const double intercept_m = e.mean - slope * r.mean;
-    const double n = static_cast<double>(range_m.size());
+    const auto n = static_cast<double>(range_m.size());
     const double sigma_r = radar.radar.noise.sigma_range_m;
     const double slope_std = sigma_r / (std::sqrt(n) * r.std);
     EXPECT_NEAR(slope, radar.bias.range_gain, 5.0 * slope_std);
@@ -979,6 +979,7 @@ Observedness measure_observedness(const Scenario& scenario,
                                   const std::vector<SimulatedPlot>& plots) {
   Observedness result;
   std::vector<Plot> measured;
+  measured.reserve(plots.size());
   for (const SimulatedPlot& p : plots) measured.push_back(p.plot);
   EstimatorOptions options;
   options.deg_kind = DegKind::kScaled;

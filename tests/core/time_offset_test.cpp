@@ -46,6 +46,8 @@ TEST(TimeOffset, TheSimulatorStampsPlotsWithTheRadarsClock) {
   };
   std::vector<const SimulatedPlot*> stamped;
   std::vector<const SimulatedPlot*> truth;
+  stamped.reserve(plots.size());
+  truth.reserve(true_time.size());
   for (const SimulatedPlot& p : plots) stamped.push_back(&p);
   for (const SimulatedPlot& p : true_time) truth.push_back(&p);
   std::sort(stamped.begin(), stamped.end(), key_less);
@@ -102,7 +104,8 @@ TEST(TimeOffset, TheTimeColumnsCancelForAClockErrorCommonToBothRadars) {
   }
   // The velocity is the synchronised track's: noisy on a young track, the
   // targets' 150-260 m/s in the middle.
-  std::nth_element(speeds.begin(), speeds.begin() + speeds.size() / 2, speeds.end());
+  std::nth_element(speeds.begin(), speeds.begin() + static_cast<std::ptrdiff_t>(speeds.size() / 2),
+                   speeds.end());
   EXPECT_GT(speeds[speeds.size() / 2], 150.0);
   EXPECT_LT(speeds[speeds.size() / 2], 270.0);
   EXPECT_GT(between_free_radars, 1000);

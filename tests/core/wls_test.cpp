@@ -139,8 +139,9 @@ TEST(Wls, JackknifeIsExactLeaveOneClusterOut) {
       noise_free_observations(radars, {biases[0], biases[1]}, testing::grid_targets(45.0, 16.7, 7));
   // Perturb Z so that residuals are not zero.
   for (std::size_t k = 0; k < observations.size(); ++k) {
+    const auto t = static_cast<double>(k);
     observations[k].z_m +=
-        Eigen::Vector3d(std::sin(1.3 * k), std::cos(0.7 * k), std::sin(2.1 * k)) * 150.0;
+        Eigen::Vector3d(std::sin(1.3 * t), std::cos(0.7 * t), std::sin(2.1 * t)) * 150.0;
   }
   const BiasLayout layout{2, false};
   WlsOptions options;

@@ -83,7 +83,7 @@ class IoFilesTest : public ::testing::Test {
   std::string path(const std::string& file_name) const { return (directory_ / file_name).string(); }
 
   std::string write(const std::string& file_name, const std::string& text) const {
-    const std::string file_path = path(file_name);
+    std::string file_path = path(file_name);
     std::ofstream(file_path, std::ios::binary) << text;
     return file_path;
   }

@@ -13,16 +13,17 @@
 // rejected ("unknown radar" included, when the sites come late). Loopback
 // only, domain 84, one run at a time.
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <ranges>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -76,7 +77,7 @@ std::string run_name(const ::testing::TestParamInfo<ColdStart>& info) {
 // this test's domain and loopback, log every published estimate (debug),
 // and end a feed after 2 s of silence; `extra` replaces more keys.
 std::string write_deployment_config(const ScratchDir& dir,
-                                    std::map<std::string, std::string> extra) {
+                                    const std::map<std::string, std::string>& extra) {
   std::map<std::string, std::string> keys = {{"estimator_id", kEstimatorId},
                                              {"domain_id", std::to_string(kDomain)},
                                              {"qos_file", kQos},
@@ -286,10 +287,10 @@ TEST_P(ColdStartDds, EveryEstimateIsPlausibleAndTheLastValidOnesHoldTheTruth) {
   const auto final_status = wait_for<nlohmann::json>(
       echo,
       [sent](const Lines& lines) -> std::optional<nlohmann::json> {
-        for (auto it = lines.rbegin(); it != lines.rend(); ++it) {
-          if (it->value("topic", "") == "radbias/status" && (*it)["feed_silent"].get<bool>() &&
-              (*it)["plots_received"].get<std::size_t>() == sent) {
-            return *it;
+        for (const nlohmann::json& line : std::views::reverse(lines)) {
+          if (line.value("topic", "") == "radbias/status" && line["feed_silent"].get<bool>() &&
+              line["plots_received"].get<std::size_t>() == sent) {
+            return line;
           }
         }
         return std::nullopt;
@@ -313,7 +314,7 @@ TEST_P(ColdStartDds, EveryEstimateIsPlausibleAndTheLastValidOnesHoldTheTruth) {
   const std::set<std::string> published = published_estimates(service.output());
   std::vector<std::string> missed;
   for (const std::string& e : published) {
-    if (!recorded.count(e)) missed.push_back(e);
+    if (!recorded.contains(e)) missed.push_back(e);
   }
   EXPECT_TRUE(missed.empty()) << missed.size() << " published estimates not recorded, e.g. "
                               << missed.front();

@@ -5,7 +5,6 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fcntl.h>
 #include <gtest/gtest.h>
-#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <csignal>
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
@@ -410,7 +410,7 @@ TEST(DdsEndToEnd, AForeignGatewayWithItsOwnQosAndEpochTimesIsServedLikeOurTools)
   dds::DomainParticipantQos participant_qos;
   participant_qos.name("foreign gateway");
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-  udp->interfaceWhiteList.push_back("127.0.0.1");
+  udp->interfaceWhiteList.emplace_back("127.0.0.1");
   participant_qos.transport().user_transports.push_back(udp);
   participant_qos.transport().use_builtin_transports = false;
   eprosima::fastrtps::rtps::Locator_t localhost;

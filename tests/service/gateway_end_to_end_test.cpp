@@ -188,7 +188,7 @@ TEST(GatewayEndToEnd, LiveMulticastOnLoopbackReachesTheService) {
   Subscriber subscriber(kDomain);
   ASSERT_TRUE(subscriber.error().empty()) << subscriber.error();
   auto service = start_service(dir, kDomain);
-  const std::uint16_t port = static_cast<std::uint16_t>(30000 + (::getpid() % 20000));
+  const auto port = static_cast<std::uint16_t>(30000 + (::getpid() % 20000));
   const std::string group = "239.255.48.7";
   auto gateway = start_gateway(dir, kDomain,
                                {"--udp", group + ":" + std::to_string(port) + "@lo",

@@ -5,16 +5,17 @@
 // own subscribers do, a primary's cold return and its change of ownership
 // strength included. Loopback only; each test has its own domain.
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <ranges>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -37,7 +38,7 @@ const std::string kScenario = kSource + "/scenarios/paper-two-radar.yaml";
 std::unique_ptr<Process> cyclone_subscriber(const ScratchDir& dir, int domain, bool exclusive) {
   ::setenv("CYCLONEDDS_URI", kCycloneLoopback, 1);
   std::vector<std::string> args = {RADBIAS_CYCLONE_SUBSCRIBER, std::to_string(domain), "90"};
-  if (exclusive) args.push_back("--exclusive");
+  if (exclusive) args.emplace_back("--exclusive");
   return std::make_unique<Process>("cyclone subscriber", args, dir.file("cyclone.log"));
 }
 
@@ -117,10 +118,10 @@ TEST(Interop, ACycloneDdsSubscriberReadsTheBiasesAndTheStatusOfTheService) {
   const auto status = wait_for<nlohmann::json>(
       *cyclone,
       [plots](const Lines& lines) -> std::optional<nlohmann::json> {
-        for (auto it = lines.rbegin(); it != lines.rend(); ++it) {
-          if (it->value("topic", "") == "radbias/status" && (*it)["feed_silent"].get<bool>() &&
-              (*it)["plots_received"].get<std::uint64_t>() == plots) {
-            return *it;
+        for (const nlohmann::json& line : std::views::reverse(lines)) {
+          if (line.value("topic", "") == "radbias/status" && line["feed_silent"].get<bool>() &&
+              line["plots_received"].get<std::uint64_t>() == plots) {
+            return line;
           }
         }
         return std::nullopt;

@@ -388,7 +388,7 @@ TEST(LiveView, HeadlessChromiumShowsEveryRadarAsTheServiceStateSays) {
     const std::uint16_t id = radar.at("radar_id");
     SCOPED_TRACE("radar " + std::to_string(id));
     const std::size_t section =
-        dom.find("<section class=\"radar\" data-radar=\"" + std::to_string(id) + "\"");
+        dom.find(R"(<section class="radar" data-radar=")" + std::to_string(id) + "\"");
     ASSERT_NE(section, std::string::npos) << dom;
     const std::string panel = dom.substr(section, dom.find("</section>", section) - section);
     // The status as the service has it, and as radbias/biases carried it.

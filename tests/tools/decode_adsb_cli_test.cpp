@@ -69,7 +69,7 @@ class DecodeAdsbCli : public ::testing::Test {
       twice.push_back(a);
       twice.push_back(a);
     }
-    const std::string file = path("net.pcap");
+    std::string file = path("net.pcap");
     EXPECT_TRUE(radbias::asterix::write_asterix_pcap(file, plots_, {}, twice).ok());
     return file;
   }
