@@ -29,6 +29,8 @@ foreach(src IN LISTS asterix_tests)
 endforeach()
 # command_line_cli_test checks --version against the project's version.
 target_compile_definitions(command_line_cli_test PRIVATE RADBIAS_VERSION="${PROJECT_VERSION}")
+# lint_test runs clang-tidy on the build's compile_commands.json.
+target_compile_definitions(lint_test PRIVATE RADBIAS_BUILD_DIR="${PROJECT_BINARY_DIR}")
 # decode_adsb_cli_test writes its capture with the asterix library.
 target_link_libraries(decode_adsb_cli_test PRIVATE radbias_asterix)
 # decode_cat063_cli_test writes its capture of CAT063 with the asterix library.
