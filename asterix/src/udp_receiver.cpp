@@ -16,6 +16,22 @@ namespace {
 
 std::string system_error(const std::string& what) { return what + ": " + std::strerror(errno); }
 
+// The interface of a multicast request: none (the kernel's choice) when
+// `name` is empty, else by its IPv4 address or its name (eth0).
+Result<ip_mreqn> interface_request(const std::string& name) {
+  ip_mreqn request{};
+  if (name.empty()) return request;
+  in_addr interface_address{};
+  if (inet_pton(AF_INET, name.c_str(), &interface_address) == 1) {
+    request.imr_address = interface_address;
+    return request;
+  }
+  const unsigned index = if_nametoindex(name.c_str());
+  if (index == 0) return Result<ip_mreqn>::failure(system_error("interface '" + name + "'"));
+  request.imr_ifindex = static_cast<int>(index);
+  return request;
+}
+
 }  // namespace
 
 Result<UdpEndpoint> parse_udp_endpoint(const std::string& text) {
@@ -84,20 +100,10 @@ Result<std::unique_ptr<UdpMulticastReceiver>> UdpMulticastReceiver::open(
     return R::failure(system_error("bind " + endpoint.group + ":" + std::to_string(endpoint.port)));
   }
   if (multicast) {
-    ip_mreqn request{};
-    request.imr_multiaddr = group;
-    if (!endpoint.interface_name.empty()) {
-      in_addr interface_address{};
-      if (inet_pton(AF_INET, endpoint.interface_name.c_str(), &interface_address) == 1) {
-        request.imr_address = interface_address;
-      } else {
-        const unsigned index = if_nametoindex(endpoint.interface_name.c_str());
-        if (index == 0)
-          return R::failure(system_error("interface '" + endpoint.interface_name + "'"));
-        request.imr_ifindex = static_cast<int>(index);
-      }
-    }
-    if (::setsockopt(fd, IPPROTO_IP, IP_ADD_MEMBERSHIP, &request, sizeof request) != 0) {
+    auto request = interface_request(endpoint.interface_name);
+    if (!request) return R::failure(request.error());
+    request->imr_multiaddr = group;
+    if (::setsockopt(fd, IPPROTO_IP, IP_ADD_MEMBERSHIP, &*request, sizeof *request) != 0) {
       return R::failure(
           system_error("joining " + endpoint.group +
                        (endpoint.interface_name.empty() ? "" : " on " + endpoint.interface_name)));
@@ -147,18 +153,10 @@ Result<std::unique_ptr<UdpSender>> UdpSender::open(const UdpEndpoint& endpoint, 
   if (fd < 0) return R::failure(system_error("socket"));
   std::unique_ptr<UdpSender> sender(new UdpSender(fd, endpoint));
   if (IN_MULTICAST(ntohl(to.s_addr))) {
-    ip_mreqn request{};
     if (!endpoint.interface_name.empty()) {
-      in_addr interface_address{};
-      if (inet_pton(AF_INET, endpoint.interface_name.c_str(), &interface_address) == 1) {
-        request.imr_address = interface_address;
-      } else {
-        const unsigned index = if_nametoindex(endpoint.interface_name.c_str());
-        if (index == 0)
-          return R::failure(system_error("interface '" + endpoint.interface_name + "'"));
-        request.imr_ifindex = static_cast<int>(index);
-      }
-      if (::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_IF, &request, sizeof request) != 0) {
+      const auto request = interface_request(endpoint.interface_name);
+      if (!request) return R::failure(request.error());
+      if (::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_IF, &*request, sizeof *request) != 0) {
         return R::failure(system_error("sending out of " + endpoint.interface_name));
       }
     }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "../command_runner.h"
+#include "draws.h"
 #include "radbias/asterix/capture.h"
 #include "radbias/asterix/decoder.h"
 #include "radbias/asterix/encoder.h"
@@ -24,26 +25,13 @@ namespace {
 
 using namespace radbias::asterix;
 namespace fs = std::filesystem;
+using radbias::testing::Draws;
 
 constexpr double kMidnight = 1462406400.0;  // 2016-05-05T00:00:00Z
 constexpr int kReports = 300;
 
-// A deterministic spread of values (a linear congruential generator).
-class Draws {
- public:
-  double uniform(double lo, double hi) {
-    state_ = state_ * 6364136223846793005ull + 1442695040888963407ull;
-    return lo + (hi - lo) * static_cast<double>(state_ >> 11) / 9007199254740992.0;
-  }
-  int integer(int lo, int hi) { return static_cast<int>(std::floor(uniform(lo, hi + 1 - 1e-9))); }
-  bool chance(double p) { return uniform(0.0, 1.0) < p; }
-
- private:
-  std::uint64_t state_ = 2016;
-};
-
 std::vector<Cat021Report> reports() {
-  Draws d;
+  Draws d(2016);
   std::vector<Cat021Report> out;
   for (int k = 0; k < kReports; ++k) {
     Cat021Report r;

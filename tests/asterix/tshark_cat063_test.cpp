@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "../command_runner.h"
+#include "draws.h"
 #include "radbias/asterix/capture.h"
 #include "radbias/asterix/decoder.h"
 #include "radbias/asterix/encoder.h"
@@ -29,26 +30,14 @@ namespace {
 using namespace radbias::asterix;
 using radbias::RadarBias;
 namespace fs = std::filesystem;
+using radbias::testing::Draws;
 
 constexpr double kMidnight = 1462406400.0;  // 2016-05-05T00:00:00Z
 constexpr int kMessages = 200;
 constexpr double kRadPerDeg = M_PI / 180.0;
 
-class Draws {
- public:
-  double uniform(double lo, double hi) {
-    state_ = state_ * 6364136223846793005ull + 1442695040888963407ull;
-    return lo + (hi - lo) * static_cast<double>(state_ >> 11) / 9007199254740992.0;
-  }
-  int integer(int lo, int hi) { return static_cast<int>(std::floor(uniform(lo, hi + 1 - 1e-9))); }
-  bool chance(double p) { return uniform(0.0, 1.0) < p; }
-
- private:
-  std::uint64_t state_ = 63;
-};
-
 std::vector<SensorBiases> biases() {
-  Draws d;
+  Draws d(63);
   std::vector<SensorBiases> out;
   for (int k = 0; k < kMessages; ++k) {
     SensorBiases b;
@@ -273,7 +262,7 @@ TEST_F(AsterixTsharkCat063, ValuesBeyondAnItemAreClampedOrWrapped) {
 }
 
 TEST_F(AsterixTsharkCat063, Cat034RadarPositionAsWiresharkReadsIt) {
-  Draws d;
+  Draws d(63);
   std::vector<Cat034Message> in;
   std::vector<std::vector<std::uint8_t>> records;
   for (int k = 0; k < 50; ++k) {

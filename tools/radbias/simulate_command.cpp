@@ -131,7 +131,11 @@ int run_simulate(const SimulateOptions& options) {
   }
   // The capture first, so that a path it cannot be written to leaves no
   // dataset behind; and removed again when the dataset cannot be written.
+  // The output folder is made before it: the capture may be written there.
   if (!options.asterix_path.empty()) {
+    std::error_code made;
+    std::filesystem::create_directories(options.out_dir, made);
+    if (made) return fail(options.out_dir + ": " + made.message());
     if (auto written = asterix::write_asterix_pcap(
             options.asterix_path, plots, north_markers(*scenario, options.time_origin_s), adsb);
         !written) {
