@@ -156,7 +156,8 @@ TEST_F(AsterixTsharkCat063, EveryItemTheEncoderWritesAsWiresharkReadsIt) {
   std::vector<std::vector<std::uint8_t>> records;
   for (std::size_t k = 0; k < in.size(); ++k) {
     SensorStatusHeader header{DataSource{static_cast<std::uint8_t>(k), 200},
-                              static_cast<std::uint8_t>(k % 7), 30000.0 + k * 0.37};
+                              static_cast<std::uint8_t>(k % 7),
+                              30000.0 + static_cast<double>(k) * 0.37};
     // Half on the PSR channel's items, so that 090 and 091 are read too;
     // a few with the 060 extent.
     Cat063Message m = sensor_status_message(header, in[k],

@@ -74,7 +74,7 @@ TEST(AsterixUdp, ReceivesMulticastOnLoopback) {
 }
 
 TEST(AsterixUdp, SenderReachesAGroupOutOfAnInterfaceAndAUnicastAddress) {
-  const std::uint16_t port = static_cast<std::uint16_t>(test_port() + 1);
+  const auto port = static_cast<std::uint16_t>(test_port() + 1);
   for (const std::string address : {"239.255.48.5", "127.0.0.1"}) {
     SCOPED_TRACE(address);
     const std::string at = address + ":" + std::to_string(port);

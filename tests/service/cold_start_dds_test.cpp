@@ -14,6 +14,7 @@
 // only, domain 84, one run at a time.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -23,7 +24,6 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <ranges>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -287,13 +287,14 @@ TEST_P(ColdStartDds, EveryEstimateIsPlausibleAndTheLastValidOnesHoldTheTruth) {
   const auto final_status = wait_for<nlohmann::json>(
       echo,
       [sent](const Lines& lines) -> std::optional<nlohmann::json> {
-        for (const nlohmann::json& line : std::views::reverse(lines)) {
-          if (line.value("topic", "") == "radbias/status" && line["feed_silent"].get<bool>() &&
-              line["plots_received"].get<std::size_t>() == sent) {
-            return line;
-          }
-        }
-        return std::nullopt;
+        const auto last =
+            std::find_if(lines.rbegin(), lines.rend(), [&](const nlohmann::json& line) {
+              return line.value("topic", "") == "radbias/status" &&
+                     line["feed_silent"].get<bool>() &&
+                     line["plots_received"].get<std::size_t>() == sent;
+            });
+        if (last == lines.rend()) return std::nullopt;
+        return *last;
       },
       std::chrono::seconds(20));
   // The estimates of the last solve, written with that status.

@@ -6,6 +6,7 @@
 // strength included. Loopback only; each test has its own domain.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -15,7 +16,6 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <ranges>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -118,13 +118,14 @@ TEST(Interop, ACycloneDdsSubscriberReadsTheBiasesAndTheStatusOfTheService) {
   const auto status = wait_for<nlohmann::json>(
       *cyclone,
       [plots](const Lines& lines) -> std::optional<nlohmann::json> {
-        for (const nlohmann::json& line : std::views::reverse(lines)) {
-          if (line.value("topic", "") == "radbias/status" && line["feed_silent"].get<bool>() &&
-              line["plots_received"].get<std::uint64_t>() == plots) {
-            return line;
-          }
-        }
-        return std::nullopt;
+        const auto last =
+            std::find_if(lines.rbegin(), lines.rend(), [&](const nlohmann::json& line) {
+              return line.value("topic", "") == "radbias/status" &&
+                     line["feed_silent"].get<bool>() &&
+                     line["plots_received"].get<std::uint64_t>() == plots;
+            });
+        if (last == lines.rend()) return std::nullopt;
+        return *last;
       },
       std::chrono::seconds(10));
   ASSERT_TRUE(status.has_value()) << cyclone->describe();

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <filesystem>
@@ -16,7 +17,6 @@
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <ranges>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -149,10 +149,10 @@ inline std::optional<BiasEstimate> last_with(const History& history, std::uint16
                                              EstimateStatus status) {
   const auto it = history.find(radar_id);
   if (it == history.end()) return std::nullopt;
-  for (const BiasEstimate& e : std::views::reverse(it->second)) {
-    if (e.status() == status) return e;
-  }
-  return std::nullopt;
+  const auto found = std::find_if(it->second.rbegin(), it->second.rend(),
+                                  [&](const BiasEstimate& e) { return e.status() == status; });
+  if (found == it->second.rend()) return std::nullopt;
+  return *found;
 }
 
 // What a subscriber in this process has seen on radbias/biases and

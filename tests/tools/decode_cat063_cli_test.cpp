@@ -61,7 +61,7 @@ TEST_F(DecodeCat063Cli, WritesEveryRecordAsAJsonLineAsTsharkReadsIt) {
     auto writer = PcapWriter::open(file("cat063.pcap"));
     ASSERT_TRUE(writer.ok()) << writer.error();
     for (std::size_t k = 0; k < in.size(); ++k) {
-      const double tod = 27000.0 + 1.5 * k;
+      const double tod = 27000.0 + 1.5 * static_cast<double>(k);
       const SensorStatusHeader header{DataSource{25, 200}, 1, tod};
       const std::vector<std::vector<std::uint8_t>> records{
           encode_cat063_record(sensor_status_message(
