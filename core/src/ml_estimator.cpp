@@ -640,7 +640,7 @@ std::vector<AdsbConsistency> adsb_consistency(const std::vector<RadarModel>& rad
                                               const BiasLayout& layout, const Eigen::VectorXd& x,
                                               const MlOptions& options,
                                               std::span<const AdsbMeasurement> adsb) {
-  std::map<std::uint32_t, AdsbConsistency> by_address;
+  std::vector<AdsbConsistency> per_segment;
   for (ml::Segment& segment : ml::make_segments(radars, plots, options, adsb)) {
     if (segment.adsb.size() < ml::kMinAdsbPerSegment) continue;
     ml::Segment from_radars = segment;
@@ -675,16 +675,27 @@ std::vector<AdsbConsistency> adsb_consistency(const std::vector<RadarModel>& rad
       chi_square -= std::pow(g.dot(m_dc), 2) / g.dot(m_g);
       --dof;
     }
-    AdsbConsistency& entry = by_address[segment.plots.front()->plot.target_id];
-    entry.address = segment.plots.front()->plot.target_id;
-    entry.chi_square += chi_square;
-    entry.dof += dof;
-    entry.measurements += static_cast<int>(segment.adsb.size());
+    per_segment.push_back({.address = segment.plots.front()->plot.target_id,
+                           .chi_square = chi_square,
+                           .dof = dof,
+                           .measurements = static_cast<int>(segment.adsb.size())});
   }
-  std::vector<AdsbConsistency> result;
-  result.reserve(by_address.size());
-  for (const auto& [address, entry] : by_address) result.push_back(entry);
-  return result;
+  return ml::sum_by_address(per_segment);
+}
+
+std::vector<AdsbConsistency> ml::sum_by_address(std::span<const AdsbConsistency> entries) {
+  std::map<std::uint32_t, AdsbConsistency> by_address;
+  for (const AdsbConsistency& c : entries) {
+    AdsbConsistency& sum = by_address[c.address];
+    sum.address = c.address;
+    sum.chi_square += c.chi_square;
+    sum.dof += c.dof;
+    sum.measurements += c.measurements;
+  }
+  std::vector<AdsbConsistency> all;
+  all.reserve(by_address.size());
+  for (const auto& [address, sum] : by_address) all.push_back(sum);
+  return all;
 }
 
 }  // namespace radbias

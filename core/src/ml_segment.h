@@ -160,4 +160,8 @@ struct Damping {
 // per k are the same however many threads ran.
 void parallel_for(int count, int threads, const std::function<void(int)>& body);
 
+// adsb_consistency's entries (one a segment) summed per address, in address
+// order: the offline estimate's and the service window's test alike.
+std::vector<AdsbConsistency> sum_by_address(std::span<const AdsbConsistency> entries);
+
 }  // namespace radbias::ml

@@ -491,21 +491,12 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
 }
 
 std::vector<AdsbConsistency> MlWindow::adsb_consistency() const {
-  std::map<std::uint32_t, AdsbConsistency> by_address;
+  std::vector<AdsbConsistency> held;
   for (const auto& [key, segment] : segments_) {
     if (!segment.linearised || adsb_rejected_.contains(key.second)) continue;
-    for (const AdsbConsistency& c : segment.consistency) {
-      AdsbConsistency& sum = by_address[c.address];
-      sum.address = c.address;
-      sum.chi_square += c.chi_square;
-      sum.dof += c.dof;
-      sum.measurements += c.measurements;
-    }
+    held.insert(held.end(), segment.consistency.begin(), segment.consistency.end());
   }
-  std::vector<AdsbConsistency> all;
-  all.reserve(by_address.size());
-  for (const auto& [address, c] : by_address) all.push_back(c);
-  return all;
+  return ml::sum_by_address(held);
 }
 
 WindowSolve MlWindow::solve_window(const std::vector<RadarModel>& radars,
