@@ -1,9 +1,17 @@
 include(GoogleTest)
 
+# A test's own code is built at -O1 in a Release build: a quarter less
+# compile time than -O3 for drivers whose work is in the libraries they
+# test, which keep the build's flags (the benchmarks keep them too).
+function(radbias_test_optimisation name)
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
+endfunction()
+
 # One executable per test file; tests run from the source root so that they
 # find scenarios/ and samples/ by relative path.
 function(radbias_test name)
   add_executable(${name} ${ARGN})
+  radbias_test_optimisation(${name})
   target_link_libraries(${name} PRIVATE radbias_io radbias_core_internal GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     RADBIAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

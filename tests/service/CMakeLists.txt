@@ -2,6 +2,7 @@
 # on loopback included. They run from the source root, like the others.
 function(radbias_service_test name)
   add_executable(${name} ${ARGN})
+  radbias_test_optimisation(${name})
   target_link_libraries(${name} PRIVATE radbias_service_lib GTest::gtest_main)
   # tools/common/child_process.h: the child processes, as radbias-throughput runs them.
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tools)
