@@ -11,22 +11,26 @@
  *   radar_id lat_deg lon_deg height_m sigma_range_m sigma_elevation_rad
  *   sigma_azimuth_rad scan_period_s [name]
  *
- * with sigma_elevation_rad nan for a 2D radar. It waits until --wait-readers
- * readers of both topics have matched, sends the plots at --rate plots per
- * second of wall clock (0: as fast as the readers take them) and the sites
- * before the first plot, or --sites-delay-s after it. Time stamps are the
- * file's seconds (--time-origin file), or shifted so that the first plot is
- * now (--time-origin now). It exits 0 once everything was sent and
- * acknowledged; 1 on bad usage or input (FILE:LINE), 2 when no reader
- * matched within --wait-timeout-s, 3 when a write failed, 4 when the plots
- * were not acknowledged within 10 s. The network it uses is the
+ * with sigma_elevation_rad nan for a 2D radar. With --adsb it also publishes
+ * the ADS-B reports of an ADS-B CSV (interfaces.md section 4) on
+ * radbias/adsb, each before the first plot of a later time (stamped as the
+ * plots are). It waits until --wait-readers readers of every topic have
+ * matched, sends the plots at --rate plots per second of wall clock (0: as
+ * fast as the readers take them) and the sites before the first plot, or
+ * --sites-delay-s after it. Time stamps are the file's seconds
+ * (--time-origin file), or shifted so that the first plot is now
+ * (--time-origin now). It exits 0 once everything was sent and acknowledged;
+ * 1 on bad usage or input (FILE:LINE), 2 when no reader matched within
+ * --wait-timeout-s, 3 when a write failed, 4 when the plots (or the ADS-B
+ * reports) were not acknowledged within 10 s. The network it uses is the
  * CYCLONEDDS_URI of its environment. The cold-start tests
- * (tests/service/cold_start_dds_test.cpp) run it against radbias-service.
+ * (tests/service/cold_start_dds_test.cpp) and the ADS-B interop test
+ * (tests/service/interop_adsb_test.cpp) run it against radbias-service.
  *
  *   radbias_cyclone_gateway --domain N --sites SITES.txt --plots PLOTS.csv
  *       [--rate PLOTS_PER_S] [--batch N] [--batch-span-s S] [--sites-delay-s S]
  *       [--time-origin file|now] [--wait-readers N] [--wait-timeout-s S]
- *       [--linger-s S]
+ *       [--linger-s S] [--adsb ADSB.csv]
  */
 #include <getopt.h>
 #include <inttypes.h>
@@ -54,6 +58,7 @@ struct options {
   int wait_readers;
   double wait_timeout_s;
   double linger_s;
+  const char* adsb_path; /* NULL: no ADS-B */
 };
 
 /* A plot and its file time, for the batches' span. */
@@ -157,6 +162,69 @@ static long read_plots(const char* path, struct plot_row** rows) {
     row->plot.radar_id = (uint16_t)radar_id;
     row->plot.target_address = (uint32_t)target_id;
     row->plot.time_ns = llround(row->time_s * 1e9);
+    ++count;
+  }
+  fclose(in);
+  return count;
+}
+
+/* The ADS-B reports of an ADS-B CSV, in file order, into *rows (malloc'd)
+ * with their file times into *times; their count, or -1 after a message
+ * naming the file and line. */
+static long read_adsb(const char* path, radbias_AdsbTargetReport** rows, double** times) {
+  static const char header[] =
+      "time_s,address,source_id,lat_deg,lon_deg,height_m,pressure_altitude_m,nacp,nic,east_mps,"
+      "north_mps,up_mps";
+  FILE* in = fopen(path, "r");
+  if (in == NULL) {
+    fprintf(stderr, "cyclone gateway: cannot open %s\n", path);
+    return -1;
+  }
+  char line[1024];
+  if (fgets(line, sizeof line, in) == NULL || strncmp(line, header, strlen(header)) != 0) {
+    fprintf(stderr, "cyclone gateway: %s:1: the header must begin %s\n", path, header);
+    fclose(in);
+    return -1;
+  }
+  long count = 0, capacity = 4096, number = 1;
+  *rows = malloc((size_t)capacity * sizeof **rows);
+  *times = malloc((size_t)capacity * sizeof **times);
+  while (fgets(line, sizeof line, in) != NULL) {
+    ++number;
+    if (line[0] == '\n' || line[0] == '\0') continue;
+    if (count == capacity) {
+      capacity *= 2;
+      *rows = realloc(*rows, (size_t)capacity * sizeof **rows);
+      *times = realloc(*times, (size_t)capacity * sizeof **times);
+    }
+    int ok = 1;
+    char* cursor = line;
+    radbias_AdsbTargetReport* r = &(*rows)[count];
+    const double time_s = next_field(&cursor, &ok);
+    const double address = next_field(&cursor, &ok);
+    const double source_id = next_field(&cursor, &ok);
+    r->latitude_deg = next_field(&cursor, &ok);
+    r->longitude_deg = next_field(&cursor, &ok);
+    r->height_m = next_field(&cursor, &ok);
+    r->pressure_altitude_m = next_field(&cursor, &ok);
+    const double nacp = next_field(&cursor, &ok);
+    const double nic = next_field(&cursor, &ok);
+    r->east_mps = next_field(&cursor, &ok);
+    r->north_mps = next_field(&cursor, &ok);
+    r->up_mps = next_field(&cursor, &ok);
+    if (!ok || !isfinite(time_s) || !(address >= 0 && address < 16777216.0) ||
+        !(source_id >= 0 && source_id <= 65535) || !(isnan(nacp) || (nacp >= 0 && nacp <= 11)) ||
+        !(isnan(nic) || (nic >= 0 && nic <= 11))) {
+      fprintf(stderr, "cyclone gateway: %s:%ld: not an ADS-B report\n", path, number);
+      fclose(in);
+      return -1;
+    }
+    r->address = (uint32_t)address;
+    r->source_id = (uint16_t)source_id;
+    r->nacp = isnan(nacp) ? -1 : (int16_t)nacp;
+    r->nic = isnan(nic) ? -1 : (int16_t)nic;
+    r->time_ns = llround(time_s * 1e9);
+    (*times)[count] = time_s;
     ++count;
   }
   fclose(in);
@@ -315,7 +383,7 @@ static void usage(const char* program) {
   fprintf(stderr,
           "usage: %s --domain N --sites SITES.txt --plots PLOTS.csv [--rate PLOTS_PER_S]\n"
           "       [--batch N] [--batch-span-s S] [--sites-delay-s S] [--time-origin file|now]\n"
-          "       [--wait-readers N] [--wait-timeout-s S] [--linger-s S]\n",
+          "       [--wait-readers N] [--wait-timeout-s S] [--linger-s S] [--adsb ADSB.csv]\n",
           program);
 }
 
@@ -331,6 +399,7 @@ static int parse_options(int argc, char** argv, struct options* o) {
                                                {"wait-readers", required_argument, NULL, 'w'},
                                                {"wait-timeout-s", required_argument, NULL, 'W'},
                                                {"linger-s", required_argument, NULL, 'l'},
+                                               {"adsb", required_argument, NULL, 'a'},
                                                {NULL, 0, NULL, 0}};
   *o = (struct options){.domain = -1,
                         .batch_span_s = 0.5,
@@ -375,6 +444,9 @@ static int parse_options(int argc, char** argv, struct options* o) {
       case 'l':
         o->linger_s = atof(optarg);
         break;
+      case 'a':
+        o->adsb_path = optarg;
+        break;
       default:
         return 0;
     }
@@ -394,7 +466,10 @@ int main(int argc, char** argv) {
   const int site_count = read_sites(o.sites_path, sites);
   struct plot_row* rows = NULL;
   const long plot_count = read_plots(o.plots_path, &rows);
-  if (site_count < 0 || plot_count < 0) return 1;
+  radbias_AdsbTargetReport* adsb = NULL;
+  double* adsb_times = NULL;
+  const long adsb_count = o.adsb_path != NULL ? read_adsb(o.adsb_path, &adsb, &adsb_times) : 0;
+  if (site_count < 0 || plot_count < 0 || adsb_count < 0) return 1;
   if (plot_count == 0) {
     fprintf(stderr, "cyclone gateway: no plots in %s\n", o.plots_path);
     return 1;
@@ -421,21 +496,35 @@ int main(int argc, char** argv) {
   dds_qos_t* plot_qos = plots_qos();
   const dds_entity_t site_writer = dds_create_writer(participant, site_topic, site_qos, NULL);
   const dds_entity_t plot_writer = dds_create_writer(participant, plot_topic, plot_qos, NULL);
+  /* radbias/adsb on the plots' terms (reliable, volatile, KEEP_ALL): the
+   * profile's keep-last 16 is no part of matching, and a KEEP_ALL writer
+   * loses nothing. */
+  dds_entity_t adsb_topic = 0;
+  dds_entity_t adsb_writer = 0;
+  if (adsb_count > 0) {
+    adsb_topic =
+        dds_create_topic(participant, &radbias_AdsbTargetReport_desc, "radbias/adsb", NULL, NULL);
+    adsb_writer = dds_create_writer(participant, adsb_topic, plot_qos, NULL);
+  }
   dds_delete_qos(site_qos);
   dds_delete_qos(plot_qos);
-  if (site_topic < 0 || plot_topic < 0 || site_writer < 0 || plot_writer < 0) {
+  if (site_topic < 0 || plot_topic < 0 || site_writer < 0 || plot_writer < 0 || adsb_topic < 0 ||
+      adsb_writer < 0) {
     fprintf(stderr, "cyclone gateway: cannot create the topics and writers\n");
     return 1;
   }
   const char* plot_topic_name = batched ? "radbias/plot_batches" : "radbias/plots";
 
   const int64_t wait_deadline = monotonic_ns() + (int64_t)(o.wait_timeout_s * 1e9);
-  if (o.wait_readers > 0 && (!wait_for_readers(plot_writer, o.wait_readers, wait_deadline) ||
-                             !wait_for_readers(site_writer, o.wait_readers, wait_deadline))) {
+  if (o.wait_readers > 0 &&
+      (!wait_for_readers(plot_writer, o.wait_readers, wait_deadline) ||
+       !wait_for_readers(site_writer, o.wait_readers, wait_deadline) ||
+       (adsb_writer > 0 && !wait_for_readers(adsb_writer, o.wait_readers, wait_deadline)))) {
     fprintf(stderr,
-            "cyclone gateway: no %d reader(s) of %s and radbias/sites matched within %.1f s on "
+            "cyclone gateway: no %d reader(s) of %s, radbias/sites%s matched within %.1f s on "
             "domain %d\n",
-            o.wait_readers, plot_topic_name, o.wait_timeout_s, o.domain);
+            o.wait_readers, plot_topic_name, adsb_writer > 0 ? " and radbias/adsb" : "",
+            o.wait_timeout_s, o.domain);
     return 2;
   }
   /* A plot of a radar whose site has not arrived is rejected: the sites go
@@ -458,6 +547,7 @@ int main(int argc, char** argv) {
   const int64_t start_ns = monotonic_ns();
   const int64_t sites_due_ns = start_ns + (int64_t)(o.sites_delay_s * 1e9);
   int64_t sites_written_ns = sites_first ? start_ns : 0;
+  long adsb_sent = 0;
   for (long i = 0; i < plot_count; ++i) {
     if (!sites_written_ns && monotonic_ns() >= sites_due_ns) {
       if ((batched && !flush_batches(plot_writer)) || !write_sites(site_writer, sites, site_count))
@@ -475,6 +565,11 @@ int main(int argc, char** argv) {
         sleep_until(due_ns);
       }
     }
+    /* The ADS-B reports up to this plot's time, before it. */
+    for (; adsb_sent < adsb_count && adsb_times[adsb_sent] <= rows[i].time_s; ++adsb_sent) {
+      adsb[adsb_sent].time_ns += shift_ns;
+      if (!write_sample(adsb_writer, &adsb[adsb_sent])) return 3;
+    }
     rows[i].plot.time_ns += shift_ns;
     if (batched) {
       if (!add_to_batch(plot_writer, &rows[i], &o)) return 3;
@@ -483,13 +578,20 @@ int main(int argc, char** argv) {
     }
   }
   if (batched && !flush_batches(plot_writer)) return 3;
+  for (; adsb_sent < adsb_count; ++adsb_sent) {
+    adsb[adsb_sent].time_ns += shift_ns;
+    if (!write_sample(adsb_writer, &adsb[adsb_sent])) return 3;
+  }
   const int64_t sent_ns = monotonic_ns();
   if (!sites_written_ns) {
     sleep_until(sites_due_ns);
     if (!write_sites(site_writer, sites, site_count)) return 3;
     sites_written_ns = monotonic_ns();
   }
-  const dds_return_t acknowledged = dds_wait_for_acks(plot_writer, DDS_SECS(10));
+  dds_return_t acknowledged = dds_wait_for_acks(plot_writer, DDS_SECS(10));
+  if (acknowledged == DDS_RETCODE_OK && adsb_writer > 0) {
+    acknowledged = dds_wait_for_acks(adsb_writer, DDS_SECS(10));
+  }
   dds_wait_for_acks(site_writer, DDS_SECS(5));
   const double elapsed_s = (double)(sent_ns - start_ns) * 1e-9;
   fprintf(stderr, "cyclone gateway: sent %ld plots in %.3f s (%.0f plots/s)", plot_count, elapsed_s,
@@ -497,6 +599,7 @@ int main(int argc, char** argv) {
   if (batched) {
     fprintf(stderr, " in %" PRIu64 " batches", batches_written);
   }
+  if (adsb_count > 0) fprintf(stderr, ", %ld ADS-B reports", adsb_sent);
   fprintf(stderr, ", %" PRIu64 " writes retried; ", write_retries);
   if (sites_first) {
     fprintf(stderr, "sites before the first plot");
@@ -504,11 +607,14 @@ int main(int argc, char** argv) {
     fprintf(stderr, "sites %.3f s after the first plot",
             (double)(sites_written_ns - start_ns) * 1e-9);
   }
-  fprintf(stderr, "%s\n", acknowledged == DDS_RETCODE_OK ? "" : "; not every plot acknowledged");
+  fprintf(stderr, "%s\n",
+          acknowledged == DDS_RETCODE_OK ? "" : "; not every plot or report acknowledged");
   /* Retransmissions, and late joiners of radbias/sites, need the writers a
    * little longer. */
   dds_sleepfor((dds_duration_t)(o.linger_s * 1e9));
   dds_delete(participant);
   free(rows);
+  free(adsb);
+  free(adsb_times);
   return acknowledged == DDS_RETCODE_OK ? 0 : 4;
 }

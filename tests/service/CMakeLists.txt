@@ -80,6 +80,12 @@ if(TARGET service_adsb_test)
     RADBIAS_GATEWAY="$<TARGET_FILE:radbias-gateway>"
     RADBIAS_CLI="$<TARGET_FILE:radbias>")
   add_dependencies(service_adsb_test radbias-gateway radbias)
+  # And feeds the same scenario from a Cyclone DDS gateway where there is one.
+  if(TARGET radbias_cyclone_gateway)
+    target_compile_definitions(service_adsb_test PRIVATE
+      RADBIAS_CYCLONE_GATEWAY="$<TARGET_FILE:radbias_cyclone_gateway>")
+    add_dependencies(service_adsb_test radbias_cyclone_gateway)
+  endif()
 endif()
 
 # hosts_test runs radbias-gateway on a capture of `radbias simulate

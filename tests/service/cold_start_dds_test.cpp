@@ -104,26 +104,6 @@ std::string write_deployment_config(const ScratchDir& dir,
   return dir.write("service.yaml", config.str());
 }
 
-// The sites of a sites YAML in the gateway's text form, as RadarSite has
-// them on the wire (degrees; sigma_elevation_rad nan for a 2D radar).
-std::string write_sites_text(const ScratchDir& dir, const std::string& sites_yaml) {
-  const auto radars = io::read_sites_yaml(sites_yaml);
-  EXPECT_TRUE(radars.ok()) << radars.error();
-  std::string text =
-      "# radar_id lat_deg lon_deg height_m sigma_range_m sigma_elevation_rad "
-      "sigma_azimuth_rad scan_period_s name\n";
-  for (const Radar& radar : radars.ok() ? *radars : std::vector<Radar>{}) {
-    const RadarSite site = wire::site_from_radar(radar);
-    char line[512];
-    std::snprintf(line, sizeof line, "%u %.17g %.17g %.17g %.17g %.17g %.17g %.17g %s\n",
-                  static_cast<unsigned>(site.radar_id()), site.latitude_deg(), site.longitude_deg(),
-                  site.height_m(), site.sigma_range_m(), site.sigma_elevation_rad(),
-                  site.sigma_azimuth_rad(), site.scan_period_s(), site.name().c_str());
-    text += line;
-  }
-  return dir.write("sites.txt", text);
-}
-
 std::size_t rows_of(const std::string& csv_path) {
   std::ifstream csv(csv_path);
   std::size_t rows = 0;

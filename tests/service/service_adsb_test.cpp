@@ -8,7 +8,9 @@
 // "adsb"), every sample published is sane, the faulty address is refused
 // (/metrics and the live view), and the offsets and sigmas are offline ml's
 // (radbias estimate on the same capture), which the test prints: the figure
-// of docs/online.md, "ADS-B".
+// of docs/online.md, "ADS-B". And the same plots and ADS-B reports from
+// another vendor's gateway (Cyclone DDS, tests/interop/cyclone_gateway.c):
+// every report arrives and the clocks come out absolute as well.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -26,6 +28,9 @@
 #include "prometheus_text.h"
 #include "radbias/io/scenario_yaml.h"
 #include "service_test_support.h"
+#ifdef RADBIAS_CYCLONE_GATEWAY
+#include "cyclone_loopback.h"
+#endif
 // Last: a macro of its system headers (resolv.h) would rename Eigen's code.
 #include <httplib.h>
 
@@ -133,6 +138,35 @@ void expect_sane(const v2::BiasEstimate& e) {
   EXPECT_TRUE(reference == "mean" || reference == "adsb") << reference;
 }
 
+// A radar's final estimate against the truth of the scenario: the clock
+// absolute (against ADS-B) and every component within 3 sigma.
+void expect_final_holds_truth(const v2::BiasEstimate& e, const RadarBias& truth) {
+  EXPECT_EQ(e.time_reference().to_string(), "adsb");
+  ASSERT_EQ(truth.time_offset_s, kClockLateS);
+  EXPECT_GT(e.std_time_offset_s(), 0.0);
+  EXPECT_LT(e.std_time_offset_s(), 0.05);
+  EXPECT_NEAR(e.time_offset_s(), kClockLateS, 3.0 * e.std_time_offset_s());
+  EXPECT_NEAR(e.range_offset_m(), truth.range_offset_m, 3.0 * e.std_range_offset_m());
+  EXPECT_NEAR(e.range_gain(), truth.range_gain, 3.0 * e.std_range_gain());
+  EXPECT_NEAR(e.azimuth_offset_rad(), truth.azimuth_offset_rad, 3.0 * e.std_azimuth_offset_rad());
+}
+
+// The service's ADS-B metrics, on its http port, once its last solve used
+// ADS-B (the last status may trail the final estimate by its period).
+Parsed adsb_metrics(int port) {
+  httplib::Client http("127.0.0.1", port);
+  auto metrics_of = [&http] {
+    const auto got = http.Get("/metrics");
+    return got ? parse(got->body) : Parsed{};
+  };
+  Parsed metrics = metrics_of();
+  for (int i = 0; i < 20 && sample(metrics, "radbias_adsb_used").value_or(0.0) == 0.0; ++i) {
+    std::this_thread::sleep_for(250ms);
+    metrics = metrics_of();
+  }
+  return metrics;
+}
+
 TEST(ServiceAdsb, A2dCaptureWithLateClocksAndCat021GivesAbsoluteOffsetsAndRefusesTheFault) {
   constexpr int kDomain = 110;
   ScratchDir dir;
@@ -168,17 +202,7 @@ TEST(ServiceAdsb, A2dCaptureWithLateClocksAndCat021GivesAbsoluteOffsetsAndRefuse
   ASSERT_TRUE(subscriber.wait_final(30s)) << service->describe();
 
   // The service's own account, on the http port.
-  httplib::Client http("127.0.0.1", port);
-  auto metrics_of = [&http] {
-    const auto got = http.Get("/metrics");
-    return got ? parse(got->body) : Parsed{};
-  };
-  Parsed metrics = metrics_of();
-  // The last status may trail the final estimate by its period.
-  for (int i = 0; i < 20 && sample(metrics, "radbias_adsb_used").value_or(0.0) == 0.0; ++i) {
-    std::this_thread::sleep_for(250ms);
-    metrics = metrics_of();
-  }
+  const Parsed metrics = adsb_metrics(port);
   // radbias/adsb is keep-last 16 per aircraft (deploy/radbias-qos.xml): at
   // 100 times real time a loaded machine may lose a few; every one that
   // came is held, none rejected.
@@ -189,13 +213,16 @@ TEST(ServiceAdsb, A2dCaptureWithLateClocksAndCat021GivesAbsoluteOffsetsAndRefuse
   EXPECT_LE(received, static_cast<double>(reports));
   EXPECT_EQ(sample(metrics, "radbias_adsb_accepted_total"), received);
   for (const auto& [key, value] : metrics.samples) {
-    if (key.rfind("radbias_adsb_rejected_total", 0) == 0) EXPECT_EQ(value, 0.0) << key;
+    if (key.rfind("radbias_adsb_rejected_total", 0) == 0) {
+      EXPECT_EQ(value, 0.0) << key;
+    }
   }
   EXPECT_GT(sample(metrics, "radbias_adsb_used").value_or(0.0), 0.6 * received);
   EXPECT_EQ(sample(metrics, "radbias_adsb_addresses_rejected"), 1.0);
   EXPECT_EQ(
       sample(metrics, "radbias_adsb_address_rejected{address=\"" + std::to_string(kFaulty) + "\"}"),
       1.0);
+  httplib::Client http("127.0.0.1", port);
   const auto state_response = http.Get("/api/state");
   ASSERT_TRUE(state_response);
   const json state = json::parse(state_response->body);
@@ -228,15 +255,7 @@ TEST(ServiceAdsb, A2dCaptureWithLateClocksAndCat021GivesAbsoluteOffsetsAndRefuse
     for (const v2::BiasEstimate& e : seen) expect_sane(e);
     samples += seen.size();
     const v2::BiasEstimate& e = seen.back();
-    EXPECT_EQ(e.time_reference().to_string(), "adsb");
-    const RadarBias& truth = scenario->radars[i].bias;
-    ASSERT_EQ(truth.time_offset_s, kClockLateS);
-    EXPECT_GT(e.std_time_offset_s(), 0.0);
-    EXPECT_LT(e.std_time_offset_s(), 0.05);
-    EXPECT_NEAR(e.time_offset_s(), kClockLateS, 3.0 * e.std_time_offset_s());
-    EXPECT_NEAR(e.range_offset_m(), truth.range_offset_m, 3.0 * e.std_range_offset_m());
-    EXPECT_NEAR(e.range_gain(), truth.range_gain, 3.0 * e.std_range_gain());
-    EXPECT_NEAR(e.azimuth_offset_rad(), truth.azimuth_offset_rad, 3.0 * e.std_azimuth_offset_rad());
+    expect_final_holds_truth(e, scenario->radars[i].bias);
     const json& o = offline.at("radars").at(i);
     ASSERT_EQ(o.at("id"), id);
     const double ratios[] = {
@@ -259,6 +278,71 @@ TEST(ServiceAdsb, A2dCaptureWithLateClocksAndCat021GivesAbsoluteOffsetsAndRefuse
   std::printf("%zu samples on radbias/v2/biases, every one sane\n", samples);
   EXPECT_EQ(service->terminate(10s), 0) << service->describe_exit() << "\n" << service->describe();
 }
+
+#ifdef RADBIAS_CYCLONE_GATEWAY
+// The plots CSV and ADS-B CSV of the same scenario from a Cyclone DDS
+// gateway (KEEP_ALL writers: nothing may be lost), each report sent before
+// the first plot of a later time, at 2000 plots/s of wall clock.
+TEST(ServiceAdsb, ACycloneGatewaysPlotsAndReportsGiveAbsoluteOffsetsAndLoseNoReport) {
+  constexpr int kDomain = 144;
+  ScratchDir dir;
+  const CommandResult simulated = run_command(std::string(RADBIAS_CLI) + " simulate --scenario " +
+                                              kScenario + " --out " + dir.file("sim"));
+  ASSERT_EQ(simulated.status, 0) << simulated.out;
+  const std::size_t plots = data_rows(dir.file("sim/plots.csv"));
+  const std::size_t reports = data_rows(dir.file("sim/adsb.csv"));
+  ASSERT_GT(reports, 3000u);
+
+  V2Subscriber subscriber(kDomain);
+  ASSERT_TRUE(subscriber.error().empty()) << subscriber.error();
+  const int port = free_port();
+  auto service = service_test::start_service(
+      dir, {.estimator_id = "adsb-144",
+            .domain_id = kDomain,
+            .feed_silence_s = 3.0,
+            .extra_yaml = "http: {port: " + std::to_string(port) + "}\n",
+            .estimator_yaml = "  estimate_time: true\n"});
+  ASSERT_TRUE(service->started());
+  ::setenv("CYCLONEDDS_URI", kCycloneLoopback, 1);
+  Process gateway(
+      "cyclone gateway",
+      {RADBIAS_CYCLONE_GATEWAY, "--domain", std::to_string(kDomain), "--sites",
+       write_sites_text(dir, dir.file("sim/sites.yaml")), "--plots", dir.file("sim/plots.csv"),
+       "--adsb", dir.file("sim/adsb.csv"), "--rate", "2000", "--linger-s", "0.5"},
+      dir.file("gateway.log"));
+  ASSERT_EQ(gateway.wait_exit(60s), 0) << gateway.describe() << service->describe();
+  const std::string said = gateway.output();
+  EXPECT_NE(said.find("sent " + std::to_string(plots) + " plots"), std::string::npos) << said;
+  EXPECT_NE(said.find(std::to_string(reports) + " ADS-B reports"), std::string::npos) << said;
+  ASSERT_TRUE(subscriber.wait_final(30s)) << service->describe();
+
+  const Parsed metrics = adsb_metrics(port);
+  EXPECT_EQ(sample(metrics, "radbias_adsb_received_total"), static_cast<double>(reports));
+  EXPECT_EQ(sample(metrics, "radbias_adsb_accepted_total"), static_cast<double>(reports));
+  EXPECT_EQ(
+      sample(metrics, "radbias_adsb_address_rejected{address=\"" + std::to_string(kFaulty) + "\"}"),
+      1.0);
+  EXPECT_EQ(sample(metrics, "radbias_adsb_addresses_rejected"), 1.0);
+
+  const auto scenario = io::read_scenario_yaml(kScenario);
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  const auto history = subscriber.history();
+  std::size_t samples = 0;
+  for (std::size_t i = 0; i < std::size(kRadars); ++i) {
+    SCOPED_TRACE("radar " + std::to_string(kRadars[i]));
+    const auto& seen = history.at(kRadars[i]);
+    for (const v2::BiasEstimate& e : seen) expect_sane(e);
+    samples += seen.size();
+    expect_final_holds_truth(seen.back(), scenario->radars[i].bias);
+    std::printf("radar %u: dt %.4f +- %.4f s\n", static_cast<unsigned>(kRadars[i]),
+                seen.back().time_offset_s(), seen.back().std_time_offset_s());
+  }
+  std::printf(
+      "Cyclone: %zu plots and %zu ADS-B reports, all received; %zu samples, every one sane\n",
+      plots, reports, samples);
+  EXPECT_EQ(service->terminate(10s), 0) << service->describe_exit() << "\n" << service->describe();
+}
+#endif
 
 }  // namespace
 }  // namespace radbias
