@@ -11,7 +11,8 @@
 # clock, the sites before the first plot or a given delay after it, the
 # file's time stamps or shifted to now. The cold-start tests of
 # tests/service/cold_start_dds_test.cpp feed radbias-service with it from 150
-# to 20,000 plots/s, as a foreign vendor's gateway would.
+# to 20,000 plots/s, as a foreign vendor's gateway would; with --adsb it also
+# publishes an ADS-B CSV on radbias/adsb (tests/service/service_adsb_test.cpp).
 find_package(CycloneDDS QUIET)
 if(NOT CycloneDDS_FOUND)
   message(STATUS "Cyclone DDS not found: no interop tests (apt-get install cyclonedds-dev)")
