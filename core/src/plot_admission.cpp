@@ -63,8 +63,8 @@ std::optional<PlotRejection> check_plot(const Plot& plot, bool radar_is_2d) {
   if (!radar_is_2d && std::isnan(m.elevation_rad)) return PlotRejection::kNoElevation;
   if (radar_is_2d && std::isnan(m.altitude_m)) return PlotRejection::kNoAltitude;
   const double middle = radar_is_2d ? m.altitude_m : m.elevation_rad;
-  if (!std::isfinite(plot.time_s) || !std::isfinite(m.range_m) || !std::isfinite(m.azimuth_rad) ||
-      !std::isfinite(middle)) {
+  if (!(std::abs(plot.time_s) <= kMaxAbsTimeS) || !std::isfinite(m.range_m) ||
+      !std::isfinite(m.azimuth_rad) || !std::isfinite(middle)) {
     return PlotRejection::kNotFinite;
   }
   if (m.range_m < 0.0) return PlotRejection::kNegativeRange;
@@ -104,7 +104,8 @@ std::optional<AdsbRejection> check_adsb(const AdsbReport& report) {
     return AdsbRejection::kNotFinite;
   }
   if (std::abs(p.latitude_rad) > kPi / 2 || std::abs(p.longitude_rad) > kPi ||
-      p.height_m < kAdsbMinHeightM || p.height_m > kAdsbMaxHeightM) {
+      p.height_m < kAdsbMinHeightM || p.height_m > kAdsbMaxHeightM ||
+      std::abs(report.time_s) > kMaxAbsTimeS) {
     return AdsbRejection::kOutOfRange;
   }
   if (report.address == 0 || report.address >= (1u << 24)) return AdsbRejection::kNoAddress;

@@ -207,6 +207,8 @@ TEST(OnlineAdsb, BadReportsAreCountedByReasonAndNeverHeld) {
             AdsbRejection::kOutOfRange);
   EXPECT_EQ(online.add_adsb(with([](AdsbReport* r) { r->position.height_m = 1e6; })),
             AdsbRejection::kOutOfRange);
+  EXPECT_EQ(online.add_adsb(with([](AdsbReport* r) { r->time_s = -1.7e305; })),
+            AdsbRejection::kOutOfRange);
   EXPECT_EQ(online.add_adsb(with([](AdsbReport* r) { r->address = 0; })),
             AdsbRejection::kNoAddress);
   EXPECT_EQ(online.add_adsb(with([](AdsbReport* r) { r->address = 1u << 24; })),
@@ -228,9 +230,9 @@ TEST(OnlineAdsb, BadReportsAreCountedByReasonAndNeverHeld) {
   for (const Plot& plot : run.plots) online.add_plot(plot);
   EXPECT_EQ(online.add_adsb(with([](AdsbReport* r) { r->time_s += 3.0; })), AdsbRejection::kLate);
   const OnlineCounters& counters = online.counters();
-  EXPECT_EQ(counters.adsb_received, 12);
+  EXPECT_EQ(counters.adsb_received, 13);
   EXPECT_EQ(counters.adsb_accepted, 1);
-  EXPECT_EQ(counters.adsb_rejected_total(), 11);
+  EXPECT_EQ(counters.adsb_rejected_total(), 12);
   EXPECT_EQ(counters.adsb_rejected[static_cast<int>(AdsbRejection::kNotFinite)], 2);
   EXPECT_EQ(counters.adsb_rejected[static_cast<int>(AdsbRejection::kUnusable)], 2);
   EXPECT_EQ(online.adsb_held(), 0);  // the one held left with its segment

@@ -165,6 +165,9 @@ TEST(OnlineEstimator, EveryBadPlotIsRejectedForItsReasonAndCounted) {
   with([](Plot& p) { p.measurement.range_m = kNaN; }, PlotRejection::kNotFinite);
   with([](Plot& p) { p.time_s = std::numeric_limits<double>::infinity(); },
        PlotRejection::kNotFinite);
+  // Finite but beyond any clock (kMaxAbsTimeS): no segment or cluster
+  // bucket could hold it.
+  with([](Plot& p) { p.time_s = 1.7e305; }, PlotRejection::kNotFinite);
   with([](Plot& p) { p.measurement.elevation_rad = kNaN; }, PlotRejection::kNoElevation);
   with([](Plot& p) { p.measurement.range_m = -1.0; }, PlotRejection::kNegativeRange);
   with([](Plot& p) { p.measurement.azimuth_rad = 2.0 * kPi; }, PlotRejection::kAzimuthOutOfRange);
@@ -177,7 +180,7 @@ TEST(OnlineEstimator, EveryBadPlotIsRejectedForItsReasonAndCounted) {
   EXPECT_EQ(counters.plots_received, static_cast<std::int64_t>(cases.size()) + 1);
   EXPECT_EQ(counters.plots_accepted, 1);
   EXPECT_EQ(counters.plots_rejected(), static_cast<std::int64_t>(cases.size()));
-  EXPECT_EQ(counters.rejected[static_cast<int>(PlotRejection::kNotFinite)], 2);
+  EXPECT_EQ(counters.rejected[static_cast<int>(PlotRejection::kNotFinite)], 3);
   EXPECT_EQ(counters.rejected[static_cast<int>(PlotRejection::kAzimuthOutOfRange)], 2);
   EXPECT_EQ(to_string(PlotRejection::kNoElevation), "no elevation");
 }

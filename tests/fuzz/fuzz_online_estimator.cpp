@@ -5,7 +5,10 @@
 // straight-flying targets as those radars would measure them (so that tracks
 // form and solves run), each possibly spoiled (NaN, infinities, huge,
 // negative, out-of-range values, unknown radars and targets, times out of
-// order or far ahead, exact repeats), site changes and silent-feed flushes.
+// order or far ahead, exact repeats), ADS-B reports of the same targets
+// (one estimator in four runs ml, which takes them; spoiled as the plots
+// are, with NACp and NIC anywhere in or beyond 0-11), site changes and
+// silent-feed flushes.
 // After every operation the counters and the published estimate must be
 // consistent; a violation traps, which libFuzzer records as a crash.
 #include <fuzzer/FuzzedDataProvider.h>
@@ -68,6 +71,13 @@ void check_counters(const OnlineCounters& c) {
     check(count >= 0);
     rejected += count;
   }
+  std::int64_t adsb_rejected = 0;
+  for (const std::int64_t count : c.adsb_rejected) {
+    check(count >= 0);
+    adsb_rejected += count;
+  }
+  check(c.adsb_received == c.adsb_accepted + adsb_rejected);
+  check(c.adsb_rejected_total() == adsb_rejected);
   check(c.plots_received == c.plots_accepted + rejected);
   check(c.plots_rejected() == rejected);
   check(c.plots_paired >= 0 && c.plots_paired <= c.plots_accepted);
@@ -87,6 +97,8 @@ void check_estimate(const OnlineEstimator& estimator) {
   check(e.radars.size() == estimator.radars().size());
   check(e.observations_used >= 0 && e.observations_pruned >= 0 && e.clusters >= 0);
   check(estimator.observations_held() >= 0);
+  check(estimator.adsb_held() >= 0 && estimator.adsb_held() <= estimator.counters().adsb_accepted);
+  check(e.adsb_used >= 0);
   for (std::size_t i = 0; i < e.radars.size(); ++i) {
     const RadarEstimateState& r = e.radars[i];
     check(r.radar_id == estimator.radars()[i].id);
@@ -109,7 +121,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FuzzedDataProvider in(data, size);
 
   OnlineEstimatorOptions options;
-  options.estimator.method = EstimationMethod::kWls;  // the synchroniser's paths, and prune
+  // wls: the synchroniser's paths, and prune; ml, one run in four: its
+  // window, which also holds ADS-B.
+  const bool ml = in.ConsumeIntegralInRange(0, 3) == 0;
+  options.estimator.method = ml ? EstimationMethod::kMl : EstimationMethod::kWls;
   options.min_observations = in.ConsumeIntegralInRange(1, 40);
   options.solve_every_observations = in.ConsumeIntegralInRange(1, 8);
   options.solve_period_s = in.PickValueInArray({0.0, 1.0, 10.0});
@@ -118,7 +133,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   options.window_s = in.PickValueInArray({0.0, 20.0, 120.0});
   options.max_observations = in.PickValueInArray({0, 30, 200});
   options.estimator.estimate_elevation = in.ConsumeBool();
-  options.estimator.prune = in.ConsumeBool();
+  options.estimator.prune = !ml && in.ConsumeBool();
   options.require_cluster_covariance = in.ConsumeBool();
   options.estimator.wls.cluster_bucket_s = in.PickValueInArray({0.0, 10.0});
   if (!check_options(options)) return 0;
@@ -171,6 +186,60 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::uint8_t operation = in.ConsumeIntegral<std::uint8_t>();
     if (operation == 0) {
       estimator.flush_silent();
+    } else if (operation >= 3 && operation < 12) {
+      // An ADS-B report of a target, up to a few seconds from the plots'
+      // clock; from operation 9 up one field spoiled.
+      const std::size_t target_index =
+          in.ConsumeIntegralInRange<std::size_t>(0, targets.size() - 1);
+      const Target& target = targets[target_index];
+      AdsbReport report;
+      report.time_s = time_s + in.ConsumeIntegralInRange(-60, 60) * 0.05;
+      report.address = static_cast<std::uint32_t>(101 + target_index);
+      report.source_id = 0x1901;
+      report.position = ecef_to_geodetic(target.start_ecef_m +
+                                         target.velocity_ecef_mps * (report.time_s - epoch_s));
+      report.nacp = in.ConsumeIntegralInRange(-1, 12);
+      report.nic = in.ConsumeIntegralInRange(-1, 12);
+      report.pressure_altitude_m = report.position.height_m - 40.0;
+      switch (operation >= 9 ? in.ConsumeIntegralInRange(0, 5) : 6) {
+        case 0:
+          report.time_s = special_value(in);
+          break;
+        case 1:
+          report.position.latitude_rad = special_value(in);
+          break;
+        case 2:
+          report.position.longitude_rad = special_value(in);
+          break;
+        case 3:
+          report.position.height_m = special_value(in);
+          break;
+        case 4:
+          report.address = in.ConsumeIntegral<std::uint32_t>();
+          break;
+        case 5:
+          report.east_mps = special_value(in);
+          report.up_mps = special_value(in);
+          break;
+        default:
+          break;
+      }
+      const double latest_plausible_s = in.ConsumeBool() ? kInf : time_s + 60.0;
+      const OnlineCounters before = estimator.counters();
+      const std::optional<AdsbRejection> rejection = estimator.add_adsb(report, latest_plausible_s);
+      const OnlineCounters& after = estimator.counters();
+      check(after.adsb_received == before.adsb_received + 1);
+      check(after.plots_received == before.plots_received);
+      if (rejection) {
+        const int reason = static_cast<int>(*rejection);
+        check(reason >= 0 && reason < kAdsbRejectionCount);
+        check(after.adsb_rejected[reason] == before.adsb_rejected[reason] + 1);
+        check(after.adsb_accepted == before.adsb_accepted);
+        check(ml || *rejection == AdsbRejection::kMethodWls);
+      } else {
+        check(ml);
+        check(after.adsb_accepted == before.adsb_accepted + 1);
+      }
     } else if (operation == 1) {
       // A republished site: the same one (no change) or moved (a reset).
       Radar radar = radars[in.ConsumeIntegralInRange<std::size_t>(0, radars.size() - 1)];

@@ -210,7 +210,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadRow{"NacpMinusOne", "11,1,1,45,16,,,-1,,,,", "nacp must be an integer in 0..11 (-1)"},
         BadRow{"NicFraction", "11,1,1,45,16,,,,7.5,,,", "nic is not an integer (7.5)"},
         BadRow{"EastInf", "11,1,1,45,16,,,,,inf,,", "east_mps is not a finite number (inf)"},
-        BadRow{"UpOverflow", "11,1,1,45,16,,,,,,,1e999", "up_mps is out of range (1e999)"}),
+        BadRow{"UpOverflow", "11,1,1,45,16,,,,,,,1e999", "up_mps is out of range (1e999)"},
+        BadRow{"TimeBeyondAnyClock", "1.7e305,1,1,45,16,,,,,,,",
+               "time_s is beyond 1e12 s of its epoch (1.7e305)"}),
     [](const ::testing::TestParamInfo<BadRow>& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -333,6 +333,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadRow{"Inf", "1.5,1,7,inf,0.1,0.2", "range_m is not a finite number (inf)"},
         BadRow{"NegativeInf", "1.5,1,7,1000,0.1,-inf", "azimuth_rad is not a finite number (-inf)"},
         BadRow{"Overflow", "1e999,1,7,1000,0.1,0.2", "time_s is out of range (1e999)"},
+        BadRow{"TimeBeyondAnyClock", "-2e12,1,7,1000,0.1,0.2",
+               "time_s is beyond 1e12 s of its epoch (-2e12)"},
         BadRow{"NegativeRange", "1.5,1,7,-3.5,0.1,0.2", "range_m is negative (-3.5)"},
         BadRow{"AzimuthTwoPi", "1.5,1,7,1000,0.1,6.283185307179586",
                "azimuth_rad is outside [0, 2 pi) (6.283185307179586)"},

@@ -18,8 +18,10 @@ namespace radbias {
 // Why a plot was not used. Every plot handed to add_plot is either accepted
 // or counted under exactly one of these.
 enum class PlotRejection {
-  kUnknownRadar,         // no site known for its radar id
-  kNotFinite,            // time, range, azimuth or elevation infinite, or NaN but elevation
+  kUnknownRadar,  // no site known for its radar id
+  // Time, range, azimuth or elevation infinite, or NaN but elevation; or a
+  // time beyond kMaxAbsTimeS of its epoch.
+  kNotFinite,
   kNoElevation,          // elevation NaN from a 3D radar (its site has sigma_elevation_rad)
   kNegativeRange,        // range_m < 0
   kAzimuthOutOfRange,    // azimuth outside [0, 2 pi)
@@ -36,6 +38,12 @@ inline constexpr int kPlotRejectionCount = 11;
 // Short lowercase names ("unknown radar", "late", ...) for counters and logs.
 std::string to_string(PlotRejection rejection);
 
+// No clock reads further than this from its epoch (about 31,700 years): a
+// plot or ADS-B report beyond it is refused (check_plot, check_adsb), and
+// the CSV readers refuse such a time_s, so that every time placed in a
+// segment or cluster bucket has an integer bucket.
+inline constexpr double kMaxAbsTimeS = 1e12;
+
 // A radar the estimator can take: an id other than 0, a finite site on the
 // globe, positive finite sigmas (of the elevation for a 3D radar, of the
 // altitude for a 2D one) and scan period. Fails naming the radar and why.
@@ -43,22 +51,24 @@ Result<bool> check_radar(const Radar& radar);
 
 // The rules of one plot on its own: a 3D radar's plot needs its elevation,
 // a 2D radar's its Mode C altitude (its elevation, NaN as reported, is not
-// read); everything finite, range >= 0, azimuth in [0, 2 pi), |elevation|
-// <= pi / 2.
+// read); everything finite, |time| <= kMaxAbsTimeS, range >= 0, azimuth in
+// [0, 2 pi), |elevation| <= pi / 2.
 std::optional<PlotRejection> check_plot(const Plot& plot, bool radar_is_2d);
 
 // Why an ADS-B report was not held (OnlineEstimator::add_adsb). Every
 // report handed to add_adsb is either held or counted under exactly one of
 // these.
 enum class AdsbRejection {
-  kNotFinite,   // time, latitude or longitude not finite
-  kOutOfRange,  // latitude beyond +-90 deg, longitude beyond +-180 deg, height out of range
-  kNoAddress,   // address 0, or wider than 24 bits
-  kUnusable,    // no geometric height, or no NACp and no configured sigma (as offline)
-  kLate,        // older than the window (ml_window.h): it would leave at once
-  kFuture,      // later than the caller's latest plausible time
-  kDuplicate,   // the same address and time as a report held
-  kMethodWls,   // the estimator runs wls, which takes no ADS-B
+  kNotFinite,  // time, latitude or longitude not finite
+  // Latitude beyond +-90 deg, longitude beyond +-180 deg, height out of
+  // range, or time beyond kMaxAbsTimeS.
+  kOutOfRange,
+  kNoAddress,  // address 0, or wider than 24 bits
+  kUnusable,   // no geometric height, or no NACp and no configured sigma (as offline)
+  kLate,       // older than the window (ml_window.h): it would leave at once
+  kFuture,     // later than the caller's latest plausible time
+  kDuplicate,  // the same address and time as a report held
+  kMethodWls,  // the estimator runs wls, which takes no ADS-B
 };
 inline constexpr int kAdsbRejectionCount = 8;
 // Short lowercase names ("not finite", "unusable", ...) for counters and logs.

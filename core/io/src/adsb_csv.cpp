@@ -51,7 +51,7 @@ bool parse_row(std::string_view line, AdsbReport* report, std::string_view* time
   std::int64_t source_id = 0;
   double lat_deg = 0.0;
   double lon_deg = 0.0;
-  if (!parse_finite("time_s", fields[0], &report->time_s, error) ||
+  if (!parse_time("time_s", fields[0], &report->time_s, error) ||
       !parse_integer("address", fields[1], 0, kMaxAddress, &address, error) ||
       !parse_integer("source_id", fields[2], 0, 65535, &source_id, error) ||
       !parse_finite("lat_deg", fields[3], &lat_deg, error) ||

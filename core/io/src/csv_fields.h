@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "radbias/io/memory_advice.h"
+#include "radbias/plot_admission.h"
 #include "radbias/result.h"
 
 namespace radbias::io::csv {
@@ -68,6 +69,18 @@ inline bool parse_finite(std::string_view column, std::string_view text, double*
   }
   if (!std::isfinite(*value)) {
     error->reason = std::string(column) + " is not a finite number (" + quoted(text) + ")";
+    return false;
+  }
+  return true;
+}
+
+// A time in seconds: finite, and within kMaxAbsTimeS (1e12 s) of its epoch,
+// as the online estimator's check_plot takes it (plot_admission.h).
+inline bool parse_time(std::string_view column, std::string_view text, double* value,
+                       FieldError* error) {
+  if (!parse_finite(column, text, value, error)) return false;
+  if (!(std::abs(*value) <= kMaxAbsTimeS)) {
+    error->reason = std::string(column) + " is beyond 1e12 s of its epoch (" + quoted(text) + ")";
     return false;
   }
   return true;

@@ -48,7 +48,7 @@ bool parse_row(std::string_view line, const KnownRadars& known, bool has_altitud
   std::int64_t radar_id = 0;
   std::int64_t target_id = 0;
   Polar& m = plot->measurement;
-  if (!parse_finite("time_s", fields[0], &plot->time_s, error) ||
+  if (!parse_time("time_s", fields[0], &plot->time_s, error) ||
       !parse_integer("radar_id", fields[1], 1, 65535, &radar_id, error) ||
       !parse_integer("target_id", fields[2], 0, 4294967295LL, &target_id, error) ||
       !parse_finite("range_m", fields[3], &m.range_m, error) ||
