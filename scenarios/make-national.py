@@ -7,6 +7,9 @@
         --out scenarios/national-48.yaml
     python3 scenarios/make-national.py --columns 10 --rows 6 --flights 750 \
         --out scenarios/national-60.yaml
+    python3 scenarios/make-national.py --columns 10 --rows 6 --flights 1312 \
+        --duration-s 3600 --2d --name national-60-1h-2d \
+        --out scenarios/national-60-1h-2d.yaml
 
 The grid's sites are --spacing-km apart (east-west and north-south), each
 moved by up to --jitter-km in both directions, so that neighbours are
@@ -15,6 +18,12 @@ scan period, phase and biases; the flights start over the whole run (some
 already flying at 0) and cross the grid's interior, most in a straight line,
 a fifth with two to four turns. Everything is drawn from one fixed seed: the
 same arguments give the same file, byte for byte. Standard library only.
+
+With --2d every radar is 2D instead (no elevation measured, its plots placed
+by their target's Mode C, as CAT048 carries them) and every flight has its
+own Mode C offset, drawn after everything else from a second generator: the
+sites, their noise, scans and biases and the flights are those of the same
+arguments without --2d.
 """
 
 import argparse
@@ -125,6 +134,9 @@ def write(out, args, radars, flights, command):
       % (args.jitter_km, len(flights), args.duration_s))
     w("# 200-260 m/s, %d of them with 2-4 turns. Generated, not edited by hand:\n" % turning)
     w("#   %s\n" % command)
+    if args.two_d:
+        w("# Every radar 2D (no elevation: plots at their target's Mode C height, 25 m\n")
+        w("# noise); every flight's Mode C -150..150 m off its true height.\n")
     w("name: %s\n" % args.name)
     w("duration_s: %g\n" % args.duration_s)
     w("seed: %d\n" % args.seed)
@@ -136,7 +148,10 @@ def write(out, args, radars, flights, command):
         w("    lon_deg: %.5f\n" % r["lon_deg"])
         w("    height_m: %.1f\n" % r["height_m"])
         w("    sigma_range_m: %.1f\n" % r["sigma_range_m"])
-        w("    sigma_elevation_rad: %.5f\n" % r["sigma_elevation_rad"])
+        if args.two_d:
+            w("    sigma_altitude_m: 25.0\n")
+        else:
+            w("    sigma_elevation_rad: %.5f\n" % r["sigma_elevation_rad"])
         w("    sigma_azimuth_rad: %.5f\n" % r["sigma_azimuth_rad"])
         w("    scan_period_s: %g\n" % r["scan_period_s"])
         w("    scan_phase_s: %.3f\n" % r["scan_phase_s"])
@@ -149,6 +164,8 @@ def write(out, args, radars, flights, command):
         w("  - id: %d\n" % f["id"])
         w("    speed_mps: %.1f\n" % f["speed_mps"])
         w("    altitude_m: %.0f\n" % f["altitude_m"])
+        if args.two_d:
+            w("    altitude_offset_m: %.0f\n" % f["altitude_offset_m"])
         w("    start_time_s: %.1f\n" % f["start_time_s"])
         w("    waypoints: [%s]\n"
           % ", ".join("[%.4f, %.4f]" % (lat, lon) for lat, lon in f["waypoints"]))
@@ -168,6 +185,8 @@ def main():
     parser.add_argument("--lon-deg", type=float, default=6.0)
     parser.add_argument("--seed", type=int, default=24, help="of the generator and of the scenario")
     parser.add_argument("--name", default=None, help="default: national-<radars>")
+    parser.add_argument("--2d", dest="two_d", action="store_true",
+                        help="2D radars (Mode C heights) and a Mode C offset per flight")
     parser.add_argument("--out", required=True, help="scenario YAML to write")
     args = parser.parse_args()
     if args.name is None:
@@ -175,6 +194,10 @@ def main():
     rng = random.Random(args.seed)
     radars = make_radars(rng, args)
     flights = make_flights(rng, args)
+    if args.two_d:
+        offsets = random.Random(args.seed + 1)
+        for f in flights:
+            f["altitude_offset_m"] = offsets.uniform(-150.0, 150.0)
     command = "python3 scenarios/make-national.py " + " ".join(sys.argv[1:])
     with open(args.out, "w", encoding="ascii") as out:
         write(out, args, radars, flights, command)
