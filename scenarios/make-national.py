@@ -9,7 +9,7 @@
         --out scenarios/national-60.yaml
     python3 scenarios/make-national.py --columns 10 --rows 6 --flights 1312 \
         --duration-s 3600 --2d --name national-60-1h-2d \
-        --out scenarios/national-60-1h-2d.yaml
+        --out tools/bench/national-60-1h-2d.yaml
 
 The grid's sites are --spacing-km apart (east-west and north-south), each
 moved by up to --jitter-km in both directions, so that neighbours are

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Cuts a long scenario into consecutive parts that radbias simulate accepts.
 
-    python3 tools/bench/scenario_parts.py --scenario scenarios/national-60-1h-2d.yaml \
+    python3 tools/bench/scenario_parts.py --scenario tools/bench/national-60-1h-2d.yaml \
         --part-s 1200 --out-dir /tmp/parts
 
 The scenario reader refuses a scenario that could make more than 2e7 plots

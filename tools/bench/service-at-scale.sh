@@ -12,7 +12,7 @@
 # --bin: where the programs are, a build tree (tools/radbias,
 # tools/gateway/radbias-gateway, service/radbias-service,
 # tools/echo/radbias-echo) or one folder holding all four (default ./build).
-# --scenario (default scenarios/national-60-1h-2d.yaml) is simulated in parts
+# --scenario (default tools/bench/national-60-1h-2d.yaml) is simulated in parts
 # of --part-s seconds (default 1200; tools/bench/scenario_parts.py says why)
 # whose captures are concatenated. --rate: the gateway's (default 4, four
 # times real time). --domain (default 126) and --port (default 18126): the
@@ -26,7 +26,7 @@ set -eu
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
 bin=./build
-scenario=$root/scenarios/national-60-1h-2d.yaml
+scenario=$root/tools/bench/national-60-1h-2d.yaml
 part_s=1200
 rate=4
 domain=126

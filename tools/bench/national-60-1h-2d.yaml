@@ -1,7 +1,7 @@
 # A national network: 60 radars on a 10 x 6 grid of sites about 150 km apart
 # (each moved by up to 10 km), 1312 flights over 3600 s at 6-12 km and
 # 200-260 m/s, 265 of them with 2-4 turns. Generated, not edited by hand:
-#   python3 scenarios/make-national.py --columns 10 --rows 6 --flights 1312 --duration-s 3600 --2d --name national-60-1h-2d --out scenarios/national-60-1h-2d.yaml
+#   python3 scenarios/make-national.py --columns 10 --rows 6 --flights 1312 --duration-s 3600 --2d --name national-60-1h-2d --out tools/bench/national-60-1h-2d.yaml
 # Every radar 2D (no elevation: plots at their target's Mode C height, 25 m
 # noise); every flight's Mode C -150..150 m off its true height.
 name: national-60-1h-2d

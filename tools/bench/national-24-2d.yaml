@@ -1,7 +1,7 @@
 # A national network: 24 radars on a 6 x 4 grid of sites about 150 km apart
 # (each moved by up to 10 km), 300 flights over 1800 s at 6-12 km and
 # 200-260 m/s, 64 of them with 2-4 turns. Generated, not edited by hand:
-#   python3 scenarios/make-national.py --columns 6 --rows 4 --flights 300 --2d --name national-24-2d --out scenarios/national-24-2d.yaml
+#   python3 scenarios/make-national.py --columns 6 --rows 4 --flights 300 --2d --name national-24-2d --out tools/bench/national-24-2d.yaml
 # Every radar 2D (no elevation: plots at their target's Mode C height, 25 m
 # noise); every flight's Mode C -150..150 m off its true height.
 name: national-24-2d
