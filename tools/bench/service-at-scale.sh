@@ -7,7 +7,7 @@
 # capture and with the truth. docs/performance.md, "The service at 60 radars".
 #
 #   tools/bench/service-at-scale.sh [--bin DIR] [--scenario S] [--part-s P]
-#       [--rate R] [--domain N] [--port P] [--work DIR] [--interval-s S]
+#       [--rate R] [--feed-s S] [--domain N] [--port P] [--work DIR] [--interval-s S]
 #
 # --bin: where the programs are, a build tree (tools/radbias,
 # tools/gateway/radbias-gateway, service/radbias-service,
@@ -15,13 +15,15 @@
 # --scenario (default tools/bench/national-60-1h-2d.yaml) is simulated in parts
 # of --part-s seconds (default 1200; tools/bench/scenario_parts.py says why)
 # whose captures are concatenated. --rate: the gateway's (default 4, four
-# times real time). --domain (default 126) and --port (default 18126): the
+# times real time). --feed-s: stop the gateway after S wall seconds (default 0:
+# the whole capture); the offline estimate is then of the capture cut at the
+# last plot the service received (editcap -B). --domain (default 126) and --port (default 18126): the
 # DDS domain and the service's HTTP port. --work (default a new folder under
 # /tmp): everything written, kept. Prints the summary of
 # tools/bench/service_compare.py and leaves in the work folder samples.tsv
 # (tools/bench/service_sampler.py), biases.jsonl (radbias-echo --json),
 # service.log, gateway.log, offline.json and summary.txt.
-# Needs python3, python3-yaml, mergecap (wireshark-common) and curl.
+# Needs python3, python3-yaml, mergecap and editcap (wireshark-common) and curl.
 set -eu
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -29,6 +31,7 @@ bin=./build
 scenario=$root/tools/bench/national-60-1h-2d.yaml
 part_s=1200
 rate=4
+feed_s=0
 domain=126
 port=18126
 work=
@@ -39,6 +42,7 @@ while [ $# -gt 0 ]; do
     --scenario) scenario=$2; shift 2 ;;
     --part-s) part_s=$2; shift 2 ;;
     --rate) rate=$2; shift 2 ;;
+    --feed-s) feed_s=$2; shift 2 ;;
     --domain) domain=$2; shift 2 ;;
     --port) port=$2; shift 2 ;;
     --work) work=$2; shift 2 ;;
@@ -108,7 +112,17 @@ uptime > load-before.txt
 log "gateway --rate $rate (load: $(cut -d' ' -f1-3 /proc/loadavg))"
 start=$(date +%s.%N)
 "$gateway" --pcap plots.pcap --rate "$rate" --sites sites.yaml --domain "$domain" --qos "$qos" \
-  --stats-interval-s 30 > gateway.log 2>&1
+  --stats-interval-s 30 > gateway.log 2>&1 &
+gateway_pid=$!
+if [ "$feed_s" != 0 ]; then
+  waited=0
+  while [ "$waited" -lt "$feed_s" ] && kill -0 "$gateway_pid" 2> /dev/null; do
+    sleep 1
+    waited=$((waited + 1))
+  done
+  kill -TERM "$gateway_pid" 2> /dev/null || true
+fi
+wait "$gateway_pid" || true
 end=$(date +%s.%N)
 python3 -c "print('gateway wall s', round($end - $start, 1))" > gateway-wall.txt
 log "gateway done: $(cat gateway-wall.txt) (load: $(cut -d' ' -f1-3 /proc/loadavg))"
@@ -138,8 +152,16 @@ log "service stopped"
 
 # 5. Offline, the same capture.
 log "offline radbias estimate (load: $(cut -d' ' -f1-3 /proc/loadavg))"
+offline_pcap=plots.pcap
+if [ "$feed_s" != 0 ]; then
+  # The plots the service received: the capture up to its last plot's time.
+  last=$(python3 -c "import json; s = json.load(open('state-final.json'));
+print(max(r['feed']['last_plot_time_ns'] for r in s['radars']) / 1e9 + 1e-6)")
+  editcap -B "$last" plots.pcap offline.pcap
+  offline_pcap=offline.pcap
+fi
 /usr/bin/time -f "offline wall_s %e user_s %U sys_s %S max_rss_kb %M" \
-  "$radbias" estimate --sites sites.yaml --plots plots.pcap > offline.json 2> offline.log
+  "$radbias" estimate --sites sites.yaml --plots "$offline_pcap" > offline.json 2> offline.log
 tail -1 offline.log >&2
 
 python3 "$root/tools/bench/service_compare.py" --work . | tee summary.txt

@@ -59,7 +59,7 @@ def main():
 
     # The feed.
     gateway = read(w("gateway.log"))
-    published = int(re.search(r"published (\d+) plots", gateway).group(1))
+    published = int(re.findall(r"published (\d+) plots", gateway)[-1])
     final = metrics(read(w("metrics-final.txt")))
     received = final["radbias_service_plots_received_total"]
     rejected = {k: v for k, v in final.items()
@@ -68,7 +68,8 @@ def main():
     missing = sum(v for k, v in final.items() if k.startswith("radbias_plots_missing_total"))
     print("plots: gateway published %d, service received %d, rejected %s, sequence gaps %d, "
           "missing %d" % (published, received, rejected or "none", gaps, missing))
-    print(re.search(r"^.*plots in .*$", gateway, re.M).group(0))
+    feed_line = re.search(r"^.*plots in .*$", gateway, re.M)
+    print(feed_line.group(0) if feed_line else "gateway stopped before the end of its capture")
     print(read(w("gateway-wall.txt")).strip())
     solves_rejected = {k: v for k, v in final.items()
                        if k.startswith("radbias_solves_rejected_total") and v}
@@ -84,10 +85,15 @@ def main():
             rows.append({h: (float(c) if c else None) for h, c in zip(header, cells)})
     fed = [r for r in rows if r["radbias_service_plots_received_total"]]
     first = fed[0]
-    last_growth = max(fed, key=lambda r: r["radbias_service_plots_received_total"])
-    end = next(r for r in fed if r["radbias_service_plots_received_total"] ==
-               last_growth["radbias_service_plots_received_total"])
+    # The end of the feed: the first sample with every plot received and
+    # none queued (the service has processed the last plot).
+    end = next((r for r in fed if r["radbias_service_plots_received_total"] == received and
+                r["radbias_queue_depth"] == 0), fed[-1])
     span = end["wall_s"] - first["wall_s"]
+    feed_s = float(read(w("gateway-wall.txt")).split()[-1])
+    print("the last plot processed %.1f s after the first was seen, the feed took %.1f s: "
+          "%.1f s behind at the end (to the sampling interval and the loop's batches, "
+          "between which /metrics is renewed)" % (span, feed_s, span - feed_s))
     print("service memory: peak (VmHWM) %.1f MiB; VmRSS %s" % (
         rows[-1]["hwm_mib"], ", ".join(
             "%.1f MiB at %d %% of the feed" % (
@@ -97,7 +103,7 @@ def main():
     print("service memory at the end (whole window): %s" %
           read(w("service-memory-final.txt")).replace("\n", " ").strip())
     cpu = (end["user_s"] + end["sys_s"]) - (first["user_s"] + first["sys_s"])
-    print("service CPU while fed: %.1f s over %.1f s of wall (%.0f %% of a core); "
+    print("service CPU from the first plot to the last processed: %.1f s over %.1f s of wall (%.0f %% of a core); "
           "in all: %s" % (cpu, span, 100 * cpu / span, read(w("service-cpu-final.txt")).strip()))
     loads = [r["load1"] for r in rows]
     print("load average (1 min) during the run: min %.2f, median %.2f, max %.2f" % (
