@@ -322,7 +322,10 @@ void EstimatorService::run() {
     }
     const Clock::time_point now = Clock::now();
     if (plots_arrived) last_plot_wall_ = now;
-    check_radar_silence(now);
+    // As of the queue's pop: what arrived while this batch was handled is in
+    // the next one, so a batch that took longer than radar_silence_s (solves
+    // of a large window) makes no radar silent.
+    check_radar_silence(arrived);
     check_pending_sites(now);
     if (!config_.snapshot_file.empty() &&
         seconds_between(last_snapshot_wall_, now) >= config_.snapshot_period_s) {
@@ -845,11 +848,11 @@ void EstimatorService::check_pending_sites(Clock::time_point now) {
   }
 }
 
-void EstimatorService::check_radar_silence(Clock::time_point now) {
+void EstimatorService::check_radar_silence(Clock::time_point popped) {
   if (config_.radar_silence_s <= 0.0) return;
   for (const auto& [radar_id, last] : radar_last_wall_) {
     if (radars_marked_silent_.contains(radar_id)) continue;
-    if (seconds_between(last, now) <= config_.radar_silence_s) continue;
+    if (seconds_between(last, popped) <= config_.radar_silence_s) continue;
     if (!estimator_.mark_radar_silent(radar_id)) continue;
     radars_marked_silent_.insert(radar_id);
     log_->warn("radar {}: no plot for {:.1f} s (radar_silence_s); STALE until its next plot",

@@ -108,7 +108,10 @@ class EstimatorService {
   void note_writer(std::uint16_t radar_id, const eprosima::fastrtps::rtps::GUID_t& writer,
                    std::chrono::steady_clock::time_point now);
   void handle_writer_lost(const WriterLost& lost);
-  void check_radar_silence(std::chrono::steady_clock::time_point now);
+  // Marks STALE each radar with no plot in the radar_silence_s before
+  // `popped`, the time the queue's latest batch was taken (not the end of
+  // its handling, which solves may make long).
+  void check_radar_silence(std::chrono::steady_clock::time_point popped);
   void handle_site(const RadarSite& site);
   void handle_plot(const RadarPlot& plot);
   // An ADS-B report of radbias/adsb to the estimator (OnlineEstimator::add_adsb).
