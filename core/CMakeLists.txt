@@ -2,6 +2,7 @@
 add_library(radbias_core
   src/geodesy.cpp
   src/measurement.cpp
+  src/channels.cpp
   src/observation.cpp
   src/normal_equations.cpp
   src/observability.cpp

@@ -18,6 +18,36 @@ PlotCounters& PlotCounters::operator+=(const PlotCounters& o) {
   return *this;
 }
 
+Detection detection_of_typ(std::uint8_t typ) {
+  switch (typ) {
+    case 1:  // single PSR detection
+      return Detection::kPsr;
+    case 2:  // single SSR detection
+    case 4:  // single Mode S all-call
+    case 5:  // single Mode S roll-call
+      return Detection::kSsr;
+    case 3:  // SSR + PSR detection
+    case 6:  // Mode S all-call + PSR
+    case 7:  // Mode S roll-call + PSR
+      return Detection::kCombined;
+    default:  // 0: no detection
+      return Detection::kUnknown;
+  }
+}
+
+std::uint8_t typ_of_detection(Detection detection, bool mode_s) {
+  switch (detection) {
+    case Detection::kPsr:
+      return 1;
+    case Detection::kCombined:
+      return mode_s ? 7 : 3;
+    case Detection::kSsr:
+    case Detection::kUnknown:
+      break;
+  }
+  return mode_s ? 5 : 2;  // single Mode S roll-call, or single SSR detection
+}
+
 std::uint32_t local_target_id(std::uint16_t radar_id, std::optional<std::uint16_t> track_number) {
   if (!track_number) return 0;
   return kLocalTargetIdBase + (static_cast<std::uint32_t>(radar_id) << 12) +
@@ -51,6 +81,7 @@ std::optional<Plot> plot_from_report(const Cat048Report& report, PlotCounters& c
   // THETA < 360 deg on the wire, so this is already in [0, 2 pi).
   plot.measurement.azimuth_rad = deg_to_rad(report.position->theta_deg);
   plot.measurement.elevation_rad = kNaN;
+  if (report.descriptor) plot.detection = detection_of_typ(report.descriptor->typ);
   const auto& fl = report.flight_level;
   if (fl && !fl->not_validated && !fl->garbled) {
     plot.measurement.altitude_m = fl->flight_level * kMetresPerFlightLevel;
@@ -70,7 +101,7 @@ Cat048Report report_from_plot(const Plot& plot) {
   r.time_utc_s = plot.time_s;
   const bool has_address = plot.target_id != 0 && plot.target_id < kLocalTargetIdBase;
   TargetReportDescriptor d;
-  d.typ = has_address ? 5 : 2;  // single Mode S roll-call, or single SSR detection
+  d.typ = typ_of_detection(plot.detection, has_address);
   r.descriptor = d;
   r.position = MeasuredPolar{plot.measurement.range_m / kMetresPerNauticalMile,
                              rad_to_deg(wrap_azimuth(plot.measurement.azimuth_rad))};

@@ -1,7 +1,8 @@
 #include "radbias/bound.h"
 
-#include <unordered_map>
+#include <optional>
 
+#include "radbias/channels.h"
 #include "radbias/ml_estimator.h"
 
 namespace radbias {
@@ -10,7 +11,9 @@ Result<BiasBound> cramer_rao_bound(const Scenario& scenario,
                                    const std::vector<SimulatedPlot>& plots,
                                    const EstimatorOptions& options,
                                    const std::vector<AdsbReport>& adsb) {
-  const std::vector<Radar> radars = scenario_radars(scenario);
+  // The sensors: a radar with separate channels is two (channels.h).
+  const std::vector<Radar> radars = channel_sensors(scenario_radars(scenario));
+  const std::vector<RadarBias> true_biases = sensor_biases(scenario);
   const auto made = make_layout(radars, options);
   if (!made) return Result<BiasBound>::failure(made.error());
   BiasLayout layout = *made;
@@ -34,18 +37,19 @@ Result<BiasBound> cramer_rao_bound(const Scenario& scenario,
   const bool referenced = !measurements.empty();
   if (referenced) layout.time_gauge = -1;  // absolute
   std::vector<RadarModel> models(radars.begin(), radars.end());
-  std::unordered_map<std::uint16_t, int> index_of;
-  for (int i = 0; i < layout.radar_count; ++i) index_of.emplace(radars[i].id, i);
+  const SensorIndex sensors(radars);
 
   // Noise-free plots: the true measurement under the true bias, at the
   // simulated times; the information is evaluated at the true biases.
   Eigen::VectorXd truth = Eigen::VectorXd::Zero(layout.size());
-  for (int i = 0; i < layout.radar_count; ++i) layout.set_bias(scenario.radars[i].bias, i, &truth);
+  for (int i = 0; i < layout.radar_count; ++i) layout.set_bias(true_biases[i], i, &truth);
   std::vector<IndexedPlot> noise_free;
   for (const SimulatedPlot& p : plots) {
-    const int i = index_of.at(p.plot.radar_id);
+    const std::optional<int> sensor = sensors.of(p.plot);
+    if (!sensor) return Result<BiasBound>::failure(sensors.why_not(p.plot));
+    const int i = *sensor;
     IndexedPlot exact{i, p.plot};
-    exact.plot.measurement = apply_bias(p.truth, scenario.radars[i].bias);
+    exact.plot.measurement = apply_bias(p.truth, true_biases[i]);
     noise_free.push_back(exact);
   }
   MlOptions ml;
@@ -71,7 +75,8 @@ Result<BiasBound> cramer_rao_bound(const Scenario& scenario,
   for (int i = 0; i < layout.radar_count; ++i) {
     RadarEstimate r;
     r.id = radars[i].id;
-    r.bias = scenario.radars[i].bias;
+    r.channel = radars[i].channel;
+    r.bias = true_biases[i];
     r.bias.time_offset_s = layout.estimate_time ? layout.bias(truth, i).time_offset_s : 0.0;
     r.std = layout.bias(sd, i);
     bound.radars.push_back(r);

@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "radbias/channels.h"
 #include "radbias/estimate_stages.h"
 #include "radbias/ml_estimator.h"
 #include "radbias/normal_equations.h"
@@ -264,12 +265,8 @@ Result<std::vector<Observation>> form_observations(
     const std::vector<Radar>& radars, const std::vector<Plot>& plots, const BiasLayout& layout,
     const SyncOptions& options, SyncCounters* counters, const std::vector<RadarBias>& correction,
     BufferAdvice advise) {
-  std::unordered_map<std::uint16_t, int> index_of;
-  std::vector<RadarModel> models;
-  for (const Radar& radar : radars) {
-    index_of.emplace(radar.id, static_cast<int>(models.size()));
-    models.emplace_back(radar);
-  }
+  const SensorIndex sensors(radars);
+  std::vector<RadarModel> models(radars.begin(), radars.end());
   Synchroniser synchroniser(std::move(models), layout, options);
   if (!correction.empty()) synchroniser.set_correction(correction);
   std::vector<Observation> observations;
@@ -294,22 +291,21 @@ Result<std::vector<Observation>> form_observations(
   for (std::size_t k = 0; k < plots.size(); ++k) order[k] = k;
   const bool retimed = std::any_of(correction.begin(), correction.end(),
                                    [](const RadarBias& b) { return b.time_offset_s != 0.0; });
-  for (const Plot& plot : plots) {
-    if (!index_of.contains(plot.radar_id)) {
-      return Result<std::vector<Observation>>::failure("plot of unknown radar " +
-                                                       std::to_string(plot.radar_id));
-    }
+  std::vector<int> sensor(plots.size());
+  for (std::size_t k = 0; k < plots.size(); ++k) {
+    const std::optional<int> index = sensors.of(plots[k]);
+    if (!index) return Result<std::vector<Observation>>::failure(sensors.why_not(plots[k]));
+    sensor[k] = *index;
   }
   if (retimed) {
     auto corrected_s = [&](std::size_t k) {
-      return correct_time(plots[k].time_s, correction[index_of.at(plots[k].radar_id)]);
+      return correct_time(plots[k].time_s, correction[sensor[k]]);
     };
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return corrected_s(a) < corrected_s(b); });
   }
   for (const std::size_t k : order) {
-    synchroniser.add_plot(index_of.at(plots[k].radar_id), plots[k], &observations,
-                          static_cast<int>(k));
+    synchroniser.add_plot(sensor[k], plots[k], &observations, static_cast<int>(k));
   }
   synchroniser.flush(&observations);
   if (counters != nullptr) *counters = synchroniser.counters();
@@ -336,7 +332,7 @@ void finish(const std::vector<Radar>& radars, const BiasLayout& layout,
   const std::vector<RadarBias> biases = biases_of(x, layout);
   const std::vector<RadarBias> stds = biases_of(sd, layout);
   for (int i = 0; i < layout.radar_count; ++i) {
-    estimate->radars.push_back({radars[i].id, biases[i], stds[i]});
+    estimate->radars.push_back({radars[i].id, biases[i], stds[i], radars[i].channel});
   }
 }
 
@@ -350,20 +346,16 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
                              const Marks& marks) {
   const bool referenced = !adsb.empty();
   const int p = layout.size();
-  std::unordered_map<std::uint16_t, int> index_of;
-  for (int i = 0; i < layout.radar_count; ++i) index_of.emplace(radars[i].id, i);
+  const SensorIndex sensors(radars);
+  std::vector<int> radar_index(plots.size());
+  for (std::size_t k = 0; k < plots.size(); ++k) {
+    const std::optional<int> index = sensors.of(plots[k]);
+    if (!index) return Result<Estimate>::failure(sensors.why_not(plots[k]));
+    radar_index[k] = *index;
+  }
   ObservationSummary summary(layout, plots.size());
   std::vector<bool> plot_used;  // the plots in the likelihood; empty: all
   if (!options.prune) {
-    std::vector<int> radar_index(plots.size());
-    for (std::size_t k = 0; k < plots.size(); ++k) {
-      const auto it = index_of.find(plots[k].radar_id);
-      if (it == index_of.end()) {
-        return Result<Estimate>::failure("plot of unknown radar " +
-                                         std::to_string(plots[k].radar_id));
-      }
-      radar_index[k] = it->second;
-    }
     summary = summarise_observations(radars, plots, radar_index, layout, options.sync);
     estimate.sync = summary.sync;
     estimate.observations_total = summary.normal.count();
@@ -420,7 +412,7 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
   indexed.reserve(plot_used.empty() ? plots.size() : 0);
   for (std::size_t k = 0; k < plots.size(); ++k) {
     if (plot_used.empty() || plot_used[k]) {
-      indexed.push_back({index_of.at(plots[k].radar_id), plots[k]});
+      indexed.push_back({radar_index[k], plots[k]});
     }
   }
   // Each target's plots side by side in memory, in their order: a
@@ -502,6 +494,15 @@ std::vector<AdsbMeasurement> adsb_measurements(std::span<const AdsbReport> repor
   return measurements;
 }
 
+namespace {
+
+// estimate_biases_marked of the sensors (channel_sensors) of its radars.
+Result<Estimate> estimate_sensors(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
+                                  const EstimatorOptions& options, std::span<const AdsbReport> adsb,
+                                  const Marks& marks);
+
+}  // namespace
+
 Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
                                  const EstimatorOptions& options,
                                  std::span<const AdsbReport> adsb) {
@@ -513,7 +514,15 @@ Result<Estimate> estimate_biases_marked(const std::vector<Radar>& radars,
                                         const EstimatorOptions& options,
                                         std::span<const AdsbReport> adsb, StageMark mark,
                                         void* context) {
-  const Marks marks{mark, context};
+  // The sensors: a radar with separate channels is two (channels.h).
+  return estimate_sensors(channel_sensors(radars), plots, options, adsb, Marks{mark, context});
+}
+
+namespace {
+
+Result<Estimate> estimate_sensors(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
+                                  const EstimatorOptions& options, std::span<const AdsbReport> adsb,
+                                  const Marks& marks) {
   const auto made = make_layout(radars, options);
   if (!made) return Result<Estimate>::failure(made.error());
   const BiasLayout layout = *made;
@@ -640,5 +649,7 @@ Result<Estimate> estimate_biases_marked(const std::vector<Radar>& radars,
   finish(radars, layout, options, &estimate);
   return estimate;
 }
+
+}  // namespace
 
 }  // namespace radbias

@@ -358,6 +358,15 @@ std::uint64_t adsb_stream_seed(std::uint64_t seed, std::uint32_t target_id) {
   return splitmix64(splitmix64(seed) ^ (kAdsbStream | target_id));
 }
 
+// One stream of detection draws per (radar, target) pair of a radar with
+// separate channels: bit 49 set, apart from the noise and ADS-B streams.
+std::uint64_t detection_stream_seed(std::uint64_t seed, std::uint16_t radar_id,
+                                    std::uint32_t target_id) {
+  constexpr std::uint64_t kDetectionStream = std::uint64_t{1} << 49;
+  const std::uint64_t pair = (static_cast<std::uint64_t>(radar_id) << 32) | target_id;
+  return splitmix64(splitmix64(seed) ^ (kDetectionStream | pair));
+}
+
 // EPU (the 95 % radius of a circular 2D Gaussian) over the sigma of each
 // axis: sqrt(-2 ln 0.05).
 constexpr double kEpuPerSigma = 2.448;
@@ -393,6 +402,7 @@ std::vector<SimulatedPlot> simulate(const Scenario& scenario, std::uint64_t seed
       const double begin_s = std::max(0.0, path.start_time_s());
       const double end_s = std::min(scenario.duration_s, path.arrival_time_s());
       GaussianStream gaussian(stream_seed(seed, radar.radar.id, target.id));
+      GaussianStream detections(detection_stream_seed(seed, radar.radar.id, target.id));
       for (double time_s : beam_crossing_times(model, radar, path, begin_s, end_s)) {
         const Polar truth = model.measure(path.position_ecef(time_s));
         if (truth.range_m > radar.max_range_m || truth.elevation_rad < radar.min_elevation_rad) {
@@ -404,9 +414,18 @@ std::vector<SimulatedPlot> simulate(const Scenario& scenario, std::uint64_t seed
         simulated.plot.time_s = time_s + bias_at(radar, time_s).time_offset_s;
         simulated.plot.radar_id = radar.radar.id;
         simulated.plot.target_id = target.id;
+        Channel channel = Channel::kWhole;
+        if (radar.radar.separate_channels) {
+          const double draw = detections.uniform();
+          simulated.plot.detection = draw < radar.psr_only_share ? Detection::kPsr
+                                     : draw < radar.psr_only_share + radar.ssr_only_share
+                                         ? Detection::kSsr
+                                         : Detection::kCombined;
+          channel = simulated.plot.detection == Detection::kPsr ? Channel::kPsr : Channel::kSsr;
+        }
         // Draws in the order range, elevation (a 2D radar: altitude),
         // azimuth, three per plot.
-        Polar measured = apply_bias(truth, bias_at(radar, time_s));
+        Polar measured = apply_bias(truth, bias_at(radar, time_s, channel));
         measured.range_m += noise.sigma_range_m * gaussian.next();
         if (radar.radar.is_2d()) {
           measured.elevation_rad = std::numeric_limits<double>::quiet_NaN();
@@ -484,9 +503,13 @@ std::vector<AdsbReport> simulate_adsb(const Scenario& scenario, std::uint64_t se
   return reports;
 }
 
-RadarBias bias_at(const SimulatedRadar& radar, double time_s) {
+RadarBias bias_at(const SimulatedRadar& radar, double time_s, Channel channel) {
   const double hours = time_s / 3600.0;
-  const RadarBias& b = radar.bias;
+  RadarBias b = radar.bias;
+  if (channel == Channel::kPsr) {
+    b = radar.psr_bias;
+    b.time_offset_s = radar.bias.time_offset_s;
+  }
   const RadarBias& d = radar.drift_per_hour;
   return {b.range_offset_m + d.range_offset_m * hours, b.range_gain + d.range_gain * hours,
           b.azimuth_offset_rad + d.azimuth_offset_rad * hours,
@@ -499,6 +522,15 @@ std::vector<Radar> scenario_radars(const Scenario& scenario) {
   radars.reserve(scenario.radars.size());
   for (const SimulatedRadar& radar : scenario.radars) radars.push_back(radar.radar);
   return radars;
+}
+
+std::vector<RadarBias> sensor_biases(const Scenario& scenario) {
+  std::vector<RadarBias> biases;
+  for (const SimulatedRadar& radar : scenario.radars) {
+    biases.push_back(radar.bias);
+    if (radar.radar.separate_channels) biases.push_back(bias_at(radar, 0.0, Channel::kPsr));
+  }
+  return biases;
 }
 
 }  // namespace radbias

@@ -191,3 +191,58 @@ TEST(AsterixPlots, TargetIdRules) {
 }
 
 }  // namespace
+
+// I048/020 TYP (CAT048 edition 1.x: 0 no detection, 1 single PSR, 2 single
+// SSR, 3 SSR + PSR, 4 single Mode S all-call, 5 single Mode S roll-call, 6
+// Mode S all-call + PSR, 7 Mode S roll-call + PSR) as the channel a plot of
+// a radar with separate channels goes to, and back through CAT048.
+TEST(AsterixPlots, DetectionFromTyp) {
+  using radbias::Detection;
+  const Detection expected[8] = {Detection::kUnknown,  Detection::kPsr,     Detection::kSsr,
+                                 Detection::kCombined, Detection::kSsr,     Detection::kSsr,
+                                 Detection::kCombined, Detection::kCombined};
+  for (std::uint8_t typ = 0; typ < 8; ++typ) {
+    SCOPED_TRACE("TYP " + std::to_string(typ));
+    EXPECT_EQ(detection_of_typ(typ), expected[typ]);
+    Cat048Report r;
+    r.source = DataSource{1, 2};
+    r.time_utc_s = 100.0;
+    r.position = MeasuredPolar{10.0, 20.0};
+    TargetReportDescriptor d;
+    d.typ = typ;
+    r.descriptor = d;
+    PlotCounters counters;
+    EXPECT_EQ(plot_from_report(r, counters)->detection, expected[typ]);
+  }
+  Cat048Report without;
+  without.source = DataSource{1, 2};
+  without.time_utc_s = 100.0;
+  without.position = MeasuredPolar{10.0, 20.0};
+  PlotCounters counters;
+  EXPECT_EQ(plot_from_report(without, counters)->detection, Detection::kUnknown);
+
+  for (const Detection detection : {Detection::kPsr, Detection::kSsr, Detection::kCombined}) {
+    for (const std::uint32_t target : {0xABCDEFu, (1u << 24) + 5u}) {
+      radbias::Plot in;
+      in.time_s = 1462406400.0;
+      in.radar_id = 0x0A0B;
+      in.target_id = target;
+      in.measurement.range_m = 50000.0;
+      in.measurement.azimuth_rad = 1.0;
+      in.detection = detection;
+      const Cat048Report report = report_from_plot(in);
+      const bool mode_s = target < (1u << 24);
+      EXPECT_EQ(report.descriptor->typ, typ_of_detection(detection, mode_s));
+      std::vector<std::vector<std::uint8_t>> records{encode_cat048_record(report)};
+      std::vector<std::uint8_t> bytes;
+      append_data_blocks(48, records, bytes);
+      DecodeCounters decode_counters;
+      const DecodedRecords out = decode_all(bytes, decode_counters, in.time_s);
+      ASSERT_EQ(out.cat048.size(), 1u);
+      EXPECT_EQ(plot_from_report(out.cat048[0], counters)->detection, detection);
+    }
+  }
+  // A plot of unknown detection is written as before: Mode S roll-call or SSR.
+  EXPECT_EQ(typ_of_detection(Detection::kUnknown, true), 5);
+  EXPECT_EQ(typ_of_detection(Detection::kUnknown, false), 2);
+}

@@ -190,6 +190,15 @@ int run_campaign(const ColdStartArgs& args) {
       std::cerr << "radbias coldstart: " << scenario.error() << "\n";
       return 1;
     }
+    // The service's estimator treats every radar as one sensor: a radar
+    // whose channels are separate would be held to the wrong truth.
+    for (const SimulatedRadar& radar : scenario->radars) {
+      if (radar.radar.separate_channels) {
+        std::cerr << "radbias coldstart: " << path << ": radar " << radar.radar.id
+                  << " has channels: separate, which the service's estimator does not take yet\n";
+        return 1;
+      }
+    }
     scenarios.push_back(std::move(scenario).value());
   }
   std::vector<RunResult> results(args.runs);

@@ -34,6 +34,7 @@ struct DecodeArgs {
   std::string cat063_out_path;
   std::optional<double> reference_utc_s;
   bool keep_duplicates = false;
+  bool detection = false;  // the plots CSV's detection column (I048/020 TYP)
 };
 
 void print_summary(const std::string& path, const asterix::AsterixPlots& r) {
@@ -164,7 +165,12 @@ int run_decode(const DecodeArgs& args) {
   const auto read = asterix::read_asterix_plots(args.input_path, options);
   if (!read) return fail(args.input_path + ": " + read.error());
   print_summary(args.input_path, *read);
-  const auto written = io::write_plots_csv(args.out_path, read->plots);
+  std::vector<Plot> plots = read->plots;
+  // Without --detection the CSV has the columns it always had.
+  if (!args.detection) {
+    for (Plot& plot : plots) plot.detection = Detection::kUnknown;
+  }
+  const auto written = io::write_plots_csv(args.out_path, plots);
   if (!written) return fail(written.error());
   std::cerr << "wrote " << read->plots.size() << " plots to " << args.out_path << "\n";
   if (!args.adsb_out_path.empty()) {
@@ -220,6 +226,9 @@ Command add_decode_command(CLI::App& app) {
   sub->add_option("--reference-utc-s", args->reference_utc_s,
                   "UTC time (s since 1970) near the recording, whose day dates the times of "
                   "day (default: each packet's time; for a raw stream, the file's mtime)");
+  sub->add_flag("--detection", args->detection,
+                "write each plot's detection (I048/020 TYP: psr, ssr, combined) as the plots CSV's "
+                "detection column, for sites with channels: separate (interfaces.md section 5)");
   sub->add_flag("--keep-duplicates", args->keep_duplicates,
                 "keep plots and ADS-B reports repeated exactly (the same datagram over redundant "
                 "networks)");

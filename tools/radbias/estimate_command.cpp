@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "radbias/asterix/capture.h"
 #include "radbias/asterix/radar_sites.h"
+#include "radbias/channels.h"
 #include "radbias/estimate_stages.h"
 #include "radbias/estimator.h"
 #include "radbias/io/adsb_csv.h"
@@ -117,7 +118,10 @@ void print_table(const Estimate& estimate) {
   if (estimate.estimate_time) std::printf(" %10s %8s", "dt ms", "+-");
   std::printf("\n");
   for (const RadarEstimate& r : estimate.radars) {
-    std::printf("%-6u %12.2f %10.2f %12.5f %10.5f %12.4f %10.4f", static_cast<unsigned>(r.id),
+    // A radar with separate channels: one line per channel ("12 psr").
+    const std::string name =
+        std::to_string(r.id) + (r.channel == Channel::kWhole ? "" : " " + to_string(r.channel));
+    std::printf("%-6s %12.2f %10.2f %12.5f %10.5f %12.4f %10.4f", name.c_str(),
                 r.bias.range_offset_m, r.std.range_offset_m, 100.0 * r.bias.range_gain,
                 100.0 * r.std.range_gain, 1e3 * r.bias.azimuth_offset_rad,
                 1e3 * r.std.azimuth_offset_rad);
@@ -228,7 +232,7 @@ std::vector<std::string> estimate_warnings(const Estimate& estimate) {
   for (const RadarEstimate& r : estimate.radars) {
     const std::string why = implausible_component(r.bias, limits, estimated);
     if (!why.empty()) {
-      warnings.push_back("radar " + std::to_string(r.id) + ": " + why +
+      warnings.push_back(sensor_name(r.id, r.channel) + ": " + why +
                          " (implausible: check its site and the plots' radar ids)");
     }
   }

@@ -29,6 +29,7 @@
 #include "montecarlo_report.h"
 #include "montecarlo_run.h"
 #include "radbias/bound.h"
+#include "radbias/channels.h"
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/io/text_file.h"
 #include "radbias/simulator.h"
@@ -96,6 +97,13 @@ int run_montecarlo(const MonteCarloArgs& given) {
       })) {
     return fail("the scenario has ADS-B, which only ml takes: --methods ml, or --no-adsb");
   }
+  if (std::any_of(scenario->radars.begin(), scenario->radars.end(),
+                  [](const SimulatedRadar& r) { return r.radar.separate_channels; }) &&
+      std::any_of(methods->begin(), methods->end(), [](const Variant& v) { return v.online; })) {
+    return fail(
+        "the scenario has a radar with channels: separate, which the online estimator "
+        "does not take yet: --methods wls,iterated,ml");
+  }
   if (args.time_offset) {
     if (std::any_of(methods->begin(), methods->end(), [](const Variant& v) { return v.online; })) {
       return fail("--time-offset: the online estimator does not estimate time offsets yet");
@@ -138,13 +146,18 @@ int run_montecarlo(const MonteCarloArgs& given) {
       reference_time_s = radar.bias.time_offset_s;
     }
   }
-  for (const SimulatedRadar& radar : scenario->radars) {
-    report.radar_ids.push_back(radar.radar.id);
-    RadarBias truth = radar.bias;
+  // Per sensor: a radar with separate channels is its SSR then its PSR
+  // channel (core/include/radbias/channels.h).
+  const std::vector<Radar> radars = scenario_radars(*scenario);
+  const std::vector<Radar> sensors = channel_sensors(radars);
+  const std::vector<RadarBias> sensor_truth = sensor_biases(*scenario);
+  for (std::size_t i = 0; i < sensors.size(); ++i) {
+    report.radar_ids.push_back(sensors[i].id);
+    report.channels.push_back(sensors[i].channel);
+    RadarBias truth = sensor_truth[i];
     truth.time_offset_s -= reference_time_s;
     for (int k = 0; k < report.per_radar; ++k) report.truth.push_back(component(truth, k));
   }
-  const std::vector<Radar> radars = scenario_radars(*scenario);
 
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
   report.threads = args.threads > 0 ? args.threads : static_cast<int>(hardware);

@@ -40,8 +40,16 @@ const int kDecimals[kMaxParametersPerRadar] = {1, 4, 3, 2};
 std::string parameter_label(const Report& report, std::size_t k) {
   const std::size_t radar = k / report.per_radar;
   const int kind = static_cast<int>(k % report.per_radar);
-  return std::string(kParameterLabels[kind]) + std::to_string(report.radar_ids[radar]) + " " +
-         kParameterUnits[kind];
+  // A separate radar's channel after its id: "drb2-psr m".
+  std::string label = kParameterLabels[kind];
+  label += std::to_string(report.radar_ids[radar]);
+  if (radar < report.channels.size() && report.channels[radar] != Channel::kWhole) {
+    label += '-';
+    label += to_string(report.channels[radar]);
+  }
+  label += ' ';
+  label += kParameterUnits[kind];
+  return label;
 }
 
 double display(const Report& report, double si, std::size_t k) {
@@ -198,11 +206,20 @@ void print_table(const Report& report) {
 nlohmann::json report_json(const Report& report, const std::vector<RunRecord>& records) {
   using nlohmann::json;
   const std::size_t parameters = report.truth.size();
+  // A separate radar's channel beside its id ("ssr", "psr"); none for a
+  // radar that is one sensor.
+  const auto add_channel = [&report](std::size_t radar, json* entry) {
+    if (radar < report.channels.size() && report.channels[radar] != Channel::kWhole) {
+      (*entry)["channel"] = to_string(report.channels[radar]);
+    }
+  };
   json truth = json::array();
   json crlb = json::array();
   for (std::size_t radar = 0; radar < report.radar_ids.size(); ++radar) {
     json entry = {{"id", report.radar_ids[radar]}};
     json bound_entry = {{"id", report.radar_ids[radar]}};
+    add_channel(radar, &entry);
+    add_channel(radar, &bound_entry);
     for (int k = 0; k < report.per_radar; ++k) {
       const std::size_t index = radar * report.per_radar + static_cast<std::size_t>(k);
       entry[kParameterKeys[k]] = report.truth[index];
@@ -218,7 +235,7 @@ nlohmann::json report_json(const Report& report, const std::vector<RunRecord>& r
     json parameter_stats = json::array();
     for (std::size_t k = 0; k < parameters; ++k) {
       const ParameterStats& p = s.parameters[k];
-      parameter_stats.push_back({
+      json stats_entry = {
           {"radar_id", report.radar_ids[k / report.per_radar]},
           {"name", kParameterKeys[k % report.per_radar]},
           {"truth", p.truth},
@@ -231,7 +248,9 @@ nlohmann::json report_json(const Report& report, const std::vector<RunRecord>& r
           {"crlb_std", p.crlb_std},
           {"spread_over_crlb", p.spread_over_crlb},
           {"coverage_2sigma", p.coverage_2sigma},
-      });
+      };
+      add_channel(k / report.per_radar, &stats_entry);
+      parameter_stats.push_back(std::move(stats_entry));
     }
     // Per-run values for histograms: null where the run failed.
     json per_run = {{"seed", json::array()},       {"ok", json::array()},
@@ -255,6 +274,7 @@ nlohmann::json report_json(const Report& report, const std::vector<RunRecord>& r
     json per_run_radars = json::array();
     for (std::size_t radar = 0; radar < report.radar_ids.size(); ++radar) {
       json entry = {{"id", report.radar_ids[radar]}};
+      add_channel(radar, &entry);
       for (int k = 0; k < report.per_radar; ++k) {
         const std::size_t index = radar * report.per_radar + static_cast<std::size_t>(k);
         entry[kParameterKeys[k]] = std::move(value_columns[index]);

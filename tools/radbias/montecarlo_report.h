@@ -54,9 +54,10 @@ struct Report {
   double wall_s = 0.0;
   std::vector<Variant> variants;
   std::vector<VariantStats> stats;
-  std::vector<std::uint16_t> radar_ids;
-  std::vector<double> truth;     // per parameter, SI
-  std::vector<double> crlb_std;  // per parameter, SI; NaN if the bound failed
+  std::vector<std::uint16_t> radar_ids;  // per sensor (channels.h)
+  std::vector<Channel> channels;         // per sensor: kWhole, or a separate radar's channel
+  std::vector<double> truth;             // per parameter, SI
+  std::vector<double> crlb_std;          // per parameter, SI; NaN if the bound failed
   std::optional<BiasBound> bound;
   std::string bound_error;
   double simulate_seconds_total = 0.0;

@@ -122,6 +122,9 @@ struct RadarEstimate {
   std::uint16_t id = 0;
   RadarBias bias;  // estimate, SI
   RadarBias std;   // reported standard deviations, SI (elevation 0 if not estimated)
+  // The radar's channel this is (channels.h): kWhole, or for a radar with
+  // separate channels one entry kSsr and one kPsr.
+  Channel channel = Channel::kWhole;
 };
 
 struct Estimate {
@@ -142,7 +145,9 @@ struct Estimate {
   std::optional<AdsbUse> adsb;    // when ADS-B reports were given
   bool converged = true;          // the iterated methods met the step tolerance
   BiasSolution solution;
-  std::vector<RadarEstimate> radars;  // in the order of the radar list
+  // In the order of the radar list, a radar with separate channels as its
+  // SSR then its PSR channel (channel_sensors).
+  std::vector<RadarEstimate> radars;
 };
 
 // The layout of the bias state for these radars and options: the held time
@@ -177,6 +182,8 @@ Result<std::vector<Observation>> form_observations(
 std::vector<AdsbMeasurement> adsb_measurements(std::span<const AdsbReport> reports,
                                                const AdsbOptions& options, AdsbUse* use);
 
+// A radar with separate_channels is estimated as two sensors (channels.h),
+// its plots assigned by their detection; one of unknown detection is refused.
 // With ADS-B reports (ml only), their aircraft's positions enter the
 // likelihood as unbiased measurements: the biases, time offsets included,
 // are then absolute (time_reference "adsb"), and a radar that no other

@@ -49,6 +49,21 @@ struct RadarNoise {
   double sigma_altitude_m = 25.0;
 };
 
+// What detected a plot (CAT048 I048/020 TYP): the primary radar alone, the
+// secondary (SSR or Mode S) alone, or both together; unknown where the
+// input does not say (a plots CSV without a `detection` column).
+enum class Detection : std::uint8_t { kUnknown = 0, kPsr = 1, kSsr = 2, kCombined = 3 };
+
+// Which channel of a radar a sensor of the estimator is (docs/architecture.md,
+// "PSR and SSR channels"): the whole radar (one sensor, the default), or,
+// for a radar whose channels are separate, its SSR / Mode S channel (SSR,
+// Mode S and combined detections) or its PSR channel (PSR-only detections).
+enum class Channel : std::uint8_t { kWhole = 0, kSsr = 1, kPsr = 2 };
+
+// "whole", "ssr", "psr"; "unknown", "psr", "ssr", "combined".
+std::string to_string(Channel channel);
+std::string to_string(Detection detection);
+
 // A radar as the estimator knows it: identity, site, noise and scan period.
 struct Radar {
   std::uint16_t id = 0;  // SAC << 8 | SIC
@@ -56,6 +71,12 @@ struct Radar {
   GeodeticPoint site;
   RadarNoise noise;
   double scan_period_s = 0.0;
+  // The sites file's `channels: separate`: the estimator makes the radar two
+  // sensors (channel_sensors, channels.h), each with its own biases.
+  bool separate_channels = false;
+  // The sensor's channel: kWhole for a radar as the sites file gives it;
+  // kSsr or kPsr for the sensors channel_sensors makes of a separate one.
+  Channel channel = Channel::kWhole;
 
   // A 2D radar measures slant range and azimuth only; its plots' heights come
   // from Mode C (Polar::altitude_m).
@@ -68,6 +89,9 @@ struct Plot {
   std::uint16_t radar_id = 0;
   std::uint32_t target_id = 0;  // Mode S address or simulator id; 0 = unknown
   Polar measurement;
+  // Read only for a radar with separate channels, whose plots it assigns to
+  // a channel (channels.h).
+  Detection detection = Detection::kUnknown;
 };
 
 // Wraps an angle to [0, 2 pi).

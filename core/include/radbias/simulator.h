@@ -25,6 +25,15 @@ struct SimulatedRadar {
   // the bias at time t is bias + drift_per_hour * t / 3600 (bias_at).
   // time_offset_s drifts too: a clock running fast by 1e-6 is 0.0036 s/h.
   RadarBias drift_per_hour;
+  // With radar.separate_channels: the true bias of the PSR channel (`bias`
+  // is then the SSR / Mode S channel's), drifting by drift_per_hour as
+  // `bias` does; its time offset is the radar's (one clock for both).
+  RadarBias psr_bias;
+  // With radar.separate_channels: the share of the plots the primary radar
+  // alone detects (PSR channel) and the secondary alone (SSR channel); the
+  // rest are combined detections (SSR channel).
+  double psr_only_share = 0.3;
+  double ssr_only_share = 0.2;
   double scan_phase_s = 0.0;       // time at which the beam points north, seconds
   double max_range_m = 0.0;        // no plot beyond this true slant range
   double min_elevation_rad = 0.0;  // no plot below this true elevation
@@ -90,14 +99,19 @@ struct SimulatedPlot {
   Polar truth;  // the true (r, e, a) at the true time (plot.time_s less the time offset)
 };
 
-// The true bias of a simulated radar at time t (seconds of scenario time).
-RadarBias bias_at(const SimulatedRadar& radar, double time_s);
+// The true bias of a simulated radar at time t (seconds of scenario time);
+// of its PSR channel's (psr_bias) with Channel::kPsr.
+RadarBias bias_at(const SimulatedRadar& radar, double time_s, Channel channel = Channel::kWhole);
 
 // The position of a target (ECEF, metres) at time t, or false if it is not
 // flying at t.
 bool target_position_ecef(const SimulatedTarget& target, double time_s, Eigen::Vector3d* ecef_m);
 
 // All plots of a scenario, sorted by time (ties by radar id, then target id).
+// A radar with separate channels draws each plot's detection from its
+// shares (a stream of its own per radar and target, so the noise draws are
+// those of the same radar undivided) and biases it with its channel's bias;
+// the plots of any other radar have Detection::kUnknown.
 // A radar plots a target when its beam, rotating clockwise with the scan
 // period from north at scan_phase_s, passes the target's azimuth, provided the
 // target is within coverage. The result depends only on the scenario and seed.
@@ -118,5 +132,10 @@ std::vector<AdsbReport> simulate_adsb(const Scenario& scenario, std::uint64_t se
 
 // The radars of a scenario as the estimator sees them.
 std::vector<Radar> scenario_radars(const Scenario& scenario);
+
+// The true biases at time 0 of the sensors of a scenario, in the order of
+// channel_sensors(scenario_radars(scenario)) (channels.h): a radar with
+// separate channels as its SSR (`bias`) then its PSR channel (`psr_bias`).
+std::vector<RadarBias> sensor_biases(const Scenario& scenario);
 
 }  // namespace radbias

@@ -5,23 +5,37 @@ namespace radbias::io {
 nlohmann::json estimate_json(const Estimate& estimate) {
   using nlohmann::json;
   const BiasSolution& solution = estimate.solution;
-  json radars = json::array();
-  for (const RadarEstimate& radar : estimate.radars) {
-    json entry = {{"id", radar.id},
-                  {"range_offset_m", radar.bias.range_offset_m},
-                  {"range_gain", radar.bias.range_gain},
-                  {"azimuth_offset_rad", radar.bias.azimuth_offset_rad},
-                  {"std_range_offset_m", radar.std.range_offset_m},
-                  {"std_range_gain", radar.std.range_gain},
-                  {"std_azimuth_offset_rad", radar.std.azimuth_offset_rad}};
+  // One channel's biases into `entry`, after whatever it holds.
+  const auto add_biases = [&estimate](const RadarEstimate& radar, json* entry) {
+    (*entry)["range_offset_m"] = radar.bias.range_offset_m;
+    (*entry)["range_gain"] = radar.bias.range_gain;
+    (*entry)["azimuth_offset_rad"] = radar.bias.azimuth_offset_rad;
+    (*entry)["std_range_offset_m"] = radar.std.range_offset_m;
+    (*entry)["std_range_gain"] = radar.std.range_gain;
+    (*entry)["std_azimuth_offset_rad"] = radar.std.azimuth_offset_rad;
     if (estimate.estimate_elevation) {
-      entry["elevation_offset_rad"] = radar.bias.elevation_offset_rad;
-      entry["std_elevation_offset_rad"] = radar.std.elevation_offset_rad;
+      (*entry)["elevation_offset_rad"] = radar.bias.elevation_offset_rad;
+      (*entry)["std_elevation_offset_rad"] = radar.std.elevation_offset_rad;
     }
     if (estimate.estimate_time) {
-      entry["time_offset_s"] = radar.bias.time_offset_s;
-      entry["std_time_offset_s"] = radar.std.time_offset_s;
+      (*entry)["time_offset_s"] = radar.bias.time_offset_s;
+      (*entry)["std_time_offset_s"] = radar.std.time_offset_s;
     }
+  };
+  // A radar with separate channels is one entry: its SSR / Mode S channel
+  // in the keys of any radar, `"channels": "separate"`, and its PSR
+  // channel's keys in `psr` (interfaces.md section 5).
+  json radars = json::array();
+  for (const RadarEstimate& radar : estimate.radars) {
+    if (radar.channel == Channel::kPsr && !radars.empty() && radars.back()["id"] == radar.id) {
+      json psr = json::object();
+      add_biases(radar, &psr);
+      radars.back()["psr"] = std::move(psr);
+      continue;
+    }
+    json entry = {{"id", radar.id}};
+    add_biases(radar, &entry);
+    if (radar.channel != Channel::kWhole) entry["channels"] = "separate";
     radars.push_back(std::move(entry));
   }
   json covariance = json::array();

@@ -17,9 +17,32 @@ namespace {
 
 constexpr std::string_view kHeader = "time_s,radar_id,target_id,range_m,elevation_rad,azimuth_rad";
 constexpr std::string_view kAltitudeColumn = "altitude_m";
+constexpr std::string_view kDetectionColumn = "detection";
 constexpr std::size_t kRequiredFields = 6;
-// The required fields and the optional altitude_m after them.
-constexpr std::size_t kKnownFields = 7;
+// The required fields and the optional altitude_m and detection after them.
+constexpr std::size_t kKnownFields = 8;
+
+// The optional columns the header has: altitude_m seventh, detection after
+// the required fields or after altitude_m. Index 0: absent.
+struct OptionalColumns {
+  std::size_t altitude = 0;
+  std::size_t detection = 0;
+};
+
+// The detection column's values (I048/020 TYP, interfaces.md section 4).
+bool parse_detection(std::string_view text, Detection* detection) {
+  for (const Detection d : {Detection::kPsr, Detection::kSsr, Detection::kCombined}) {
+    if (text == to_string(d)) {
+      *detection = d;
+      return true;
+    }
+  }
+  if (text.empty()) {
+    *detection = Detection::kUnknown;
+    return true;
+  }
+  return false;
+}
 
 using csv::FieldError;
 using csv::parse_finite;
@@ -36,8 +59,8 @@ struct KnownRadars {
   std::unordered_set<std::uint16_t> ids_2d;
 };
 
-bool parse_row(std::string_view line, const KnownRadars& known, bool has_altitude, Plot* plot,
-               std::string_view* time_text, FieldError* error) {
+bool parse_row(std::string_view line, const KnownRadars& known, const OptionalColumns& columns,
+               Plot* plot, std::string_view* time_text, FieldError* error) {
   std::array<std::string_view, kKnownFields> fields;
   const std::size_t field_count = split_fields(line, &fields);
   if (field_count < kRequiredFields) {
@@ -54,8 +77,14 @@ bool parse_row(std::string_view line, const KnownRadars& known, bool has_altitud
       !parse_finite("range_m", fields[3], &m.range_m, error) ||
       !parse_optional("elevation_rad", fields[4], &m.elevation_rad, error) ||
       !parse_finite("azimuth_rad", fields[5], &m.azimuth_rad, error) ||
-      (has_altitude && field_count > kRequiredFields &&
-       !parse_optional("altitude_m", fields[6], &m.altitude_m, error))) {
+      (columns.altitude != 0 && field_count > columns.altitude &&
+       !parse_optional("altitude_m", fields[columns.altitude], &m.altitude_m, error))) {
+    return false;
+  }
+  if (columns.detection != 0 && field_count > columns.detection &&
+      !parse_detection(fields[columns.detection], &plot->detection)) {
+    error->reason = "detection must be psr, ssr, combined or empty (got " +
+                    quoted(fields[columns.detection]) + ")";
     return false;
   }
   plot->radar_id = static_cast<std::uint16_t>(radar_id);
@@ -90,13 +119,17 @@ bool parse_row(std::string_view line, const KnownRadars& known, bool has_altitud
   return true;
 }
 
-// Whether the column after the required ones is altitude_m (other columns
-// may follow the required ones and are not read).
-bool has_altitude_column(std::string_view header) {
-  if (header.size() <= kHeader.size()) return false;
-  std::string_view rest = header.substr(kHeader.size() + 1);
-  const std::size_t comma = rest.find(',');
-  return trim(rest.substr(0, comma)) == kAltitudeColumn;
+// Whether the column after the required ones is altitude_m, and where
+// detection is (other columns may follow and are not read).
+OptionalColumns optional_columns(std::string_view header) {
+  OptionalColumns columns;
+  if (header.size() <= kHeader.size()) return columns;
+  std::array<std::string_view, kKnownFields> names;
+  const std::size_t count = split_fields(header, &names);
+  std::size_t next = kRequiredFields;
+  if (count > next && names[next] == kAltitudeColumn) columns.altitude = next++;
+  if (count > next && names[next] == kDetectionColumn) columns.detection = next;
+  return columns;
 }
 
 }  // namespace
@@ -115,12 +148,12 @@ Result<std::vector<Plot>> parse_plots_csv(std::string_view contents, const std::
     known.ids.insert(radar.id);
     if (radar.is_2d()) known.ids_2d.insert(radar.id);
   }
-  bool has_altitude = false;
+  OptionalColumns columns;
   return csv::read_rows<Plot>(
       contents, path, kHeader,
-      [&has_altitude](std::string_view header) { has_altitude = has_altitude_column(header); },
+      [&columns](std::string_view header) { columns = optional_columns(header); },
       [&](std::string_view line, Plot* plot, std::string_view* time_text, FieldError* error) {
-        return parse_row(line, known, has_altitude, plot, time_text, error);
+        return parse_row(line, known, columns, plot, time_text, error);
       });
 }
 
@@ -138,6 +171,15 @@ Result<bool> write_plots_csv(const std::string& path, const std::vector<Plot>& p
     text += ',';
     text += kAltitudeColumn;
   }
+  // The detection column only where some plot's detection is known: files
+  // of radars that are one sensor keep the columns they always had.
+  const bool with_detection = std::any_of(plots.begin(), plots.end(), [](const Plot& plot) {
+    return plot.detection != Detection::kUnknown;
+  });
+  if (with_detection) {
+    text += ',';
+    text += kDetectionColumn;
+  }
   text += '\n';
   for (const Plot& plot : plots) {
     text += shortest_text(plot.time_s);
@@ -154,6 +196,10 @@ Result<bool> write_plots_csv(const std::string& path, const std::vector<Plot>& p
     if (with_altitude) {
       text += ',';
       text += optional_number_text(plot.measurement.altitude_m);
+    }
+    if (with_detection) {
+      text += ',';
+      if (plot.detection != Detection::kUnknown) text += to_string(plot.detection);
     }
     text += '\n';
   }

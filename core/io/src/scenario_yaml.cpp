@@ -134,9 +134,9 @@ class ScenarioParser {
   SimulatedRadar radar(const YAML::Node& node) const {
     // Identity, site, noise and scan period: the same keys and checks as a
     // sites file, and the simulator's own keys below; any other is an error.
-    Result<Radar> parsed =
-        parse_radar(node, reader_.path(),
-                    {"scan_phase_s", "max_range_m", "min_elevation_deg", "bias", "drift_per_hour"});
+    Result<Radar> parsed = parse_radar(node, reader_.path(),
+                                       {"scan_phase_s", "max_range_m", "min_elevation_deg", "bias",
+                                        "drift_per_hour", "psr_bias", "detections"});
     if (!parsed) throw YamlError{parsed.error()};
     SimulatedRadar radar;
     radar.radar = std::move(parsed).value();
@@ -163,37 +163,18 @@ class ScenarioParser {
     }
     radar.min_elevation_rad = deg_to_rad(min_elevation_deg);
 
-    const YAML::Node bias = reader_.required(node, "bias", context);
-    const std::string bias_context = context + "bias: ";
-    if (!bias.IsMap()) reader_.fail(bias, bias_context + "expected a mapping");
-    reader_.check_keys(bias,
-                       {"range_offset_m", "range_gain", "azimuth_offset_rad",
-                        "elevation_offset_rad", "time_offset_s"},
-                       bias_context);
-    radar.bias.range_offset_m = number(bias, "range_offset_m", bias_context);
-    radar.bias.range_gain = number(bias, "range_gain", bias_context);
-    // 1 + drg scales every measured range; it must stay positive.
-    if (!(radar.bias.range_gain > -1.0)) {
-      reader_.fail(bias["range_gain"], bias_context + "range_gain must be > -1");
-    }
-    radar.bias.azimuth_offset_rad = number(bias, "azimuth_offset_rad", bias_context);
-    if (std::abs(radar.bias.azimuth_offset_rad) >= kPi) {
-      reader_.fail(bias["azimuth_offset_rad"],
-                   bias_context + "azimuth_offset_rad must be in (-pi, pi)");
-    }
-    if (bias["elevation_offset_rad"]) {
-      radar.bias.elevation_offset_rad = number(bias, "elevation_offset_rad", bias_context);
-      if (std::abs(radar.bias.elevation_offset_rad) >= kPi / 2.0) {
-        reader_.fail(bias["elevation_offset_rad"],
-                     bias_context + "elevation_offset_rad must be in (-pi/2, pi/2)");
-      }
-    }
-    // Optional: the radar's clock error, seconds (reported minus true time).
-    // Beyond a minute it is a wrong clock, not an offset to estimate.
-    if (bias["time_offset_s"]) {
-      radar.bias.time_offset_s = number(bias, "time_offset_s", bias_context);
-      if (std::abs(radar.bias.time_offset_s) > 60.0) {
-        reader_.fail(bias["time_offset_s"], bias_context + "time_offset_s must be within +-60 s");
+    radar.bias = true_bias(reader_.required(node, "bias", context), context + "bias: ", true);
+    // A radar with separate channels: its PSR channel's own bias (its time
+    // offset is the radar's clock, given in `bias`) and its detections.
+    if (radar.radar.separate_channels) {
+      radar.psr_bias =
+          true_bias(reader_.required(node, "psr_bias", context), context + "psr_bias: ", false);
+      if (node["detections"]) detection_shares(node["detections"], context, &radar);
+    } else {
+      for (const char* key : {"psr_bias", "detections"}) {
+        if (node[key]) {
+          reader_.fail(node[key], context + key + " needs channels: separate");
+        }
       }
     }
     // Optional: a linear drift of the true bias per hour (the soak runs).
@@ -221,6 +202,66 @@ class ScenarioParser {
       if (drift["time_offset_s"]) d.time_offset_s = number(drift, "time_offset_s", drift_context);
     }
     return radar;
+  }
+
+  // A true bias mapping (`bias`, `psr_bias`); time_offset_s only where
+  // `with_time` (a radar's clock is one, whatever its channels).
+  RadarBias true_bias(const YAML::Node& bias, const std::string& bias_context,
+                      bool with_time) const {
+    RadarBias out;
+    if (!bias.IsMap()) reader_.fail(bias, bias_context + "expected a mapping");
+    std::set<std::string> keys = {"range_offset_m", "range_gain", "azimuth_offset_rad",
+                                  "elevation_offset_rad"};
+    if (with_time) keys.insert("time_offset_s");
+    reader_.check_keys(bias, keys, bias_context);
+    out.range_offset_m = number(bias, "range_offset_m", bias_context);
+    out.range_gain = number(bias, "range_gain", bias_context);
+    // 1 + drg scales every measured range; it must stay positive.
+    if (!(out.range_gain > -1.0)) {
+      reader_.fail(bias["range_gain"], bias_context + "range_gain must be > -1");
+    }
+    out.azimuth_offset_rad = number(bias, "azimuth_offset_rad", bias_context);
+    if (std::abs(out.azimuth_offset_rad) >= kPi) {
+      reader_.fail(bias["azimuth_offset_rad"],
+                   bias_context + "azimuth_offset_rad must be in (-pi, pi)");
+    }
+    if (bias["elevation_offset_rad"]) {
+      out.elevation_offset_rad = number(bias, "elevation_offset_rad", bias_context);
+      if (std::abs(out.elevation_offset_rad) >= kPi / 2.0) {
+        reader_.fail(bias["elevation_offset_rad"],
+                     bias_context + "elevation_offset_rad must be in (-pi/2, pi/2)");
+      }
+    }
+    // Optional: the radar's clock error, seconds (reported minus true time).
+    // Beyond a minute it is a wrong clock, not an offset to estimate.
+    if (bias["time_offset_s"]) {
+      out.time_offset_s = number(bias, "time_offset_s", bias_context);
+      if (std::abs(out.time_offset_s) > 60.0) {
+        reader_.fail(bias["time_offset_s"], bias_context + "time_offset_s must be within +-60 s");
+      }
+    }
+    return out;
+  }
+
+  // `detections: {psr_only: F, ssr_only: F}`: shares in [0, 1] whose sum is
+  // at most 1 (the rest are combined detections).
+  void detection_shares(const YAML::Node& node, const std::string& context,
+                        SimulatedRadar* radar) const {
+    const std::string shares_context = context + "detections: ";
+    if (!node.IsMap()) reader_.fail(node, shares_context + "expected a mapping");
+    reader_.check_keys(node, {"psr_only", "ssr_only"}, shares_context);
+    const auto share = [&](const char* key, double* value) {
+      if (!node[key]) return;
+      *value = number(node, key, shares_context);
+      if (!(*value >= 0.0 && *value <= 1.0)) {
+        reader_.fail(node[key], shares_context + key + " must be in [0, 1]");
+      }
+    };
+    share("psr_only", &radar->psr_only_share);
+    share("ssr_only", &radar->ssr_only_share);
+    if (radar->psr_only_share + radar->ssr_only_share > 1.0) {
+      reader_.fail(node, shares_context + "psr_only + ssr_only must be at most 1");
+    }
   }
 
   // A Mode C offset: tens of metres in practice; beyond a kilometre it is a

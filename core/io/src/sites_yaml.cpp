@@ -41,7 +41,8 @@ Radar read_radar(const YamlReader& reader, const YAML::Node& node,
                                  "sigma_elevation_rad",
                                  "sigma_azimuth_rad",
                                  "sigma_altitude_m",
-                                 "scan_period_s"};
+                                 "scan_period_s",
+                                 "channels"};
   known.insert(more_keys.begin(), more_keys.end());
   reader.check_keys(node, known, prefix);
 
@@ -90,6 +91,18 @@ Radar read_radar(const YamlReader& reader, const YAML::Node& node,
   for (const PositiveKey& entry : positive_keys) {
     if (!entry.required && !node[entry.key].IsDefined()) continue;
     *entry.value = reader.positive(reader.required(node, entry.key, prefix), prefix + entry.key);
+  }
+  // A combined radar's PSR and SSR / Mode S channels estimated apart
+  // (core/include/radbias/channels.h); `combined`, the default, is one sensor.
+  const YAML::Node channels = node["channels"];
+  if (channels.IsDefined()) {
+    const std::string text = channels.IsScalar() ? channels.Scalar() : std::string();
+    if (!channels.IsScalar() || (text != "separate" && text != "combined")) {
+      reader.fail(channels, prefix + "channels must be 'separate' or 'combined' (got '" +
+                                (channels.IsScalar() ? text : YamlReader::kind_of(channels)) +
+                                "')");
+    }
+    radar.separate_channels = text == "separate";
   }
   return radar;
 }
@@ -212,6 +225,7 @@ Result<bool> write_sites_yaml(const std::string& path, const std::vector<Radar>&
     }
     text += "    sigma_azimuth_rad: " + yaml_number(radar.noise.sigma_azimuth_rad) + "\n";
     text += "    scan_period_s: " + yaml_number(radar.scan_period_s) + "\n";
+    if (radar.separate_channels) text += "    channels: separate\n";
   }
   return write_text_file(path, text);
 }

@@ -23,6 +23,15 @@ nlohmann::json truth_json(const Scenario& scenario) {
     if (simulated.bias.time_offset_s != 0.0) {
       entry["time_offset_s"] = simulated.bias.time_offset_s;
     }
+    // A radar with separate channels: the keys above are its SSR / Mode S
+    // channel's, `psr` its PSR channel's (whose clock is the radar's).
+    if (simulated.radar.separate_channels) {
+      entry["channels"] = "separate";
+      entry["psr"] = {{"range_offset_m", simulated.psr_bias.range_offset_m},
+                      {"range_gain", simulated.psr_bias.range_gain},
+                      {"azimuth_offset_rad", simulated.psr_bias.azimuth_offset_rad},
+                      {"elevation_offset_rad", simulated.psr_bias.elevation_offset_rad}};
+    }
     radars.push_back(std::move(entry));
   }
   return nlohmann::json{{"radars", std::move(radars)}};

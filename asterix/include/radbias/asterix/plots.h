@@ -34,14 +34,24 @@ struct PlotCounters {
 // a track number.
 std::uint32_t local_target_id(std::uint16_t radar_id, std::optional<std::uint16_t> track_number);
 
+// I048/020 TYP as the estimator's detection: 1 (single PSR) PSR; 2 (single
+// SSR), 4 and 5 (single Mode S all-call, roll-call) SSR; 3 (SSR + PSR), 6
+// and 7 (Mode S all-call, roll-call + PSR) combined; 0 (no detection) unknown.
+Detection detection_of_typ(std::uint8_t typ);
+// The inverse used by report_from_plot: PSR 1, combined 7 (mode_s) or 3,
+// SSR and unknown 5 (mode_s) or 2.
+std::uint8_t typ_of_detection(Detection detection, bool mode_s);
+
 // A report as a plot: radar_id = SAC << 8 | SIC, time_s = UTC epoch seconds,
+// detection from I048/020 TYP (detection_of_typ; unknown without 020),
 // target_id = Mode S address or local_target_id, range = RHO x 1852 m,
 // azimuth = THETA in [0, 2 pi), elevation NaN (ASTERIX carries none),
 // altitude = FL x 30.48 m when I048/090 is present, validated and not
 // garbled, else NaN. Empty (and counted) for a report that is not a plot.
 std::optional<Plot> plot_from_report(const Cat048Report& report, PlotCounters& counters);
 
-// The inverse, for writing plots as ASTERIX: items 010, 140, 020 (TYP Mode S
+// The inverse, for writing plots as ASTERIX: items 010, 140, 020 (TYP of
+// the plot's detection, typ_of_detection: for an unknown one Mode S
 // roll-call when target_id is an address, else SSR), 040, 090 (when altitude
 // is finite), 220 (target_id below 2^24 and not 0), 161 (the low 12 bits of
 // a local id). Values are rounded to the items' LSBs on encoding.

@@ -1,6 +1,7 @@
 // Recorded plots, CSV (interfaces.md sections 2 and 4):
-//   time_s,radar_id,target_id,range_m,elevation_rad,azimuth_rad[,altitude_m][,more...]
-// An empty elevation_rad (a 2D radar's plot) or altitude_m (no Mode C) is NaN.
+//   time_s,radar_id,target_id,range_m,elevation_rad,azimuth_rad[,altitude_m][,detection][,more...]
+// An empty elevation_rad (a 2D radar's plot) or altitude_m (no Mode C) is NaN;
+// detection is psr, ssr, combined (I048/020 TYP) or empty (unknown).
 #pragma once
 
 #include <string>
@@ -17,7 +18,8 @@ namespace radbias::io {
 // ids among known_radars (if not empty), an elevation for each 3D radar's
 // plot, range >= 0, azimuth in [0, 2 pi), |elevation| <= pi/2, time not
 // decreasing. The first bad row fails the whole read with "FILE:LINE: reason".
-// altitude_m is read when it is the seventh column of the header.
+// altitude_m is read when it is the seventh column of the header, detection
+// when it follows the required columns or altitude_m.
 Result<std::vector<Plot>> read_plots_csv(const std::string& path,
                                          const std::vector<Radar>& known_radars);
 

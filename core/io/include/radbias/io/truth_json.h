@@ -15,7 +15,8 @@ namespace radbias::io {
 
 // {"radars": [{"id": 1, "range_offset_m": ..., "range_gain": ...,
 //              "azimuth_offset_rad": ..., "elevation_offset_rad": ...}]},
-// and "time_offset_s" for a radar whose clock is off.
+// and "time_offset_s" for a radar whose clock is off; a radar with separate
+// channels has "channels": "separate" and its PSR channel's biases in "psr".
 nlohmann::json truth_json(const Scenario& scenario);
 
 struct TruthEntry {
