@@ -1,9 +1,11 @@
 # An example configuration of radbias-gateway (tools/gateway/README.md): the
 # same settings as its options, which win over these on the command line.
 # Relative paths are relative to this file's directory.
-udp:                           # live ASTERIX CAT048/CAT034, GROUP:PORT[@IFACE]
+udp:                           # live ASTERIX CAT048/CAT034/CAT021, GROUP:PORT[@IFACE][/from=SOURCE]
   - 232.1.1.11:21111@eth0      # e.g. the radar LAN ...
-  - 232.2.1.11:21111@eth1      # ... and its redundant twin (duplicates: service/README.md)
+  - 232.2.1.11:21111@eth1      # ... and its redundant twin: second copies dropped
+  # - 232.1.1.12:21112@eth0/from=10.1.12.5   # a radar on its own group, from its own address only
+# copy_window_s: 2             # a datagram equal to one of the last 2 s (any group) is a copy
 # pcap: /var/lib/radbias/recording.pcap   # instead of udp: replay a capture
 # rate: 1                                  # with pcap: 1, N times faster, or max
 sites: /etc/radbias/sites.yaml # the radars (interfaces.md section 2); plots of others are skipped

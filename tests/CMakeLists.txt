@@ -56,6 +56,10 @@ if(RADBIAS_WITH_DDS)
   # tools/gateway/: when and what the CAT063 output sends.
   radbias_test(cat063_pacing_test ${CMAKE_CURRENT_SOURCE_DIR}/tools/gateway/cat063_pacing_test.cpp)
   target_link_libraries(cat063_pacing_test PRIVATE radbias_gateway_cat063)
+  # tools/gateway/: the redundant copies dropped.
+  radbias_test(redundant_copies_test
+               ${CMAKE_CURRENT_SOURCE_DIR}/tools/gateway/redundant_copies_test.cpp)
+  target_link_libraries(redundant_copies_test PRIVATE radbias_gateway_copies)
   add_subdirectory(interop)
   add_subdirectory(service)
 endif()

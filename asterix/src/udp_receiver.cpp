@@ -1,20 +1,25 @@
 #include "radbias/asterix/udp_receiver.h"
 
 #include <arpa/inet.h>
+#include <ifaddrs.h>
 #include <net/if.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/uio.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <utility>
 
 namespace radbias::asterix {
 namespace {
 
 std::string system_error(const std::string& what) { return what + ": " + std::strerror(errno); }
+
+constexpr double kNoArrival = -1.0;  // a datagram without the kernel's time stamp
 
 // The interface of a multicast request: none (the kernel's choice) when
 // `name` is empty, else by its IPv4 address or its name (eth0).
@@ -32,12 +37,57 @@ Result<ip_mreqn> interface_request(const std::string& name) {
   return request;
 }
 
+// The IPv4 address of an interface given by address or name (empty: any),
+// as IP_ADD_SOURCE_MEMBERSHIP names the interface.
+Result<in_addr> interface_address(const std::string& name) {
+  in_addr address{};
+  address.s_addr = htonl(INADDR_ANY);
+  if (name.empty() || inet_pton(AF_INET, name.c_str(), &address) == 1) return address;
+  ifaddrs* interfaces = nullptr;
+  if (::getifaddrs(&interfaces) != 0) return Result<in_addr>::failure(system_error("getifaddrs"));
+  bool found = false;
+  bool named = false;
+  for (const ifaddrs* i = interfaces; i != nullptr; i = i->ifa_next) {
+    if (i->ifa_name == nullptr || name != i->ifa_name) continue;
+    named = true;
+    if (i->ifa_addr == nullptr || i->ifa_addr->sa_family != AF_INET) continue;
+    address = reinterpret_cast<const sockaddr_in*>(i->ifa_addr)->sin_addr;
+    found = true;
+    break;
+  }
+  ::freeifaddrs(interfaces);
+  if (!found) {
+    return Result<in_addr>::failure("interface '" + name +
+                                    "': " + (named ? "has no IPv4 address" : "No such device"));
+  }
+  return address;
+}
+
+bool same(const UdpEndpoint& a, const UdpEndpoint& b) {
+  return a.group == b.group && a.port == b.port && a.interface_name == b.interface_name &&
+         a.source == b.source;
+}
+
 }  // namespace
 
 Result<UdpEndpoint> parse_udp_endpoint(const std::string& text) {
   using R = Result<UdpEndpoint>;
   UdpEndpoint endpoint;
   std::string rest = text;
+  const auto slash = rest.find('/');
+  if (slash != std::string::npos) {
+    const std::string filter = rest.substr(slash + 1);
+    rest = rest.substr(0, slash);
+    if (filter.rfind("from=", 0) != 0) {
+      return R::failure("'" + text + "': expected /from=SOURCE after the endpoint (got '/" +
+                        filter + "')");
+    }
+    endpoint.source = filter.substr(5);
+    in_addr source{};
+    if (inet_pton(AF_INET, endpoint.source.c_str(), &source) != 1) {
+      return R::failure("'" + text + "': source '" + endpoint.source + "' is not an IPv4 address");
+    }
+  }
   const auto at = rest.find('@');
   if (at != std::string::npos) {
     endpoint.interface_name = rest.substr(at + 1);
@@ -46,7 +96,9 @@ Result<UdpEndpoint> parse_udp_endpoint(const std::string& text) {
       return R::failure("'" + text + "': empty interface after @");
   }
   const auto colon = rest.rfind(':');
-  if (colon == std::string::npos) return R::failure("'" + text + "': expected GROUP:PORT[@IFACE]");
+  if (colon == std::string::npos) {
+    return R::failure("'" + text + "': expected GROUP:PORT[@IFACE][/from=SOURCE]");
+  }
   endpoint.group = rest.substr(0, colon);
   in_addr address{};
   if (inet_pton(AF_INET, endpoint.group.c_str(), &address) != 1) {
@@ -63,32 +115,56 @@ Result<UdpEndpoint> parse_udp_endpoint(const std::string& text) {
   return endpoint;
 }
 
-UdpMulticastReceiver::UdpMulticastReceiver(int socket_fd, UdpEndpoint endpoint)
-    : socket_fd_(socket_fd), endpoint_(std::move(endpoint)) {}
-
-UdpMulticastReceiver::~UdpMulticastReceiver() {
-  if (socket_fd_ >= 0) ::close(socket_fd_);
+std::string to_string(const UdpEndpoint& endpoint) {
+  std::string text = endpoint.group + ":" + std::to_string(endpoint.port);
+  if (!endpoint.interface_name.empty()) text += "@" + endpoint.interface_name;
+  if (!endpoint.source.empty()) text += "/from=" + endpoint.source;
+  return text;
 }
 
-Result<std::unique_ptr<UdpMulticastReceiver>> UdpMulticastReceiver::open(
-    const UdpEndpoint& endpoint) {
-  using R = Result<std::unique_ptr<UdpMulticastReceiver>>;
+UdpMulticastReceiver::UdpMulticastReceiver(std::vector<UdpEndpoint> endpoints)
+    : endpoints_(std::move(endpoints)),
+      heads_(endpoints_.size()),
+      held_(endpoints_.size(), false),
+      received_(endpoints_.size()),
+      from_other_source_(endpoints_.size()) {}
+
+UdpMulticastReceiver::~UdpMulticastReceiver() {
+  for (const int fd : socket_fds_) ::close(fd);
+}
+
+namespace {
+
+// One endpoint's socket, bound and joined; the descriptor is closed on failure.
+Result<int> open_socket(const UdpEndpoint& endpoint) {
+  using R = Result<int>;
   in_addr group{};
   if (inet_pton(AF_INET, endpoint.group.c_str(), &group) != 1) {
     return R::failure("'" + endpoint.group + "' is not an IPv4 address");
   }
+  in_addr source{};
+  if (!endpoint.source.empty() && inet_pton(AF_INET, endpoint.source.c_str(), &source) != 1) {
+    return R::failure("source '" + endpoint.source + "' is not an IPv4 address");
+  }
   const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   if (fd < 0) return R::failure(system_error("socket"));
-  // Owned from here on: the destructor closes it on every failure below.
-  std::unique_ptr<UdpMulticastReceiver> receiver(new UdpMulticastReceiver(fd, endpoint));
+  const auto failed = [fd](const std::string& message) {
+    ::close(fd);
+    return R::failure(message);
+  };
   const int one = 1;
   if (::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one) != 0) {
-    return R::failure(system_error("SO_REUSEADDR"));
+    return failed(system_error("SO_REUSEADDR"));
   }
   // A generous buffer: a radar network's bursts (a scan's reports at once)
   // must not be dropped while the caller decodes. The kernel caps it.
   const int buffer_bytes = 4 << 20;
   ::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &buffer_bytes, sizeof buffer_bytes);
+  // Each datagram stamped by the kernel on arrival: the receiver merges its
+  // sockets by these, and dates the datagram with it.
+  if (::setsockopt(fd, SOL_SOCKET, SO_TIMESTAMPNS, &one, sizeof one) != 0) {
+    return failed(system_error("SO_TIMESTAMPNS"));
+  }
   const bool multicast = IN_MULTICAST(ntohl(group.s_addr));
   sockaddr_in local{};
   local.sin_family = AF_INET;
@@ -97,43 +173,159 @@ Result<std::unique_ptr<UdpMulticastReceiver>> UdpMulticastReceiver::open(
   // not those of other groups on the same port.
   local.sin_addr = group;
   if (::bind(fd, reinterpret_cast<const sockaddr*>(&local), sizeof local) != 0) {
-    return R::failure(system_error("bind " + endpoint.group + ":" + std::to_string(endpoint.port)));
+    return failed(system_error("bind " + endpoint.group + ":" + std::to_string(endpoint.port)));
   }
-  if (multicast) {
+  if (!multicast) return fd;
+  // Only the memberships of this socket reach it, not every group the host
+  // joined (Linux's default): a socket joined on eth0 does not see the
+  // same group's datagrams of eth1, nor a source-filtered socket those of
+  // another process's unfiltered membership.
+  const int zero = 0;
+  if (::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_ALL, &zero, sizeof zero) != 0) {
+    return failed(system_error("IP_MULTICAST_ALL"));
+  }
+  const std::string joining =
+      "joining " + endpoint.group + (endpoint.source.empty() ? "" : " from " + endpoint.source) +
+      (endpoint.interface_name.empty() ? "" : " on " + endpoint.interface_name);
+  if (endpoint.source.empty()) {
     auto request = interface_request(endpoint.interface_name);
-    if (!request) return R::failure(request.error());
+    if (!request) return failed(request.error());
     request->imr_multiaddr = group;
     if (::setsockopt(fd, IPPROTO_IP, IP_ADD_MEMBERSHIP, &*request, sizeof *request) != 0) {
-      return R::failure(
-          system_error("joining " + endpoint.group +
-                       (endpoint.interface_name.empty() ? "" : " on " + endpoint.interface_name)));
+      return failed(system_error(joining));
     }
+    return fd;
+  }
+  const auto interface = interface_address(endpoint.interface_name);
+  if (!interface) return failed(interface.error());
+  ip_mreq_source request{};
+  request.imr_multiaddr = group;
+  request.imr_interface = *interface;
+  request.imr_sourceaddr = source;
+  if (::setsockopt(fd, IPPROTO_IP, IP_ADD_SOURCE_MEMBERSHIP, &request, sizeof request) != 0) {
+    return failed(system_error(joining));
+  }
+  return fd;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<UdpMulticastReceiver>> UdpMulticastReceiver::open(
+    const std::vector<UdpEndpoint>& endpoints) {
+  using R = Result<std::unique_ptr<UdpMulticastReceiver>>;
+  if (endpoints.empty()) return R::failure("no endpoint to receive from");
+  for (std::size_t i = 0; i < endpoints.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (same(endpoints[i], endpoints[j])) {
+        return R::failure(to_string(endpoints[i]) + ": given twice");
+      }
+    }
+  }
+  // Owned from here on: the destructor closes what is open on a failure below.
+  std::unique_ptr<UdpMulticastReceiver> receiver(new UdpMulticastReceiver(endpoints));
+  for (const UdpEndpoint& endpoint : endpoints) {
+    auto fd = open_socket(endpoint);
+    if (!fd) return R::failure(to_string(endpoint) + ": " + fd.error());
+    receiver->socket_fds_.push_back(*fd);
+    in_addr source{};
+    if (!endpoint.source.empty()) inet_pton(AF_INET, endpoint.source.c_str(), &source);
+    receiver->sources_.push_back(source.s_addr);
   }
   return receiver;
 }
 
+// The next datagram of socket i into heads_[i], stamped with the kernel's
+// time of arrival; false when none is waiting (or it came from another
+// source than the endpoint's: dropped, counted).
+Result<bool> UdpMulticastReceiver::read_head(std::size_t i) {
+  ReceivedDatagram& datagram = heads_[i];
+  datagram.payload.resize(65536);
+  sockaddr_in from{};
+  iovec buffer{datagram.payload.data(), datagram.payload.size()};
+  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec))];
+  msghdr message{};
+  message.msg_name = &from;
+  message.msg_namelen = sizeof from;
+  message.msg_iov = &buffer;
+  message.msg_iovlen = 1;
+  message.msg_control = control;
+  message.msg_controllen = sizeof control;
+  const ssize_t got = ::recvmsg(socket_fds_[i], &message, MSG_DONTWAIT);
+  if (got < 0) {
+    if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) return false;
+    return Result<bool>::failure(to_string(endpoints_[i]) + ": " + system_error("recv"));
+  }
+  if (sources_[i] != 0 && from.sin_addr.s_addr != sources_[i]) {
+    ++from_other_source_[i];
+    return false;
+  }
+  datagram.payload.resize(static_cast<std::size_t>(got));
+  datagram.arrival_utc_s = kNoArrival;
+  for (cmsghdr* c = CMSG_FIRSTHDR(&message); c != nullptr; c = CMSG_NXTHDR(&message, c)) {
+    if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
+      timespec stamp{};
+      std::memcpy(&stamp, CMSG_DATA(c), sizeof stamp);
+      datagram.arrival_utc_s =
+          static_cast<double>(stamp.tv_sec) + static_cast<double>(stamp.tv_nsec) * 1e-9;
+    }
+  }
+  if (datagram.arrival_utc_s == kNoArrival) {
+    datagram.arrival_utc_s =
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  }
+  datagram.endpoint_index = i;
+  held_[i] = true;
+  return true;
+}
+
 Result<std::optional<ReceivedDatagram>> UdpMulticastReceiver::receive(int timeout_ms) {
   using R = Result<std::optional<ReceivedDatagram>>;
-  pollfd wait{socket_fd_, POLLIN, 0};
-  const int ready = ::poll(&wait, 1, timeout_ms < 0 ? 0 : timeout_ms);
-  if (ready < 0) {
-    if (errno == EINTR) return std::optional<ReceivedDatagram>{};
-    return R::failure(system_error("poll"));
-  }
-  if (ready == 0) return std::optional<ReceivedDatagram>{};
-  ReceivedDatagram datagram;
-  datagram.payload.resize(65536);
-  const ssize_t n =
-      ::recv(socket_fd_, datagram.payload.data(), datagram.payload.size(), MSG_DONTWAIT);
-  if (n < 0) {
-    if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)
+  const std::size_t n = socket_fds_.size();
+  std::vector<pollfd> waits;
+  std::vector<std::size_t> waiting;  // the sockets polled: those without a head
+  const auto until =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms < 0 ? 0 : timeout_ms);
+  for (;;) {
+    waits.clear();
+    waiting.clear();
+    bool any_held = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (held_[i]) {
+        any_held = true;
+      } else {
+        waits.push_back(pollfd{socket_fds_[i], POLLIN, 0});
+        waiting.push_back(i);
+      }
+    }
+    const auto left_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+                             until - std::chrono::steady_clock::now())
+                             .count();
+    // With a head held, only a look at the other sockets (no wait): what
+    // arrives from now on arrives after every head.
+    const int wait_ms = any_held || left_ms < 0 ? 0 : static_cast<int>(left_ms);
+    const int ready = waits.empty() ? 0 : ::poll(waits.data(), waits.size(), wait_ms);
+    if (ready < 0 && errno != EINTR) return R::failure(system_error("poll"));
+    for (std::size_t k = 0; ready > 0 && k < waits.size(); ++k) {
+      if (waits[k].revents == 0) continue;
+      if (auto read = read_head(waiting[k]); !read) return R::failure(read.error());
+    }
+    // The datagram that arrived first of the heads: the sockets' datagrams
+    // merged in their order of arrival, whatever the number of groups.
+    std::size_t first = n;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (held_[i] && (first == n || heads_[i].arrival_utc_s < heads_[first].arrival_utc_s)) {
+        first = i;
+      }
+    }
+    if (first < n) {
+      held_[first] = false;
+      ++received_[first];
+      return std::optional<ReceivedDatagram>(std::move(heads_[first]));
+    }
+    if (ready < 0 || std::chrono::steady_clock::now() >= until) {
       return std::optional<ReceivedDatagram>{};
-    return R::failure(system_error("recv"));
+    }
   }
-  datagram.payload.resize(static_cast<std::size_t>(n));
-  datagram.arrival_utc_s =
-      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-  return std::optional<ReceivedDatagram>(std::move(datagram));
 }
 
 UdpSender::UdpSender(int socket_fd, UdpEndpoint endpoint)
@@ -145,6 +337,10 @@ UdpSender::~UdpSender() {
 
 Result<std::unique_ptr<UdpSender>> UdpSender::open(const UdpEndpoint& endpoint, int multicast_ttl) {
   using R = Result<std::unique_ptr<UdpSender>>;
+  if (!endpoint.source.empty()) {
+    return R::failure(to_string(endpoint) + ": a source (/from=) filters what is received; a " +
+                      "destination takes none");
+  }
   in_addr to{};
   if (inet_pton(AF_INET, endpoint.group.c_str(), &to) != 1) {
     return R::failure("'" + endpoint.group + "' is not an IPv4 address");

@@ -102,7 +102,7 @@ void expect_carries(const Cat063Message& m, const BiasEstimate& e) {
 
 TEST(GatewayCat063, EstimatesGoOutAsCat063ToTheLsbPacedAndOnEveryStatusChange) {
   ScratchDir dir;
-  auto receiver = asterix::UdpMulticastReceiver::open({kGroup, kPort, "lo"});
+  auto receiver = asterix::UdpMulticastReceiver::open({kGroup, kPort, "lo", ""});
   ASSERT_TRUE(receiver.ok()) << receiver.error();
 
   bus::BusOptions options;
@@ -220,7 +220,7 @@ TEST(GatewayCat063, ExclusiveReadsAHotStandbyPairsCorrections) {
   constexpr int kExclusiveDomain = 142;
   constexpr std::uint16_t kExclusivePort = kPort + 1;
   ScratchDir dir;
-  auto receiver = asterix::UdpMulticastReceiver::open({kGroup, kExclusivePort, "lo"});
+  auto receiver = asterix::UdpMulticastReceiver::open({kGroup, kExclusivePort, "lo", ""});
   ASSERT_TRUE(receiver.ok()) << receiver.error();
   bus::BusOptions options;
   options.domain_id = kExclusiveDomain;

@@ -1,10 +1,13 @@
 // radbias-gateway over real Fast DDS on loopback: the 2D network of
 // scenarios/three-radar-2d.yaml, simulated as ASTERIX (radbias simulate
 // --asterix), through the gateway into radbias-service, from the capture and
-// live over UDP multicast on loopback; and the gateway's refusal of bad input.
+// live over UDP multicast on loopback (one group, and one group per radar
+// over two redundant networks with a source filter); and the gateway's
+// refusal of bad input.
 // Each test has its own DDS domain and starts and stops its processes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -14,6 +17,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -21,6 +25,8 @@
 #include "../asterix/loopback_sender.h"
 #include "../command_runner.h"
 #include "radbias/asterix/capture.h"
+#include "radbias/asterix/decoder.h"
+#include "radbias/asterix/encoder.h"
 #include "radbias/io/scenario_yaml.h"
 #include "service_test_support.h"
 
@@ -222,6 +228,178 @@ TEST(GatewayEndToEnd, LiveMulticastOnLoopbackReachesTheService) {
   EXPECT_EQ(service->terminate(10s), 0) << service->describe();
 }
 
+// The radar of a datagram (its first record's SAC/SIC).
+std::uint16_t radar_of(std::span<const std::uint8_t> datagram) {
+  asterix::DecodedRecords records;
+  asterix::DecodeCounters counters;
+  asterix::decode_blocks(datagram, 0.0, records, counters);
+  if (!records.cat048.empty() && records.cat048.front().source)
+    return records.cat048.front().source->radar_id();
+  if (!records.cat034.empty() && records.cat034.front().source)
+    return records.cat034.front().source->radar_id();
+  return 0;
+}
+
+// Each radar on its own group, over two redundant networks: network A
+// (groups 239.255.116.R, sent from 127.0.0.1) and network B (239.255.117.R,
+// sent from 127.0.0.2 a few datagrams behind A, each joined for that source
+// only). One gateway takes the six groups; every datagram reaches it twice
+// and is forwarded once: the service receives every plot once, rejects none
+// (no duplicate reaches it), and the gateway counts the copies. A third
+// sender, 127.0.0.3, sends plots of radar 1 to network B's group of radar 1:
+// filtered out by the source, they never reach the service.
+TEST(GatewayEndToEnd, OneGroupPerRadarOverRedundantNetworksForwardsEachDatagramOnce) {
+  constexpr int kDomain = 116;
+  ScratchDir dir;
+  const std::int64_t origin_s = static_cast<std::int64_t>(std::time(nullptr)) - 1000;
+  const std::size_t plots = simulate_capture(dir, origin_s);
+  ASSERT_GT(plots, 3000u);
+  std::vector<std::vector<std::uint8_t>> datagrams;
+  asterix::CaptureCounters capture;
+  ASSERT_TRUE(asterix::read_pcap_datagrams(
+                  dir.file("sim/plots.pcap"),
+                  [&](std::span<const std::uint8_t> payload, double) {
+                    datagrams.emplace_back(payload.begin(), payload.end());
+                  },
+                  capture)
+                  .ok());
+  const auto group = [](char network, std::uint16_t radar) {
+    return std::string("239.255.") + (network == 'A' ? "116." : "117.") + std::to_string(radar);
+  };
+  const auto port = static_cast<std::uint16_t>(30000 + (::getpid() % 20000) + 1);
+  std::vector<std::string> args = {"--wait-readers", "1", "--stats-interval-s", "1"};
+  for (const std::uint16_t radar : kRadars) {
+    args.insert(args.end(), {"--udp", group('A', radar) + ":" + std::to_string(port) + "@lo"});
+    args.insert(args.end(),
+                {"--udp", group('B', radar) + ":" + std::to_string(port) + "@lo/from=127.0.0.2"});
+  }
+  std::vector<std::uint16_t> radar_of_datagram;
+  for (const auto& datagram : datagrams) {
+    radar_of_datagram.push_back(radar_of(datagram));
+    ASSERT_NE(radar_of_datagram.back(), 0u);
+  }
+
+  Subscriber subscriber(kDomain);
+  ASSERT_TRUE(subscriber.error().empty()) << subscriber.error();
+  // The capture's quarter hour goes out in about a second: 2 s of
+  // measurement time, what the service puts back in order, are a few
+  // milliseconds here. The gateway's receiver hands the six groups'
+  // datagrams over in their order of arrival, however far behind it runs.
+  auto service = start_service(dir, kDomain);
+  auto gateway = start_gateway(dir, kDomain, args);
+  const Clock::time_point deadline = Clock::now() + 20s;
+  while (gateway->output().find("6 UDP group(s)") == std::string::npos && gateway->running() &&
+         Clock::now() < deadline) {
+    std::this_thread::sleep_for(50ms);
+  }
+  ASSERT_NE(gateway->output().find("6 UDP group(s)"), std::string::npos) << gateway->describe();
+
+  radbias::testing::LoopbackSender network_a("127.0.0.1");
+  radbias::testing::LoopbackSender network_b("127.0.0.2");
+  radbias::testing::LoopbackSender stranger("127.0.0.3");
+  ASSERT_TRUE(network_a.ok() && network_b.ok() && stranger.ok());
+  // The stranger's plots: radar 1's, at times of the capture, new bytes.
+  asterix::Cat048Report foreign;
+  foreign.source = asterix::DataSource{0, 1};
+  foreign.position = asterix::MeasuredPolar{40.0, 90.0};
+  constexpr std::size_t kLag = 3;
+  for (std::size_t i = 0; i < datagrams.size() + kLag; ++i) {
+    if (i < datagrams.size()) {
+      ASSERT_TRUE(network_a.send(group('A', radar_of_datagram[i]), port, datagrams[i])) << i;
+    }
+    if (i >= kLag) {
+      const std::size_t j = i - kLag;
+      ASSERT_TRUE(network_b.send(group('B', radar_of_datagram[j]), port, datagrams[j])) << j;
+    }
+    if (i % 500 == 0) {
+      foreign.time_of_day_s = static_cast<double>((origin_s + 100) % 86400) + 0.01 * i;
+      const std::vector<std::vector<std::uint8_t>> records = {
+          asterix::encode_cat048_record(foreign)};
+      std::vector<std::uint8_t> bytes;
+      asterix::append_data_blocks(48, records, bytes);
+      ASSERT_TRUE(stranger.send(group('B', 1), port, bytes));
+    }
+    if (i % 20 == 19) std::this_thread::sleep_for(2ms);
+  }
+  ASSERT_TRUE(
+      subscriber.wait_until([plots](const Subscriber& s) { return received_all(s, plots); }, 30s))
+      << subscriber.summary() << gateway->describe() << service->describe();
+
+  ASSERT_EQ(gateway->terminate(10s), 0) << gateway->describe();
+  const std::string said = gateway->output();
+  const std::string n = std::to_string(datagrams.size());
+  EXPECT_NE(said.find("received " + std::to_string(2 * datagrams.size()) + " UDP datagrams ("),
+            std::string::npos)
+      << said;
+  EXPECT_NE(said.find("forwarded " + n + "; dropped " + n +
+                      " redundant copies, 0 from other "
+                      "sources"),
+            std::string::npos)
+      << said;
+  EXPECT_NE(said.find("published " + std::to_string(plots) + " plots"), std::string::npos) << said;
+  EXPECT_EQ(service->terminate(10s), 0) << service->describe();
+}
+
+// A capture recorded on both redundant LANs (the shared capture: every
+// datagram twice, from 232.1.x.x and 232.2.x.x) through --pcap: each
+// datagram forwarded once, the copies counted, the plots published those
+// `radbias decode` makes of it (which drops repeated plots itself).
+TEST(GatewayEndToEnd, ACaptureOfTwoNetworksIsForwardedOnce) {
+  constexpr int kDomain = 117;
+  ScratchDir dir;
+  const std::string capture_path = kSource + "/tests/data/cat_034_048.pcap";
+  // The oracle: a datagram equal to one taken within 2 s before is a copy.
+  std::vector<std::pair<double, std::vector<std::uint8_t>>> taken;
+  std::size_t datagrams = 0;
+  std::size_t copies = 0;
+  asterix::CaptureCounters capture;
+  ASSERT_TRUE(asterix::read_pcap_datagrams(
+                  capture_path,
+                  [&](std::span<const std::uint8_t> payload, double time_s) {
+                    ++datagrams;
+                    const bool copy = std::any_of(taken.begin(), taken.end(), [&](const auto& t) {
+                      return time_s - t.first <= 2.0 && std::ranges::equal(t.second, payload);
+                    });
+                    if (copy) {
+                      ++copies;
+                    } else {
+                      taken.emplace_back(time_s,
+                                         std::vector<std::uint8_t>(payload.begin(), payload.end()));
+                    }
+                  },
+                  capture)
+                  .ok());
+  ASSERT_GT(copies, 0u);
+  // A site for each radar of the capture, so that every plot is published.
+  const auto read = asterix::read_asterix_plots(capture_path);
+  ASSERT_TRUE(read.ok()) << read.error();
+  std::set<std::uint16_t> radars;
+  for (const Plot& plot : read->plots) radars.insert(plot.radar_id);
+  {
+    std::ofstream sites(dir.file("sites.yaml"));
+    sites << "radars:\n";
+    for (const std::uint16_t id : radars) {
+      sites << "  - {id: " << id << ", lat_deg: 43.5, lon_deg: 16.4, height_m: 780, "
+            << "sigma_range_m: 70, sigma_azimuth_rad: 0.0012, scan_period_s: 4}\n";
+    }
+  }
+  const CommandResult r = run_command(kGateway + " --sites " + dir.file("sites.yaml") +
+                                      " --domain " + std::to_string(kDomain) + " --qos " + kQos +
+                                      " --participant-profile " + kLoopback + " --pcap " +
+                                      capture_path + " --rate max --wait-readers 0 --linger-s 0");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(
+      r.out.find("read " + std::to_string(datagrams) + " packets, " + std::to_string(datagrams) +
+                 " UDP datagrams, forwarded " + std::to_string(datagrams - copies) + "; dropped " +
+                 std::to_string(copies) + " redundant copies"),
+      std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("published " + std::to_string(read->plots.size()) + " plots"),
+            std::string::npos)
+      << "radbias decode's plots: " << read->plots.size() << "\n"
+      << r.out;
+}
+
 // Bad input: a clear message on stderr and exit status 1, before joining
 // any bus (so at once, without the wait for readers); a usage error exits 2.
 TEST(GatewayCli, BadInputExitsOneWithAMessage) {
@@ -248,6 +426,13 @@ TEST(GatewayCli, BadInputExitsOneWithAMessage) {
       {"--sites " + sites + " --udp 239.1.48.1", "radbias-gateway: --udp 239.1.48.1: "},
       {"--sites " + sites + " --udp 239.1.48.1:8600@no-such-iface",
        "radbias-gateway: --udp 239.1.48.1:8600@no-such-iface: "},
+      {"--sites " + sites + " --udp 239.1.48.1:8600/from=radar-1",
+       "radbias-gateway: --udp 239.1.48.1:8600/from=radar-1: "
+       "'239.1.48.1:8600/from=radar-1': source 'radar-1' is not an IPv4 address"},
+      {"--sites " + sites + " --udp 239.1.48.1:8600@lo --udp 239.1.48.1:8600@lo",
+       "radbias-gateway: --udp 239.1.48.1:8600@lo: given twice"},
+      {"--sites " + sites + " --udp 239.1.48.1:8600@lo --udp 239.1.48.2:8600@no-such-iface",
+       "radbias-gateway: --udp 239.1.48.2:8600@no-such-iface: "},
       {"--sites " + dir.file("missing.yaml") + " --udp 239.1.48.1:8600",
        "radbias-gateway: " + dir.file("missing.yaml")},
       {"--sites " + sites, "radbias-gateway: give either --udp"},

@@ -10,8 +10,13 @@ add_library(radbias_gateway_cat063 STATIC cat063_forwarder.cpp)
 target_include_directories(radbias_gateway_cat063 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radbias_gateway_cat063 PUBLIC radbias_idl radbias_io radbias_asterix
                                                     Threads::Threads)
+# The filter of redundant copies, apart so that its tests link it
+# (tests/tools/gateway/redundant_copies_test.cpp).
+add_library(radbias_gateway_copies STATIC redundant_copies.cpp)
+target_include_directories(radbias_gateway_copies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_executable(radbias-gateway main.cpp)
 target_link_libraries(radbias-gateway PRIVATE radbias_gateway_config radbias_gateway_cat063
+                                              radbias_gateway_copies
                                               radbias_idl radbias_io
                                               radbias_asterix yaml-cpp radbias_command_line
                                               Threads::Threads)

@@ -28,6 +28,7 @@ bool read(const io::YamlReader& reader, const YAML::Node& root, GatewayArgs* arg
   }
   reader.check_keys(root,
                     {"udp",
+                     "copy_window_s",
                      "pcap",
                      "rate",
                      "sites",
@@ -56,6 +57,9 @@ bool read(const io::YamlReader& reader, const YAML::Node& root, GatewayArgs* arg
     return given.is_absolute() || text.empty() ? text : (dir / given).string();
   };
   if (root["udp"]) args->udp = strings(reader, root["udp"], "udp");
+  if (root["copy_window_s"]) {
+    args->copy_window_s = reader.positive(root["copy_window_s"], "copy_window_s");
+  }
   if (root["pcap"]) args->pcap_path = path(root["pcap"], "pcap");
   if (root["rate"]) args->rate_text = reader.text(root["rate"], "rate");
   if (root["sites"]) args->sites_path = path(root["sites"], "sites");

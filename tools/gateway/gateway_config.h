@@ -16,7 +16,10 @@ namespace radbias::tools {
 inline constexpr int kWaitReadersAuto = -1;
 
 struct GatewayArgs {
-  std::vector<std::string> udp;  // GROUP:PORT[@IFACE]
+  std::vector<std::string> udp;  // GROUP:PORT[@IFACE][/from=SOURCE]
+  // --udp: a datagram equal to one received this long before is a redundant
+  // copy (tools/gateway/redundant_copies.h).
+  double copy_window_s = 2.0;
   std::string pcap_path;
   std::string rate_text = "1";
   std::string sites_path;

@@ -43,6 +43,7 @@
 #include "radbias/asterix/udp_receiver.h"
 #include "radbias/idl/wire.h"
 #include "radbias/io/sites_yaml.h"
+#include "redundant_copies.h"
 
 namespace {
 
@@ -65,7 +66,11 @@ int fail(const std::string& message) {
 // What the gateway read, skipped and published, over its whole run.
 struct GatewayCounters {
   asterix::CaptureCounters capture;      // --pcap only
-  std::uint64_t datagrams_received = 0;  // --udp only
+  std::uint64_t datagrams_received = 0;  // --udp only: of every endpoint, copies included
+  // While it runs: --udp the datagrams per endpoint and those of other
+  // sources (the receiver's); both the redundant copies dropped.
+  const asterix::UdpMulticastReceiver* receiver = nullptr;
+  const radbias::tools::RedundantCopies* copies = nullptr;
   asterix::DecodeCounters decode;
   asterix::PlotCounters plot;
   std::uint64_t unknown_radar = 0;  // plots of radars not in the sites file
@@ -83,8 +88,26 @@ std::string describe(const GatewayCounters& c, const radbias::tools::PlotPublish
   std::ostringstream text;
   if (from_capture) {
     text << "read " << c.capture.packets << " packets, " << c.capture.datagrams << " UDP datagrams";
+    if (c.copies != nullptr) {
+      text << ", forwarded " << c.capture.datagrams - c.copies->copies() << "; dropped "
+           << c.copies->copies() << " redundant copies";
+    }
   } else {
     text << "received " << c.datagrams_received << " UDP datagrams";
+    if (c.receiver != nullptr) {
+      const auto& endpoints = c.receiver->endpoints();
+      std::uint64_t other_source = 0;
+      text << " (";
+      for (std::size_t i = 0; i < endpoints.size(); ++i) {
+        text << (i > 0 ? ", " : "") << asterix::to_string(endpoints[i]) << " "
+             << c.receiver->received(i);
+        other_source += c.receiver->from_other_source(i);
+      }
+      text << ")";
+      const std::uint64_t copies = c.copies != nullptr ? c.copies->copies() : 0;
+      text << ", forwarded " << c.datagrams_received - copies << "; dropped " << copies
+           << " redundant copies, " << other_source << " from other sources";
+    }
   }
   text << "; decoded " << c.decode.blocks << " data blocks, " << c.decode.cat048_records
        << " CAT048 records, " << c.decode.cat034_records << " CAT034 records, "
@@ -269,6 +292,10 @@ constexpr int kDamagedCapture = 3;
 int run_pcap(const GatewayArgs& args, double rate, radbias::tools::PlotPublisher& publisher,
              DatagramPublisher& datagrams, GatewayCounters& counters) {
   PeriodicLog log(args.stats_interval_s);
+  // A capture of redundant networks holds each datagram twice: the copies
+  // are dropped as live, by packet time.
+  radbias::tools::RedundantCopies copies(args.copy_window_s);
+  counters.copies = &copies;
   std::optional<double> first_packet_s;
   Clock::time_point start;
   std::string failure;
@@ -278,6 +305,7 @@ int run_pcap(const GatewayArgs& args, double rate, radbias::tools::PlotPublisher
       args.pcap_path,
       [&](std::span<const std::uint8_t> payload, double packet_time_s) {
         if (g_interrupted || !failure.empty()) return;
+        if (copies.is_copy(payload, packet_time_s)) return;
         if (rate > 0.0) {
           if (!first_packet_s) {
             first_packet_s = packet_time_s;
@@ -313,6 +341,7 @@ int run_pcap(const GatewayArgs& args, double rate, radbias::tools::PlotPublisher
             << " plots/s)\n";
   linger(args.linger_s);
   std::cerr << "radbias-gateway: " << describe(counters, publisher, true);
+  counters.copies = nullptr;
   if (!damage.empty()) {
     // What preceded the damage was sent; the exit status says it is not all.
     std::cerr << "radbias-gateway: " << args.pcap_path << ": capture " << damage
@@ -322,7 +351,7 @@ int run_pcap(const GatewayArgs& args, double rate, radbias::tools::PlotPublisher
   return 0;
 }
 
-// One thread per group, receiving into a queue the publishing thread drains.
+// The receiving thread's datagrams, to the publishing thread.
 class DatagramQueue {
  public:
   void push(asterix::ReceivedDatagram datagram) {
@@ -358,35 +387,41 @@ class DatagramQueue {
   std::string failure_;
 };
 
-int run_udp(const GatewayArgs& args,
-            std::vector<std::unique_ptr<asterix::UdpMulticastReceiver>>& receivers,
+// Live: one thread receives from the sockets of every --udp endpoint (one
+// poll over them all, not a thread per group) into a queue, so that a DDS
+// write that waits for the readers leaves no socket unread; this thread
+// drops the redundant copies, counted, and decodes and publishes the rest.
+int run_udp(const GatewayArgs& args, asterix::UdpMulticastReceiver& receiver,
             radbias::tools::PlotPublisher& publisher, DatagramPublisher& datagrams,
             GatewayCounters& counters) {
   DatagramQueue queue;
   std::atomic<bool> stop{false};
-  std::vector<std::thread> threads;
-  threads.reserve(receivers.size());
-  for (auto& receiver : receivers) {
-    threads.emplace_back([&queue, &stop, r = receiver.get()] {
-      while (!stop) {
-        auto received = r->receive(100);
-        if (!received) {
-          queue.fail(r->endpoint().group + ":" + std::to_string(r->endpoint().port) + ": " +
-                     received.error());
-          return;
-        }
-        if (*received) queue.push(std::move(**received));
+  std::thread receiving([&queue, &stop, &receiver] {
+    while (!stop) {
+      auto received = receiver.receive(100);
+      if (!received) {
+        queue.fail(received.error());
+        return;
       }
-    });
-  }
+      if (*received) queue.push(std::move(**received));
+    }
+  });
   PeriodicLog log(args.stats_interval_s);
+  radbias::tools::RedundantCopies copies(args.copy_window_s);
+  counters.receiver = &receiver;
+  counters.copies = &copies;
   std::string failure;
+  const Clock::time_point started = Clock::now();
   while (!g_interrupted) {
     std::optional<asterix::ReceivedDatagram> datagram =
         queue.pop(std::chrono::milliseconds(100), &failure);
     if (!failure.empty()) break;
     if (datagram) {
       ++counters.datagrams_received;
+      // The window on this thread's monotonic clock: the queue hands the
+      // datagrams over in their order of arrival.
+      const double now_s = std::chrono::duration<double>(Clock::now() - started).count();
+      if (copies.is_copy(datagram->payload, now_s)) continue;
       if (auto published = datagrams.publish(datagram->payload, datagram->arrival_utc_s);
           !published) {
         failure = published.error();
@@ -399,12 +434,14 @@ int run_udp(const GatewayArgs& args,
     if (log.due()) std::cerr << "radbias-gateway: " << describe(counters, publisher, false);
   }
   stop = true;
-  for (std::thread& thread : threads) thread.join();
+  receiving.join();
   if (failure.empty()) {
     if (auto finished = publisher.finish(2.0); !finished) failure = finished.error();
     datagrams.finish(2.0);
   }
   std::cerr << "radbias-gateway: " << describe(counters, publisher, false);
+  counters.receiver = nullptr;
+  counters.copies = nullptr;
   return failure.empty() ? 0 : fail(failure);
 }
 
@@ -446,11 +483,13 @@ int run(const GatewayArgs& args) {
   const bool from_capture = !args.pcap_path.empty();
   const bool cat063 = !args.cat063_out.empty();
   if (from_capture && !args.udp.empty()) {
-    return fail("give either --udp GROUP:PORT[@IFACE] (repeatable) or --pcap FILE, not both");
+    return fail(
+        "give either --udp GROUP:PORT[@IFACE][/from=SOURCE] (repeatable) or --pcap FILE, not both");
   }
   if (!from_capture && args.udp.empty() && !cat063) {
     return fail(
-        "give either --udp GROUP:PORT[@IFACE] (repeatable) or --pcap FILE (or --cat063-out "
+        "give either --udp GROUP:PORT[@IFACE][/from=SOURCE] (repeatable) or --pcap FILE (or "
+        "--cat063-out "
         "ADDRESS:PORT[@IFACE] alone)");
   }
   // Made before the bus, which it must outlive (its readers call it).
@@ -471,7 +510,7 @@ int run(const GatewayArgs& args) {
   if (!radars) return fail(radars.error());
   if (radars->empty()) return fail(args.sites_path + ": no radar");
 
-  std::vector<std::unique_ptr<asterix::UdpMulticastReceiver>> receivers;
+  std::unique_ptr<asterix::UdpMulticastReceiver> receiver;
   if (from_capture) {
     if (auto format = asterix::detect_format(args.pcap_path); !format) {
       return fail(args.pcap_path + ": " + format.error());
@@ -483,13 +522,15 @@ int run(const GatewayArgs& args) {
       return fail(args.pcap_path + ": " + readable.error());
     }
   } else {
+    std::vector<asterix::UdpEndpoint> endpoints;
     for (const std::string& text : args.udp) {
       auto endpoint = asterix::parse_udp_endpoint(text);
       if (!endpoint) return fail("--udp " + text + ": " + endpoint.error());
-      auto receiver = asterix::UdpMulticastReceiver::open(*endpoint);
-      if (!receiver) return fail("--udp " + text + ": " + receiver.error());
-      receivers.push_back(std::move(receiver.value()));
+      endpoints.push_back(*endpoint);
     }
+    auto opened = asterix::UdpMulticastReceiver::open(endpoints);
+    if (!opened) return fail("--udp " + opened.error());
+    receiver = std::move(opened.value());
   }
 
   radbias::tools::PlotPublisherOptions options;
@@ -526,7 +567,7 @@ int run(const GatewayArgs& args) {
             << " on DDS domain " << args.bus.domain_id << ", plots on "
             << radbias::bus::topic_name((*publisher)->plot_topic()) << ", from "
             << (from_capture ? args.pcap_path + " at rate " + args.rate_text
-                             : std::to_string(receivers.size()) + " UDP group(s)")
+                             : std::to_string(receiver->endpoints().size()) + " UDP group(s)")
             << "\n";
 
   if (forwarder) {
@@ -538,7 +579,7 @@ int run(const GatewayArgs& args) {
   DatagramPublisher datagrams(publisher->get(), adsb_writer, *radars, args.site_mismatch_m,
                               &counters);
   const int status = from_capture ? run_pcap(args, *rate, **publisher, datagrams, counters)
-                                  : run_udp(args, receivers, **publisher, datagrams, counters);
+                                  : run_udp(args, *receiver, **publisher, datagrams, counters);
   if (forwarder) std::cerr << "radbias-gateway: " << forwarder->describe() << "\n";
   return status;
 }
@@ -568,8 +609,14 @@ int run(int argc, char** argv) {
                  "gateway.yaml: the same settings as keys (deploy/radbias-gateway.yaml); the "
                  "command line wins");
   app.add_option("--udp", args.udp,
-                 "receive live from this multicast group, GROUP:PORT[@IFACE] (repeatable); "
-                 "each datagram dated by the system clock");
+                 "receive live from this multicast group (or unicast address), "
+                 "GROUP:PORT[@IFACE][/from=SOURCE] (repeatable: many groups and ports, the "
+                 "redundant networks); each datagram dated by the system clock");
+  app.add_option("--copy-window-s", args.copy_window_s,
+                 "a datagram equal octet for octet to one received this long before (over any "
+                 "--udp; with --pcap, by packet time) is a redundant copy, dropped and counted")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--pcap", args.pcap_path, "replay this pcap/pcapng capture by packet time");
   app.add_option("--rate", args.rate_text,
                  "--pcap: 1 = real time, N = N times faster, max = as fast as the bus takes them")

@@ -16,33 +16,37 @@ namespace {
 using radbias::testing::write_temp;
 
 TEST(GatewayConfigTest, ReadsEverySettingWithPathsRelativeToTheFile) {
-  const std::string path = write_temp("gateway-all.yaml",
-                                      "udp: [232.1.1.11:21111@eth0, 232.2.1.11:21111]\n"
-                                      "pcap: capture.pcap\n"
-                                      "rate: max\n"
-                                      "sites: /etc/radbias/sites.yaml\n"
-                                      "domain_id: 232\n"
-                                      "qos_file: qos.xml\n"
-                                      "participant_profile: radbias_participant_loopback\n"
-                                      "discovery_servers: [10.0.0.1:11811]\n"
-                                      "security: {dir: creds, identity: gateway-1}\n"
-                                      "batch: 512\n"
-                                      "batch_span_s: 0.25\n"
-                                      "wait_readers: 2\n"
-                                      "wait_timeout_s: 3\n"
-                                      "linger_s: 0\n"
-                                      "stats_interval_s: 10\n"
-                                      "cat063_out: [232.9.63.1:8600@lo, 10.0.0.7:8601]\n"
-                                      "cat063_sac: 25\n"
-                                      "cat063_sic: 200\n"
-                                      "cat063_service_id: 3\n"
-                                      "site_mismatch_m: 120\n"
-                                      "cat063_exclusive: true\n");
+  const std::string path =
+      write_temp("gateway-all.yaml",
+                 "udp: [232.1.1.11:21111@eth0, 232.2.1.11:21111/from=10.1.1.5]\n"
+                 "copy_window_s: 3.5\n"
+                 "pcap: capture.pcap\n"
+                 "rate: max\n"
+                 "sites: /etc/radbias/sites.yaml\n"
+                 "domain_id: 232\n"
+                 "qos_file: qos.xml\n"
+                 "participant_profile: radbias_participant_loopback\n"
+                 "discovery_servers: [10.0.0.1:11811]\n"
+                 "security: {dir: creds, identity: gateway-1}\n"
+                 "batch: 512\n"
+                 "batch_span_s: 0.25\n"
+                 "wait_readers: 2\n"
+                 "wait_timeout_s: 3\n"
+                 "linger_s: 0\n"
+                 "stats_interval_s: 10\n"
+                 "cat063_out: [232.9.63.1:8600@lo, 10.0.0.7:8601]\n"
+                 "cat063_sac: 25\n"
+                 "cat063_sic: 200\n"
+                 "cat063_service_id: 3\n"
+                 "site_mismatch_m: 120\n"
+                 "cat063_exclusive: true\n");
   GatewayArgs args;
   const Result<bool> read = read_gateway_config(path, &args);
   ASSERT_TRUE(read.ok()) << read.error();
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  EXPECT_EQ(args.udp, (std::vector<std::string>{"232.1.1.11:21111@eth0", "232.2.1.11:21111"}));
+  EXPECT_EQ(args.udp,
+            (std::vector<std::string>{"232.1.1.11:21111@eth0", "232.2.1.11:21111/from=10.1.1.5"}));
+  EXPECT_EQ(args.copy_window_s, 3.5);
   EXPECT_EQ(args.pcap_path, (dir / "capture.pcap").string());
   EXPECT_EQ(args.rate_text, "max");
   EXPECT_EQ(args.sites_path, "/etc/radbias/sites.yaml");
