@@ -6,6 +6,7 @@ udp:                           # live ASTERIX CAT048/CAT034/CAT021, GROUP:PORT[@
   - 232.2.1.11:21111@eth1      # ... and its redundant twin: second copies dropped
   # - 232.1.1.12:21112@eth0/from=10.1.12.5   # a radar on its own group, from its own address only
 # copy_window_s: 2             # a datagram equal to one of the last 2 s (any group) is a copy
+# cat021_edition: "0.23"       # CAT021 of old ADS-B ground stations (default 2.6: 2.1 ... 2.6)
 # pcap: /var/lib/radbias/recording.pcap   # instead of udp: replay a capture
 # rate: 1                                  # with pcap: 1, N times faster, or max
 sites: /etc/radbias/sites.yaml # the radars (interfaces.md section 2); plots of others are skipped

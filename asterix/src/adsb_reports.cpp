@@ -71,7 +71,9 @@ std::optional<AdsbReport> adsb_from_report(const Cat021Report& report, AdsbCount
   if (report.flight_level) a.pressure_altitude_m = *report.flight_level * kMetresPerFlightLevel;
   if (report.quality) {
     if (report.quality->nacp) a.nacp = *report.quality->nacp;
-    const bool nucp = report.mops_version && report.mops_version->version == 0;
+    // Edition 0.23's figure of merit is a NUCp, as MOPS version 0's field.
+    const bool nucp = report.edition == Cat021Edition::k0_23 ||
+                      (report.mops_version && report.mops_version->version == 0);
     if (!nucp) a.nic = report.quality->nucp_nic;
   }
   if (a.nacp < 0) ++counters.without_nacp;

@@ -283,14 +283,14 @@ Result<AsterixPlots> read_asterix_plots(const std::string& path,
       reference_s =
           static_cast<double>(st.st_mtim.tv_sec) + static_cast<double>(st.st_mtim.tv_nsec) * 1e-9;
     }
-    decode_blocks(bytes, reference_s, records, result.decode);
+    decode_blocks(bytes, reference_s, records, result.decode, options.decode);
   } else {
     std::string truncated;
     const auto read = read_pcap_datagrams(
         path,
         [&](std::span<const std::uint8_t> payload, double packet_time_s) {
           decode_blocks(payload, options.reference_utc_s.value_or(packet_time_s), records,
-                        result.decode);
+                        result.decode, options.decode);
         },
         result.capture, &truncated);
     if (!read) return Result<AsterixPlots>::failure(read.error());

@@ -4,6 +4,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <type_traits>
 
 #include "radbias/asterix/time_of_day.h"
@@ -118,6 +119,23 @@ constexpr std::array<ItemSpec, 49> kCat021Uap{
     fixed(400, 1), compound(295),                                                  // 36-42
     spare(),       spare(),        spare(),        spare(),        spare(),
     explicit_length(902), explicit_length(901),                                    // 43-49 (RE, SP)
+};
+// clang-format on
+
+// CAT021 UAP, edition 0.23 (FRN 1..35; 27-33 spare). Its 040 and 090 are
+// two fixed octets, 030 its only time; 165 extends by FX.
+// clang-format off
+constexpr std::array<ItemSpec, 35> kCat021V023Uap{
+    fixed(10, 2),  fixed(40, 2),   fixed(30, 3),   fixed(130, 6),  fixed(80, 3),
+    fixed(140, 2), fixed(90, 2),                                                   // FRN 1-7
+    fixed(210, 1), fixed(230, 2),  fixed(145, 2),  fixed(150, 2),  fixed(151, 2),
+    fixed(152, 2), fixed(155, 2),                                                  // 8-14
+    fixed(157, 2), fixed(160, 4),  extended(165),  fixed(170, 6),  fixed(95, 1),
+    fixed(32, 1),  fixed(200, 1),                                                  // 15-21
+    fixed(20, 1),  compound(220),  fixed(146, 2),  fixed(148, 2),  compound(110),
+    spare(),       spare(),                                                        // 22-28
+    spare(),       spare(),        spare(),        spare(),        spare(),
+    explicit_length(902), explicit_length(901),                                    // 29-35 (RE, SP)
 };
 // clang-format on
 
@@ -594,6 +612,66 @@ void decode_cat021_item(int item, std::span<const std::uint8_t> b, Cat021Report&
   }
 }
 
+// CAT021 edition 0.23, into the 2.x fields (records.h). Its ATP and ARC
+// codes differ from 2.x's and are mapped to them: ATP 1 (24-bit ICAO) is
+// 2.x's 0, ATP 0 (non-unique) 2.x's 1 (duplicate), 2 and 3 alike; ARC 0
+// (unknown) is 2.x's 2, 1 (25 ft) 0, 2 (100 ft) 1. I021/090's PA is a NUCp;
+// 155, 157 and the ground speed of 160 have no RE bit (16-bit two's
+// complement); 151 is 16 bits of 1 kt; 210 is not a MOPS version (link
+// technology) and is skipped.
+void decode_cat021_v023_item(int item, std::span<const std::uint8_t> b, Cat021Report& r,
+                             DecodeCounters& counters) {
+  switch (item) {
+    case 40: {
+      AdsbDescriptor d;
+      constexpr std::uint8_t kAddressType[8] = {1, 0, 2, 3, 4, 5, 6, 7};
+      constexpr std::uint8_t kAltitudeReporting[4] = {2, 0, 1, 3};
+      d.differential_correction = (b[0] & 0x80) != 0;
+      d.ground = (b[0] & 0x40) != 0;
+      d.simulated = (b[0] & 0x20) != 0;
+      d.test_target = (b[0] & 0x10) != 0;
+      d.fixed_transponder = (b[0] & 0x08) != 0;
+      d.no_selected_altitude = (b[0] & 0x04) != 0;
+      d.has_first_extent = true;
+      d.address_type = kAddressType[b[1] >> 5];
+      d.altitude_reporting = kAltitudeReporting[(b[1] >> 3) & 0x03];
+      r.descriptor = d;
+      break;
+    }
+    case 30:
+      r.time_of_applicability_position_s = time_of_day(b, counters);
+      break;
+    case 90: {
+      AdsbQuality q;
+      q.nucp_nic = b[1] & 0x0F;
+      r.quality = q;
+      break;
+    }
+    case 151:
+      r.true_airspeed = TrueAirspeed{false, static_cast<double>(be(b, 2))};
+      break;
+    case 155:
+      r.barometric_vertical_rate =
+          VerticalRate{false, static_cast<double>(signed_bits(be(b, 2), 16)) * 6.25};
+      break;
+    case 157:
+      r.geometric_vertical_rate =
+          VerticalRate{false, static_cast<double>(signed_bits(be(b, 2), 16)) * 6.25};
+      break;
+    case 160:
+      r.ground_vector =
+          GroundVector{false, static_cast<double>(signed_bits(be(b, 2), 16)) / 16384.0,
+                       be(b.subspan(2), 2) * (360.0 / 65536.0)};
+      break;
+    case 210:
+      break;  // link technology, not 2.x's MOPS version
+    default:
+      // 010, 130, 080, 140, 145, 150, 152, 170 are 2.x's; the rest skipped.
+      decode_cat021_item(item, b, r, counters);
+      break;
+  }
+}
+
 // Decodes the record at the start of `bytes` (the rest of its block); on
 // success `length` is its size in octets.
 template <typename Record, typename Uap>
@@ -642,7 +720,11 @@ RecordError decode_record(int category, const Uap& uap, std::span<const std::uin
     if constexpr (std::is_same_v<Record, Cat048Report>) {
       decode_cat048_item(l.item, item, l.sub, record, counters);
     } else if constexpr (std::is_same_v<Record, Cat021Report>) {
-      decode_cat021_item(l.item, item, record, counters);
+      if (record.edition == Cat021Edition::k0_23) {
+        decode_cat021_v023_item(l.item, item, record, counters);
+      } else {
+        decode_cat021_item(l.item, item, record, counters);
+      }
     } else if constexpr (std::is_same_v<Record, Cat063Message>) {
       decode_cat063_item(l.item, item, record, counters);
     } else {
@@ -655,6 +737,32 @@ RecordError decode_record(int category, const Uap& uap, std::span<const std::uin
 
 bool decoded_category(int category) {
   return category == 48 || category == 34 || category == 21 || category == 63;
+}
+
+// A CAT021 record of `edition` at the start of `bytes`.
+RecordError decode_cat021_record(Cat021Edition edition, std::span<const std::uint8_t> bytes,
+                                 Cat021Report& report, std::size_t& length,
+                                 DecodeCounters& counters) {
+  report.edition = edition;
+  return edition == Cat021Edition::k0_23
+             ? decode_record(21, kCat021V023Uap, bytes, report, length, counters)
+             : decode_record(21, kCat021Uap, bytes, report, length, counters);
+}
+
+// True when every record of `block` decodes with `edition`'s UAP.
+bool cat021_block_reads_as(Cat021Edition edition, std::span<const std::uint8_t> block) {
+  DecodeCounters scratch;
+  std::size_t at = 0;
+  while (at < block.size()) {
+    Cat021Report report;
+    std::size_t length = 0;
+    if (decode_cat021_record(edition, block.subspan(at), report, length, scratch) !=
+        RecordError::kNone) {
+      return false;
+    }
+    at += length;
+  }
+  return true;
 }
 
 }  // namespace
@@ -675,12 +783,25 @@ DecodeCounters& DecodeCounters::operator+=(const DecodeCounters& o) {
   truncated_record += o.truncated_record;
   undefined_subfield += o.undefined_subfield;
   bad_explicit_length += o.bad_explicit_length;
+  cat021_other_edition += o.cat021_other_edition;
   bad_time_of_day += o.bad_time_of_day;
   return *this;
 }
 
+std::optional<Cat021Edition> parse_cat021_edition(std::string_view text) {
+  for (const std::string_view two : {"2", "2.1", "2.2", "2.3", "2.4", "2.5", "2.6"}) {
+    if (text == two) return Cat021Edition::k2;
+  }
+  if (text == "0.23") return Cat021Edition::k0_23;
+  return std::nullopt;
+}
+
+const char* to_string(Cat021Edition edition) {
+  return edition == Cat021Edition::k0_23 ? "0.23" : "2.x";
+}
+
 void decode_blocks(std::span<const std::uint8_t> bytes, double reference_utc_s, DecodedRecords& out,
-                   DecodeCounters& counters) {
+                   DecodeCounters& counters, const DecodeOptions& options) {
   std::size_t pos = 0;
   while (pos < bytes.size()) {
     const std::size_t left = bytes.size() - pos;
@@ -709,6 +830,10 @@ void decode_blocks(std::span<const std::uint8_t> bytes, double reference_utc_s, 
       ++counters.unknown_category;
       continue;
     }
+    // A CAT021 block is undone whole when it turns out to be of the other
+    // edition.
+    const std::size_t cat021_before = out.cat021.size();
+    const DecodeCounters counters_before = counters;
     std::size_t at = 0;
     while (at < block.size()) {
       std::size_t length = 0;
@@ -736,7 +861,17 @@ void decode_blocks(std::span<const std::uint8_t> bytes, double reference_utc_s, 
         }
       } else if (category == 21) {
         Cat021Report report;
-        error = decode_record(21, kCat021Uap, rest, report, length, counters);
+        error = decode_cat021_record(options.cat021_edition, rest, report, length, counters);
+        const Cat021Edition other =
+            options.cat021_edition == Cat021Edition::k2 ? Cat021Edition::k0_23 : Cat021Edition::k2;
+        if (error != RecordError::kNone && cat021_block_reads_as(other, block)) {
+          // The block is of the other edition: what its first records made
+          // of it with this one (they may have fitted by chance) is undone.
+          out.cat021.resize(cat021_before);
+          counters = counters_before;
+          ++counters.cat021_other_edition;
+          break;
+        }
         if (error == RecordError::kNone) {
           const auto& tod = report.time_of_applicability_position_s
                                 ? report.time_of_applicability_position_s
@@ -772,13 +907,19 @@ bool starts_with_asterix_block(std::span<const std::uint8_t> bytes) {
   if (!decoded_category(category) || len < 4 || len > bytes.size()) {
     return false;
   }
-  DecodedRecords records;
-  DecodeCounters counters;
-  decode_blocks(bytes.first(len), 0.0, records, counters);
-  return counters.malformed_blocks() == 0 && counters.malformed_records() == 0 &&
-         records.cat048.size() + records.cat034.size() + records.cat021.size() +
-                 records.cat063.size() >
-             0;
+  // Either CAT021 edition: a raw stream of edition 0.23 is ASTERIX too.
+  for (const Cat021Edition edition : {Cat021Edition::k2, Cat021Edition::k0_23}) {
+    DecodedRecords records;
+    DecodeCounters counters;
+    decode_blocks(bytes.first(len), 0.0, records, counters, DecodeOptions{edition});
+    if (counters.malformed_blocks() == 0 && counters.malformed_records() == 0 &&
+        records.cat048.size() + records.cat034.size() + records.cat021.size() +
+                records.cat063.size() >
+            0) {
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace radbias::asterix

@@ -303,7 +303,66 @@ std::vector<std::uint8_t> encode_cat063_record(const Cat063Message& m) {
   return w.finish();
 }
 
+namespace {
+
+// CAT021 edition 0.23 (its UAP: decoder.cpp, kCat021V023Uap).
+std::vector<std::uint8_t> encode_cat021_v023_record(const Cat021Report& r) {
+  RecordWriter w;
+  if (r.source) w.item(1, {r.source->sac, r.source->sic});
+  if (r.descriptor) {
+    const auto& d = *r.descriptor;
+    // 2.x's ATP and ARC codes to 0.23's (the decoder's mapping, inverted).
+    constexpr std::uint8_t kAddressType[8] = {1, 0, 2, 3, 4, 5, 6, 7};
+    constexpr std::uint8_t kAltitudeReporting[4] = {1, 2, 0, 3};
+    w.item(2, {static_cast<std::uint8_t>(d.differential_correction << 7 | d.ground << 6 |
+                                         d.simulated << 5 | d.test_target << 4 |
+                                         d.fixed_transponder << 3 | d.no_selected_altitude << 2),
+               static_cast<std::uint8_t>(kAddressType[d.address_type & 7] << 5 |
+                                         kAltitudeReporting[d.altitude_reporting & 3] << 3)});
+  }
+  if (r.time_of_applicability_position_s) {
+    w.item(3, time_of_day_item(*r.time_of_applicability_position_s));
+  }
+  if (r.position) {
+    const auto lat = wgs84_angle(r.position->latitude_deg, 24, 23, false);
+    const auto lon = wgs84_angle(r.position->longitude_deg, 24, 23, true);
+    w.item(4, {b(lat, 16), b(lat, 8), b(lat, 0), b(lon, 16), b(lon, 8), b(lon, 0)});
+  }
+  if (r.target_address) w.item(5, u24(*r.target_address & 0xFFFFFFu));
+  if (r.geometric_height_ft) {
+    w.item(6, u16(twos(quantise(*r.geometric_height_ft, 6.25, -32768, 32767), 16)));
+  }
+  if (r.quality) w.item(7, {0, static_cast<std::uint8_t>(r.quality->nucp_nic & 0x0F)});
+  if (r.flight_level) w.item(10, u16(twos(quantise(*r.flight_level, 0.25, -32768, 32767), 16)));
+  if (r.air_speed) {
+    const auto q = r.air_speed->mach ? quantise(r.air_speed->value, 0.001, 0, 0x7FFF)
+                                     : quantise(r.air_speed->value, 1.0 / 16384.0, 0, 0x7FFF);
+    w.item(11, u16((r.air_speed->mach ? 0x8000u : 0u) | static_cast<std::uint64_t>(q)));
+  }
+  if (r.true_airspeed) {
+    w.item(12,
+           u16(static_cast<std::uint64_t>(quantise(r.true_airspeed->speed_kt, 1.0, 0, 0xFFFF))));
+  }
+  if (r.magnetic_heading_deg) w.item(13, u16(circle(*r.magnetic_heading_deg, 16)));
+  const auto rate = [](const VerticalRate& v) {
+    return u16(twos(quantise(v.rate_ft_min, 6.25, -32768, 32767), 16));
+  };
+  if (r.barometric_vertical_rate) w.item(14, rate(*r.barometric_vertical_rate));
+  if (r.geometric_vertical_rate) w.item(15, rate(*r.geometric_vertical_rate));
+  if (r.ground_vector) {
+    const auto& g = *r.ground_vector;
+    const auto speed = twos(quantise(g.ground_speed_nm_s, 1.0 / 16384.0, -32768, 32767), 16);
+    const auto track = circle(g.track_angle_deg, 16);
+    w.item(16, {b(speed, 8), b(speed, 0), b(track, 8), b(track, 0)});
+  }
+  if (r.target_id) w.item(18, icao_item(*r.target_id));
+  return w.finish();
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> encode_cat021_record(const Cat021Report& r) {
+  if (r.edition == Cat021Edition::k0_23) return encode_cat021_v023_record(r);
   RecordWriter w;
   if (r.source) w.item(1, {r.source->sac, r.source->sic});
   if (r.descriptor) {

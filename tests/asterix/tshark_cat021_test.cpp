@@ -2,7 +2,9 @@
 // (CAT021 edition 2.6, tshark's default): reports with every item the
 // encoder writes, varied over their ranges, written to a pcap one record a
 // datagram, read by tshark (-T fields) and by the decoder, item by item.
-// The test runs tshark itself.
+// Edition 0.23 likewise, tshark told the edition (-o
+// asterix.i021_version:"Version 0.23"), its ATP and ARC codes mapped to
+// 2.x's by the decoder. The test runs tshark itself.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -260,6 +262,179 @@ TEST_F(AsterixTsharkCat021, EveryItemTheEncoderWritesAsWiresharkReadsIt) {
           << " values compared with tshark; largest relative difference " << max_difference;
   std::cout << "tshark CAT021 comparison: " << figures.str() << "\n";
   ::testing::Test::RecordProperty("tshark_cat021_comparison", figures.str());
+}
+
+// Edition 0.23: reports of the items its encoder writes, varied over their
+// ranges, read by tshark as edition 0.23 and by the decoder told so.
+TEST_F(AsterixTsharkCat021, Edition023AsWiresharkReadsIt) {
+  Draws d(23);
+  std::vector<Cat021Report> in;
+  for (int k = 0; k < kReports; ++k) {
+    Cat021Report r;
+    r.edition = Cat021Edition::k0_23;
+    r.source = DataSource{static_cast<std::uint8_t>(d.integer(0, 255)),
+                          static_cast<std::uint8_t>(d.integer(0, 255))};
+    AdsbDescriptor descriptor;
+    descriptor.address_type = static_cast<std::uint8_t>(d.integer(0, 7));
+    descriptor.altitude_reporting = static_cast<std::uint8_t>(d.integer(0, 3));
+    descriptor.ground = d.chance(0.3);
+    descriptor.no_selected_altitude = d.chance(0.3);
+    r.descriptor = descriptor;
+    r.time_of_applicability_position_s = 27000.0 + k * 0.37;
+    r.position = Wgs84Position{d.uniform(-90, 90), d.uniform(-180, 180)};
+    r.target_address = static_cast<std::uint32_t>(d.integer(0, 0xFFFFFF));
+    if (d.chance(0.9)) r.geometric_height_ft = d.uniform(-1500, 50000);
+    if (d.chance(0.9)) {
+      AdsbQuality q;
+      q.nucp_nic = static_cast<std::uint8_t>(d.integer(0, 9));
+      r.quality = q;
+    }
+    if (d.chance(0.9)) r.flight_level = d.uniform(-15, 500);
+    if (d.chance(0.5)) {
+      const bool mach = d.chance(0.5);
+      r.air_speed = AirSpeed{mach, mach ? d.uniform(0.1, 0.95) : d.uniform(0.01, 0.15)};
+    }
+    if (d.chance(0.5)) r.true_airspeed = TrueAirspeed{false, d.uniform(50, 600)};
+    if (d.chance(0.5)) r.magnetic_heading_deg = d.uniform(0, 360);
+    if (d.chance(0.5)) r.barometric_vertical_rate = VerticalRate{false, d.uniform(-6000, 6000)};
+    if (d.chance(0.8)) r.geometric_vertical_rate = VerticalRate{false, d.uniform(-6000, 6000)};
+    if (d.chance(0.9)) {
+      r.ground_vector = GroundVector{false, d.uniform(-0.3, 0.3), d.uniform(0, 360)};
+    }
+    if (d.chance(0.5)) r.target_id = k % 2 ? "DLH4AB  " : "EZY12KP ";
+    in.push_back(r);
+  }
+  const std::string pcap = (dir_ / "cat021_v023.pcap").string();
+  {
+    auto writer = PcapWriter::open(pcap);
+    ASSERT_TRUE(writer.ok()) << writer.error();
+    for (std::size_t k = 0; k < in.size(); ++k) {
+      const std::vector<std::vector<std::uint8_t>> records{encode_cat021_record(in[k])};
+      std::vector<std::uint8_t> payload;
+      append_data_blocks(21, records, payload);
+      ASSERT_TRUE((*writer)->write_datagram(payload, kMidnight + 27000.0 + k * 0.37).ok());
+    }
+    ASSERT_TRUE((*writer)->close().ok());
+  }
+  const std::vector<std::string> fields = {
+      "010_SAC",   "010_SIC", "040_ATP", "040_ARC",   "040_GBS",   "040_SAA",
+      "030_VALUE", "130_LAT", "130_LON", "080_VALUE", "140_VALUE", "090_PA",
+      "145_VALUE", "150_IM",  "150_AS",  "151_VALUE", "152_VALUE", "155_VALUE",
+      "157_VALUE", "160_GS",  "160_TA",  "170_VALUE"};
+  std::string command =
+      "tshark -o 'asterix.i021_version:Version 0.23' -r " + pcap + " -T fields -E separator=/t";
+  for (const std::string& field : fields) command += " -e asterix.021_V0_23_" + field;
+  const auto run = radbias::testing::run_command(command, radbias::testing::Stderr::kDiscarded);
+  ASSERT_EQ(run.status, 0) << "tshark did not run (Debian package tshark, deploy/install-deps.sh)";
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(run.out);
+  for (std::string line; std::getline(lines, line);) rows.push_back(split_tabs(line));
+  ASSERT_EQ(rows.size(), in.size());
+
+  DecodedRecords decoded;
+  DecodeCounters counters;
+  CaptureCounters capture;
+  ASSERT_TRUE(read_pcap_datagrams(
+                  pcap,
+                  [&](std::span<const std::uint8_t> payload, double packet_time_s) {
+                    decode_blocks(payload, packet_time_s, decoded, counters,
+                                  DecodeOptions{Cat021Edition::k0_23});
+                  },
+                  capture)
+                  .ok());
+  EXPECT_EQ(counters.malformed_records() + counters.malformed_blocks(), 0u);
+  ASSERT_EQ(decoded.cat021.size(), in.size());
+  // 0.23's codes of 2.x's ATP and ARC (records.h).
+  constexpr long kAddressType[8] = {1, 0, 2, 3, 4, 5, 6, 7};
+  constexpr long kAltitudeReporting[4] = {1, 2, 0, 3};
+  int compared = 0;
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    SCOPED_TRACE("CAT021 0.23 record " + std::to_string(k));
+    const std::vector<std::string>& t = rows[k];
+    ASSERT_EQ(t.size(), fields.size());
+    auto column = [&](const std::string& name) -> std::optional<std::string> {
+      for (std::size_t i = 0; i < fields.size(); ++i) {
+        if (fields[i] == name) return t[i].empty() ? std::nullopt : std::optional(t[i]);
+      }
+      ADD_FAILURE() << "no field " << name;
+      return std::nullopt;
+    };
+    auto number = [&](const std::string& name, std::optional<double> ours) {
+      const auto theirs = column(name);
+      ASSERT_EQ(ours.has_value(), theirs.has_value()) << name;
+      if (!ours) return;
+      const double value = std::stod(*theirs);
+      EXPECT_LE(std::abs(*ours - value), 1e-12 * std::max(1.0, std::abs(value)))
+          << name << " " << *theirs;
+      ++compared;
+    };
+    auto integer = [&](const std::string& name, std::optional<long> ours) {
+      const auto theirs = column(name);
+      ASSERT_EQ(ours.has_value(), theirs.has_value()) << name;
+      if (!ours) return;
+      EXPECT_EQ(*ours, std::stol(*theirs, nullptr, 0)) << name;
+      ++compared;
+    };
+    const Cat021Report& r = decoded.cat021[k];
+    const Cat021Report& e = in[k];
+    integer("010_SAC", r.source->sac);
+    integer("010_SIC", r.source->sic);
+    // The decoder's 2.x codes are the encoded ones, and tshark's 0.23 codes theirs.
+    EXPECT_EQ(r.descriptor->address_type, e.descriptor->address_type);
+    EXPECT_EQ(r.descriptor->altitude_reporting, e.descriptor->altitude_reporting);
+    integer("040_ATP", kAddressType[r.descriptor->address_type]);
+    integer("040_ARC", kAltitudeReporting[r.descriptor->altitude_reporting]);
+    integer("040_GBS", r.descriptor->ground ? 1 : 0);
+    integer("040_SAA", r.descriptor->no_selected_altitude ? 1 : 0);
+    number("030_VALUE", r.time_of_applicability_position_s);
+    number("130_LAT", r.position->latitude_deg);
+    number("130_LON", r.position->longitude_deg);
+    integer("080_VALUE", *r.target_address);
+    number("140_VALUE", r.geometric_height_ft);
+    // Wireshark reads PA as a signed 4-bit number (9 as -7); a NUCp is 0-9:
+    // the same 4 bits.
+    if (r.quality) {
+      const auto pa = column("090_PA");
+      ASSERT_TRUE(pa.has_value());
+      EXPECT_EQ(r.quality->nucp_nic, std::stol(*pa) & 0x0F) << "090_PA " << *pa;
+      ++compared;
+    } else {
+      integer("090_PA", std::nullopt);
+    }
+    number("145_VALUE", r.flight_level);
+    if (r.air_speed) {
+      integer("150_IM", r.air_speed->mach ? 1 : 0);
+      integer("150_AS", std::lround(r.air_speed->mach ? r.air_speed->value * 1000.0
+                                                      : r.air_speed->value * 16384.0));
+    } else {
+      integer("150_IM", std::nullopt);
+    }
+    number("151_VALUE", r.true_airspeed ? std::optional(r.true_airspeed->speed_kt) : std::nullopt);
+    number("152_VALUE", r.magnetic_heading_deg);
+    number("155_VALUE", r.barometric_vertical_rate
+                            ? std::optional(r.barometric_vertical_rate->rate_ft_min)
+                            : std::nullopt);
+    number("157_VALUE", r.geometric_vertical_rate
+                            ? std::optional(r.geometric_vertical_rate->rate_ft_min)
+                            : std::nullopt);
+    number("160_GS",
+           r.ground_vector ? std::optional(r.ground_vector->ground_speed_nm_s) : std::nullopt);
+    number("160_TA",
+           r.ground_vector ? std::optional(r.ground_vector->track_angle_deg) : std::nullopt);
+    const auto id = column("170_VALUE");
+    ASSERT_EQ(r.target_id.has_value(), id.has_value());
+    if (id) {
+      EXPECT_EQ(r.target_id->substr(0, id->size()), *id);
+    }
+    // And within half an LSB of what was encoded.
+    EXPECT_NEAR(r.position->latitude_deg, e.position->latitude_deg, 0.5 * 180.0 / 8388608.0);
+    if (e.ground_vector) {
+      EXPECT_NEAR(r.ground_vector->ground_speed_nm_s, e.ground_vector->ground_speed_nm_s,
+                  0.5 / 16384.0);
+    }
+  }
+  std::cout << "tshark CAT021 0.23 comparison: " << in.size() << " reports, " << compared
+            << " values compared with tshark\n";
 }
 
 }  // namespace

@@ -27,6 +27,7 @@
 #include "radbias/asterix/capture.h"
 #include "radbias/asterix/decoder.h"
 #include "radbias/asterix/encoder.h"
+#include "radbias/asterix/pcap_writer.h"
 #include "radbias/io/scenario_yaml.h"
 #include "service_test_support.h"
 
@@ -397,6 +398,66 @@ TEST(GatewayEndToEnd, ACaptureOfTwoNetworksIsForwardedOnce) {
   EXPECT_NE(r.out.find("published " + std::to_string(read->plots.size()) + " plots"),
             std::string::npos)
       << "radbias decode's plots: " << read->plots.size() << "\n"
+      << r.out;
+}
+
+// CAT021 of edition 0.23 (old ground stations): published on radbias/adsb
+// with --cat021-edition 0.23 (or the configuration's cat021_edition);
+// without, its records are counted as of the other edition and none is
+// published; an unknown edition is refused.
+TEST(GatewayEndToEnd, Cat021OfEdition023IsPublishedWhenTheEditionIsGiven) {
+  constexpr int kDomain = 118;
+  ScratchDir dir;
+  const std::string pcap = dir.file("v023.pcap");
+  const double now_s = static_cast<double>(std::time(nullptr));
+  const double midnight_s = std::floor(now_s / 86400.0) * 86400.0;
+  {
+    auto writer = asterix::PcapWriter::open(pcap);
+    ASSERT_TRUE(writer.ok()) << writer.error();
+    for (int k = 0; k < 12; ++k) {
+      asterix::Cat021Report r;
+      r.edition = asterix::Cat021Edition::k0_23;
+      r.source = asterix::DataSource{21, 7};
+      r.descriptor = asterix::AdsbDescriptor{};
+      const double time_s = now_s - 600.0 + 2.0 * k;
+      r.time_of_applicability_position_s = time_s - midnight_s;
+      r.position = asterix::Wgs84Position{45.1 + 0.001 * k, 16.2};
+      r.target_address = 0x4CA123;
+      r.geometric_height_ft = 36000.0;
+      const std::vector<std::vector<std::uint8_t>> records{asterix::encode_cat021_record(r)};
+      std::vector<std::uint8_t> payload;
+      asterix::append_data_blocks(21, records, payload);
+      ASSERT_TRUE((*writer)->write_datagram(payload, time_s).ok());
+    }
+    ASSERT_TRUE((*writer)->close().ok());
+  }
+  const std::string sites = kSource + "/samples/paper-two-radar/sites.yaml";
+  const std::string gateway = kGateway + " --sites " + sites + " --domain " +
+                              std::to_string(kDomain) + " --qos " + kQos +
+                              " --participant-profile " + kLoopback + " --pcap " + pcap +
+                              " --rate max --wait-readers 0 --linger-s 0";
+  CommandResult r = run_command(gateway + " --cat021-edition 0.23");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("CAT021 edition 0.23"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("12 CAT021 records"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("published 0 plots, 12 ADS-B reports"), std::string::npos) << r.out;
+  // The same from the configuration.
+  std::ofstream(dir.file("gateway.yaml")) << "cat021_edition: \"0.23\"\n";
+  r = run_command(gateway + " --config " + dir.file("gateway.yaml"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("published 0 plots, 12 ADS-B reports"), std::string::npos) << r.out;
+  // Read as 2.x: refused, counted, nothing published.
+  r = run_command(gateway);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("CAT021 edition 2.x"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("skipped records: CAT021 of the other edition (--cat021-edition) 12"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("published 0 plots, 0 ADS-B reports"), std::string::npos) << r.out;
+  r = run_command(gateway + " --cat021-edition 0.26");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("the CAT021 edition must be 2.1 ... 2.6 (or 2) or 0.23 (got '0.26')"),
+            std::string::npos)
       << r.out;
 }
 

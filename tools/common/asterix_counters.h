@@ -17,6 +17,15 @@
 
 namespace radbias::tools {
 
+// The check of --cat021-edition (radbias decode and estimate,
+// radbias-gateway, and the gateway's cat021_edition): empty when `text`
+// names an edition the decoder reads, else why not.
+inline std::string cat021_edition_error(const std::string& text) {
+  if (asterix::parse_cat021_edition(text)) return "";
+  return std::string("the CAT021 edition must be ") + asterix::kCat021Editions + " (got '" + text +
+         "')";
+}
+
 // "a 3, b 1" of the non-zero counters, or "none".
 inline std::string nonzero(const std::vector<std::pair<const char*, std::uint64_t>>& counters) {
   std::ostringstream text;
@@ -54,7 +63,8 @@ inline std::string skipped_lines(const asterix::CaptureCounters* capture,
                    {"item beyond the UAP", d.item_beyond_uap},
                    {"truncated record", d.truncated_record},
                    {"undefined subfield", d.undefined_subfield},
-                   {"explicit length 0", d.bad_explicit_length}})
+                   {"explicit length 0", d.bad_explicit_length},
+                   {"CAT021 of the other edition (--cat021-edition)", d.cat021_other_edition}})
        << "\n  reports not plots: "
        << nonzero({{"without position (I048/040)", p.without_position},
                    {"without source (I048/010)", p.without_source},

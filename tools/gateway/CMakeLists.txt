@@ -3,7 +3,8 @@ find_package(Threads REQUIRED)
 # (tests/tools/gateway/gateway_config_test.cpp).
 add_library(radbias_gateway_config STATIC gateway_config.cpp)
 target_include_directories(radbias_gateway_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(radbias_gateway_config PUBLIC radbias_idl radbias_io CLI11::CLI11)
+target_link_libraries(radbias_gateway_config PUBLIC radbias_idl radbias_io radbias_asterix
+                                                    CLI11::CLI11)
 # The CAT063 output, apart so that its tests link it
 # (tests/tools/gateway/cat063_pacing_test.cpp).
 add_library(radbias_gateway_cat063 STATIC cat063_forwarder.cpp)

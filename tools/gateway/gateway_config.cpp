@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "../common/asterix_counters.h"
 #include "../common/plot_batcher.h"
 #include "radbias/io/yaml_reader.h"
 
@@ -29,6 +30,7 @@ bool read(const io::YamlReader& reader, const YAML::Node& root, GatewayArgs* arg
   reader.check_keys(root,
                     {"udp",
                      "copy_window_s",
+                     "cat021_edition",
                      "pcap",
                      "rate",
                      "sites",
@@ -59,6 +61,12 @@ bool read(const io::YamlReader& reader, const YAML::Node& root, GatewayArgs* arg
   if (root["udp"]) args->udp = strings(reader, root["udp"], "udp");
   if (root["copy_window_s"]) {
     args->copy_window_s = reader.positive(root["copy_window_s"], "copy_window_s");
+  }
+  if (root["cat021_edition"]) {
+    args->cat021_edition = reader.text(root["cat021_edition"], "cat021_edition");
+    if (const std::string error = cat021_edition_error(args->cat021_edition); !error.empty()) {
+      reader.fail(root["cat021_edition"], "cat021_edition: " + error);
+    }
   }
   if (root["pcap"]) args->pcap_path = path(root["pcap"], "pcap");
   if (root["rate"]) args->rate_text = reader.text(root["rate"], "rate");

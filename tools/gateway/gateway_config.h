@@ -20,6 +20,9 @@ struct GatewayArgs {
   // --udp: a datagram equal to one received this long before is a redundant
   // copy (tools/gateway/redundant_copies.h).
   double copy_window_s = 2.0;
+  // The edition of the CAT021 records, which they do not say
+  // (radbias/asterix/decoder.h): "2.1" ... "2.6" or "0.23".
+  std::string cat021_edition = "2.6";
   std::string pcap_path;
   std::string rate_text = "1";
   std::string sites_path;

@@ -152,10 +152,11 @@ class DatagramPublisher {
   DatagramPublisher(radbias::tools::PlotPublisher* publisher,
                     eprosima::fastdds::dds::DataWriter* adsb_writer,
                     const std::vector<Radar>& radars, double site_mismatch_m,
-                    GatewayCounters* counters)
+                    asterix::DecodeOptions decode_options, GatewayCounters* counters)
       : publisher_(publisher),
         adsb_writer_(adsb_writer),
         site_mismatch_m_(site_mismatch_m),
+        decode_options_(decode_options),
         counters_(counters) {
     for (const Radar& radar : radars) {
       known_.insert(radar.id);
@@ -168,7 +169,7 @@ class DatagramPublisher {
     records_.cat034.clear();
     records_.cat021.clear();
     records_.cat063.clear();
-    asterix::decode_blocks(payload, reference_utc_s, records_, counters_->decode);
+    asterix::decode_blocks(payload, reference_utc_s, records_, counters_->decode, decode_options_);
     for (const asterix::Cat034Message& message : records_.cat034) {
       if (auto taken = take_site(message); !taken) return taken;
     }
@@ -251,6 +252,7 @@ class DatagramPublisher {
   radbias::tools::PlotPublisher* publisher_;
   eprosima::fastdds::dds::DataWriter* adsb_writer_;
   double site_mismatch_m_;
+  asterix::DecodeOptions decode_options_;
   GatewayCounters* counters_;
   std::set<std::uint16_t> known_;
   std::map<std::uint16_t, Radar> sites_;  // the sites file's
@@ -506,6 +508,10 @@ int run(const GatewayArgs& args) {
   const std::optional<double> rate = radbias::tools::parse_rate(args.rate_text);
   if (!rate)
     return fail("--rate must be a positive factor or 'max' (got '" + args.rate_text + "')");
+  const std::optional<asterix::Cat021Edition> edition =
+      asterix::parse_cat021_edition(args.cat021_edition);
+  if (!edition)
+    return fail("--cat021-edition: " + radbias::tools::cat021_edition_error(args.cat021_edition));
   auto radars = radbias::io::read_sites_yaml(args.sites_path);
   if (!radars) return fail(radars.error());
   if (radars->empty()) return fail(args.sites_path + ": no radar");
@@ -568,7 +574,7 @@ int run(const GatewayArgs& args) {
             << radbias::bus::topic_name((*publisher)->plot_topic()) << ", from "
             << (from_capture ? args.pcap_path + " at rate " + args.rate_text
                              : std::to_string(receiver->endpoints().size()) + " UDP group(s)")
-            << "\n";
+            << ", CAT021 edition " << asterix::to_string(*edition) << "\n";
 
   if (forwarder) {
     if (auto attached = forwarder->attach((*publisher)->bus()); !attached) {
@@ -577,7 +583,7 @@ int run(const GatewayArgs& args) {
   }
   GatewayCounters counters;
   DatagramPublisher datagrams(publisher->get(), adsb_writer, *radars, args.site_mismatch_m,
-                              &counters);
+                              asterix::DecodeOptions{*edition}, &counters);
   const int status = from_capture ? run_pcap(args, *rate, **publisher, datagrams, counters)
                                   : run_udp(args, *receiver, **publisher, datagrams, counters);
   if (forwarder) std::cerr << "radbias-gateway: " << forwarder->describe() << "\n";
@@ -618,6 +624,11 @@ int run(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--pcap", args.pcap_path, "replay this pcap/pcapng capture by packet time");
+  app.add_option("--cat021-edition", args.cat021_edition,
+                 "the edition of the CAT021 records (ADS-B), which they do not say: 2.1 ... 2.6 "
+                 "(one UAP) or 0.23")
+      ->check(CLI::Validator(radbias::tools::cat021_edition_error, "EDITION"))
+      ->capture_default_str();
   app.add_option("--rate", args.rate_text,
                  "--pcap: 1 = real time, N = N times faster, max = as fast as the bus takes them")
       ->capture_default_str();

@@ -34,9 +34,11 @@ struct DecodeArgs {
   std::string cat063_out_path;
   std::optional<double> reference_utc_s;
   bool keep_duplicates = false;
+  std::string cat021_edition = "2.6";
 };
 
-void print_summary(const std::string& path, const asterix::AsterixPlots& r) {
+void print_summary(const std::string& path, const asterix::AsterixPlots& r,
+                   asterix::Cat021Edition edition) {
   const auto& c = r.capture;
   const auto& d = r.decode;
   const auto& p = r.plot;
@@ -46,7 +48,8 @@ void print_summary(const std::string& path, const asterix::AsterixPlots& r) {
   }
   std::cerr << "\n  decoded: " << d.blocks << " data blocks, " << d.cat048_records
             << " CAT048 records, " << d.cat034_records << " CAT034 records, " << d.cat021_records
-            << " CAT021 records, " << d.cat063_records << " CAT063 records\n"
+            << " CAT021 records (edition " << to_string(edition) << "), " << d.cat063_records
+            << " CAT063 records\n"
             << "  plots: " << p.plots << " (without Mode S address " << p.without_mode_s
             << ", without valid Mode C " << p.without_mode_c << "); duplicates dropped "
             << r.duplicate_plots << "\n";
@@ -161,9 +164,10 @@ int run_decode(const DecodeArgs& args) {
   asterix::AsterixReadOptions options;
   options.reference_utc_s = args.reference_utc_s;
   options.keep_duplicates = args.keep_duplicates;
+  options.decode.cat021_edition = *asterix::parse_cat021_edition(args.cat021_edition);
   const auto read = asterix::read_asterix_plots(args.input_path, options);
   if (!read) return fail(args.input_path + ": " + read.error());
-  print_summary(args.input_path, *read);
+  print_summary(args.input_path, *read, options.decode.cat021_edition);
   const auto written = io::write_plots_csv(args.out_path, read->plots);
   if (!written) return fail(written.error());
   std::cerr << "wrote " << read->plots.size() << " plots to " << args.out_path << "\n";
@@ -223,6 +227,11 @@ Command add_decode_command(CLI::App& app) {
   sub->add_flag("--keep-duplicates", args->keep_duplicates,
                 "keep plots and ADS-B reports repeated exactly (the same datagram over redundant "
                 "networks)");
+  sub->add_option("--cat021-edition", args->cat021_edition,
+                  "the edition of the CAT021 records, which they do not say: 2.1 ... 2.6 (one "
+                  "UAP) or 0.23 (asterix/README.md, Editions)")
+      ->check(CLI::Validator(cat021_edition_error, "EDITION"))
+      ->capture_default_str();
   return [args] { return run_decode(*args); };
 }
 

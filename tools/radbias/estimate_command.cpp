@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/asterix_counters.h"
 #include "commands.h"
 #include "radbias/asterix/capture.h"
 #include "radbias/asterix/radar_sites.h"
@@ -100,7 +101,8 @@ struct EstimateArgs {
   bool accept_damaged = false;  // estimate on what precedes a capture's damage
   double cluster_s = 0.0;       // automatic
   double knot_spacing_s = 10.0;
-  bool phases = false;  // the time of each phase on stderr
+  bool phases = false;                 // the time of each phase on stderr
+  std::string cat021_edition = "2.6";  // of an ASTERIX file's CAT021 (decoder.h)
 };
 
 void print_table(const Estimate& estimate) {
@@ -167,8 +169,9 @@ Result<bool> check_damage(const std::string& path, const asterix::AsterixPlots& 
 
 Result<AsterixInput> read_asterix_of_sites(const std::string& path, const std::string& sites_path,
                                            const std::vector<Radar>& sites, bool accept_damaged,
-                                           double site_mismatch_m) {
-  const auto read = asterix::read_asterix_plots(path);
+                                           double site_mismatch_m,
+                                           const asterix::AsterixReadOptions& options) {
+  const auto read = asterix::read_asterix_plots(path, options);
   if (!read) return Result<AsterixInput>::failure(path + ": " + read.error());
   if (auto intact = check_damage(path, *read, accept_damaged); !intact) {
     return Result<AsterixInput>::failure(intact.error());
@@ -202,9 +205,10 @@ Result<AsterixInput> read_asterix_of_sites(const std::string& path, const std::s
 }
 
 // The ADS-B reports of --adsb: the ADS-B CSV, or the CAT021 of an ASTERIX file.
-Result<std::vector<AdsbReport>> read_adsb_file(const std::string& path, bool accept_damaged) {
+Result<std::vector<AdsbReport>> read_adsb_file(const std::string& path, bool accept_damaged,
+                                               const asterix::AsterixReadOptions& options) {
   if (!asterix::looks_like_asterix(path)) return io::read_adsb_csv(path);
-  const auto read = asterix::read_asterix_plots(path);
+  const auto read = asterix::read_asterix_plots(path, options);
   if (!read) return Result<std::vector<AdsbReport>>::failure(path + ": " + read.error());
   if (auto intact = check_damage(path, *read, accept_damaged); !intact) {
     return Result<std::vector<AdsbReport>>::failure(intact.error());
@@ -245,9 +249,11 @@ int run_estimate(const EstimateArgs& args) {
   if (!radars) return fail(radars.error());
   std::vector<Plot> plots;
   std::vector<AdsbReport> adsb;
+  asterix::AsterixReadOptions asterix_options;
+  asterix_options.decode.cat021_edition = *asterix::parse_cat021_edition(args.cat021_edition);
   if (asterix::looks_like_asterix(args.plots_path)) {
     auto input = read_asterix_of_sites(args.plots_path, args.sites_path, *radars,
-                                       args.accept_damaged, args.site_mismatch_m);
+                                       args.accept_damaged, args.site_mismatch_m, asterix_options);
     if (!input) return fail(input.error());
     *radars = std::move(input->radars);
     plots = std::move(input->plots);
@@ -259,7 +265,7 @@ int run_estimate(const EstimateArgs& args) {
   }
   if (!args.adsb_path.empty()) {
     if (args.no_adsb) return fail("--adsb and --no-adsb contradict each other");
-    auto read = read_adsb_file(args.adsb_path, args.accept_damaged);
+    auto read = read_adsb_file(args.adsb_path, args.accept_damaged, asterix_options);
     if (!read) return fail(read.error());
     adsb = std::move(read.value());
   }
@@ -315,6 +321,11 @@ Command add_estimate_command(CLI::App& app) {
                   "ASTERIX: warn when a sites-file position is further than this from the "
                   "radar's own I034/120")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sub->add_option("--cat021-edition", args->cat021_edition,
+                  "ASTERIX: the edition of the CAT021 records (ADS-B), which they do not say: "
+                  "2.1 ... 2.6 (one UAP) or 0.23")
+      ->check(CLI::Validator(cat021_edition_error, "EDITION"))
       ->capture_default_str();
   sub->add_flag("--prune", args->prune, "run the paper's greedy pruning pass before solving");
   sub->add_option("--method", args->method,

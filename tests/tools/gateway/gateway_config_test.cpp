@@ -20,6 +20,7 @@ TEST(GatewayConfigTest, ReadsEverySettingWithPathsRelativeToTheFile) {
       write_temp("gateway-all.yaml",
                  "udp: [232.1.1.11:21111@eth0, 232.2.1.11:21111/from=10.1.1.5]\n"
                  "copy_window_s: 3.5\n"
+                 "cat021_edition: \"0.23\"\n"
                  "pcap: capture.pcap\n"
                  "rate: max\n"
                  "sites: /etc/radbias/sites.yaml\n"
@@ -47,6 +48,7 @@ TEST(GatewayConfigTest, ReadsEverySettingWithPathsRelativeToTheFile) {
   EXPECT_EQ(args.udp,
             (std::vector<std::string>{"232.1.1.11:21111@eth0", "232.2.1.11:21111/from=10.1.1.5"}));
   EXPECT_EQ(args.copy_window_s, 3.5);
+  EXPECT_EQ(args.cat021_edition, "0.23");
   EXPECT_EQ(args.pcap_path, (dir / "capture.pcap").string());
   EXPECT_EQ(args.rate_text, "max");
   EXPECT_EQ(args.sites_path, "/etc/radbias/sites.yaml");
@@ -117,6 +119,8 @@ TEST(GatewayConfigTest, BadFilesFailWithFileLineAndReason) {
       {"cat063_sac_256", "cat063_sac: 256\n",
        "1: cat063_sac must be an integer in 0..255 (got '256')"},
       {"sites_a_list", "sites: [a.yaml]\n", "1: sites must be a string (got a list)"},
+      {"cat021_edition_026", "sites: a.yaml\ncat021_edition: \"0.26\"\n",
+       "2: cat021_edition: the CAT021 edition must be 2.1 ... 2.6 (or 2) or 0.23 (got '0.26')"},
       {"not_a_mapping", "- udp\n", "1: expected a mapping of settings (got a list)"},
   };
   for (const Case& c : cases) {

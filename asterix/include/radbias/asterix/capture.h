@@ -82,6 +82,8 @@ struct AsterixReadOptions {
   // dropped and counted, unless this is set; so is an ADS-B report equal
   // to an earlier one in ground station, time, address and position.
   bool keep_duplicates = false;
+  // The editions of the records where the data cannot tell (decoder.h).
+  DecodeOptions decode;
 };
 
 // What read_asterix_plots read and made, with every counter.

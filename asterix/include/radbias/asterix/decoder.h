@@ -11,7 +11,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "radbias/asterix/records.h"
@@ -39,6 +41,10 @@ struct DecodeCounters {
   std::uint64_t truncated_record = 0;     // an item runs past the block
   std::uint64_t undefined_subfield = 0;   // a compound item announcing a spare subfield
   std::uint64_t bad_explicit_length = 0;  // an SP/RE item whose length octet is 0
+  // A CAT021 record the selected edition's UAP refuses (any reason above)
+  // whose block the other edition reads whole: most likely a feed of the
+  // other edition (--cat021-edition), counted here instead.
+  std::uint64_t cat021_other_edition = 0;
   // Items decoded but out of their range (the item is dropped, the record kept):
   std::uint64_t bad_time_of_day = 0;  // a time of day >= 86400 s (I048/140, I034/030, I021/07x)
 
@@ -47,7 +53,7 @@ struct DecodeCounters {
   }
   std::uint64_t malformed_records() const {
     return fspec_overrun + empty_fspec + item_beyond_uap + truncated_record + undefined_subfield +
-           bad_explicit_length;
+           bad_explicit_length + cat021_other_edition;
   }
   DecodeCounters& operator+=(const DecodeCounters& other);
 };
@@ -60,12 +66,24 @@ struct DecodedRecords {
   std::vector<Cat063Message> cat063;
 };
 
+// The editions to read where the data cannot tell (records.h).
+struct DecodeOptions {
+  Cat021Edition cat021_edition = Cat021Edition::k2;
+};
+
+// "2.1" ... "2.6" (one UAP) and "2" name k2, "0.23" k0_23; else empty.
+std::optional<Cat021Edition> parse_cat021_edition(std::string_view text);
+// "2.x" or "0.23".
+const char* to_string(Cat021Edition edition);
+// What --cat021-edition takes, for messages: "2.1 ... 2.6 (or 2) or 0.23".
+inline constexpr const char* kCat021Editions = "2.1 ... 2.6 (or 2) or 0.23";
+
 // Decodes every data block in `bytes` (one UDP datagram, or a whole raw
 // ASTERIX stream of concatenated blocks) and appends the records to `out`.
 // Times of day are placed on the day of `reference_utc_s` (time_of_day.h).
 // Reads only inside `bytes`, for any content.
 void decode_blocks(std::span<const std::uint8_t> bytes, double reference_utc_s, DecodedRecords& out,
-                   DecodeCounters& counters);
+                   DecodeCounters& counters, const DecodeOptions& options = {});
 
 // True if `bytes` starts with a well-formed CAT048, CAT034, CAT021 or CAT063 block whose
 // records all decode: the content test for a raw ASTERIX stream.

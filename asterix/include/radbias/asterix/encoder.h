@@ -21,10 +21,14 @@ std::vector<std::uint8_t> encode_cat048_record(const Cat048Report& report);
 // 060 and 120.
 std::vector<std::uint8_t> encode_cat034_record(const Cat034Message& message);
 
-// One CAT021 record (edition 2.x UAP) with the items present of 010, 040
-// (first octet, and the first extent when has_first_extent), 161, 071, 130,
-// 131, 072, 150, 151, 080, 073, 075, 140, 090 (the extents up to the last
-// one with a value), 210, 145, 152, 155, 157, 160, 077 and 170.
+// One CAT021 record of the report's edition. 2.x: the items present of
+// 010, 040 (first octet, and the first extent when has_first_extent), 161,
+// 071, 130, 131, 072, 150, 151, 080, 073, 075, 140, 090 (the extents up to
+// the last one with a value), 210, 145, 152, 155, 157, 160, 077 and 170.
+// 0.23: 010, 040 (2.x's ATP and ARC codes mapped to 0.23's, records.h), 030
+// (the time of applicability of the position), 130, 080, 140, 090 (PA: the
+// NUCp), 145, 150, 151, 152, 155, 157, 160 and 170 (RE bits dropped); the
+// items 0.23 lacks are not written.
 std::vector<std::uint8_t> encode_cat021_record(const Cat021Report& report);
 
 // One CAT063 record (edition 1.6) with the items present of 010, 015, 030,

@@ -228,8 +228,18 @@ struct GroundVector {
   double track_angle_deg = 0.0;    // clockwise from true north, LSB 360/2^16, in [0, 360)
 };
 
+// The CAT021 editions the decoder reads. Their UAPs differ and a record
+// does not say its edition, so the reader is told (asterix/README.md,
+// "Editions"): k2, the UAP of edition 2.1 and later (2.1 ... 2.6, the
+// default), and k0_23, edition 0.23 of old ADS-B ground stations (I021/030
+// its only time, I021/090 a figure of merit with NUCp).
+enum class Cat021Edition : std::uint8_t { k2, k0_23 };
+
 // One CAT021 ADS-B target report. An item the record did not carry is empty.
+// Edition 0.23's items are read into the fields of their 2.x namesakes in
+// 2.x's codes and units (asterix/README.md, "Editions").
 struct Cat021Report {
+  Cat021Edition edition = Cat021Edition::k2;  // the UAP it was read (or is written) with
   std::optional<DataSource> source;           // I021/010: the ground station
   std::optional<AdsbDescriptor> descriptor;   // I021/040
   std::optional<std::uint16_t> track_number;  // I021/161, 12 bits
