@@ -1,7 +1,8 @@
 // Fuzzes the ASTERIX decoder (asterix/src/decoder.cpp) and the capture
 // frame parser (udp_payload). The first byte chooses the input: even, the
-// rest is a UDP payload of data blocks (CAT048, CAT034, CAT021 and CAT063 decoded);
-// odd, a captured frame of one of the handled link types. Any input must
+// rest is a UDP payload of data blocks (CAT048, CAT034, CAT021 and CAT063 decoded;
+// CAT021 as edition 0.23 when bit 1 is set, else 2.x); odd, a captured
+// frame of one of the handled link types. Any input must
 // decode without a crash, every counted outcome must add up, every decoded
 // value must be inside its item's range, and a decoded report re-encoded
 // must decode to the same values.
@@ -79,10 +80,10 @@ void check_report(const Cat048Report& r) {
   if (r.mode_3a) check(b.mode_3a->code == r.mode_3a->code);
 }
 
-void decode_and_check(std::span<const std::uint8_t> payload) {
+void decode_and_check(std::span<const std::uint8_t> payload, Cat021Edition edition) {
   DecodedRecords records;
   DecodeCounters counters;
-  decode_blocks(payload, kReferenceUtcS, records, counters);
+  decode_blocks(payload, kReferenceUtcS, records, counters, DecodeOptions{edition});
   check(records.cat048.size() == counters.cat048_records);
   check(records.cat034.size() == counters.cat034_records);
   check(records.cat021.size() == counters.cat021_records);
@@ -106,6 +107,7 @@ void decode_and_check(std::span<const std::uint8_t> payload) {
         plot_counters.reports);
   AdsbCounters adsb_counters;
   for (const Cat021Report& r : records.cat021) {
+    check(r.edition == edition);
     if (r.target_address) check(*r.target_address < (1u << 24));
     if (r.ground_vector) check(r.ground_vector->track_angle_deg < 360.0);
     if (const auto a = adsb_from_report(r, adsb_counters)) {
@@ -132,7 +134,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size == 0) return 0;
   const std::span<const std::uint8_t> rest(data + 1, size - 1);
   if ((data[0] & 1) == 0) {
-    decode_and_check(rest);
+    decode_and_check(rest, (data[0] & 2) != 0 ? Cat021Edition::k0_23 : Cat021Edition::k2);
     return 0;
   }
   constexpr int kLinks[] = {kLinkEthernet, kLinkLinuxSll, kLinkLinuxSll2, kLinkRaw, kLinkRawIpv4};
@@ -143,7 +145,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (payload) {
     check(payload->data() >= rest.data() &&
           payload->data() + payload->size() <= rest.data() + rest.size());
-    decode_and_check(*payload);
+    decode_and_check(*payload, Cat021Edition::k2);
   }
   return 0;
 }
