@@ -283,7 +283,10 @@ TEST(AsterixCat021, MalformedRecordsAreCountedByReason) {
 
 TEST(AsterixCat021, RawStreamStartingWithCat021IsAsterix) {
   EXPECT_TRUE(starts_with_asterix_block(block(21, kAdsbRecord)));
-  EXPECT_FALSE(starts_with_asterix_block(block(21, record({{7, {1, 2}}}))));
+  // FRN 7 is 131 (8 octets) in 2.x, 090 (2) in 0.23: two octets are a
+  // record of 0.23, which a raw stream may be; one octet is neither's.
+  EXPECT_TRUE(starts_with_asterix_block(block(21, record({{7, {1, 2}}}))));
+  EXPECT_FALSE(starts_with_asterix_block(block(21, record({{7, {1}}}))));
 }
 
 TEST(AsterixAdsb, ReportFromCat021) {
