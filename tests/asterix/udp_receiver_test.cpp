@@ -125,6 +125,7 @@ TEST(AsterixUdp, OneReceiverTakesManyGroupsAndPorts) {
                                           "239.255.48.11:" + std::to_string(other_port) + "@lo",
                                           "127.0.0.1:" + std::to_string(other_port)};
   std::vector<UdpEndpoint> endpoints;
+  endpoints.reserve(texts.size());
   for (const std::string& text : texts) endpoints.push_back(*parse_udp_endpoint(text));
   auto receiver = UdpMulticastReceiver::open(endpoints);
   ASSERT_TRUE(receiver.ok()) << receiver.error();
@@ -155,6 +156,7 @@ TEST(AsterixUdp, ManyGroupsComeOutInTheirOrderOfArrival) {
   const auto port = static_cast<std::uint16_t>(test_port() + 6);
   const std::vector<std::string> groups = {"239.255.48.15", "239.255.48.16", "239.255.48.17"};
   std::vector<UdpEndpoint> endpoints;
+  endpoints.reserve(groups.size());
   for (const std::string& group : groups) {
     endpoints.push_back(*parse_udp_endpoint(group + ":" + std::to_string(port) + "@lo"));
   }

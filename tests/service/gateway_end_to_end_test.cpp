@@ -313,7 +313,8 @@ TEST(GatewayEndToEnd, OneGroupPerRadarOverRedundantNetworksForwardsEachDatagramO
       ASSERT_TRUE(network_b.send(group('B', radar_of_datagram[j]), port, datagrams[j])) << j;
     }
     if (i % 500 == 0) {
-      foreign.time_of_day_s = static_cast<double>((origin_s + 100) % 86400) + 0.01 * i;
+      foreign.time_of_day_s =
+          static_cast<double>((origin_s + 100) % 86400) + 0.01 * static_cast<double>(i);
       const std::vector<std::vector<std::uint8_t>> records = {
           asterix::encode_cat048_record(foreign)};
       std::vector<std::uint8_t> bytes;
@@ -409,7 +410,7 @@ TEST(GatewayEndToEnd, Cat021OfEdition023IsPublishedWhenTheEditionIsGiven) {
   constexpr int kDomain = 118;
   ScratchDir dir;
   const std::string pcap = dir.file("v023.pcap");
-  const double now_s = static_cast<double>(std::time(nullptr));
+  const auto now_s = static_cast<double>(std::time(nullptr));
   const double midnight_s = std::floor(now_s / 86400.0) * 86400.0;
   {
     auto writer = asterix::PcapWriter::open(pcap);
