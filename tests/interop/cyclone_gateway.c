@@ -118,21 +118,29 @@ static double next_field(char** cursor, int* ok) {
   return value;
 }
 
+/* Opens a CSV whose header line must begin with `header`, the header line
+ * left in line[size]; NULL after a message naming the file. */
+static FILE* open_csv(const char* path, const char* header, char* line, int size) {
+  FILE* in = fopen(path, "r");
+  if (in == NULL) {
+    fprintf(stderr, "cyclone gateway: cannot open %s\n", path);
+    return NULL;
+  }
+  if (fgets(line, size, in) == NULL || strncmp(line, header, strlen(header)) != 0) {
+    fprintf(stderr, "cyclone gateway: %s:1: the header must begin %s\n", path, header);
+    fclose(in);
+    return NULL;
+  }
+  return in;
+}
+
 /* The plots of the CSV, in file order, into *rows (malloc'd); their count,
  * or -1 after a message naming the file and line. */
 static long read_plots(const char* path, struct plot_row** rows) {
   static const char header[] = "time_s,radar_id,target_id,range_m,elevation_rad,azimuth_rad";
-  FILE* in = fopen(path, "r");
-  if (in == NULL) {
-    fprintf(stderr, "cyclone gateway: cannot open %s\n", path);
-    return -1;
-  }
   char line[1024];
-  if (fgets(line, sizeof line, in) == NULL || strncmp(line, header, strlen(header)) != 0) {
-    fprintf(stderr, "cyclone gateway: %s:1: the header must begin %s\n", path, header);
-    fclose(in);
-    return -1;
-  }
+  FILE* in = open_csv(path, header, line, (int)sizeof line);
+  if (in == NULL) return -1;
   const int has_altitude = strncmp(line + strlen(header), ",altitude_m", 11) == 0;
   long count = 0, capacity = 4096, number = 1;
   *rows = malloc((size_t)capacity * sizeof **rows);
@@ -175,17 +183,9 @@ static long read_adsb(const char* path, radbias_AdsbTargetReport** rows, double*
   static const char header[] =
       "time_s,address,source_id,lat_deg,lon_deg,height_m,pressure_altitude_m,nacp,nic,east_mps,"
       "north_mps,up_mps";
-  FILE* in = fopen(path, "r");
-  if (in == NULL) {
-    fprintf(stderr, "cyclone gateway: cannot open %s\n", path);
-    return -1;
-  }
   char line[1024];
-  if (fgets(line, sizeof line, in) == NULL || strncmp(line, header, strlen(header)) != 0) {
-    fprintf(stderr, "cyclone gateway: %s:1: the header must begin %s\n", path, header);
-    fclose(in);
-    return -1;
-  }
+  FILE* in = open_csv(path, header, line, (int)sizeof line);
+  if (in == NULL) return -1;
   long count = 0, capacity = 4096, number = 1;
   *rows = malloc((size_t)capacity * sizeof **rows);
   *times = malloc((size_t)capacity * sizeof **times);
