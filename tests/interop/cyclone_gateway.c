@@ -67,6 +67,12 @@ struct plot_row {
   double time_s;
 };
 
+/* An ADS-B report and its file time, which orders it among the plots. */
+struct adsb_row {
+  radbias_AdsbTargetReport report;
+  double time_s;
+};
+
 /* The batch of one radar being filled. */
 struct pending_batch {
   radbias_RadarPlotBatch sample;
@@ -176,10 +182,9 @@ static long read_plots(const char* path, struct plot_row** rows) {
   return count;
 }
 
-/* The ADS-B reports of an ADS-B CSV, in file order, into *rows (malloc'd)
- * with their file times into *times; their count, or -1 after a message
- * naming the file and line. */
-static long read_adsb(const char* path, radbias_AdsbTargetReport** rows, double** times) {
+/* The ADS-B reports of an ADS-B CSV, in file order, into *rows (malloc'd);
+ * their count, or -1 after a message naming the file and line. */
+static long read_adsb(const char* path, struct adsb_row** rows) {
   static const char header[] =
       "time_s,address,source_id,lat_deg,lon_deg,height_m,pressure_altitude_m,nacp,nic,east_mps,"
       "north_mps,up_mps";
@@ -188,18 +193,16 @@ static long read_adsb(const char* path, radbias_AdsbTargetReport** rows, double*
   if (in == NULL) return -1;
   long count = 0, capacity = 4096, number = 1;
   *rows = malloc((size_t)capacity * sizeof **rows);
-  *times = malloc((size_t)capacity * sizeof **times);
   while (fgets(line, sizeof line, in) != NULL) {
     ++number;
     if (line[0] == '\n' || line[0] == '\0') continue;
     if (count == capacity) {
       capacity *= 2;
       *rows = realloc(*rows, (size_t)capacity * sizeof **rows);
-      *times = realloc(*times, (size_t)capacity * sizeof **times);
     }
     int ok = 1;
     char* cursor = line;
-    radbias_AdsbTargetReport* r = &(*rows)[count];
+    radbias_AdsbTargetReport* r = &(*rows)[count].report;
     const double time_s = next_field(&cursor, &ok);
     const double address = next_field(&cursor, &ok);
     const double source_id = next_field(&cursor, &ok);
@@ -224,7 +227,7 @@ static long read_adsb(const char* path, radbias_AdsbTargetReport** rows, double*
     r->nacp = isnan(nacp) ? -1 : (int16_t)nacp;
     r->nic = isnan(nic) ? -1 : (int16_t)nic;
     r->time_ns = llround(time_s * 1e9);
-    (*times)[count] = time_s;
+    (*rows)[count].time_s = time_s;
     ++count;
   }
   fclose(in);
@@ -466,9 +469,8 @@ int main(int argc, char** argv) {
   const int site_count = read_sites(o.sites_path, sites);
   struct plot_row* rows = NULL;
   const long plot_count = read_plots(o.plots_path, &rows);
-  radbias_AdsbTargetReport* adsb = NULL;
-  double* adsb_times = NULL;
-  const long adsb_count = o.adsb_path != NULL ? read_adsb(o.adsb_path, &adsb, &adsb_times) : 0;
+  struct adsb_row* adsb = NULL;
+  const long adsb_count = o.adsb_path != NULL ? read_adsb(o.adsb_path, &adsb) : 0;
   if (site_count < 0 || plot_count < 0 || adsb_count < 0) return 1;
   if (plot_count == 0) {
     fprintf(stderr, "cyclone gateway: no plots in %s\n", o.plots_path);
@@ -566,9 +568,9 @@ int main(int argc, char** argv) {
       }
     }
     /* The ADS-B reports up to this plot's time, before it. */
-    for (; adsb_sent < adsb_count && adsb_times[adsb_sent] <= rows[i].time_s; ++adsb_sent) {
-      adsb[adsb_sent].time_ns += shift_ns;
-      if (!write_sample(adsb_writer, &adsb[adsb_sent])) return 3;
+    for (; adsb_sent < adsb_count && adsb[adsb_sent].time_s <= rows[i].time_s; ++adsb_sent) {
+      adsb[adsb_sent].report.time_ns += shift_ns;
+      if (!write_sample(adsb_writer, &adsb[adsb_sent].report)) return 3;
     }
     rows[i].plot.time_ns += shift_ns;
     if (batched) {
@@ -579,8 +581,8 @@ int main(int argc, char** argv) {
   }
   if (batched && !flush_batches(plot_writer)) return 3;
   for (; adsb_sent < adsb_count; ++adsb_sent) {
-    adsb[adsb_sent].time_ns += shift_ns;
-    if (!write_sample(adsb_writer, &adsb[adsb_sent])) return 3;
+    adsb[adsb_sent].report.time_ns += shift_ns;
+    if (!write_sample(adsb_writer, &adsb[adsb_sent].report)) return 3;
   }
   const int64_t sent_ns = monotonic_ns();
   if (!sites_written_ns) {
@@ -615,6 +617,5 @@ int main(int argc, char** argv) {
   dds_delete(participant);
   free(rows);
   free(adsb);
-  free(adsb_times);
   return acknowledged == DDS_RETCODE_OK ? 0 : 4;
 }
