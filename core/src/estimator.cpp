@@ -12,7 +12,6 @@
 #include <utility>
 
 #include "radbias/channels.h"
-#include "radbias/estimate_stages.h"
 #include "radbias/ml_estimator.h"
 #include "radbias/normal_equations.h"
 #include "radbias/plausibility.h"
@@ -21,14 +20,11 @@
 namespace radbias {
 namespace {
 
-// The caller's stage marks (estimate_stages.h); nothing without a function.
-struct Marks {
-  StageMark mark = nullptr;
-  void* context = nullptr;
-  void operator()(const char* stage) const {
-    if (mark != nullptr) mark(context, stage);
-  }
-};
+// Tells the caller that a phase ended (EstimatorOptions::phase_done), if it
+// asked.
+void phase_done(const EstimatorOptions& options, EstimatePhase phase) {
+  if (options.phase_done) options.phase_done(phase);
+}
 
 // 2^20 observations are about 330 MB of address space.
 constexpr std::size_t kMaxReservedObservations = std::size_t{1} << 20;
@@ -342,8 +338,7 @@ void finish(const std::vector<Radar>& radars, const BiasLayout& layout,
 // (only the starting point lacks them).
 Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
                              const BiasLayout& layout, const EstimatorOptions& options,
-                             Estimate estimate, const std::vector<AdsbMeasurement>& adsb,
-                             const Marks& marks) {
+                             Estimate estimate, const std::vector<AdsbMeasurement>& adsb) {
   const bool referenced = !adsb.empty();
   const int p = layout.size();
   const SensorIndex sensors(radars);
@@ -363,13 +358,13 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
       estimate.deg_all = deg_of(summary.normal, options.deg_kind);
       estimate.deg = estimate.deg_all;
     }
-    marks("synchronise");
+    phase_done(options, EstimatePhase::kSynchronise);
   } else {
     auto observations = form_observations(radars, plots, layout, options.sync, &estimate.sync, {},
                                           options.advise_buffer);
     if (!observations) return Result<Estimate>::failure(observations.error());
     estimate.observations_total = static_cast<int>(observations->size());
-    marks("synchronise");
+    phase_done(options, EstimatePhase::kSynchronise);
     if (!observations->empty()) {
       const PruneResult pruned = prune_observations(*observations, layout, options.deg_kind);
       estimate.deg_all = pruned.deg_before;
@@ -380,7 +375,7 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
       // The likelihood takes the plots of the kept observations.
       plot_used = summary.plot_observed;
     }
-    marks("prune");
+    phase_done(options, EstimatePhase::kPrune);
   }
   if (estimate.observations_total == 0 && !referenced) {
     return Result<Estimate>::failure(
@@ -427,7 +422,7 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
   ml.max_iterations = options.iteration.max_iterations;
   ml.step_tolerance_sigma = options.iteration.step_tolerance_sigma;
   ml.phase_done = options.phase_done;
-  if (options.phase_done) options.phase_done(EstimatePhase::kObservations);
+  phase_done(options, EstimatePhase::kMlStart);
   // An aircraft whose ADS-B the radars contradict is left out, the worst
   // first, until every one left agrees (a few rounds at most in practice).
   std::vector<AdsbMeasurement> used = adsb;
@@ -435,6 +430,7 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
   while (result && referenced) {
     const std::vector<AdsbConsistency> consistency =
         adsb_consistency(models, indexed, ml_layout, result->x, ml, used);
+    phase_done(options, EstimatePhase::kAdsbCheck);
     const auto worst = std::max_element(
         consistency.begin(), consistency.end(),
         [](const AdsbConsistency& a, const AdsbConsistency& b) { return a.z() < b.z(); });
@@ -460,7 +456,6 @@ Result<Estimate> estimate_ml(const std::vector<Radar>& radars, const std::vector
   s.covariance_kind = CovarianceKind::kInverseFisher;
   s.chi_square = result->chi_square;
   s.chi_square_normalised = result->chi_square_normalised;
-  marks("ml");
   return estimate;
 }
 
@@ -496,33 +491,10 @@ std::vector<AdsbMeasurement> adsb_measurements(std::span<const AdsbReport> repor
 
 namespace {
 
-// estimate_biases_marked of the sensors (channel_sensors) of its radars.
+// estimate_biases of the sensors (channel_sensors) of its radars.
 Result<Estimate> estimate_sensors(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
-                                  const EstimatorOptions& options, std::span<const AdsbReport> adsb,
-                                  const Marks& marks);
-
-}  // namespace
-
-Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
-                                 const EstimatorOptions& options,
-                                 std::span<const AdsbReport> adsb) {
-  return estimate_biases_marked(radars, plots, options, adsb, nullptr, nullptr);
-}
-
-Result<Estimate> estimate_biases_marked(const std::vector<Radar>& radars,
-                                        const std::vector<Plot>& plots,
-                                        const EstimatorOptions& options,
-                                        std::span<const AdsbReport> adsb, StageMark mark,
-                                        void* context) {
-  // The sensors: a radar with separate channels is two (channels.h).
-  return estimate_sensors(channel_sensors(radars), plots, options, adsb, Marks{mark, context});
-}
-
-namespace {
-
-Result<Estimate> estimate_sensors(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
-                                  const EstimatorOptions& options, std::span<const AdsbReport> adsb,
-                                  const Marks& marks) {
+                                  const EstimatorOptions& options,
+                                  std::span<const AdsbReport> adsb) {
   const auto made = make_layout(radars, options);
   if (!made) return Result<Estimate>::failure(made.error());
   const BiasLayout layout = *made;
@@ -543,7 +515,7 @@ Result<Estimate> estimate_sensors(const std::vector<Radar>& radars, const std::v
     measurements = adsb_measurements(adsb, options.adsb, &*estimate.adsb);
   }
   if (options.method == EstimationMethod::kMl) {
-    auto ml = estimate_ml(radars, plots, layout, options, std::move(estimate), measurements, marks);
+    auto ml = estimate_ml(radars, plots, layout, options, std::move(estimate), measurements);
     if (ml) finish(radars, layout, options, &*ml);
     return ml;
   }
@@ -552,7 +524,7 @@ Result<Estimate> estimate_sensors(const std::vector<Radar>& radars, const std::v
                                         options.advise_buffer);
   if (!observations) return Result<Estimate>::failure(observations.error());
   estimate.observations_total = static_cast<int>(observations->size());
-  marks("synchronise");
+  phase_done(options, EstimatePhase::kSynchronise);
   if (observations->empty()) {
     return Result<Estimate>::failure(
         "no observations: no two radars saw the same target within a scan period");
@@ -567,7 +539,7 @@ Result<Estimate> estimate_sensors(const std::vector<Radar>& radars, const std::v
     used = pruned.kept;
     estimate.deg_all = pruned.deg_before;
     estimate.deg = pruned.deg_after;
-    marks("prune");
+    phase_done(options, EstimatePhase::kPrune);
   } else {
     estimate.deg_all = deg_of(*observations, used, layout, options.deg_kind);
     estimate.deg = estimate.deg_all;
@@ -577,7 +549,7 @@ Result<Estimate> estimate_sensors(const std::vector<Radar>& radars, const std::v
   if (!solution) return Result<Estimate>::failure(solution.error());
   estimate.solution = bias_solution_of(*solution);
   estimate.observations_used = solution->observations;
-  marks("solve");
+  phase_done(options, EstimatePhase::kSolve);
 
   if (options.method == EstimationMethod::kIterated) {
     // Gauss-Newton: correct the plots with the estimate, re-synchronise,
@@ -644,12 +616,43 @@ Result<Estimate> estimate_sensors(const std::vector<Radar>& radars, const std::v
     }
     put_angles_in_range(layout, &x);
     estimate.solution.x = x;
-    marks("iterate");
+    phase_done(options, EstimatePhase::kIterate);
   }
   finish(radars, layout, options, &estimate);
   return estimate;
 }
 
 }  // namespace
+
+Result<Estimate> estimate_biases(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
+                                 const EstimatorOptions& options,
+                                 std::span<const AdsbReport> adsb) {
+  // The sensors: a radar with separate channels is two (channels.h).
+  return estimate_sensors(channel_sensors(radars), plots, options, adsb);
+}
+
+const char* phase_name(EstimatePhase phase) {
+  switch (phase) {
+    case EstimatePhase::kSynchronise:
+      return "synchronise";
+    case EstimatePhase::kPrune:
+      return "prune";
+    case EstimatePhase::kSolve:
+      return "solve";
+    case EstimatePhase::kIterate:
+      return "iterate";
+    case EstimatePhase::kMlStart:
+      return "ml_start";
+    case EstimatePhase::kSegments:
+      return "segments";
+    case EstimatePhase::kLikelihood:
+      return "likelihood";
+    case EstimatePhase::kCovariance:
+      return "covariance";
+    case EstimatePhase::kAdsbCheck:
+      return "adsb_check";
+  }
+  return "?";
+}
 
 }  // namespace radbias

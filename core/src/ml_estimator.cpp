@@ -614,7 +614,7 @@ Result<MlSolution> solve_ml(const std::vector<RadarModel>& radars,
     system = accumulate(radars, layout, x, &*segments, options.threads);
     if (!system) return Result<MlSolution>::failure(system.error());
   }
-  phase_done(EstimatePhase::kSolve);
+  phase_done(EstimatePhase::kLikelihood);
   // The information and chi-square at the final estimate.
   const auto inverse = solve_normal_equations(system->information, Eigen::MatrixXd::Identity(p, p));
   if (!inverse) return Result<MlSolution>::failure(inverse.error());

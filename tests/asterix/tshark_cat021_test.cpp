@@ -7,6 +7,7 @@
 // 2.x's by the decoder. The test runs tshark itself.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -16,12 +17,11 @@
 #include <string>
 #include <vector>
 
-#include "../command_runner.h"
+#include "../tshark_fields.h"
 #include "draws.h"
 #include "radbias/asterix/capture.h"
 #include "radbias/asterix/decoder.h"
 #include "radbias/asterix/encoder.h"
-#include "radbias/asterix/pcap_writer.h"
 
 namespace {
 
@@ -91,17 +91,6 @@ const std::vector<std::string> kFields = {
     "021_145_VALUE",   "021_152_VALUE", "021_155_BVR",   "021_157_RE",       "021_157_GVR",
     "021_160_RE",      "021_160_GS",    "021_160_TA",    "021_170_VALUE"};
 
-std::vector<std::string> split_tabs(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t tab = line.find('\t', start);
-    out.push_back(line.substr(start, tab == std::string::npos ? std::string::npos : tab - start));
-    if (tab == std::string::npos) return out;
-    start = tab + 1;
-  }
-}
-
 class AsterixTsharkCat021 : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -110,81 +99,55 @@ class AsterixTsharkCat021 : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
+
+  // Writes the reports one a datagram, 0.37 s apart, and reads them back
+  // with tshark (its `fields`, after `options`) into rows_ and with the
+  // decoder (of `edition`) into decoded_.
+  void write_and_read(const std::vector<Cat021Report>& in, const std::vector<std::string>& fields,
+                      const std::string& options, Cat021Edition edition) {
+    const std::string pcap = (dir_ / "cat021.pcap").string();
+    std::vector<std::vector<std::uint8_t>> records(in.size());
+    std::transform(in.begin(), in.end(), records.begin(), encode_cat021_record);
+    radbias::testing::write_records_pcap(pcap, 21, records, kMidnight + 27000.0, 0.37);
+    rows_ = radbias::testing::tshark_fields(pcap, fields, options);
+    ASSERT_EQ(rows_.size(), in.size());
+    DecodeCounters counters;
+    CaptureCounters capture;
+    ASSERT_TRUE(read_pcap_datagrams(
+                    pcap,
+                    [&](std::span<const std::uint8_t> payload, double packet_time_s) {
+                      decode_blocks(payload, packet_time_s, decoded_, counters,
+                                    DecodeOptions{edition});
+                    },
+                    capture)
+                    .ok());
+    EXPECT_EQ(counters.malformed_records() + counters.malformed_blocks(), 0u);
+    ASSERT_EQ(decoded_.cat021.size(), in.size());
+  }
+
   fs::path dir_;
+  std::vector<std::vector<std::string>> rows_;
+  DecodedRecords decoded_;
 };
 
 TEST_F(AsterixTsharkCat021, EveryItemTheEncoderWritesAsWiresharkReadsIt) {
-  const std::string pcap = (dir_ / "cat021.pcap").string();
   const std::vector<Cat021Report> in = reports();
-  {
-    auto writer = PcapWriter::open(pcap);
-    ASSERT_TRUE(writer.ok()) << writer.error();
-    for (std::size_t k = 0; k < in.size(); ++k) {
-      const std::vector<std::vector<std::uint8_t>> records{encode_cat021_record(in[k])};
-      std::vector<std::uint8_t> payload;
-      append_data_blocks(21, records, payload);
-      ASSERT_TRUE((*writer)->write_datagram(payload, kMidnight + 27000.0 + k * 0.37).ok());
-    }
-    ASSERT_TRUE((*writer)->close().ok());
-  }
-
-  // Port 8600 is ASTERIX's: tshark decodes it without being told.
-  std::string command = "tshark -r " + pcap + " -T fields -E separator=/t";
-  for (const std::string& field : kFields) command += " -e asterix." + field;
-  const auto run = radbias::testing::run_command(command, radbias::testing::Stderr::kDiscarded);
-  ASSERT_EQ(run.status, 0) << "tshark did not run (Debian package tshark, deploy/install-deps.sh)";
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream lines(run.out);
-  for (std::string line; std::getline(lines, line);) rows.push_back(split_tabs(line));
-  ASSERT_EQ(rows.size(), in.size());
-
-  DecodedRecords decoded;
-  DecodeCounters counters;
-  CaptureCounters capture;
-  ASSERT_TRUE(read_pcap_datagrams(
-                  pcap,
-                  [&](std::span<const std::uint8_t> payload, double packet_time_s) {
-                    decode_blocks(payload, packet_time_s, decoded, counters);
-                  },
-                  capture)
-                  .ok());
-  EXPECT_EQ(counters.malformed_records() + counters.malformed_blocks(), 0u);
-  ASSERT_EQ(decoded.cat021.size(), in.size());
-
+  // tshark reads edition 2.6 unless told otherwise.
+  write_and_read(in, kFields, "", Cat021Edition::k2);
+  if (HasFatalFailure()) return;
   int compared = 0;
   double max_difference = 0.0;  // tshark prints 15 significant digits
   for (std::size_t k = 0; k < in.size(); ++k) {
     SCOPED_TRACE("CAT021 record " + std::to_string(k));
-    const std::vector<std::string>& t = rows[k];
-    ASSERT_EQ(t.size(), kFields.size());
-    auto column = [&](const std::string& name) -> std::optional<std::string> {
-      for (std::size_t i = 0; i < kFields.size(); ++i) {
-        if (kFields[i] == name) return t[i].empty() ? std::nullopt : std::optional(t[i]);
-      }
-      ADD_FAILURE() << "no field " << name;
-      return std::nullopt;
-    };
-    // An item of ours against tshark's field: present in both or neither,
-    // and equal (numbers within tshark's printed precision).
+    radbias::testing::TsharkRow row(kFields, rows_[k]);
     auto number = [&](const std::string& name, std::optional<double> ours) {
-      const auto theirs = column(name);
-      ASSERT_EQ(ours.has_value(), theirs.has_value()) << name;
-      if (!ours) return;
-      const double value = std::stod(*theirs);
-      const double difference = std::abs(*ours - value);
-      max_difference = std::max(max_difference, difference / std::max(1.0, std::abs(value)));
-      EXPECT_LE(difference, 1e-12 * std::max(1.0, std::abs(value))) << name << " " << *theirs;
-      ++compared;
+      row.number(name, ours);
     };
     auto integer = [&](const std::string& name, std::optional<long> ours) {
-      const auto theirs = column(name);
-      ASSERT_EQ(ours.has_value(), theirs.has_value()) << name;
-      if (!ours) return;
-      EXPECT_EQ(*ours, std::stol(*theirs, nullptr, 0)) << name;
-      ++compared;
+      row.integer(name, ours);
     };
     auto flag = [](bool b) { return std::optional<long>(b ? 1 : 0); };
-    const Cat021Report& r = decoded.cat021[k];
+    const Cat021Report& r = decoded_.cat021[k];
     integer("021_010_SAC", r.source->sac);
     integer("021_010_SIC", r.source->sic);
     integer("021_040_ATP", r.descriptor->address_type);
@@ -238,7 +201,7 @@ TEST_F(AsterixTsharkCat021, EveryItemTheEncoderWritesAsWiresharkReadsIt) {
     } else {
       number("021_160_GS", std::nullopt);
     }
-    const auto id = column("021_170_VALUE");
+    const auto id = row.column("021_170_VALUE");
     ASSERT_EQ(r.target_id.has_value(), id.has_value());
     if (id) {
       EXPECT_EQ(r.target_id->substr(0, id->size()), *id);
@@ -256,6 +219,8 @@ TEST_F(AsterixTsharkCat021, EveryItemTheEncoderWritesAsWiresharkReadsIt) {
     if (e.flight_level) {
       EXPECT_NEAR(*r.flight_level, *e.flight_level, 0.125);
     }
+    compared += row.compared();
+    max_difference = std::max(max_difference, row.largest_difference());
   }
   std::ostringstream figures;
   figures << in.size() << " CAT021 reports, " << compared
@@ -304,78 +269,29 @@ TEST_F(AsterixTsharkCat021, Edition023AsWiresharkReadsIt) {
     if (d.chance(0.5)) r.target_id = k % 2 ? "DLH4AB  " : "EZY12KP ";
     in.push_back(r);
   }
-  const std::string pcap = (dir_ / "cat021_v023.pcap").string();
-  {
-    auto writer = PcapWriter::open(pcap);
-    ASSERT_TRUE(writer.ok()) << writer.error();
-    for (std::size_t k = 0; k < in.size(); ++k) {
-      const std::vector<std::vector<std::uint8_t>> records{encode_cat021_record(in[k])};
-      std::vector<std::uint8_t> payload;
-      append_data_blocks(21, records, payload);
-      ASSERT_TRUE((*writer)->write_datagram(payload, kMidnight + 27000.0 + k * 0.37).ok());
-    }
-    ASSERT_TRUE((*writer)->close().ok());
-  }
-  const std::vector<std::string> fields = {
+  std::vector<std::string> fields = {
       "010_SAC",   "010_SIC", "040_ATP", "040_ARC",   "040_GBS",   "040_SAA",
       "030_VALUE", "130_LAT", "130_LON", "080_VALUE", "140_VALUE", "090_PA",
       "145_VALUE", "150_IM",  "150_AS",  "151_VALUE", "152_VALUE", "155_VALUE",
       "157_VALUE", "160_GS",  "160_TA",  "170_VALUE"};
-  std::string command =
-      "tshark -o 'asterix.i021_version:Version 0.23' -r " + pcap + " -T fields -E separator=/t";
-  for (const std::string& field : fields) command += " -e asterix.021_V0_23_" + field;
-  const auto run = radbias::testing::run_command(command, radbias::testing::Stderr::kDiscarded);
-  ASSERT_EQ(run.status, 0) << "tshark did not run (Debian package tshark, deploy/install-deps.sh)";
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream lines(run.out);
-  for (std::string line; std::getline(lines, line);) rows.push_back(split_tabs(line));
-  ASSERT_EQ(rows.size(), in.size());
-
-  DecodedRecords decoded;
-  DecodeCounters counters;
-  CaptureCounters capture;
-  ASSERT_TRUE(read_pcap_datagrams(
-                  pcap,
-                  [&](std::span<const std::uint8_t> payload, double packet_time_s) {
-                    decode_blocks(payload, packet_time_s, decoded, counters,
-                                  DecodeOptions{Cat021Edition::k0_23});
-                  },
-                  capture)
-                  .ok());
-  EXPECT_EQ(counters.malformed_records() + counters.malformed_blocks(), 0u);
-  ASSERT_EQ(decoded.cat021.size(), in.size());
+  for (std::string& field : fields) field = "021_V0_23_" + field;
+  write_and_read(in, fields, "-o 'asterix.i021_version:Version 0.23'", Cat021Edition::k0_23);
+  if (HasFatalFailure()) return;
   // 0.23's codes of 2.x's ATP and ARC (records.h).
   constexpr long kAddressType[8] = {1, 0, 2, 3, 4, 5, 6, 7};
   constexpr long kAltitudeReporting[4] = {1, 2, 0, 3};
   int compared = 0;
   for (std::size_t k = 0; k < in.size(); ++k) {
     SCOPED_TRACE("CAT021 0.23 record " + std::to_string(k));
-    const std::vector<std::string>& t = rows[k];
-    ASSERT_EQ(t.size(), fields.size());
-    auto column = [&](const std::string& name) -> std::optional<std::string> {
-      for (std::size_t i = 0; i < fields.size(); ++i) {
-        if (fields[i] == name) return t[i].empty() ? std::nullopt : std::optional(t[i]);
-      }
-      ADD_FAILURE() << "no field " << name;
-      return std::nullopt;
-    };
+    radbias::testing::TsharkRow row(fields, rows_[k]);
+    auto column = [&](const std::string& name) { return row.column("021_V0_23_" + name); };
     auto number = [&](const std::string& name, std::optional<double> ours) {
-      const auto theirs = column(name);
-      ASSERT_EQ(ours.has_value(), theirs.has_value()) << name;
-      if (!ours) return;
-      const double value = std::stod(*theirs);
-      EXPECT_LE(std::abs(*ours - value), 1e-12 * std::max(1.0, std::abs(value)))
-          << name << " " << *theirs;
-      ++compared;
+      row.number("021_V0_23_" + name, ours);
     };
     auto integer = [&](const std::string& name, std::optional<long> ours) {
-      const auto theirs = column(name);
-      ASSERT_EQ(ours.has_value(), theirs.has_value()) << name;
-      if (!ours) return;
-      EXPECT_EQ(*ours, std::stol(*theirs, nullptr, 0)) << name;
-      ++compared;
+      row.integer("021_V0_23_" + name, ours);
     };
-    const Cat021Report& r = decoded.cat021[k];
+    const Cat021Report& r = decoded_.cat021[k];
     const Cat021Report& e = in[k];
     integer("010_SAC", r.source->sac);
     integer("010_SIC", r.source->sic);
@@ -432,6 +348,7 @@ TEST_F(AsterixTsharkCat021, Edition023AsWiresharkReadsIt) {
       EXPECT_NEAR(r.ground_vector->ground_speed_nm_s, e.ground_vector->ground_speed_nm_s,
                   0.5 / 16384.0);
     }
+    compared += row.compared();
   }
   std::cout << "tshark CAT021 0.23 comparison: " << in.size() << " reports, " << compared
             << " values compared with tshark\n";

@@ -12,16 +12,14 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include "../command_runner.h"
+#include "../tshark_fields.h"
 #include "draws.h"
 #include "radbias/asterix/capture.h"
 #include "radbias/asterix/decoder.h"
 #include "radbias/asterix/encoder.h"
-#include "radbias/asterix/pcap_writer.h"
 #include "radbias/asterix/plots.h"
 #include "radbias/asterix/sensor_status.h"
 
@@ -56,17 +54,6 @@ std::vector<SensorBiases> biases() {
   return out;
 }
 
-std::vector<std::string> split_tabs(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t tab = line.find('\t', start);
-    out.push_back(line.substr(start, tab == std::string::npos ? std::string::npos : tab - start));
-    if (tab == std::string::npos) return out;
-    start = tab + 1;
-  }
-}
-
 class AsterixTsharkCat063 : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -79,29 +66,12 @@ class AsterixTsharkCat063 : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   // Writes one record a datagram of `category`, runs tshark for `fields`
-  // (asterix.FIELD) and the decoder; rows[k][i] is field i of record k.
+  // (asterix.FIELD) and the decoder; rows_[k] is record k's fields.
   void write_and_read(std::uint8_t category, const std::vector<std::vector<std::uint8_t>>& records,
                       const std::vector<std::string>& fields) {
     const std::string pcap = (dir_ / "out.pcap").string();
-    {
-      auto writer = PcapWriter::open(pcap);
-      ASSERT_TRUE(writer.ok()) << writer.error();
-      for (std::size_t k = 0; k < records.size(); ++k) {
-        std::vector<std::uint8_t> payload;
-        append_data_blocks(category, std::span(&records[k], 1), payload);
-        ASSERT_TRUE((*writer)->write_datagram(payload, kMidnight + 30000.0 + k).ok());
-      }
-      ASSERT_TRUE((*writer)->close().ok());
-    }
-    // Port 8600 is ASTERIX's: tshark decodes it without being told.
-    std::string command = "tshark -r " + pcap + " -T fields -E separator=/t";
-    for (const std::string& field : fields) command += " -e asterix." + field;
-    const auto run = radbias::testing::run_command(command, radbias::testing::Stderr::kDiscarded);
-    ASSERT_EQ(run.status, 0)
-        << "tshark did not run (Debian package tshark, deploy/install-deps.sh)";
-    rows_.clear();
-    std::istringstream lines(run.out);
-    for (std::string line; std::getline(lines, line);) rows_.push_back(split_tabs(line));
+    radbias::testing::write_records_pcap(pcap, category, records, kMidnight + 30000.0, 1.0);
+    rows_ = radbias::testing::tshark_fields(pcap, fields);
     ASSERT_EQ(rows_.size(), records.size());
     CaptureCounters capture;
     decoded_ = {};
@@ -116,21 +86,12 @@ class AsterixTsharkCat063 : public ::testing::Test {
     EXPECT_EQ(counters_.malformed_records() + counters_.malformed_blocks(), 0u);
   }
 
-  // Field `name` of record k against ours: present in both or neither, and
-  // equal within tshark's printed precision (15 significant digits).
+  // Field `name` of record k against ours (TsharkRow::number).
   void number(std::size_t k, const std::vector<std::string>& fields, const std::string& name,
               std::optional<double> ours) {
-    std::size_t i = 0;
-    while (i < fields.size() && fields[i] != name) ++i;
-    ASSERT_LT(i, fields.size()) << name;
-    ASSERT_EQ(rows_[k].size(), fields.size());
-    const std::string& theirs = rows_[k][i];
-    ASSERT_EQ(ours.has_value(), !theirs.empty()) << name << " '" << theirs << "'";
-    if (!ours) return;
-    const double value = std::stod(theirs, nullptr);
-    EXPECT_LE(std::abs(*ours - value), 1e-12 * std::max(1.0, std::abs(value)))
-        << name << " " << theirs;
-    ++compared_;
+    radbias::testing::TsharkRow row(fields, rows_[k]);
+    row.number(name, ours);
+    compared_ += row.compared();
   }
 
   fs::path dir_;

@@ -281,8 +281,23 @@ void BM_NationalPhases(benchmark::State& state) {
     state.SkipWithError("cannot write the plots CSV to /tmp");
     return;
   }
-  constexpr int kPhases = 5;  // read, then EstimatePhase's four
+  // The read, then ml's phases: "observations" the pair observations
+  // (synchronisation, Deg and the starting point), "solve" the likelihood's
+  // damped Gauss-Newton.
+  constexpr int kPhases = 5;
   const char* names[kPhases] = {"read", "observations", "segments", "solve", "covariance"};
+  auto column = [](EstimatePhase phase) {
+    switch (phase) {
+      case EstimatePhase::kSegments:
+        return 2;
+      case EstimatePhase::kLikelihood:
+        return 3;
+      case EstimatePhase::kCovariance:
+        return 4;
+      default:
+        return 1;
+    }
+  };
   double wall[kPhases] = {};
   double cpu[kPhases] = {};
   using Clock = std::chrono::steady_clock;
@@ -298,7 +313,7 @@ void BM_NationalPhases(benchmark::State& state) {
   };
   EstimatorOptions options;
   options.advise_buffer = io::advise_huge_pages;  // as radbias estimate
-  options.phase_done = [&](EstimatePhase phase) { lap(1 + static_cast<int>(phase)); };
+  options.phase_done = [&](EstimatePhase phase) { lap(column(phase)); };
   for (auto _ : state) {
     last_wall = Clock::now();
     last_cpu = cpu_s();

@@ -6,6 +6,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <set>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "radbias/io/scenario_yaml.h"
 #include "radbias/simulator.h"
@@ -69,24 +73,49 @@ TEST_P(NoiseFree, IteratedAndMlRecoverExactlyWhereWlsKeepsItsLinearisationError)
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, NoiseFree, ::testing::Values("scenarios/paper-two-radar.yaml"));
 
-TEST(Estimator, MlReportsEachPhaseOnceAsItEnds) {
+// Every method reports the phases it runs, each once, in the order they
+// end (estimate_phase.h); being told changes nothing.
+TEST(Estimator, EveryMethodReportsEachOfItsPhasesOnceAsItEnds) {
   const auto scenario = io::read_scenario_yaml("scenarios/paper-two-radar.yaml");
   ASSERT_TRUE(scenario.ok()) << scenario.error();
   std::vector<Plot> plots;
   for (const SimulatedPlot& p : simulate(*scenario, 3)) plots.push_back(p.plot);
-  EstimatorOptions options;
-  std::vector<EstimatePhase> phases;
-  options.phase_done = [&](EstimatePhase phase) { phases.push_back(phase); };
-  const auto timed = estimate_biases(scenario_radars(*scenario), plots, options);
-  ASSERT_TRUE(timed.ok()) << timed.error();
-  EXPECT_EQ(phases,
-            (std::vector<EstimatePhase>{EstimatePhase::kObservations, EstimatePhase::kSegments,
-                                        EstimatePhase::kSolve, EstimatePhase::kCovariance}));
-  // Being told changes nothing.
-  options.phase_done = nullptr;
-  const auto untimed = estimate_biases(scenario_radars(*scenario), plots, options);
-  ASSERT_TRUE(untimed.ok()) << untimed.error();
-  EXPECT_EQ(timed->solution.x, untimed->solution.x);
+  using P = EstimatePhase;
+  const std::vector<std::tuple<EstimationMethod, bool, std::vector<EstimatePhase>>> cases = {
+      {EstimationMethod::kMl,
+       false,
+       {P::kSynchronise, P::kMlStart, P::kSegments, P::kLikelihood, P::kCovariance}},
+      {EstimationMethod::kMl,
+       true,
+       {P::kSynchronise, P::kPrune, P::kMlStart, P::kSegments, P::kLikelihood, P::kCovariance}},
+      {EstimationMethod::kWls, false, {P::kSynchronise, P::kSolve}},
+      {EstimationMethod::kWls, true, {P::kSynchronise, P::kPrune, P::kSolve}},
+      {EstimationMethod::kIterated, true, {P::kSynchronise, P::kPrune, P::kSolve, P::kIterate}}};
+  for (const auto& [method, prune, expected] : cases) {
+    SCOPED_TRACE(to_string(method) + (prune ? " pruned" : ""));
+    EstimatorOptions options;
+    options.method = method;
+    options.prune = prune;
+    std::vector<EstimatePhase> phases;
+    options.phase_done = [&](EstimatePhase phase) { phases.push_back(phase); };
+    const auto timed = estimate_biases(scenario_radars(*scenario), plots, options);
+    ASSERT_TRUE(timed.ok()) << timed.error();
+    EXPECT_EQ(phases, expected);
+    options.phase_done = nullptr;
+    const auto untimed = estimate_biases(scenario_radars(*scenario), plots, options);
+    ASSERT_TRUE(untimed.ok()) << untimed.error();
+    EXPECT_EQ(timed->solution.x, untimed->solution.x);
+  }
+}
+
+TEST(Estimator, PhaseNamesAreDistinct) {
+  std::set<std::string> names;
+  for (int k = 0; k <= static_cast<int>(EstimatePhase::kAdsbCheck); ++k) {
+    names.insert(phase_name(static_cast<EstimatePhase>(k)));
+  }
+  EXPECT_EQ(names.size(), static_cast<std::size_t>(EstimatePhase::kAdsbCheck) + 1);
+  EXPECT_STREQ(phase_name(EstimatePhase::kSynchronise), "synchronise");
+  EXPECT_STREQ(phase_name(EstimatePhase::kAdsbCheck), "adsb_check");
 }
 
 TEST(Estimator, PruningWorksWithEveryMethod) {

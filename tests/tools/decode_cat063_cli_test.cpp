@@ -9,13 +9,12 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "../command_runner.h"
+#include "../tshark_fields.h"
 #include "radbias/asterix/encoder.h"
-#include "radbias/asterix/pcap_writer.h"
 #include "radbias/asterix/sensor_status.h"
 
 namespace {
@@ -23,7 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace radbias::asterix;
 using radbias::testing::CommandResult;
-using radbias::testing::run_command;
 using radbias::testing::run_radbias;
 
 constexpr double kMidnight = 1462406400.0;  // 2016-05-05T00:00:00Z
@@ -57,21 +55,14 @@ TEST_F(DecodeCat063Cli, WritesEveryRecordAsAJsonLineAsTsharkReadsIt) {
     if (b.time_offset_estimated) b.bias.time_offset_s = 0.137 * k - 0.5;
     in.push_back(b);
   }
-  {
-    auto writer = PcapWriter::open(file("cat063.pcap"));
-    ASSERT_TRUE(writer.ok()) << writer.error();
-    for (std::size_t k = 0; k < in.size(); ++k) {
-      const double tod = 27000.0 + 1.5 * static_cast<double>(k);
-      const SensorStatusHeader header{DataSource{25, 200}, 1, tod};
-      const std::vector<std::vector<std::uint8_t>> records{
-          encode_cat063_record(sensor_status_message(
-              header, in[k], k == 5 ? SensorChannel::kPsr : SensorChannel::kSsrModeS))};
-      std::vector<std::uint8_t> payload;
-      append_data_blocks(63, records, payload);
-      ASSERT_TRUE((*writer)->write_datagram(payload, kMidnight + tod).ok());
-    }
-    ASSERT_TRUE((*writer)->close().ok());
+  std::vector<std::vector<std::uint8_t>> records;
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    const SensorStatusHeader header{DataSource{25, 200}, 1, 27000.0 + 1.5 * static_cast<double>(k)};
+    records.push_back(encode_cat063_record(sensor_status_message(
+        header, in[k], k == 5 ? SensorChannel::kPsr : SensorChannel::kSsrModeS)));
   }
+  radbias::testing::write_records_pcap(file("cat063.pcap"), 63, records, kMidnight + 27000.0, 1.5);
+  if (HasFatalFailure()) return;
   const CommandResult r = run_radbias("decode " + file("cat063.pcap") + " --out " + file("p.csv") +
                                       " --cat063-out " + file("cat063.jsonl"));
   ASSERT_EQ(r.status, 0) << r.out;
@@ -100,31 +91,16 @@ TEST_F(DecodeCat063Cli, WritesEveryRecordAsAJsonLineAsTsharkReadsIt) {
                                       "psr_azimuth_bias_deg",
                                       "psr_elevation_bias_deg",
                                       "time_of_day_s"};
-  std::string command = "tshark -r " + file("cat063.pcap") + " -T fields -E separator=/t";
-  for (const std::string& f : fields) command += " -e asterix." + f;
-  const CommandResult tshark = run_command(command, radbias::testing::Stderr::kDiscarded);
-  ASSERT_EQ(tshark.status, 0) << "tshark did not run (Debian package tshark)";
-  std::istringstream rows(tshark.out);
-  std::size_t k = 0;
-  for (std::string row; std::getline(rows, row); ++k) {
+  const std::vector<std::vector<std::string>> rows =
+      radbias::testing::tshark_fields(file("cat063.pcap"), fields);
+  ASSERT_EQ(rows.size(), lines.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
     SCOPED_TRACE("record " + std::to_string(k));
-    ASSERT_LT(k, lines.size());
-    std::vector<std::string> values;
-    std::size_t start = 0;
-    for (;;) {
-      const std::size_t tab = row.find('\t', start);
-      values.push_back(row.substr(start, tab == std::string::npos ? tab : tab - start));
-      if (tab == std::string::npos) break;
-      start = tab + 1;
-    }
-    ASSERT_EQ(values.size(), fields.size());
+    radbias::testing::TsharkRow row(fields, rows[k]);
     const nlohmann::json& j = lines[k];
     for (std::size_t i = 0; i < fields.size(); ++i) {
-      ASSERT_EQ(j.contains(keys[i]), !values[i].empty()) << keys[i];
-      if (values[i].empty()) continue;
-      const double theirs = std::stod(values[i], nullptr);
-      EXPECT_NEAR(j[keys[i]].get<double>(), theirs, 1e-12 * std::max(1.0, std::abs(theirs)))
-          << keys[i];
+      row.number(fields[i],
+                 j.contains(keys[i]) ? std::optional(j[keys[i]].get<double>()) : std::nullopt);
     }
     // The SI biases, radbias's names, within half an LSB of what was encoded.
     const SensorBiases& b = in[k];
@@ -146,7 +122,6 @@ TEST_F(DecodeCat063Cli, WritesEveryRecordAsAJsonLineAsTsharkReadsIt) {
     EXPECT_EQ(j["sac"], 25);
     EXPECT_EQ(j["sic"], 200);
   }
-  EXPECT_EQ(k, in.size());
 }
 
 }  // namespace

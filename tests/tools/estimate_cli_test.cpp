@@ -280,7 +280,9 @@ TEST(SimulateCli, EstimatePrunesWithTimeOffsetsAndTimesItsPhases) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> methods = {
       {"wls", {"start", "read", "synchronise", "prune", "solve", "write"}},
       {"iterated", {"start", "read", "synchronise", "prune", "solve", "iterate", "write"}},
-      {"ml", {"start", "read", "synchronise", "prune", "ml", "write"}}};
+      {"ml",
+       {"start", "read", "synchronise", "prune", "ml_start", "segments", "likelihood", "covariance",
+        "write"}}};
   for (const auto& [method, expected_phases] : methods) {
     SCOPED_TRACE(method);
     // stderr merged: the phase lines, and the JSON on stdout between them.

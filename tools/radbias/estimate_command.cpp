@@ -16,7 +16,7 @@
 #include "radbias/asterix/capture.h"
 #include "radbias/asterix/radar_sites.h"
 #include "radbias/channels.h"
-#include "radbias/estimate_stages.h"
+#include "radbias/estimate_phase.h"
 #include "radbias/estimator.h"
 #include "radbias/io/adsb_csv.h"
 #include "radbias/io/estimate_json.h"
@@ -45,8 +45,8 @@ std::optional<std::uint16_t> parse_radar_id(const std::string& text) {
 // --phases, one line each: `phase NAME CPU_S WALL_S`. First "start", the
 // process up to the command (the loader, static initialisation, the
 // command line; CPU only: the process cannot know when it was started, its
-// wall time is nan), then "read", the estimator's stages
-// (estimate_stages.h) and "write" as each ends.
+// wall time is nan), then "read", the estimator's phases (phase_name,
+// estimate_phase.h) and "write" as each ends.
 class PhaseClock {
  public:
   explicit PhaseClock(bool enabled) : enabled_(enabled) {
@@ -62,10 +62,6 @@ class PhaseClock {
     std::fprintf(stderr, "phase %s %.6f %.6f\n", phase, cpu_s - cpu_s_, wall_s - wall_s_);
     cpu_s_ = cpu_s;
     wall_s_ = wall_s;
-  }
-  // A StageMark for estimate_biases_marked, the clock as its context.
-  static void mark_stage(void* clock, const char* stage) {
-    static_cast<PhaseClock*>(clock)->mark(stage);
   }
 
  private:
@@ -294,8 +290,10 @@ int run_estimate(const EstimateArgs& args) {
   options.method = *estimation_method_from_string(args.method);  // CLI11 checked the name
   options.trajectory.knot_spacing_s = args.knot_spacing_s;
   options.adsb.sigma_vertical_m = args.adsb_sigma_vertical_m;
-  const auto estimate =
-      estimate_biases_marked(*radars, plots, options, adsb, &PhaseClock::mark_stage, &clock);
+  if (args.phases) {
+    options.phase_done = [&clock](EstimatePhase phase) { clock.mark(phase_name(phase)); };
+  }
+  const auto estimate = estimate_biases(*radars, plots, options, adsb);
   if (!estimate) return fail(args.plots_path + ": " + estimate.error());
   if (args.table) {
     print_table(*estimate);

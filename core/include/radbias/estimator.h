@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "radbias/adsb.h"
+#include "radbias/estimate_phase.h"
 #include "radbias/measurement.h"
 #include "radbias/ml_estimator.h"
 #include "radbias/observability.h"
@@ -83,8 +84,8 @@ struct EstimatorOptions {
   // system calls of its own: its callers pass io::advise_huge_pages
   // (core/io/include/radbias/io/memory_advice.h).
   BufferAdvice advise_buffer = nullptr;
-  // ml: called as each phase of the estimate ends (EstimatePhase,
-  // ml_estimator.h), for a caller that times them; empty: not called.
+  // Called as each phase of the estimate ends (EstimatePhase,
+  // estimate_phase.h), for a caller that times them; empty: not called.
   PhaseDone phase_done;
 };
 

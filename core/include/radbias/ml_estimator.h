@@ -8,10 +8,10 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <functional>
 #include <span>
 #include <vector>
 
+#include "radbias/estimate_phase.h"
 #include "radbias/measurement.h"
 #include "radbias/observation.h"
 #include "radbias/plausibility.h"
@@ -34,14 +34,6 @@ struct AdsbMeasurement {
   Eigen::Matrix3d weight = Eigen::Matrix3d::Zero();  // inverse covariance, ECEF, 1/m^2
 };
 
-// The phases of an ml estimate, each reported as it ends to a caller that
-// times them (the core keeps no clock): the pair observations (their
-// synchronisation, Deg and the starting point), the segments (formed, their
-// trajectories fitted), the damped Gauss-Newton, and the covariance at its
-// end.
-enum class EstimatePhase { kObservations, kSegments, kSolve, kCovariance };
-using PhaseDone = std::function<void(EstimatePhase)>;
-
 struct MlOptions {
   double knot_spacing_s = 10.0;
   // A target's plots split into segments at gaps longer than this many knot
@@ -57,7 +49,8 @@ struct MlOptions {
   // Threads that linearise the segments (0: one per core); the result is
   // the same for any number.
   int threads = 0;
-  // Called as each phase of solve_ml ends; empty: not called.
+  // Called as each phase of solve_ml ends (kSegments, kLikelihood,
+  // kCovariance); empty: not called.
   PhaseDone phase_done;
 };
 
