@@ -214,9 +214,14 @@
     </data_reader>
 
     <!-- radbias/adsb: ADS-B reports keyed by aircraft address. Reliable,
-         volatile, keep-last 16 per aircraft (eight seconds of two reports a
-         second, from more than one ground station); loss is not numbered, a
-         lost report is one of many. Keyed by aircraft, not radar: a bound on
+         volatile; the readers keep-last 16 per aircraft (eight seconds of two
+         reports a second, from more than one ground station). The writer is
+         KEEP_ALL with at most 16 unacknowledged reports per aircraft, as the
+         plot batches are: a gateway that gets that far ahead of a reader (a
+         replay at full speed) waits in write() (up to max_blocking_time,
+         then the write fails) instead of overwriting reports not yet
+         delivered; its heartbeat is 20 ms so that a waiting writer learns of
+         the acknowledgements quickly. Keyed by aircraft, not radar: a bound on
          instances would be reached by the distinct aircraft of a long run
          (a reader reclaims an instance only once it has no live writer), so
          max_instances and max_samples are unlimited (0) and memory is taken
@@ -224,7 +229,7 @@
          per aircraft ever seen, tens of MB for a busy day. -->
     <data_writer profile_name="radbias_adsb_writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
           <max_samples>0</max_samples>
           <max_instances>0</max_instances>
@@ -233,12 +238,15 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>1</sec></max_blocking_time>
+        </reliability>
         <durability><kind>VOLATILE</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
-        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+        <heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod>
       </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>

@@ -193,7 +193,7 @@ TEST(ServiceAdsb, A2dCaptureWithLateClocksAndCat021GivesAbsoluteOffsetsAndRefuse
       "radbias-gateway",
       std::vector<std::string>{kGateway, "--sites", dir.file("sim/sites.yaml"), "--domain",
                                std::to_string(kDomain), "--qos", kQos, "--participant-profile",
-                               kLoopback, "--pcap", dir.file("sim/capture.pcap"), "--rate", "100",
+                               kLoopback, "--pcap", dir.file("sim/capture.pcap"), "--rate", "max",
                                "--linger-s", "0.5"},
       dir.file("gateway.log"));
   ASSERT_EQ(gateway->wait_exit(60s), 0) << gateway->describe() << service->describe();
@@ -203,14 +203,15 @@ TEST(ServiceAdsb, A2dCaptureWithLateClocksAndCat021GivesAbsoluteOffsetsAndRefuse
 
   // The service's own account, on the http port.
   const Parsed metrics = adsb_metrics(port);
-  // radbias/adsb is keep-last 16 per aircraft (deploy/radbias-qos.xml): at
-  // 100 times real time a loaded machine may lose a few; every one that
-  // came is held, none rejected.
+  // The gateway's radbias/adsb writer keeps every report until it is
+  // acknowledged (KEEP_ALL, deploy/radbias-qos.xml): at --rate max it waits
+  // for the service instead of overwriting, so every report arrives (with a
+  // keep-last writer a third were lost here). Every one is held, none
+  // rejected.
   const double received = sample(metrics, "radbias_adsb_received_total").value_or(0.0);
   std::printf("ADS-B: %zu reports in the capture, %.0f received, %.0f used in the last solve\n",
               reports, received, sample(metrics, "radbias_adsb_used").value_or(0.0));
-  EXPECT_GT(received, 0.95 * static_cast<double>(reports));
-  EXPECT_LE(received, static_cast<double>(reports));
+  EXPECT_EQ(received, static_cast<double>(reports));
   EXPECT_EQ(sample(metrics, "radbias_adsb_accepted_total"), received);
   for (const auto& [key, value] : metrics.samples) {
     if (key.rfind("radbias_adsb_rejected_total", 0) == 0) {
