@@ -28,6 +28,7 @@ stats_interval_s: 10           # log the counters this often
 # cat063_sic: 200
 # cat063_service_id: 1
 # cat063_exclusive: true       # with a hot-standby pair of services (ownership_strength)
+# cat063_refresh_s: 10         # a radar's last record again after this long without one (0: never)
 # DDS Security (deploy/security/README.md): the gateway's identity.
 # security:
 #   dir: /etc/radbias/security

@@ -25,7 +25,11 @@ bool Cat063Pacing::offer(std::uint16_t radar_id, SensorConnection connection,
 std::vector<std::uint16_t> Cat063Pacing::due(Clock::time_point now) const {
   std::vector<std::uint16_t> radars;
   for (const auto& [id, radar] : radars_) {
-    if (radar.pending && now - radar.last_sent >= interval_) radars.push_back(id);
+    const Clock::duration quiet = now - radar.last_sent;
+    if ((radar.pending && quiet >= interval_) ||
+        (refresh_ > Clock::duration::zero() && quiet >= refresh_)) {
+      radars.push_back(id);
+    }
   }
   return radars;
 }
@@ -77,7 +81,7 @@ asterix::SensorBiases sensor_biases_of(const v2::BiasEstimate& estimate) {
 }
 
 Cat063Forwarder::Cat063Forwarder(Cat063Settings settings)
-    : settings_(std::move(settings)), pacing_(settings_.interval_s) {}
+    : settings_(std::move(settings)), pacing_(settings_.interval_s, settings_.refresh_s) {}
 
 Result<std::unique_ptr<Cat063Forwarder>> Cat063Forwarder::open(const Cat063Settings& settings) {
   using R = Result<std::unique_ptr<Cat063Forwarder>>;

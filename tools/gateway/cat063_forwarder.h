@@ -25,18 +25,23 @@ namespace radbias::tools {
 
 // When a radar's message goes out: at once on its first estimate and on
 // every change of its connection status; otherwise at most once per
-// interval, the newest estimate of the interval once it has passed.
+// interval, the newest estimate of the interval once it has passed. With a
+// refresh period, a radar's last message also goes out again once nothing
+// was sent of it for that long, so that a tracker that joins late, or lost a
+// datagram, has every radar's corrections within the period even while the
+// estimates stand still.
 class Cat063Pacing {
  public:
   using Clock = std::chrono::steady_clock;
-  explicit Cat063Pacing(double interval_s = 1.0)
-      : interval_(std::chrono::duration_cast<Clock::duration>(
-            std::chrono::duration<double>(interval_s))) {}
+  // refresh_s 0: no refresh.
+  explicit Cat063Pacing(double interval_s = 1.0, double refresh_s = 0.0)
+      : interval_(duration_of(interval_s)), refresh_(duration_of(refresh_s)) {}
 
   // A new estimate of the radar at `now`: true if it goes out now (then
   // call sent()); else it is pending until due() names the radar.
   bool offer(std::uint16_t radar_id, asterix::SensorConnection connection, Clock::time_point now);
-  // Radars whose pending estimate may go out at `now`.
+  // Radars whose pending estimate may go out at `now`, and those due a
+  // refresh.
   std::vector<std::uint16_t> due(Clock::time_point now) const;
   void sent(std::uint16_t radar_id, asterix::SensorConnection connection, Clock::time_point now);
 
@@ -46,7 +51,11 @@ class Cat063Pacing {
     Clock::time_point last_sent;
     bool pending = false;
   };
+  static Clock::duration duration_of(double s) {
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+  }
   Clock::duration interval_;
+  Clock::duration refresh_;  // zero: none
   std::map<std::uint16_t, Radar> radars_;
 };
 
@@ -65,6 +74,7 @@ struct Cat063Settings {
   asterix::DataSource own;       // I063/010: radbias's own SAC/SIC
   std::uint8_t service_id = 1;   // I063/015
   double interval_s = 1.0;       // Cat063Pacing
+  double refresh_s = 10.0;       // Cat063Pacing; 0: none
   // The exclusive reader profiles: the estimates of a hot-standby pair
   // (service/README.md, "Hot standby"), which shared readers do not match.
   bool exclusive = false;

@@ -50,7 +50,8 @@ bool read(const io::YamlReader& reader, const YAML::Node& root, GatewayArgs* arg
                      "cat063_sac",
                      "cat063_sic",
                      "cat063_service_id",
-                     "cat063_exclusive"},
+                     "cat063_exclusive",
+                     "cat063_refresh_s"},
                     "");
   const std::filesystem::path dir = std::filesystem::path(reader.path()).parent_path();
   const auto path = [&](const YAML::Node& node, const std::string& what) {
@@ -131,6 +132,9 @@ bool read(const io::YamlReader& reader, const YAML::Node& root, GatewayArgs* arg
   }
   if (root["cat063_exclusive"]) {
     args->cat063_exclusive = reader.boolean(root["cat063_exclusive"], "cat063_exclusive");
+  }
+  if (root["cat063_refresh_s"]) {
+    args->cat063_refresh_s = reader.non_negative(root["cat063_refresh_s"], "cat063_refresh_s");
   }
   if (root["stats_interval_s"]) {
     args->stats_interval_s = reader.positive(root["stats_interval_s"], "stats_interval_s");

@@ -45,6 +45,8 @@ struct GatewayArgs {
   int cat063_sic = -1;
   int cat063_service_id = 1;
   bool cat063_exclusive = false;  // read a hot-standby pair's exclusive topics
+  // A radar's last record sent again after this long without one (0: never).
+  double cat063_refresh_s = 10.0;
 };
 
 // Reads the file at `path` into *args: the keys it has replace their

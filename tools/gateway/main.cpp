@@ -478,6 +478,13 @@ radbias::Result<radbias::tools::Cat063Settings> cat063_settings(const GatewayArg
                                      static_cast<std::uint8_t>(args.cat063_sic)};
   settings.service_id = static_cast<std::uint8_t>(args.cat063_service_id);
   settings.exclusive = args.cat063_exclusive;
+  if (args.cat063_refresh_s > 0.0 && args.cat063_refresh_s < settings.interval_s) {
+    return R::failure("--cat063-refresh-s must be 0 (no refresh) or at least " +
+                      std::to_string(static_cast<int>(settings.interval_s)) +
+                      " s, the records' pacing (got " + std::to_string(args.cat063_refresh_s) +
+                      ")");
+  }
+  settings.refresh_s = args.cat063_refresh_s;
   return settings;
 }
 
@@ -666,6 +673,11 @@ int run(int argc, char** argv) {
   app.add_option("--cat063-service-id", args.cat063_service_id,
                  "CAT063: the service identification (I063/015)")
       ->check(CLI::Range(0, 255))
+      ->capture_default_str();
+  app.add_option("--cat063-refresh-s", args.cat063_refresh_s,
+                 "CAT063: send a radar's last record again after this many seconds without "
+                 "one, for trackers that join late (0: never)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_flag("--cat063-exclusive", args.cat063_exclusive,
                "CAT063: read radbias/biases with the exclusive reader profiles (a hot-standby "

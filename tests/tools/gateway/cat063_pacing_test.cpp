@@ -1,6 +1,7 @@
 // When radbias-gateway sends a radar's CAT063 record (Cat063Pacing): its
 // first estimate and every change of status at once, otherwise at most
-// once a second with the newest estimate; and how a BiasEstimate becomes
+// once a second with the newest estimate, and the last one again after a
+// refresh period without any; and how a BiasEstimate becomes
 // the record's status and items (tools/gateway/cat063_forwarder.h).
 #include <gtest/gtest.h>
 
@@ -41,6 +42,33 @@ TEST(Cat063Pacing, AtMostOnceASecondExceptOnAChangeOfStatus) {
   EXPECT_EQ(pacing.due(t0 + milliseconds(2020)), (std::vector<std::uint16_t>{1, 2}));
   // After a quiet second an estimate goes at once.
   EXPECT_TRUE(pacing.offer(2, SensorConnection::kOperational, t0 + milliseconds(5000)));
+}
+
+TEST(Cat063Pacing, ARefreshSendsTheLastRecordAgainOnceARadarWasQuietThatLong) {
+  Cat063Pacing pacing(1.0, 10.0);
+  const Clock::time_point t0 = Clock::now();
+  ASSERT_TRUE(pacing.offer(1, SensorConnection::kOperational, t0));
+  pacing.sent(1, SensorConnection::kOperational, t0);
+  ASSERT_TRUE(pacing.offer(2, SensorConnection::kDegraded, t0 + milliseconds(4000)));
+  pacing.sent(2, SensorConnection::kDegraded, t0 + milliseconds(4000));
+  // Nothing new: nothing before the refresh period, then each radar at its own.
+  EXPECT_TRUE(pacing.due(t0 + milliseconds(9999)).empty());
+  EXPECT_EQ(pacing.due(t0 + milliseconds(10000)), std::vector<std::uint16_t>{1});
+  pacing.sent(1, SensorConnection::kOperational, t0 + milliseconds(10000));
+  EXPECT_TRUE(pacing.due(t0 + milliseconds(13999)).empty());
+  EXPECT_EQ(pacing.due(t0 + milliseconds(14000)), std::vector<std::uint16_t>{2});
+  pacing.sent(2, SensorConnection::kDegraded, t0 + milliseconds(14000));
+  // An estimate sent restarts its radar's period; a pending one still goes
+  // after the pacing interval, not the refresh period.
+  EXPECT_FALSE(pacing.offer(1, SensorConnection::kOperational, t0 + milliseconds(10500)));
+  EXPECT_EQ(pacing.due(t0 + milliseconds(11000)), std::vector<std::uint16_t>{1});
+  pacing.sent(1, SensorConnection::kOperational, t0 + milliseconds(11000));
+  EXPECT_TRUE(pacing.due(t0 + milliseconds(20999)).empty());
+  EXPECT_EQ(pacing.due(t0 + milliseconds(21000)), std::vector<std::uint16_t>{1});
+  // Without a refresh period a quiet radar is never due.
+  Cat063Pacing quiet(1.0, 0.0);
+  quiet.sent(1, SensorConnection::kOperational, t0);
+  EXPECT_TRUE(quiet.due(t0 + std::chrono::hours(24)).empty());
 }
 
 TEST(Cat063Biases, StatusElevationAndTimeOffsetOfAnEstimate) {

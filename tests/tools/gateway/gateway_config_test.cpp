@@ -40,7 +40,8 @@ TEST(GatewayConfigTest, ReadsEverySettingWithPathsRelativeToTheFile) {
                  "cat063_sic: 200\n"
                  "cat063_service_id: 3\n"
                  "site_mismatch_m: 120\n"
-                 "cat063_exclusive: true\n");
+                 "cat063_exclusive: true\n"
+                 "cat063_refresh_s: 30\n");
   GatewayArgs args;
   const Result<bool> read = read_gateway_config(path, &args);
   ASSERT_TRUE(read.ok()) << read.error();
@@ -69,6 +70,7 @@ TEST(GatewayConfigTest, ReadsEverySettingWithPathsRelativeToTheFile) {
   EXPECT_EQ(args.cat063_service_id, 3);
   EXPECT_EQ(args.site_mismatch_m, 120.0);
   EXPECT_TRUE(args.cat063_exclusive);
+  EXPECT_EQ(args.cat063_refresh_s, 30.0);
 }
 
 TEST(GatewayConfigTest, OneGroupMayBeGivenWithoutAList) {
