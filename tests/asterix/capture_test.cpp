@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "../command_runner.h"
+#include "../own_directory.h"
 #include "radbias/asterix/encoder.h"
 #include "radbias/asterix/pcap_writer.h"
 
@@ -24,19 +25,7 @@ using namespace radbias::asterix;
 namespace fs = std::filesystem;
 using Bytes = std::vector<std::uint8_t>;
 
-class AsterixFiles : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("radbias_asterix_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
-};
+class AsterixFiles : public radbias::testing::OwnDirectoryTest {};
 
 // Plots of two radars over a minute across midnight UTC, one target each
 // with Mode S and FL, one without either.

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "../own_directory.h"
 #include "radbias/asterix/adsb_reports.h"
 #include "radbias/asterix/capture.h"
 #include "radbias/asterix/decoder.h"
@@ -514,19 +515,7 @@ TEST(AsterixAdsb, EncoderRoundTripOfEveryWrittenItem) {
   EXPECT_EQ(*r.target_id, "QFA1    ");
 }
 
-class AsterixAdsbFiles : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("radbias_cat021_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
-};
+class AsterixAdsbFiles : public radbias::testing::OwnDirectoryTest {};
 
 TEST_F(AsterixAdsbFiles, PcapWithPlotsAndAdsbReadsBackBoth) {
   std::vector<radbias::Plot> plots;

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "../own_directory.h"
 #include "../tshark_fields.h"
 #include "draws.h"
 #include "radbias/asterix/capture.h"
@@ -54,17 +55,8 @@ std::vector<SensorBiases> biases() {
   return out;
 }
 
-class AsterixTsharkCat063 : public ::testing::Test {
+class AsterixTsharkCat063 : public radbias::testing::OwnDirectoryTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("radbias_tshark_cat063_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // Writes one record a datagram of `category`, runs tshark for `fields`
   // (asterix.FIELD) and the decoder; rows_[k] is record k's fields.
   void write_and_read(std::uint8_t category, const std::vector<std::vector<std::uint8_t>>& records,
@@ -94,7 +86,6 @@ class AsterixTsharkCat063 : public ::testing::Test {
     compared_ += row.compared();
   }
 
-  fs::path dir_;
   std::vector<std::vector<std::string>> rows_;
   DecodedRecords decoded_;
   DecodeCounters counters_;

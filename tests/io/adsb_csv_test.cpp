@@ -4,7 +4,6 @@
 #include "radbias/io/adsb_csv.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -14,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../own_directory.h"
 #include "radbias/geodesy.h"
 
 namespace radbias::io {
@@ -39,31 +39,7 @@ template <typename T>
   return ::testing::AssertionSuccess();
 }
 
-class AdsbCsvTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-    for (char& c : name) {
-      if (c == '/') c = '_';
-    }
-    directory_ = fs::path(::testing::TempDir()) /
-                 ("radbias_adsb_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(directory_, ignored);
-  }
-  std::string path(const std::string& file_name) const { return (directory_ / file_name).string(); }
-  std::string write(const std::string& file_name, const std::string& text) const {
-    std::string file_path = path(file_name);
-    std::ofstream(file_path, std::ios::binary) << text;
-    return file_path;
-  }
-  fs::path directory_;
-};
+class AdsbCsvTest : public radbias::testing::OwnDirectoryTest {};
 
 TEST_F(AdsbCsvTest, ReadsAGoodFileWithEmptyFieldsAsUnknown) {
   const std::string file =

@@ -1,7 +1,6 @@
 // Readers and writers of the project's files (interfaces.md section 2): round
 // trips are bit-exact and every kind of bad input fails with "FILE:LINE: reason".
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <bit>
 #include <cmath>
@@ -13,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "../own_directory.h"
 #include "radbias/geodesy.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/scenario_yaml.h"
@@ -62,34 +62,7 @@ template <typename T>
 }
 
 // Each test gets its own directory, so tests may run in parallel (ctest -j).
-class IoFilesTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-    for (char& c : name) {
-      if (c == '/') c = '_';
-    }
-    directory_ =
-        fs::path(::testing::TempDir()) / ("radbias_io_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(directory_, ignored);
-  }
-
-  std::string path(const std::string& file_name) const { return (directory_ / file_name).string(); }
-
-  std::string write(const std::string& file_name, const std::string& text) const {
-    std::string file_path = path(file_name);
-    std::ofstream(file_path, std::ios::binary) << text;
-    return file_path;
-  }
-
-  fs::path directory_;
-};
+class IoFilesTest : public radbias::testing::OwnDirectoryTest {};
 
 Radar make_radar(std::uint16_t id, double lat_deg, double lon_deg) {
   Radar radar;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../command_runner.h"
+#include "../own_directory.h"
 #include "radbias/asterix/encoder.h"
 #include "radbias/asterix/pcap_writer.h"
 #include "radbias/io/adsb_csv.h"
@@ -27,18 +28,8 @@ using radbias::testing::run_radbias;
 constexpr double kMidnight = 1462406400.0;
 const std::string kCapture = std::string(RADBIAS_SOURCE_DIR) + "/tests/data/cat_034_048.pcap";
 
-class DecodeAdsbCli : public ::testing::Test {
+class DecodeAdsbCli : public radbias::testing::OwnDirectoryTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("radbias_decode_adsb_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
   // 30 plots of one radar and 60 ADS-B reports of two aircraft (one without
   // a geometric height or NACp), each written twice as redundant LANs do.
   std::string write_capture() {
@@ -77,7 +68,6 @@ class DecodeAdsbCli : public ::testing::Test {
     return file;
   }
 
-  fs::path dir_;
   std::vector<radbias::Plot> plots_;
   std::vector<radbias::AdsbReport> adsb_;
 };

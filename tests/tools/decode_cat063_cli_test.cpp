@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../command_runner.h"
+#include "../own_directory.h"
 #include "../tshark_fields.h"
 #include "radbias/asterix/encoder.h"
 #include "radbias/asterix/sensor_status.h"
@@ -26,19 +27,7 @@ using radbias::testing::run_radbias;
 
 constexpr double kMidnight = 1462406400.0;  // 2016-05-05T00:00:00Z
 
-class DecodeCat063Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("radbias_decode_cat063_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
-};
+class DecodeCat063Cli : public radbias::testing::OwnDirectoryTest {};
 
 TEST_F(DecodeCat063Cli, WritesEveryRecordAsAJsonLineAsTsharkReadsIt) {
   std::vector<SensorBiases> in;
@@ -61,17 +50,17 @@ TEST_F(DecodeCat063Cli, WritesEveryRecordAsAJsonLineAsTsharkReadsIt) {
     records.push_back(encode_cat063_record(sensor_status_message(
         header, in[k], k == 5 ? SensorChannel::kPsr : SensorChannel::kSsrModeS)));
   }
-  radbias::testing::write_records_pcap(file("cat063.pcap"), 63, records, kMidnight + 27000.0, 1.5);
+  radbias::testing::write_records_pcap(path("cat063.pcap"), 63, records, kMidnight + 27000.0, 1.5);
   if (HasFatalFailure()) return;
-  const CommandResult r = run_radbias("decode " + file("cat063.pcap") + " --out " + file("p.csv") +
-                                      " --cat063-out " + file("cat063.jsonl"));
+  const CommandResult r = run_radbias("decode " + path("cat063.pcap") + " --out " + path("p.csv") +
+                                      " --cat063-out " + path("cat063.jsonl"));
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("12 CAT063 records"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("wrote 12 CAT063 records to " + file("cat063.jsonl")), std::string::npos)
+  EXPECT_NE(r.out.find("wrote 12 CAT063 records to " + path("cat063.jsonl")), std::string::npos)
       << r.out;
 
   std::vector<nlohmann::json> lines;
-  std::ifstream jsonl(file("cat063.jsonl"));
+  std::ifstream jsonl(path("cat063.jsonl"));
   for (std::string line; std::getline(jsonl, line);) lines.push_back(nlohmann::json::parse(line));
   ASSERT_EQ(lines.size(), in.size());
 
@@ -92,7 +81,7 @@ TEST_F(DecodeCat063Cli, WritesEveryRecordAsAJsonLineAsTsharkReadsIt) {
                                       "psr_elevation_bias_deg",
                                       "time_of_day_s"};
   const std::vector<std::vector<std::string>> rows =
-      radbias::testing::tshark_fields(file("cat063.pcap"), fields);
+      radbias::testing::tshark_fields(path("cat063.pcap"), fields);
   ASSERT_EQ(rows.size(), lines.size());
   for (std::size_t k = 0; k < rows.size(); ++k) {
     SCOPED_TRACE("record " + std::to_string(k));

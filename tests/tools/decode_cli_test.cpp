@@ -8,6 +8,7 @@
 #include <string>
 
 #include "../command_runner.h"
+#include "../own_directory.h"
 
 namespace {
 
@@ -17,18 +18,7 @@ using radbias::testing::run_radbias;
 
 const std::string kCapture = std::string(RADBIAS_SOURCE_DIR) + "/tests/data/cat_034_048.pcap";
 
-class DecodeCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("radbias_decode_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+class DecodeCli : public radbias::testing::OwnDirectoryTest {};
 
 TEST_F(DecodeCli, DecodesTheCaptureToPlotsCsv) {
   const std::string out = (dir_ / "plots.csv").string();

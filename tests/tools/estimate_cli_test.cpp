@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../command_runner.h"
+#include "../own_directory.h"
 
 namespace {
 
@@ -97,17 +98,13 @@ TEST(EstimateCli, PruneAndScaledDegAreReported) {
               1e-9 * a["deg"].get<double>());
 }
 
-class BadInput : public ::testing::Test {
+class BadInput : public radbias::testing::OwnDirectoryTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("radbias_cli_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
+    OwnDirectoryTest::SetUp();
     fs::copy_file(kSample + "/sites.yaml", dir_ / "sites.yaml",
                   fs::copy_options::overwrite_existing);
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // Writes a plots file of the given rows and runs estimate on it.
   CommandResult estimate_rows(const std::string& rows) {
@@ -117,7 +114,6 @@ class BadInput : public ::testing::Test {
     return run_radbias("estimate --sites " + (dir_ / "sites.yaml").string() + " --plots " +
                        (dir_ / "plots.csv").string());
   }
-  fs::path dir_;
 };
 
 TEST_F(BadInput, MissingFileNamesTheFile) {

@@ -1,7 +1,6 @@
 // `radbias montecarlo` as a user runs it: a small Monte-Carlo run of a
 // shipped scenario through the command, its table and JSON, and its errors.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -11,6 +10,7 @@
 #include <string>
 
 #include "../command_runner.h"
+#include "../own_directory.h"
 
 namespace {
 
@@ -21,25 +21,12 @@ using radbias::testing::run_radbias;
 
 const std::string kScenarios = std::string(RADBIAS_SOURCE_DIR) + "/scenarios";
 
-class MonteCarloCli : public ::testing::Test {
+class MonteCarloCli : public radbias::testing::OwnDirectoryTest {
  protected:
-  void SetUp() override {
-    // Per process too: builds of other checkouts may run the same test at once.
-    dir_ = fs::temp_directory_path() /
-           ("radbias_mc_" + std::to_string(::getpid()) + "_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   nlohmann::json read_json(const std::string& name) const {
     std::ifstream in(dir_ / name);
     return nlohmann::json::parse(in);
   }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  fs::path dir_;
 };
 
 // The service's own estimator (OnlineEstimator with ml on the window, as

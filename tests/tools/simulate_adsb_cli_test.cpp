@@ -3,7 +3,6 @@
 // CAT021 in the capture, dated by --time-origin; a scenario without ADS-B
 // writes no adsb.csv.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
@@ -14,6 +13,7 @@
 #include <vector>
 
 #include "../command_runner.h"
+#include "../own_directory.h"
 #include "radbias/asterix/capture.h"
 #include "radbias/io/adsb_csv.h"
 #include "radbias/io/plots_csv.h"
@@ -31,20 +31,7 @@ constexpr double kTimeOrigin = 1767225600.0;
 
 const std::string kScenarios = std::string(RADBIAS_SOURCE_DIR) + "/scenarios/";
 
-class SimulateAdsbCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("radbias_simulate_adsb_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  fs::path dir_;
-};
+class SimulateAdsbCli : public radbias::testing::OwnDirectoryTest {};
 
 TEST_F(SimulateAdsbCli, WritesTheAdsbCsvThatTheReaderReadsBack) {
   const CommandResult r = run_radbias("simulate --scenario " + kScenarios +

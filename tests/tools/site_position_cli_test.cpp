@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../command_runner.h"
+#include "../own_directory.h"
 #include "radbias/geodesy.h"
 #include "radbias/io/sites_yaml.h"
 
@@ -26,19 +27,7 @@ using radbias::testing::run_radbias;
 
 const std::string kCapture = std::string(RADBIAS_SOURCE_DIR) + "/tests/data/cat_034_048.pcap";
 
-class SitePositionCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("radbias_site_position_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
-};
+class SitePositionCli : public radbias::testing::OwnDirectoryTest {};
 
 // tshark's reading of the capture's I034/120: "SAC SIC HGT LAT LON" lines.
 std::vector<std::vector<std::string>> tshark_positions() {
@@ -74,14 +63,14 @@ TEST_F(SitePositionCli, DecodeWritesRadar6412WhereTsharkReadsIt) {
     EXPECT_EQ(std::stoi(row[0], nullptr, 0), 25);
     EXPECT_EQ(std::stoi(row[1], nullptr, 0), 12);
   }
-  const CommandResult r = run_radbias("decode " + kCapture + " --out " + file("p.csv") +
-                                      " --sites-out " + file("sites.yaml"));
+  const CommandResult r = run_radbias("decode " + kCapture + " --out " + path("p.csv") +
+                                      " --sites-out " + path("sites.yaml"));
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("wrote 1 radar sites from I034/120"), std::string::npos) << r.out;
   // The capture's other radars send no position: named, not invented.
   EXPECT_NE(r.out.find("radars with plots that sent no I034/120"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(" 6411 (SAC 25 SIC 11)"), std::string::npos) << r.out;
-  const auto sites = radbias::io::read_sites_yaml(file("sites.yaml"));
+  const auto sites = radbias::io::read_sites_yaml(path("sites.yaml"));
   ASSERT_TRUE(sites.ok()) << sites.error();
   ASSERT_EQ(sites->size(), 1u);
   const radbias::Radar& radar = sites->front();
@@ -111,9 +100,9 @@ std::string sites_text(bool with_6412, double lat_deg, double lon_deg, double he
 }
 
 TEST_F(SitePositionCli, EstimateTakesAMissingRadarsSiteFromI034_120AndSaysSo) {
-  std::ofstream(file("sites.yaml")) << sites_text(false, 0, 0, 0);
+  std::ofstream(path("sites.yaml")) << sites_text(false, 0, 0, 0);
   const CommandResult r =
-      run_radbias("estimate --sites " + file("sites.yaml") + " --plots " + kCapture);
+      run_radbias("estimate --sites " + path("sites.yaml") + " --plots " + kCapture);
   EXPECT_NE(r.out.find("radbias estimate: warning: " + kCapture +
                        ": radar 6412 (SAC 25 SIC 12) is not in the sites file: its site is "
                        "taken from I034/120 (43.5710263, 16.4060640, 780.0 m) with default "
@@ -127,8 +116,8 @@ TEST_F(SitePositionCli, EstimateTakesAMissingRadarsSiteFromI034_120AndSaysSo) {
 TEST_F(SitePositionCli, EstimateWarnsOfASitesFilePositionFarFromI034_120) {
   // 100 m north of the radar's own position: warned of at the default 50 m.
   const double lat_deg = 43.5710263252258 + 100.2 / 111103.87;
-  std::ofstream(file("far.yaml")) << sites_text(true, lat_deg, 16.4060640335083, 780.0);
-  CommandResult r = run_radbias("estimate --sites " + file("far.yaml") + " --plots " + kCapture);
+  std::ofstream(path("far.yaml")) << sites_text(true, lat_deg, 16.4060640335083, 780.0);
+  CommandResult r = run_radbias("estimate --sites " + path("far.yaml") + " --plots " + kCapture);
   EXPECT_NE(r.out.find("radar 6412 (SAC 25 SIC 12): the sites file's position (43.5719282, "
                        "16.4060640, 780.0 m) is 100."),
             std::string::npos)
@@ -138,12 +127,12 @@ TEST_F(SitePositionCli, EstimateWarnsOfASitesFilePositionFarFromI034_120) {
             std::string::npos)
       << r.out;
   // Not beyond a distance of 150 m.
-  r = run_radbias("estimate --sites " + file("far.yaml") + " --plots " + kCapture +
+  r = run_radbias("estimate --sites " + path("far.yaml") + " --plots " + kCapture +
                   " --site-mismatch-m 150");
   EXPECT_EQ(r.out.find("I034/120"), std::string::npos) << r.out;
   // Nor when the sites file agrees to the item's LSB.
-  std::ofstream(file("near.yaml")) << sites_text(true, 43.5710263252258, 16.4060640335083, 780.0);
-  r = run_radbias("estimate --sites " + file("near.yaml") + " --plots " + kCapture);
+  std::ofstream(path("near.yaml")) << sites_text(true, 43.5710263252258, 16.4060640335083, 780.0);
+  r = run_radbias("estimate --sites " + path("near.yaml") + " --plots " + kCapture);
   EXPECT_EQ(r.out.find("I034/120"), std::string::npos) << r.out;
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "../command_runner.h"
+#include "../own_directory.h"
 
 namespace {
 
@@ -18,27 +19,20 @@ namespace fs = std::filesystem;
 using radbias::testing::CommandResult;
 using radbias::testing::run_radbias;
 
-class TraceCli : public ::testing::Test {
+class TraceCli : public radbias::testing::OwnDirectoryTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("radbias_trace_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    OwnDirectoryTest::SetUp();
     const CommandResult sim =
         run_radbias("simulate --scenario " + std::string(RADBIAS_SOURCE_DIR) +
                     "/scenarios/paper-path1.yaml --seed 3 --out " + dir_.string());
     ASSERT_EQ(sim.status, 0) << sim.out;
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   std::string files() const {
     return " --sites " + (dir_ / "sites.yaml").string() + " --plots " +
            (dir_ / "plots.csv").string();
   }
-
-  fs::path dir_;
 };
 
 TEST_F(TraceCli, EstimatesGrowingPrefixesAndTracesDeg) {
