@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../own_directory.h"
+#include "fails_at.h"
 #include "radbias/geodesy.h"
 
 namespace radbias::io {
@@ -26,18 +27,7 @@ constexpr char kHeader[] =
     "north_mps,up_mps";
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-template <typename T>
-::testing::AssertionResult fails_at(const Result<T>& result, const std::string& path, int line,
-                                    const std::string& reason) {
-  if (result.ok()) return ::testing::AssertionFailure() << "read succeeded";
-  const std::string prefix = path + ":" + std::to_string(line) + ": ";
-  if (result.error().rfind(prefix, 0) != 0 || result.error().find(reason) == std::string::npos) {
-    return ::testing::AssertionFailure()
-           << "message '" << result.error() << "' does not start with '" << prefix
-           << "' and contain '" << reason << "'";
-  }
-  return ::testing::AssertionSuccess();
-}
+using radbias::testing::fails_at;
 
 class AdsbCsvTest : public radbias::testing::OwnDirectoryTest {};
 

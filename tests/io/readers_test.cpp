@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../own_directory.h"
+#include "fails_at.h"
 #include "radbias/geodesy.h"
 #include "radbias/io/plots_csv.h"
 #include "radbias/io/scenario_yaml.h"
@@ -47,19 +48,7 @@ std::string replace_first(std::string text, const std::string& from, const std::
   return text;
 }
 
-// The message must start with "PATH:LINE: " and contain the reason.
-template <typename T>
-::testing::AssertionResult fails_at(const Result<T>& result, const std::string& path, int line,
-                                    const std::string& reason) {
-  if (result.ok()) return ::testing::AssertionFailure() << "read succeeded";
-  const std::string prefix = path + ":" + std::to_string(line) + ": ";
-  if (result.error().rfind(prefix, 0) != 0 || result.error().find(reason) == std::string::npos) {
-    return ::testing::AssertionFailure()
-           << "message '" << result.error() << "' does not start with '" << prefix
-           << "' and contain '" << reason << "'";
-  }
-  return ::testing::AssertionSuccess();
-}
+using radbias::testing::fails_at;
 
 // Each test gets its own directory, so tests may run in parallel (ctest -j).
 class IoFilesTest : public radbias::testing::OwnDirectoryTest {};
