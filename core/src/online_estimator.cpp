@@ -10,6 +10,7 @@
 #include <span>
 #include <utility>
 
+#include "radbias/channels.h"
 #include "radbias/feed_admission.h"
 #include "radbias/ml_window.h"
 #include "radbias/normal_equations.h"
@@ -97,6 +98,11 @@ class OnlineEstimator::Coordinator {
   // The radars changed: the wls window's synchroniser is made anew over
   // them, its tracks re-formed from the recent plots.
   void radars_changed();
+  // The record of a sensor at `index` takes a new model: what was formed
+  // with the old one is dropped, its estimate with it.
+  void replace_model(int index, const Radar& sensor);
+  // Appends a new sensor's record.
+  void add_record(const Radar& sensor);
   void evict();
   // Forgets the tracks whose newest plot is older than kForgetScans of their
   // radar's scans before the released time; runs once per scan of the
@@ -116,12 +122,17 @@ class OnlineEstimator::Coordinator {
   // estimate_.radars and its clock from the records.
   void publish();
   bool is_ml() const { return options_.estimator.method == EstimationMethod::kMl; }
+  // The first sensor of a radar id, or -1.
   int radar_index(std::uint16_t radar_id) const;
+  // The sensor of a plot of a known radar (channels.h), or -1 for a plot
+  // of a radar whose channels are separate that has no detection type.
+  int sensor_of(const Plot& plot) const;
   std::vector<RadarModel> models() const;
 
   OnlineEstimatorOptions options_;
   std::vector<RadarRecord> radars_;
-  double max_scan_period_s_ = 0.0;  // of radars_
+  SensorIndex sensor_index_{std::vector<Radar>{}};  // of radars_, made by radars_changed
+  double max_scan_period_s_ = 0.0;                  // of radars_
   // The checks of each radar's own feed (time backwards, duplicates).
   FeedAdmission admission_;
   ReorderBuffer reorder_;
@@ -317,40 +328,44 @@ Result<OnlineEstimator::RadarChange> OnlineEstimator::Coordinator::set_radar(con
   if (auto checked = check_radar(radar); !checked) {
     return Result<RadarChange>::failure(checked.error());
   }
-  const int index = radar_index(radar.id);
+  if (radar.channel != Channel::kWhole) {
+    return Result<RadarChange>::failure(sensor_name(radar.id, radar.channel) +
+                                        ": a channel is set with its radar, not on its own");
+  }
+  // The radar's sensors: itself, or its SSR then its PSR channel.
+  const std::vector<Radar> sensors = channel_sensors({radar});
+  std::vector<int> known;
+  for (int i = 0; i < static_cast<int>(radars_.size()); ++i) {
+    if (radars_[i].radar.id == radar.id) known.push_back(i);
+  }
   RadarChange change = RadarChange::kAdded;
-  if (index >= 0) {
-    RadarRecord& record = radars_[index];
-    const bool same = same_radar_model(record.radar, radar);
-    record.radar.name = radar.name;  // a name is a label, not part of the model
-    if (same) return RadarChange::kUnchanged;
-    // Observations of this radar were formed with the old site or noise; the
-    // others stay valid. Its buffered and recent plots are measurements, which
-    // the new site places anew when they are (re-)fed.
-    record.radar = radar;
-    record.model = RadarModel(radar);
-    if (wls_window_) wls_window_->drop_radar(index);
-    if (ml_window_) {
-      ml_window_->drop_radar(index);
-      ml_window_->reset_linearisations();  // every segment saw the old model through x
+  if (known.size() > sensors.size()) {
+    return Result<RadarChange>::failure(
+        "radar " + std::to_string(radar.id) +
+        ": its channels are separate in the running estimate and cannot become one sensor again "
+        "(restart the estimate without its state to change that)");
+  }
+  if (!known.empty() && known.size() < sensors.size()) {
+    // One sensor that now has separate channels: the SSR channel takes its
+    // place, the PSR channel comes after the others. What was formed of the
+    // one sensor mixed both channels' biases: it is dropped.
+    replace_model(known.front(), sensors.front());
+    add_record(sensors.back());
+    ++counters_.resets;
+    change = RadarChange::kReplaced;
+  } else if (!known.empty()) {
+    bool same = true;
+    for (std::size_t k = 0; k < known.size(); ++k) {
+      RadarRecord& record = radars_[known[k]];
+      record.radar.name = radar.name;  // a name is a label, not part of the model
+      same = same && same_radar_model(record.radar, sensors[k]);
     }
-    // Its accepted estimate was of the old model: it has none now (a solve
-    // that is rejected must not leave it standing).
-    record.estimate.has_solution = false;
-    record.estimate.bias = {};
-    record.estimate.std = no_information();
+    if (same) return RadarChange::kUnchanged;
+    for (std::size_t k = 0; k < known.size(); ++k) replace_model(known[k], sensors[k]);
     ++counters_.resets;
     change = RadarChange::kReplaced;
   } else {
-    RadarRecord record;
-    record.radar = radar;
-    record.model = RadarModel(radar);
-    record.last_heard_s = clock_started_ ? clock_s_ : kNaN;
-    record.estimate.radar_id = radar.id;
-    record.estimate.bias = {};
-    record.estimate.std = no_information();
-    record.estimate.newest_observation_time_s = kNaN;
-    radars_.push_back(std::move(record));
+    for (const Radar& sensor : sensors) add_record(sensor);
   }
   radars_changed();
   observations_changed_ = true;
@@ -371,7 +386,58 @@ Result<OnlineEstimator::RadarChange> OnlineEstimator::Coordinator::set_radar(con
   return change;
 }
 
+void OnlineEstimator::Coordinator::replace_model(int index, const Radar& sensor) {
+  RadarRecord& record = radars_[index];
+  // Observations of this sensor were formed with the old site or noise; the
+  // others stay valid. Its buffered and recent plots are measurements, which
+  // the new site places anew when they are (re-)fed.
+  record.radar = sensor;
+  record.model = RadarModel(sensor);
+  record.estimate.channel = sensor.channel;
+  if (wls_window_) wls_window_->drop_radar(index);
+  if (ml_window_) {
+    ml_window_->drop_radar(index);
+    ml_window_->reset_linearisations();  // every segment saw the old model through x
+  }
+  // Its accepted estimate was of the old model: it has none now (a solve
+  // that is rejected must not leave it standing).
+  record.estimate.has_solution = false;
+  record.estimate.bias = {};
+  record.estimate.std = no_information();
+}
+
+void OnlineEstimator::Coordinator::add_record(const Radar& sensor) {
+  RadarRecord record;
+  record.radar = sensor;
+  record.model = RadarModel(sensor);
+  record.last_heard_s = clock_started_ ? clock_s_ : kNaN;
+  record.estimate.radar_id = sensor.id;
+  record.estimate.channel = sensor.channel;
+  record.estimate.bias = {};
+  record.estimate.std = no_information();
+  record.estimate.newest_observation_time_s = kNaN;
+  radars_.push_back(std::move(record));
+}
+
+int OnlineEstimator::Coordinator::sensor_of(const Plot& plot) const {
+  return sensor_index_.of(plot).value_or(-1);
+}
+
 void OnlineEstimator::Coordinator::radars_changed() {
+  // A radar whose channels became separate: its held plots go to the
+  // channel of their detection (those of none leave; they were admitted
+  // while the radar was one sensor).
+  sensor_index_ = SensorIndex(radars());
+  std::deque<BufferedPlot> recent;
+  for (BufferedPlot& buffered : recent_) {
+    buffered.radar_index = sensor_of(buffered.plot);
+    if (buffered.radar_index >= 0) recent.push_back(buffered);
+  }
+  recent_ = std::move(recent);
+  std::vector<Plot> buffered = reorder_.plots();
+  std::erase_if(buffered, [this](const Plot& plot) { return sensor_of(plot) < 0; });
+  reorder_.restore(reorder_.released_any(), reorder_.released_s(), buffered,
+                   [this](const Plot& plot) { return sensor_of(plot); });
   max_scan_period_s_ = 0.0;
   for (const RadarRecord& record : radars_) {
     max_scan_period_s_ = std::max(max_scan_period_s_, record.radar.scan_period_s);
@@ -380,16 +446,25 @@ void OnlineEstimator::Coordinator::radars_changed() {
 }
 
 bool OnlineEstimator::Coordinator::mark_radar_silent(std::uint16_t radar_id) {
-  const int index = radar_index(radar_id);
-  if (index < 0) return false;
-  RadarRecord& record = radars_[index];
-  if (record.marked_silent) return true;
-  record.marked_silent = true;
+  if (radar_index(radar_id) < 0) return false;
+  bool marked = false;
+  std::vector<BiasStatus> before;
+  for (const RadarRecord& record : radars_) before.push_back(record.estimate.status);
+  for (RadarRecord& record : radars_) {
+    if (record.radar.id != radar_id || record.marked_silent) continue;
+    record.marked_silent = true;
+    marked = true;
+  }
+  if (!marked) return true;
   // Only the statuses change: a solve here would happen at a wall-clock
   // moment and make the estimate depend on when the caller noticed.
-  const BiasStatus before = record.estimate.status;
   refresh_statuses();
-  if (record.estimate.status != before) ++estimate_.sequence;
+  for (std::size_t i = 0; i < radars_.size(); ++i) {
+    if (radars_[i].radar.id == radar_id && radars_[i].estimate.status != before[i]) {
+      ++estimate_.sequence;
+      break;
+    }
+  }
   return true;
 }
 
@@ -470,10 +545,13 @@ double OnlineEstimator::Coordinator::oldest_pending_s() const {
 
 std::optional<PlotRejection> OnlineEstimator::Coordinator::admit(const Plot& plot,
                                                                  double latest_plausible_s) {
-  const int index = radar_index(plot.radar_id);
-  if (index < 0) return hold_for_site(plot, latest_plausible_s);
-  const bool radar_is_2d = radars_[index].radar.is_2d();
+  const int first = radar_index(plot.radar_id);
+  if (first < 0) return hold_for_site(plot, latest_plausible_s);
+  const bool radar_is_2d = radars_[first].radar.is_2d();
   if (const auto bad = check_plot(plot, radar_is_2d)) return reject(plot, *bad);
+  // Its radar's sensor, or the channel of its detection.
+  const int index = sensor_of(plot);
+  if (index < 0) return reject(plot, PlotRejection::kUnknownDetection);
   if (plot.time_s > latest_plausible_s) return reject(plot, PlotRejection::kFuture);
   if (const auto bad = admission_.check(index, plot, radar_is_2d)) return reject(plot, *bad);
   if (reorder_.is_late(plot.time_s)) return reject(plot, PlotRejection::kLate);
@@ -741,7 +819,7 @@ void OnlineEstimator::Coordinator::reject_implausible(WindowSolve* candidate) co
   for (std::size_t i = 0; i < candidate->radars.size(); ++i) {
     const WindowRadarSolve& radar = candidate->radars[i];
     if (!radar.has_solution) continue;
-    const std::string id = "radar " + std::to_string(radars_[i].radar.id) + ": ";
+    const std::string id = sensor_name(radars_[i].radar.id, radars_[i].radar.channel) + ": ";
     if (const std::string bad = implausible_component(radar.bias, options_.limits, estimated);
         !bad.empty()) {
       candidate->rejection = SolveRejection::kImplausible;
@@ -787,9 +865,22 @@ Result<bool> OnlineEstimator::State::check() const {
   const std::size_t n = radars.size();
   for (std::size_t i = 0; i < n; ++i) {
     if (auto checked = check_radar(radars[i]); !checked) return fail(checked.error());
-    for (std::size_t j = 0; j < i; ++j) {
-      if (radars[j].id == radars[i].id) {
-        return fail("radar " + std::to_string(radars[i].id) + " appears twice");
+    // A radar id twice only as its two channels: the SSR one, then the PSR one.
+    const Radar& radar = radars[i];
+    const auto same_id = std::count_if(radars.begin(), radars.end(),
+                                       [&radar](const Radar& r) { return r.id == radar.id; });
+    const bool whole = radar.channel == Channel::kWhole;
+    if ((whole && same_id != 1) || (!whole && (same_id != 2 || !radar.separate_channels))) {
+      return fail("radar " + std::to_string(radar.id) + " appears twice");
+    }
+    if (!whole) {
+      const Channel other = radar.channel == Channel::kSsr ? Channel::kPsr : Channel::kSsr;
+      const auto partner = std::find_if(radars.begin(), radars.end(), [&](const Radar& r) {
+        return r.id == radar.id && r.channel == other && r.separate_channels;
+      });
+      if (partner == radars.end() || (radar.channel == Channel::kSsr) != (&radar < &*partner)) {
+        return fail(sensor_name(radar.id, radar.channel) +
+                    ": a radar's channels are its SSR then its PSR channel");
       }
     }
   }
@@ -797,9 +888,11 @@ Result<bool> OnlineEstimator::State::check() const {
     return fail("per-radar lists do not match the " + std::to_string(n) + " radars");
   }
   for (std::size_t i = 0; i < n; ++i) {
-    if (estimate.radars[i].radar_id != radars[i].id) {
-      return fail("estimate of radar " + std::to_string(estimate.radars[i].radar_id) +
-                  " where radar " + std::to_string(radars[i].id) + " was expected");
+    if (estimate.radars[i].radar_id != radars[i].id ||
+        estimate.radars[i].channel != radars[i].channel) {
+      return fail("estimate of " +
+                  sensor_name(estimate.radars[i].radar_id, estimate.radars[i].channel) + " where " +
+                  sensor_name(radars[i].id, radars[i].channel) + " was expected");
     }
   }
   const int count = static_cast<int>(n);
@@ -819,11 +912,11 @@ Result<bool> OnlineEstimator::State::check() const {
       return fail("a held ADS-B measurement is not valid");
     }
   }
+  const SensorIndex sensors(radars);
   for (const auto* plots : {&recent_plots, &buffered_plots}) {
     for (const Plot& plot : *plots) {
-      const auto radar = std::find_if(radars.begin(), radars.end(),
-                                      [&plot](const Radar& r) { return r.id == plot.radar_id; });
-      if (radar == radars.end() || check_plot(plot, radar->is_2d()) ||
+      const std::optional<int> sensor = sensors.of(plot);
+      if (!sensor || check_plot(plot, radars[*sensor].is_2d()) ||
           (plots == &buffered_plots && released_any && plot.time_s < released_s)) {
         return fail("a held plot of radar " + std::to_string(plot.radar_id) + " is not valid");
       }
@@ -901,17 +994,17 @@ Result<bool> OnlineEstimator::Coordinator::restore(const State& state) {
   // the old ones counted becomes the base of the counters.
   recent_.clear();
   for (const Plot& plot : state.recent_plots) {
-    recent_.push_back(BufferedPlot{plot, radar_index(plot.radar_id), 0});
+    recent_.push_back(BufferedPlot{plot, sensor_of(plot), 0});
   }
   radars_changed();
   counters_ = state.counters;
   reorder_.restore(state.released_any, state.released_s, state.buffered_plots,
-                   [this](const Plot& plot) { return radar_index(plot.radar_id); });
+                   [this](const Plot& plot) { return sensor_of(plot); });
   // ml: the window's plots go back into their segments; their systems are
   // formed again at the next solve.
   for (const Plot& plot : state.window_plots) {
     if (!ml_window_) break;
-    const int index = radar_index(plot.radar_id);
+    const int index = sensor_of(plot);
     if (index < 0 || check_plot(plot, radars_[index].radar.is_2d())) continue;
     ml_window_->add(radars_[index].model, index, plot);
   }

@@ -30,6 +30,8 @@ std::string to_string(PlotRejection rejection) {
       return "duplicate";
     case PlotRejection::kNoAltitude:
       return "no altitude";
+    case PlotRejection::kUnknownDetection:
+      return "unknown detection";
   }
   return "unknown";
 }

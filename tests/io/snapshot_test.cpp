@@ -150,13 +150,16 @@ TEST(Snapshot, AnotherVersionOrAForeignFileIsRefusedByName) {
 
 // A file of format 3 (before the field lists) is refused by its version, as
 // any other: the service moves it aside and starts afresh (restart_test).
+// Format 5 still reads (online_channels_test).
 TEST(Snapshot, AnOlderFormatIsRefusedByItsVersion) {
   std::string older = encode_snapshot(ServiceSnapshot{});
   older[8] = 3;
   const auto read = decode_snapshot(older);
   ASSERT_FALSE(read.ok());
-  EXPECT_NE(read.error().find("version 3, this build reads " + std::to_string(kSnapshotVersion)),
-            std::string::npos)
+  EXPECT_NE(
+      read.error().find("version 3, this build reads " + std::to_string(kOldestSnapshotVersion) +
+                        " to " + std::to_string(kSnapshotVersion)),
+      std::string::npos)
       << read.error();
 }
 

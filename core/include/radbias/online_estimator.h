@@ -120,9 +120,11 @@ bool same_radar_model(const Radar& a, const Radar& b);
 // Fails, naming the option, if an option is out of its domain.
 Result<bool> check_options(const OnlineEstimatorOptions& options);
 
-// One radar's estimate.
+// One sensor's estimate: a radar's, or one channel's of a radar whose
+// channels are separate (channels.h).
 struct RadarEstimateState {
   std::uint16_t radar_id = 0;
+  Channel channel = Channel::kWhole;
   BiasStatus status = BiasStatus::kConverging;
   // bias and std hold a solution (provisional while CONVERGING). Without one,
   // bias is zero and std is +inf.
@@ -162,7 +164,7 @@ struct OnlineEstimate {
   // ascending; as of the last solve, accepted or not).
   int adsb_used = 0;
   std::vector<std::uint32_t> adsb_addresses_rejected;
-  std::vector<RadarEstimateState> radars;  // in the order of radars()
+  std::vector<RadarEstimateState> radars;  // one per sensor, in the order of radars()
 };
 
 struct OnlineCounters {
@@ -213,7 +215,17 @@ class OnlineEstimator {
   // noise or scan period changed invalidates the observations formed with
   // the old values: those of that radar are dropped (counted in resets). A
   // new name alone changes nothing. Fails for an id of 0, a non-finite site,
-  // or a non-positive sigma or scan period.
+  // or a non-positive sigma or scan period, and for a channel (a radar's
+  // channel is never set on its own).
+  //
+  // A radar with separate_channels is two sensors (channel_sensors): its SSR
+  // channel then its PSR channel, each with its own estimate, and each plot
+  // goes to the channel of its detection (SensorIndex; a plot of unknown
+  // detection is rejected as kUnknownDetection). A known radar that was one
+  // sensor and now has separate channels is replaced (kReplaced, one reset):
+  // its SSR channel takes its place, its PSR channel is appended, and what
+  // was formed of it is dropped. The way back fails: a radar's channels
+  // stay separate while the estimator runs.
   Result<RadarChange> set_radar(const Radar& radar);
 
   // Validates one plot (time_s on the caller's epoch) and puts it in the
@@ -249,12 +261,14 @@ class OnlineEstimator {
 
   // The caller's wall clock says that this radar has gone quiet (its gateway
   // left the bus, or it sent nothing for a while) although others still send:
-  // it is STALE until its next accepted plot. False for an unknown radar id.
+  // it is STALE until its next accepted plot (both channels of a radar whose
+  // channels are separate, each until its own). False for an unknown radar id.
   bool mark_radar_silent(std::uint16_t radar_id);
 
   const OnlineEstimate& estimate() const;
   const OnlineCounters& counters() const;
-  // The known radars, in the order of estimate().radars.
+  // The known sensors, in the order of estimate().radars: a radar, or a
+  // channel of one (Radar::channel, channel_sensors).
   std::vector<Radar> radars() const;
   // Observations held (wls) or plots held (ml).
   int observations_held() const;
@@ -282,7 +296,7 @@ class OnlineEstimator {
   // which the snapshot file writes and reads, is in online_state.h: a field
   // added here is added there, once.
   struct State {
-    std::vector<Radar> radars;
+    std::vector<Radar> radars;                 // the sensors, as radars() gives them
     std::vector<Observation> observations;     // wls: the window, in release order
     std::vector<Plot> window_plots;            // ml: the plots of the window
     std::vector<AdsbMeasurement> window_adsb;  // ml: its ADS-B, as measurements
@@ -303,7 +317,9 @@ class OnlineEstimator {
     std::vector<bool> full_set;        // per radar
 
     // Fails, naming the inconsistency, if the state does not hold together:
-    // a radar invalid or twice, per-radar lists of another length, an
+    // a radar invalid or twice (one radar id twice only as the SSR and the
+    // PSR channel of a radar with separate channels), per-radar lists of
+    // another length, an
     // observation or a held plot of no radar, a clock not finite, an ADS-B
     // measurement not finite or of no address.
     Result<bool> check() const;

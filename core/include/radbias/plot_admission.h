@@ -33,8 +33,11 @@ enum class PlotRejection {
   kFuture,      // later than the caller's latest plausible time (add_plot)
   kDuplicate,   // identical to an accepted plot of its radar (time, target, r, a, e or h)
   kNoAltitude,  // a 2D radar's plot without a finite Mode C altitude: nothing places it
+  // A plot of a radar whose channels are separate (channels.h) that says
+  // no detection type (I048/020 TYP 0 or absent): its channel is unknown.
+  kUnknownDetection,
 };
-inline constexpr int kPlotRejectionCount = 11;
+inline constexpr int kPlotRejectionCount = 12;
 // Short lowercase names ("unknown radar", "late", ...) for counters and logs.
 std::string to_string(PlotRejection rejection);
 

@@ -6,6 +6,7 @@
 //   visitor.enumerated(name, field, last)   for an enum ranging over [0, last]
 //   visitor.named_counts(name, counts, name_of)         counts indexed by an enum
 //   visitor.named_counts_by_key(name, map, name_of)     the same per key
+//   visitor.since(version, fields)          fields added in snapshot format `version`
 // The snapshot file (core/io/include/radbias/io/snapshot.h) writes and reads
 // the state through this list and nothing else, so a new field is one line
 // here. Pure: the visitor does the bytes.
@@ -44,6 +45,11 @@ void fields(V& v, T& radar) {
   v("site", radar.site);
   v("noise", radar.noise);
   v("scan_period_s", radar.scan_period_s);
+  // Snapshot format 6 (core/io/include/radbias/io/snapshot.h): the channels.
+  v.since(6, [&] {
+    v("a radar's separate-channels flag", radar.separate_channels);
+    v.enumerated("radar channel", radar.channel, Channel::kPsr);
+  });
 }
 
 template <class V, FieldsOf<Polar> T>
@@ -60,6 +66,7 @@ void fields(V& v, T& plot) {
   v("plot radar_id", plot.radar_id);
   v("plot target_id", plot.target_id);
   v("measurement", plot.measurement);
+  v.since(6, [&] { v.enumerated("plot detection", plot.detection, Detection::kCombined); });
 }
 
 template <class V, FieldsOf<Observation> T>
@@ -97,6 +104,7 @@ template <class V, FieldsOf<RadarEstimateState> T>
 void fields(V& v, T& r) {
   v("estimate radar_id", r.radar_id);
   v.enumerated("status", r.status, BiasStatus::kStale);
+  v.since(6, [&] { v.enumerated("estimate channel", r.channel, Channel::kPsr); });
   v("a has-solution flag", r.has_solution);
   v("bias", r.bias);
   v("std", r.std);

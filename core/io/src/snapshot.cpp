@@ -56,19 +56,19 @@ bool write_all(int fd, const std::string& bytes) {
 
 }  // namespace
 
-std::string encode_snapshot(const ServiceSnapshot& snapshot) {
+std::string encode_snapshot(const ServiceSnapshot& snapshot, std::uint32_t version) {
   std::string bytes(kSnapshotHeaderBytes, '\0');
   bytes.reserve(kSnapshotHeaderBytes + 1024 + snapshot.service_state.size() +
                 snapshot.estimator.observations.size() * smallest_bytes<Observation>() +
                 (snapshot.estimator.window_plots.size() + snapshot.estimator.recent_plots.size()) *
                     smallest_bytes<Plot>());
-  FieldWriter payload(&bytes);
+  FieldWriter payload(&bytes, version);
   payload("", snapshot);
   const std::string_view body = std::string_view(bytes).substr(kSnapshotHeaderBytes);
   std::string header;
   FieldWriter h(&header);
   for (const char c : kMagic) h("", static_cast<std::uint8_t>(c));
-  h("", kSnapshotVersion);
+  h("", version);
   h("", std::uint32_t{0});
   h("", static_cast<std::uint64_t>(body.size()));
   h("", fnv1a64(body));
@@ -95,8 +95,9 @@ Result<ServiceSnapshot> decode_snapshot(std::string_view bytes) {
   header("reserved", reserved);
   header("length", length);
   header("checksum", checksum);
-  if (version != kSnapshotVersion) {
+  if (version < kOldestSnapshotVersion || version > kSnapshotVersion) {
     return R::failure("snapshot format version " + std::to_string(version) + ", this build reads " +
+                      std::to_string(kOldestSnapshotVersion) + " to " +
                       std::to_string(kSnapshotVersion));
   }
   if (reserved != 0) return R::failure("corrupt snapshot: reserved header bytes are not zero");
@@ -110,7 +111,7 @@ Result<ServiceSnapshot> decode_snapshot(std::string_view bytes) {
     return R::failure("corrupt snapshot: the payload's checksum does not match the header's");
   }
   try {
-    return decode_fields<ServiceSnapshot>(body);
+    return decode_fields<ServiceSnapshot>(body, version);
   } catch (const BadSnapshot& bad) {
     return R::failure("corrupt snapshot: " + bad.message);
   }

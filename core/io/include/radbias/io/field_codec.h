@@ -10,7 +10,10 @@
 // list as a uint32 count and its items, an optional as a bool and the value
 // (its default when absent), a fixed-size Eigen matrix row by row, counts
 // indexed by an enum as a list of (name, int64) so that a reason added or
-// moved later shifts nothing.
+// moved later shifts nothing. Fields added in a later format version are
+// listed as `visitor.since(version, [&] { ...fields... })`: written and read
+// only in bytes of that version or later (writer and reader are told the
+// version of their bytes), so that an older file still reads.
 #pragma once
 
 #include <Eigen/Core>
@@ -18,6 +21,7 @@
 #include <bit>
 #include <concepts>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -55,7 +59,11 @@ concept FixedMatrix = requires {
 // Appends the fields of a value to a byte string.
 class FieldWriter {
  public:
-  explicit FieldWriter(std::string* out) : out_(out) {}
+  // `version`: the format version to write; the fields added since a later
+  // one are left out (what a build of that version wrote).
+  explicit FieldWriter(std::string* out,
+                       std::uint32_t version = std::numeric_limits<std::uint32_t>::max())
+      : out_(out), version_(version) {}
 
   template <class T>
   void operator()(const char* /*name*/, const T& value) {
@@ -93,6 +101,11 @@ class FieldWriter {
   void enumerated(const char* name, const Enum& value, Enum /*last*/) {
     (*this)(name, value);
   }
+  // Fields of format `version` and later.
+  template <class Fields>
+  void since(std::uint32_t version, Fields&& fields_of_version) {
+    if (version_ >= version) fields_of_version();
+  }
   // counts[i] under name_of(i).
   template <std::size_t N, class NameOf>
   void named_counts(const char* /*name*/, const std::array<std::int64_t, N>& counts,
@@ -122,6 +135,7 @@ class FieldWriter {
     out_->append(buffer, bytes);
   }
   std::string* out_;
+  std::uint32_t version_;
 };
 
 // The fewest bytes a value of a type can take (every list and string empty):
@@ -139,6 +153,9 @@ class FieldSize {
   void enumerated(const char* /*name*/, const Enum& /*value*/, Enum /*last*/) {
     bytes_ += 1;
   }
+  // Not counted: the fewest bytes are those of the oldest version read.
+  template <class Fields>
+  void since(std::uint32_t /*version*/, Fields&& /*fields_of_version*/) {}
   template <class Counts, class NameOf>
   void named_counts(const char* /*name*/, const Counts& /*counts*/, NameOf&& /*name_of*/) {
     bytes_ += 4;
@@ -174,7 +191,11 @@ std::size_t smallest_bytes() {
 // the first one that is cut short or out of its domain.
 class FieldReader {
  public:
-  explicit FieldReader(std::string_view bytes) : bytes_(bytes) {}
+  // `version`: the format version of the bytes; a field added since a later
+  // one is not in them and keeps its default.
+  explicit FieldReader(std::string_view bytes,
+                       std::uint32_t version = std::numeric_limits<std::uint32_t>::max())
+      : bytes_(bytes), version_(version) {}
 
   template <class T>
   void operator()(const char* name, T& value) {
@@ -226,6 +247,10 @@ class FieldReader {
     }
     value = static_cast<Enum>(v);
   }
+  template <class Fields>
+  void since(std::uint32_t version, Fields&& fields_of_version) {
+    if (version_ >= version) fields_of_version();
+  }
   // A name this build does not know is dropped; one it added stays 0.
   template <std::size_t N, class NameOf>
   void named_counts(const char* name, std::array<std::int64_t, N>& counts, NameOf&& name_of) {
@@ -274,6 +299,7 @@ class FieldReader {
     return v;
   }
   std::string_view bytes_;
+  std::uint32_t version_;
   std::size_t position_ = 0;
 };
 
@@ -286,9 +312,10 @@ std::string encode_fields(const T& value) {
   return bytes;
 }
 template <class T>
-T decode_fields(std::string_view bytes) {
+T decode_fields(std::string_view bytes,
+                std::uint32_t version = std::numeric_limits<std::uint32_t>::max()) {
   T value{};
-  FieldReader reader(bytes);
+  FieldReader reader(bytes, version);
   reader("", value);
   if (!reader.at_end()) throw BadSnapshot{"bytes left after the last field"};
   return value;

@@ -29,9 +29,13 @@ namespace radbias::io {
 // 2: 2D radars, Mode C altitude; 3: the ml window's plots; 4: the payload
 // follows the field lists (per-radar lists counted, the time offsets of the
 // estimate kept), the service's part opaque; 5: the ml window's ADS-B, its
-// rejected addresses, the ADS-B counters and the estimate's time reference.
-// An older file is refused by its version, as any other.
-inline constexpr std::uint32_t kSnapshotVersion = 5;
+// rejected addresses, the ADS-B counters and the estimate's time reference;
+// 6: the channels (a radar's separate_channels, a sensor's channel, a plot's
+// detection, an estimate's channel). A file of version 5 reads as one of 6
+// without channels (field_codec.h, `since`); an older one is refused by its
+// version, as any other.
+inline constexpr std::uint32_t kSnapshotVersion = 6;
+inline constexpr std::uint32_t kOldestSnapshotVersion = 5;
 inline constexpr std::size_t kSnapshotHeaderBytes = 32;
 
 struct ServiceSnapshot {
@@ -43,8 +47,11 @@ struct ServiceSnapshot {
   OnlineEstimator::State estimator;
 };
 
-// The file's bytes, header included.
-std::string encode_snapshot(const ServiceSnapshot& snapshot);
+// The file's bytes, header included. An older `version` (from
+// kOldestSnapshotVersion) writes what a build of that version wrote, the
+// fields added since left out: how the tests hold the reading of old files.
+std::string encode_snapshot(const ServiceSnapshot& snapshot,
+                            std::uint32_t version = kSnapshotVersion);
 // Fails with a message saying what is wrong (short, bad magic, version,
 // length, checksum, a field out of its domain).
 Result<ServiceSnapshot> decode_snapshot(std::string_view bytes);
