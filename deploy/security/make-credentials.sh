@@ -267,11 +267,17 @@ topics_xml() {  # element (publish, subscribe), then topic names
 rules_of() {
   case "$1" in
     service)
-      topics_xml publish radbias/biases radbias/v2/biases radbias/status
-      topics_xml subscribe radbias/plots radbias/plot_batches radbias/sites radbias/adsb
+      topics_xml publish radbias/biases radbias/v2/biases radbias/v2/channel_biases radbias/status
+      topics_xml subscribe radbias/plots radbias/plot_batches radbias/sites radbias/adsb \
+        radbias/v2/sites radbias/v2/plot_batches
       ;;
-    gateway) topics_xml publish radbias/plots radbias/plot_batches radbias/sites radbias/adsb ;;
-    subscriber) topics_xml subscribe radbias/biases radbias/v2/biases radbias/status ;;
+    gateway)
+      topics_xml publish radbias/plots radbias/plot_batches radbias/sites radbias/adsb \
+        radbias/v2/sites radbias/v2/plot_batches
+      ;;
+    subscriber)
+      topics_xml subscribe radbias/biases radbias/v2/biases radbias/v2/channel_biases radbias/status
+      ;;
     bench)
       topics_xml publish radbias/plots radbias/plot_batches radbias/sites
       topics_xml subscribe radbias/biases radbias/v2/biases radbias/status

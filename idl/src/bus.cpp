@@ -39,8 +39,9 @@ Result<bool> load_profiles_once(const std::string& path) {
   return true;
 }
 
-const char* kTopicStems[kTopicCount] = {"sites",        "plots", "biases",   "status",
-                                        "plot_batches", "adsb",  "v2_biases"};
+const char* kTopicStems[kTopicCount] = {
+    "sites", "plots",     "biases",   "status",          "plot_batches",
+    "adsb",  "v2_biases", "v2_sites", "v2_plot_batches", "v2_channel_biases"};
 
 // The participant properties that turn on Fast DDS's builtin security
 // plugins (Fast DDS manual, "Security"). Paths become absolute file://
@@ -129,6 +130,12 @@ const char* topic_name(Topic topic) {
       return "radbias/adsb";
     case Topic::kBiasesV2:
       return "radbias/v2/biases";
+    case Topic::kSitesV2:
+      return "radbias/v2/sites";
+    case Topic::kPlotBatchesV2:
+      return "radbias/v2/plot_batches";
+    case Topic::kChannelBiases:
+      return "radbias/v2/channel_biases";
   }
   return "";
 }
@@ -274,6 +281,9 @@ Result<std::unique_ptr<Bus>> Bus::join(const BusOptions& options) {
       dds::TypeSupport(new RadarPlotBatchPubSubType()),
       dds::TypeSupport(new AdsbTargetReportPubSubType()),
       dds::TypeSupport(new v2::BiasEstimatePubSubType()),
+      dds::TypeSupport(new v2::RadarSitePubSubType()),
+      dds::TypeSupport(new v2::RadarPlotBatchPubSubType()),
+      dds::TypeSupport(new v2::ChannelBiasEstimatePubSubType()),
   };
   for (int i = 0; i < kTopicCount; ++i) {
     const auto which = static_cast<Topic>(i);

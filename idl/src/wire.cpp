@@ -81,6 +81,46 @@ RadarSite site_from_radar(const Radar& radar) {
   return site;
 }
 
+Radar radar_from_site(const v2::RadarSite& site) {
+  RadarSite v1;
+  v1.radar_id(site.radar_id());
+  v1.name(site.name());
+  v1.latitude_deg(site.latitude_deg());
+  v1.longitude_deg(site.longitude_deg());
+  v1.height_m(site.height_m());
+  v1.sigma_range_m(site.sigma_range_m());
+  v1.sigma_elevation_rad(site.sigma_elevation_rad());
+  v1.sigma_azimuth_rad(site.sigma_azimuth_rad());
+  v1.scan_period_s(site.scan_period_s());
+  Radar radar = radar_from_site(v1);
+  radar.separate_channels = site.separate_channels();
+  return radar;
+}
+
+v2::RadarSite site_v2_from_radar(const Radar& radar) {
+  const RadarSite v1 = site_from_radar(radar);
+  v2::RadarSite site;
+  site.radar_id(v1.radar_id());
+  site.name(v1.name());
+  site.latitude_deg(v1.latitude_deg());
+  site.longitude_deg(v1.longitude_deg());
+  site.height_m(v1.height_m());
+  site.sigma_range_m(v1.sigma_range_m());
+  site.sigma_elevation_rad(v1.sigma_elevation_rad());
+  site.sigma_azimuth_rad(v1.sigma_azimuth_rad());
+  site.scan_period_s(v1.scan_period_s());
+  site.separate_channels(radar.separate_channels);
+  return site;
+}
+
+std::uint8_t detection_to_wire(Detection detection) { return static_cast<std::uint8_t>(detection); }
+
+Detection detection_from_wire(std::uint8_t detection) {
+  return detection <= static_cast<std::uint8_t>(Detection::kCombined)
+             ? static_cast<Detection>(detection)
+             : Detection::kUnknown;
+}
+
 Plot plot_from_wire(const RadarPlot& plot, const MeasurementEpoch& epoch) {
   Plot core;
   core.time_s = epoch.seconds_since(plot.time_ns());
@@ -100,6 +140,41 @@ RadarPlot plot_to_wire(const Plot& plot, std::uint64_t sequence_number, std::int
   wire.elevation_rad(plot.measurement.elevation_rad);
   wire.azimuth_rad(plot.measurement.azimuth_rad);
   wire.altitude_m(plot.measurement.altitude_m);
+  return wire;
+}
+
+RadarPlot plot_v1_of(const v2::RadarPlot& plot) {
+  RadarPlot v1;
+  v1.radar_id(plot.radar_id());
+  v1.sequence_number(plot.sequence_number());
+  v1.time_ns(plot.time_ns());
+  v1.target_address(plot.target_address());
+  v1.range_m(plot.range_m());
+  v1.elevation_rad(plot.elevation_rad());
+  v1.azimuth_rad(plot.azimuth_rad());
+  v1.altitude_m(plot.altitude_m());
+  return v1;
+}
+
+Plot plot_from_wire(const v2::RadarPlot& plot, const MeasurementEpoch& epoch) {
+  Plot core = plot_from_wire(plot_v1_of(plot), epoch);
+  core.detection = detection_from_wire(plot.detection());
+  return core;
+}
+
+v2::RadarPlot plot_to_wire_v2(const Plot& plot, std::uint64_t sequence_number,
+                              std::int64_t time_ns) {
+  const RadarPlot v1 = plot_to_wire(plot, sequence_number, time_ns);
+  v2::RadarPlot wire;
+  wire.radar_id(v1.radar_id());
+  wire.sequence_number(v1.sequence_number());
+  wire.time_ns(v1.time_ns());
+  wire.target_address(v1.target_address());
+  wire.range_m(v1.range_m());
+  wire.elevation_rad(v1.elevation_rad());
+  wire.azimuth_rad(v1.azimuth_rad());
+  wire.altitude_m(v1.altitude_m());
+  wire.detection(detection_to_wire(plot.detection));
   return wire;
 }
 
@@ -213,6 +288,43 @@ v2::BiasEstimate estimate_to_wire_v2(const RadarEstimateState& radar,
                                               : std::numeric_limits<double>::infinity());
   wire.time_reference(estimate.time_reference);  // bounded: 16 characters
   return wire;
+}
+
+v2::ChannelBiasEstimate channel_estimate_to_wire(const RadarEstimateState& radar,
+                                                 const OnlineEstimate& estimate,
+                                                 const MeasurementEpoch& epoch) {
+  const v2::BiasEstimate v2 = estimate_to_wire_v2(radar, estimate, epoch);
+  v2::ChannelBiasEstimate wire;
+  wire.radar_id(v2.radar_id());
+  wire.channel(static_cast<std::uint8_t>(radar.channel));
+  wire.time_ns(v2.time_ns());
+  wire.range_offset_m(v2.range_offset_m());
+  wire.range_gain(v2.range_gain());
+  wire.azimuth_offset_rad(v2.azimuth_offset_rad());
+  wire.elevation_offset_rad(v2.elevation_offset_rad());
+  wire.std_range_offset_m(v2.std_range_offset_m());
+  wire.std_range_gain(v2.std_range_gain());
+  wire.std_azimuth_offset_rad(v2.std_azimuth_offset_rad());
+  wire.std_elevation_offset_rad(v2.std_elevation_offset_rad());
+  wire.observability(v2.observability());
+  wire.observations_used(v2.observations_used());
+  wire.observations_pruned(v2.observations_pruned());
+  wire.status(v2.status());
+  wire.time_offset_s(v2.time_offset_s());
+  wire.std_time_offset_s(v2.std_time_offset_s());
+  wire.time_reference(v2.time_reference());
+  return wire;
+}
+
+std::optional<Channel> channel_from_wire(std::uint8_t channel) {
+  if (channel == static_cast<std::uint8_t>(Channel::kSsr)) return Channel::kSsr;
+  if (channel == static_cast<std::uint8_t>(Channel::kPsr)) return Channel::kPsr;
+  return std::nullopt;
+}
+
+RadarBias bias_of(const v2::ChannelBiasEstimate& estimate) {
+  return {estimate.range_offset_m(), estimate.range_gain(), estimate.azimuth_offset_rad(),
+          estimate.elevation_offset_rad(), estimate.time_offset_s()};
 }
 
 RadarBias bias_of(const BiasEstimate& estimate) {

@@ -4,8 +4,10 @@
 #include <filesystem>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 #include <utility>
 
+#include "radbias/channels.h"
 #include "radbias/io/wall_clock.h"
 
 namespace radbias::service {
@@ -60,6 +62,17 @@ void EstimatorService::PlotHandOver<RadarPlotBatch>::on_data_available(dds::Data
       });
 }
 
+template <>
+void EstimatorService::PlotHandOver<v2::RadarPlotBatch>::on_data_available(
+    dds::DataReader* reader) {
+  bus::take_in_writer_order<v2::RadarPlotBatch>(
+      reader, [this](v2::RadarPlotBatch&& batch, const eprosima::fastrtps::rtps::GUID_t& writer) {
+        const auto plots = static_cast<std::int64_t>(batch.plots().size());
+        *taken_ += plots;
+        if (!queue_->push_waiting(ReceivedBatchV2{std::move(batch), writer})) *dropped_ += plots;
+      });
+}
+
 template <typename T>
 void EstimatorService::PlotHandOver<T>::on_subscription_matched(
     dds::DataReader*, const dds::SubscriptionMatchedStatus& status) {
@@ -76,7 +89,9 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
   // The snapshot first: a configured radar whose site changed since then
   // drops its restored observations, like any change of site.
   service->restore_snapshot();
-  for (const Radar& radar : config.radars) {
+  for (Radar radar : config.radars) {
+    // A radar whose channels the snapshot holds apart stays so.
+    radar.separate_channels = radar.separate_channels || service->estimated_apart(radar.id);
     const auto added = service->estimator_.set_radar(radar);
     if (!added) return Failure::failure("configured " + added.error());
   }
@@ -137,6 +152,21 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
     service->republish_period_s_ = 0.5 * lease_s;
     service->liveliness_period_s_ = 0.25 * lease_s;
   }
+  // radbias/v2/channel_biases: the channels of radars whose channels are
+  // separate, as radbias/v2/biases (and with its ownership).
+  auto channel_writer = strength ? service->bus_->create_exclusive_writer(
+                                       bus::Topic::kChannelBiases, service->ownership_strength_)
+                                 : service->bus_->create_writer(bus::Topic::kChannelBiases);
+  if (channel_writer) {
+    service->channel_bias_writer_ = *channel_writer;
+  } else if (service->bus_->secured()) {
+    service->log_->warn(
+        "{}: radbias/v2/channel_biases (the PSR and SSR channels of radars whose channels are "
+        "separate) is not published; make-credentials.sh of this release grants it",
+        channel_writer.error());
+  } else {
+    return Failure::failure(channel_writer.error());
+  }
   auto status_writer = service->bus_->create_writer(bus::Topic::kStatus);
   if (!status_writer) return Failure::failure(status_writer.error());
   service->status_writer_ = *status_writer;
@@ -158,6 +188,19 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
   }
   auto site_reader = service->bus_->create_reader(bus::Topic::kSites, &service->site_listener_);
   if (!site_reader) return Failure::failure(site_reader.error());
+  // The channels' topics: a radar's channels and its plots' detections.
+  // Credentials made before them grant neither: the service goes on
+  // without (every radar then as its configuration says).
+  auto site_v2_reader =
+      service->bus_->create_reader(bus::Topic::kSitesV2, &service->site_v2_listener_);
+  auto batch_v2_reader = service->bus_->create_reader(
+      bus::Topic::kPlotBatchesV2, &service->batch_v2_listener_,
+      dds::StatusMask::data_available() << dds::StatusMask::subscription_matched());
+  for (const auto* reader : {&site_v2_reader, &batch_v2_reader}) {
+    if (*reader) continue;
+    if (!config.security.enabled()) return Failure::failure(reader->error());
+    service->log_->warn("{}; radars' channels come from the configuration only", reader->error());
+  }
   auto plot_reader = service->bus_->create_reader(bus::Topic::kPlots, &service->plot_listener_,
                                                   dds::StatusMask::data_available()
                                                       << dds::StatusMask::subscription_matched());
@@ -235,8 +278,10 @@ EstimatorService::EstimatorService(const ServiceConfig& config, std::shared_ptr<
       estimator_(without_pending_sites_unless_learnt(config)),
       queue_(config.max_queued_samples),
       site_listener_(&queue_, &sites_taken_, &sites_dropped_),
+      site_v2_listener_(&queue_, &sites_taken_, &sites_dropped_),
       plot_listener_(&queue_, &plots_taken_, &plots_dropped_),
       batch_listener_(&queue_, &plots_taken_, &plots_dropped_),
+      batch_v2_listener_(&queue_, &plots_taken_, &plots_dropped_),
       adsb_listener_(&queue_, &adsb_taken_, &adsb_dropped_),
       rejection_log_(config.log_interval_s) {}
 
@@ -302,18 +347,13 @@ void EstimatorService::run() {
         handle_plot(received->plot);
         plots_arrived = true;
       } else if (const auto* plots = std::get_if<ReceivedBatch>(&sample)) {
-        // A batch is one radar's as a rule: its writer is noted once for each
-        // run of plots of one radar (noting the same radar, writer and time
-        // again changes nothing; handle_plot leaves what note_writer keeps).
-        std::optional<std::uint16_t> noted;
-        for (const RadarPlot& plot : plots->batch.plots()) {
-          if (noted != plot.radar_id()) {
-            note_writer(plot.radar_id(), plots->writer, arrived);
-            noted = plot.radar_id();
-          }
-          handle_plot(plot);
-          plots_arrived = true;
-        }
+        handle_batch(*plots, arrived);
+        plots_arrived = plots_arrived || !plots->batch.plots().empty();
+      } else if (const auto* plots_v2 = std::get_if<ReceivedBatchV2>(&sample)) {
+        handle_batch(*plots_v2, arrived);
+        plots_arrived = plots_arrived || !plots_v2->batch.plots().empty();
+      } else if (const auto* site_v2 = std::get_if<v2::RadarSite>(&sample)) {
+        handle_site(*site_v2);
       } else if (const auto* adsb = std::get_if<AdsbTargetReport>(&sample)) {
         handle_adsb(*adsb);
       } else {
@@ -370,14 +410,66 @@ void EstimatorService::run() {
   log_->info("service thread stopped");
 }
 
+template <typename Received>
+void EstimatorService::handle_batch(const Received& received, Clock::time_point arrived) {
+  // A batch is one radar's as a rule: its writer is noted once for each run
+  // of plots of one radar (noting the same radar, writer and time again
+  // changes nothing; handle_plot leaves what note_writer keeps).
+  std::optional<std::uint16_t> noted;
+  for (const auto& plot : received.batch.plots()) {
+    if (noted != plot.radar_id()) {
+      note_writer(plot.radar_id(), received.writer, arrived);
+      noted = plot.radar_id();
+    }
+    if constexpr (std::is_same_v<Received, ReceivedBatchV2>) {
+      handle_plot(wire::plot_v1_of(plot), wire::detection_from_wire(plot.detection()));
+    } else {
+      handle_plot(plot);
+    }
+  }
+}
+
 void EstimatorService::handle_site(const RadarSite& wire_site) {
-  const Radar radar = wire::radar_from_site(wire_site);
+  Radar radar = wire::radar_from_site(wire_site);
+  // radbias/sites says nothing of channels: what radbias/v2/sites said stands.
+  radar.separate_channels = separate_on_dds_.contains(radar.id);
+  take_site(radar, wire_site.radar_id(), wire_site.latitude_deg(), wire_site.longitude_deg());
+}
+
+void EstimatorService::handle_site(const v2::RadarSite& wire_site) {
+  Radar radar = wire::radar_from_site(wire_site);
+  if (radar.separate_channels) separate_on_dds_.insert(radar.id);
+  // Once separate, a radar's channels stay so (OnlineEstimator::set_radar).
+  radar.separate_channels = separate_on_dds_.contains(radar.id);
+  take_site(radar, wire_site.radar_id(), wire_site.latitude_deg(), wire_site.longitude_deg());
+}
+
+bool EstimatorService::estimated_apart(std::uint16_t radar_id) const {
+  for (const Radar& sensor : estimator_.radars()) {
+    if (sensor.id == radar_id && sensor.channel != Channel::kWhole) return true;
+  }
+  return false;
+}
+
+void EstimatorService::take_site(Radar radar, std::uint16_t wire_radar_id, double latitude_deg,
+                                 double longitude_deg) {
+  // Apart already (radbias/v2/sites, or a restored snapshot): it stays so.
+  radar.separate_channels = radar.separate_channels || estimated_apart(radar.id);
   for (const Radar& configured : config_.radars) {
     if (configured.id != radar.id) continue;
     if (!same_radar_model(configured, radar) && !site_conflict_logged_[radar.id]) {
       log_->warn("radar {}: radbias/sites differs from the configuration; the configuration wins",
                  radar.id);
       site_conflict_logged_[radar.id] = true;
+    }
+    // The configured site, with the channels separate if either says so.
+    if (radar.separate_channels && !configured.separate_channels) {
+      Radar separate = configured;
+      separate.separate_channels = true;
+      if (const auto change = estimator_.set_radar(separate);
+          change && *change == OnlineEstimator::RadarChange::kReplaced) {
+        log_->info("radar {}: PSR and SSR channels estimated apart (radbias/v2/sites)", radar.id);
+      }
     }
     return;
   }
@@ -391,7 +483,7 @@ void EstimatorService::handle_site(const RadarSite& wire_site) {
     ++sites_rejected_;
     // The site's own reason slot: kPlotRejectionCount is no plot reason.
     if (const auto suppressed =
-            rejection_log_.admit({wire_site.radar_id(), kPlotRejectionCount}, Clock::now())) {
+            rejection_log_.admit({wire_radar_id, kPlotRejectionCount}, Clock::now())) {
       log_->warn("radbias/sites: site refused: {}{}", change.error(),
                  suppressed_note(*suppressed, "refused"));
     }
@@ -399,19 +491,21 @@ void EstimatorService::handle_site(const RadarSite& wire_site) {
   }
   switch (*change) {
     case OnlineEstimator::RadarChange::kAdded:
-      log_->info("radar {} ({}) learned from radbias/sites: {:.6f} {:.6f} {:.1f} m, scan {} s",
-                 radar.id, radar.name, wire_site.latitude_deg(), wire_site.longitude_deg(),
-                 radar.site.height_m, radar.scan_period_s);
+      log_->info("radar {} ({}) learned from radbias/sites: {:.6f} {:.6f} {:.1f} m, scan {} s{}",
+                 radar.id, radar.name, latitude_deg, longitude_deg, radar.site.height_m,
+                 radar.scan_period_s,
+                 radar.separate_channels ? ", PSR and SSR channels estimated apart" : "");
       break;
     case OnlineEstimator::RadarChange::kReplaced:
-      log_->warn("radar {}: new site on radbias/sites; its observations start over", radar.id);
+      log_->warn("radar {}: new site{} on radbias/sites; its observations start over", radar.id,
+                 radar.separate_channels ? " or separate channels" : "");
       break;
     case OnlineEstimator::RadarChange::kUnchanged:
       break;
   }
 }
 
-void EstimatorService::handle_plot(const RadarPlot& wire_plot) {
+void EstimatorService::handle_plot(const RadarPlot& wire_plot, Detection detection) {
   Feed& feed = feeds_[wire_plot.radar_id()];
   ++feed.plots;
   const std::uint64_t sequence = wire_plot.sequence_number();
@@ -439,8 +533,10 @@ void EstimatorService::handle_plot(const RadarPlot& wire_plot) {
   // Before the epoch exists, a plot is judged on the epoch it would have set.
   const wire::MeasurementEpoch epoch =
       epoch_ ? *epoch_ : wire::MeasurementEpoch::day_of(wire_plot.time_ns());
+  Plot plot = wire::plot_from_wire(wire_plot, epoch);
+  plot.detection = detection;
   const std::optional<PlotRejection> rejected =
-      estimator_.add_plot(wire::plot_from_wire(wire_plot, epoch), epoch.seconds_since(latest_ns));
+      estimator_.add_plot(plot, epoch.seconds_since(latest_ns));
   if (!rejected) {
     feed.last_plot_time_ns = std::max(feed.last_plot_time_ns, wire_plot.time_ns());
     return;
@@ -507,7 +603,7 @@ bool EstimatorService::raise_ownership_strength_when_valid() {
   // announcement arbitrates it by the old one; the next write, at most half
   // a lease later, by the new.
   bool refused = false;
-  for (dds::DataWriter* writer : {bias_writer_, bias_v2_writer_}) {
+  for (dds::DataWriter* writer : {bias_writer_, bias_v2_writer_, channel_bias_writer_}) {
     if (writer == nullptr) continue;
     const auto set = bus::set_ownership_strength(writer, to);
     if (!set) log_->error("{}; it stays at strength {}", set.error(), from);
@@ -546,6 +642,16 @@ void EstimatorService::write_estimates() {
   const OnlineEstimate& estimate = estimator_.estimate();
   const wire::MeasurementEpoch epoch = epoch_.value_or(wire::MeasurementEpoch());
   for (const RadarEstimateState& radar : estimate.radars) {
+    // A radar whose channels are separate: each channel on
+    // radbias/v2/channel_biases, its SSR channel on the radar's topics too.
+    if (radar.channel != Channel::kWhole && channel_bias_writer_ != nullptr) {
+      v2::ChannelBiasEstimate sample = wire::channel_estimate_to_wire(radar, estimate, epoch);
+      if (!channel_bias_writer_->write(&sample)) {
+        log_->warn("{}: could not write its v2::ChannelBiasEstimate",
+                   sensor_name(radar.radar_id, radar.channel));
+      }
+    }
+    if (radar.channel == Channel::kPsr) continue;
     BiasEstimate sample = wire::estimate_to_wire(radar, estimate, epoch);
     if (!bias_writer_->write(&sample)) {
       log_->warn("radar {}: could not write its BiasEstimate", radar.radar_id);
@@ -578,19 +684,21 @@ void EstimatorService::log_rejected_solves() {
 void EstimatorService::log_estimate() {
   const OnlineEstimate& estimate = estimator_.estimate();
   for (const RadarEstimateState& radar : estimate.radars) {
-    const auto logged = logged_status_.try_emplace(radar.radar_id, BiasStatus::kConverging);
+    const std::uint32_t sensor = radar.radar_id | (static_cast<std::uint32_t>(radar.channel) << 16);
+    const auto logged = logged_status_.try_emplace(sensor, BiasStatus::kConverging);
     BiasStatus& previous = logged.first->second;
     const bool transition = logged.second || previous != radar.status;
     previous = radar.status;
     const auto level = transition ? spdlog::level::info : spdlog::level::debug;
     log_->log(level,
-              "radar {} {}: drb {:.1f} +- {:.1f} m, drg {:.4f} +- {:.4f} %, da {:.3f} +- {:.3f} "
+              "{} {}: drb {:.1f} +- {:.1f} m, drg {:.4f} +- {:.4f} %, da {:.3f} +- {:.3f} "
               "mrad; {} observations, Deg({}) {:.3g}, {} clusters{}{}",
-              radar.radar_id, to_string(radar.status), radar.bias.range_offset_m,
-              radar.std.range_offset_m, 100.0 * radar.bias.range_gain, 100.0 * radar.std.range_gain,
-              1e3 * radar.bias.azimuth_offset_rad, 1e3 * radar.std.azimuth_offset_rad,
-              radar.observations_used, to_string(estimate.deg_kind), estimate.deg,
-              estimate.clusters, estimate.message.empty() ? "" : "; ", estimate.message);
+              sensor_name(radar.radar_id, radar.channel), to_string(radar.status),
+              radar.bias.range_offset_m, radar.std.range_offset_m, 100.0 * radar.bias.range_gain,
+              100.0 * radar.std.range_gain, 1e3 * radar.bias.azimuth_offset_rad,
+              1e3 * radar.std.azimuth_offset_rad, radar.observations_used,
+              to_string(estimate.deg_kind), estimate.deg, estimate.clusters,
+              estimate.message.empty() ? "" : "; ", estimate.message);
   }
 }
 

@@ -112,8 +112,20 @@ class EstimatorService {
   // `popped`, the time the queue's latest batch was taken (not the end of
   // its handling, which solves may make long).
   void check_radar_silence(std::chrono::steady_clock::time_point popped);
+  // A site of radbias/sites, or of radbias/v2/sites with its channels: a
+  // radar's channels are separate when its configured site or its
+  // radbias/v2/sites sample says so (and stay so).
   void handle_site(const RadarSite& site);
-  void handle_plot(const RadarPlot& plot);
+  void handle_site(const v2::RadarSite& site);
+  void take_site(Radar radar, std::uint16_t wire_radar_id, double latitude_deg,
+                 double longitude_deg);
+  // Whether the estimator holds the radar as its two channels.
+  bool estimated_apart(std::uint16_t radar_id) const;
+  // A plot of any plot topic; `detection` from radbias/v2/plot_batches.
+  void handle_plot(const RadarPlot& plot, Detection detection = Detection::kUnknown);
+  // The plots of a batch of either topic (ReceivedBatch, ReceivedBatchV2).
+  template <typename Received>
+  void handle_batch(const Received& received, std::chrono::steady_clock::time_point arrived);
   // An ADS-B report of radbias/adsb to the estimator (OnlineEstimator::add_adsb).
   void handle_adsb(const AdsbTargetReport& report);
   // What /metrics and the live view say of ADS-B; empty when not read.
@@ -138,18 +150,24 @@ class EstimatorService {
   std::atomic<std::int64_t> adsb_dropped_{0};  // queue full
   bool adsb_subscribed_ = false;               // radbias/adsb read
   HandOver<RadarSite> site_listener_;
+  HandOver<v2::RadarSite> site_v2_listener_;
   PlotHandOver<RadarPlot> plot_listener_;
   PlotHandOver<RadarPlotBatch> batch_listener_;
+  PlotHandOver<v2::RadarPlotBatch> batch_v2_listener_;
   HandOver<AdsbTargetReport> adsb_listener_;
   // Declared after the listeners: the bus (and its readers) goes first.
   std::unique_ptr<bus::Bus> bus_;
   eprosima::fastdds::dds::DataWriter* bias_writer_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* bias_v2_writer_ = nullptr;  // null: not granted
+  eprosima::fastdds::dds::DataWriter* bias_v2_writer_ = nullptr;       // null: not granted
+  eprosima::fastdds::dds::DataWriter* channel_bias_writer_ = nullptr;  // null: not granted
+  // Radars whose radbias/v2/sites sample said separate_channels.
+  std::set<std::uint16_t> separate_on_dds_;
   eprosima::fastdds::dds::DataWriter* status_writer_ = nullptr;
 
   std::optional<wire::MeasurementEpoch> epoch_;  // by the first plot within max_future_s
   std::map<std::uint16_t, Feed> feeds_;
-  std::map<std::uint16_t, BiasStatus> logged_status_;
+  // Per sensor: radar id | channel << 16.
+  std::map<std::uint32_t, BiasStatus> logged_status_;
   std::map<std::uint16_t, bool> site_conflict_logged_;
   // Warnings of rejected plots and refused sites, per (radar, reason).
   LogRateLimiter rejection_log_;

@@ -67,6 +67,10 @@ json feed_of(const RadarFeed& feed) {
           {"last_plot_time_ns", feed.last_plot_time_ns()}};
 }
 
+std::uint32_t sensor_key(std::uint16_t radar_id, Channel channel) {
+  return radar_id | (static_cast<std::uint32_t>(channel) << 16);
+}
+
 bool same_solution(const LivePoint& point, const RadarEstimateState& radar) {
   const auto same = [](const RadarBias& a, const RadarBias& b) {
     return a.range_offset_m == b.range_offset_m && a.range_gain == b.range_gain &&
@@ -94,6 +98,8 @@ void LiveView::update(const EstimatorStatus& status, const OnlineEstimate& estim
                   {"known", true},
                   {"status", status_text(radar.status)},
                   {"has_solution", radar.has_solution}};
+    // A channel of a radar whose channels are separate: an entry each.
+    if (radar.channel != Channel::kWhole) entry["channel"] = to_string(radar.channel);
     // Without a solution the values are null, not the zero of RadarEstimateState.
     put_bias(radar.has_solution ? radar.bias : kNoBias, radar.has_solution ? radar.std : kNoBias,
              elevation, timed, &entry);
@@ -105,7 +111,7 @@ void LiveView::update(const EstimatorStatus& status, const OnlineEstimate& estim
     radars.push_back(std::move(entry));
 
     if (!radar.has_solution) continue;
-    std::deque<LivePoint>& points = history_[radar.radar_id];
+    std::deque<LivePoint>& points = history_[sensor_key(radar.radar_id, radar.channel)];
     if (!points.empty() && same_solution(points.back(), radar)) continue;
     LivePoint point;
     point.index = ++last_index_;
@@ -174,7 +180,11 @@ json LiveView::state(std::uint64_t since) const {
   if (!out.contains("radars")) out["radars"] = json::array();  // before the first update
   for (json& radar : out["radars"]) {
     json points = json::array();
-    const auto held = history_.find(radar.at("radar_id").get<std::uint16_t>());
+    Channel channel = Channel::kWhole;
+    if (radar.contains("channel")) {
+      channel = radar.at("channel") == "psr" ? Channel::kPsr : Channel::kSsr;
+    }
+    const auto held = history_.find(sensor_key(radar.at("radar_id").get<std::uint16_t>(), channel));
     if (held != history_.end()) {
       const auto first =
           std::upper_bound(held->second.begin(), held->second.end(), since,
@@ -193,8 +203,8 @@ json LiveView::state(std::uint64_t since) const {
   return out;
 }
 
-std::size_t LiveView::points_held(std::uint16_t radar_id) const {
-  const auto held = history_.find(radar_id);
+std::size_t LiveView::points_held(std::uint16_t radar_id, Channel channel) const {
+  const auto held = history_.find(sensor_key(radar_id, channel));
   return held == history_.end() ? 0 : held->second.size();
 }
 

@@ -64,12 +64,13 @@ class LiveView {
   // above `since` (0: all held), oldest first.
   nlohmann::json state(std::uint64_t since) const;
 
-  std::size_t points_held(std::uint16_t radar_id) const;
+  std::size_t points_held(std::uint16_t radar_id, Channel channel = Channel::kWhole) const;
 
  private:
   LiveViewOptions options_;
   nlohmann::json current_ = nlohmann::json::object();  // state() without the histories
-  std::map<std::uint16_t, std::deque<LivePoint>> history_;
+  // Per sensor: radar id | channel << 16 (a whole radar's key is its id).
+  std::map<std::uint32_t, std::deque<LivePoint>> history_;
   std::uint64_t last_index_ = 0;
   // When this view began (wall clock, UTC ns): a page that sees it change
   // knows the service restarted and its indices began again.

@@ -95,6 +95,13 @@ std::string radar_label(std::uint16_t radar_id) {
   return "radar=\"" + std::to_string(radar_id) + "\"";
 }
 
+// A sensor's labels: its radar's, and channel="ssr" or "psr" for a channel
+// of a radar whose channels are separate (a whole radar's are as before).
+std::string sensor_label(const RadarEstimateState& radar) {
+  if (radar.channel == Channel::kWhole) return radar_label(radar.radar_id);
+  return radar_label(radar.radar_id) + ",channel=\"" + to_string(radar.channel) + "\"";
+}
+
 }  // namespace
 
 std::string render_metrics(const EstimatorStatus& status, const OnlineEstimate& estimate,
@@ -259,20 +266,20 @@ std::string render_metrics(const EstimatorStatus& status, const OnlineEstimate& 
     out.family(gauge.name, "gauge", gauge.help);
     for (const RadarEstimateState& radar : estimate.radars) {
       if (!shown(radar)) continue;
-      out.sample(gauge.name, radar_label(radar.radar_id),
+      out.sample(gauge.name, sensor_label(radar),
                  radar.has_solution ? radar.bias.*gauge.field : 0.0);
     }
     out.family(sigma, "gauge", "Standard deviation of the above (+Inf: no solution).");
     for (const RadarEstimateState& radar : estimate.radars) {
       if (!shown(radar)) continue;
       out.sample(
-          sigma, radar_label(radar.radar_id),
+          sigma, sensor_label(radar),
           radar.has_solution ? radar.std.*gauge.field : std::numeric_limits<double>::infinity());
     }
   }
   out.family("radbias_observations_used", "gauge", "Observations of the radar in its solution.");
   for (const RadarEstimateState& radar : estimate.radars) {
-    out.sample("radbias_observations_used", radar_label(radar.radar_id),
+    out.sample("radbias_observations_used", sensor_label(radar),
                static_cast<double>(radar.observations_used));
   }
   out.family(
@@ -281,10 +288,10 @@ std::string render_metrics(const EstimatorStatus& status, const OnlineEstimate& 
   for (const RadarEstimateState& radar : estimate.radars) {
     for (const BiasStatus s : {BiasStatus::kConverging, BiasStatus::kValid,
                                BiasStatus::kUnobservable, BiasStatus::kStale}) {
-      out.sample("radbias_radar_status",
-                 radar_label(radar.radar_id) + ",status=\"" +
-                     wire::status_name(wire::status_to_wire(s)) + "\"",
-                 radar.status == s ? 1.0 : 0.0);
+      out.sample(
+          "radbias_radar_status",
+          sensor_label(radar) + ",status=\"" + wire::status_name(wire::status_to_wire(s)) + "\"",
+          radar.status == s ? 1.0 : 0.0);
     }
   }
   return out.take();

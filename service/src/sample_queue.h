@@ -27,17 +27,26 @@ struct ReceivedBatch {
   RadarPlotBatch batch;
   eprosima::fastrtps::rtps::GUID_t writer;
 };
+// A batch of plots with their detection (radbias/v2/plot_batches).
+struct ReceivedBatchV2 {
+  v2::RadarPlotBatch batch;
+  eprosima::fastrtps::rtps::GUID_t writer;
+};
 // A writer of radbias/plots or radbias/plot_batches is gone: deleted, or its participant's lease
 // ran out (a gateway that was killed).
 struct WriterLost {
   eprosima::fastrtps::rtps::GUID_t writer;
 };
 
-using Sample = std::variant<RadarSite, ReceivedPlot, ReceivedBatch, WriterLost, AdsbTargetReport>;
+using Sample = std::variant<RadarSite, ReceivedPlot, ReceivedBatch, WriterLost, AdsbTargetReport,
+                            v2::RadarSite, ReceivedBatchV2>;
 
 // What a sample counts against the capacity: a batch its plots, others one.
 inline std::size_t weight_of(const Sample& sample) {
   if (const auto* received = std::get_if<ReceivedBatch>(&sample)) {
+    return std::max<std::size_t>(1, received->batch.plots().size());
+  }
+  if (const auto* received = std::get_if<ReceivedBatchV2>(&sample)) {
     return std::max<std::size_t>(1, received->batch.plots().size());
   }
   return 1;

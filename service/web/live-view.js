@@ -84,10 +84,16 @@ function componentsOf(radar, points) {
                                      points.some((p) => p[c.key] !== undefined));
 }
 
-function makePanel(radarId) {
-  const panel = element('section', {class: 'radar', 'data-radar': String(radarId)});
+// A radar's panel, or one per channel of a radar whose PSR and SSR channels
+// are estimated apart (its entries in /api/state carry "channel").
+function sensorOf(radar) {
+  return radar.channel ? radar.radar_id + ' ' + radar.channel : String(radar.radar_id);
+}
+
+function makePanel(sensor) {
+  const panel = element('section', {class: 'radar', 'data-radar': sensor});
   const left = element('div');
-  const title = element('h2', {}, 'radar ' + radarId);
+  const title = element('h2', {}, 'radar ' + sensor);
   title.appendChild(element('span', {class: 'status', 'data-field': 'status'}, '\u2013'));
   left.appendChild(title);
   left.appendChild(element('table', {class: 'values'}));
@@ -97,11 +103,11 @@ function makePanel(radarId) {
   return panel;
 }
 
-function panelOf(radarId) {
-  let panel = panels.get(radarId);
+function panelOf(sensor) {
+  let panel = panels.get(sensor);
   if (!panel) {
-    panel = makePanel(radarId);
-    panels.set(radarId, panel);
+    panel = makePanel(sensor);
+    panels.set(sensor, panel);
     document.getElementById('radars').appendChild(panel);
   }
   return panel;
@@ -280,8 +286,8 @@ function drawChart(canvas, component, points, clockNs) {
 }
 
 function renderRadar(radar, clockNs) {
-  const panel = panelOf(radar.radar_id);
-  const points = history.get(radar.radar_id) || [];
+  const panel = panelOf(sensorOf(radar));
+  const points = history.get(sensorOf(radar)) || [];
   const status = radar.status || 'UNKNOWN RADAR';
   const badge = panel.querySelector('[data-field="status"]');
   badge.textContent = status;
@@ -353,12 +359,12 @@ function renderService(state) {
 function merge(state) {
   historyPoints = state.history_points || historyPoints;
   for (const radar of state.radars) {
-    const points = history.get(radar.radar_id) || [];
+    const points = history.get(sensorOf(radar)) || [];
     for (const p of radar.history || []) {
       if (!points.length || p.index > points[points.length - 1].index) points.push(p);
     }
     if (points.length > historyPoints) points.splice(0, points.length - historyPoints);
-    history.set(radar.radar_id, points);
+    history.set(sensorOf(radar), points);
   }
   lastIndex = Math.max(lastIndex, state.last_index || 0);
 }

@@ -303,5 +303,89 @@ TEST(CorrectPlotV2, RefusesWhatV1RefusesAndAnOffsetThatIsNoClockError) {
   EXPECT_NE(correct_plot(plot, e).error().find("non-finite"), std::string::npos);
 }
 
+// The channels' types (interfaces.md section 6): a v2 site is the v1 site
+// and separate_channels; a v2 plot the v1 plot and its detection (an octet
+// of no detection type reads as unknown); a channel's estimate the v2
+// estimate's fields and the channel, 1 SSR and 2 PSR.
+TEST(Channels, SitesPlotsAndEstimatesCarryTheChannelsOnTheWire) {
+  Radar radar = paper_radar();
+  radar.separate_channels = true;
+  const v2::RadarSite site = site_v2_from_radar(radar);
+  const RadarSite v1 = site_from_radar(radar);
+  EXPECT_EQ(site.radar_id(), v1.radar_id());
+  EXPECT_EQ(site.latitude_deg(), v1.latitude_deg());
+  EXPECT_EQ(site.scan_period_s(), v1.scan_period_s());
+  EXPECT_TRUE(site.separate_channels());
+  const Radar back = radar_from_site(site);
+  EXPECT_TRUE(back.separate_channels);
+  EXPECT_TRUE(same_radar_model(radar, back));
+  EXPECT_FALSE(radar_from_site(v1).separate_channels);
+
+  const MeasurementEpoch epoch = MeasurementEpoch::day_of(kMay2024Ns);
+  Plot plot;
+  plot.radar_id = 7;
+  plot.target_id = 0x4840D6;
+  plot.time_s = epoch.seconds_since(kMay2024Ns);
+  plot.measurement = {123'456.5, 0.05, 6.0, 9000.0};
+  for (const Detection detection :
+       {Detection::kUnknown, Detection::kPsr, Detection::kSsr, Detection::kCombined}) {
+    plot.detection = detection;
+    const v2::RadarPlot wire = plot_to_wire_v2(plot, 42, kMay2024Ns);
+    EXPECT_EQ(wire.detection(), static_cast<std::uint8_t>(detection));
+    EXPECT_EQ(wire.sequence_number(), 42u);
+    EXPECT_EQ(plot_v1_of(wire), plot_to_wire(plot, 42, kMay2024Ns));
+    const Plot read = plot_from_wire(wire, epoch);
+    EXPECT_EQ(read.detection, detection);
+    EXPECT_EQ(read.time_s, plot.time_s);
+    EXPECT_EQ(read.measurement.altitude_m, 9000.0);
+  }
+  EXPECT_EQ(detection_to_wire(Detection::kPsr), 1);
+  EXPECT_EQ(detection_to_wire(Detection::kSsr), 2);
+  EXPECT_EQ(detection_to_wire(Detection::kCombined), 3);
+  EXPECT_EQ(detection_from_wire(4), Detection::kUnknown);
+  EXPECT_EQ(detection_from_wire(255), Detection::kUnknown);
+
+  OnlineEstimate estimate;
+  estimate.deg = 0.004;
+  estimate.time_reference = "mean";
+  RadarEstimateState psr;
+  psr.radar_id = 7;
+  psr.channel = Channel::kPsr;
+  psr.status = BiasStatus::kValid;
+  psr.has_solution = true;
+  psr.bias = {251.0, 0.001, 0.004, 0.0, 0.2};
+  psr.std = {30.0, 0.0003, 0.0002, 0.0, 0.004};
+  psr.observations_used = 900;
+  psr.newest_observation_time_s = 45'296.5;
+  const v2::BiasEstimate v2 = estimate_to_wire_v2(psr, estimate, epoch);
+  const v2::ChannelBiasEstimate channel = channel_estimate_to_wire(psr, estimate, epoch);
+  EXPECT_EQ(channel.radar_id(), 7);
+  EXPECT_EQ(channel.channel(), 2);
+  EXPECT_EQ(channel.time_ns(), v2.time_ns());
+  EXPECT_EQ(channel.range_offset_m(), v2.range_offset_m());
+  EXPECT_EQ(channel.range_gain(), v2.range_gain());
+  EXPECT_EQ(channel.azimuth_offset_rad(), v2.azimuth_offset_rad());
+  EXPECT_EQ(channel.elevation_offset_rad(), v2.elevation_offset_rad());
+  EXPECT_EQ(channel.std_range_offset_m(), v2.std_range_offset_m());
+  EXPECT_EQ(channel.std_range_gain(), v2.std_range_gain());
+  EXPECT_EQ(channel.std_azimuth_offset_rad(), v2.std_azimuth_offset_rad());
+  EXPECT_EQ(channel.std_elevation_offset_rad(), v2.std_elevation_offset_rad());
+  EXPECT_EQ(channel.observability(), v2.observability());
+  EXPECT_EQ(channel.observations_used(), v2.observations_used());
+  EXPECT_EQ(channel.observations_pruned(), v2.observations_pruned());
+  EXPECT_EQ(channel.status(), v2.status());
+  EXPECT_EQ(channel.time_offset_s(), v2.time_offset_s());
+  EXPECT_EQ(channel.std_time_offset_s(), v2.std_time_offset_s());
+  EXPECT_EQ(channel.time_reference(), v2.time_reference());
+  EXPECT_EQ(bias_of(channel).range_offset_m, 251.0);
+  EXPECT_EQ(bias_of(channel).time_offset_s, 0.2);
+  psr.channel = Channel::kSsr;
+  EXPECT_EQ(channel_estimate_to_wire(psr, estimate, epoch).channel(), 1);
+  EXPECT_EQ(channel_from_wire(1), Channel::kSsr);
+  EXPECT_EQ(channel_from_wire(2), Channel::kPsr);
+  EXPECT_FALSE(channel_from_wire(0));
+  EXPECT_FALSE(channel_from_wire(3));
+}
+
 }  // namespace
 }  // namespace radbias::wire

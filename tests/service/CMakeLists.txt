@@ -133,9 +133,20 @@ if(TARGET gateway_cat063_test)
   add_dependencies(gateway_cat063_test radbias-gateway)
 endif()
 
+# service_channels_test makes its capture with `radbias simulate --asterix`,
+# sends it through radbias-gateway --pcap, reads the gateway's CAT063 with
+# the asterix library and the service's /metrics with cpp-httplib.
+if(TARGET service_channels_test)
+  target_compile_definitions(service_channels_test PRIVATE
+    RADBIAS_GATEWAY="$<TARGET_FILE:radbias-gateway>"
+    RADBIAS_CLI="$<TARGET_FILE:radbias>")
+  target_link_libraries(service_channels_test PRIVATE radbias_asterix)
+  add_dependencies(service_channels_test radbias-gateway radbias)
+endif()
+
 # metrics_test, national_test and live_view_test read /metrics (and the live
 # view) with cpp-httplib's client.
-foreach(name metrics_test national_test live_view_test)
+foreach(name metrics_test national_test live_view_test service_channels_test)
   if(TARGET ${name})
     target_link_libraries(${name} PRIVATE PkgConfig::HTTPLIB)
   endif()

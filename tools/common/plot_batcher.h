@@ -43,19 +43,23 @@ inline void add_batch_options(CLI::App& app, int* batch, double* span_s) {
 // The batches writer is KEEP_ALL (deploy/radbias-qos.xml): write() waits up
 // to the profile's max_blocking_time while the reader has not acknowledged
 // enough; a batch is retried until timeout_s, then the write fails.
-class PlotBatcher {
+//
+// Of either plot type: RadarPlot on radbias/plot_batches (PlotBatcher), or
+// v2::RadarPlot on radbias/v2/plot_batches (PlotBatcherV2).
+template <class Batch, class WirePlot>
+class BasicPlotBatcher {
  public:
-  PlotBatcher(eprosima::fastdds::dds::DataWriter* writer, int max_plots, double span_s,
-              double timeout_s = 10.0)
+  BasicPlotBatcher(eprosima::fastdds::dds::DataWriter* writer, int max_plots, double span_s,
+                   double timeout_s = 10.0)
       : writer_(writer), max_plots_(max_plots), span_s_(span_s), timeout_s_(timeout_s) {}
 
   // Queues one plot measured at time_s (any epoch, the traffic's time order).
-  Result<bool> add(const RadarPlot& plot, double time_s) {
+  Result<bool> add(const WirePlot& plot, double time_s) {
     if (waiting_ > 0 && time_s - oldest_s_ > span_s_) {
       if (auto flushed = flush(); !flushed) return flushed;
     }
     if (waiting_ == 0) oldest_s_ = time_s;
-    RadarPlotBatch& batch = batches_[plot.radar_id()];
+    Batch& batch = batches_[plot.radar_id()];
     batch.radar_id(plot.radar_id());
     batch.plots().push_back(plot);
     ++waiting_;
@@ -79,7 +83,7 @@ class PlotBatcher {
   }  // writes that timed out and were retried
 
  private:
-  Result<bool> write(RadarPlotBatch* batch) {
+  Result<bool> write(Batch* batch) {
     using Clock = std::chrono::steady_clock;
     const Clock::time_point deadline =
         Clock::now() +
@@ -107,11 +111,14 @@ class PlotBatcher {
   int max_plots_;
   double span_s_;
   double timeout_s_;
-  std::map<std::uint16_t, RadarPlotBatch> batches_;
+  std::map<std::uint16_t, Batch> batches_;
   int waiting_ = 0;  // plots in batches_
   double oldest_s_ = 0.0;
   std::uint64_t batches_written_ = 0;
   std::uint64_t write_waits_ = 0;
 };
+
+using PlotBatcher = BasicPlotBatcher<RadarPlotBatch, RadarPlot>;
+using PlotBatcherV2 = BasicPlotBatcher<v2::RadarPlotBatch, v2::RadarPlot>;
 
 }  // namespace radbias::tools

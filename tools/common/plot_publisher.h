@@ -1,7 +1,10 @@
 // What every program that publishes plots does the same way (radbias-replay,
-// radbias-gateway): join the bus, write the sites on radbias/sites, wait for
-// the service, then the plots on radbias/plots (or radbias/plot_batches)
-// numbered per radar, paced by the readers' acknowledgements.
+// radbias-gateway): join the bus, write the sites on radbias/sites and
+// radbias/v2/sites, wait for the service, then the plots on radbias/plots (or
+// radbias/plot_batches) numbered per radar, paced by the readers'
+// acknowledgements. The plots of a radar whose channels are separate go on
+// radbias/v2/plot_batches only, with their detection type (interfaces.md
+// section 6): a subscriber of the older plot topics does not see them.
 #pragma once
 
 #include <atomic>
@@ -12,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <system_error>
 #include <thread>
@@ -69,8 +73,23 @@ class PlotPublisher {
     auto plot_writer =
         (*joined)->create_writer(options.batch > 0 ? bus::Topic::kPlotBatches : bus::Topic::kPlots);
     if (!plot_writer) return R::failure(plot_writer.error());
-    return std::unique_ptr<PlotPublisher>(
+    // The channels' topics: credentials made before they existed do not
+    // grant them, which matters only once a radar's channels are separate
+    // (write_sites).
+    auto site_v2_writer = (*joined)->create_writer(bus::Topic::kSitesV2);
+    auto plot_v2_writer = (*joined)->create_writer(bus::Topic::kPlotBatchesV2);
+    std::unique_ptr<PlotPublisher> publisher(
         new PlotPublisher(options, std::move(joined.value()), *site_writer, *plot_writer));
+    if (site_v2_writer && plot_v2_writer) {
+      publisher->site_v2_writer_ = *site_v2_writer;
+      publisher->plot_v2_writer_ = *plot_v2_writer;
+      publisher->batcher_v2_.emplace(*plot_v2_writer,
+                                     options.batch > 0 ? options.batch : kMaxBatchPlots,
+                                     options.batch_span_s);
+    } else {
+      publisher->v2_error_ = site_v2_writer ? plot_v2_writer.error() : site_v2_writer.error();
+    }
+    return publisher;
   }
 
   bool batched() const { return options_.batch > 0; }
@@ -79,9 +98,30 @@ class PlotPublisher {
   }
 
   // One RadarSite per radar on radbias/sites (2D radars with
-  // sigma_elevation_rad NaN, wire.h).
+  // sigma_elevation_rad NaN, wire.h) and one v2::RadarSite on
+  // radbias/v2/sites, first, so that the service knows a radar's channels
+  // before its first plot. Fails for a radar with separate channels when the
+  // v2 topics cannot be written.
   Result<bool> write_sites(const std::vector<Radar>& radars) {
     for (const Radar& radar : radars) {
+      if (radar.separate_channels && site_v2_writer_ == nullptr) {
+        return Result<bool>::failure("radar " + std::to_string(radar.id) +
+                                     " has separate channels, which need radbias/v2/sites and "
+                                     "radbias/v2/plot_batches: " +
+                                     v2_error_);
+      }
+      if (site_v2_writer_ != nullptr) {
+        v2::RadarSite site = wire::site_v2_from_radar(radar);
+        if (!site_v2_writer_->write(&site)) {
+          return Result<bool>::failure("cannot write the v2 site of radar " +
+                                       std::to_string(radar.id));
+        }
+      }
+      if (radar.separate_channels) {
+        separate_.insert(radar.id);
+      } else {
+        separate_.erase(radar.id);
+      }
       RadarSite site = wire::site_from_radar(radar);
       if (!site_writer_->write(&site)) {
         return Result<bool>::failure("cannot write the site of radar " + std::to_string(radar.id));
@@ -97,14 +137,19 @@ class PlotPublisher {
     using Clock = std::chrono::steady_clock;
     const Clock::time_point deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                                           std::chrono::duration<double>(timeout_s));
-    for (auto* writer :
-         {static_cast<eprosima::fastdds::dds::DataWriter*>(plot_writer_), site_writer_}) {
+    std::vector<eprosima::fastdds::dds::DataWriter*> writers = {plot_writer_, site_writer_};
+    // A radar with separate channels: the readers of its plots and sites too.
+    if (!separate_.empty()) writers.insert(writers.end(), {plot_v2_writer_, site_v2_writer_});
+    for (auto* writer : writers) {
       if (!wait_for_matched_readers(writer, readers, deadline,
                                     [&interrupted] { return interrupted.load(); })) {
         return false;
       }
     }
     site_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+    if (!separate_.empty()) {
+      site_v2_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+    }
     return true;
   }
 
@@ -116,6 +161,12 @@ class PlotPublisher {
       since_acknowledgement_ = 0;
     }
     auto next = sequence_.try_emplace(plot.radar_id, options_.first_sequence).first;
+    if (separate_.contains(plot.radar_id)) {
+      const v2::RadarPlot wire = wire::plot_to_wire_v2(plot, next->second++, time_ns);
+      if (auto added = batcher_v2_->add(wire, plot.time_s); !added) return added;
+      ++plots_published_;
+      return true;
+    }
     RadarPlot wire = wire::plot_to_wire(plot, next->second++, time_ns);
     if (batched()) {
       if (auto added = batcher_.add(wire, plot.time_s); !added) return added;
@@ -129,6 +180,9 @@ class PlotPublisher {
   // Writes the batches waiting (nothing without --batch), e.g. before a
   // paced sender sleeps.
   Result<bool> flush() {
+    if (batcher_v2_) {
+      if (auto flushed = batcher_v2_->flush(); !flushed) return flushed;
+    }
     if (!batched()) return true;
     return batcher_.flush();
   }
@@ -136,9 +190,11 @@ class PlotPublisher {
   // flush(), then waits (at most timeout_s) for the readers' acknowledgement.
   Result<bool> finish(double timeout_s = 10.0) {
     if (auto flushed = flush(); !flushed) return flushed;
-    plot_writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+    const eprosima::fastrtps::Duration_t timeout(
         static_cast<std::int32_t>(timeout_s),
-        static_cast<std::uint32_t>((timeout_s - std::floor(timeout_s)) * 1e9)));
+        static_cast<std::uint32_t>((timeout_s - std::floor(timeout_s)) * 1e9));
+    plot_writer_->wait_for_acknowledgments(timeout);
+    if (!separate_.empty()) plot_v2_writer_->wait_for_acknowledgments(timeout);
     return true;
   }
 
@@ -146,7 +202,9 @@ class PlotPublisher {
   bus::Bus& bus() { return *bus_; }
 
   std::uint64_t plots_published() const { return plots_published_; }
-  std::uint64_t batches_written() const { return batcher_.batches_written(); }
+  std::uint64_t batches_written() const {
+    return batcher_.batches_written() + (batcher_v2_ ? batcher_v2_->batches_written() : 0);
+  }
 
  private:
   PlotPublisher(const PlotPublisherOptions& options, std::unique_ptr<bus::Bus> joined,
@@ -163,6 +221,13 @@ class PlotPublisher {
   eprosima::fastdds::dds::DataWriter* site_writer_;
   eprosima::fastdds::dds::DataWriter* plot_writer_;
   PlotBatcher batcher_;
+  // radbias/v2/sites and radbias/v2/plot_batches, when they could be
+  // created (else why not), and the radars whose plots go there.
+  eprosima::fastdds::dds::DataWriter* site_v2_writer_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* plot_v2_writer_ = nullptr;
+  std::optional<PlotBatcherV2> batcher_v2_;
+  std::string v2_error_;
+  std::set<std::uint16_t> separate_;
   std::map<std::uint16_t, std::uint64_t> sequence_;
   int since_acknowledgement_ = 0;
   std::uint64_t plots_published_ = 0;

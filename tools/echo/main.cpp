@@ -1,6 +1,8 @@
 // radbias-echo: subscribes to radbias/biases (or, with --v2, to
-// radbias/v2/biases, which adds the time offsets) and radbias/status and
-// prints them as they change — what a user starts to see what the service says.
+// radbias/v2/biases, which adds the time offsets; with --channels, to
+// radbias/v2/channel_biases, the PSR and SSR channels of radars whose
+// channels are separate) and radbias/status and prints them as they change —
+// what a user starts to see what the service says.
 
 #include <CLI/CLI.hpp>
 #include <atomic>
@@ -33,8 +35,8 @@ namespace {
 
 namespace dds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
-using Value =
-    std::variant<radbias::BiasEstimate, radbias::v2::BiasEstimate, radbias::EstimatorStatus>;
+using Value = std::variant<radbias::BiasEstimate, radbias::v2::BiasEstimate,
+                           radbias::v2::ChannelBiasEstimate, radbias::EstimatorStatus>;
 using eprosima::fastrtps::rtps::GuidPrefix_t;
 
 // A sample as it arrived: from which participant, when (wall clock, ns).
@@ -54,6 +56,7 @@ struct EchoArgs {
   bool json = false;
   bool biases_only = false;
   bool v2 = false;         // radbias/v2/biases instead of radbias/biases
+  bool channels = false;   // radbias/v2/channel_biases instead of radbias/biases
   bool exclusive = false;  // the exclusive reader profile: a hot-standby pair's estimates
   double exit_after_s = 0.0;
 };
@@ -120,12 +123,29 @@ using radbias::io::number_or_null;
 // Either version of the estimate; the v2 one prints its time offset too.
 // `source`: the estimator_id of the service that wrote it (from its
 // radbias/status), empty while unknown.
+// A channel's estimate (radbias/v2/channel_biases) has the v2 fields and
+// its channel ("ssr", "psr").
+template <typename Estimate>
+constexpr bool kIsChannel = std::is_same_v<Estimate, radbias::v2::ChannelBiasEstimate>;
+
+template <typename Estimate>
+std::string channel_name(const Estimate& e) {
+  if constexpr (kIsChannel<Estimate>) {
+    const auto channel = radbias::wire::channel_from_wire(e.channel());
+    return channel ? radbias::to_string(*channel) : "channel " + std::to_string(e.channel());
+  }
+  return "";
+}
+
 template <typename Estimate>
 void print_bias(const Estimate& e, const std::string& source, std::int64_t received_ns, bool json) {
-  constexpr bool kV2 = std::is_same_v<Estimate, radbias::v2::BiasEstimate>;
+  constexpr bool kChannel = kIsChannel<Estimate>;
+  constexpr bool kV2 = std::is_same_v<Estimate, radbias::v2::BiasEstimate> || kChannel;
   if (json) {
     nlohmann::json line = {
-        {"topic", kV2 ? "radbias/v2/biases" : "radbias/biases"},
+        {"topic", kChannel ? "radbias/v2/channel_biases"
+                  : kV2    ? "radbias/v2/biases"
+                           : "radbias/biases"},
         {"radar_id", e.radar_id()},
         {"status", radbias::wire::status_name(e.status())},
         {"time_ns", e.time_ns()},
@@ -143,6 +163,7 @@ void print_bias(const Estimate& e, const std::string& source, std::int64_t recei
         {"source", source.empty() ? nlohmann::json(nullptr) : nlohmann::json(source)},
         {"received_ns", received_ns},
     };
+    if constexpr (kChannel) line["channel"] = channel_name(e);
     if constexpr (kV2) {
       line["time_offset_s"] = number_or_null(e.time_offset_s());
       line["std_time_offset_s"] = number_or_null(e.std_time_offset_s());
@@ -159,14 +180,15 @@ void print_bias(const Estimate& e, const std::string& source, std::int64_t recei
         clock = text;
       }
     }
+    const std::string channel = kChannel ? " " + channel_name(e) : "";
     std::printf(
-        "radar %-5u %-12s drb %8.1f +- %6.1f m  drg %7.4f +- %6.4f %%  da %7.3f +- %6.3f mrad%s  "
-        "Deg %.2e  obs %u  newest %s%s\n",
-        static_cast<unsigned>(e.radar_id()), radbias::wire::status_name(e.status()).c_str(),
-        e.range_offset_m(), e.std_range_offset_m(), 100.0 * e.range_gain(),
-        100.0 * e.std_range_gain(), 1e3 * e.azimuth_offset_rad(), 1e3 * e.std_azimuth_offset_rad(),
-        clock.c_str(), e.observability(), e.observations_used(), utc_text(e.time_ns()).c_str(),
-        source.empty() ? "" : ("  from " + source).c_str());
+        "radar %-5u%s %-12s drb %8.1f +- %6.1f m  drg %7.4f +- %6.4f %%  da %7.3f +- %6.3f "
+        "mrad%s  Deg %.2e  obs %u  newest %s%s\n",
+        static_cast<unsigned>(e.radar_id()), channel.c_str(),
+        radbias::wire::status_name(e.status()).c_str(), e.range_offset_m(), e.std_range_offset_m(),
+        100.0 * e.range_gain(), 100.0 * e.std_range_gain(), 1e3 * e.azimuth_offset_rad(),
+        1e3 * e.std_azimuth_offset_rad(), clock.c_str(), e.observability(), e.observations_used(),
+        utc_text(e.time_ns()).c_str(), source.empty() ? "" : ("  from " + source).c_str());
   }
   std::fflush(stdout);
 }
@@ -181,10 +203,13 @@ struct Printed {
 // Prints an estimate unless it repeats the radar's last one from the same
 // source: a hot-standby pair's takeover is printed even when the standby's
 // numbers are the primary's.
+// Keyed by radar id (and channel: radar id | channel << 16).
 template <typename Estimate>
 void print_if_changed(const Estimate& e, const std::string& source, std::int64_t received_ns,
-                      bool json, std::map<std::uint16_t, Printed<Estimate>>* last) {
-  auto [it, inserted] = last->try_emplace(e.radar_id(), Printed<Estimate>{e, source});
+                      bool json, std::map<std::uint32_t, Printed<Estimate>>* last) {
+  std::uint32_t key = e.radar_id();
+  if constexpr (kIsChannel<Estimate>) key |= static_cast<std::uint32_t>(e.channel()) << 16;
+  auto [it, inserted] = last->try_emplace(key, Printed<Estimate>{e, source});
   if (inserted || !(it->second.estimate == e) || it->second.source != source) {
     print_bias(e, source, received_ns, json);
   }
@@ -274,6 +299,7 @@ int run(const EchoArgs& args) {
   Inbox inbox;
   HandOver<radbias::BiasEstimate> bias_listener(&inbox);
   HandOver<radbias::v2::BiasEstimate> bias_v2_listener(&inbox);
+  HandOver<radbias::v2::ChannelBiasEstimate> channel_listener(&inbox);
   HandOver<radbias::EstimatorStatus> status_listener(&inbox);
   {
     auto bus = radbias::bus::Bus::join(options);
@@ -281,10 +307,13 @@ int run(const EchoArgs& args) {
       std::cerr << "radbias-echo: " << bus.error() << "\n";
       return 1;
     }
-    const radbias::bus::Topic topic =
-        args.v2 ? radbias::bus::Topic::kBiasesV2 : radbias::bus::Topic::kBiases;
+    const radbias::bus::Topic topic = args.channels ? radbias::bus::Topic::kChannelBiases
+                                      : args.v2     ? radbias::bus::Topic::kBiasesV2
+                                                    : radbias::bus::Topic::kBiases;
     dds::DataReaderListener* listener =
-        args.v2 ? static_cast<dds::DataReaderListener*>(&bias_v2_listener) : &bias_listener;
+        args.channels ? static_cast<dds::DataReaderListener*>(&channel_listener)
+        : args.v2     ? static_cast<dds::DataReaderListener*>(&bias_v2_listener)
+                      : &bias_listener;
     auto biases = args.exclusive ? (*bus)->create_exclusive_reader(topic, listener)
                                  : (*bus)->create_reader(topic, listener);
     if (!biases) {
@@ -299,12 +328,12 @@ int run(const EchoArgs& args) {
       }
     }
     std::cerr << "radbias-echo: listening on DDS domain " << args.bus.domain_id << " ("
-              << radbias::bus::topic_name(args.v2 ? radbias::bus::Topic::kBiasesV2
-                                                  : radbias::bus::Topic::kBiases)
-              << (args.biases_only ? "" : ", radbias/status") << ")\n";
+              << radbias::bus::topic_name(topic) << (args.biases_only ? "" : ", radbias/status")
+              << ")\n";
 
-    std::map<std::uint16_t, Printed<radbias::BiasEstimate>> last_bias;
-    std::map<std::uint16_t, Printed<radbias::v2::BiasEstimate>> last_bias_v2;
+    std::map<std::uint32_t, Printed<radbias::BiasEstimate>> last_bias;
+    std::map<std::uint32_t, Printed<radbias::v2::BiasEstimate>> last_bias_v2;
+    std::map<std::uint32_t, Printed<radbias::v2::ChannelBiasEstimate>> last_channel;
     std::map<std::string, radbias::EstimatorStatus> last_status;
     // Which service each participant is: its radbias/status names it.
     std::map<GuidPrefix_t, std::string> estimator_of;
@@ -325,6 +354,10 @@ int run(const EchoArgs& args) {
         } else if (const auto* bias_v2 = std::get_if<radbias::v2::BiasEstimate>(&sample.value)) {
           print_if_changed(*bias_v2, source_of(sample.writer), sample.received_ns, args.json,
                            &last_bias_v2);
+        } else if (const auto* channel =
+                       std::get_if<radbias::v2::ChannelBiasEstimate>(&sample.value)) {
+          print_if_changed(*channel, source_of(sample.writer), sample.received_ns, args.json,
+                           &last_channel);
         } else {
           const auto& status = std::get<radbias::EstimatorStatus>(sample.value);
           estimator_of[sample.writer] = status.estimator_id().to_string();
@@ -349,6 +382,10 @@ int run(int argc, char** argv) {
   app.add_flag("--v2", args.v2,
                "radbias/v2/biases instead of radbias/biases: the estimates with the radars' time "
                "offsets");
+  app.add_flag("--channels", args.channels,
+               "radbias/v2/channel_biases instead of radbias/biases: the PSR and SSR channels of "
+               "radars whose channels are separate, with their time offsets")
+      ->excludes("--v2");
   app.add_flag("--exclusive", args.exclusive,
                "read the biases with EXCLUSIVE ownership: the estimates of a hot-standby pair "
                "(services with ownership_strength), which a shared reader does not match");

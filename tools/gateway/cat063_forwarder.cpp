@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "radbias/asterix/encoder.h"
+#include "radbias/idl/wire.h"
 #include "radbias/io/wall_clock.h"
 
 namespace radbias::tools {
@@ -69,11 +70,42 @@ asterix::SensorBiases sensor_biases_of(const BiasEstimate& estimate) {
   return common_biases(estimate);
 }
 
-asterix::SensorBiases sensor_biases_of(const v2::BiasEstimate& estimate) {
+namespace {
+
+template <typename Estimate>
+asterix::SensorBiases timed_biases(const Estimate& estimate) {
   asterix::SensorBiases b = common_biases(estimate);
   b.time_offset_estimated = estimate.time_reference().size() > 0;
   if (b.time_offset_estimated) b.bias.time_offset_s = estimate.time_offset_s();
   return b;
+}
+
+int rank(SensorConnection connection) {
+  switch (connection) {
+    case SensorConnection::kOperational:
+      return 0;
+    case SensorConnection::kInitialization:
+      return 1;
+    case SensorConnection::kDegraded:
+      return 2;
+    case SensorConnection::kNotConnected:
+      return 3;
+  }
+  return 3;
+}
+
+}  // namespace
+
+asterix::SensorBiases sensor_biases_of(const v2::BiasEstimate& estimate) {
+  return timed_biases(estimate);
+}
+
+asterix::SensorBiases sensor_biases_of(const v2::ChannelBiasEstimate& estimate) {
+  return timed_biases(estimate);
+}
+
+SensorConnection worse_connection(SensorConnection a, SensorConnection b) {
+  return rank(a) >= rank(b) ? a : b;
 }
 
 Cat063Forwarder::Cat063Forwarder(Cat063Settings settings)
@@ -105,11 +137,13 @@ Result<bool> Cat063Forwarder::attach(bus::Bus& bus) {
   auto v1 = reader(bus::Topic::kBiases);
   auto v2 = reader(bus::Topic::kBiasesV2);
   if (!v1 && !v2) return Result<bool>::failure(v1.error() + "; " + v2.error());
+  auto channels = reader(bus::Topic::kChannelBiases);
   if (v1) v1_reader_ = *v1;
   if (v2) v2_reader_ = *v2;
-  if (!v1 || !v2) {
+  if (channels) channel_reader_ = *channels;
+  if (!v1 || !v2 || !channels) {
     std::lock_guard lock(mutex_);
-    counters_.unread_topic = (v1 ? v2.error() : v1.error());
+    counters_.unread_topic = !v1 ? v1.error() : !v2 ? v2.error() : channels.error();
   }
   pacer_ = std::thread([this] { pace(); });
   return true;
@@ -119,9 +153,13 @@ void Cat063Forwarder::on_data_available(dds::DataReader* reader) {
   std::lock_guard lock(mutex_);
   // By the topic's name, not the pointers attach() keeps: a reader may be
   // called before create_reader has returned it.
-  if (reader->get_topicdescription()->get_name() == bus::topic_name(bus::Topic::kBiasesV2)) {
+  const std::string topic = reader->get_topicdescription()->get_name();
+  if (topic == bus::topic_name(bus::Topic::kBiasesV2)) {
     bus::take_in_writer_order<v2::BiasEstimate>(
         reader, [this](v2::BiasEstimate&& e) { offer(sensor_biases_of(e), true); });
+  } else if (topic == bus::topic_name(bus::Topic::kChannelBiases)) {
+    bus::take_in_writer_order<v2::ChannelBiasEstimate>(
+        reader, [this](v2::ChannelBiasEstimate&& e) { offer_channel(e); });
   } else {
     bus::take_in_writer_order<BiasEstimate>(
         reader, [this](BiasEstimate&& e) { offer(sensor_biases_of(e), false); });
@@ -138,24 +176,58 @@ void Cat063Forwarder::offer(const asterix::SensorBiases& biases, bool from_v2) {
     return;
   }
   latest_[biases.radar_id] = biases;
-  if (pacing_.offer(biases.radar_id, biases.connection, Cat063Pacing::Clock::now())) {
+  if (pacing_.offer(biases.radar_id, connection_of_radar(biases.radar_id),
+                    Cat063Pacing::Clock::now())) {
     send(biases.radar_id);
   }
 }
 
+void Cat063Forwarder::offer_channel(const v2::ChannelBiasEstimate& estimate) {
+  const std::optional<Channel> channel = wire::channel_from_wire(estimate.channel());
+  if (!channel) {
+    ++counters_.estimates;
+    return;  // no channel of this release
+  }
+  const asterix::SensorBiases biases = sensor_biases_of(estimate);
+  if (*channel == Channel::kSsr) {
+    // The radar's estimate of radbias/v2/biases, sample for sample.
+    offer(biases, true);
+    return;
+  }
+  ++counters_.estimates;
+  psr_[biases.radar_id] = biases;
+  // Sent with the SSR channel, in one record: not before it is known.
+  if (!latest_.contains(biases.radar_id)) return;
+  if (pacing_.offer(biases.radar_id, connection_of_radar(biases.radar_id),
+                    Cat063Pacing::Clock::now())) {
+    send(biases.radar_id);
+  }
+}
+
+SensorConnection Cat063Forwarder::connection_of_radar(std::uint16_t radar_id) const {
+  const SensorConnection ssr = latest_.at(radar_id).connection;
+  const auto psr = psr_.find(radar_id);
+  return psr == psr_.end() ? ssr : worse_connection(ssr, psr->second.connection);
+}
+
 void Cat063Forwarder::send(std::uint16_t radar_id) {
-  const asterix::SensorBiases& biases = latest_.at(radar_id);
+  asterix::SensorBiases biases = latest_.at(radar_id);
+  biases.connection = connection_of_radar(radar_id);
   const std::int64_t now_ns = io::wall_now_ns();
   constexpr std::int64_t kDayNs = 86'400'000'000'000;
   asterix::SensorStatusHeader header;
   header.tracker = settings_.own;
   header.service_id = settings_.service_id;
   header.time_of_day_s = static_cast<double>(now_ns % kDayNs) * 1e-9;
-  // One channel per radar today: its biases go out as SSR / Mode S
-  // (I063/080, 081); a radar's PSR channel, once estimated apart, goes on
-  // SensorChannel::kPsr (I063/090, 091) in the same record.
-  const asterix::Cat063Message message =
+  // The radar's biases (a separate radar's SSR channel) go out as SSR /
+  // Mode S (I063/080, 081); a separate radar's PSR channel as PSR (I063/090,
+  // 091, and 092 where its elevation is estimated) in the same record.
+  asterix::Cat063Message message =
       asterix::sensor_status_message(header, biases, asterix::SensorChannel::kSsrModeS);
+  if (const auto psr = psr_.find(radar_id); psr != psr_.end()) {
+    asterix::set_channel_biases(asterix::SensorChannel::kPsr, psr->second.bias,
+                                psr->second.elevation_estimated, message);
+  }
   const std::vector<std::vector<std::uint8_t>> records{asterix::encode_cat063_record(message)};
   std::vector<std::uint8_t> datagram;
   asterix::append_data_blocks(63, records, datagram);

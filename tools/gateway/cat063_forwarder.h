@@ -1,7 +1,10 @@
 // radbias-gateway's CAT063 output: the radars' corrections of radbias/biases
 // (radbias/v2/biases where published: it carries the time offsets) sent to
 // trackers as ASTERIX CAT063 sensor status messages over UDP
-// (docs/interfaces.md section 5; tools/gateway/README.md, "CAT063 out").
+// (docs/interfaces.md section 5; tools/gateway/README.md, "CAT063 out"). A
+// radar whose PSR and SSR channels are separate (radbias/v2/channel_biases)
+// has its SSR channel in I063/080-081 and its PSR channel in I063/090-092 of
+// the same record (docs/interfaces.md section 6).
 #pragma once
 
 #include <atomic>
@@ -59,6 +62,12 @@ asterix::SensorConnection connection_of(EstimateStatus status);
 // where the v2 sample has a time_reference.
 asterix::SensorBiases sensor_biases_of(const BiasEstimate& estimate);
 asterix::SensorBiases sensor_biases_of(const v2::BiasEstimate& estimate);
+asterix::SensorBiases sensor_biases_of(const v2::ChannelBiasEstimate& estimate);
+
+// The connection of a record that carries two channels: the worse of theirs
+// (operational only when both are; degraded when either is).
+asterix::SensorConnection worse_connection(asterix::SensorConnection a,
+                                           asterix::SensorConnection b);
 
 struct Cat063Settings {
   std::vector<std::string> out;  // ADDRESS:PORT[@IFACE]
@@ -71,11 +80,12 @@ struct Cat063Settings {
 };
 
 struct Cat063Counters {
-  std::uint64_t estimates = 0;  // samples taken (radbias/biases and radbias/v2/biases)
-  std::uint64_t messages = 0;   // CAT063 records sent (to every destination)
+  // Samples taken (radbias/biases, radbias/v2/biases, radbias/v2/channel_biases).
+  std::uint64_t estimates = 0;
+  std::uint64_t messages = 0;  // CAT063 records sent (to every destination)
   std::uint64_t send_failures = 0;
   std::string last_failure;
-  std::string unread_topic;  // why one of the two topics is not read, if so
+  std::string unread_topic;  // why one of the topics is not read, if so
 };
 
 class Cat063Forwarder : public eprosima::fastdds::dds::DataReaderListener {
@@ -88,8 +98,10 @@ class Cat063Forwarder : public eprosima::fastdds::dds::DataReaderListener {
   Cat063Forwarder(const Cat063Forwarder&) = delete;
   Cat063Forwarder& operator=(const Cat063Forwarder&) = delete;
 
-  // Subscribes to radbias/biases and radbias/v2/biases (a secured gateway
-  // without the permission of one of them does with the other) and starts
+  // Subscribes to radbias/biases, radbias/v2/biases and
+  // radbias/v2/channel_biases (a secured gateway without the permission of
+  // one of the first two does with the other, and without the third sends
+  // no PSR channel) and starts
   // the thread that sends pending messages. The forwarder must outlive the
   // bus (its readers call it).
   Result<bool> attach(bus::Bus& bus);
@@ -103,6 +115,10 @@ class Cat063Forwarder : public eprosima::fastdds::dds::DataReaderListener {
   explicit Cat063Forwarder(Cat063Settings settings);
   // With mutex_ held.
   void offer(const asterix::SensorBiases& biases, bool from_v2);
+  // A channel's estimate of radbias/v2/channel_biases.
+  void offer_channel(const v2::ChannelBiasEstimate& estimate);
+  // The record's connection: the radar's, or the worse of its two channels'.
+  asterix::SensorConnection connection_of_radar(std::uint16_t radar_id) const;
   void send(std::uint16_t radar_id);
   void pace();
 
@@ -112,9 +128,12 @@ class Cat063Forwarder : public eprosima::fastdds::dds::DataReaderListener {
   Cat063Pacing pacing_;
   std::map<std::uint16_t, asterix::SensorBiases> latest_;
   std::map<std::uint16_t, bool> has_v2_;  // radars seen on radbias/v2/biases
+  // The PSR channels of radars whose channels are separate.
+  std::map<std::uint16_t, asterix::SensorBiases> psr_;
   Cat063Counters counters_;
   eprosima::fastdds::dds::DataReader* v1_reader_ = nullptr;
   eprosima::fastdds::dds::DataReader* v2_reader_ = nullptr;
+  eprosima::fastdds::dds::DataReader* channel_reader_ = nullptr;
   std::atomic<bool> stop_{false};
   std::thread pacer_;
 };

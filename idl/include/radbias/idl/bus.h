@@ -3,8 +3,10 @@
 // interfaces.md section 1. Readers and writers are created from the
 // profiles, so the QoS lives in one place, the XML file. radbias/plot_batches
 // (the plots of radbias/plots, many to a sample), radbias/adsb (ADS-B
-// reports, keyed by aircraft address) and radbias/v2/biases (the biases with
-// the radars' time offsets) extend the contract's four.
+// reports, keyed by aircraft address), radbias/v2/biases (the biases with
+// the radars' time offsets) and the channels' topics (radbias/v2/sites,
+// radbias/v2/plot_batches, radbias/v2/channel_biases: interfaces.md section
+// 6) extend the contract's four.
 #pragma once
 
 #include <algorithm>
@@ -30,11 +32,23 @@
 
 namespace radbias::bus {
 
-enum class Topic { kSites, kPlots, kBiases, kStatus, kPlotBatches, kAdsb, kBiasesV2 };
-inline constexpr int kTopicCount = 7;
+enum class Topic {
+  kSites,
+  kPlots,
+  kBiases,
+  kStatus,
+  kPlotBatches,
+  kAdsb,
+  kBiasesV2,
+  kSitesV2,
+  kPlotBatchesV2,
+  kChannelBiases,
+};
+inline constexpr int kTopicCount = 10;
 
 // "radbias/sites", "radbias/plots", "radbias/biases", "radbias/status",
-// "radbias/plot_batches", "radbias/adsb", "radbias/v2/biases".
+// "radbias/plot_batches", "radbias/adsb", "radbias/v2/biases",
+// "radbias/v2/sites", "radbias/v2/plot_batches", "radbias/v2/channel_biases".
 const char* topic_name(Topic topic);
 // The profile names of deploy/radbias-qos.xml: radbias_<topic>_writer and
 // radbias_<topic>_reader, the topic's name after radbias/ with '/' as '_'
@@ -43,7 +57,7 @@ std::string writer_profile(Topic topic);
 std::string reader_profile(Topic topic);
 // The profiles of a hot standby's topics, EXCLUSIVE ownership:
 // radbias_<topic>_exclusive_writer and radbias_<topic>_exclusive_reader
-// (radbias/biases and radbias/v2/biases have them).
+// (radbias/biases, radbias/v2/biases and radbias/v2/channel_biases have them).
 std::string exclusive_writer_profile(Topic topic);
 std::string exclusive_reader_profile(Topic topic);
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "radbias/adsb.h"
@@ -45,11 +46,26 @@ Result<std::int64_t> file_seconds_to_ns(double time_s);
 
 Radar radar_from_site(const RadarSite& site);
 RadarSite site_from_radar(const Radar& radar);
+// The same on radbias/v2/sites, with the radar's separate_channels.
+Radar radar_from_site(const v2::RadarSite& site);
+v2::RadarSite site_v2_from_radar(const Radar& radar);
+
+// A plot's detection type on the wire (v2::RadarPlot::detection): 0
+// unknown, 1 PSR only, 2 SSR / Mode S only, 3 combined, the values of the
+// core's Detection. Any other octet is unknown.
+std::uint8_t detection_to_wire(Detection detection);
+Detection detection_from_wire(std::uint8_t detection);
 
 // The core plot of a wire plot (sequence number and altitude stay behind).
 Plot plot_from_wire(const RadarPlot& plot, const MeasurementEpoch& epoch);
 // A wire plot of a core plot measured at time_ns; altitude NaN (none).
 RadarPlot plot_to_wire(const Plot& plot, std::uint64_t sequence_number, std::int64_t time_ns);
+// The same on radbias/v2/plot_batches, with the plot's detection; and the
+// v1 plot of a v2 one (the detection stays behind).
+Plot plot_from_wire(const v2::RadarPlot& plot, const MeasurementEpoch& epoch);
+v2::RadarPlot plot_to_wire_v2(const Plot& plot, std::uint64_t sequence_number,
+                              std::int64_t time_ns);
+RadarPlot plot_v1_of(const v2::RadarPlot& plot);
 
 // An ADS-B report on the wire (radbias/adsb) measured at time_ns: degrees
 // for the core's radians, the same NaN and -1 unknowns; and back, its time
@@ -72,9 +88,19 @@ BiasEstimate estimate_to_wire(const RadarEstimateState& radar, const OnlineEstim
 v2::BiasEstimate estimate_to_wire_v2(const RadarEstimateState& radar,
                                      const OnlineEstimate& estimate, const MeasurementEpoch& epoch);
 
+// The estimate of one channel of a radar whose channels are separate
+// (radbias/v2/channel_biases): the fields of estimate_to_wire_v2 and the
+// channel, 1 for kSsr and 2 for kPsr (the radar's state must be a channel's).
+v2::ChannelBiasEstimate channel_estimate_to_wire(const RadarEstimateState& radar,
+                                                 const OnlineEstimate& estimate,
+                                                 const MeasurementEpoch& epoch);
+// The channel of a ChannelBiasEstimate's octet: kSsr (1), kPsr (2), else empty.
+std::optional<Channel> channel_from_wire(std::uint8_t channel);
+
 // The biases a BiasEstimate carries, SI (the v2 one with time_offset_s).
 RadarBias bias_of(const BiasEstimate& estimate);
 RadarBias bias_of(const v2::BiasEstimate& estimate);
+RadarBias bias_of(const v2::ChannelBiasEstimate& estimate);
 
 // Applies an estimate to a plot of its radar (interfaces.md section 1):
 //   r = (r_meas - range_offset_m) / (1 + range_gain)
