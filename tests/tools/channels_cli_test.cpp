@@ -120,11 +120,11 @@ TEST_F(ChannelsCli, EstimateOfTheCaptureTakesTheChannelsFromTyp) {
   EXPECT_NE(decoded.find(",combined\n"), std::string::npos);
 }
 
-TEST_F(ChannelsCli, TheServicesEstimatorRefusesSeparateChannels) {
+TEST_F(ChannelsCli, TheOnlineCampaignsRefuseSeparateChannels) {
   const CommandResult online =
       run_radbias("montecarlo --scenario " + kScenario + " --runs 1 --methods online");
   EXPECT_EQ(online.status, 1) << online.out;
-  EXPECT_NE(online.out.find("the online estimator does not take yet"), std::string::npos)
+  EXPECT_NE(online.out.find("montecarlo's online variant does not take yet"), std::string::npos)
       << online.out;
   const CommandResult coldstart = run_radbias("coldstart --runs 1 --scenario " + kScenario);
   EXPECT_EQ(coldstart.status, 1) << coldstart.out;

@@ -190,12 +190,13 @@ int run_campaign(const ColdStartArgs& args) {
       std::cerr << "radbias coldstart: " << scenario.error() << "\n";
       return 1;
     }
-    // The service's estimator treats every radar as one sensor: a radar
-    // whose channels are separate would be held to the wrong truth.
+    // The campaign holds each radar's estimate to its radar's truth: the
+    // channels of a radar whose channels are separate (which the service's
+    // estimator takes) would be held to the wrong one.
     for (const SimulatedRadar& radar : scenario->radars) {
       if (radar.radar.separate_channels) {
         std::cerr << "radbias coldstart: " << path << ": radar " << radar.radar.id
-                  << " has channels: separate, which the service's estimator does not take yet\n";
+                  << " has channels: separate, which radbias coldstart does not take yet\n";
         return 1;
       }
     }

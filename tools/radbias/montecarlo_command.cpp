@@ -101,8 +101,9 @@ int run_montecarlo(const MonteCarloArgs& given) {
                   [](const SimulatedRadar& r) { return r.radar.separate_channels; }) &&
       std::any_of(methods->begin(), methods->end(), [](const Variant& v) { return v.online; })) {
     return fail(
-        "the scenario has a radar with channels: separate, which the online estimator "
-        "does not take yet: --methods wls,iterated,ml");
+        "the scenario has a radar with channels: separate, which montecarlo's online variant "
+        "does not take yet (the service's estimator does: docs/interfaces.md section 6): "
+        "--methods wls,iterated,ml");
   }
   if (args.time_offset) {
     if (std::any_of(methods->begin(), methods->end(), [](const Variant& v) { return v.online; })) {
