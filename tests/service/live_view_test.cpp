@@ -440,5 +440,43 @@ TEST(LiveView, HeadlessChromiumShowsEveryRadarAsTheServiceStateSays) {
   EXPECT_EQ(service.terminate(10s), 0) << service.describe();
 }
 
+// A radar whose PSR and SSR channels are separate: an entry per channel with
+// "channel", each with its own history; a whole radar's entry has none.
+TEST(LiveView, ASeparateRadarHasAnEntryAndAHistoryPerChannel) {
+  service::LiveView view({.history_points = 3, .estimate_elevation = false});
+  OnlineEstimate estimate;
+  RadarEstimateState ssr = solved(2, BiasStatus::kValid, 1000.0);
+  ssr.channel = Channel::kSsr;
+  RadarEstimateState psr = solved(2, BiasStatus::kConverging, 250.0);
+  psr.channel = Channel::kPsr;
+  estimate.radars = {solved(1, BiasStatus::kValid, 500.0), ssr, psr};
+  view.update(status_with_feed(2, 100), estimate, {}, 1'000'000'000, 2'000'000'000);
+  psr.bias.range_offset_m = 260.0;
+  estimate.radars[2] = psr;
+  view.update(status_with_feed(2, 200), estimate, {}, 2'000'000'000, 3'000'000'000);
+
+  const json state = view.state(0);
+  ASSERT_EQ(state.at("radars").size(), 3u);
+  const json& one = state.at("radars").at(0);
+  const json& two_ssr = state.at("radars").at(1);
+  const json& two_psr = state.at("radars").at(2);
+  EXPECT_FALSE(one.contains("channel"));
+  EXPECT_EQ(two_ssr.at("radar_id"), 2);
+  EXPECT_EQ(two_ssr.at("channel"), "ssr");
+  EXPECT_EQ(two_psr.at("channel"), "psr");
+  EXPECT_EQ(two_ssr.at("range_offset_m"), 1000.0);
+  EXPECT_EQ(two_psr.at("range_offset_m"), 260.0);
+  // Both channels' feed is the radar's.
+  EXPECT_EQ(two_ssr.at("feed"), two_psr.at("feed"));
+  EXPECT_EQ(two_ssr.at("history").size(), 1u);
+  ASSERT_EQ(two_psr.at("history").size(), 2u);
+  EXPECT_EQ(two_psr.at("history").at(0).at("range_offset_m"), 250.0);
+  EXPECT_EQ(two_psr.at("history").at(1).at("range_offset_m"), 260.0);
+  EXPECT_EQ(view.points_held(2, Channel::kPsr), 2u);
+  EXPECT_EQ(view.points_held(2, Channel::kSsr), 1u);
+  EXPECT_EQ(view.points_held(2), 0u);
+  EXPECT_EQ(view.points_held(1), 1u);
+}
+
 }  // namespace
 }  // namespace radbias

@@ -291,5 +291,50 @@ TEST(Metrics, HealthzTurns503WhenTheLoopStopsBeating) {
   EXPECT_EQ(http.Get("/metrics")->body, "radbias_x 1\n");
 }
 
+// A radar whose PSR and SSR channels are separate: its estimate series once
+// per channel, labelled channel="ssr" / "psr"; a whole radar's exactly as
+// without it (no channel label).
+TEST(Metrics, ASeparateRadarsSeriesCarryTheirChannelAWholeRadarsDoNot) {
+  const EstimatorStatus status = status_with_feed(513, 10);
+  OnlineEstimate whole_only;
+  RadarEstimateState whole;
+  whole.radar_id = 513;
+  whole.has_solution = true;
+  whole.bias.range_offset_m = 120.0;
+  whole.std.range_offset_m = 9.0;
+  whole_only.radars = {whole};
+  const service::MetricsExtras extras;
+  const std::string before = service::render_metrics(status, whole_only, extras);
+
+  OnlineEstimate with_channels = whole_only;
+  RadarEstimateState ssr = whole;
+  ssr.radar_id = 514;
+  ssr.channel = Channel::kSsr;
+  ssr.bias.range_offset_m = 1000.0;
+  ssr.status = BiasStatus::kValid;
+  RadarEstimateState psr = ssr;
+  psr.channel = Channel::kPsr;
+  psr.bias.range_offset_m = 250.0;
+  psr.status = BiasStatus::kConverging;
+  with_channels.radars = {whole, ssr, psr};
+  const std::string text = service::render_metrics(status, with_channels, extras);
+  const Parsed metrics = parse(text);
+  EXPECT_EQ(sample(metrics, "radbias_range_offset_meters{radar=\"513\"}"), 120.0);
+  EXPECT_EQ(sample(metrics, "radbias_range_offset_meters{radar=\"514\",channel=\"ssr\"}"), 1000.0);
+  EXPECT_EQ(sample(metrics, "radbias_range_offset_meters{radar=\"514\",channel=\"psr\"}"), 250.0);
+  EXPECT_FALSE(sample(metrics, "radbias_range_offset_meters{radar=\"514\"}"));
+  EXPECT_EQ(
+      sample(metrics, "radbias_radar_status{radar=\"514\",channel=\"psr\",status=\"CONVERGING\"}"),
+      1.0);
+  EXPECT_EQ(sample(metrics, "radbias_radar_status{radar=\"514\",channel=\"ssr\",status=\"VALID\"}"),
+            1.0);
+  // Every line of the whole radar is as it was without the other.
+  std::istringstream lines(before);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("radar=\"513\"") == std::string::npos) continue;
+    EXPECT_NE(text.find(line + "\n"), std::string::npos) << line;
+  }
+}
+
 }  // namespace
 }  // namespace radbias

@@ -75,5 +75,33 @@ TEST(Cat063Biases, StatusElevationAndTimeOffsetOfAnEstimate) {
   EXPECT_EQ(b.bias.time_offset_s, 0.25);
 }
 
+// A record of two channels says the worse connection: operational only when
+// both are; degraded when either is.
+TEST(Cat063Biases, TwoChannelsSayTheWorseConnection) {
+  const SensorConnection operational = SensorConnection::kOperational;
+  const SensorConnection degraded = SensorConnection::kDegraded;
+  const SensorConnection initialization = SensorConnection::kInitialization;
+  EXPECT_EQ(worse_connection(operational, operational), operational);
+  EXPECT_EQ(worse_connection(operational, initialization), initialization);
+  EXPECT_EQ(worse_connection(initialization, operational), initialization);
+  EXPECT_EQ(worse_connection(initialization, degraded), degraded);
+  EXPECT_EQ(worse_connection(degraded, operational), degraded);
+  v2::ChannelBiasEstimate psr;
+  psr.radar_id(0x1902);
+  psr.channel(2);
+  psr.status(EstimateStatus::VALID);
+  psr.range_offset_m(250.0);
+  psr.azimuth_offset_rad(0.004);
+  psr.time_offset_s(0.1);
+  psr.time_reference("mean");
+  const asterix::SensorBiases biases = sensor_biases_of(psr);
+  EXPECT_EQ(biases.radar_id, 0x1902);
+  EXPECT_EQ(biases.connection, operational);
+  EXPECT_EQ(biases.bias.range_offset_m, 250.0);
+  EXPECT_EQ(biases.bias.azimuth_offset_rad, 0.004);
+  EXPECT_TRUE(biases.time_offset_estimated);
+  EXPECT_FALSE(biases.elevation_estimated);
+}
+
 }  // namespace
 }  // namespace radbias::tools
