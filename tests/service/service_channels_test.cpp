@@ -12,6 +12,8 @@
 // 2 with its SSR channel in I063/080-081 and its PSR channel in I063/090-091,
 // equal to the final estimates to the items' LSBs (the repo's CAT063
 // decoder). DDS domain 160, http port 18160, CAT063 on 239.255.63.160:18161.
+// And channels from the service's configuration through a restart (domain
+// 161).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -26,6 +28,7 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -60,9 +63,9 @@ constexpr double kAngleLsbRad = 2.0 * M_PI / 65536.0;
 // radbias/v2/biases per radar, in arrival order.
 class ChannelSubscriber {
  public:
-  ChannelSubscriber() : channels_(this), biases_(this) {
+  explicit ChannelSubscriber(int domain_id = kDomain) : channels_(this), biases_(this) {
     bus::BusOptions options;
-    options.domain_id = kDomain;
+    options.domain_id = domain_id;
     options.qos_file = kQos;
     options.participant_profile = kLoopback;
     options.participant_name = "channels subscriber";
@@ -334,6 +337,64 @@ TEST(ServiceChannels, ACombinedRadarsPsrAndSsrChannelsComeOutApartOnDdsMetricsAn
   EXPECT_NEAR(*last->psr_azimuth_bias_deg * M_PI / 180.0, psr.azimuth_offset_rad(),
               0.5 * kAngleLsbRad + 1e-15);
   EXPECT_EQ(service->terminate(10s), 0) << service->describe_exit() << "\n" << service->describe();
+}
+
+// The channels from the service's configuration (sites.file says `channels:
+// separate`, nothing learned from DDS), fed by radbias-replay (radar 2's
+// plots on radbias/v2/plot_batches with their detection), and through a
+// restart: the snapshot holds radar 2 apart, so a restarted service whose
+// sites file no longer says so keeps its two channels (a radar's channels
+// stay separate) and publishes them at once from the file. DDS domain 161.
+TEST(ServiceChannels, ConfiguredChannelsGoThroughARestartOfTheService) {
+  constexpr int kRestartDomain = 161;
+  ScratchDir dir;
+  const CommandResult simulated =
+      run_command(std::string(RADBIAS_CLI) + " simulate --scenario " + kScenario + " --out " +
+                  dir.file("sim") + " --time-origin 0");
+  ASSERT_EQ(simulated.status, 0) << simulated.out;
+  const std::string sites = read_text(dir.file("sim/sites.yaml"));
+  const std::string separate = "    channels: separate\n";
+  ASSERT_NE(sites.find(separate), std::string::npos);
+  std::string combined = sites;
+  combined.erase(combined.find(separate), separate.size());
+  dir.write("combined-sites.yaml", combined);
+  const auto config = [&](const std::string& sites_file) {
+    return TestServiceConfig{.estimator_id = "channels-161",
+                             .domain_id = kRestartDomain,
+                             .feed_silence_s = 2.0,
+                             .extra_yaml = "sites:\n  file: " + sites_file +
+                                           "\n  learn_from_dds: false\n"
+                                           "persistence:\n  file: state.snapshot\n"
+                                           "  period_s: 0.5\n"};
+  };
+
+  ChannelSubscriber subscriber(kRestartDomain);
+  ASSERT_TRUE(subscriber.error().empty()) << subscriber.error();
+  auto service = service_test::start_service(dir, config(dir.file("sim/sites.yaml")));
+  ASSERT_TRUE(service->started());
+  auto replay = start_replay(dir, kRestartDomain,
+                             {"--plots", dir.file("sim/plots.csv"), "--sites",
+                              dir.file("sim/sites.yaml"), "--rate", "max", "--linger-s", "0"});
+  ASSERT_EQ(replay->wait_exit(40s), 0) << replay->describe() << service->describe();
+  ASSERT_TRUE(subscriber.wait_final(30s)) << service->describe();
+  std::this_thread::sleep_for(1s);  // two snapshot periods: the file holds the final state
+  const auto before = subscriber.channels();
+  const v2::ChannelBiasEstimate ssr = before.at({kSeparate, 1}).back();
+  const v2::ChannelBiasEstimate psr = before.at({kSeparate, 2}).back();
+  ASSERT_EQ(service->terminate(10s), 0) << service->describe();
+
+  // Restarted with a sites file that says nothing of channels, no plots.
+  auto restarted = service_test::start_service(dir, config(dir.file("combined-sites.yaml")));
+  ASSERT_TRUE(restarted->started());
+  ChannelSubscriber late(kRestartDomain);
+  ASSERT_TRUE(late.error().empty()) << late.error();
+  ASSERT_TRUE(late.wait_final(20s)) << restarted->describe();
+  const auto after = late.channels();
+  EXPECT_EQ(after.at({kSeparate, 1}).back().range_offset_m(), ssr.range_offset_m());
+  EXPECT_EQ(after.at({kSeparate, 2}).back().range_offset_m(), psr.range_offset_m());
+  EXPECT_EQ(after.at({kSeparate, 2}).back().azimuth_offset_rad(), psr.azimuth_offset_rad());
+  EXPECT_TRUE(restarted->running()) << restarted->describe();
+  EXPECT_EQ(restarted->terminate(10s), 0) << restarted->describe();
 }
 
 }  // namespace
