@@ -27,6 +27,7 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <type_traits>
@@ -344,7 +345,8 @@ TEST(ServiceChannels, ACombinedRadarsPsrAndSsrChannelsComeOutApartOnDdsMetricsAn
 // plots on radbias/v2/plot_batches with their detection), and through a
 // restart: the snapshot holds radar 2 apart, so a restarted service whose
 // sites file no longer says so keeps its two channels (a radar's channels
-// stay separate) and publishes them at once from the file. DDS domain 161.
+// stay separate) and publishes them at once from the file, which
+// radbias-echo --channels prints. DDS domain 161.
 TEST(ServiceChannels, ConfiguredChannelsGoThroughARestartOfTheService) {
   constexpr int kRestartDomain = 161;
   ScratchDir dir;
@@ -393,6 +395,25 @@ TEST(ServiceChannels, ConfiguredChannelsGoThroughARestartOfTheService) {
   EXPECT_EQ(after.at({kSeparate, 1}).back().range_offset_m(), ssr.range_offset_m());
   EXPECT_EQ(after.at({kSeparate, 2}).back().range_offset_m(), psr.range_offset_m());
   EXPECT_EQ(after.at({kSeparate, 2}).back().azimuth_offset_rad(), psr.azimuth_offset_rad());
+  // radbias-echo --channels prints them, one JSON line a channel.
+  Process echo("radbias-echo",
+               {RADBIAS_ECHO, "--domain", std::to_string(kRestartDomain), "--qos", kQos,
+                "--participant-profile", kLoopback, "--channels", "--json", "--biases-only",
+                "--exit-after-s", "2"},
+               dir.file("echo.log"));
+  ASSERT_EQ(echo.wait_exit(10s), 0) << echo.describe();
+  std::map<std::string, double> printed;
+  std::istringstream lines(echo.output());
+  for (std::string line; std::getline(lines, line);) {
+    const json sample = json::parse(line, nullptr, /*allow_exceptions=*/false);
+    if (!sample.is_object() || !sample.contains("channel")) continue;
+    EXPECT_EQ(sample.at("topic"), "radbias/v2/channel_biases");
+    EXPECT_EQ(sample.at("radar_id"), kSeparate);
+    printed[sample.at("channel").get<std::string>()] = sample.at("range_offset_m").get<double>();
+  }
+  EXPECT_EQ(printed, (std::map<std::string, double>{{"psr", psr.range_offset_m()},
+                                                    {"ssr", ssr.range_offset_m()}}))
+      << echo.output();
   EXPECT_TRUE(restarted->running()) << restarted->describe();
   EXPECT_EQ(restarted->terminate(10s), 0) << restarted->describe();
 }
