@@ -34,7 +34,8 @@ double ellipsoid_height_m(const Eigen::Vector3d& ecef_m, Eigen::Vector3d* up) {
     return height_m;
   }
   // Row-major ENU -> ECEF rotation at the point: its third column is up.
-  std::vector<double> rotation(9);
+  // One buffer per thread: the 2D placement asks for it at every step.
+  thread_local std::vector<double> rotation(9);
   GeographicLib::Geocentric::WGS84().Reverse(ecef_m.x(), ecef_m.y(), ecef_m.z(), lat_deg, lon_deg,
                                              height_m, rotation);
   *up << rotation[2], rotation[5], rotation[8];

@@ -4,6 +4,56 @@
 #include <limits>
 
 namespace radbias {
+namespace {
+
+// held_at_height with the ellipsoid normal at the position given.
+Eigen::Matrix3d hold_height(const Eigen::Matrix3d& j_rea, const Eigen::Vector3d& up) {
+  // Height moves by c = up^T J per unit of (r, e, a); holding it fixes
+  // de = (dh - c_r dr - c_a da) / c_e.
+  const Eigen::RowVector3d c = up.transpose() * j_rea;
+  Eigen::Matrix3d t = Eigen::Matrix3d::Identity();
+  t.row(1) << -c(0) / c(1), 1.0 / c(1), -c(2) / c(1);
+  return j_rea * t;
+}
+
+// elevation_at_height for the radar at `site` (its frame), with the ECEF
+// position it places the plot at and the ellipsoid normal there in *p and
+// *up (unset when NaN is returned): the last step of the iteration has them,
+// and a placement with its Jacobian needs them again.
+double place_at_height(const SiteFrame& frame, const Polar& m, Eigen::Vector3d* p,
+                       Eigen::Vector3d* up) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const double r = m.range_m;
+  const double h = m.altitude_m;
+  if (!(r > 0.0) || !std::isfinite(h)) return kNaN;
+  // Start on the sphere of the site's Gaussian radius (law of cosines), then
+  // Newton on the ellipsoidal height along the elevation.
+  constexpr double kA = 6378137.0;
+  constexpr double kE2 = 6.69437999014e-3;
+  const GeodeticPoint& site = frame.site();
+  const double s2 = std::sin(site.latitude_rad) * std::sin(site.latitude_rad);
+  const double radius = kA * std::sqrt(1.0 - kE2) / (1.0 - kE2 * s2);
+  const double rs = radius + site.height_m;
+  const double rt = radius + h;
+  const double sine = (rt * rt - rs * rs - r * r) / (2.0 * r * rs);
+  if (!(std::abs(sine) <= 1.0)) return kNaN;
+  Polar full = m;
+  full.elevation_rad = std::asin(sine);
+  constexpr int kMaxSteps = 8;
+  for (int step = 0; step < kMaxSteps; ++step) {
+    Eigen::Matrix3d d_rho;
+    *p = frame.ecef_from_enu(polar_to_enu(full, &d_rho));
+    const double error_m = ellipsoid_height_m(*p, up) - h;
+    if (std::abs(error_m) < 1e-6) return full.elevation_rad;
+    const double slope_m = up->dot(frame.enu_to_ecef() * d_rho.col(1));
+    if (!(std::abs(slope_m) > 1e-9 * r)) return kNaN;  // straight above: no elevation follows
+    full.elevation_rad -= error_m / slope_m;
+    if (!(std::abs(full.elevation_rad) <= kPi / 2.0)) return kNaN;
+  }
+  return kNaN;
+}
+
+}  // namespace
 
 double wrap_azimuth(double azimuth_rad) {
   constexpr double kTwoPi = 2.0 * kPi;
@@ -82,55 +132,30 @@ Eigen::Matrix3d RadarModel::held_at_height(const Eigen::Matrix3d& j_rea,
                                            const Eigen::Vector3d& ecef_m) const {
   Eigen::Vector3d up;
   ellipsoid_height_m(ecef_m, &up);
-  // Height moves by c = up^T J per unit of (r, e, a); holding it fixes
-  // de = (dh - c_r dr - c_a da) / c_e.
-  const Eigen::RowVector3d c = up.transpose() * j_rea;
-  Eigen::Matrix3d t = Eigen::Matrix3d::Identity();
-  t.row(1) << -c(0) / c(1), 1.0 / c(1), -c(2) / c(1);
-  return j_rea * t;
+  return hold_height(j_rea, up);
 }
 
 double RadarModel::elevation_at_height(const Polar& m) const {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  const double r = m.range_m;
-  const double h = m.altitude_m;
-  if (!(r > 0.0) || !std::isfinite(h)) return kNaN;
-  // Start on the sphere of the site's Gaussian radius (law of cosines), then
-  // Newton on the ellipsoidal height along the elevation.
-  constexpr double kA = 6378137.0;
-  constexpr double kE2 = 6.69437999014e-3;
-  const double s2 = std::sin(radar_.site.latitude_rad) * std::sin(radar_.site.latitude_rad);
-  const double radius = kA * std::sqrt(1.0 - kE2) / (1.0 - kE2 * s2);
-  const double rs = radius + radar_.site.height_m;
-  const double rt = radius + h;
-  const double sine = (rt * rt - rs * rs - r * r) / (2.0 * r * rs);
-  if (!(std::abs(sine) <= 1.0)) return kNaN;
-  Polar full = m;
-  full.elevation_rad = std::asin(sine);
-  constexpr int kMaxSteps = 8;
-  for (int step = 0; step < kMaxSteps; ++step) {
-    Eigen::Matrix3d d_rho;
-    const Eigen::Vector3d p = frame_.ecef_from_enu(polar_to_enu(full, &d_rho));
-    Eigen::Vector3d up;
-    const double error_m = ellipsoid_height_m(p, &up) - h;
-    if (std::abs(error_m) < 1e-6) return full.elevation_rad;
-    const double slope_m = up.dot(frame_.enu_to_ecef() * d_rho.col(1));
-    if (!(std::abs(slope_m) > 1e-9 * r)) return kNaN;  // straight above: no elevation follows
-    full.elevation_rad -= error_m / slope_m;
-    if (!(std::abs(full.elevation_rad) <= kPi / 2.0)) return kNaN;
-  }
-  return kNaN;
+  Eigen::Vector3d p;
+  Eigen::Vector3d up;
+  return place_at_height(frame_, m, &p, &up);
 }
 
 Eigen::Vector3d RadarModel::position_ecef(const Polar& m, Eigen::Matrix3d* jacobian) const {
   Polar full = m;
-  if (is_2d()) full.elevation_rad = elevation_at_height(m);
+  // A 2D plot's normal at its placed position: its iteration's last, the
+  // same position as p below to the bit.
+  Eigen::Vector3d up = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  if (is_2d()) {
+    Eigen::Vector3d placed;
+    full.elevation_rad = place_at_height(frame_, m, &placed, &up);
+  }
   Eigen::Matrix3d d_rho;
   const Eigen::Vector3d rho = polar_to_enu(full, &d_rho);
   Eigen::Vector3d p = frame_.ecef_from_enu(rho);
   if (jacobian != nullptr) {
     *jacobian = frame_.enu_to_ecef() * d_rho;
-    if (is_2d()) *jacobian = held_at_height(*jacobian, p);
+    if (is_2d()) *jacobian = hold_height(*jacobian, up);
   }
   return p;
 }

@@ -10,6 +10,7 @@
 
 #include "banded_cholesky.h"
 #include "ml_segment.h"
+#include "radbias/geodesy.h"
 #include "radbias/normal_equations.h"
 #include "radbias/solver.h"
 
@@ -38,7 +39,8 @@ bool positive_definite(const Eigen::LDLT<Eigen::MatrixXd>& ldlt) {
 
 std::vector<Segment> make_segments(const std::vector<RadarModel>& radars,
                                    const std::vector<IndexedPlot>& plots, const MlOptions& options,
-                                   std::span<const AdsbMeasurement> adsb) {
+                                   std::span<const AdsbMeasurement> adsb,
+                                   PlacementCheck placement) {
   std::map<std::uint32_t, std::vector<const AdsbMeasurement*>> adsb_of;
   for (const AdsbMeasurement& m : adsb) adsb_of[m.target_id].push_back(&m);
   for (auto& [target, measurements] : adsb_of) {
@@ -51,7 +53,10 @@ std::vector<Segment> make_segments(const std::vector<RadarModel>& radars,
     // A 2D radar's plot is placed by its Mode C height; one without a
     // height it can reach has nothing to say about the trajectory.
     const RadarModel& radar = radars[p.radar_index];
-    if (radar.is_2d() && !radar.position_ecef(p.plot.measurement).allFinite()) continue;
+    if (placement == PlacementCheck::kCheck && radar.is_2d() &&
+        !radar.position_ecef(p.plot.measurement).allFinite()) {
+      continue;
+    }
     if (p.plot.target_id != 0) by_target[p.plot.target_id].push_back(&p);
   }
   std::vector<Segment> segments;
@@ -121,8 +126,12 @@ bool fit_trajectory(const std::vector<RadarModel>& radars, const BiasLayout& lay
       const RadarModel& radar = radars[p->radar_index];
       const RadarBias bias = layout.bias(x, p->radar_index);
       const Polar corrected = remove_bias(p->plot.measurement, bias);
-      const Eigen::Vector3d position = radar.position_ecef(corrected);
-      const Eigen::Matrix3d weight = radar.position_covariance(corrected).inverse();
+      // position_covariance's J Sigma J^T, from the one placement (a 2D
+      // plot's is an iteration on the height).
+      Eigen::Matrix3d j;
+      const Eigen::Vector3d position = radar.position_ecef(corrected, &j);
+      const Eigen::Matrix3d weight =
+          (j * radar.noise_covariance() * j.transpose()).eval().inverse();
       std::array<double, 4> w{};
       std::array<double, 4> dw{};
       const int first = layout.estimate_time
@@ -170,7 +179,11 @@ PlotResidual plot_residual(const RadarModel& radar, const BiasLayout& layout, co
     s += residual.w[a] * segment.coefficients.segment<3>(3 * (residual.first + a));
     velocity += dw[a] * segment.coefficients.segment<3>(3 * (residual.first + a));
   }
-  const Polar truth = radar.measure(s);
+  // radar.measure(s); a 2D radar's with the ellipsoid normal at s (below).
+  const Eigen::Vector3d enu = radar.frame().enu_from_ecef(s);
+  Eigen::Vector3d up = Eigen::Vector3d::Zero();
+  Polar truth = enu_to_polar(enu);
+  if (radar.is_2d()) truth.altitude_m = ellipsoid_height_m(s, &up);
   const Polar predicted = apply_bias(truth, bias);
   const Polar& m = plot.plot.measurement;
   // A 2D radar's middle component is the height: reported minus
@@ -181,14 +194,16 @@ PlotResidual plot_residual(const RadarModel& radar, const BiasLayout& layout, co
   residual.v = Eigen::Vector3d(m.range_m - predicted.range_m, middle,
                                wrap_difference(m.azimuth_rad - predicted.azimuth_rad));
   // d(predicted)/d(position): the inverse measurement Jacobian, the range
-  // row scaled by the range gain. A 3D radar's is the gradient of (r, e, a)
-  // in ENU, from the ENU components alone (no angles), rotated to ECEF.
-  const Eigen::Vector3d enu = radar.frame().enu_from_ecef(s);
+  // row scaled by the range gain: the gradient of (r, e, a), or of a 2D
+  // radar's (r, h, a), at s. Range and azimuth from the ENU components
+  // alone (no angles), rotated to ECEF; the elevation likewise; the height's
+  // is the ellipsoid normal at s (the gradient of the geodetic height), so
+  // that a 2D plot needs no placement at its height here.
   const double e = enu.x();
   const double n = enu.y();
   const double u = enu.z();
   const double h2 = e * e + n * n;
-  if (!radar.is_2d() && h2 > 0.0) {
+  if (h2 > 0.0) {
     const double h = std::sqrt(h2);
     const double r2 = h2 + u * u;
     const double r = std::sqrt(r2);
@@ -197,6 +212,7 @@ PlotResidual plot_residual(const RadarModel& radar, const BiasLayout& layout, co
         -u * e / (r2 * h), -u * n / (r2 * h), h / r2,  //
         n / h2, -e / h2, 0.0;
     residual.d_position = d_polar * radar.frame().enu_to_ecef().transpose();
+    if (radar.is_2d()) residual.d_position.row(1) = up.transpose();
   } else {
     Eigen::Matrix3d j;
     radar.position_ecef(truth, &j);
@@ -212,6 +228,7 @@ PlotResidual plot_residual(const RadarModel& radar, const BiasLayout& layout, co
     residual.d_bias.col(layout.time_column()) =
         plot.radar_index == layout.time_gauge ? Eigen::Vector3d::Zero()
                                               : Eigen::Vector3d(-(residual.d_position * velocity));
+    residual.velocity = velocity;
   }
   return residual;
 }
@@ -247,6 +264,8 @@ bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
   system->score = Eigen::VectorXd::Zero(p);
   system->chi_square = 0.0;
   system->plots = 0;
+  system->max_range_m = 0.0;
+  system->max_speed_mps = 0.0;
   for (const IndexedPlot* plot : segment->plots) {
     const int i = plot->radar_index;
     const int oi = local(i);
@@ -283,6 +302,8 @@ bool linearise(const std::vector<RadarModel>& radars, const BiasLayout& layout,
     system->score.segment(oi, q) += gtw * v;
     system->chi_square += v.dot(weight.asDiagonal() * v);
     ++system->plots;
+    system->max_range_m = std::max(system->max_range_m, plot->plot.measurement.range_m);
+    system->max_speed_mps = std::max(system->max_speed_mps, residual.velocity.norm());
   }
   // ADS-B: the trajectory itself, measured without bias; residual m - s(t).
   system->adsb = 0;

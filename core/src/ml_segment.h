@@ -51,16 +51,29 @@ struct SegmentSystem {
   double nuisance_reduction = 0.0;
   int plots = 0;
   int adsb = 0;  // ADS-B measurements
+  // What turns a change of the biases into a shift of the segment's plots
+  // (the window's staleness test, ml_window.cpp): the largest measured slant
+  // range of its plots (m) and, with time offsets, the largest speed of its
+  // trajectory at their times (m/s; 0 without).
+  double max_range_m = 0.0;
+  double max_speed_mps = 0.0;
 };
+
+// Whether make_segments checks that each 2D radar's plot can be placed at
+// its height (position_ecef finite), or its caller did as it took the plot
+// (the window, whose plots are segmented again at every linearisation).
+enum class PlacementCheck { kCheck, kCheckedByCaller };
 
 // The segments of the plots: per target, time order, split at gaps longer
 // than options.max_gap_knots knot spacings; only those with enough plots
 // for a spline that two radars see, or one radar and ADS-B (the others
 // carry no bias information). Each takes the ADS-B measurements of its
-// target within its time span.
+// target within its time span. A 2D radar's plot that cannot be placed at
+// its height is left out (unless the caller checked).
 std::vector<Segment> make_segments(const std::vector<RadarModel>& radars,
                                    const std::vector<IndexedPlot>& plots, const MlOptions& options,
-                                   std::span<const AdsbMeasurement> adsb = {});
+                                   std::span<const AdsbMeasurement> adsb = {},
+                                   PlacementCheck placement = PlacementCheck::kCheck);
 
 // What a trajectory fit takes of a segment.
 enum class FitSources { kAll, kPlotsOnly, kAdsbOnly };
@@ -103,6 +116,9 @@ struct PlotResidual {
   static constexpr int kMaxBiasColumns = 5;
   using BiasJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxBiasColumns>;
   BiasJacobian d_bias;
+  // The trajectory's velocity at the plot's true time (ECEF m/s), with time
+  // offsets only (zero otherwise).
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
 };
 
 // The plot's residual and Jacobians (above) at biases `bias` (radar

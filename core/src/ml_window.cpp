@@ -17,6 +17,24 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// The largest shift (m) that the move d (compact, over a stored system's
+// radars) makes of a plot at range_m on a trajectory of speed_mps: per
+// radar, the range offset's, the range gain's, azimuth's and elevation's
+// at that range, and the time offset's along the track, summed.
+double plot_shift_m(const Eigen::VectorXd& d, const BiasLayout& layout, double range_m,
+                    double speed_mps) {
+  const int q = layout.per_radar();
+  double largest = 0.0;
+  for (int a = 0; a + q <= d.size(); a += q) {
+    const Eigen::VectorXd move = d.segment(a, q).cwiseAbs();
+    double shift = move(0) + range_m * (move(1) + move(2));
+    if (layout.estimate_elevation) shift += range_m * move(3);
+    if (layout.estimate_time) shift += speed_mps * move(layout.time_column());
+    largest = std::max(largest, shift);
+  }
+  return largest;
+}
+
 }  // namespace
 
 MlWindow::MlWindow(MlWindowOptions options) : options_(std::move(options)) {}
@@ -132,17 +150,19 @@ void MlWindow::reset_linearisations() {
 std::vector<std::vector<int>> MlWindow::pair_counts(int radar_count) const {
   std::vector<std::vector<int>> count(radar_count, std::vector<int>(radar_count, 0));
   std::vector<int> per_radar(radar_count, 0);
+  std::vector<int> present;  // the radars of one segment: a few of many
   for (const auto& [key, segment] : segments_) {
-    std::fill(per_radar.begin(), per_radar.end(), 0);
+    present.clear();
     for (const IndexedPlot& p : segment.plots) {
-      if (p.radar_index < radar_count) ++per_radar[p.radar_index];
+      if (p.radar_index >= radar_count) continue;
+      if (per_radar[p.radar_index]++ == 0) present.push_back(p.radar_index);
     }
-    for (int i = 0; i < radar_count; ++i) {
-      if (per_radar[i] == 0) continue;
-      for (int j = 0; j < radar_count; ++j) {
-        if (j != i && per_radar[j] > 0) count[i][j] += per_radar[i];
+    for (const int i : present) {
+      for (const int j : present) {
+        if (j != i) count[i][j] += per_radar[i];
       }
     }
+    for (const int i : present) per_radar[i] = 0;
   }
   return count;
 }
@@ -187,7 +207,8 @@ bool MlWindow::references_adsb(const std::vector<RadarModel>& radars,
     const std::vector<AdsbMeasurement> adsb = adsb_of(segment);
     if (adsb.empty() || segment.plots.empty()) continue;
     const std::vector<IndexedPlot> plots = plots_of(segment, in);
-    for (const ml::Segment& part : ml::make_segments(radars, plots, options_.ml, adsb)) {
+    for (const ml::Segment& part : ml::make_segments(radars, plots, options_.ml, adsb,
+                                                     ml::PlacementCheck::kCheckedByCaller)) {
       if (!part.adsb.empty()) return true;
     }
   }
@@ -201,7 +222,9 @@ void MlWindow::linearise(const std::vector<RadarModel>& radars, const std::vecto
   const std::vector<AdsbMeasurement> adsb = adsb_of(*segment);
   segment->systems.clear();
   segment->undetermined = 0;
-  for (ml::Segment& part : ml::make_segments(radars, plots, options_.ml, adsb)) {
+  // add() held only plots that can be placed.
+  for (ml::Segment& part :
+       ml::make_segments(radars, plots, options_.ml, adsb, ml::PlacementCheck::kCheckedByCaller)) {
     ml::SegmentSystem system;
     if (!ml::fit_trajectory(radars, layout, x, &part) ||
         !ml::linearise(radars, layout, x, &part, &system, true)) {
@@ -218,6 +241,8 @@ void MlWindow::linearise(const std::vector<RadarModel>& radars, const std::vecto
     stored.adsb = system.adsb;
     stored.altitude = part.altitude_offset;
     stored.nuisance = part.nuisance_count() - (part.altitude_offset ? 1 : 0);
+    stored.max_range_m = system.max_range_m;
+    stored.max_speed_mps = system.max_speed_mps;
     segment->systems.push_back(std::move(stored));
   }
   segment->consistency.clear();
@@ -280,7 +305,9 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
         const Linearised& stored = segment.systems[s];
         const Eigen::VectorXd d = ml::gather(at, layout, stored.radars) - stored.x_lin;
         const Eigen::VectorXd band = ml::gather(sd, layout, stored.radars);
-        stale = (d.cwiseAbs().array() > options_.relinearise_sigma * band.array()).any();
+        stale = (d.cwiseAbs().array() > options_.relinearise_sigma * band.array()).any() &&
+                plot_shift_m(d, layout, stored.max_range_m, stored.max_speed_mps) >
+                    options_.relinearise_shift_m;
       }
       if (stale) due.push_back(&segment);
     }
@@ -406,8 +433,14 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
     if (due.empty()) {
       // Every stored model holds at the trial point, and the step lowers
       // them (any damped or shortened step lowers a convex quadratic).
+      // Their sum is quadratic in x (the offsets' elimination too): its
+      // score and chi-square move with the step, its information does not,
+      // so the window's segments need not be summed again.
+      const Eigen::VectorXd moved_by = trial_x - x;
+      const Eigen::VectorXd change = information * moved_by;
+      chi_square += -2.0 * score.dot(moved_by) + moved_by.dot(change);
+      score -= change;
       x = trial_x;
-      assemble(x);
       if (step->full_gauss_newton) {
         solution.converged = true;  // the models' optimum
         break;
@@ -416,19 +449,6 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
       continue;
     }
     const double cost = chi_square;
-    // The rejected trial's linearisations are undone; the plots stay.
-    struct Kept {
-      bool linearised;
-      std::vector<Linearised> systems;
-      int undetermined;
-      std::vector<AdsbConsistency> consistency;
-    };
-    std::vector<Kept> kept;
-    kept.reserve(due.size());
-    for (const Segment* segment : due) {
-      kept.push_back(
-          {segment->linearised, segment->systems, segment->undetermined, segment->consistency});
-    }
     linearise_at(due, trial_x);
     assemble(trial_x);
     if (ml::lowers_cost(chi_square, cost)) {
@@ -436,12 +456,13 @@ Result<MlWindowSolution> MlWindow::solve(const std::vector<RadarModel>& radars,
       damping.accepted();
       continue;
     }
-    for (std::size_t k = 0; k < due.size(); ++k) {
-      due[k]->linearised = kept[k].linearised;
-      due[k]->systems = std::move(kept[k].systems);
-      due[k]->undetermined = kept[k].undetermined;
-      due[k]->consistency = std::move(kept[k].consistency);
-    }
+    // Rejected. The due segments' models at x, stale, may be what made the
+    // trial look worse: a stale model's chi-square is off by its own error,
+    // which the cost test can see (a few hundredths in 2e4 on a window's
+    // time offsets, measured), and a step compared against it can be
+    // rejected at every lambda. They are linearised at x instead, so that
+    // the next trial compares like with like.
+    linearise_at(due, x);
     assemble(x);
     if (!damping.rejected()) break;
   }

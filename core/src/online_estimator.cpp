@@ -221,6 +221,9 @@ Result<bool> check_options(const OnlineEstimatorOptions& options) {
   if (!(options.ml_relinearise_sigma > 0.0) || !std::isfinite(options.ml_relinearise_sigma)) {
     return fail("ml_relinearise_sigma must be finite and > 0");
   }
+  if (!(options.ml_relinearise_shift_m >= 0.0) || !std::isfinite(options.ml_relinearise_shift_m)) {
+    return fail("ml_relinearise_shift_m must be finite and >= 0");
+  }
   if (!(options.estimator.trajectory.knot_spacing_s > 0.0) ||
       !std::isfinite(options.estimator.trajectory.knot_spacing_s)) {
     return fail("knot_spacing_s must be finite and > 0");
@@ -281,6 +284,7 @@ OnlineEstimator::Coordinator::Coordinator(const OnlineEstimatorOptions& options)
     window.ml.threads = options_.threads;
     window.segment_s = options_.ml_segment_s;
     window.relinearise_sigma = options_.ml_relinearise_sigma;
+    window.relinearise_shift_m = options_.ml_relinearise_shift_m;
     window.ml.max_step = options_.limits;
     window.require_well_conditioned_start = true;
     ml_window_.emplace(window);

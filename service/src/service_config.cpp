@@ -231,6 +231,7 @@ class ConfigParser {
                         "knot_spacing_s",
                         "segment_s",
                         "relinearise_sigma",
+                        "relinearise_shift_m",
                         "threads",
                         "deg_kind",
                         "min_deg",
@@ -271,6 +272,10 @@ class ConfigParser {
     if (node["relinearise_sigma"]) {
       options->ml_relinearise_sigma =
           reader_.positive(node["relinearise_sigma"], "estimator.relinearise_sigma");
+    }
+    if (node["relinearise_shift_m"]) {
+      options->ml_relinearise_shift_m =
+          reader_.non_negative(node["relinearise_shift_m"], "estimator.relinearise_shift_m");
     }
     if (node["threads"]) {
       options->threads =

@@ -1,15 +1,20 @@
 // Benchmarks of each stage of the core for 1e3 to 1e6 observations and 2 to
 // 16 radars, with the complexity fitted, and of the whole offline estimate on
-// the national networks of 24, 48 and 60 radars, by phase too
+// the national networks of 24, 48 and 60 radars, by phase too, and of the
+// service's window re-solves on the 2D networks of 24 and 60 radars
 // (docs/performance.md).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <fstream>
 #include <map>
 #include <memory>
+#include <regex>
+#include <sstream>
 #include <string>
 #include <tuple>
 
@@ -324,6 +329,84 @@ void BM_NationalPhases(benchmark::State& state) {
   state.counters["plots"] = static_cast<double>(network->plots.size());
 }
 
+// The 2D networks that tools/bench/service-at-scale.sh feeds the service
+// (tools/bench/national-24-2d.yaml, tools/bench/national-60-1h-2d.yaml),
+// their first `seconds` simulated once, plots in time order. The scenario's
+// duration is cut in its text: the reader refuses the hour of 60 radars
+// (its plot bound, tools/bench/scenario_parts.py), not its first 20 min.
+const NationalNetwork* network_2d(int radar_count, int seconds) {
+  static std::map<std::pair<int, int>, std::unique_ptr<NationalNetwork>> cache;
+  auto& slot = cache[{radar_count, seconds}];
+  if (slot) return slot.get();
+  const std::string name = radar_count == 60 ? "national-60-1h-2d" : "national-24-2d";
+  std::ifstream in(std::string(RADBIAS_SOURCE_DIR) + "/tools/bench/" + name + ".yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string cut = std::regex_replace(text.str(), std::regex("\nduration_s: [0-9.]+"),
+                                             "\nduration_s: " + std::to_string(seconds));
+  const std::string path = "/tmp/radbias-benchmark-" + name + ".yaml";
+  std::ofstream(path) << cut;
+  const auto scenario = io::read_scenario_yaml(path);
+  std::remove(path.c_str());
+  if (!scenario || static_cast<int>(scenario->radars.size()) != radar_count) return nullptr;
+  slot = std::make_unique<NationalNetwork>();
+  slot->radars = scenario_radars(*scenario);
+  for (const SimulatedPlot& p : simulate(*scenario, scenario->seed)) slot->plots.push_back(p.plot);
+  std::stable_sort(slot->plots.begin(), slot->plots.end(),
+                   [](const Plot& a, const Plot& b) { return a.time_s < b.time_s; });
+  return slot.get();
+}
+
+// The service's estimator (deployed_service_options: ml on an hour, solved
+// every 10 s and 2000 plots) fed a 2D network's plots in time order, as
+// radbias-service takes them from the gateway, with
+// ml_relinearise_shift_m = range(2) decimetres (0: the sigma test alone).
+// The benchmark's time is the whole feed; the counters give each third of
+// it: the process's CPU per solve (both linearising threads; s_per_solve_*)
+// and the plots held at its end (held_*), and the solves.
+void BM_WindowResolve(benchmark::State& state) {
+  const NationalNetwork* network =
+      network_2d(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  if (network == nullptr) {
+    state.SkipWithError("tools/bench/national-*-2d.yaml not readable");
+    return;
+  }
+  OnlineEstimatorOptions options = deployed_service_options();
+  options.ml_relinearise_shift_m = 0.1 * static_cast<double>(state.range(2));
+  constexpr int kThirds = 3;
+  double solve_cpu[kThirds] = {};
+  int solves[kThirds] = {};
+  int held[kThirds] = {};
+  for (auto _ : state) {
+    OnlineEstimator estimator(options);
+    for (const Radar& radar : network->radars) (void)estimator.set_radar(radar);
+    const std::size_t count = network->plots.size();
+    double last_cpu = cpu_s();
+    for (std::size_t k = 0; k < count; ++k) {
+      const int before = estimator.estimate().solves;
+      estimator.add_plot(network->plots[k]);
+      const double now = cpu_s();
+      const int third = static_cast<int>(kThirds * k / count);
+      if (estimator.estimate().solves != before) {
+        solve_cpu[third] += now - last_cpu;
+        solves[third] += estimator.estimate().solves - before;
+      }
+      last_cpu = now;
+      held[third] = estimator.observations_held();
+    }
+  }
+  const char* names[kThirds] = {"first", "middle", "last"};
+  int total = 0;
+  for (int t = 0; t < kThirds; ++t) {
+    state.counters[std::string("s_per_solve_") + names[t]] =
+        solves[t] > 0 ? solve_cpu[t] / solves[t] : 0.0;
+    state.counters[std::string("held_") + names[t]] = held[t];
+    total += solves[t];
+  }
+  state.counters["solves"] = static_cast<double>(total) / static_cast<double>(state.iterations());
+  state.counters["plots"] = static_cast<double>(network->plots.size());
+}
+
 // The service's snapshot (core/io/snapshot.h) of an OnlineEstimator holding
 // about `observations` observations of two radars (never solved: only the
 // state's size matters here).
@@ -449,6 +532,17 @@ BENCHMARK(BM_NationalPhases)
 BENCHMARK_CAPTURE(BM_National, wls_pruned, EstimationMethod::kWls, true)
     ->Arg(24)
     ->Arg(48)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+// 24 radars over their 30 min, with the shipped shift and the sigma test
+// alone; 60 radars over the first 20 min of their hour (the sigma test alone
+// there takes tens of minutes: docs/performance.md measures it in the
+// service instead).
+BENCHMARK(BM_WindowResolve)
+    ->Args({24, 1800, static_cast<long>(10.0 * OnlineEstimatorOptions{}.ml_relinearise_shift_m)})
+    ->Args({24, 1800, 0})
+    ->Args({60, 1200, static_cast<long>(10.0 * OnlineEstimatorOptions{}.ml_relinearise_shift_m)})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();

@@ -7,7 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "clocks_scenario.h"
@@ -122,6 +125,113 @@ TEST(MlWindow, AWarmSolveLinearisesOnlyWhatChangedAndMatchesAColdOne) {
   const auto cold = cold_window.solve(models, {true, true}, false, false, Eigen::VectorXd::Zero(6));
   ASSERT_TRUE(cold.ok()) << cold.error();
   EXPECT_LT(largest_z(warm->x, cold->x, cold->covariance), 0.01);
+}
+
+// A window that fills, solved every solve_period_s of plots from its last
+// estimate as the service solves it, every radar in. Over the solves after
+// check_from_s: the segments they linearised (a segment linearised twice in
+// one solve counts twice) and those that had gained plots since the solve
+// before. Then the estimate against the one the same plots give with every
+// segment linearised at it.
+struct FillingRun {
+  int solves_checked = 0;
+  int linearised = 0;
+  int gained = 0;
+  int solves_beyond_gained = 0;         // linearised more than the segments that gained plots
+  double z_against_relinearised = 0.0;  // largest |x - x_all| / sd
+};
+
+FillingRun fill_window(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
+                       double relinearise_shift_m, double solve_period_s, double check_from_s) {
+  const std::vector<RadarModel> models = models_of(radars);
+  const OnlineEstimatorOptions shipped = deployed_service_options();
+  MlWindowOptions options;
+  options.segment_s = shipped.ml_segment_s;
+  options.relinearise_sigma = shipped.ml_relinearise_sigma;
+  options.relinearise_shift_m = relinearise_shift_m;
+  MlWindow window(options);
+  const std::vector<bool> in(radars.size(), true);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(3 * static_cast<int>(radars.size()));
+  std::set<std::pair<std::int64_t, std::uint32_t>> gained;  // (bucket, target)
+  FillingRun run;
+  double next_solve_s = plots.front().time_s + 2.0 * solve_period_s;
+  for (std::size_t k = 0; k <= plots.size(); ++k) {
+    if (k == plots.size() || plots[k].time_s >= next_solve_s) {
+      const auto solution = window.solve(models, in, false, false, x);
+      if (solution.ok() && solution->converged) {
+        if (next_solve_s > check_from_s) {
+          ++run.solves_checked;
+          run.linearised += solution->linearised;
+          run.gained += static_cast<int>(gained.size());
+          if (solution->linearised > static_cast<int>(gained.size())) ++run.solves_beyond_gained;
+        }
+        x = solution->x;
+        gained.clear();
+      }
+      next_solve_s += solve_period_s;
+      if (k == plots.size()) {
+        EXPECT_TRUE(solution.ok() && solution->converged);
+        if (!solution.ok()) return run;
+        window.reset_linearisations();
+        const auto all = window.solve(models, in, false, false, x);
+        EXPECT_TRUE(all.ok() && all->converged);
+        if (all.ok()) run.z_against_relinearised = largest_z(x, all->x, all->covariance);
+        break;
+      }
+    }
+    const int i = index_of(radars, plots[k].radar_id);
+    if (window.add(models[i], i, plots[k]) == MlWindowAdd::kHeld) {
+      gained.insert({static_cast<std::int64_t>(std::floor(plots[k].time_s / options.segment_s)),
+                     plots[k].target_id});
+    }
+  }
+  return run;
+}
+
+// While a window fills, its sigmas shrink with every solve, and a quarter of
+// a sigma is a shrinking distance: with the sigma test alone most segments
+// fall stale at most solves, and a re-solve costs a linearisation of the
+// whole window (docs/online.md, "A solve"). With the shipped shift
+// (ml_relinearise_shift_m: a move must also shift some plot of the segment
+// by 10 m), once the estimate has settled a re-solve linearises exactly the
+// segments that gained plots, and its estimate is within 0.01 sigma of the
+// one every segment linearised at it gives. (Now and then a segment is
+// linearised again when the estimate has drifted by the shift since it
+// was: at most a tenth more than the gained ones over the run here.) The
+// three 2D radars have a tenth of their noise here, so that within 15 min
+// their sigmas come down to the few metres (of plot shift) that 60 radars
+// reach over an hour.
+TEST(MlWindow, AFillingWindowsResolvesLineariseOnlyTheSegmentsThatGainedPlots) {
+  auto scenario = io::read_scenario_yaml("scenarios/three-radar-2d.yaml");
+  ASSERT_TRUE(scenario.ok()) << scenario.error();
+  for (SimulatedRadar& radar : scenario->radars) {
+    radar.radar.noise.sigma_range_m *= 0.1;
+    radar.radar.noise.sigma_azimuth_rad *= 0.1;
+  }
+  const std::vector<Radar> radars = scenario_radars(*scenario);
+  std::vector<Plot> plots;
+  for (const SimulatedPlot& p : simulate(*scenario, 1)) plots.push_back(p.plot);
+  std::stable_sort(plots.begin(), plots.end(),
+                   [](const Plot& a, const Plot& b) { return a.time_s < b.time_s; });
+  const double check_from_s =
+      plots.front().time_s + 0.5 * (plots.back().time_s - plots.front().time_s);
+  const double shift_m = OnlineEstimatorOptions{}.ml_relinearise_shift_m;
+  ASSERT_GT(shift_m, 0.0);
+  const FillingRun shipped = fill_window(radars, plots, shift_m, 10.0, check_from_s);
+  EXPECT_GT(shipped.solves_checked, 20);
+  EXPECT_GT(shipped.gained, 0);
+  EXPECT_LE(shipped.linearised, shipped.gained + shipped.gained / 10);
+  EXPECT_LT(shipped.z_against_relinearised, 0.01);
+  // The sigma test alone, on the same plots: far more.
+  const FillingRun sigma_alone = fill_window(radars, plots, 0.0, 10.0, check_from_s);
+  EXPECT_GT(sigma_alone.linearised, 2 * sigma_alone.gained);
+  std::printf(
+      "over %d re-solves: %d linearisations for %d segments that gained plots (%d solves "
+      "beyond them; shift %g m), %.4f sigma from every segment linearised; with the sigma "
+      "test alone %d for %d (%d solves beyond), %.4f sigma\n",
+      shipped.solves_checked, shipped.linearised, shipped.gained, shipped.solves_beyond_gained,
+      shift_m, shipped.z_against_relinearised, sigma_alone.linearised, sigma_alone.gained,
+      sigma_alone.solves_beyond_gained, sigma_alone.z_against_relinearised);
 }
 
 TEST(MlWindow, WholeSegmentsLeaveTheWindow) {

@@ -553,6 +553,11 @@ TEST(OnlineEstimator, OptionsOutOfTheirDomainAreRefusedByName) {
   options.ml_relinearise_sigma = -1.0;
   EXPECT_NE(check_options(options).error().find("ml_relinearise_sigma"), std::string::npos);
   options = {};
+  options.ml_relinearise_shift_m = -1.0;
+  EXPECT_NE(check_options(options).error().find("ml_relinearise_shift_m"), std::string::npos);
+  options.ml_relinearise_shift_m = 0.0;  // the sigma test alone
+  EXPECT_TRUE(check_options(options).ok());
+  options = {};
   options.solve_period_s = 0.0;
   options.solve_every_observations = 0;
   EXPECT_NE(check_options(options).error().find("solve_period_s"), std::string::npos);

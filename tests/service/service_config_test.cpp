@@ -147,6 +147,7 @@ estimator:
   knot_spacing_s: 8
   segment_s: 240
   relinearise_sigma: 0.5
+  relinearise_shift_m: 4
   threads: 1
   deg_kind: raw
   min_deg: 1.0e-12
@@ -182,6 +183,7 @@ max_queued_samples: 5000
   EXPECT_EQ(e.estimator.trajectory.knot_spacing_s, 8.0);
   EXPECT_EQ(e.ml_segment_s, 240.0);
   EXPECT_EQ(e.ml_relinearise_sigma, 0.5);
+  EXPECT_EQ(e.ml_relinearise_shift_m, 4.0);
   EXPECT_EQ(e.threads, 1);
   EXPECT_EQ(e.estimator.deg_kind, DegKind::kRaw);
   EXPECT_EQ(e.min_deg, 1e-12);

@@ -37,9 +37,12 @@ struct OnlineEstimatorOptions {
   EstimatorOptions estimator;
   // ml: a target's plots form one segment per this much measurement time
   // (MlWindowOptions::segment_s), and a segment is linearised again when the
-  // estimate has moved this many standard deviations from where it was.
+  // estimate has moved this many standard deviations from where it was and
+  // that move shifts some of its plots by more than ml_relinearise_shift_m
+  // (MlWindowOptions; 0: the sigma test alone).
   double ml_segment_s = 300.0;
   double ml_relinearise_sigma = 0.25;
+  double ml_relinearise_shift_m = 10.0;
   // ml: threads that linearise segments (0: one per core).
   int threads = 0;
   // A radar's estimate is CONVERGING until this many observations of it

@@ -34,8 +34,17 @@ struct MlWindowOptions {
   double segment_s = 300.0;
   // A segment is linearised again when the estimate has moved from its
   // linearisation point by more than this many standard deviations in any
-  // component.
+  // component ...
   double relinearise_sigma = 0.05;
+  // ... and that move shifts some of its plots by more than this (m): per
+  // radar, |d range offset| + R (|d range gain| + |d azimuth offset| +
+  // |d elevation offset|) + V |d time offset|, R the largest range of the
+  // segment's plots and V its trajectory's largest speed. A stored model is
+  // off by a relative change of about shift / range (docs/online.md, "A
+  // solve"), far below what the estimate can show at this size however small
+  // its sigma has become, so a filling window whose sigmas shrink does not
+  // linearise every segment again at every solve. 0: the sigma test alone.
+  double relinearise_shift_m = 0.0;
   // A solve takes no step unless the information at its start places every
   // solved component within kWellConditionedFraction of ml.max_step
   // (plausibility.h): MlWindowSolution::well_conditioned is then false.
@@ -164,8 +173,10 @@ class MlWindow {
     Eigen::VectorXd x_lin;  // compact, over radars
     double chi_square = 0.0;
     int plots = 0;
-    int adsb = 0;      // ADS-B measurements in it
-    int nuisance = 0;  // the spline's coefficients
+    int adsb = 0;              // ADS-B measurements in it
+    int nuisance = 0;          // the spline's coefficients
+    double max_range_m = 0.0;  // ml::SegmentSystem's, for the shift of a move
+    double max_speed_mps = 0.0;
     // The system's last row and column are its target's altitude offset,
     // linearised at zero. A target that a 2D radar sees has one offset for
     // all its segments, as offline, where one segment spans its trajectory:
