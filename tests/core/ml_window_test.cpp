@@ -142,7 +142,8 @@ struct FillingRun {
 };
 
 FillingRun fill_window(const std::vector<Radar>& radars, const std::vector<Plot>& plots,
-                       double relinearise_shift_m, double solve_period_s, double check_from_s) {
+                       double relinearise_shift_m, double solve_period_s, double check_from_s,
+                       bool estimate_time = false) {
   const std::vector<RadarModel> models = models_of(radars);
   const OnlineEstimatorOptions shipped = deployed_service_options();
   MlWindowOptions options;
@@ -151,13 +152,14 @@ FillingRun fill_window(const std::vector<Radar>& radars, const std::vector<Plot>
   options.relinearise_shift_m = relinearise_shift_m;
   MlWindow window(options);
   const std::vector<bool> in(radars.size(), true);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(3 * static_cast<int>(radars.size()));
+  Eigen::VectorXd x =
+      Eigen::VectorXd::Zero((estimate_time ? 4 : 3) * static_cast<int>(radars.size()));
   std::set<std::pair<std::int64_t, std::uint32_t>> gained;  // (bucket, target)
   FillingRun run;
   double next_solve_s = plots.front().time_s + 2.0 * solve_period_s;
   for (std::size_t k = 0; k <= plots.size(); ++k) {
     if (k == plots.size() || plots[k].time_s >= next_solve_s) {
-      const auto solution = window.solve(models, in, false, false, x);
+      const auto solution = window.solve(models, in, false, estimate_time, x);
       if (solution.ok() && solution->converged) {
         if (next_solve_s > check_from_s) {
           ++run.solves_checked;
@@ -173,7 +175,7 @@ FillingRun fill_window(const std::vector<Radar>& radars, const std::vector<Plot>
         EXPECT_TRUE(solution.ok() && solution->converged);
         if (!solution.ok()) return run;
         window.reset_linearisations();
-        const auto all = window.solve(models, in, false, false, x);
+        const auto all = window.solve(models, in, false, estimate_time, x);
         EXPECT_TRUE(all.ok() && all->converged);
         if (all.ok()) run.z_against_relinearised = largest_z(x, all->x, all->covariance);
         break;
@@ -232,6 +234,20 @@ TEST(MlWindow, AFillingWindowsResolvesLineariseOnlyTheSegmentsThatGainedPlots) {
       shipped.solves_checked, shipped.linearised, shipped.gained, shipped.solves_beyond_gained,
       shift_m, shipped.z_against_relinearised, sigma_alone.linearised, sigma_alone.gained,
       sigma_alone.solves_beyond_gained, sigma_alone.z_against_relinearised);
+  // The time offsets are the most sensitive: on three-radar-clocks a
+  // sigma of dt moves the plots by about 4 m along their tracks.
+  const Scenario clocks = testing::clocks_scenario();
+  std::vector<Plot> clock_plots;
+  for (const SimulatedPlot& p : simulate(clocks, 6)) clock_plots.push_back(p.plot);
+  std::stable_sort(clock_plots.begin(), clock_plots.end(),
+                   [](const Plot& a, const Plot& b) { return a.time_s < b.time_s; });
+  const FillingRun timed =
+      fill_window(scenario_radars(clocks), clock_plots, shift_m, 10.0, 0.0, true);
+  EXPECT_LT(timed.z_against_relinearised, 0.01);
+  std::printf(
+      "with time offsets (three-radar-clocks): %d linearisations for %d that gained plots, "
+      "%.4f sigma from every segment linearised\n",
+      timed.linearised, timed.gained, timed.z_against_relinearised);
 }
 
 TEST(MlWindow, WholeSegmentsLeaveTheWindow) {
