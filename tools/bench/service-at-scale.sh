@@ -50,6 +50,9 @@ while [ $# -gt 0 ]; do
     *) echo "service-at-scale.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
+# The script works in --work: paths given relative to here are made absolute.
+scenario=$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")
+bin=$(cd "$bin" && pwd)
 
 find_program() {  # NAME SUBDIR: the program in a build tree or a flat folder
   if [ -x "$bin/$2/$1" ]; then echo "$bin/$2/$1"
