@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <limits>
 #include <sstream>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 
@@ -30,6 +31,19 @@ std::string suppressed_note(std::uint64_t suppressed, const char* what) {
 
 double seconds_between(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double>(to - from).count();
+}
+
+// A reader or writer of a topic that credentials made before the topic
+// existed do not grant: true if it was made; with security on, false once
+// the service has logged its error and what it goes on without (`without`,
+// after the error); without security its error is the service's.
+template <typename Entity>
+Result<bool> made_unless_not_granted(const Result<Entity>& made, bool secured, spdlog::logger& log,
+                                     std::string_view without) {
+  if (made) return true;
+  if (!secured) return Result<bool>::failure(made.error());
+  log.warn("{}{}", made.error(), without);
+  return false;
 }
 
 }  // namespace
@@ -128,16 +142,12 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
   auto bias_v2_writer = strength ? service->bus_->create_exclusive_writer(
                                        bus::Topic::kBiasesV2, service->ownership_strength_)
                                  : service->bus_->create_writer(bus::Topic::kBiasesV2);
-  if (bias_v2_writer) {
-    service->bias_v2_writer_ = *bias_v2_writer;
-  } else if (service->bus_->secured()) {
-    service->log_->warn(
-        "{}: radbias/v2/biases (the time offsets) is not published; make-credentials.sh of this "
-        "release grants it to the service role",
-        bias_v2_writer.error());
-  } else {
-    return Failure::failure(bias_v2_writer.error());
-  }
+  const auto v2_made = made_unless_not_granted(
+      bias_v2_writer, service->bus_->secured(), *service->log_,
+      ": radbias/v2/biases (the time offsets) is not published; make-credentials.sh of this "
+      "release grants it to the service role");
+  if (!v2_made) return Failure::failure(v2_made.error());
+  if (*v2_made) service->bias_v2_writer_ = *bias_v2_writer;
   if (strength) {
     // Liveliness is MANUAL_BY_TOPIC (deploy/radbias-qos.xml): a thread of
     // its own asserts it four times a lease, so that a long solve on the
@@ -157,16 +167,12 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
   auto channel_writer = strength ? service->bus_->create_exclusive_writer(
                                        bus::Topic::kChannelBiases, service->ownership_strength_)
                                  : service->bus_->create_writer(bus::Topic::kChannelBiases);
-  if (channel_writer) {
-    service->channel_bias_writer_ = *channel_writer;
-  } else if (service->bus_->secured()) {
-    service->log_->warn(
-        "{}: radbias/v2/channel_biases (the PSR and SSR channels of radars whose channels are "
-        "separate) is not published; make-credentials.sh of this release grants it",
-        channel_writer.error());
-  } else {
-    return Failure::failure(channel_writer.error());
-  }
+  const auto channels_made = made_unless_not_granted(
+      channel_writer, service->bus_->secured(), *service->log_,
+      ": radbias/v2/channel_biases (the PSR and SSR channels of radars whose channels are "
+      "separate) is not published; make-credentials.sh of this release grants it");
+  if (!channels_made) return Failure::failure(channels_made.error());
+  if (*channels_made) service->channel_bias_writer_ = *channel_writer;
   auto status_writer = service->bus_->create_writer(bus::Topic::kStatus);
   if (!status_writer) return Failure::failure(status_writer.error());
   service->status_writer_ = *status_writer;
@@ -176,15 +182,12 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
   // that waits for that one to match (--wait-readers) has matched this one
   // too when it starts sending, and loses no report to discovery.
   if (config.use_adsb && config.estimator.estimator.method == EstimationMethod::kMl) {
-    auto adsb_reader = service->bus_->create_reader(bus::Topic::kAdsb, &service->adsb_listener_);
-    if (adsb_reader) {
-      service->adsb_subscribed_ = true;
-    } else if (config.security.enabled()) {
-      // Credentials made before the service read radbias/adsb do not grant it.
-      service->log_->warn("{}; the estimate goes on without ADS-B", adsb_reader.error());
-    } else {
-      return Failure::failure(adsb_reader.error());
-    }
+    // Credentials made before the service read radbias/adsb do not grant it.
+    const auto adsb_made = made_unless_not_granted(
+        service->bus_->create_reader(bus::Topic::kAdsb, &service->adsb_listener_),
+        config.security.enabled(), *service->log_, "; the estimate goes on without ADS-B");
+    if (!adsb_made) return Failure::failure(adsb_made.error());
+    service->adsb_subscribed_ = *adsb_made;
   }
   auto site_reader = service->bus_->create_reader(bus::Topic::kSites, &service->site_listener_);
   if (!site_reader) return Failure::failure(site_reader.error());
@@ -197,9 +200,10 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
       bus::Topic::kPlotBatchesV2, &service->batch_v2_listener_,
       dds::StatusMask::data_available() << dds::StatusMask::subscription_matched());
   for (const auto* reader : {&site_v2_reader, &batch_v2_reader}) {
-    if (*reader) continue;
-    if (!config.security.enabled()) return Failure::failure(reader->error());
-    service->log_->warn("{}; radars' channels come from the configuration only", reader->error());
+    const auto made =
+        made_unless_not_granted(*reader, config.security.enabled(), *service->log_,
+                                "; radars' channels come from the configuration only");
+    if (!made) return Failure::failure(made.error());
   }
   auto plot_reader = service->bus_->create_reader(bus::Topic::kPlots, &service->plot_listener_,
                                                   dds::StatusMask::data_available()
@@ -208,13 +212,12 @@ Result<std::unique_ptr<EstimatorService>> EstimatorService::start(
   auto batch_reader = service->bus_->create_reader(
       bus::Topic::kPlotBatches, &service->batch_listener_,
       dds::StatusMask::data_available() << dds::StatusMask::subscription_matched());
-  if (!batch_reader && config.security.enabled()) {
-    // Credentials issued before radbias/plot_batches existed grant only
-    // radbias/plots: the service goes on without batches.
-    service->log_->warn("{}; plots are taken from radbias/plots only", batch_reader.error());
-  } else if (!batch_reader) {
-    return Failure::failure(batch_reader.error());
-  }
+  // Credentials issued before radbias/plot_batches existed grant only
+  // radbias/plots: the service goes on without batches.
+  const auto batches_made =
+      made_unless_not_granted(batch_reader, config.security.enabled(), *service->log_,
+                              "; plots are taken from radbias/plots only");
+  if (!batches_made) return Failure::failure(batches_made.error());
 
   service->log_->info(
       "estimator '{}' joined DDS domain {} (profile {}, QoS {}); {} configured radar(s), sites "
