@@ -138,10 +138,7 @@ TEST(GatewayAdsb, Cat021ReportsArriveOnRadbiasAdsb) {
   }
   ASSERT_TRUE(asterix::write_asterix_pcap(dir.file("net.pcap"), plots, {}, adsb).ok());
 
-  bus::BusOptions options;
-  options.domain_id = kDomain;
-  options.qos_file = kQos;
-  options.participant_profile = kLoopback;
+  bus::BusOptions options = loopback_options(kDomain);
   auto joined = bus::Bus::join(options);
   ASSERT_TRUE(joined.ok()) << joined.error();
   AdsbListener adsb_listener;

@@ -105,10 +105,7 @@ TEST(GatewayCat063, EstimatesGoOutAsCat063ToTheLsbPacedAndOnEveryStatusChange) {
   auto receiver = asterix::UdpMulticastReceiver::open({kGroup, kPort, "lo", ""});
   ASSERT_TRUE(receiver.ok()) << receiver.error();
 
-  bus::BusOptions options;
-  options.domain_id = kDomain;
-  options.qos_file = kQos;
-  options.participant_profile = kLoopback;
+  bus::BusOptions options = loopback_options(kDomain);
   auto joined = bus::Bus::join(options);
   ASSERT_TRUE(joined.ok()) << joined.error();
   auto v1 = (*joined)->create_writer(bus::Topic::kBiases);
@@ -222,10 +219,7 @@ TEST(GatewayCat063, ExclusiveReadsAHotStandbyPairsCorrections) {
   ScratchDir dir;
   auto receiver = asterix::UdpMulticastReceiver::open({kGroup, kExclusivePort, "lo", ""});
   ASSERT_TRUE(receiver.ok()) << receiver.error();
-  bus::BusOptions options;
-  options.domain_id = kExclusiveDomain;
-  options.qos_file = kQos;
-  options.participant_profile = kLoopback;
+  bus::BusOptions options = loopback_options(kExclusiveDomain);
   auto joined = bus::Bus::join(options);
   ASSERT_TRUE(joined.ok()) << joined.error();
   auto writer = (*joined)->create_exclusive_writer(bus::Topic::kBiases, 7);
@@ -283,10 +277,7 @@ TEST(GatewaySites, ARadarMissingFromTheSitesFileIsPublishedAtItsI034_120) {
                                            "    sigma_range_m: 70.0\n"
                                            "    sigma_azimuth_rad: 0.0012\n"
                                            "    scan_period_s: 5.0\n";
-  bus::BusOptions options;
-  options.domain_id = kSitesDomain;
-  options.qos_file = kQos;
-  options.participant_profile = kLoopback;
+  bus::BusOptions options = loopback_options(kSitesDomain);
   auto joined = bus::Bus::join(options);
   ASSERT_TRUE(joined.ok()) << joined.error();
   SiteListener listener;

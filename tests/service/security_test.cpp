@@ -40,6 +40,7 @@ using namespace std::chrono_literals;
 using service_test::kLoopback;
 using service_test::kQos;
 using service_test::kSource;
+using service_test::loopback_options;
 using service_test::Process;
 using service_test::read_text;
 using service_test::ScratchDir;
@@ -300,11 +301,7 @@ TEST_F(Security, AGatewayCannotPublishBiases) {
       << service->describe() << echo->describe();
 
   // gateway-1's participant joins: its credentials are valid ...
-  bus::BusOptions options;
-  options.domain_id = kDomain;
-  options.qos_file = kQos;
-  options.participant_profile = kLoopback;
-  options.participant_name = "forging gateway";
+  bus::BusOptions options = loopback_options(kDomain, "forging gateway");
   options.security = bus::security_files_in(ours(), "gateway-1");
   auto joined = bus::Bus::join(options);
   ASSERT_TRUE(joined.ok()) << joined.error();

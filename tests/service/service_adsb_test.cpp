@@ -52,11 +52,7 @@ constexpr double kClockLateS = 0.5;
 class V2Subscriber {
  public:
   explicit V2Subscriber(int domain_id) : listener_(this) {
-    bus::BusOptions options;
-    options.domain_id = domain_id;
-    options.qos_file = kQos;
-    options.participant_profile = kLoopback;
-    options.participant_name = "adsb v2 subscriber";
+    bus::BusOptions options = loopback_options(domain_id, "adsb v2 subscriber");
     auto joined = bus::Bus::join(options);
     if (!joined) {
       error_ = joined.error();

@@ -65,11 +65,7 @@ constexpr double kAngleLsbRad = 2.0 * M_PI / 65536.0;
 class ChannelSubscriber {
  public:
   explicit ChannelSubscriber(int domain_id = kDomain) : channels_(this), biases_(this) {
-    bus::BusOptions options;
-    options.domain_id = domain_id;
-    options.qos_file = kQos;
-    options.participant_profile = kLoopback;
-    options.participant_name = "channels subscriber";
+    bus::BusOptions options = loopback_options(domain_id, "channels subscriber");
     auto joined = bus::Bus::join(options);
     if (!joined) {
       error_ = joined.error();
@@ -324,7 +320,9 @@ TEST(ServiceChannels, ACombinedRadarsPsrAndSsrChannelsComeOutApartOnDdsMetricsAn
   const asterix::Cat063Message* last = nullptr;
   for (const asterix::Cat063Message& m : records) {
     if (m.sensor && m.sensor->radar_id() == kSeparate) last = &m;
-    if (m.sensor && m.sensor->radar_id() == 1) EXPECT_FALSE(m.psr_range.has_value());
+    if (m.sensor && m.sensor->radar_id() == 1) {
+      EXPECT_FALSE(m.psr_range.has_value());
+    }
   }
   ASSERT_NE(last, nullptr) << cat063.output();
   ASSERT_TRUE(last->ssr_range && last->ssr_azimuth_bias_deg);

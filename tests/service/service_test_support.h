@@ -42,6 +42,17 @@ inline const std::string kSource = RADBIAS_SOURCE_DIR;
 inline const std::string kQos = kSource + "/deploy/radbias-qos.xml";
 inline const std::string kLoopback = "radbias_participant_loopback";
 
+// The options of a test's own participant in `domain_id`: the shipped QoS
+// file, its loopback profile, and `name` as the participant's name.
+inline bus::BusOptions loopback_options(int domain_id, const std::string& name = "") {
+  bus::BusOptions options;
+  options.domain_id = domain_id;
+  options.qos_file = kQos;
+  options.participant_profile = kLoopback;
+  if (!name.empty()) options.participant_name = name;
+  return options;
+}
+
 // A scratch directory per test, removed afterwards.
 class ScratchDir {
  public:
@@ -182,11 +193,7 @@ inline std::optional<BiasEstimate> last_with(const History& history, std::uint16
 class Subscriber {
  public:
   explicit Subscriber(int domain_id) : biases_(this), statuses_(this) {
-    bus::BusOptions options;
-    options.domain_id = domain_id;
-    options.qos_file = kQos;
-    options.participant_profile = kLoopback;
-    options.participant_name = "e2e subscriber";
+    bus::BusOptions options = loopback_options(domain_id, "e2e subscriber");
     auto joined = bus::Bus::join(options);
     if (!joined) {
       error_ = joined.error();

@@ -50,11 +50,7 @@ struct Received {
 class StandbySubscriber {
  public:
   explicit StandbySubscriber(int domain_id) : biases_(this), biases_v2_(this), statuses_(this) {
-    bus::BusOptions options;
-    options.domain_id = domain_id;
-    options.qos_file = kQos;
-    options.participant_profile = kLoopback;
-    options.participant_name = "standby subscriber";
+    bus::BusOptions options = loopback_options(domain_id, "standby subscriber");
     auto joined = bus::Bus::join(options);
     if (!joined) {
       error_ = joined.error();

@@ -87,11 +87,7 @@ TEST(ServiceValidation, BadPlotsAndSitesAreCountedPerReasonAndRadarAndTheService
   auto plots = io::read_plots_csv(kSample + "/plots.csv", *radars);
   ASSERT_TRUE(plots.ok()) << plots.error();
 
-  bus::BusOptions options;
-  options.domain_id = kDomain;
-  options.qos_file = kQos;
-  options.participant_profile = kLoopback;
-  options.participant_name = "bad gateway";
+  bus::BusOptions options = loopback_options(kDomain, "bad gateway");
   auto joined = bus::Bus::join(options);
   ASSERT_TRUE(joined.ok()) << joined.error();
   std::unique_ptr<bus::Bus> gateway = std::move(joined.value());
